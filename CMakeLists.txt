@@ -1,0 +1,76 @@
+cmake_minimum_required(VERSION 3.18)
+project(arflow VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+# The core needs LibTorch alone; everything else is optional.
+option(ARFLOW_WITH_HDF5 "ReGenNet-format .h5 datasets (HDF5 C++ API)" ON)
+option(ARFLOW_WITH_NPZ "Read/write .npz files (libzip)" ON)
+option(ARFLOW_BUILD_CLI "Build the arflow command line (needs CLI11, nlohmann-json)" ON)
+option(ARFLOW_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(ARFLOW_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  # Sloppiness settings let ccache cache translation units built with a precompiled header.
+  set(CMAKE_CXX_COMPILER_LAUNCHER
+      env CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime
+      ${CCACHE_PROGRAM})
+endif()
+
+find_package(Torch REQUIRED)
+
+configure_file(include/arflow/version.h.in ${CMAKE_BINARY_DIR}/generated/arflow/version.h @ONLY)
+
+add_library(arflow
+  src/common/errors.cpp
+  src/common/files.cpp
+  src/common/progress.cpp
+  src/motion/rotation.cpp
+  src/motion/skeleton.cpp
+  src/motion/pair_layout.cpp
+  src/data/npy.cpp
+  src/data/npz.cpp
+)
+target_include_directories(arflow PUBLIC
+  ${CMAKE_SOURCE_DIR}/include ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(arflow PUBLIC ${TORCH_LIBRARIES})
+target_compile_options(arflow PRIVATE -Wall -Wextra)
+# LibTorch's headers dominate compile time: parse them once.
+target_precompile_headers(arflow PRIVATE <torch/torch.h>)
+
+if(ARFLOW_WITH_NPZ)
+  # Debian's libzip CMake config references tool binaries it does not ship: use pkg-config.
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
+  target_link_libraries(arflow PRIVATE PkgConfig::LIBZIP)
+  target_compile_definitions(arflow PUBLIC ARFLOW_WITH_NPZ=1)
+endif()
+
+if(ARFLOW_BUILD_CLI)
+  find_package(CLI11 REQUIRED)
+  find_package(nlohmann_json 3 REQUIRED)
+  add_executable(arflow_cli tools/arflow/main.cpp tools/arflow/commands_motion.cpp)
+  set_target_properties(arflow_cli PROPERTIES OUTPUT_NAME arflow
+                        RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+  target_link_libraries(arflow_cli PRIVATE arflow CLI11::CLI11 nlohmann_json::nlohmann_json)
+  target_precompile_headers(arflow_cli REUSE_FROM arflow)
+endif()
+
+if(ARFLOW_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(ARFLOW_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_executable(bench_motion bench/bench_motion.cpp)
+  target_link_libraries(bench_motion PRIVATE arflow benchmark::benchmark)
+  target_precompile_headers(bench_motion REUSE_FROM arflow)
+  set_target_properties(bench_motion PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+endif()

@@ -1,0 +1,85 @@
+// Benchmarks of the motion core, with the machine's two ceilings (DESIGN.md §7):
+// sgemm GFLOP/s (2048^3 through LibTorch) and copy bandwidth (256 MB, bytes read + written).
+// Second argument of each benchmark = LibTorch intra-op threads.
+#include <fstream>
+
+#include <benchmark/benchmark.h>
+#include <torch/torch.h>
+#include <torch/version.h>
+
+#include "arflow/rotation.h"
+#include "arflow/skeleton.h"
+
+using namespace arflow;
+
+static void BM_Sgemm2048(benchmark::State& state) {
+  torch::set_num_threads(static_cast<int>(state.range(1)));
+  const int64_t n = state.range(0);
+  auto a = torch::randn({n, n}), b = torch::randn({n, n});
+  for (auto _ : state) benchmark::DoNotOptimize(torch::mm(a, b));
+  state.counters["GFLOP/s"] =
+      benchmark::Counter(2.0 * n * n * n, benchmark::Counter::kIsIterationInvariantRate, benchmark::Counter::kIs1000);
+}
+BENCHMARK(BM_Sgemm2048)->Args({2048, 1})->Args({2048, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
+
+static void BM_Copy256MB(benchmark::State& state) {
+  torch::set_num_threads(static_cast<int>(state.range(0)));
+  auto src = torch::rand({64 * 1024 * 1024});  // 256 MB of float32
+  auto dst = torch::zeros_like(src);  // touch the pages before timing
+  dst.copy_(src);
+  for (auto _ : state) dst.copy_(src);
+  state.counters["GB/s"] = benchmark::Counter(2.0 * src.numel() * 4, benchmark::Counter::kIsIterationInvariantRate,
+                                              benchmark::Counter::kIs1000);
+}
+BENCHMARK(BM_Copy256MB)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// FK of B*T poses (a training batch is 32 sequences x 60 frames x 2 persons = 3840 poses).
+static void BM_ForwardKinematics(benchmark::State& state) {
+  torch::set_num_threads(static_cast<int>(state.range(1)));
+  const int64_t poses = state.range(0);
+  auto skeleton = Skeleton::default_adult();
+  auto R = axis_angle_to_matrix(torch::randn({poses, kNumJoints, 3}) * 0.5);
+  auto transl = torch::randn({poses, 3});
+  for (auto _ : state) benchmark::DoNotOptimize(forward_kinematics(skeleton, R, transl).joints);
+  state.counters["poses/s"] = benchmark::Counter(double(poses), benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_ForwardKinematics)->Args({60, 1})->Args({3840, 1})->Args({3840, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// FK forward + backward (what L_inter costs per training step).
+static void BM_ForwardKinematicsBackward(benchmark::State& state) {
+  torch::set_num_threads(static_cast<int>(state.range(1)));
+  const int64_t poses = state.range(0);
+  auto skeleton = Skeleton::default_adult();
+  auto d6 = torch::randn({poses, kNumJoints, 6}).requires_grad_(true);
+  auto transl = torch::randn({poses, 3});
+  for (auto _ : state) {
+    auto joints = forward_kinematics(skeleton, rotation_6d_to_matrix(d6), transl).joints;
+    joints.square().sum().backward();
+  }
+  state.counters["poses/s"] = benchmark::Counter(double(poses), benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_ForwardKinematicsBackward)->Args({3840, 1})->Args({3840, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Pair file -> model features: axis-angle -> 6D for 56 rows of a batch.
+static void BM_AxisAngleTo6D(benchmark::State& state) {
+  torch::set_num_threads(1);
+  auto aa = torch::randn({state.range(0), kNumJoints, 3});
+  for (auto _ : state) benchmark::DoNotOptimize(axis_angle_to_rotation_6d(aa));
+  state.counters["poses/s"] = benchmark::Counter(double(state.range(0)), benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_AxisAngleTo6D)->Arg(3840)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+int main(int argc, char** argv) {
+  std::ifstream cpuinfo("/proc/cpuinfo");
+  std::string line, model = "unknown";
+  while (std::getline(cpuinfo, line))
+    if (line.rfind("model name", 0) == 0) {
+      model = line.substr(line.find(':') + 2);
+      break;
+    }
+  benchmark::AddCustomContext("cpu_model", model);
+  benchmark::AddCustomContext("libtorch", TORCH_VERSION);
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+}

@@ -1,0 +1,30 @@
+#pragma once
+// One exception type for user errors (bad file, bad flag, bad value). The CLI prints its message
+// as `arflow: error: <message>` and exits 2. Anything else that escapes is an internal error (exit 1).
+#include <stdexcept>
+#include <string>
+
+namespace arflow {
+
+class UserError : public std::runtime_error {
+ public:
+  explicit UserError(const std::string& message) : std::runtime_error(message) {}
+};
+
+// Thrown when Ctrl-C was pressed and a long computation noticed it (see interrupt.h).
+class Interrupted : public std::runtime_error {
+ public:
+  Interrupted() : std::runtime_error("interrupted") {}
+};
+
+// "<where>: <what>", the shape of every user-error message that concerns a file.
+[[noreturn]] void fail(const std::string& where, const std::string& what);
+
+// Ctrl-C handling: install_interrupt_handler() makes SIGINT/SIGTERM set a flag instead of killing
+// the process; long loops call check_interrupted(), which throws Interrupted, so destructors run and
+// temporary output files are removed. A second Ctrl-C exits at once.
+void install_interrupt_handler();
+bool interrupted();
+void check_interrupted();
+
+}  // namespace arflow

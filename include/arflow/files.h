@@ -1,0 +1,33 @@
+#pragma once
+// File helpers: whole-file reads with user-facing errors, and atomic output (write to a temporary
+// name in the same folder, then rename), so that a crash or Ctrl-C never leaves a partial file.
+#include <string>
+
+namespace arflow {
+
+// Reads the whole file; UserError "<path>: cannot open (...)" when it is missing or unreadable.
+std::string read_file_bytes(const std::string& path);
+
+// An output file under construction. Write to temp_path(); commit() renames it onto the final path
+// (atomic on POSIX). If the object dies uncommitted (exception, interrupt), the temporary is removed.
+class AtomicOutput {
+ public:
+  explicit AtomicOutput(std::string final_path);
+  ~AtomicOutput();
+  AtomicOutput(const AtomicOutput&) = delete;
+  AtomicOutput& operator=(const AtomicOutput&) = delete;
+
+  const std::string& temp_path() const { return temp_path_; }
+  const std::string& final_path() const { return final_path_; }
+  void commit();  // fsyncs the temporary, then renames it
+
+ private:
+  std::string final_path_;
+  std::string temp_path_;
+  bool committed_ = false;
+};
+
+// write_file_atomic(path, bytes): AtomicOutput + one write.
+void write_file_atomic(const std::string& path, const std::string& bytes);
+
+}  // namespace arflow

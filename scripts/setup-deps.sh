@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Installs the Debian packages arflow needs. Idempotent and quick when everything is present:
+# it asks dpkg first and runs apt-get (update + install) only for what is missing.
+# The one list of apt packages for every make target and for CI.
+set -euo pipefail
+
+PACKAGES=(
+  build-essential cmake ccache pkg-config
+  libtorch-dev            # LibTorch 1.13 (CPU)
+  libopenblas0-pthread    # without it Debian's libtorch runs reference BLAS: ~10x slower matmuls
+  libhdf5-dev             # ReGenNet-format datasets (HDF5 C++ API)
+  libzip-dev              # .npz files
+  nlohmann-json3-dev      # config.json, log.jsonl, --json outputs
+  libcli11-dev            # the command line
+  libgtest-dev libgmock-dev
+  libbenchmark-dev        # make bench
+  libgif-dev              # arflow render --out FILE.gif
+  python3-numpy           # tests check that numpy.load reads our .npy/.npz files
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+
+echo "setup-deps: installing ${missing[*]}" >&2
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -q >&2
+$SUDO apt-get install -y -q --no-install-recommends "${missing[@]}" >&2

@@ -1,0 +1,154 @@
+#include "arflow/npy.h"
+
+#include <cstring>
+#include <regex>
+
+#include "arflow/errors.h"
+#include "arflow/files.h"
+
+namespace arflow {
+
+namespace {
+
+const char kMagic[] = "\x93NUMPY";
+constexpr size_t kMagicLen = 6;
+constexpr size_t kAlign = 64;           // numpy's ARRAY_ALIGN
+constexpr size_t kGrowthDigits = 21;    // numpy's GROWTH_AXIS_MAX_DIGITS
+
+struct DtypeInfo {
+  char kind;  // 'f', 'i', 'u', 'b'
+  int size;
+  torch::ScalarType type;
+};
+
+const DtypeInfo kDtypes[] = {
+    {'f', 2, torch::kFloat16}, {'f', 4, torch::kFloat32}, {'f', 8, torch::kFloat64},
+    {'i', 1, torch::kInt8},    {'i', 2, torch::kInt16},   {'i', 4, torch::kInt32},
+    {'i', 8, torch::kInt64},   {'u', 1, torch::kUInt8},   {'b', 1, torch::kBool},
+};
+
+const DtypeInfo* find_dtype(char kind, int size) {
+  for (const auto& d : kDtypes)
+    if (d.kind == kind && d.size == size) return &d;
+  return nullptr;
+}
+
+const DtypeInfo* find_dtype(torch::ScalarType type) {
+  for (const auto& d : kDtypes)
+    if (d.type == type) return &d;
+  return nullptr;
+}
+
+struct Header {
+  std::string descr;
+  bool fortran_order = false;
+  std::vector<int64_t> shape;
+  size_t data_offset = 0;
+};
+
+Header parse_header(const std::string& bytes, const std::string& where) {
+  if (bytes.size() < kMagicLen + 4 || bytes.compare(0, kMagicLen, kMagic, kMagicLen) != 0)
+    fail(where, "not a .npy file (no NUMPY magic)");
+  const int major = static_cast<unsigned char>(bytes[6]);
+  size_t header_len, prefix;
+  if (major == 1) {
+    header_len = static_cast<unsigned char>(bytes[8]) | (static_cast<unsigned char>(bytes[9]) << 8);
+    prefix = 10;
+  } else if (major == 2 || major == 3) {
+    if (bytes.size() < 12) fail(where, "truncated .npy header");
+    header_len = 0;
+    for (int i = 3; i >= 0; --i) header_len = (header_len << 8) | static_cast<unsigned char>(bytes[8 + i]);
+    prefix = 12;
+  } else {
+    fail(where, "unsupported .npy format version " + std::to_string(major));
+  }
+  if (bytes.size() < prefix + header_len) fail(where, "truncated .npy header");
+  const std::string text = bytes.substr(prefix, header_len);
+  Header h;
+  h.data_offset = prefix + header_len;
+  std::smatch m;
+  if (!std::regex_search(text, m, std::regex(R"('descr'\s*:\s*'([^']*)')")))
+    fail(where, "malformed .npy header (no descr): " + text);
+  h.descr = m[1];
+  if (!std::regex_search(text, m, std::regex(R"('fortran_order'\s*:\s*(True|False))")))
+    fail(where, "malformed .npy header (no fortran_order)");
+  h.fortran_order = m[1] == "True";
+  if (!std::regex_search(text, m, std::regex(R"('shape'\s*:\s*\(([^)]*)\))")))
+    fail(where, "malformed .npy header (no shape)");
+  const std::string dims = m[1];
+  static const std::regex number(R"(\d+)");
+  std::sregex_iterator it(dims.begin(), dims.end(), number), end;
+  for (; it != end; ++it) h.shape.push_back(std::stoll(it->str()));
+  return h;
+}
+
+void byteswap(char* data, size_t count, int size) {
+  for (size_t i = 0; i < count; ++i) std::reverse(data + i * size, data + (i + 1) * size);
+}
+
+}  // namespace
+
+torch::Tensor parse_npy(const std::string& bytes, const std::string& where) {
+  Header h = parse_header(bytes, where);
+  if (h.descr.size() < 3) fail(where, "unsupported dtype '" + h.descr + "'");
+  const char order = h.descr[0];
+  const char kind = h.descr[1];
+  const int size = std::atoi(h.descr.c_str() + 2);
+  const DtypeInfo* dtype = find_dtype(kind, size);
+  if (kind == 'O') fail(where, "holds pickled Python objects (dtype 'O'), which cannot be read");
+  if (dtype == nullptr || (order != '<' && order != '>' && order != '|' && order != '='))
+    fail(where, "unsupported dtype '" + h.descr + "'");
+  int64_t count = 1;
+  for (int64_t d : h.shape) count *= d;
+  const size_t nbytes = static_cast<size_t>(count) * size;
+  const size_t available = bytes.size() - h.data_offset;
+  if (available < nbytes)
+    fail(where, "truncated: shape " + c10::str(h.shape) + " needs " + std::to_string(nbytes) +
+                    " bytes of data, the file has " + std::to_string(available));
+  // Fortran order: the bytes are the C-order array of the reversed shape, transposed.
+  std::vector<int64_t> stored_shape = h.shape;
+  if (h.fortran_order) std::reverse(stored_shape.begin(), stored_shape.end());
+  auto tensor = torch::empty(stored_shape, torch::TensorOptions().dtype(dtype->type));
+  std::memcpy(tensor.data_ptr(), bytes.data() + h.data_offset, nbytes);
+  if (order == '>' && size > 1) byteswap(static_cast<char*>(tensor.data_ptr()), count, size);
+  if (h.fortran_order) {
+    std::vector<int64_t> perm(h.shape.size());
+    for (size_t i = 0; i < perm.size(); ++i) perm[i] = static_cast<int64_t>(perm.size() - 1 - i);
+    tensor = tensor.permute(perm).contiguous();
+  }
+  return tensor;
+}
+
+std::string serialize_npy(const torch::Tensor& tensor_in) {
+  const DtypeInfo* dtype = find_dtype(tensor_in.scalar_type());
+  if (dtype == nullptr)
+    fail("write_npy", std::string("unsupported dtype ") + c10::toString(tensor_in.scalar_type()));
+  auto tensor = tensor_in.detach().to(torch::kCPU).contiguous();
+  std::string descr = std::string(dtype->size == 1 ? "|" : "<") + dtype->kind + std::to_string(dtype->size);
+  std::string shape = "(";
+  for (int64_t i = 0; i < tensor.dim(); ++i)
+    shape += std::to_string(tensor.size(i)) + (tensor.dim() == 1 ? "," : (i + 1 < tensor.dim() ? ", " : ""));
+  shape += ")";
+  std::string header = "{'descr': '" + descr + "', 'fortran_order': False, 'shape': " + shape + ", }";
+  if (tensor.dim() > 0) header += std::string(kGrowthDigits - std::to_string(tensor.size(0)).size(), ' ');
+  const size_t hlen = header.size() + 1;
+  const size_t padlen = kAlign - ((kMagicLen + 4 + hlen) % kAlign);
+  const size_t total_header = hlen + padlen;
+  if (total_header > 65535) fail("write_npy", "array header too long");
+  std::string out(kMagic, kMagicLen);
+  out += '\x01';
+  out += '\x00';
+  out += static_cast<char>(total_header & 0xff);
+  out += static_cast<char>((total_header >> 8) & 0xff);
+  out += header + std::string(padlen, ' ') + "\n";
+  out.append(static_cast<const char*>(tensor.data_ptr()), tensor.numel() * dtype->size);
+  return out;
+}
+
+torch::Tensor read_npy(const std::string& path) { return parse_npy(read_file_bytes(path), path); }
+
+void write_npy(const std::string& path, const torch::Tensor& tensor) {
+  write_file_atomic(path, serialize_npy(tensor));
+}
+
+}  // namespace arflow

@@ -1,0 +1,203 @@
+#include "arflow/skeleton.h"
+
+#include "arflow/errors.h"
+#include "arflow/npz.h"
+
+namespace arflow {
+
+const std::array<int, kNumJoints> kParents = {
+    -1, 0,  0,  0,  1,  2,  3,  4,  5,  6,  7,  8,  9,  9,  9,  12, 13, 14, 16,
+    17, 18, 19, 15, 15, 15, 20, 25, 26, 20, 28, 29, 20, 31, 32, 20, 34, 35, 20,
+    37, 38, 21, 40, 41, 21, 43, 44, 21, 46, 47, 21, 49, 50, 21, 52, 53};
+
+const std::array<const char*, kNumJoints> kJointNames = {
+    "pelvis",        "left_hip",      "right_hip",     "spine1",        "left_knee",
+    "right_knee",    "spine2",        "left_ankle",    "right_ankle",   "spine3",
+    "left_foot",     "right_foot",    "neck",          "left_collar",   "right_collar",
+    "head",          "left_shoulder", "right_shoulder", "left_elbow",   "right_elbow",
+    "left_wrist",    "right_wrist",   "jaw",           "left_eye",      "right_eye",
+    "left_index1",   "left_index2",   "left_index3",   "left_middle1",  "left_middle2",
+    "left_middle3",  "left_pinky1",   "left_pinky2",   "left_pinky3",   "left_ring1",
+    "left_ring2",    "left_ring3",    "left_thumb1",   "left_thumb2",   "left_thumb3",
+    "right_index1",  "right_index2",  "right_index3",  "right_middle1", "right_middle2",
+    "right_middle3", "right_pinky1",  "right_pinky2",  "right_pinky3",  "right_ring1",
+    "right_ring2",   "right_ring3",   "right_thumb1",  "right_thumb2",  "right_thumb3"};
+
+int joint_index(const std::string& name) {
+  for (int j = 0; j < kNumJoints; ++j)
+    if (name == kJointNames[j]) return j;
+  fail("skeleton", "unknown joint '" + name + "'");
+}
+
+namespace {
+
+// Authored rest pose, metres: an adult of 1.72 m in a T-pose, arms along +-x, palms down,
+// thumbs forward, feet flat on y = 0 (ankle 8 cm, ball of the foot 2 cm above the floor).
+// Joints 0..39 are listed; the right hand (40..54) mirrors the left hand (25..39) in x.
+constexpr float kRestJoints[40][3] = {
+    {0.000f, 0.930f, 0.000f},    // pelvis
+    {0.088f, 0.850f, -0.005f},   // left_hip
+    {-0.088f, 0.850f, -0.005f},  // right_hip
+    {0.000f, 1.040f, -0.015f},   // spine1
+    {0.100f, 0.480f, 0.005f},    // left_knee
+    {-0.100f, 0.480f, 0.005f},   // right_knee
+    {0.000f, 1.170f, -0.005f},   // spine2
+    {0.105f, 0.080f, -0.035f},   // left_ankle
+    {-0.105f, 0.080f, -0.035f},  // right_ankle
+    {0.000f, 1.225f, 0.010f},    // spine3
+    {0.115f, 0.020f, 0.095f},    // left_foot
+    {-0.115f, 0.020f, 0.095f},   // right_foot
+    {0.000f, 1.450f, -0.020f},   // neck
+    {0.075f, 1.360f, 0.000f},    // left_collar
+    {-0.075f, 1.360f, 0.000f},   // right_collar
+    {0.000f, 1.540f, 0.010f},    // head
+    {0.180f, 1.390f, -0.015f},   // left_shoulder
+    {-0.180f, 1.390f, -0.015f},  // right_shoulder
+    {0.440f, 1.380f, -0.035f},   // left_elbow
+    {-0.440f, 1.380f, -0.035f},  // right_elbow
+    {0.690f, 1.385f, -0.030f},   // left_wrist
+    {-0.690f, 1.385f, -0.030f},  // right_wrist
+    {0.000f, 1.520f, 0.050f},    // jaw
+    {0.032f, 1.610f, 0.085f},    // left_eye
+    {-0.032f, 1.610f, 0.085f},   // right_eye
+    {0.785f, 1.385f, 0.025f},    // left_index1
+    {0.820f, 1.383f, 0.027f},    // left_index2
+    {0.843f, 1.380f, 0.028f},    // left_index3
+    {0.790f, 1.387f, 0.002f},    // left_middle1
+    {0.830f, 1.385f, 0.002f},    // left_middle2
+    {0.856f, 1.382f, 0.002f},    // left_middle3
+    {0.770f, 1.382f, -0.040f},   // left_pinky1
+    {0.792f, 1.380f, -0.044f},   // left_pinky2
+    {0.810f, 1.378f, -0.046f},   // left_pinky3
+    {0.782f, 1.385f, -0.020f},   // left_ring1
+    {0.817f, 1.383f, -0.022f},   // left_ring2
+    {0.842f, 1.380f, -0.023f},   // left_ring3
+    {0.715f, 1.372f, 0.030f},    // left_thumb1
+    {0.740f, 1.365f, 0.052f},    // left_thumb2
+    {0.762f, 1.360f, 0.068f},    // left_thumb3
+};
+
+// Joints grouped by tree depth; for each joint of level l > 0, the position of its parent within
+// level l-1. Built once from kParents.
+struct Levels {
+  std::vector<std::vector<int64_t>> joints;
+  std::vector<std::vector<int64_t>> parent_slot;
+  std::vector<int64_t> joint_order_to_level_order;  // inverse permutation
+};
+
+const Levels& tree_levels() {
+  static const Levels levels = [] {
+    Levels L;
+    std::array<int, kNumJoints> depth{};
+    std::array<int64_t, kNumJoints> slot{};
+    for (int j = 0; j < kNumJoints; ++j) {
+      depth[j] = kParents[j] < 0 ? 0 : depth[kParents[j]] + 1;  // parents precede children
+      if (static_cast<int>(L.joints.size()) <= depth[j]) {
+        L.joints.emplace_back();
+        L.parent_slot.emplace_back();
+      }
+      slot[j] = static_cast<int64_t>(L.joints[depth[j]].size());
+      L.joints[depth[j]].push_back(j);
+      L.parent_slot[depth[j]].push_back(kParents[j] < 0 ? 0 : slot[kParents[j]]);
+    }
+    std::vector<int64_t> level_order;
+    for (auto& level : L.joints) level_order.insert(level_order.end(), level.begin(), level.end());
+    L.joint_order_to_level_order.resize(kNumJoints);
+    for (int64_t i = 0; i < kNumJoints; ++i) L.joint_order_to_level_order[level_order[i]] = i;
+    return L;
+  }();
+  return levels;
+}
+
+torch::Tensor index_tensor(const std::vector<int64_t>& v) {
+  return torch::tensor(v, torch::kLong);
+}
+
+}  // namespace
+
+torch::Tensor Skeleton::offsets(torch::ScalarType dtype) const {
+  auto rest_joints = this->rest_joints.to(dtype);
+  auto parents = torch::tensor(std::vector<int64_t>(kParents.begin() + 1, kParents.end()));
+  auto children = rest_joints.index({torch::indexing::Slice(1)});
+  return torch::cat({rest_joints.index({torch::indexing::Slice(0, 1)}),
+                     children - rest_joints.index_select(0, parents)});
+}
+
+Skeleton Skeleton::default_adult() {
+  auto J = torch::zeros({kNumJoints, 3});
+  auto a = J.accessor<float, 2>();
+  for (int j = 0; j < 40; ++j)
+    for (int k = 0; k < 3; ++k) a[j][k] = kRestJoints[j][k];
+  for (int j = 40; j < kNumJoints; ++j) {  // right hand = mirrored left hand
+    a[j][0] = -kRestJoints[j - 15][0];
+    a[j][1] = kRestJoints[j - 15][1];
+    a[j][2] = kRestJoints[j - 15][2];
+  }
+  return {J, "default"};
+}
+
+Skeleton Skeleton::from_smplx_npz(const std::string& path) {
+  NpzReader npz(path);
+  for (const char* name : {"J_regressor", "v_template"})
+    if (!npz.contains(name)) fail(path, std::string("not an SMPL-X model file: no '") + name + "' array");
+  auto regressor = npz.read("J_regressor").to(torch::kFloat64);
+  auto vertices = npz.read("v_template").to(torch::kFloat64);
+  if (vertices.dim() != 2 || vertices.size(1) != 3)
+    fail(path, "v_template has shape " + c10::str(vertices.sizes()) + ", expected [V,3]");
+  if (regressor.dim() != 2 || regressor.size(0) != kNumJoints || regressor.size(1) != vertices.size(0))
+    fail(path, "J_regressor has shape " + c10::str(regressor.sizes()) + ", expected [55," +
+                   std::to_string(vertices.size(0)) + "] (an SMPL-X model has 55 joints)");
+  if (npz.contains("kintree_table")) {
+    auto tree = npz.read("kintree_table").to(torch::kLong);
+    if (tree.dim() != 2 || tree.size(0) != 2 || tree.size(1) != kNumJoints)
+      fail(path, "kintree_table has shape " + c10::str(tree.sizes()) + ", expected [2,55]");
+    for (int j = 1; j < kNumJoints; ++j)
+      if (tree[0][j].item<int64_t>() != kParents[j])
+        fail(path, "kintree_table: parent of joint " + std::to_string(j) + " is " +
+                       std::to_string(tree[0][j].item<int64_t>()) + ", SMPL-X has " +
+                       std::to_string(kParents[j]));
+  }
+  auto J = torch::matmul(regressor, vertices).to(torch::kFloat32);
+  if (!torch::isfinite(J).all().item<bool>()) fail(path, "rest joints are not finite");
+  return {J, path};
+}
+
+Skeleton Skeleton::load(const std::string& smplx_npz_path_or_empty) {
+  return smplx_npz_path_or_empty.empty() ? default_adult() : from_smplx_npz(smplx_npz_path_or_empty);
+}
+
+FkResult forward_kinematics(const Skeleton& skeleton, const torch::Tensor& rotations,
+                            const torch::Tensor& translation) {
+  if (rotations.dim() < 3 || rotations.size(-3) != kNumJoints || rotations.size(-2) != 3 ||
+      rotations.size(-1) != 3)
+    fail("forward_kinematics", "rotations must be [...,55,3,3], got " + c10::str(rotations.sizes()));
+  if (translation.size(-1) != 3 ||
+      translation.sizes().slice(0, translation.dim() - 1) !=
+          rotations.sizes().slice(0, rotations.dim() - 3))
+    fail("forward_kinematics", "translation must be [...,3] matching rotations " +
+                                   c10::str(rotations.sizes()) + ", got " +
+                                   c10::str(translation.sizes()));
+  const Levels& L = tree_levels();
+  auto offsets = skeleton.offsets(rotations.scalar_type()).to(rotations.device());  // [55,3]
+
+  // Level 0: the pelvis.
+  auto R_prev = rotations.narrow(-3, 0, 1);                                      // [...,1,3,3]
+  auto p_prev = (translation + offsets[0]).unsqueeze(-2);                        // [...,1,3]
+  std::vector<torch::Tensor> R_levels{R_prev}, p_levels{p_prev};
+  for (size_t l = 1; l < L.joints.size(); ++l) {
+    auto joints = index_tensor(L.joints[l]);
+    auto R_parent = R_prev.index_select(-3, index_tensor(L.parent_slot[l]));    // [...,n,3,3]
+    auto p_parent = p_prev.index_select(-2, index_tensor(L.parent_slot[l]));    // [...,n,3]
+    auto local = rotations.index_select(-3, joints);                             // [...,n,3,3]
+    auto offset = offsets.index_select(0, joints).unsqueeze(-1);                 // [n,3,1]
+    R_prev = torch::matmul(R_parent, local);
+    p_prev = p_parent + torch::matmul(R_parent, offset).squeeze(-1);
+    R_levels.push_back(R_prev);
+    p_levels.push_back(p_prev);
+  }
+  auto order = index_tensor(L.joint_order_to_level_order);
+  return {torch::cat(p_levels, -2).index_select(-2, order),
+          torch::cat(R_levels, -3).index_select(-3, order)};
+}
+
+}  // namespace arflow

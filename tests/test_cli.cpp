@@ -1,0 +1,168 @@
+// End-to-end tests of the real `arflow` binary: help, version, bad input, fk and export.
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+
+#include "arflow/files.h"
+#include "arflow/npy.h"
+#include "arflow/npz.h"
+#include "arflow/pair_layout.h"
+#include "arflow/rotation.h"
+#include "arflow/skeleton.h"
+#include "test_helpers.h"
+
+using namespace arflow;
+using arflow::testing::max_abs_diff;
+using arflow::testing::TempDir;
+
+namespace {
+
+struct Result {
+  int code;
+  std::string output;  // stdout and stderr together
+};
+
+Result run(const std::string& args) {
+  std::string cmd = std::string(ARFLOW_BINARY) + " " + args + " 2>&1 < /dev/null";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string output;
+  char buffer[4096];
+  size_t n;
+  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) output.append(buffer, n);
+  int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+
+// A small plausible pair [T,56,6]: random moderate joint rotations, the reactor 1.2 m ahead.
+torch::Tensor small_pair(int64_t T) {
+  auto pair = torch::randn({T, kNumRows, 6}) * 0.2;
+  pair.select(1, kTranslationRow).zero_();
+  pair.select(1, kTranslationRow).select(1, 5).fill_(1.2);
+  return pair;
+}
+
+int count_lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+
+}  // namespace
+
+TEST(Cli, HelpListsEverySubcommandAndVersionPrints) {
+  auto help = run("--help");
+  EXPECT_EQ(help.code, 0);
+  for (const char* sub : {"synth", "train", "sample", "recognizer", "eval", "stream", "render", "export", "bench", "fk", "info"})
+    EXPECT_NE(help.output.find(std::string("  ") + sub + " "), std::string::npos) << sub << "\n" << help.output;
+  auto version = run("--version");
+  EXPECT_EQ(version.code, 0);
+  EXPECT_NE(version.output.find("arflow 0."), std::string::npos) << version.output;
+  for (const char* sub : {"info", "fk", "export", "train"}) {
+    auto r = run(std::string(sub) + " --help");
+    EXPECT_EQ(r.code, 0) << sub;
+    EXPECT_NE(r.output.find("Usage"), std::string::npos) << r.output;
+  }
+  EXPECT_NE(run("fk --help").output.find("--smplx"), std::string::npos);
+}
+
+TEST(Cli, NoSubcommandOrUnknownFlagIsBadUsage) {
+  auto none = run("");
+  EXPECT_EQ(none.code, 2);
+  EXPECT_EQ(none.output.rfind("arflow: error: ", 0), 0u) << none.output;
+  TempDir dir;
+  write_npy(dir / "pair.npy", small_pair(4));
+  auto unknown = run("info --motion " + (dir / "pair.npy") + " --bogus");
+  EXPECT_EQ(unknown.code, 2);
+  EXPECT_NE(unknown.output.find("arflow: error: "), std::string::npos);
+  EXPECT_NE(unknown.output.find("--bogus"), std::string::npos) << unknown.output;
+  EXPECT_EQ(count_lines(unknown.output), 1) << unknown.output;
+  EXPECT_EQ(run("export --motion " + (dir / "pair.npy") + " --out x.npz --format fbx").code, 2);
+}
+
+TEST(Cli, BadMotionFilesExitTwoWithOneLineNamingTheFile) {
+  TempDir dir;
+  auto good = serialize_npy(small_pair(6));
+  write_file_atomic(dir / "text.npy", "this is not an npy file\n");
+  write_file_atomic(dir / "truncated.npy", good.substr(0, good.size() / 2));
+  write_npy(dir / "int.npy", torch::zeros({6, 56, 6}, torch::kInt32));
+  write_npy(dir / "shape.npy", torch::zeros({6, 55, 6}));
+  auto nan = small_pair(6);
+  nan[3][12][4] = NAN;
+  write_npy(dir / "nan.npy", nan);
+  auto inf = small_pair(6);
+  inf[0][0][0] = INFINITY;
+  write_npy(dir / "inf.npy", inf);
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"missing.npy", "cannot open (No such file or directory)"},
+      {"text.npy", "not a .npy file"},
+      {"truncated.npy", "truncated"},
+      {"int.npy", "motion must be float32"},
+      {"shape.npy", "expected [T,56,6]"},
+      {"nan.npy", "NaN or Inf (first at index [3,12,4])"},
+      {"inf.npy", "NaN or Inf"},
+  };
+  for (const auto& [file, message] : cases) {
+    for (const std::string sub : {"info", "fk", "export"}) {
+      const std::string out = dir / (file + "." + sub + ".out");
+      std::string args = sub + " --motion " + (dir / file) + (sub == "info" ? "" : " --out " + out);
+      auto r = run(args);
+      EXPECT_EQ(r.code, 2) << args << "\n" << r.output;
+      EXPECT_EQ(r.output, "arflow: error: " + (dir / file) + ": " +
+                              r.output.substr(r.output.find(": ", 16) + 2))
+          << "message must start with the file name: " << r.output;
+      EXPECT_NE(r.output.find(message), std::string::npos) << args << "\n" << r.output;
+      EXPECT_EQ(count_lines(r.output), 1) << r.output;
+      EXPECT_EQ(r.output.find("terminate"), std::string::npos);
+      EXPECT_FALSE(std::filesystem::exists(out)) << "a failed run left " << out;
+    }
+  }
+}
+
+TEST(Cli, FkWritesTheJointsOurLibraryComputes) {
+  TempDir dir;
+  auto pair = small_pair(5);
+  write_npy(dir / "pair.npy", pair);
+  auto r = run("fk --motion " + (dir / "pair.npy") + " --out " + (dir / "joints.npy"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  auto joints = read_npy(dir / "joints.npy");
+  ASSERT_EQ(joints.sizes(), (std::vector<int64_t>{5, 2, 55, 3}));
+  auto skeleton = Skeleton::default_adult();
+  auto reactor = person_to_rotations(pair.narrow(-1, 3, 3));
+  auto expected = forward_kinematics(skeleton, reactor.rotations, reactor.translation).joints;
+  EXPECT_LT(max_abs_diff(joints.select(1, 1), expected), 1e-5);
+  // The reactor stands 1.2 m ahead of the actor (z), pelvis at the rest height.
+  EXPECT_NEAR(joints[0][1][0][2].item<float>() - joints[0][0][0][2].item<float>(), 1.2, 1e-5);
+  // Samples [K,T,56,6] -> [K,T,2,55,3]
+  write_npy(dir / "samples.npy", torch::stack({pair, pair}));
+  ASSERT_EQ(run("fk --motion " + (dir / "samples.npy") + " --out " + (dir / "j2.npy")).code, 0);
+  EXPECT_EQ(read_npy(dir / "j2.npy").sizes(), (std::vector<int64_t>{2, 5, 2, 55, 3}));
+  auto info = run("info --json --motion " + (dir / "pair.npy"));
+  EXPECT_EQ(info.code, 0) << info.output;
+  EXPECT_NE(info.output.find("\"frames\": 5"), std::string::npos) << info.output;
+}
+
+TEST(Cli, ExportNpzHoldsSmplxParameterArrays) {
+  TempDir dir;
+  auto pair = small_pair(4);
+  write_npy(dir / "pair.npy", pair);
+  ASSERT_EQ(run("export --motion " + (dir / "pair.npy") + " --format npz --out " + (dir / "both.npz")).code, 0);
+  NpzReader both(dir / "both.npz");
+  EXPECT_EQ(both.names().size(), 16u);
+  EXPECT_EQ(both.read("reactor_body_pose").sizes(), (std::vector<int64_t>{4, 63}));
+  EXPECT_EQ(both.read("actor_left_hand_pose").sizes(), (std::vector<int64_t>{4, 45}));
+  // body_pose = joints 1..21, transl = row 55
+  EXPECT_LT(max_abs_diff(both.read("reactor_body_pose")[2].reshape({21, 3}), pair[2].narrow(0, 1, 21).narrow(1, 3, 3)), 0.0 + 1e-7);
+  EXPECT_LT(max_abs_diff(both.read("actor_transl"), pair.select(1, kTranslationRow).narrow(1, 0, 3)), 1e-7);
+  ASSERT_EQ(run("export --motion " + (dir / "pair.npy") + " --person reactor --out " + (dir / "r.npz")).code, 0);
+  NpzReader reactor(dir / "r.npz");
+  EXPECT_TRUE(reactor.contains("body_pose"));
+  EXPECT_FALSE(reactor.contains("actor_body_pose"));
+  auto bvh = run("export --motion " + (dir / "pair.npy") + " --format bvh --out " + (dir / "a.bvh"));
+  EXPECT_EQ(bvh.code, 2);
+  EXPECT_NE(bvh.output.find("not available yet"), std::string::npos);
+}
+
+TEST(Cli, PlannedSubcommandsSayNotAvailable) {
+  for (const char* sub : {"synth", "train", "sample", "eval", "stream", "render", "bench"}) {
+    auto r = run(sub);
+    EXPECT_EQ(r.code, 2) << sub;
+    EXPECT_NE(r.output.find("not available yet"), std::string::npos) << r.output;
+  }
+}

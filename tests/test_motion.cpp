@@ -1,0 +1,366 @@
+// src/motion: rotations, the SMPL-X skeleton, forward kinematics, the pair layout.
+#include <cmath>
+
+#include "arflow/errors.h"
+#include "arflow/npz.h"
+#include "arflow/pair_layout.h"
+#include "arflow/rotation.h"
+#include "arflow/skeleton.h"
+#include "test_helpers.h"
+
+using namespace arflow;
+using arflow::testing::max_abs_diff;
+using arflow::testing::random_axis_angle;
+using torch::indexing::Slice;
+
+namespace {
+
+const double kPi = 3.14159265358979323846;
+
+// Central finite differences of a scalar function f at x (float64), for `count` coordinates.
+// Returns the largest |analytic - numeric| over those coordinates.
+double gradient_error(const std::function<torch::Tensor(const torch::Tensor&)>& f, torch::Tensor x,
+                      int count = 24, double eps = 1e-6) {
+  x = x.detach().clone().set_requires_grad(true);
+  auto y = f(x);
+  auto analytic = torch::autograd::grad({y}, {x})[0].reshape(-1);
+  auto flat = x.detach().reshape(-1);
+  double worst = 0;
+  const int64_t n = flat.numel();
+  for (int k = 0; k < count && k < n; ++k) {
+    const int64_t i = (k * 7919) % n;
+    auto plus = flat.clone(), minus = flat.clone();
+    plus[i] += eps;
+    minus[i] -= eps;
+    double numeric = (f(plus.view_as(x)).item<double>() - f(minus.view_as(x)).item<double>()) / (2 * eps);
+    worst = std::max(worst, std::abs(numeric - analytic[i].item<double>()));
+  }
+  return worst;
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------- rotations
+
+TEST(Rotation, RodriguesMatchesClosedFormAboutZ) {
+  for (double theta : {0.0, 1e-7, 0.3, 1.5, 3.0, kPi}) {
+    auto R = axis_angle_to_matrix(torch::tensor({0.0, 0.0, theta}, torch::kFloat64));
+    auto expected = torch::tensor({std::cos(theta), -std::sin(theta), 0.0, std::sin(theta),
+                                   std::cos(theta), 0.0, 0.0, 0.0, 1.0}, torch::kFloat64).reshape({3, 3});
+    EXPECT_LT(max_abs_diff(R, expected), 1e-12) << "theta " << theta;
+  }
+}
+
+TEST(Rotation, MatricesAreProperRotations) {
+  auto R = axis_angle_to_matrix(random_axis_angle(1000, 2 * kPi, torch::kFloat64));
+  auto eye = torch::eye(3, torch::kFloat64).expand_as(R);
+  EXPECT_LT(max_abs_diff(torch::matmul(R, R.transpose(-1, -2)), eye), 1e-12);
+  EXPECT_LT(max_abs_diff(torch::det(R), torch::ones({1000}, torch::kFloat64)), 1e-12);
+}
+
+TEST(Rotation, AxisAngleTo6DToMatrixToAxisAngleRoundTrip) {
+  // Random angles in [0, pi), plus angles near 0 and near pi.
+  auto aa = random_axis_angle(2000, kPi * (1 - 1e-9), torch::kFloat64);
+  std::vector<torch::Tensor> parts{aa};
+  for (double angle : {0.0, 1e-9, 1e-6, 1e-4, 1e-2, kPi - 1e-2, kPi - 1e-4, kPi - 1e-6}) {
+    auto axis = torch::randn({50, 3}, torch::kFloat64);
+    parts.push_back(axis / axis.norm(2, -1, true) * angle);
+  }
+  aa = torch::cat(parts);
+  auto back = matrix_to_axis_angle(rotation_6d_to_matrix(axis_angle_to_rotation_6d(aa)));
+  EXPECT_LT(max_abs_diff(back, aa), 1e-5);
+  // float32 holds the same round trip away from pi within 1e-5.
+  auto aa32 = random_axis_angle(2000, kPi - 0.05, torch::kFloat32);
+  EXPECT_LT(max_abs_diff(rotation_6d_to_axis_angle(axis_angle_to_rotation_6d(aa32)), aa32), 1e-5);
+}
+
+TEST(Rotation, ExactlyPiGivesTheSameRotation) {
+  // At pi, +axis and -axis are the same rotation: compare matrices, not vectors.
+  auto axis = torch::randn({100, 3}, torch::kFloat64);
+  auto aa = axis / axis.norm(2, -1, true) * kPi;
+  auto R = axis_angle_to_matrix(aa);
+  auto back = matrix_to_axis_angle(R);
+  EXPECT_LT(max_abs_diff(back.norm(2, -1), torch::full({100}, kPi, torch::kFloat64)), 1e-9);
+  EXPECT_LT(max_abs_diff(axis_angle_to_matrix(back), R), 1e-9);
+}
+
+TEST(Rotation, SixDIsTheFirstTwoRows) {
+  auto R = axis_angle_to_matrix(random_axis_angle(10, kPi, torch::kFloat64));
+  auto d6 = matrix_to_rotation_6d(R);
+  ASSERT_EQ(d6.sizes(), (std::vector<int64_t>{10, 6}));
+  EXPECT_EQ(max_abs_diff(d6.index({Slice(), Slice(0, 3)}), R.select(1, 0)), 0.0);
+  EXPECT_EQ(max_abs_diff(d6.index({Slice(), Slice(3, 6)}), R.select(1, 1)), 0.0);
+  EXPECT_LT(max_abs_diff(rotation_6d_to_matrix(d6), R), 1e-12);
+}
+
+TEST(Rotation, SixDDecodesAnyVectorToARotation) {
+  auto d6 = torch::randn({500, 6}, torch::kFloat64);
+  auto R = rotation_6d_to_matrix(d6);
+  EXPECT_LT(max_abs_diff(torch::matmul(R, R.transpose(-1, -2)), torch::eye(3, torch::kFloat64).expand_as(R)), 1e-12);
+  EXPECT_LT(max_abs_diff(torch::det(R), torch::ones({500}, torch::kFloat64)), 1e-12);
+  // Gram-Schmidt: the first row is the normalised first 3-vector.
+  auto a1 = d6.index({Slice(), Slice(0, 3)});
+  EXPECT_LT(max_abs_diff(R.select(1, 0), a1 / a1.norm(2, -1, true)), 1e-12);
+}
+
+TEST(Rotation, QuaternionHasNonNegativeW) {
+  auto q = matrix_to_quaternion(axis_angle_to_matrix(random_axis_angle(500, 2 * kPi, torch::kFloat64)));
+  EXPECT_GE(q.select(-1, 0).min().item<double>(), 0.0);
+  EXPECT_LT(max_abs_diff(q.norm(2, -1), torch::ones({500}, torch::kFloat64)), 1e-12);
+}
+
+TEST(Rotation, GradientsMatchFiniteDifferences) {
+  auto weights = torch::randn({4, 3, 3}, torch::kFloat64);
+  auto aa = random_axis_angle(4, kPi - 0.1, torch::kFloat64);
+  auto through_matrix = [&](const torch::Tensor& x) { return (axis_angle_to_matrix(x) * weights).sum(); };
+  EXPECT_LT(gradient_error(through_matrix, aa), 1e-7);
+  // At angle exactly 0 the gradient exists and is finite (dR/dr = [e_k]_x).
+  auto zero = torch::zeros({4, 3}, torch::kFloat64);
+  EXPECT_LT(gradient_error(through_matrix, zero), 1e-7);
+  auto through_6d = [&](const torch::Tensor& x) { return (rotation_6d_to_matrix(x) * weights).sum(); };
+  EXPECT_LT(gradient_error(through_6d, torch::randn({4, 6}, torch::kFloat64)), 1e-7);
+  auto w3 = torch::randn({4, 3}, torch::kFloat64);
+  auto back_to_aa = [&](const torch::Tensor& x) {
+    return (matrix_to_axis_angle(rotation_6d_to_matrix(x)) * w3).sum();
+  };
+  EXPECT_LT(gradient_error(back_to_aa, axis_angle_to_rotation_6d(aa)), 1e-6);
+}
+
+TEST(Rotation, RejectsWrongShapes) {
+  EXPECT_THROW(axis_angle_to_matrix(torch::zeros({4, 2})), UserError);
+  EXPECT_THROW(rotation_6d_to_matrix(torch::zeros({4, 5})), UserError);
+  EXPECT_THROW(matrix_to_axis_angle(torch::zeros({4, 3, 2})), UserError);
+}
+
+// ---------------------------------------------------------------- skeleton
+
+TEST(Skeleton, ParentsPrecedeChildrenAndNamesAreUnique) {
+  EXPECT_EQ(kParents[0], -1);
+  for (int j = 1; j < kNumJoints; ++j) EXPECT_LT(kParents[j], j) << kJointNames[j];
+  for (int j = 0; j < kNumJoints; ++j) EXPECT_EQ(joint_index(kJointNames[j]), j);
+  EXPECT_EQ(joint_index("left_wrist"), 20);
+  EXPECT_EQ(joint_index("right_thumb3"), 54);
+  EXPECT_THROW(joint_index("tail"), UserError);
+}
+
+TEST(Skeleton, DefaultIsAnUprightSymmetricAdult) {
+  auto J = Skeleton::default_adult().rest_joints;
+  ASSERT_EQ(J.sizes(), (std::vector<int64_t>{55, 3}));
+  // y up, feet at the floor, head about 1.5-1.7 m; faces +z (toes ahead of ankles); left is +x.
+  EXPECT_NEAR(J[joint_index("left_foot")][1].item<float>(), 0.02, 1e-6);
+  EXPECT_GT(J[joint_index("left_foot")][2].item<float>(), J[joint_index("left_ankle")][2].item<float>());
+  EXPECT_GT(J[joint_index("left_hip")][0].item<float>(), 0);
+  EXPECT_GT(J[joint_index("head")][1].item<float>(), 1.5);
+  EXPECT_LT(J[joint_index("left_eye")][1].item<float>(), 1.7);
+  // Left/right mirror images in x.
+  for (int j = 0; j < kNumJoints; ++j) {
+    std::string name = kJointNames[j];
+    if (name.rfind("left_", 0) != 0) continue;
+    int r = joint_index("right_" + name.substr(5));
+    EXPECT_NEAR(J[j][0].item<float>(), -J[r][0].item<float>(), 1e-6) << name;
+    EXPECT_NEAR(J[j][1].item<float>(), J[r][1].item<float>(), 1e-6) << name;
+    EXPECT_NEAR(J[j][2].item<float>(), J[r][2].item<float>(), 1e-6) << name;
+  }
+  // Every bone has a length (no two joints at the same place) and none is absurd.
+  auto lengths = Skeleton::default_adult().offsets().index({Slice(1)}).norm(2, -1);
+  EXPECT_GT(lengths.min().item<float>(), 0.01);
+  EXPECT_LT(lengths.max().item<float>(), 0.45);
+}
+
+TEST(Skeleton, LoadsRestJointsFromAnSmplxNpz) {
+  arflow::testing::TempDir dir;
+  const int64_t V = 80;
+  auto v_template = torch::randn({V, 3}, torch::kFloat64);
+  auto regressor = torch::rand({kNumJoints, V}, torch::kFloat64);
+  regressor = regressor / regressor.sum(1, true);  // convex combinations, as SMPL-X's regressor
+  auto kintree = torch::stack({torch::tensor(std::vector<int64_t>(kParents.begin(), kParents.end())),
+                               torch::arange(kNumJoints)}).to(torch::kInt64);
+  kintree[0][0] = static_cast<int64_t>(4294967295LL);  // SMPL-X stores the root's parent as uint32 -1
+  write_npz(dir / "SMPLX_NEUTRAL.npz", {{"v_template", v_template},
+                                        {"J_regressor", regressor},
+                                        {"kintree_table", kintree},
+                                        {"f", torch::zeros({10, 3}, torch::kInt32)}});
+  auto skeleton = Skeleton::from_smplx_npz(dir / "SMPLX_NEUTRAL.npz");
+  // Independent recompute: J_j = sum_v W[j,v] * v_template[v], in a plain loop.
+  auto W = regressor.accessor<double, 2>();
+  auto T = v_template.accessor<double, 2>();
+  for (int j = 0; j < kNumJoints; j += 6)
+    for (int k = 0; k < 3; ++k) {
+      double sum = 0;
+      for (int v = 0; v < V; ++v) sum += W[j][v] * T[v][k];
+      EXPECT_NEAR(skeleton.rest_joints[j][k].item<float>(), sum, 1e-6);
+    }
+  EXPECT_EQ(skeleton.source, dir / "SMPLX_NEUTRAL.npz");
+}
+
+TEST(Skeleton, RejectsBadSmplxFiles) {
+  arflow::testing::TempDir dir;
+  write_npz(dir / "no_regressor.npz", {{"v_template", torch::zeros({5, 3})}});
+  write_npz(dir / "wrong_joints.npz", {{"v_template", torch::zeros({5, 3})}, {"J_regressor", torch::zeros({24, 5})}});
+  auto bad_tree = torch::zeros({2, kNumJoints}, torch::kInt64);
+  write_npz(dir / "wrong_tree.npz", {{"v_template", torch::zeros({5, 3})},
+                                     {"J_regressor", torch::zeros({55, 5})},
+                                     {"kintree_table", bad_tree}});
+  for (std::string name : {"no_regressor.npz", "wrong_joints.npz", "wrong_tree.npz", "missing.npz"}) {
+    try {
+      Skeleton::from_smplx_npz(dir / name);
+      ADD_FAILURE() << name << " was accepted";
+    } catch (const UserError& e) {
+      EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
+    }
+  }
+}
+
+// ---------------------------------------------------------------- forward kinematics
+
+namespace {
+
+// Reference FK: one joint at a time in float64 (parents precede children), for one pose.
+// R: [55,3,3], transl: [3] -> joints [55,3]
+torch::Tensor reference_fk(const torch::Tensor& rest, const torch::Tensor& R, const torch::Tensor& transl) {
+  auto J = rest.to(torch::kFloat64);
+  std::vector<torch::Tensor> G(kNumJoints), p(kNumJoints);
+  for (int j = 0; j < kNumJoints; ++j) {
+    if (kParents[j] < 0) {
+      G[j] = R[j];
+      p[j] = J[j] + transl;
+    } else {
+      int q = kParents[j];
+      G[j] = torch::matmul(G[q], R[j]);
+      p[j] = p[q] + torch::matmul(G[q], J[j] - J[q]);
+    }
+  }
+  return torch::stack(p);
+}
+
+torch::Tensor identity_pose(std::vector<int64_t> batch) {
+  batch.push_back(kNumJoints);
+  auto R = torch::eye(3);
+  for (size_t i = 0; i < batch.size(); ++i) R = R.unsqueeze(0);
+  batch.push_back(3);
+  batch.push_back(3);
+  return R.expand(batch).clone();
+}
+
+}  // namespace
+
+TEST(ForwardKinematics, IdentityPoseGivesRestJointsPlusTranslation) {
+  auto skeleton = Skeleton::default_adult();
+  auto transl = torch::tensor({0.5f, 0.0f, -1.0f});
+  auto out = forward_kinematics(skeleton, identity_pose({}), transl);
+  EXPECT_LT(max_abs_diff(out.joints, skeleton.rest_joints + transl), 1e-6);
+  EXPECT_LT(max_abs_diff(out.global_rotations, identity_pose({})), 1e-7);
+}
+
+TEST(ForwardKinematics, NinetyDegreesAtTheElbowMovesExactlyItsDescendants) {
+  auto skeleton = Skeleton::default_adult();
+  const int elbow = joint_index("left_elbow");
+  auto R = identity_pose({}).to(torch::kFloat64);
+  // 90 degrees about +y: (x, y, z) -> (z, y, -x).
+  R[elbow] = torch::tensor({0.0, 0.0, 1.0, 0.0, 1.0, 0.0, -1.0, 0.0, 0.0}, torch::kFloat64).reshape({3, 3});
+  auto joints = forward_kinematics(skeleton, R, torch::zeros({3}, torch::kFloat64)).joints;
+  auto rest = skeleton.rest_joints.to(torch::kFloat64);
+  auto descends = [&](int j) {
+    for (int a = j; a >= 0; a = kParents[a])
+      if (a == elbow && j != elbow) return true;
+    return false;
+  };
+  int moved = 0;
+  for (int j = 0; j < kNumJoints; ++j) {
+    auto expected = rest[j].clone();
+    if (descends(j)) {  // by hand: rotate the offset from the elbow
+      auto d = rest[j] - rest[elbow];
+      expected = rest[elbow] + torch::stack({d[2], d[1], -d[0]});
+      ++moved;
+    }
+    EXPECT_LT(max_abs_diff(joints[j], expected), 1e-6) << kJointNames[j];
+  }
+  EXPECT_EQ(moved, 16);  // the wrist and the 15 finger joints of the left hand
+  // The wrist, 25 cm along +x from the elbow, now points along -z.
+  EXPECT_LT(joints[joint_index("left_wrist")][2].item<double>(), rest[elbow][2].item<double>() - 0.24);
+}
+
+TEST(ForwardKinematics, MatchesPerJointReferenceAndPreservesBoneLengths) {
+  auto skeleton = Skeleton::default_adult();
+  auto aa = random_axis_angle(3 * 4 * kNumJoints, kPi, torch::kFloat64).reshape({3, 4, kNumJoints, 3});
+  auto R = axis_angle_to_matrix(aa);
+  auto transl = torch::randn({3, 4, 3}, torch::kFloat64);
+  auto out = forward_kinematics(skeleton, R, transl);
+  ASSERT_EQ(out.joints.sizes(), (std::vector<int64_t>{3, 4, 55, 3}));
+  ASSERT_EQ(out.global_rotations.sizes(), (std::vector<int64_t>{3, 4, 55, 3, 3}));
+  for (int b = 0; b < 3; ++b)
+    for (int t = 0; t < 4; ++t)
+      EXPECT_LT(max_abs_diff(out.joints[b][t], reference_fk(skeleton.rest_joints, R[b][t], transl[b][t])), 1e-12);
+  auto parents = torch::tensor(std::vector<int64_t>(kParents.begin() + 1, kParents.end()));
+  auto bones = (out.joints.index({Slice(), Slice(), Slice(1)}) - out.joints.index_select(2, parents)).norm(2, -1);
+  auto rest_bones = skeleton.offsets(torch::kFloat64).index({Slice(1)}).norm(2, -1);
+  EXPECT_LT(max_abs_diff(bones, rest_bones.expand_as(bones)), 1e-12);
+}
+
+TEST(ForwardKinematics, GradientMatchesFiniteDifferences) {
+  auto skeleton = Skeleton::default_adult();
+  auto weights = torch::randn({2, kNumJoints, 3}, torch::kFloat64);
+  auto aa = random_axis_angle(2 * kNumJoints, 2.0, torch::kFloat64).reshape({2, kNumJoints, 3});
+  auto transl = torch::randn({2, 3}, torch::kFloat64);
+  auto of_rotations = [&](const torch::Tensor& x) {
+    return (forward_kinematics(skeleton, axis_angle_to_matrix(x), transl).joints * weights).sum();
+  };
+  EXPECT_LT(gradient_error(of_rotations, aa, 60), 1e-7);
+  auto of_translation = [&](const torch::Tensor& x) {
+    return (forward_kinematics(skeleton, axis_angle_to_matrix(aa), x).joints * weights).sum();
+  };
+  EXPECT_LT(gradient_error(of_translation, transl, 6), 1e-7);
+}
+
+TEST(ForwardKinematics, RejectsMismatchedShapes) {
+  auto skeleton = Skeleton::default_adult();
+  EXPECT_THROW(forward_kinematics(skeleton, identity_pose({2}).narrow(1, 0, 54), torch::zeros({2, 3})), UserError);
+  EXPECT_THROW(forward_kinematics(skeleton, identity_pose({2}), torch::zeros({3, 3})), UserError);
+}
+
+// ---------------------------------------------------------------- pair layout
+
+TEST(PairLayout, FeaturesRoundTripAndOffsetTheActorOrigin) {
+  const int64_t T = 7;
+  auto pair = torch::zeros({T, kNumRows, 6}, torch::kFloat64);
+  pair.index_put_({Slice(), Slice(0, kNumJoints), Slice(0, 3)},
+                  random_axis_angle(T * kNumJoints, kPi - 0.01, torch::kFloat64).reshape({T, kNumJoints, 3}));
+  pair.index_put_({Slice(), Slice(0, kNumJoints), Slice(3, 6)},
+                  random_axis_angle(T * kNumJoints, kPi - 0.01, torch::kFloat64).reshape({T, kNumJoints, 3}));
+  pair.index_put_({Slice(), kTranslationRow}, torch::randn({T, 6}, torch::kFloat64));
+  auto f = pair_to_features(pair);
+  ASSERT_EQ(f.actor.sizes(), (std::vector<int64_t>{T, 56, 6}));
+  EXPECT_LT(max_abs_diff(f.origin, pair[0][kTranslationRow].narrow(0, 0, 3)), 0.0 + 1e-15);
+  // The actor starts at the origin; both persons are shifted by the same vector; padding is zero.
+  EXPECT_LT(max_abs_diff(f.actor[0][kTranslationRow].narrow(0, 0, 3), torch::zeros({3}, torch::kFloat64)), 1e-15);
+  EXPECT_LT(max_abs_diff(f.reactor.select(1, kTranslationRow).narrow(1, 0, 3),
+                         pair.select(1, kTranslationRow).narrow(1, 3, 3) - f.origin), 1e-15);
+  EXPECT_EQ(f.reactor.select(1, kTranslationRow).narrow(1, 3, 3).abs().max().item<double>(), 0.0);
+  // 6D rows are the first two rows of each joint's matrix.
+  auto R = axis_angle_to_matrix(pair[3][10].narrow(0, 3, 3));
+  EXPECT_LT(max_abs_diff(f.reactor[3][10], R.narrow(0, 0, 2).reshape({6})), 1e-15);
+  EXPECT_LT(max_abs_diff(features_to_pair(f), pair), 1e-9);
+  // Batched: [K,T,56,6]
+  auto batch = torch::stack({pair, pair * 0.5});
+  auto fb = pair_to_features(batch);
+  ASSERT_EQ(fb.origin.sizes(), (std::vector<int64_t>{2, 3}));
+  EXPECT_LT(max_abs_diff(features_to_pair(fb), batch), 1e-9);
+}
+
+TEST(PairLayout, CheckMotionAcceptsTheThreeShapesAndRejectsTheRest) {
+  EXPECT_EQ(check_motion(torch::zeros({5, 56, 6}), "f").kind, MotionKind::Pair);
+  EXPECT_EQ(check_motion(torch::zeros({2, 5, 56, 6}), "f").kind, MotionKind::PairSamples);
+  EXPECT_EQ(check_motion(torch::zeros({5, 56, 3}, torch::kFloat64), "f").kind, MotionKind::Person);
+  EXPECT_THROW(check_motion(torch::zeros({5, 55, 6}), "f"), UserError);
+  EXPECT_THROW(check_motion(torch::zeros({0, 56, 6}), "f"), UserError);
+  EXPECT_THROW(check_motion(torch::zeros({5, 56, 6}, torch::kInt32), "f"), UserError);
+  auto nan = torch::zeros({5, 56, 6});
+  nan[2][7][1] = NAN;
+  try {
+    check_motion(nan, "clip.npy");
+    ADD_FAILURE();
+  } catch (const UserError& e) {
+    EXPECT_NE(std::string(e.what()).find("clip.npy: motion contains NaN or Inf (first at index [2,7,1])"),
+              std::string::npos) << e.what();
+  }
+}

@@ -1,0 +1,20 @@
+#pragma once
+// The CLI's subcommands. Each register_* adds subcommands to the app and the function that runs
+// each one after parsing. The CLI is thin: it parses flags and calls the library.
+#include <functional>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+namespace arflow::cli {
+
+struct Command {
+  CLI::App* app;
+  std::function<void()> run;
+};
+using Commands = std::vector<Command>;
+
+void register_motion_commands(CLI::App& app, Commands& commands);   // info, fk, export
+void register_planned_commands(CLI::App& app, Commands& commands);  // not yet available
+
+}  // namespace arflow::cli
