@@ -11,6 +11,7 @@ endif()
 # The core needs LibTorch alone; everything else is optional.
 option(ARFLOW_WITH_HDF5 "ReGenNet-format .h5 datasets (HDF5 C++ API)" ON)
 option(ARFLOW_WITH_NPZ "Read/write .npz files (libzip)" ON)
+option(ARFLOW_WITH_SYNTH "The synthetic interaction benchmark generator (Eigen3)" ON)
 option(ARFLOW_BUILD_CLI "Build the arflow command line (needs CLI11, nlohmann-json)" ON)
 option(ARFLOW_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ARFLOW_BUILD_BENCH "Build the Google Benchmark programs" ON)
@@ -36,6 +37,8 @@ add_library(arflow
   src/motion/pair_layout.cpp
   src/data/npy.cpp
   src/data/npz.cpp
+  src/data/dataset.cpp
+  src/io/render.cpp
 )
 target_include_directories(arflow PUBLIC
   ${CMAKE_SOURCE_DIR}/include ${CMAKE_BINARY_DIR}/generated)
@@ -52,10 +55,32 @@ if(ARFLOW_WITH_NPZ)
   target_compile_definitions(arflow PUBLIC ARFLOW_WITH_NPZ=1)
 endif()
 
+option(ARFLOW_WITH_PNG "PNG pictures (libpng)" ON)
+if(ARFLOW_WITH_PNG)
+  find_package(PNG REQUIRED)
+  target_link_libraries(arflow PRIVATE PNG::PNG)
+  target_compile_definitions(arflow PUBLIC ARFLOW_WITH_PNG=1)
+endif()
+
+if(ARFLOW_WITH_HDF5)
+  find_package(HDF5 REQUIRED COMPONENTS CXX)
+  target_include_directories(arflow PRIVATE ${HDF5_INCLUDE_DIRS})
+  target_link_libraries(arflow PRIVATE ${HDF5_CXX_LIBRARIES} ${HDF5_LIBRARIES})
+  target_compile_definitions(arflow PUBLIC ARFLOW_WITH_HDF5=1)
+endif()
+
+if(ARFLOW_WITH_SYNTH)
+  find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+  target_sources(arflow PRIVATE src/data/synth_rig.cpp src/data/synth.cpp)
+  target_link_libraries(arflow PRIVATE Eigen3::Eigen)
+  target_compile_definitions(arflow PUBLIC ARFLOW_WITH_SYNTH=1)
+endif()
+
 if(ARFLOW_BUILD_CLI)
   find_package(CLI11 REQUIRED)
   find_package(nlohmann_json 3 REQUIRED)
-  add_executable(arflow_cli tools/arflow/main.cpp tools/arflow/commands_motion.cpp)
+  add_executable(arflow_cli tools/arflow/main.cpp tools/arflow/commands_motion.cpp
+                            tools/arflow/commands_data.cpp)
   set_target_properties(arflow_cli PROPERTIES OUTPUT_NAME arflow
                         RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
   target_link_libraries(arflow_cli PRIVATE arflow CLI11::CLI11 nlohmann_json::nlohmann_json)

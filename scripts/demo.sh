@@ -1,28 +1,25 @@
 #!/usr/bin/env bash
 # make demo: what exists so far, end to end on a fresh machine (deps and build done by make).
-# Later parts (synthetic benchmark, training, sampling, viewer) join as they land.
+# Training, sampling with RE-GUID and the viewer join as their issues land.
 set -euo pipefail
 build=${1:-build}
 out=demo/out
 mkdir -p "$out"
 arflow="$build/arflow"
 echo "arflow demo: $("$arflow" --version)"
-# A hand-made pair: the actor waves its right arm, the reactor (1.5 m ahead, facing the actor) nods.
-/usr/bin/python3 - "$out/wave.npy" <<'PY'
-import sys, numpy as np
-T = 60
-t = np.arange(T) / 30.0
-pair = np.zeros((T, 56, 6), np.float32)
-pair[:, 17, 2] = 1.2                              # actor: right shoulder raises the arm
-pair[:, 19, 1] = 0.8 * np.sin(2 * np.pi * 1.5 * t)  # and the elbow waves
-pair[:, 0, 4] = np.pi                             # reactor turned to face the actor
-pair[:, 55, 5] = 1.5                              # reactor 1.5 m ahead
-pair[:, 12, 3] = 0.3 * np.clip(t - 0.3, 0, None) * np.sin(2 * np.pi * t)  # reactor nods back
-np.save(sys.argv[1], pair)
-PY
-"$arflow" info --motion "$out/wave.npy"
-"$arflow" fk --motion "$out/wave.npy" --out "$out/wave_joints.npy"
-"$arflow" export --motion "$out/wave.npy" --format npz --out "$out/wave_smplx.npz"
+start=$(date +%s)
+"$arflow" synth --out "$out/data" --train 400 --test 100 --seed 0
+"$arflow" data --data "$out/data/synth_test.h5"
+for pick in "N000000A001 push" "N000003A004 hug" "N000005A006 kick"; do
+  set -- $pick
+  "$arflow" data --data "$out/data/synth_test.h5" --key "$1" --out "$out/$2.npy"
+  "$arflow" render --motion "$out/$2.npy" --out "$out/$2.png"
+done
+"$arflow" info --motion "$out/hug.npy"
+"$arflow" fk --motion "$out/hug.npy" --out "$out/hug_joints.npy"
+"$arflow" export --motion "$out/hug.npy" --format npz --out "$out/hug_smplx.npz"
 echo
-echo "not yet available: synth, train, sample with RE-GUID, viewer (see the open issues)."
-echo "outputs: $out/wave.npy (pair), $out/wave_joints.npy (joints [T,2,55,3]), $out/wave_smplx.npz (SMPL-X params)"
+echo "demo took $(( $(date +%s) - start )) s after the build."
+echo "not yet available: train, sample with RE-GUID, the HTML viewer (see the open issues)."
+echo "outputs in $out/: data/synth_{train,test}.h5, push/hug/kick .npy pairs and .png contact sheets,"
+echo "  hug_joints.npy (joint positions [T,2,55,3]), hug_smplx.npz (SMPL-X parameters)"

@@ -15,6 +15,8 @@ PACKAGES=(
   libgtest-dev libgmock-dev
   libbenchmark-dev        # make bench
   libgif-dev              # arflow render --out FILE.gif
+  libpng-dev              # arflow render --out FILE.png (contact sheets)
+  libeigen3-dev           # small fixed-size geometry in the synthetic benchmark generator
   python3-numpy           # tests check that numpy.load reads our .npy/.npz files
 )
 

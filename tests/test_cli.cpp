@@ -160,9 +160,52 @@ TEST(Cli, ExportNpzHoldsSmplxParameterArrays) {
 }
 
 TEST(Cli, PlannedSubcommandsSayNotAvailable) {
-  for (const char* sub : {"synth", "train", "sample", "eval", "stream", "render", "bench"}) {
+  for (const char* sub : {"train", "sample", "eval", "stream", "bench"}) {
     auto r = run(sub);
     EXPECT_EQ(r.code, 2) << sub;
     EXPECT_NE(r.output.find("not available yet"), std::string::npos) << r.output;
+  }
+}
+
+#include "arflow/dataset.h"
+
+TEST(Cli, SynthWritesBothSplitsDeterministicallyAndDataReadsThem) {
+  TempDir dir;
+  auto r = run("synth --out " + (dir / "a") + " --train 20 --test 10 --seed 5");
+  ASSERT_EQ(r.code, 0) << r.output;
+  ASSERT_EQ(run("synth --out " + (dir / "b") + " --train 20 --test 10 --seed 5").code, 0);
+  auto a = read_dataset(dir / "a/synth_train.h5"), b = read_dataset(dir / "b/synth_train.h5");
+  ASSERT_EQ(a.sequences.size(), 20u);
+  EXPECT_EQ(read_dataset(dir / "a/synth_test.h5").sequences.size(), 10u);
+  EXPECT_EQ(a.sequences[7].key, "N000007A008");
+  for (size_t i = 0; i < a.sequences.size(); ++i) EXPECT_TRUE(torch::equal(a.sequences[i].motion, b.sequences[i].motion));
+  auto info = run("data --data " + (dir / "a/synth_train.h5"));
+  EXPECT_EQ(info.code, 0) << info.output;
+  EXPECT_NE(info.output.find("synth flavour, 20 sequences, 10 classes"), std::string::npos) << info.output;
+  EXPECT_NE(info.output.find("high_five"), std::string::npos);
+  auto key = run("data --data " + (dir / "a/synth_train.h5") + " --key N000003A004 --out " + (dir / "hug.npy"));
+  ASSERT_EQ(key.code, 0) << key.output;
+  EXPECT_TRUE(torch::equal(read_npy(dir / "hug.npy"), a.sequences[3].motion));
+  auto sheet = run("render --motion " + (dir / "hug.npy") + " --out " + (dir / "hug.png") + " --panels 3");
+  ASSERT_EQ(sheet.code, 0) << sheet.output;
+  EXPECT_EQ(read_file_bytes(dir / "hug.png").substr(1, 3), "PNG");
+  EXPECT_EQ(run("render --motion " + (dir / "hug.npy") + " --out " + (dir / "hug.gif")).code, 2);
+  EXPECT_EQ(run("synth --out " + (dir / "c") + " --train 0").code, 2);
+}
+
+TEST(Cli, BadDatasetFilesExitTwoNamingFileAndKey) {
+  TempDir dir;
+  write_file_atomic(dir / "text.h5", "plain text");
+  write_dataset(dir / "nan.h5", {"a"}, {{"N000000A001", torch::zeros({4, 56, 6}), 0, {}}});
+  for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
+           {"data --data " + (dir / "missing.h5"), (dir / "missing.h5") + ": cannot open"},
+           {"data --data " + (dir / "text.h5"), (dir / "text.h5") + ": not an HDF5 file"},
+           {"data --data " + (dir / "nan.h5") + " --flavour ntu", (dir / "nan.h5") + "[N000000A001]: NTU action A001 is not one of the 26"},
+           {"data --data " + (dir / "nan.h5") + " --flavour nonsense", "--flavour"}}) {
+    auto r = run(args);
+    EXPECT_EQ(r.code, 2) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find("arflow: error: "), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(message), std::string::npos) << r.output;
+    EXPECT_EQ(count_lines(r.output), 1) << r.output;
   }
 }

@@ -6,6 +6,7 @@
 #include "arflow/files.h"
 #include "arflow/npy.h"
 #include "arflow/npz.h"
+#include "arflow/rotation.h"
 #include "test_helpers.h"
 
 using namespace arflow;
@@ -156,4 +157,172 @@ TEST(AtomicOutput, FailureLeavesNeitherFinalNorTemporaryFile) {
   for (auto& entry : std::filesystem::directory_iterator(dir.path())) files += entry.is_regular_file();
   EXPECT_EQ(files, 1);  // and no temporary is left behind
   EXPECT_THROW(write_npy(dir / "no/such/folder/x.npy", torch::ones({2})), UserError);
+}
+
+// ---------------------------------------------------------------- HDF5 datasets and the loader
+
+#include <H5Cpp.h>
+
+#include "arflow/dataset.h"
+#include "arflow/synth.h"
+
+namespace {
+
+torch::Tensor small_motion(int64_t T, double value = 0.1) {
+  auto m = torch::full({T, 56, 6}, value);
+  m.select(1, 55).narrow(1, 0, 3).copy_(torch::tensor({1.0f, 0.0f, 2.0f}));  // actor translation
+  m.select(1, 55).narrow(1, 3, 3).copy_(torch::tensor({1.5f, 0.0f, 3.0f}));  // reactor translation
+  return m;
+}
+
+// Writes datasets with raw HDF5 (any dtype/shape), as a foreign tool would.
+void write_raw_h5(const std::string& path, const std::vector<std::pair<std::string, torch::Tensor>>& sets) {
+  H5::H5File file(path, H5F_ACC_TRUNC);
+  for (const auto& [key, t] : sets) {
+    std::vector<hsize_t> dims(t.sizes().begin(), t.sizes().end());
+    auto c = t.contiguous();
+    if (c.scalar_type() == torch::kInt32) {
+      auto ds = file.createDataSet(key, H5::PredType::NATIVE_INT32, H5::DataSpace(int(dims.size()), dims.data()));
+      ds.write(c.data_ptr<int>(), H5::PredType::NATIVE_INT32);
+    } else {
+      auto f = c.to(torch::kFloat32);
+      auto ds = file.createDataSet(key, H5::PredType::NATIVE_FLOAT, H5::DataSpace(int(dims.size()), dims.data()));
+      ds.write(f.data_ptr<float>(), H5::PredType::NATIVE_FLOAT);
+    }
+  }
+}
+
+}  // namespace
+
+TEST(Dataset, KeyParsersForNtuChi3dAndSynth) {
+  EXPECT_EQ(label_from_key("S001C001P001R001A050", Flavour::Ntu, {}, "f"), 0);
+  EXPECT_EQ(label_from_key("S001C001P001R001A060", Flavour::Ntu, {}, "f"), 10);
+  EXPECT_EQ(label_from_key("S018C001P008R001A106", Flavour::Ntu, {}, "f"), 11);
+  EXPECT_EQ(label_from_key("S018C001P008R002A120", Flavour::Ntu, {}, "f"), 25);
+  EXPECT_EQ(ntu_class_names().size(), 26u);
+  EXPECT_NE(expect_user_error([] { label_from_key("S001C001P001R001A001", Flavour::Ntu, {}, "x.h5"); })
+                .find("x.h5[S001C001P001R001A001]: NTU action A001 is not one of the 26"), std::string::npos);
+  EXPECT_THROW(label_from_key("no_label_here", Flavour::Ntu, {}, "f"), UserError);
+  EXPECT_EQ(label_from_key("s02_Grab", Flavour::Chi3d, {}, "f"), 0);
+  EXPECT_EQ(label_from_key("s03_HoldingHands", Flavour::Chi3d, {}, "f"), 3);
+  EXPECT_EQ(label_from_key("s04_Push 2", Flavour::Chi3d, {}, "f"), 7);
+  EXPECT_EQ(label_from_key("s04_Hug", Flavour::Chi3d, {}, "f"), 4);
+  EXPECT_THROW(label_from_key("s04_Dance", Flavour::Chi3d, {}, "f"), UserError);
+  EXPECT_EQ(label_from_key("N000012A003", Flavour::Synth, {"a", "b", "c"}, "f"), 2);
+  EXPECT_THROW(label_from_key("N000012A004", Flavour::Synth, {"a", "b", "c"}, "f"), UserError);
+  EXPECT_THROW(label_from_key("X000012A001", Flavour::Synth, {"a"}, "f"), UserError);
+}
+
+TEST(Dataset, WriteReadRoundTripAndFlavourDetection) {
+  TempDir dir;
+  std::vector<RawSequence> seqs = {{"N000000A001", small_motion(5), 0, {{"style", 1}}},
+                                   {"N000001A002", small_motion(7, 0.2), 1, {}}};
+  write_dataset(dir / "s.h5", {"push", "wave"}, seqs);
+  auto back = read_dataset(dir / "s.h5");
+  EXPECT_EQ(back.flavour, Flavour::Synth);
+  EXPECT_EQ(back.classes, (std::vector<std::string>{"push", "wave"}));
+  ASSERT_EQ(back.sequences.size(), 2u);
+  EXPECT_TRUE(torch::equal(back.sequences[1].motion, seqs[1].motion));
+  EXPECT_EQ(back.sequences[1].label, 1);
+  EXPECT_EQ(back.sequences[0].attributes.at("style"), 1.0);
+  write_raw_h5(dir / "ntu.h5", {{"S001C001P001R001A055", small_motion(4)}, {"S001C001P001R001A110", small_motion(4)}});
+  auto ntu = read_dataset(dir / "ntu.h5");
+  EXPECT_EQ(ntu.flavour, Flavour::Ntu);
+  EXPECT_EQ(ntu.sequences[0].label, 5);
+  EXPECT_EQ(ntu.sequences[1].label, 15);
+  write_raw_h5(dir / "chi3d.h5", {{"s02_Grab", small_motion(4)}, {"s03_Kick", small_motion(4)}});
+  auto chi = read_dataset(dir / "chi3d.h5");
+  EXPECT_EQ(chi.flavour, Flavour::Chi3d);
+  EXPECT_EQ(chi.sequences[1].label, 5);
+}
+
+TEST(Dataset, BadFilesNameTheFileAndKey) {
+  TempDir dir;
+  write_file_atomic(dir / "text.h5", "not hdf5 at all");
+  write_raw_h5(dir / "rank.h5", {{"S001A050", torch::zeros({4, 336})}});
+  write_raw_h5(dir / "shape.h5", {{"S001A050", torch::zeros({4, 55, 6})}});
+  write_raw_h5(dir / "dtype.h5", {{"S001A050", torch::zeros({4, 56, 6}, torch::kInt32)}});
+  auto nan = small_motion(4);
+  nan[2][3][1] = NAN;
+  write_raw_h5(dir / "nan.h5", {{"S001A050", nan}, {"S001A051", small_motion(4)}});
+  write_raw_h5(dir / "label.h5", {{"S001A050", small_motion(4)}, {"S001A200", small_motion(4)}});
+  { H5::H5File empty(dir / "empty.h5", H5F_ACC_TRUNC); }
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"missing.h5", "missing.h5: cannot open"},
+      {"text.h5", "text.h5: not an HDF5 file"},
+      {"rank.h5", "rank.h5[S001A050]: rank 2, expected [T,56,6]"},
+      {"shape.h5", "shape.h5[S001A050]: shape [4,55,6]"},
+      {"dtype.h5", "dtype.h5[S001A050]: dtype is not floating point"},
+      {"nan.h5", "nan.h5[S001A050]: motion contains NaN or Inf (first at index [2,3,1])"},
+      {"label.h5", "label.h5[S001A200]: NTU action A200"},
+      {"empty.h5", "empty.h5: holds no sequences"},
+  };
+  for (const auto& [file, message] : cases) {
+    auto what = expect_user_error([&] { read_dataset(dir / file); });
+    EXPECT_NE(what.find(message), std::string::npos) << what;
+  }
+  // --skip-bad: the corrupt sequence is dropped, the good one kept.
+  auto kept = read_dataset(dir / "nan.h5", Flavour::Auto, /*skip_bad=*/true);
+  ASSERT_EQ(kept.sequences.size(), 1u);
+  EXPECT_EQ(kept.sequences[0].key, "S001A051");
+  EXPECT_THROW(read_dataset(dir / "rank.h5", Flavour::Auto, true), UserError);  // nothing left
+}
+
+TEST(Loader, ClipsOffsetByTheActorsFirstFramePadAndMask) {
+  RawDataset raw{"mem", Flavour::Synth, {"a"}, {}};
+  auto m = small_motion(5);
+  for (int64_t k = 0; k < 5; ++k) m[k][55][2] = 2.0 + 0.1 * k;  // the actor walks along z
+  raw.sequences.push_back({"N000000A001", m, 0, {}});
+  MotionDataset data(raw);
+  auto c = data.clip(0, 1, 8);
+  EXPECT_EQ(c.length, 4);
+  EXPECT_NEAR(c.origin[2].item<float>(), 2.1, 1e-6);
+  auto x0 = c.x_0.reshape({8, 56, 6}), x1 = c.x_1.reshape({8, 56, 6});
+  EXPECT_LT(x0[0][55].abs().max().item<float>(), 1e-6);            // the actor starts at the origin
+  EXPECT_NEAR(x0[3][55][2].item<float>(), 0.3, 1e-5);
+  EXPECT_NEAR(x1[0][55][0].item<float>(), 0.5, 1e-6);               // reactor: 1.5 - 1.0
+  EXPECT_NEAR(x1[0][55][2].item<float>(), 3.0 - 2.1, 1e-5);
+  EXPECT_TRUE(torch::equal(x0[7], x0[3]));                          // padded with the last frame
+  auto r = axis_angle_to_rotation_6d(torch::full({3}, 0.1));
+  EXPECT_LT(max_abs_diff(x0[2][10], r), 1e-6);                      // 6D rotations
+  auto swapped = data.clip(0, 0, 5, /*swap_roles=*/true);
+  EXPECT_NEAR(swapped.origin[0].item<float>(), 1.5, 1e-6);          // the reactor is now x_0
+}
+
+TEST(Loader, BatchesAreDeterministicResumableAndPrefetchDoesNotChangeThem) {
+  TempDir dir;
+  write_synth_dataset(dir.path().string(), 23, 3, SynthOptions{});
+  MotionDataset data(read_dataset(dir / "synth_train.h5"));
+  ASSERT_EQ(data.size(), 23);
+  LoaderOptions o;
+  o.batch_size = 5;
+  o.clip_frames = 40;
+  o.seed = 3;
+  BatchLoader straight(data, o);
+  std::vector<Batch> first;
+  for (int i = 0; i < 7; ++i) first.push_back(straight.next());  // crosses an epoch boundary
+  EXPECT_EQ(first[0].x_0.sizes(), (std::vector<int64_t>{5, 40, 336}));
+  EXPECT_EQ(first[0].mask.sum().item<int64_t>(), 5 * 40);
+  BatchLoader resumed(data, o, 4);
+  EXPECT_TRUE(torch::equal(resumed.next().x_1, first[4].x_1));
+  EXPECT_EQ(resumed.position(), 5);
+  o.prefetch = 0;
+  BatchLoader plain(data, o);
+  for (int i = 0; i < 7; ++i) {
+    auto b = plain.next();
+    EXPECT_TRUE(torch::equal(b.x_0, first[i].x_0)) << i;
+    EXPECT_TRUE(torch::equal(b.labels, first[i].labels)) << i;
+  }
+  // Each epoch visits every sequence once.
+  o.prefetch = 2;
+  o.batch_size = 23;
+  BatchLoader epoch(data, o);
+  auto labels = epoch.next().labels;
+  EXPECT_EQ(std::get<0>(torch::_unique(labels)).numel(), 10);
+  o.seed = 4;
+  BatchLoader other(data, o);
+  EXPECT_FALSE(torch::equal(other.next().x_0, BatchLoader(data, LoaderOptions{23, 40, 3}).next().x_0));
+  auto stats = data.feature_stats();
+  EXPECT_EQ(stats.mean.sizes(), (std::vector<int64_t>{336}));
+  EXPECT_GT(stats.std.min().item<float>(), 0);
 }

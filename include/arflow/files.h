@@ -7,6 +7,8 @@ namespace arflow {
 
 // Reads the whole file; UserError "<path>: cannot open (...)" when it is missing or unreadable.
 std::string read_file_bytes(const std::string& path);
+// UserError "<path>: cannot open (...)" unless the file exists and can be read.
+void require_readable(const std::string& path);
 
 // An output file under construction. Write to temp_path(); commit() renames it onto the final path
 // (atomic on POSIX). If the object dies uncommitted (exception, interrupt), the temporary is removed.

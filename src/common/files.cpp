@@ -21,6 +21,11 @@ std::string read_file_bytes(const std::string& path) {
   return buffer.str();
 }
 
+void require_readable(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) fail(path, std::string("cannot open (") + std::strerror(errno) + ")");
+}
+
 AtomicOutput::AtomicOutput(std::string final_path)
     : final_path_(std::move(final_path)),
       temp_path_(final_path_ + ".tmp-" + std::to_string(::getpid())) {}

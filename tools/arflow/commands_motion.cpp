@@ -9,6 +9,7 @@
 #include "arflow/npy.h"
 #include "arflow/npz.h"
 #include "arflow/pair_layout.h"
+#include "arflow/render.h"
 #include "arflow/skeleton.h"
 #include "commands.h"
 
@@ -124,9 +125,42 @@ void run_export(const std::string& path, const std::string& format, const std::s
   std::cerr << "arflow: wrote " << out_path << " (" << arrays.size() << " arrays)\n";
 }
 
+bool ends_with(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+void run_render(const std::string& path, const std::string& out_path, int panels, int sample, const std::string& smplx) {
+  if (ends_with(out_path, ".html") || ends_with(out_path, ".gif"))
+    fail(out_path, "HTML and GIF rendering are not available yet (planned: issue #5); use a .png contact sheet");
+  if (!ends_with(out_path, ".png")) fail(out_path, "--out must end in .png (.html and .gif: planned)");
+  auto motion = read_motion_file(path);
+  if (motion.kind == MotionKind::Person) fail(path, "render draws pairs [T,56,6] or [K,T,56,6]");
+  auto data = motion.data;
+  if (motion.kind == MotionKind::PairSamples) {
+    if (sample >= data.size(0)) fail(path, "has " + std::to_string(data.size(0)) + " samples, --sample " + std::to_string(sample) + " does not exist");
+    data = data[sample];
+  }
+  contact_sheet(data, Skeleton::load(smplx), panels).write_png(out_path);
+  std::cerr << "arflow: wrote " << out_path << "\n";
+}
+
 }  // namespace
 
 void register_motion_commands(CLI::App& app, Commands& commands) {
+  {
+    auto* sub = app.add_subcommand("render", "Draw a pair motion: a PNG contact sheet (side view over top view, actor blue, reactor green); HTML/GIF planned");
+    auto path = std::make_shared<std::string>();
+    auto out = std::make_shared<std::string>();
+    auto panels = std::make_shared<int>(6);
+    auto sample = std::make_shared<int>(0);
+    auto smplx = std::make_shared<std::string>();
+    sub->add_option("--motion", *path, "pair [T,56,6] or samples [K,T,56,6]")->required();
+    sub->add_option("--out", *out, "output .png")->required();
+    sub->add_option("--panels", *panels, "frames shown, evenly spaced from first to last")->check(CLI::Range(1, 64));
+    sub->add_option("--sample", *sample, "which sample of a [K,T,56,6] file (0-based)")->check(CLI::NonNegativeNumber);
+    sub->add_option("--smplx", *smplx, "SMPLX_NEUTRAL.npz for exact rest joints (default: arflow's skeleton)");
+    commands.push_back({sub, [=] { run_render(*path, *out, *panels, *sample, *smplx); }});
+  }
   {
     auto* sub = app.add_subcommand("info", "Check a motion .npy file and print its shape and simple statistics");
     auto path = std::make_shared<std::string>();
@@ -174,13 +208,11 @@ void register_planned_commands(CLI::App& app, Commands& commands) {
     const char* issue;
   };
   const Planned planned[] = {
-      {"synth", "Write the synthetic two-person interaction benchmark (synth_train.h5, synth_test.h5)", "#3"},
       {"train", "Train an ARFlow (or ReGenNet baseline) model", "#4"},
       {"sample", "Generate reactions to an actor motion (or actions to a reaction with --reverse)", "#4"},
       {"recognizer", "Train the ST-GCN action recognizer used by eval", "the evaluation issue"},
       {"eval", "Paper-style evaluation table: FID, Acc, Div, MModality, IF, IV, Skate, latency", "the evaluation issue"},
       {"stream", "Real-time reactions: actor frames on stdin, reaction frames on stdout", "the streaming issue"},
-      {"render", "Render a motion to a self-contained HTML viewer or an animated GIF", "#5"},
       {"bench", "Latency and throughput benchmarks", "the benchmark issue"},
   };
   for (const auto& p : planned) {

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("arflow ") + ARFLOW_VERSION + " (LibTorch " +
                                         TORCH_VERSION + ")");
   app.require_subcommand(1);
+  app.option_defaults()->always_capture_default();  // --help shows every default
   app.fallthrough();
   int threads = 0;
   app.add_option("--threads", threads,
@@ -23,6 +24,7 @@ int main(int argc, char** argv) {
 
   arflow::cli::Commands commands;
   arflow::cli::register_motion_commands(app, commands);
+  arflow::cli::register_data_commands(app, commands);
   arflow::cli::register_planned_commands(app, commands);
 
   try {

@@ -1,0 +1,134 @@
+#pragma once
+// ReGenNet-format datasets (.h5) and the training data pipeline (DESIGN.md §2).
+//
+// File: one float32 dataset [T,56,6] (axis-angle pair, ReGenNet layout) per sequence at the root.
+// Labels come from the keys: NTU120-AS "...A<nnn>..." (NTU classes 50-60, 106-120 -> 0..25),
+// Chi3D-AS "..._<ClassName>" (Grab, Handshake, Hit, HoldingHands, Hug, Kick, Posing, Push -> 0..7),
+// ours "N<index:06d>A<class:03d>" with the class names in the root attribute `classes` (JSON list).
+#include <atomic>
+#include <condition_variable>
+#include <cstdint>
+#include <deque>
+#include <map>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <torch/torch.h>
+
+#include "arflow/pair_layout.h"
+
+namespace arflow {
+
+enum class Flavour { Auto, Ntu, Chi3d, Synth };
+Flavour parse_flavour(const std::string& name);  // "auto" | "ntu" | "chi3d" | "synth"
+const char* flavour_name(Flavour f);
+
+struct RawSequence {
+  std::string key;
+  torch::Tensor motion;  // [T,56,6] float32 axis-angle pair
+  int label;             // 0-based class index
+  std::map<std::string, double> attributes;  // numeric per-sequence attributes, if any
+};
+
+struct RawDataset {
+  std::string path;
+  Flavour flavour;
+  std::vector<std::string> classes;
+  std::vector<RawSequence> sequences;
+};
+
+// Label of a key for a flavour (0-based); UserError "<file>[<key>]: ..." when the key has none.
+int label_from_key(const std::string& key, Flavour flavour, const std::vector<std::string>& classes,
+                   const std::string& file);
+const std::vector<std::string>& ntu_class_names();    // "A050" ... "A120" (26)
+const std::vector<std::string>& chi3d_class_names();  // Grab ... Push (8)
+
+// Reads every sequence. Bad sequences (wrong rank/shape/dtype, NaN, no label) are a UserError
+// naming file and key, or, with skip_bad, skipped with a warning on stderr.
+RawDataset read_dataset(const std::string& path, Flavour flavour = Flavour::Auto, bool skip_bad = false);
+// Writes sequences (atomic). `classes` goes to the root attribute when non-empty.
+void write_dataset(const std::string& path, const std::vector<std::string>& classes,
+                   const std::vector<RawSequence>& sequences);
+
+// ---------------------------------------------------------------- training examples
+
+struct FeatureStats {
+  torch::Tensor mean;  // [336]
+  torch::Tensor std;   // [336]
+};
+
+struct Batch {
+  torch::Tensor x_0;      // [B,T,336] actor features (6D rotations, translation offset by origin)
+  torch::Tensor x_1;      // [B,T,336] reactor features
+  torch::Tensor labels;   // [B] int64, 0-based
+  torch::Tensor lengths;  // [B] int64, real frames before padding
+  torch::Tensor mask;     // [B,T] bool, true on real frames
+  torch::Tensor origin;   // [B,3] the actor's first-frame root translation
+};
+
+struct LoaderOptions {
+  int64_t batch_size = 32;
+  int64_t clip_frames = 60;  // 60 (NTU) or 150 (Chi3D)
+  uint64_t seed = 0;
+  bool shuffle = true;
+  bool random_start = true;  // clip start: random (training) or 0 (evaluation)
+  bool swap_roles = false;   // the reactor becomes x_0 (reverse generation)
+  int prefetch = 2;          // batches prepared ahead by a background thread (0 = none)
+};
+
+// Per-sequence features, computed once: actor and reactor [T,336] and origin.
+class MotionDataset {
+ public:
+  explicit MotionDataset(const RawDataset& raw);
+  int64_t size() const { return static_cast<int64_t>(actor_.size()); }
+  int num_classes() const { return static_cast<int>(classes_.size()); }
+  const std::vector<std::string>& classes() const { return classes_; }
+  struct Clip {
+    torch::Tensor x_0, x_1;  // [frames,336]
+    torch::Tensor origin;    // [3] the first person's root translation at the clip's first frame
+    int64_t length;          // real frames (the rest repeat the last frame)
+  };
+  // One clip of `frames` frames from `start` (padded with the last frame past the end).
+  // Translation rows are re-offset so that x_0's person starts at the origin.
+  Clip clip(int64_t index, int64_t start, int64_t frames, bool swap_roles = false) const;
+  int64_t frames_of(int64_t index) const { return actor_[index].size(0); }
+  int label(int64_t index) const { return labels_[index]; }
+  // Mean/std over all frames of both persons' features (std floored at 1e-3; padded translation
+  // channels get mean 0, std 1).
+  FeatureStats feature_stats() const;
+
+ private:
+  std::vector<torch::Tensor> actor_, reactor_;  // [T,56,6] 6D features, translation in world
+  std::vector<int> labels_;
+  std::vector<std::string> classes_;
+};
+
+// Deterministic batches: batch b is a pure function of (seed, b) (epoch permutations and clip
+// starts are seeded by their indices), so resuming at batch b reproduces the same stream.
+class BatchLoader {
+ public:
+  BatchLoader(const MotionDataset& data, LoaderOptions options, int64_t first_batch = 0);
+  ~BatchLoader();
+  BatchLoader(const BatchLoader&) = delete;
+  BatchLoader& operator=(const BatchLoader&) = delete;
+  Batch next();
+  int64_t position() const { return next_batch_; }  // index of the batch next() returns
+  int64_t batches_per_epoch() const;
+
+ private:
+  Batch make(int64_t b) const;
+  void produce();
+  const MotionDataset& data_;
+  LoaderOptions options_;
+  int64_t next_batch_;
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  std::deque<std::pair<int64_t, Batch>> ready_;
+  std::exception_ptr error_;
+  std::atomic<bool> stop_{false};
+  std::thread worker_;
+};
+
+}  // namespace arflow

@@ -1,0 +1,39 @@
+#pragma once
+// The synthetic two-person interaction benchmark (DESIGN.md §3, docs/benchmark.md): causal
+// action -> reaction sequences on arflow's SMPL-X skeleton, in the ReGenNet pair layout.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <torch/torch.h>
+
+namespace arflow {
+
+struct SynthOptions {
+  int64_t frames = 60;
+  double fps = 30;
+  uint64_t seed = 0;
+};
+
+// Class names, index = label - 1 in the file keys (N<index>A<label:03d>).
+const std::vector<std::string>& synth_class_names();
+// Number of response styles of each class (index = label - 1).
+int synth_style_count(int class_index);
+
+struct SynthSequence {
+  torch::Tensor motion;  // [T,56,6] float32 axis-angle pair (actor 0:3, reactor 3:6)
+  int class_index;       // 0-based
+  int style;             // 0-based response style
+  double reaction_time;  // seconds
+  double distance;       // initial pelvis distance between the persons, metres
+};
+
+// One sequence, a pure function of (class, seed, options).
+SynthSequence synth_sequence(int class_index, uint64_t seed, const SynthOptions& options);
+
+// Writes DIR/synth_train.h5 and DIR/synth_test.h5 (keys N<index:06d>A<class:03d>, root attribute
+// `classes`; per-dataset attributes style, reaction_time_s, distance_m). Classes are balanced
+// (round robin); train and test use disjoint seeds. Progress on stderr. Atomic per file.
+void write_synth_dataset(const std::string& dir, int64_t train, int64_t test, const SynthOptions& options);
+
+}  // namespace arflow

@@ -1,0 +1,371 @@
+#include "arflow/dataset.h"
+
+#include <algorithm>
+#include <iostream>
+#include <numeric>
+#include <random>
+#include <regex>
+
+#include <nlohmann/json.hpp>
+
+#include "arflow/errors.h"
+#include "arflow/files.h"
+
+#ifdef ARFLOW_WITH_HDF5
+#include <H5Cpp.h>
+#endif
+
+namespace arflow {
+
+using torch::indexing::Slice;
+
+Flavour parse_flavour(const std::string& name) {
+  if (name == "auto") return Flavour::Auto;
+  if (name == "ntu") return Flavour::Ntu;
+  if (name == "chi3d") return Flavour::Chi3d;
+  if (name == "synth") return Flavour::Synth;
+  fail("--flavour", "unknown dataset flavour '" + name + "' (auto, ntu, chi3d, synth)");
+}
+
+const char* flavour_name(Flavour f) {
+  switch (f) {
+    case Flavour::Auto: return "auto";
+    case Flavour::Ntu: return "ntu";
+    case Flavour::Chi3d: return "chi3d";
+    case Flavour::Synth: return "synth";
+  }
+  return "?";
+}
+
+const std::vector<std::string>& ntu_class_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    char buf[8];
+    for (int a = 50; a <= 60; ++a) std::snprintf(buf, sizeof buf, "A%03d", a), n.push_back(buf);
+    for (int a = 106; a <= 120; ++a) std::snprintf(buf, sizeof buf, "A%03d", a), n.push_back(buf);
+    return n;
+  }();
+  return names;
+}
+
+const std::vector<std::string>& chi3d_class_names() {
+  static const std::vector<std::string> names = {"Grab", "Handshake", "Hit", "HoldingHands",
+                                                 "Hug", "Kick", "Posing", "Push"};
+  return names;
+}
+
+int label_from_key(const std::string& key, Flavour flavour, const std::vector<std::string>& classes,
+                   const std::string& file) {
+  const std::string where = file + "[" + key + "]";
+  std::smatch m;
+  switch (flavour) {
+    case Flavour::Ntu: {
+      static const std::regex action(R"(A(\d{3}))");
+      if (!std::regex_search(key, m, action)) fail(where, "key has no NTU action label A<nnn>");
+      const int a = std::stoi(m[1]);
+      if (a >= 50 && a <= 60) return a - 50;
+      if (a >= 106 && a <= 120) return a - 106 + 11;
+      fail(where, "NTU action A" + m[1].str() + " is not one of the 26 two-person classes (50-60, 106-120)");
+    }
+    case Flavour::Chi3d: {
+      const auto underscore = key.rfind('_');
+      const std::string name = underscore == std::string::npos ? "" : key.substr(underscore + 1);
+      const auto& names = chi3d_class_names();
+      // Chi3D keys may carry a repetition number after the class ("Hug 2"): match the prefix.
+      for (size_t i = 0; i < names.size(); ++i)
+        if (name.rfind(names[i], 0) == 0 && (name.size() == names[i].size() || !std::isalpha(name[names[i].size()])))
+          return static_cast<int>(i);
+      fail(where, "key does not end in _<Chi3D class> (Grab, Handshake, Hit, HoldingHands, Hug, Kick, Posing, Push)");
+    }
+    case Flavour::Synth: {
+      static const std::regex synth_key(R"(^N\d{6}A(\d{3})$)");
+      if (!std::regex_search(key, m, synth_key)) fail(where, "key is not N<index:06d>A<class:03d>");
+      const int c = std::stoi(m[1]);
+      if (c < 1 || c > static_cast<int>(classes.size()))
+        fail(where, "class " + std::to_string(c) + " is outside the file's " + std::to_string(classes.size()) + " classes");
+      return c - 1;
+    }
+    case Flavour::Auto: break;
+  }
+  fail(where, "dataset flavour not resolved");
+}
+
+#ifdef ARFLOW_WITH_HDF5
+
+namespace {
+
+struct QuietHdf5 {
+  QuietHdf5() { H5::Exception::dontPrint(); }
+};
+
+std::string read_string_attribute(const H5::Attribute& attr) {
+  std::string value;
+  attr.read(attr.getStrType(), value);
+  return value;
+}
+
+Flavour detect_flavour(const std::vector<std::string>& keys, bool has_classes) {
+  if (has_classes) return Flavour::Synth;
+  for (const auto& key : keys) {
+    const auto underscore = key.rfind('_');
+    if (underscore != std::string::npos)
+      for (const auto& name : chi3d_class_names())
+        if (key.compare(underscore + 1, name.size(), name) == 0) return Flavour::Chi3d;
+  }
+  return Flavour::Ntu;
+}
+
+// One sequence: shape/dtype/finiteness checks; UserError naming file[key].
+torch::Tensor read_sequence(H5::H5File& file, const std::string& key, const std::string& where) {
+  H5::DataSet ds = file.openDataSet(key);
+  if (ds.getTypeClass() != H5T_FLOAT)
+    fail(where, "dtype is not floating point (expected float32 [T,56,6])");
+  H5::DataSpace space = ds.getSpace();
+  const int rank = space.getSimpleExtentNdims();
+  if (rank != 3) fail(where, "rank " + std::to_string(rank) + ", expected [T,56,6]");
+  hsize_t dims[3];
+  space.getSimpleExtentDims(dims);
+  if (dims[1] != kNumRows || dims[2] != 6 || dims[0] == 0)
+    fail(where, "shape [" + std::to_string(dims[0]) + "," + std::to_string(dims[1]) + "," +
+                    std::to_string(dims[2]) + "], expected [T,56,6] with T >= 1");
+  auto motion = torch::empty({static_cast<int64_t>(dims[0]), kNumRows, 6});
+  ds.read(motion.data_ptr<float>(), H5::PredType::NATIVE_FLOAT);
+  check_motion(motion, where);  // NaN/Inf
+  return motion;
+}
+
+}  // namespace
+
+RawDataset read_dataset(const std::string& path, Flavour flavour, bool skip_bad) {
+  static QuietHdf5 quiet;
+  require_readable(path);
+  if (!H5::H5File::isHdf5(path)) fail(path, "not an HDF5 file");
+  RawDataset out{path, flavour, {}, {}};
+  try {
+    H5::H5File file(path, H5F_ACC_RDONLY);
+    std::vector<std::string> keys;
+    for (hsize_t i = 0; i < file.getNumObjs(); ++i)
+      if (file.getObjTypeByIdx(i) == H5G_DATASET) keys.push_back(file.getObjnameByIdx(i));
+    if (keys.empty()) fail(path, "holds no sequences (no datasets at the root)");
+    std::sort(keys.begin(), keys.end());
+    const bool has_classes = file.attrExists("classes");
+    if (has_classes) {
+      try {
+        out.classes = nlohmann::json::parse(read_string_attribute(file.openAttribute("classes"))).get<std::vector<std::string>>();
+      } catch (const nlohmann::json::exception& e) {
+        fail(path, std::string("root attribute 'classes' is not a JSON list of names: ") + e.what());
+      }
+    }
+    if (out.flavour == Flavour::Auto) out.flavour = detect_flavour(keys, has_classes);
+    if (out.flavour == Flavour::Ntu) out.classes = ntu_class_names();
+    if (out.flavour == Flavour::Chi3d) out.classes = chi3d_class_names();
+    if (out.flavour == Flavour::Synth && out.classes.empty()) fail(path, "synth flavour needs the root attribute 'classes'");
+    for (const auto& key : keys) {
+      const std::string where = path + "[" + key + "]";
+      try {
+        RawSequence seq{key, read_sequence(file, key, where), label_from_key(key, out.flavour, out.classes, path), {}};
+        H5::DataSet ds = file.openDataSet(key);
+        for (int a = 0; a < ds.getNumAttrs(); ++a) {
+          H5::Attribute attr = ds.openAttribute(static_cast<unsigned>(a));
+          if (attr.getTypeClass() != H5T_FLOAT && attr.getTypeClass() != H5T_INTEGER) continue;
+          double value = 0;
+          attr.read(H5::PredType::NATIVE_DOUBLE, &value);
+          seq.attributes[attr.getName()] = value;
+        }
+        out.sequences.push_back(std::move(seq));
+      } catch (const UserError& e) {
+        if (!skip_bad) throw;
+        std::cerr << "arflow: warning: skipping " << e.what() << "\n";
+      }
+    }
+  } catch (const H5::Exception& e) {
+    fail(path, "corrupt HDF5 file (" + e.getDetailMsg() + ")");
+  }
+  if (out.sequences.empty()) fail(path, "no readable sequences");
+  return out;
+}
+
+void write_dataset(const std::string& path, const std::vector<std::string>& classes,
+                   const std::vector<RawSequence>& sequences) {
+  static QuietHdf5 quiet;
+  AtomicOutput out(path);
+  try {
+    H5::H5File file(out.temp_path(), H5F_ACC_TRUNC);
+    if (!classes.empty()) {
+      const std::string json = nlohmann::json(classes).dump();
+      H5::StrType type(H5::PredType::C_S1, json.size());
+      file.createAttribute("classes", type, H5::DataSpace(H5S_SCALAR)).write(type, json);
+    }
+    for (const auto& seq : sequences) {
+      check_motion(seq.motion, path + "[" + seq.key + "]");
+      auto motion = seq.motion.to(torch::kFloat32).contiguous();
+      const hsize_t dims[3] = {static_cast<hsize_t>(motion.size(0)), kNumRows, 6};
+      H5::DataSet ds = file.createDataSet(seq.key, H5::PredType::IEEE_F32LE, H5::DataSpace(3, dims));
+      ds.write(motion.data_ptr<float>(), H5::PredType::NATIVE_FLOAT);
+      for (const auto& [name, value] : seq.attributes)
+        ds.createAttribute(name, H5::PredType::IEEE_F64LE, H5::DataSpace(H5S_SCALAR)).write(H5::PredType::NATIVE_DOUBLE, &value);
+    }
+  } catch (const H5::Exception& e) {
+    fail(path, "cannot write HDF5 (" + e.getDetailMsg() + ")");
+  }
+  out.commit();
+}
+
+#else
+
+RawDataset read_dataset(const std::string& path, Flavour, bool) {
+  fail(path, "this arflow was built without HDF5 support (ARFLOW_WITH_HDF5=OFF)");
+}
+void write_dataset(const std::string& path, const std::vector<std::string>&, const std::vector<RawSequence>&) {
+  fail(path, "this arflow was built without HDF5 support (ARFLOW_WITH_HDF5=OFF)");
+}
+
+#endif
+
+// ---------------------------------------------------------------- training examples
+
+namespace {
+// Both persons' 6D features with world translation (origin zero): [T,56,6] each.
+std::pair<torch::Tensor, torch::Tensor> world_features(const torch::Tensor& pair) {
+  auto zero = torch::zeros({3});
+  return {person_to_features(pair.narrow(-1, 0, 3), zero), person_to_features(pair.narrow(-1, 3, 3), zero)};
+}
+
+uint64_t mix(uint64_t a, uint64_t b) {
+  uint64_t x = a * 0x9E3779B97F4A7C15ULL ^ (b + 0x632BE59BD9B4E019ULL + (a << 6) + (a >> 2));
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
+  return x ^ (x >> 31);
+}
+}  // namespace
+
+MotionDataset::MotionDataset(const RawDataset& raw) : classes_(raw.classes) {
+  for (const auto& seq : raw.sequences) {
+    auto [a, r] = world_features(seq.motion);
+    actor_.push_back(a);
+    reactor_.push_back(r);
+    labels_.push_back(seq.label);
+  }
+}
+
+MotionDataset::Clip MotionDataset::clip(int64_t index, int64_t start, int64_t frames, bool swap_roles) const {
+  const auto& first = swap_roles ? reactor_[index] : actor_[index];
+  const auto& second = swap_roles ? actor_[index] : reactor_[index];
+  const int64_t T = first.size(0);
+  start = std::clamp<int64_t>(start, 0, std::max<int64_t>(T - 1, 0));
+  const int64_t length = std::min(frames, T - start);
+  auto take = [&](const torch::Tensor& x) {
+    auto part = x.narrow(0, start, length);
+    if (length < frames) part = torch::cat({part, part.narrow(0, length - 1, 1).expand({frames - length, kNumRows, 6})});
+    return part.clone();
+  };
+  auto x_0 = take(first), x_1 = take(second);
+  auto origin = x_0[0][kTranslationRow].narrow(0, 0, 3).clone();
+  for (auto* x : {&x_0, &x_1}) x->select(1, kTranslationRow).narrow(1, 0, 3).sub_(origin);
+  return {x_0.reshape({frames, kFeatureDim}), x_1.reshape({frames, kFeatureDim}), origin, length};
+}
+
+FeatureStats MotionDataset::feature_stats() const {
+  std::vector<torch::Tensor> all;
+  for (int64_t i = 0; i < size(); ++i) {
+    auto c = clip(i, 0, frames_of(i));
+    all.push_back(c.x_0);
+    all.push_back(c.x_1);
+  }
+  auto x = torch::cat(all).to(torch::kFloat64);
+  auto mean = x.mean(0), std = x.std(0).clamp_min(1e-3);
+  auto padded = torch::zeros({kNumRows, 6}, torch::kBool);
+  padded[kTranslationRow].narrow(0, 3, 3).fill_(true);
+  padded = padded.reshape({kFeatureDim});
+  mean.masked_fill_(padded, 0);
+  std.masked_fill_(padded, 1);
+  return {mean.to(torch::kFloat32), std.to(torch::kFloat32)};
+}
+
+BatchLoader::BatchLoader(const MotionDataset& data, LoaderOptions options, int64_t first_batch)
+    : data_(data), options_(options), next_batch_(first_batch) {
+  if (data_.size() == 0) fail("loader", "empty dataset");
+  if (options_.batch_size < 1) fail("loader", "batch size must be >= 1");
+  if (options_.prefetch > 0) worker_ = std::thread([this] { produce(); });
+}
+
+BatchLoader::~BatchLoader() {
+  stop_ = true;
+  cv_.notify_all();
+  if (worker_.joinable()) worker_.join();
+}
+
+int64_t BatchLoader::batches_per_epoch() const {
+  return (data_.size() + options_.batch_size - 1) / options_.batch_size;
+}
+
+Batch BatchLoader::make(int64_t b) const {
+  const int64_t n = data_.size(), B = options_.batch_size, F = options_.clip_frames;
+  std::vector<torch::Tensor> x0(B), x1(B), origins(B);
+  auto labels = torch::empty({B}, torch::kLong), lengths = torch::empty({B}, torch::kLong);
+  auto mask = torch::zeros({B, F}, torch::kBool);
+  // Sample i of batch b is item (b*B + i) of the endless stream of epoch permutations.
+  std::vector<int64_t> perm;
+  int64_t perm_epoch = -1;
+  for (int64_t i = 0; i < B; ++i) {
+    const int64_t item = b * B + i, epoch = item / n;
+    if (epoch != perm_epoch) {
+      perm.resize(n);
+      std::iota(perm.begin(), perm.end(), 0);
+      if (options_.shuffle) {
+        std::mt19937_64 rng(mix(options_.seed, static_cast<uint64_t>(epoch)));
+        for (int64_t k = n - 1; k > 0; --k) std::swap(perm[k], perm[rng() % (k + 1)]);
+      }
+      perm_epoch = epoch;
+    }
+    const int64_t index = perm[item % n];
+    const int64_t T = data_.frames_of(index);
+    int64_t start = 0;
+    if (options_.random_start && T > F) start = mix(options_.seed ^ 0xC11F, static_cast<uint64_t>(item)) % (T - F + 1);
+    auto c = data_.clip(index, start, F, options_.swap_roles);
+    x0[i] = c.x_0;
+    x1[i] = c.x_1;
+    origins[i] = c.origin;
+    labels[i] = data_.label(index);
+    lengths[i] = c.length;
+    mask[i].narrow(0, 0, c.length).fill_(true);
+  }
+  return {torch::stack(x0), torch::stack(x1), labels, lengths, mask, torch::stack(origins)};
+}
+
+void BatchLoader::produce() {
+  int64_t b = next_batch_;
+  while (!stop_) {
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      cv_.wait(lock, [&] { return stop_ || static_cast<int>(ready_.size()) < options_.prefetch; });
+      if (stop_) return;
+    }
+    try {
+      Batch batch = make(b);
+      std::lock_guard<std::mutex> lock(mutex_);
+      ready_.emplace_back(b, std::move(batch));
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      error_ = std::current_exception();
+      cv_.notify_all();
+      return;
+    }
+    ++b;
+    cv_.notify_all();
+  }
+}
+
+Batch BatchLoader::next() {
+  if (options_.prefetch <= 0) return make(next_batch_++);
+  std::unique_lock<std::mutex> lock(mutex_);
+  cv_.wait(lock, [&] { return !ready_.empty() || error_; });
+  if (ready_.empty() && error_) std::rethrow_exception(error_);
+  Batch batch = std::move(ready_.front().second);
+  ready_.pop_front();
+  ++next_batch_;
+  cv_.notify_all();
+  return batch;
+}
+
+}  // namespace arflow
