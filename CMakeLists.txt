@@ -39,10 +39,18 @@ add_library(arflow
   src/data/npz.cpp
   src/data/dataset.cpp
   src/io/render.cpp
+  src/flow/path.cpp
+  src/flow/generate.cpp
+  src/model/decoder.cpp
+  src/train/config.cpp
+  src/train/losses.cpp
+  src/train/trainer.cpp
+  src/eval/basic_metrics.cpp
 )
 target_include_directories(arflow PUBLIC
   ${CMAKE_SOURCE_DIR}/include ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(arflow PUBLIC ${TORCH_LIBRARIES})
+find_package(nlohmann_json 3 REQUIRED)
+target_link_libraries(arflow PUBLIC ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json)
 target_compile_options(arflow PRIVATE -Wall -Wextra)
 # LibTorch's headers dominate compile time: parse them once.
 target_precompile_headers(arflow PRIVATE <torch/torch.h>)
@@ -78,9 +86,8 @@ endif()
 
 if(ARFLOW_BUILD_CLI)
   find_package(CLI11 REQUIRED)
-  find_package(nlohmann_json 3 REQUIRED)
   add_executable(arflow_cli tools/arflow/main.cpp tools/arflow/commands_motion.cpp
-                            tools/arflow/commands_data.cpp)
+                            tools/arflow/commands_data.cpp tools/arflow/commands_model.cpp)
   set_target_properties(arflow_cli PROPERTIES OUTPUT_NAME arflow
                         RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
   target_link_libraries(arflow_cli PRIVATE arflow CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -1,25 +1,32 @@
 #!/usr/bin/env bash
-# make demo: what exists so far, end to end on a fresh machine (deps and build done by make).
-# Training, sampling with RE-GUID and the viewer join as their issues land.
+# make demo: synthesise the benchmark, train the `small` ARFlow model (about 7 minutes on 2 cores),
+# sample reactions for a few test actors, evaluate against two trivial baselines, draw pictures.
+# The HTML viewer and RE-GUID guidance join as their issues land.
 set -euo pipefail
 build=${1:-build}
 out=demo/out
 mkdir -p "$out"
-arflow="$build/arflow"
-echo "arflow demo: $("$arflow" --version)"
+arflow="$build/arflow --threads 1"   # 1 intra-op thread trains 2x faster than 2 here (docs/benchmarks.md)
+echo "arflow demo: $($arflow --version)"
 start=$(date +%s)
-"$arflow" synth --out "$out/data" --train 400 --test 100 --seed 0
-"$arflow" data --data "$out/data/synth_test.h5"
-for pick in "N000000A001 push" "N000003A004 hug" "N000005A006 kick"; do
+$arflow synth --out "$out/data" --train 2000 --test 200 --seed 0
+if [ -f "$out/run/model.pt" ]; then
+  $arflow train --data "$out/data/synth_train.h5" --out "$out/run" --config small --steps 1200 --resume
+else
+  $arflow train --data "$out/data/synth_train.h5" --out "$out/run" --config small --steps 1200
+fi
+for pick in "N000000A001 push" "N000003A004 hug" "N000005A006 kick" "N000001A002 punch"; do
   set -- $pick
-  "$arflow" data --data "$out/data/synth_test.h5" --key "$1" --out "$out/$2.npy"
-  "$arflow" render --motion "$out/$2.npy" --out "$out/$2.png"
+  $arflow data --data "$out/data/synth_test.h5" --key "$1" --out "$out/$2_truth.npy"
+  $arflow sample --model "$out/run" --actor "$out/$2_truth.npy" --out "$out/$2_generated.npy" --steps 5
+  $arflow render --motion "$out/$2_truth.npy" --out "$out/$2_truth.png"
+  $arflow render --motion "$out/$2_generated.npy" --out "$out/$2_generated.png"
 done
-"$arflow" info --motion "$out/hug.npy"
-"$arflow" fk --motion "$out/hug.npy" --out "$out/hug_joints.npy"
-"$arflow" export --motion "$out/hug.npy" --format npz --out "$out/hug_smplx.npz"
+$arflow eval --model "$out/run" --data "$out/data/synth_test.h5" --train-data "$out/data/synth_train.h5" \
+  --samples 200 --json "$out/eval.json"
+$arflow export --motion "$out/hug_generated.npy" --format npz --out "$out/hug_generated_smplx.npz"
 echo
 echo "demo took $(( $(date +%s) - start )) s after the build."
-echo "not yet available: train, sample with RE-GUID, the HTML viewer (see the open issues)."
-echo "outputs in $out/: data/synth_{train,test}.h5, push/hug/kick .npy pairs and .png contact sheets,"
-echo "  hug_joints.npy (joint positions [T,2,55,3]), hug_smplx.npz (SMPL-X parameters)"
+echo "not yet available: RE-GUID guidance, the HTML viewer and GIFs (see the open issues)."
+echo "outputs in $out/: data/ (benchmark), run/ (model.pt, log.jsonl, loss.html), *_truth/_generated .npy + .png"
+echo "  (actor blue, reactor green), eval.json, hug_generated_smplx.npz (SMPL-X parameters)"

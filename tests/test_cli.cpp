@@ -54,7 +54,7 @@ TEST(Cli, HelpListsEverySubcommandAndVersionPrints) {
   auto version = run("--version");
   EXPECT_EQ(version.code, 0);
   EXPECT_NE(version.output.find("arflow 0."), std::string::npos) << version.output;
-  for (const char* sub : {"info", "fk", "export", "train"}) {
+  for (const char* sub : {"info", "fk", "export", "train", "sample", "eval", "synth", "data", "render"}) {
     auto r = run(std::string(sub) + " --help");
     EXPECT_EQ(r.code, 0) << sub;
     EXPECT_NE(r.output.find("Usage"), std::string::npos) << r.output;
@@ -160,7 +160,7 @@ TEST(Cli, ExportNpzHoldsSmplxParameterArrays) {
 }
 
 TEST(Cli, PlannedSubcommandsSayNotAvailable) {
-  for (const char* sub : {"train", "sample", "eval", "stream", "bench"}) {
+  for (const char* sub : {"stream", "bench", "recognizer"}) {
     auto r = run(sub);
     EXPECT_EQ(r.code, 2) << sub;
     EXPECT_NE(r.output.find("not available yet"), std::string::npos) << r.output;
@@ -208,4 +208,51 @@ TEST(Cli, BadDatasetFilesExitTwoNamingFileAndKey) {
     EXPECT_NE(r.output.find(message), std::string::npos) << r.output;
     EXPECT_EQ(count_lines(r.output), 1) << r.output;
   }
+}
+
+TEST(Cli, TrainResumeSampleEndToEnd) {
+  TempDir dir;
+  ASSERT_EQ(run("synth --out " + (dir / "d") + " --train 12 --test 4 --frames 30").code, 0);
+  const std::string data = dir / "d/synth_train.h5", runp = dir / "run";
+  auto t = run("train --data " + data + " --out " + runp + " --config tiny --steps 20 --save-every 10");
+  ASSERT_EQ(t.code, 0) << t.output;
+  EXPECT_NE(t.output.find("52160 parameters"), std::string::npos) << t.output;
+  for (const char* f : {"config.json", "model.pt", "log.jsonl", "loss.html"})
+    EXPECT_TRUE(std::filesystem::exists(runp + "/" + f)) << f;
+  // Resume to 30 steps; starting over without --resume is refused.
+  auto again = run("train --data " + data + " --out " + runp + " --config tiny --steps 30 --resume");
+  EXPECT_EQ(again.code, 0) << again.output;
+  auto over = run("train --data " + data + " --out " + runp + " --config tiny --steps 30");
+  EXPECT_EQ(over.code, 2);
+  EXPECT_NE(over.output.find("already exists"), std::string::npos) << over.output;
+  auto mismatch = run("train --data " + data + " --out " + runp + " --config small --steps 40 --resume");
+  EXPECT_EQ(mismatch.code, 2) << mismatch.output;
+  EXPECT_NE(mismatch.output.find("different model config"), std::string::npos) << mismatch.output;
+  // Sample: one pair, K samples, an .h5 + key input, reverse.
+  ASSERT_EQ(run("data --data " + data + " --key N000001A002 --out " + (dir / "pair.npy")).code, 0);
+  auto s = run("sample --model " + runp + " --actor " + (dir / "pair.npy") + " --out " + (dir / "out.npy"));
+  ASSERT_EQ(s.code, 0) << s.output;
+  auto out = read_npy(dir / "out.npy");
+  EXPECT_EQ(out.sizes(), (std::vector<int64_t>{30, 56, 6}));
+  EXPECT_TRUE(torch::isfinite(out).all().item<bool>());
+  EXPECT_TRUE(torch::equal(out.narrow(-1, 0, 3), read_npy(dir / "pair.npy").narrow(-1, 0, 3)));  // actor kept
+  ASSERT_EQ(run("sample --model " + runp + " --actor " + data + " --key N000002A003 --count 3 --steps 2 --out " + (dir / "k.npy")).code, 0);
+  EXPECT_EQ(read_npy(dir / "k.npy").sizes(), (std::vector<int64_t>{3, 30, 56, 6}));
+  ASSERT_EQ(run("sample --model " + runp + " --actor " + (dir / "pair.npy") + " --reverse --out " + (dir / "rev.npy")).code, 0);
+  auto rev = read_npy(dir / "rev.npy");
+  EXPECT_TRUE(torch::equal(rev.narrow(-1, 3, 3), read_npy(dir / "pair.npy").narrow(-1, 3, 3)));  // reactor kept
+  EXPECT_TRUE(torch::isfinite(rev).all().item<bool>());
+  auto ev = run("eval --model " + runp + " --data " + (dir / "d/synth_test.h5") + " --train-data " + data + " --samples 4");
+  EXPECT_EQ(ev.code, 0) << ev.output;
+  EXPECT_NE(ev.output.find("baseline: mean reaction"), std::string::npos) << ev.output;
+  // Not yet available and bad inputs.
+  EXPECT_EQ(run("sample --model " + runp + " --actor " + (dir / "pair.npy") + " --guidance re-guid --out x.npy").code, 2);
+  std::filesystem::create_directories(dir / "bad");
+  write_file_atomic(dir / "bad/config.json", read_file_bytes(runp + "/config.json"));
+  write_file_atomic(dir / "bad/model.pt", "this is not a checkpoint");
+  auto bad = run("sample --model " + (dir / "bad") + " --actor " + (dir / "pair.npy") + " --out " + (dir / "b.npy"));
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.output.find("model.pt: not an arflow checkpoint"), std::string::npos) << bad.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "b.npy"));
+  EXPECT_EQ(run("sample --model " + (dir / "nothing") + " --actor " + (dir / "pair.npy") + " --out " + (dir / "c.npy")).code, 2);
 }

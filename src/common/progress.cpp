@@ -45,7 +45,7 @@ void Progress::finish(const std::string& status) {
   if (finished_) return;
   finished_ = true;
   done_ = total_;
-  if (!tty_ && last_plain_ == total_ && status.empty()) return;  // the last plain line said it
+  if (!tty_ && last_plain_ == total_) return;  // the last plain line said it
   draw(status, true);
 }
 

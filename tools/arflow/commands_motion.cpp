@@ -208,10 +208,7 @@ void register_planned_commands(CLI::App& app, Commands& commands) {
     const char* issue;
   };
   const Planned planned[] = {
-      {"train", "Train an ARFlow (or ReGenNet baseline) model", "#4"},
-      {"sample", "Generate reactions to an actor motion (or actions to a reaction with --reverse)", "#4"},
       {"recognizer", "Train the ST-GCN action recognizer used by eval", "the evaluation issue"},
-      {"eval", "Paper-style evaluation table: FID, Acc, Div, MModality, IF, IV, Skate, latency", "the evaluation issue"},
       {"stream", "Real-time reactions: actor frames on stdin, reaction frames on stdout", "the streaming issue"},
       {"bench", "Latency and throughput benchmarks", "the benchmark issue"},
   };

@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   arflow::cli::Commands commands;
   arflow::cli::register_motion_commands(app, commands);
   arflow::cli::register_data_commands(app, commands);
+  arflow::cli::register_model_commands(app, commands);
   arflow::cli::register_planned_commands(app, commands);
 
   try {

@@ -1,0 +1,55 @@
+#pragma once
+// Model and training configuration: presets tiny / small / paper, or a JSON file. Saved with every
+// run (RUN/config.json) and checked when a model is loaded.
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace arflow {
+
+struct ModelConfig {
+  int layers = 8;
+  int d_model = 512;
+  int heads = 4;
+  int ff = 1024;
+  double dropout = 0.1;
+  int max_frames = 1000;
+  bool causal = true;          // online (directional mask) vs offline
+  bool predict_v = false;      // v-prediction (one head) instead of x1 (+ x0) prediction
+  bool x0_head = true;         // second head for reverse generation (x1-prediction only)
+  int num_classes = 0;         // > 0: the action label joins the token z ("constrained")
+};
+
+struct TrainConfig {
+  double lr = 1e-4;
+  int warmup = 500;
+  int batch = 32;
+  int clip_frames = 60;
+  double grad_clip = 1.0;
+  double weight_decay = 0.01;
+  double ema = 0.999;          // 0 = no EMA
+  double lambda_inter = 1.0;   // Eq. 6 weight
+  double label_dropout = 0.1;  // classifier-free: label replaced by "none" with this probability
+  int log_every = 10;
+  int save_every = 500;
+  int steps = 100000;
+};
+
+struct Config {
+  std::string name = "paper";
+  std::string method = "arflow";
+  ModelConfig model;
+  TrainConfig train;
+  double sigma_min = 1e-4;
+  bool normalise = true;       // per-feature mean/std from the training split, stored in the checkpoint
+};
+
+// "tiny" (tests), "small" (make demo), "paper" (App. G), or a path to a JSON file (any subset of
+// the fields of to_json(), on top of "paper"). UserError for an unknown name or a bad file.
+Config config_preset(const std::string& name_or_file);
+nlohmann::json to_json(const Config& c);
+Config config_from_json(const nlohmann::json& j, const std::string& where);
+// The fields a checkpoint's weights depend on; a model refuses to load when they differ.
+nlohmann::json architecture_of(const Config& c);
+
+}  // namespace arflow

@@ -1,0 +1,64 @@
+#include "arflow/metrics.h"
+
+#include <cmath>
+
+#include "arflow/errors.h"
+#include "arflow/pair_layout.h"
+#include "arflow/rotation.h"
+
+namespace arflow {
+
+torch::Tensor canonical_joints(const Skeleton& skeleton, const torch::Tensor& pairs_in) {
+  auto pairs = pairs_in.to(torch::kFloat64);
+  if (pairs.dim() != 4 || pairs.size(2) != kNumRows || pairs.size(3) != 6)
+    fail("canonical_joints", "pairs must be [N,T,56,6], got " + c10::str(pairs.sizes()));
+  std::vector<torch::Tensor> persons;
+  for (int p = 0; p < 2; ++p) {
+    auto rt = person_to_rotations(pairs.narrow(-1, 3 * p, 3));
+    persons.push_back(forward_kinematics(skeleton, rt.rotations, rt.translation).joints);  // [N,T,55,3]
+  }
+  auto joints = torch::stack(persons, 1);                                                   // [N,2,T,55,3]
+  auto R0 = axis_angle_to_matrix(pairs.select(1, 0).select(1, 0).narrow(-1, 0, 3));         // [N,3,3]
+  auto yaw = torch::atan2(R0.select(-1, 2).select(-1, 0), R0.select(-1, 2).select(-1, 2));  // forward = R0 e_z
+  auto c = torch::cos(yaw), s = torch::sin(yaw), z = torch::zeros_like(yaw), o = torch::ones_like(yaw);
+  auto undo = torch::stack({c, z, -s, z, o, z, s, z, c}, -1).reshape({-1, 3, 3});           // R_y(-yaw)
+  auto origin = joints.select(1, 0).select(1, 0).select(1, 0).clone();                       // actor pelvis, frame 0
+  origin.select(-1, 1).zero_();
+  auto centred = joints - origin.reshape({-1, 1, 1, 1, 3});
+  return torch::matmul(centred, undo.transpose(-1, -2).reshape({-1, 1, 1, 3, 3}));
+}
+
+double reactor_mpjpe(const torch::Tensor& a, const torch::Tensor& b) {
+  return (a.select(1, 1) - b.select(1, 1)).norm(2, -1).mean().item<double>();
+}
+
+torch::Tensor reaction_descriptor(const torch::Tensor& joints) {
+  const int64_t T = joints.size(2);
+  auto frames = torch::linspace(0, T - 1, 8).round().to(torch::kLong);
+  auto body = torch::tensor({0, 4, 5, 7, 8, 9, 15, 16, 17, 18, 20, 21}, torch::kLong);
+  return joints.select(1, 1).index_select(1, frames).index_select(2, body).reshape({joints.size(0), -1});
+}
+
+namespace {
+torch::Tensor symmetric_sqrt(const torch::Tensor& m) {
+  auto eig = torch::linalg::eigh(m, "L");
+  auto values = std::get<0>(eig).clamp_min(0).sqrt(), vectors = std::get<1>(eig);
+  return torch::matmul(vectors * values.unsqueeze(0), vectors.t());
+}
+}  // namespace
+
+double frechet_distance(const torch::Tensor& a_in, const torch::Tensor& b_in) {
+  auto a = a_in.to(torch::kFloat64), b = b_in.to(torch::kFloat64);
+  if (a.size(0) < 2 || b.size(0) < 2) fail("frechet_distance", "needs at least two samples per set");
+  auto mu_a = a.mean(0), mu_b = b.mean(0);
+  auto cov = [](const torch::Tensor& x, const torch::Tensor& mu) {
+    auto d = x - mu;
+    return torch::matmul(d.t(), d) / (x.size(0) - 1);
+  };
+  auto S_a = cov(a, mu_a), S_b = cov(b, mu_b);
+  auto root_a = symmetric_sqrt(S_a);
+  auto cross = symmetric_sqrt(torch::matmul(root_a, torch::matmul(S_b, root_a)));
+  return ((mu_a - mu_b).pow(2).sum() + torch::trace(S_a + S_b - 2 * cross)).item<double>();
+}
+
+}  // namespace arflow
