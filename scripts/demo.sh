@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# make demo: synthesise the benchmark, train the `small` ARFlow model (about 7 minutes on 2 cores),
+# make demo: synthesise the benchmark, train the `small` ARFlow model (about 8 minutes on 2 cores),
 # sample reactions for a few test actors, evaluate against two trivial baselines, draw pictures.
 # The HTML viewer and RE-GUID guidance join as their issues land.
 set -euo pipefail
@@ -11,9 +11,9 @@ echo "arflow demo: $($arflow --version)"
 start=$(date +%s)
 $arflow synth --out "$out/data" --train 2000 --test 200 --seed 0
 if [ -f "$out/run/model.pt" ]; then
-  $arflow train --data "$out/data/synth_train.h5" --out "$out/run" --config small --steps 1200 --resume
+  $arflow train --data "$out/data/synth_train.h5" --out "$out/run" --config small --steps 1000 --resume
 else
-  $arflow train --data "$out/data/synth_train.h5" --out "$out/run" --config small --steps 1200
+  $arflow train --data "$out/data/synth_train.h5" --out "$out/run" --config small --steps 1000
 fi
 for pick in "N000000A001 push" "N000003A004 hug" "N000005A006 kick" "N000001A002 punch"; do
   set -- $pick

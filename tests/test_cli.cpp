@@ -256,3 +256,18 @@ TEST(Cli, TrainResumeSampleEndToEnd) {
   EXPECT_FALSE(std::filesystem::exists(dir / "b.npy"));
   EXPECT_EQ(run("sample --model " + (dir / "nothing") + " --actor " + (dir / "pair.npy") + " --out " + (dir / "c.npy")).code, 2);
 }
+
+TEST(Cli, TrainSkipsCorruptSequencesOnlyWhenAsked) {
+  TempDir dir;
+  ASSERT_EQ(run("synth --out " + (dir / "d") + " --train 6 --test 2 --frames 20").code, 0);
+  auto good = read_dataset(dir / "d/synth_train.h5");
+  auto sequences = good.sequences;
+  sequences.push_back({"N000099A042", sequences[0].motion, 0, {}});  // class 42 of 10: no label
+  write_dataset(dir / "bad.h5", good.classes, sequences);
+  auto refused = run("train --data " + (dir / "bad.h5") + " --out " + (dir / "r1") + " --config tiny --steps 2");
+  EXPECT_EQ(refused.code, 2);
+  EXPECT_NE(refused.output.find((dir / "bad.h5") + "[N000099A042]: class 42 is outside"), std::string::npos) << refused.output;
+  auto skipped = run("train --data " + (dir / "bad.h5") + " --out " + (dir / "r2") + " --config tiny --steps 2 --skip-bad");
+  EXPECT_EQ(skipped.code, 0) << skipped.output;
+  EXPECT_NE(skipped.output.find("warning: skipping"), std::string::npos) << skipped.output;
+}

@@ -36,6 +36,7 @@ struct TrainOptions {
   std::string device = "cpu";
   uint64_t seed = 0;
   bool skip_nonfinite = false;
+  bool skip_bad = false;     // skip corrupt sequences of the dataset with a warning
   std::string smplx;         // optional SMPLX_NEUTRAL.npz for the FK of L_inter
 };
 

@@ -193,7 +193,7 @@ void train(const TrainOptions& o) {
 
   torch::manual_seed(o.seed);
   const Skeleton skeleton = Skeleton::load(o.smplx);
-  const MotionDataset data(read_dataset(o.data));
+  const MotionDataset data(read_dataset(o.data, Flavour::Auto, o.skip_bad));
   if (config.model.num_classes > 0 && config.model.num_classes != data.num_classes())
     fail(o.data, "has " + std::to_string(data.num_classes()) + " classes, the config's model.num_classes is " +
                      std::to_string(config.model.num_classes));

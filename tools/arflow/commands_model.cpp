@@ -22,7 +22,7 @@ struct TrainFlags {
   int64_t steps = 0, batch = 0, save_every = 0;
   double lr = 0;
   uint64_t seed = 0;
-  bool resume = false, skip_nonfinite = false;
+  bool resume = false, skip_nonfinite = false, skip_bad = false;
 };
 
 void run_train(const TrainFlags& f) {
@@ -44,6 +44,7 @@ void run_train(const TrainFlags& f) {
   o.device = f.device;
   o.seed = f.seed;
   o.skip_nonfinite = f.skip_nonfinite;
+  o.skip_bad = f.skip_bad;
   o.smplx = f.smplx;
   const ARFlowNet probe(o.config.model);
   std::cerr << "arflow: training " << o.config.name << " (" << probe->parameter_count() << " parameters, "
@@ -103,6 +104,7 @@ struct EvalFlags {
   std::string model, data, train_data, json;
   int samples = 200, steps = 5;
   uint64_t seed = 0;
+  bool skip_bad = false;
 };
 
 // Pairs [N,T,56,6] of the first n sequences, clipped/padded to T frames.
@@ -122,8 +124,8 @@ void run_eval(const EvalFlags& f) {
   auto run = load_run(f.model);
   const int64_t T = run.config.train.clip_frames;
   const auto skeleton = Skeleton::default_adult();
-  auto test = first_pairs(read_dataset(f.data), f.samples, T);
-  auto train = first_pairs(read_dataset(f.train_data), 1000, T);
+  auto test = first_pairs(read_dataset(f.data, Flavour::Auto, f.skip_bad), f.samples, T);
+  auto train = first_pairs(read_dataset(f.train_data, Flavour::Auto, f.skip_bad), 1000, T);
   const int64_t N = test.size(0);
   // The model's reactions, one actor at a time (each with its own origin).
   std::vector<torch::Tensor> generated;
@@ -181,6 +183,7 @@ void register_model_commands(CLI::App& app, Commands& commands) {
     sub->add_option("--steps", f->steps, "Euler steps")->check(CLI::Range(1, 1000));
     sub->add_option("--json", f->json, "also write the table as JSON");
     sub->add_option("--seed", f->seed, "random seed");
+    sub->add_flag("--skip-bad", f->skip_bad, "skip corrupt sequences with a warning instead of failing");
     commands.push_back({sub, [f] { run_eval(*f); }});
   }
   {
@@ -201,6 +204,7 @@ void register_model_commands(CLI::App& app, Commands& commands) {
     sub->add_option("--seed", f->seed, "fixes initialisation, data order and timesteps");
     sub->add_flag("--resume", f->resume, "continue RUN/model.pt exactly where it stopped (same config)");
     sub->add_flag("--skip-nonfinite", f->skip_nonfinite, "skip a step whose loss or gradient is NaN/Inf instead of stopping");
+    sub->add_flag("--skip-bad", f->skip_bad, "skip corrupt sequences of --data with a warning instead of failing");
     sub->add_option("--smplx", f->smplx, "SMPLX_NEUTRAL.npz for the FK of the interaction loss (default: arflow's skeleton)");
     commands.push_back({sub, [f] { run_train(*f); }});
   }
