@@ -168,6 +168,7 @@ TEST(Cli, PlannedSubcommandsSayNotAvailable) {
 }
 
 #include "arflow/dataset.h"
+#include "arflow/train.h"
 
 TEST(Cli, SynthWritesBothSplitsDeterministicallyAndDataReadsThem) {
   TempDir dir;
@@ -270,4 +271,24 @@ TEST(Cli, TrainSkipsCorruptSequencesOnlyWhenAsked) {
   auto skipped = run("train --data " + (dir / "bad.h5") + " --out " + (dir / "r2") + " --config tiny --steps 2 --skip-bad");
   EXPECT_EQ(skipped.code, 0) << skipped.output;
   EXPECT_NE(skipped.output.find("warning: skipping"), std::string::npos) << skipped.output;
+}
+
+TEST(Cli, CtrlCDuringTrainingSavesACheckpointThatResumes) {
+  TempDir dir;
+  ASSERT_EQ(run("synth --out " + (dir / "d") + " --train 8 --test 2 --frames 20").code, 0);
+  const std::string train = std::string(ARFLOW_BINARY) + " train --data " + (dir / "d/synth_train.h5") + " --out " +
+                            (dir / "run") + " --config tiny --steps 1000000 --save-every 1000000";
+  // Start training, let it run, press Ctrl-C (SIGINT), collect its exit status.
+  const std::string script = train + " > " + (dir / "log.txt") + " 2>&1 & pid=$!; sleep 5; kill -INT $pid; wait $pid; echo $?";
+  FILE* pipe = popen(("sh -c '" + script + "'").c_str(), "r");
+  char buffer[64] = {0};
+  ASSERT_NE(fgets(buffer, sizeof buffer, pipe), nullptr);
+  pclose(pipe);
+  EXPECT_EQ(std::atoi(buffer), 130) << read_file_bytes(dir / "log.txt");
+  EXPECT_NE(read_file_bytes(dir / "log.txt").find("interrupted at step"), std::string::npos) << read_file_bytes(dir / "log.txt");
+  auto saved = load_run(dir / "run");  // the checkpoint was written on Ctrl-C (no periodic save ran)
+  EXPECT_GT(saved.step, 0);
+  int files = 0;
+  for (auto& e : std::filesystem::directory_iterator(dir / "run")) files += e.path().string().find(".tmp-") != std::string::npos;
+  EXPECT_EQ(files, 0);  // no temporary left behind
 }

@@ -17,7 +17,7 @@ constexpr double kPi = 3.14159265358979323846;
 enum Class { kPush, kPunch, kHandshake, kHug, kWave, kKick, kHighFive, kHandOver, kBow, kPoint, kNumClasses };
 const int kStyles[kNumClasses] = {3, 4, 3, 3, 3, 3, 3, 2, 3, 3};
 
-constexpr int kPelvisJ = 0, kLeftAnkleJ = 7, kRightAnkleJ = 8, kChestJ = 9, kHeadJ = 15,
+constexpr int kPelvisJ = 0, kLeftAnkleJ = 7, kRightAnkleJ = 8, kHeadJ = 15,
               kLeftShoulderJ = 16, kRightShoulderJ = 17, kLeftWristJ = 20, kRightWristJ = 21;
 
 uint64_t splitmix64(uint64_t x) {

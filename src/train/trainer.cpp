@@ -34,11 +34,6 @@ std::string tensor_string(const torch::Tensor& t) {
   return std::string(static_cast<const char*>(c.data_ptr()), c.numel());
 }
 
-struct Checkpoint {
-  int64_t step = 0;
-  torch::Tensor rng;
-};
-
 void save_checkpoint(const std::string& path, const Config& config, ARFlowNet& net, ARFlowNet& ema, bool has_ema,
                      torch::optim::Optimizer& optimizer, const FeatureStats& stats, int64_t step) {
   torch::serialize::OutputArchive archive, model, average, optim;
@@ -226,7 +221,11 @@ void train(const TrainOptions& o) {
   const int64_t first = step;
   double last_loss = 0;
   while (step < total) {
-    check_interrupted();
+    if (interrupted()) {  // Ctrl-C: keep the work done so far, then stop
+      save_checkpoint(model_path, config, net, ema, use_ema, optimizer, stats, step);
+      std::cerr << "\narflow: interrupted at step " << step << "; saved " << model_path << " (continue with --resume)\n";
+      throw Interrupted();
+    }
     Batch b = loader.next();
     auto x_0 = normalise(b.x_0, stats).to(device), x_1 = normalise(b.x_1, stats).to(device);
     auto mask = b.mask.to(device);

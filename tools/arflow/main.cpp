@@ -51,7 +51,7 @@ int main(int argc, char** argv) {
     std::cerr << "arflow: error: " << e.what() << "\n";
     return 2;
   } catch (const arflow::Interrupted&) {
-    std::cerr << "arflow: interrupted; no output was written\n";
+    std::cerr << "arflow: interrupted (no partial output file was left)\n";
     return 130;
   } catch (const c10::Error& e) {
     std::cerr << "arflow: internal error: " << e.what_without_backtrace() << "\n";
