@@ -202,7 +202,8 @@ TEST(Cli, BadDatasetFilesExitTwoNamingFileAndKey) {
            {"data --data " + (dir / "missing.h5"), (dir / "missing.h5") + ": cannot open"},
            {"data --data " + (dir / "text.h5"), (dir / "text.h5") + ": not an HDF5 file"},
            {"data --data " + (dir / "nan.h5") + " --flavour ntu", (dir / "nan.h5") + "[N000000A001]: NTU action A001 is not one of the 26"},
-           {"data --data " + (dir / "nan.h5") + " --flavour nonsense", "--flavour"}}) {
+           {"data --data " + (dir / "nan.h5") + " --flavour nonsense", "--flavour"},
+           {"data --data " + (dir / "nan.h5") + " --key N000009A001 --out " + (dir / "x.npy"), (dir / "nan.h5") + ": no sequence with key 'N000009A001'"}}) {
     auto r = run(args);
     EXPECT_EQ(r.code, 2) << args << "\n" << r.output;
     EXPECT_NE(r.output.find("arflow: error: "), std::string::npos) << r.output;

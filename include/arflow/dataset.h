@@ -45,6 +45,9 @@ int label_from_key(const std::string& key, Flavour flavour, const std::vector<st
 const std::vector<std::string>& ntu_class_names();    // "A050" ... "A120" (26)
 const std::vector<std::string>& chi3d_class_names();  // Grab ... Push (8)
 
+// The sequence with this key; UserError "<file>: no sequence with key '<key>'" when absent.
+const RawSequence& find_sequence(const RawDataset& data, const std::string& key);
+
 // Reads every sequence. Bad sequences (wrong rank/shape/dtype, NaN, no label) are a UserError
 // naming file and key, or, with skip_bad, skipped with a warning on stderr.
 RawDataset read_dataset(const std::string& path, Flavour flavour = Flavour::Auto, bool skip_bad = false);

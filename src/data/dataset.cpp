@@ -90,6 +90,12 @@ int label_from_key(const std::string& key, Flavour flavour, const std::vector<st
   fail(where, "dataset flavour not resolved");
 }
 
+const RawSequence& find_sequence(const RawDataset& data, const std::string& key) {
+  for (const auto& s : data.sequences)
+    if (s.key == key) return s;
+  fail(data.path, "no sequence with key '" + key + "'");
+}
+
 #ifdef ARFLOW_WITH_HDF5
 
 namespace {

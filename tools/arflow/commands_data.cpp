@@ -20,13 +20,10 @@ void run_data_info(const std::string& path, const std::string& flavour, bool ski
   auto data = read_dataset(path, parse_flavour(flavour), skip_bad);
   if (!key.empty()) {
     if (out_path.empty()) fail("data", "--key needs --out PAIR.npy");
-    for (const auto& s : data.sequences)
-      if (s.key == key) {
-        write_npy(out_path, s.motion);
-        std::cerr << "arflow: wrote " << out_path << " (" << key << ", class " << data.classes[s.label] << ")\n";
-        return;
-      }
-    fail(path, "no sequence with key '" + key + "'");
+    const auto& s = find_sequence(data, key);
+    write_npy(out_path, s.motion);
+    std::cerr << "arflow: wrote " << out_path << " (" << key << ", class " << data.classes[s.label] << ")\n";
+    return;
   }
   std::map<int, int> per_class;
   int64_t frames_min = INT64_MAX, frames_max = 0, frames_sum = 0;

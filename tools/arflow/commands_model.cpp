@@ -68,9 +68,7 @@ std::pair<torch::Tensor, torch::Tensor> read_known_person(const SampleFlags& f) 
   std::string where = f.actor;
   if (f.actor.size() > 3 && f.actor.compare(f.actor.size() - 3, 3, ".h5") == 0) {
     if (f.key.empty()) fail(f.actor, "an .h5 input needs --key (see arflow data --data FILE)");
-    for (auto& s : read_dataset(f.actor).sequences)
-      if (s.key == f.key) motion = s.motion;
-    if (!motion.defined()) fail(f.actor, "no sequence with key '" + f.key + "'");
+    motion = find_sequence(read_dataset(f.actor), f.key).motion;
     where = f.actor + "[" + f.key + "]";
   } else {
     auto m = read_motion_file(f.actor);
