@@ -40,6 +40,8 @@ struct RotationsAndTranslation {
 RotationsAndTranslation features_to_rotations(const torch::Tensor& features);
 // One person, axis-angle [...,56,3] -> rotation matrices and translation.
 RotationsAndTranslation person_to_rotations(const torch::Tensor& person);
+// World joint positions of one person: axis-angle [...,56,3] -> [...,55,3] (FK on `skeleton`).
+torch::Tensor person_joints(const Skeleton& skeleton, const torch::Tensor& person);
 
 // Checks a motion tensor read from `where` (a file name for messages): float, finite, and of shape
 // [T,56,6] or [K,T,56,6] (pairs) or [T,56,3] (one person) with T >= 1. Returns it as float32.

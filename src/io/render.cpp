@@ -87,10 +87,7 @@ Canvas contact_sheet(const torch::Tensor& pair_in, const Skeleton& skeleton, int
   const int64_t T = pair.size(0);
   panels = static_cast<int>(std::clamp<int64_t>(panels, 1, T));
   std::vector<torch::Tensor> joints;  // [T,55,3] each
-  for (int p = 0; p < 2; ++p) {
-    auto rt = person_to_rotations(pair.narrow(-1, 3 * p, 3));
-    joints.push_back(forward_kinematics(skeleton, rt.rotations, rt.translation).joints.to(torch::kFloat64));
-  }
+  for (int p = 0; p < 2; ++p) joints.push_back(person_joints(skeleton, pair.narrow(-1, 3 * p, 3)).to(torch::kFloat64));
   // Camera: right = horizontal direction actor -> reactor at frame 0; up = y.
   auto d = (joints[1][0][0] - joints[0][0][0]).index_put_({1}, 0.0);
   if (d.norm().item<double>() < 1e-6) d = torch::tensor({1.0, 0.0, 0.0}, torch::kFloat64);

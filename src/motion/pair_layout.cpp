@@ -59,6 +59,11 @@ RotationsAndTranslation person_to_rotations(const torch::Tensor& person) {
   return {axis_angle_to_matrix(person.narrow(-2, 0, kNumJoints)), person.select(-2, kTranslationRow)};
 }
 
+torch::Tensor person_joints(const Skeleton& skeleton, const torch::Tensor& person) {
+  auto rt = person_to_rotations(person);
+  return forward_kinematics(skeleton, rt.rotations, rt.translation).joints;
+}
+
 CheckedMotion check_motion(const torch::Tensor& motion, const std::string& where) {
   if (!motion.is_floating_point())
     fail(where, std::string("motion must be float32 (or float64), got ") +

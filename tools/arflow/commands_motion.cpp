@@ -34,12 +34,6 @@ std::vector<std::pair<std::string, torch::Tensor>> persons_of(const CheckedMotio
   return {{"actor", m.data.narrow(-1, 0, 3)}, {"reactor", m.data.narrow(-1, 3, 3)}};
 }
 
-// World joint positions of one person [...,T,56,3] -> [...,T,55,3].
-torch::Tensor joints_of(const Skeleton& skeleton, const torch::Tensor& person) {
-  auto rt = person_to_rotations(person);
-  return forward_kinematics(skeleton, rt.rotations, rt.translation).joints;
-}
-
 void run_info(const std::string& path, double fps, bool as_json, const std::string& smplx) {
   auto motion = read_motion_file(path);
   auto skeleton = Skeleton::load(smplx);
@@ -51,7 +45,7 @@ void run_info(const std::string& path, double fps, bool as_json, const std::stri
                         {"frames", frames},
                         {"seconds", frames / fps}};
   for (const auto& [name, person] : persons_of(motion)) {
-    auto joints = joints_of(skeleton, person);                    // [...,T,55,3]
+    auto joints = person_joints(skeleton, person);                    // [...,T,55,3]
     auto pelvis = joints.select(-2, 0);                           // [...,T,3]
     auto speed = (joints.narrow(-3, 1, frames - 1) - joints.narrow(-3, 0, frames - 1)).norm(2, -1) * fps;
     out[name] = {{"lowest_joint_m", joints.select(-1, 1).min().item<double>()},
@@ -80,7 +74,7 @@ void run_fk(const std::string& path, const std::string& out_path, const std::str
   auto motion = read_motion_file(path);
   auto skeleton = Skeleton::load(smplx);
   std::vector<torch::Tensor> joints;
-  for (const auto& [name, person] : persons_of(motion)) joints.push_back(joints_of(skeleton, person));
+  for (const auto& [name, person] : persons_of(motion)) joints.push_back(person_joints(skeleton, person));
   // pairs: [...,T,2,55,3] (actor, reactor); one person: [T,55,3]
   auto result = joints.size() == 1 ? joints[0] : torch::stack(joints, -3);
   write_npy(out_path, result.contiguous());
