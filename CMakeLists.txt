@@ -39,6 +39,11 @@ add_library(arflow
   src/data/npz.cpp
   src/data/dataset.cpp
   src/io/render.cpp
+  src/io/gif.cpp
+  src/io/viewer.cpp
+  src/io/bvh.cpp
+  src/physics/body.cpp
+  ${CMAKE_BINARY_DIR}/generated/viewer_bundle.cpp
   src/flow/path.cpp
   src/flow/generate.cpp
   src/model/decoder.cpp
@@ -47,6 +52,17 @@ add_library(arflow
   src/train/trainer.cpp
   src/eval/basic_metrics.cpp
 )
+# The HTML viewer's script (three.js + web/src/viewer.js, built by `make web`, checked in) is
+# compiled into the library so that `arflow render --out X.html` needs no files at run time.
+add_custom_command(
+  OUTPUT ${CMAKE_BINARY_DIR}/generated/viewer_bundle.cpp
+  COMMAND ${CMAKE_COMMAND} -DIN=${CMAKE_SOURCE_DIR}/web/dist/viewer.bundle.js
+          -DOUT=${CMAKE_BINARY_DIR}/generated/viewer_bundle.cpp -DNAME=kViewerBundle
+          -P ${CMAKE_SOURCE_DIR}/cmake/embed_text.cmake
+  DEPENDS ${CMAKE_SOURCE_DIR}/web/dist/viewer.bundle.js ${CMAKE_SOURCE_DIR}/cmake/embed_text.cmake
+  COMMENT "Embedding the HTML viewer bundle")
+set_source_files_properties(${CMAKE_BINARY_DIR}/generated/viewer_bundle.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+
 target_include_directories(arflow PUBLIC
   ${CMAKE_SOURCE_DIR}/include ${CMAKE_BINARY_DIR}/generated)
 find_package(nlohmann_json 3 REQUIRED)
@@ -68,6 +84,13 @@ if(ARFLOW_WITH_PNG)
   find_package(PNG REQUIRED)
   target_link_libraries(arflow PRIVATE PNG::PNG)
   target_compile_definitions(arflow PUBLIC ARFLOW_WITH_PNG=1)
+endif()
+
+option(ARFLOW_WITH_GIF "Animated GIFs (giflib)" ON)
+if(ARFLOW_WITH_GIF)
+  find_package(GIF 5 REQUIRED)
+  target_link_libraries(arflow PRIVATE GIF::GIF)
+  target_compile_definitions(arflow PUBLIC ARFLOW_WITH_GIF=1)
 endif()
 
 if(ARFLOW_WITH_HDF5)

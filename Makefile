@@ -1,9 +1,9 @@
-# arflow: make demo | make test | make build | make bench   (see README.md)
+# arflow: make demo | make test | make build | make bench | make web   (see README.md)
 BUILD_DIR ?= build
 JOBS ?= 2
 CMAKE_FLAGS ?=
 
-.PHONY: deps configure build test demo bench clean
+.PHONY: deps configure build test demo bench web clean
 
 deps:
 	@scripts/setup-deps.sh
@@ -22,6 +22,10 @@ demo: build
 
 bench: build
 	@scripts/bench.sh $(BUILD_DIR)
+
+# Rebuild the viewer bundle (web/dist/viewer.bundle.js, checked in) after editing web/src/.
+web: deps
+	@cd web && node build.mjs && echo "web/dist/viewer.bundle.js rebuilt: commit it"
 
 clean:
 	rm -rf $(BUILD_DIR)

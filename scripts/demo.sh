@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # make demo: synthesise the benchmark, train the `small` ARFlow model (about 8 minutes on 2 cores),
 # sample reactions for a few test actors, evaluate against two trivial baselines, draw pictures.
-# The HTML viewer and RE-GUID guidance join as their issues land.
+# Ends by writing demo/out/viewer.html (every generated reaction next to the real one) and a GIF.
+# RE-GUID guidance joins when its issue lands.
 set -euo pipefail
 build=${1:-build}
 out=demo/out
@@ -15,8 +16,10 @@ if [ -f "$out/run/model.pt" ]; then
 else
   $arflow train --data "$out/data/synth_train.h5" --out "$out/run" --config small --steps 1000
 fi
+viewer_inputs=()
 for pick in "N000000A001 push" "N000003A004 hug" "N000005A006 kick" "N000001A002 punch"; do
   set -- $pick
+  viewer_inputs+=(--motion "$out/$2_generated.npy" --motion "$out/$2_truth.npy")
   $arflow data --data "$out/data/synth_test.h5" --key "$1" --out "$out/$2_truth.npy"
   $arflow sample --model "$out/run" --actor "$out/$2_truth.npy" --out "$out/$2_generated.npy" --steps 5
   $arflow render --motion "$out/$2_truth.npy" --out "$out/$2_truth.png"
@@ -25,8 +28,14 @@ done
 $arflow eval --model "$out/run" --data "$out/data/synth_test.h5" --train-data "$out/data/synth_train.h5" \
   --samples 200 --json "$out/eval.json"
 $arflow export --motion "$out/hug_generated.npy" --format npz --out "$out/hug_generated_smplx.npz"
+$arflow export --motion "$out/hug_generated.npy" --format bvh --out "$out/hug_generated.bvh"
+$arflow render --motion "$out/hug_generated.npy" --out "$out/hug_generated.gif"
+$arflow render "${viewer_inputs[@]}" --out "$out/viewer.html" --title "arflow demo: generated reactions and the real ones"
 echo
 echo "demo took $(( $(date +%s) - start )) s after the build."
-echo "not yet available: RE-GUID guidance, the HTML viewer and GIFs (see the open issues)."
+echo "not yet available: RE-GUID guidance (see the open issues)."
 echo "outputs in $out/: data/ (benchmark), run/ (model.pt, log.jsonl, loss.html), *_truth/_generated .npy + .png"
-echo "  (actor blue, reactor green), eval.json, hug_generated_smplx.npz (SMPL-X parameters)"
+echo "  (actor blue, reactor green), eval.json, hug_generated_smplx.npz (SMPL-X parameters),"
+echo "  hug_generated_{actor,reactor}.bvh (Blender: File > Import > BVH), hug_generated.gif"
+echo
+echo "open the viewer: $(cd "$out" && pwd)/viewer.html"

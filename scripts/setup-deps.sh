@@ -18,7 +18,11 @@ PACKAGES=(
   libpng-dev              # arflow render --out FILE.png (contact sheets)
   libeigen3-dev           # small fixed-size geometry in the synthetic benchmark generator
   python3-numpy           # tests check that numpy.load reads our .npy/.npz files
+  chromium                # tests open the HTML viewer in headless Chromium and take screenshots
 )
+# node + npm for web/ (three.js: the viewer's bundle and the BVH test's reader). The machines
+# ship Node.js 20 and npm; Debian's packages only where they are missing.
+if ! command -v node > /dev/null || ! command -v npm > /dev/null; then PACKAGES+=(nodejs npm); fi
 
 missing=()
 for p in "${PACKAGES[@]}"; do
@@ -27,13 +31,20 @@ for p in "${PACKAGES[@]}"; do
   fi
 done
 
-if [ ${#missing[@]} -eq 0 ]; then
-  exit 0
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup-deps: installing ${missing[*]}" >&2
+  SUDO=""
+  if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -q >&2
+  $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}" >&2
 fi
 
-echo "setup-deps: installing ${missing[*]}" >&2
-SUDO=""
-if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
-export DEBIAN_FRONTEND=noninteractive
-$SUDO apt-get update -q >&2
-$SUDO apt-get install -y -q --no-install-recommends "${missing[@]}" >&2
+# The npm packages of web/ (package-lock.json pins them), installed again only when the lock changed.
+web="$(dirname "$0")/../web"
+stamp="$web/node_modules/.arflow-lock"
+if ! cmp -s "$web/package-lock.json" "$stamp"; then
+  echo "setup-deps: npm ci in web/" >&2
+  (cd "$web" && npm ci --no-audit --no-fund --loglevel=error >&2)
+  cp "$web/package-lock.json" "$stamp"
+fi

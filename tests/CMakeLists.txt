@@ -1,13 +1,14 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One test program per src/ folder, plus the end-to-end CLI tests.
+# One test program per concern, plus the end-to-end CLI tests.
 function(arflow_test name)
   add_executable(${name} ${name}.cpp test_main.cpp)
   target_link_libraries(${name} PRIVATE arflow GTest::gtest)
   target_precompile_headers(${name} REUSE_FROM arflow)
   target_compile_definitions(${name} PRIVATE
     ARFLOW_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/fixtures"
+    ARFLOW_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     ARFLOW_BINARY="$<TARGET_FILE:arflow_cli>")
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST
                        PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
@@ -24,4 +25,10 @@ endif()
 arflow_test(test_flow)
 arflow_test(test_model)
 arflow_test(test_synth)
+if(ARFLOW_WITH_GIF AND ARFLOW_WITH_PNG AND ARFLOW_BUILD_CLI AND ARFLOW_WITH_SYNTH)
+  # src/io (BVH, GIF, viewer; node and headless Chromium checks) and src/physics/body
+  arflow_test(test_io)
+  target_link_libraries(test_io PRIVATE GIF::GIF PNG::PNG)
+  add_dependencies(test_io arflow_cli)
+endif()
 target_link_libraries(test_synth PRIVATE Eigen3::Eigen)

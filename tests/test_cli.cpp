@@ -1,6 +1,4 @@
 // End-to-end tests of the real `arflow` binary: help, version, bad input, fk and export.
-#include <sys/wait.h>
-
 #include <cstdio>
 #include <filesystem>
 
@@ -15,24 +13,9 @@
 using namespace arflow;
 using arflow::testing::max_abs_diff;
 using arflow::testing::TempDir;
+using arflow::testing::run;
 
 namespace {
-
-struct Result {
-  int code;
-  std::string output;  // stdout and stderr together
-};
-
-Result run(const std::string& args) {
-  std::string cmd = std::string(ARFLOW_BINARY) + " " + args + " 2>&1 < /dev/null";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string output;
-  char buffer[4096];
-  size_t n;
-  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) output.append(buffer, n);
-  int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
-}
 
 // A small plausible pair [T,56,6]: random moderate joint rotations, the reactor 1.2 m ahead.
 torch::Tensor small_pair(int64_t T) {
@@ -154,9 +137,14 @@ TEST(Cli, ExportNpzHoldsSmplxParameterArrays) {
   NpzReader reactor(dir / "r.npz");
   EXPECT_TRUE(reactor.contains("body_pose"));
   EXPECT_FALSE(reactor.contains("actor_body_pose"));
-  auto bvh = run("export --motion " + (dir / "pair.npy") + " --format bvh --out " + (dir / "a.bvh"));
+  // bvh: one file per person, or the one asked for; --out must be a .bvh
+  ASSERT_EQ(run("export --motion " + (dir / "pair.npy") + " --format bvh --out " + (dir / "a.bvh")).code, 0);
+  EXPECT_TRUE(std::filesystem::exists(dir / "a_actor.bvh") && std::filesystem::exists(dir / "a_reactor.bvh"));
+  ASSERT_EQ(run("export --motion " + (dir / "pair.npy") + " --format bvh --person reactor --out " + (dir / "r.bvh")).code, 0);
+  EXPECT_EQ(read_file_bytes(dir / "r.bvh"), read_file_bytes(dir / "a_reactor.bvh"));
+  auto bvh = run("export --motion " + (dir / "pair.npy") + " --format bvh --out " + (dir / "a.txt"));
   EXPECT_EQ(bvh.code, 2);
-  EXPECT_NE(bvh.output.find("not available yet"), std::string::npos);
+  EXPECT_NE(bvh.output.find("give --out NAME.bvh"), std::string::npos) << bvh.output;
 }
 
 TEST(Cli, PlannedSubcommandsSayNotAvailable) {
@@ -190,7 +178,7 @@ TEST(Cli, SynthWritesBothSplitsDeterministicallyAndDataReadsThem) {
   auto sheet = run("render --motion " + (dir / "hug.npy") + " --out " + (dir / "hug.png") + " --panels 3");
   ASSERT_EQ(sheet.code, 0) << sheet.output;
   EXPECT_EQ(read_file_bytes(dir / "hug.png").substr(1, 3), "PNG");
-  EXPECT_EQ(run("render --motion " + (dir / "hug.npy") + " --out " + (dir / "hug.gif")).code, 2);
+  EXPECT_EQ(run("render --motion " + (dir / "hug.npy") + " --out " + (dir / "hug.txt")).code, 2);
   EXPECT_EQ(run("synth --out " + (dir / "c") + " --train 0").code, 2);
 }
 

@@ -1,6 +1,9 @@
 #pragma once
 // Small helpers shared by the test programs.
+#include <sys/wait.h>
+
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -36,5 +39,26 @@ inline torch::Tensor random_axis_angle(int64_t n, double max_angle, torch::Scala
   auto angle = torch::rand({n, 1}, torch::kFloat64) * max_angle;
   return (axis * angle).to(dtype);
 }
+
+struct Result {
+  int code;
+  std::string output;  // stdout and stderr together
+};
+
+// Runs a shell command line, stdin from /dev/null; its exit code (-1 if it did not exit) and output.
+inline Result run_shell(const std::string& command) {
+  FILE* pipe = popen((command + " 2>&1 < /dev/null").c_str(), "r");
+  std::string output;
+  char buffer[4096];
+  size_t n;
+  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) output.append(buffer, n);
+  int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+
+#ifdef ARFLOW_BINARY
+// Runs the real `arflow` binary with these arguments.
+inline Result run(const std::string& args) { return run_shell(std::string(ARFLOW_BINARY) + " " + args); }
+#endif
 
 }  // namespace arflow::testing

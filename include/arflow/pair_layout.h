@@ -55,6 +55,9 @@ CheckedMotion check_motion(const torch::Tensor& motion, const std::string& where
 }  // namespace arflow
 
 namespace arflow {
-// Reads a motion .npy file and checks it with check_motion (messages name the file).
-CheckedMotion read_motion_file(const std::string& path);
+// Reads a motion file and checks it with check_motion (messages name the file): .npy as is, or a
+// .bvh of one person on the SMPL-X skeleton (bvh.h; translation relative to `skeleton`; a warning
+// on stderr when its frame rate is not kMotionFps).
+constexpr double kMotionFps = 30;  // NTU's and our benchmark's frame rate
+CheckedMotion read_motion_file(const std::string& path, const Skeleton& skeleton = Skeleton::default_adult());
 }  // namespace arflow

@@ -1,5 +1,6 @@
 #pragma once
-// Pictures of motions: a software rasteriser (RGB canvas, thick lines, discs) and contact sheets.
+// Pictures of motions: a software rasteriser (RGB canvas, thick lines, discs), contact sheets,
+// animated GIFs (giflib) and the self-contained HTML viewer (three.js, web/).
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -36,5 +37,32 @@ class Canvas {
 // (camera perpendicular to the line between the two persons at frame 0) over a top view.
 // Actor blue, reactor green. Labels are not drawn (no font); the caption goes in the document.
 Canvas contact_sheet(const torch::Tensor& pair, const Skeleton& skeleton, int panels);
+
+// Frames in which the two bodies (capsules, body.h) reach more than kPenetratingDepth into each
+// other. pair: [T,56,6] -> [T] bool.
+constexpr double kPenetratingDepth = 0.01;  // metres
+torch::Tensor penetrating_frames(const torch::Tensor& pair, const Skeleton& skeleton);
+
+struct GifOptions {
+  double fps = 30;  // GIF delays are hundredths of a second: rounded so that the total duration is exact
+  int width = 480, height = 360;
+};
+// An animated GIF of a pair motion [T,56,6], one GIF frame per motion frame, from a fixed camera
+// beside the pair (perpendicular to the line between them at frame 0, 20 degrees above, 40 degree
+// field of view): shaded capsules on a grid floor, actor blue, reactor green, a red bar on top in
+// penetrating frames. Loops forever. Atomic; UserError when built without giflib.
+void write_gif(const std::string& path, const torch::Tensor& pair, const Skeleton& skeleton, const GifOptions& options);
+
+struct ViewerMotion {
+  std::string name;   // shown in the sample menu
+  torch::Tensor pair; // [T,56,6]
+};
+// The HTML viewer: one self-contained page (three.js bundled in, no network) showing the motions,
+// selectable, with play/pause, scrub bar, speed, orbit camera, frame counter and penetrating
+// frames marked red. fps: the motions' frame rate.
+std::string viewer_html(const std::vector<ViewerMotion>& motions, const Skeleton& skeleton, double fps,
+                        const std::string& title);
+void write_viewer(const std::string& path, const std::vector<ViewerMotion>& motions, const Skeleton& skeleton,
+                  double fps, const std::string& title);
 
 }  // namespace arflow

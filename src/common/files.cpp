@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <fstream>
 #include <sstream>
 #include <unistd.h>
@@ -37,6 +38,10 @@ AtomicOutput::~AtomicOutput() {
 void AtomicOutput::commit() {
   int fd = ::open(temp_path_.c_str(), O_RDONLY);
   if (fd < 0) fail(final_path_, "output was not written");
+  // The usual permissions of a new file, whatever wrote the temp (giflib creates it 0600).
+  const mode_t mask = ::umask(0);
+  ::umask(mask);
+  ::fchmod(fd, 0666 & ~mask);
   ::fsync(fd);
   ::close(fd);
   if (std::rename(temp_path_.c_str(), final_path_.c_str()) != 0)

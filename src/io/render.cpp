@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "arflow/body.h"
 #include "arflow/errors.h"
 #include "arflow/files.h"
 #include "arflow/pair_layout.h"
@@ -122,6 +123,13 @@ Canvas contact_sheet(const torch::Tensor& pair_in, const Skeleton& skeleton, int
     }
   }
   return canvas;
+}
+
+torch::Tensor penetrating_frames(const torch::Tensor& pair, const Skeleton& skeleton) {
+  auto actor = person_joints(skeleton, pair.narrow(-1, 0, 3));    // [T,55,3]
+  auto reactor = person_joints(skeleton, pair.narrow(-1, 3, 3));  // [T,55,3]
+  auto depth = torch::maximum(penetration_depth(actor, reactor), penetration_depth(reactor, actor));  // [T]
+  return depth > kPenetratingDepth;
 }
 
 }  // namespace arflow

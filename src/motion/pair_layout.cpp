@@ -1,5 +1,9 @@
 #include "arflow/pair_layout.h"
 
+#include <cmath>
+#include <iostream>
+
+#include "arflow/bvh.h"
 #include "arflow/errors.h"
 #include "arflow/rotation.h"
 
@@ -95,5 +99,14 @@ CheckedMotion check_motion(const torch::Tensor& motion, const std::string& where
 #include "arflow/npy.h"
 
 namespace arflow {
-CheckedMotion read_motion_file(const std::string& path) { return check_motion(read_npy(path), path); }
+CheckedMotion read_motion_file(const std::string& path, const Skeleton& skeleton) {
+  const bool bvh = path.size() > 4 && path.compare(path.size() - 4, 4, ".bvh") == 0;
+  if (!bvh) return check_motion(read_npy(path), path);
+  auto motion = read_bvh(path, skeleton);
+  const double fps = 1.0 / motion.frame_time_s;
+  if (std::abs(fps - kMotionFps) > 0.01 * kMotionFps)
+    std::cerr << "arflow: warning: " << path << ": " << fps << " fps; arflow's motions are " << kMotionFps
+              << " fps (resample it for the models)\n";
+  return {motion.person, MotionKind::Person};
+}
 }  // namespace arflow

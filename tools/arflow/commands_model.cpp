@@ -210,7 +210,7 @@ void register_model_commands(CLI::App& app, Commands& commands) {
     auto f = std::make_shared<SampleFlags>();
     auto* sub = app.add_subcommand("sample", "Generate reactions to an actor (or, with --reverse, actions to a reaction)");
     sub->add_option("--model", f->model, "run folder written by arflow train")->required();
-    sub->add_option("--actor", f->actor, "pair .npy [T,56,6] (its actor is used), person .npy [T,56,3], or .h5 with --key")->required();
+    sub->add_option("--actor", f->actor, "pair .npy [T,56,6] (its actor is used), person .npy [T,56,3], a BVH of one person on the SMPL-X skeleton (arflow export --format bvh, or edited in Blender), or .h5 with --key")->required();
     sub->add_option("--key", f->key, "sequence key in an .h5 --actor");
     sub->add_option("--out", f->out, "output .npy: pair [T,56,6], or [K,T,56,6] with --count K")->required();
     sub->add_option("--steps", f->steps, "Euler steps (the paper uses 5)")->check(CLI::Range(1, 1000));

@@ -1,10 +1,11 @@
-// Subcommands that work on motion files: info, fk, export; and the not-yet-available ones.
+// Subcommands that work on motion files: info, fk, render, export; and the not-yet-available ones.
 #include <cstdio>
 #include <iostream>
 
 #include <nlohmann/json.hpp>
 #include <torch/torch.h>
 
+#include "arflow/bvh.h"
 #include "arflow/errors.h"
 #include "arflow/npy.h"
 #include "arflow/npz.h"
@@ -35,8 +36,8 @@ std::vector<std::pair<std::string, torch::Tensor>> persons_of(const CheckedMotio
 }
 
 void run_info(const std::string& path, double fps, bool as_json, const std::string& smplx) {
-  auto motion = read_motion_file(path);
   auto skeleton = Skeleton::load(smplx);
+  auto motion = read_motion_file(path, skeleton);
   const auto& d = motion.data;
   const int64_t frames = motion.kind == MotionKind::PairSamples ? d.size(1) : d.size(0);
   nlohmann::json out = {{"file", path},
@@ -71,8 +72,8 @@ void run_info(const std::string& path, double fps, bool as_json, const std::stri
 }
 
 void run_fk(const std::string& path, const std::string& out_path, const std::string& smplx) {
-  auto motion = read_motion_file(path);
   auto skeleton = Skeleton::load(smplx);
+  auto motion = read_motion_file(path, skeleton);
   std::vector<torch::Tensor> joints;
   for (const auto& [name, person] : persons_of(motion)) joints.push_back(person_joints(skeleton, person));
   // pairs: [...,T,2,55,3] (actor, reactor); one person: [T,55,3]
@@ -92,68 +93,115 @@ NamedArrays smplx_arrays(const torch::Tensor& person, const std::string& prefix)
           {prefix + "right_hand_pose", rows(40, 15)}, {prefix + "transl", rows(55, 1)}};
 }
 
-void run_export(const std::string& path, const std::string& format, const std::string& out_path,
-                const std::string& person_choice, int sample) {
-  if (format == "bvh") fail("export", "--format bvh is not available yet (planned: issue #5); use --format npz");
-  auto motion = read_motion_file(path);
-  auto data = motion.data;
+// The one pair [T,56,6] (or person [T,56,3]) of a checked motion: sample `sample` of a samples file.
+torch::Tensor pick_sample(const CheckedMotion& motion, const std::string& path, int sample) {
   if (motion.kind == MotionKind::PairSamples) {
-    if (sample >= data.size(0))
-      fail(path, "has " + std::to_string(data.size(0)) + " samples, --sample " + std::to_string(sample) + " does not exist");
-    data = data[sample];
-  } else if (sample != 0) {
-    fail(path, "holds one motion, --sample " + std::to_string(sample) + " does not exist");
+    if (sample >= motion.data.size(0))
+      fail(path, "has " + std::to_string(motion.data.size(0)) + " samples, --sample " + std::to_string(sample) + " does not exist");
+    return motion.data[sample];
   }
-  NamedArrays arrays;
-  if (motion.kind == MotionKind::Person) {
-    arrays = smplx_arrays(data, "");
-  } else {
-    for (std::string who : {"actor", "reactor"}) {
-      if (person_choice != "both" && person_choice != who) continue;
-      auto person = data.narrow(-1, who == "actor" ? 0 : 3, 3);
-      auto named = smplx_arrays(person, person_choice == "both" ? who + "_" : "");
-      arrays.insert(arrays.end(), named.begin(), named.end());
-    }
-  }
-  write_npz(out_path, arrays);
-  std::cerr << "arflow: wrote " << out_path << " (" << arrays.size() << " arrays)\n";
+  if (sample != 0) fail(path, "holds one motion, --sample " + std::to_string(sample) + " does not exist");
+  return motion.data;
 }
 
 bool ends_with(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-void run_render(const std::string& path, const std::string& out_path, int panels, int sample, const std::string& smplx) {
-  if (ends_with(out_path, ".html") || ends_with(out_path, ".gif"))
-    fail(out_path, "HTML and GIF rendering are not available yet (planned: issue #5); use a .png contact sheet");
-  if (!ends_with(out_path, ".png")) fail(out_path, "--out must end in .png (.html and .gif: planned)");
-  auto motion = read_motion_file(path);
-  if (motion.kind == MotionKind::Person) fail(path, "render draws pairs [T,56,6] or [K,T,56,6]");
-  auto data = motion.data;
-  if (motion.kind == MotionKind::PairSamples) {
-    if (sample >= data.size(0)) fail(path, "has " + std::to_string(data.size(0)) + " samples, --sample " + std::to_string(sample) + " does not exist");
-    data = data[sample];
+// PATH.bvh -> PATH_<who>.bvh
+std::string with_suffix(const std::string& path, const std::string& who) {
+  const bool bvh = ends_with(path, ".bvh");
+  return (bvh ? path.substr(0, path.size() - 4) : path) + "_" + who + ".bvh";
+}
+
+struct ExportFlags {
+  std::string path, format = "npz", out, person = "both", smplx;
+  int sample = 0;
+  double fps = kMotionFps;
+};
+
+void run_export(const ExportFlags& f) {
+  auto skeleton = Skeleton::load(f.smplx);
+  auto motion = read_motion_file(f.path, skeleton);
+  auto data = pick_sample(motion, f.path, f.sample);
+  std::vector<std::pair<std::string, torch::Tensor>> persons;  // (name, [T,56,3])
+  if (motion.kind == MotionKind::Person) {
+    persons.push_back({"", data});
+  } else {
+    for (std::string who : {"actor", "reactor"})
+      if (f.person == "both" || f.person == who) persons.push_back({who, data.narrow(-1, who == "actor" ? 0 : 3, 3)});
   }
-  contact_sheet(data, Skeleton::load(smplx), panels).write_png(out_path);
-  std::cerr << "arflow: wrote " << out_path << "\n";
+  if (f.format == "bvh") {
+    if (!ends_with(f.out, ".bvh")) fail(f.out, "--format bvh writes a .bvh file: give --out NAME.bvh");
+    for (const auto& [who, person] : persons) {
+      const std::string out = persons.size() > 1 ? with_suffix(f.out, who) : f.out;
+      write_bvh(out, person, skeleton, f.fps);
+      std::cerr << "arflow: wrote " << out << " (" << person.size(0) << " frames at " << f.fps << " fps)\n";
+    }
+    return;
+  }
+  NamedArrays arrays;
+  for (const auto& [who, person] : persons) {
+    auto named = smplx_arrays(person, persons.size() > 1 ? who + "_" : "");
+    arrays.insert(arrays.end(), named.begin(), named.end());
+  }
+  write_npz(f.out, arrays);
+  std::cerr << "arflow: wrote " << f.out << " (" << arrays.size() << " arrays)\n";
+}
+
+struct RenderFlags {
+  std::vector<std::string> paths;
+  std::string out, smplx, title;
+  int panels = 6, sample = 0, width = 480, height = 360;
+  double fps = kMotionFps;
+};
+
+void run_render(const RenderFlags& f) {
+  const bool html = ends_with(f.out, ".html"), gif = ends_with(f.out, ".gif"), png = ends_with(f.out, ".png");
+  if (!html && !gif && !png) fail(f.out, "--out must end in .html (viewer), .gif (animation) or .png (contact sheet)");
+  if (!html && f.paths.size() > 1) fail(f.out, "a .gif or .png shows one motion: give one --motion (the viewer takes several)");
+  auto skeleton = Skeleton::load(f.smplx);
+  std::vector<ViewerMotion> motions;  // the pairs to show, named
+  for (const auto& path : f.paths) {
+    auto motion = read_motion_file(path, skeleton);
+    if (motion.kind == MotionKind::Person) fail(path, "render draws pairs [T,56,6] or [K,T,56,6]");
+    const std::string name = path.substr(path.find_last_of('/') + 1);
+    if (html && motion.kind == MotionKind::PairSamples) {
+      for (int64_t k = 0; k < motion.data.size(0); ++k)
+        motions.push_back({name + " · sample " + std::to_string(k), motion.data[k]});
+    } else {
+      motions.push_back({name, pick_sample(motion, path, f.sample)});
+    }
+  }
+  if (html) {
+    write_viewer(f.out, motions, skeleton, f.fps, f.title.empty() ? motions[0].name : f.title);
+    std::cerr << "arflow: wrote " << f.out << " (" << motions.size() << (motions.size() == 1 ? " motion" : " motions")
+              << "; open it in a browser)\n";
+  } else if (gif) {
+    write_gif(f.out, motions[0].pair, skeleton, GifOptions{f.fps, f.width, f.height});
+    std::cerr << "arflow: wrote " << f.out << " (" << motions[0].pair.size(0) << " frames)\n";
+  } else {
+    contact_sheet(motions[0].pair, skeleton, f.panels).write_png(f.out);
+    std::cerr << "arflow: wrote " << f.out << "\n";
+  }
 }
 
 }  // namespace
 
 void register_motion_commands(CLI::App& app, Commands& commands) {
   {
-    auto* sub = app.add_subcommand("render", "Draw a pair motion: a PNG contact sheet (side view over top view, actor blue, reactor green); HTML/GIF planned");
-    auto path = std::make_shared<std::string>();
-    auto out = std::make_shared<std::string>();
-    auto panels = std::make_shared<int>(6);
-    auto sample = std::make_shared<int>(0);
-    auto smplx = std::make_shared<std::string>();
-    sub->add_option("--motion", *path, "pair [T,56,6] or samples [K,T,56,6]")->required();
-    sub->add_option("--out", *out, "output .png")->required();
-    sub->add_option("--panels", *panels, "frames shown, evenly spaced from first to last")->check(CLI::Range(1, 64));
-    sub->add_option("--sample", *sample, "which sample of a [K,T,56,6] file (0-based)")->check(CLI::NonNegativeNumber);
-    sub->add_option("--smplx", *smplx, "SMPLX_NEUTRAL.npz for exact rest joints (default: arflow's skeleton)");
-    commands.push_back({sub, [=] { run_render(*path, *out, *panels, *sample, *smplx); }});
+    auto* sub = app.add_subcommand("render", "Draw pair motions: a self-contained HTML viewer (.html), an animated GIF (.gif) or a PNG contact sheet (.png); actor blue, reactor green");
+    auto f = std::make_shared<RenderFlags>();
+    sub->add_option("--motion", f->paths, "pair [T,56,6] or samples [K,T,56,6] (.npy); repeat it to put several files in one viewer, where every sample is selectable")->required();
+    sub->add_option("--out", f->out, "output: .html (viewer: play/pause, scrub bar, speed, orbit camera, frame counter, penetrating frames in red), .gif (animation from a fixed camera) or .png (side view over top view)")->required();
+    sub->add_option("--fps", f->fps, "frame rate of the motion (playback speed of the viewer and the GIF)")->check(CLI::Range(1.0, 1000.0));
+    sub->add_option("--sample", f->sample, "which sample of a [K,T,56,6] file a .gif or .png shows (0-based; the viewer shows all)")->check(CLI::NonNegativeNumber);
+    sub->add_option("--panels", f->panels, ".png: frames shown, evenly spaced from first to last")->check(CLI::Range(1, 64));
+    sub->add_option("--width", f->width, ".gif: width in pixels")->check(CLI::Range(16, 4096));
+    sub->add_option("--height", f->height, ".gif: height in pixels")->check(CLI::Range(16, 4096));
+    sub->add_option("--title", f->title, ".html: the viewer's title (default: the first file's name)");
+    sub->add_option("--smplx", f->smplx, "SMPLX_NEUTRAL.npz for exact rest joints (default: arflow's skeleton)");
+    commands.push_back({sub, [=] { run_render(*f); }});
   }
   {
     auto* sub = app.add_subcommand("info", "Check a motion .npy file and print its shape and simple statistics");
@@ -178,20 +226,18 @@ void register_motion_commands(CLI::App& app, Commands& commands) {
     commands.push_back({sub, [=] { run_fk(*path, *out, *smplx); }});
   }
   {
-    auto* sub = app.add_subcommand("export", "Export a motion to SMPL-X parameter arrays (.npz) or BVH");
-    auto path = std::make_shared<std::string>();
-    auto format = std::make_shared<std::string>("npz");
-    auto out = std::make_shared<std::string>();
-    auto person = std::make_shared<std::string>("both");
-    auto sample = std::make_shared<int>(0);
-    sub->add_option("--motion", *path, "motion file: pair [T,56,6], samples [K,T,56,6] or one person [T,56,3]")->required();
-    sub->add_option("--format", *format, "npz: arrays global_orient [T,3], body_pose [T,63], jaw/leye/reye_pose [T,3], left/right_hand_pose [T,45], transl [T,3] (what smplx.SMPLX takes); bvh: planned")
+    auto* sub = app.add_subcommand("export", "Export a motion to SMPL-X parameter arrays (.npz) or BVH (Blender, Unity, MotionBuilder)");
+    auto f = std::make_shared<ExportFlags>();
+    sub->add_option("--motion", f->path, "motion file: pair [T,56,6], samples [K,T,56,6] or one person [T,56,3] (.npy or .bvh)")->required();
+    sub->add_option("--format", f->format, "npz: arrays global_orient [T,3], body_pose [T,63], jaw/leye/reye_pose [T,3], left/right_hand_pose [T,45], transl [T,3] (what smplx.SMPLX takes); bvh: the SMPL-X hierarchy with rest offsets in metres, root position + ZXY Euler channels in degrees")
         ->check(CLI::IsMember({"npz", "bvh"}));
-    sub->add_option("--out", *out, "output path")->required();
-    sub->add_option("--person", *person, "actor, reactor, or both (npz: arrays prefixed actor_/reactor_)")
+    sub->add_option("--out", f->out, "output path (bvh with both persons: NAME.bvh becomes NAME_actor.bvh and NAME_reactor.bvh)")->required();
+    sub->add_option("--person", f->person, "actor, reactor, or both (npz: arrays prefixed actor_/reactor_; bvh: one file each)")
         ->check(CLI::IsMember({"actor", "reactor", "both"}));
-    sub->add_option("--sample", *sample, "which sample of a [K,T,56,6] file (0-based)")->check(CLI::NonNegativeNumber);
-    commands.push_back({sub, [=] { run_export(*path, *format, *out, *person, *sample); }});
+    sub->add_option("--sample", f->sample, "which sample of a [K,T,56,6] file (0-based)")->check(CLI::NonNegativeNumber);
+    sub->add_option("--fps", f->fps, "bvh: frame rate written as Frame Time")->check(CLI::Range(1.0, 1000.0));
+    sub->add_option("--smplx", f->smplx, "SMPLX_NEUTRAL.npz: bvh rest offsets from its exact rest joints (default: arflow's skeleton)");
+    commands.push_back({sub, [=] { run_export(*f); }});
   }
 }
 

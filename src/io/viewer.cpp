@@ -1,0 +1,87 @@
+// The self-contained HTML viewer: the motions' FK joint positions as JSON (float32 arrays in
+// base64) followed by the three.js viewer bundle (web/dist/viewer.bundle.js, embedded at build time
+// by cmake/embed_text.cmake). The page itself is built by the bundle (web/src/viewer.js).
+#include <nlohmann/json.hpp>
+
+#include "arflow/body.h"
+#include "arflow/errors.h"
+#include "arflow/files.h"
+#include "arflow/pair_layout.h"
+#include "arflow/render.h"
+#include "arflow/version.h"
+
+namespace arflow {
+
+extern const char kViewerBundle[];  // generated from web/dist/viewer.bundle.js
+
+namespace {
+
+std::string base64(const void* data, size_t size) {
+  static const char digits[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  const auto* bytes = static_cast<const unsigned char*>(data);
+  std::string out;
+  out.reserve((size + 2) / 3 * 4);
+  for (size_t i = 0; i < size; i += 3) {
+    const uint32_t n = (uint32_t(bytes[i]) << 16) | (i + 1 < size ? uint32_t(bytes[i + 1]) << 8 : 0) |
+                       (i + 2 < size ? bytes[i + 2] : 0);
+    out += digits[(n >> 18) & 63];
+    out += digits[(n >> 12) & 63];
+    out += i + 1 < size ? digits[(n >> 6) & 63] : '=';
+    out += i + 2 < size ? digits[n & 63] : '=';
+  }
+  return out;
+}
+
+// joints: [T,55,3] float32 -> base64 of its little-endian bytes
+std::string joints_base64(const torch::Tensor& joints) {
+  auto c = joints.to(torch::kFloat32).contiguous();
+  return base64(c.data_ptr<float>(), c.numel() * sizeof(float));
+}
+
+std::string hex(Rgb c) {
+  char buf[8];
+  std::snprintf(buf, sizeof buf, "#%02x%02x%02x", c.r, c.g, c.b);
+  return buf;
+}
+
+// JSON inside <script>: "</" must not appear (it could close the element).
+std::string script_safe(std::string s) {
+  for (size_t at = s.find("</"); at != std::string::npos; at = s.find("</", at + 2)) s.replace(at, 2, "<\\/");
+  return s;
+}
+
+}  // namespace
+
+std::string viewer_html(const std::vector<ViewerMotion>& motions, const Skeleton& skeleton, double fps,
+                        const std::string& title) {
+  if (motions.empty()) fail("viewer", "no motions to show");
+  nlohmann::json data = {{"title", title},
+                         {"fps", fps},
+                         {"parents", kParents},
+                         {"radii", kCapsuleRadius},
+                         {"colors", {{"actor", hex(kActorBlue)}, {"reactor", hex(kReactorGreen)}}},
+                         {"arflow", ARFLOW_VERSION},
+                         {"samples", nlohmann::json::array()}};
+  for (const auto& motion : motions) {
+    auto pair = check_motion(motion.pair, motion.name).data;
+    if (pair.dim() != 3 || pair.size(-1) != 6) fail(motion.name, "the viewer shows pairs [T,56,6]");
+    auto hits = penetrating_frames(pair, skeleton).to(torch::kInt32).contiguous();
+    data["samples"].push_back({{"name", motion.name},
+                               {"frames", pair.size(0)},
+                               {"actor", joints_base64(person_joints(skeleton, pair.narrow(-1, 0, 3)))},
+                               {"reactor", joints_base64(person_joints(skeleton, pair.narrow(-1, 3, 3)))},
+                               {"penetrating", std::vector<int>(hits.data_ptr<int>(), hits.data_ptr<int>() + hits.numel())}});
+  }
+  return "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+         "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
+         "<meta name=\"generator\" content=\"arflow " ARFLOW_VERSION "\">\n<title>arflow</title>\n</head>\n<body>\n"
+         "<script type=\"application/json\" id=\"arflow-data\">" +
+         script_safe(data.dump()) + "</script>\n<script>\n" + kViewerBundle + "\n</script>\n</body>\n</html>\n";
+}
+
+void write_viewer(const std::string& path, const std::vector<ViewerMotion>& motions, const Skeleton& skeleton,
+                  double fps, const std::string& title) {
+  write_file_atomic(path, viewer_html(motions, skeleton, fps, title));
+}
+
+}  // namespace arflow
