@@ -7,8 +7,15 @@
 #include <torch/torch.h>
 #include <torch/version.h>
 
+#include <unistd.h>
+
+#include <filesystem>
+
+#include "arflow/bvh.h"
+#include "arflow/render.h"
 #include "arflow/rotation.h"
 #include "arflow/skeleton.h"
+#include "arflow/synth.h"
 
 using namespace arflow;
 
@@ -68,6 +75,48 @@ static void BM_AxisAngleTo6D(benchmark::State& state) {
   state.counters["poses/s"] = benchmark::Counter(double(state.range(0)), benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_AxisAngleTo6D)->Arg(3840)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Outputs of render/export for one 60-frame pair (a synthetic hug): the GIF (480x360), the HTML
+// viewer page, the BVH text of one person. frames/s = motion frames per second.
+static torch::Tensor hug_pair() {
+  SynthOptions options;
+  options.frames = 60;
+  return synth_sequence(3, 7, options).motion;
+}
+
+static void BM_WriteGif(benchmark::State& state) {
+  torch::set_num_threads(1);
+  auto pair = hug_pair();
+  auto skeleton = Skeleton::default_adult();
+  const std::string path = "/tmp/arflow-bench-" + std::to_string(::getpid()) + ".gif";
+  for (auto _ : state) write_gif(path, pair, skeleton, GifOptions{});
+  state.counters["frames/s"] = benchmark::Counter(60.0, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["KB"] = double(std::filesystem::file_size(path)) / 1000;
+  std::filesystem::remove(path);
+}
+BENCHMARK(BM_WriteGif)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+static void BM_ViewerHtml(benchmark::State& state) {
+  torch::set_num_threads(1);
+  auto pair = hug_pair();
+  auto skeleton = Skeleton::default_adult();
+  size_t bytes = 0;
+  for (auto _ : state) bytes = viewer_html({{"hug", pair}}, skeleton, 30, "hug").size();
+  state.counters["frames/s"] = benchmark::Counter(60.0, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["KB"] = double(bytes) / 1000;
+}
+BENCHMARK(BM_ViewerHtml)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+static void BM_BvhText(benchmark::State& state) {
+  torch::set_num_threads(1);
+  auto person = hug_pair().narrow(-1, 0, 3);
+  auto skeleton = Skeleton::default_adult();
+  size_t bytes = 0;
+  for (auto _ : state) bytes = bvh_text(person, skeleton, 30).size();
+  state.counters["frames/s"] = benchmark::Counter(60.0, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["KB"] = double(bytes) / 1000;
+}
+BENCHMARK(BM_BvhText)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 int main(int argc, char** argv) {
   std::ifstream cpuinfo("/proc/cpuinfo");

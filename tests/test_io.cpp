@@ -393,13 +393,71 @@ TEST(Gif, TwoBodiesInOnePlacePenetrateInEveryFrame) {
 
 // ---------------------------------------------------------------- the HTML viewer
 
+namespace {
+
+// The JSON a viewer page carries.
+nlohmann::json viewer_data(const std::string& html) {
+  const std::string open = "<script type=\"application/json\" id=\"arflow-data\">";
+  const size_t start = html.find(open) + open.size(), end = html.find("</script>", start);
+  return nlohmann::json::parse(html.substr(start, end - start));
+}
+
+}  // namespace
+
+TEST(Render, CliWritesEachFormatWithItsFlagsAndRejectsMisuse) {
+  TempDir dir;
+  auto a = hug(30);
+  write_npy(dir / "hug.npy", a);
+  write_npy(dir / "samples.npy", torch::stack({a, a.flip(0)}));  // [2,30,56,6]
+  write_npy(dir / "person.npy", a.narrow(-1, 0, 3).contiguous());
+  auto html = run("render --motion " + (dir / "hug.npy") + " --motion " + (dir / "samples.npy") + " --out " + (dir / "v.html") +
+                  " --title 'my title' --fps 15");
+  ASSERT_EQ(html.code, 0) << html.output;
+  auto data = viewer_data(read_file_bytes(dir / "v.html"));
+  EXPECT_EQ(data["title"], "my title");
+  EXPECT_EQ(data["fps"], 15.0);
+  ASSERT_EQ(data["samples"].size(), 3u);
+  EXPECT_EQ(data["samples"][0]["name"], "hug.npy");
+  EXPECT_EQ(data["samples"][2]["name"], "samples.npy \u00b7 sample 1");
+
+  auto gif = run("render --motion " + (dir / "samples.npy") + " --sample 1 --out " + (dir / "s.gif") +
+                 " --width 200 --height 150 --fps 15");
+  ASSERT_EQ(gif.code, 0) << gif.output;
+  auto decoded = decode_gif(dir / "s.gif");
+  EXPECT_EQ(decoded.width, 200);
+  EXPECT_EQ(decoded.height, 150);
+  EXPECT_EQ(decoded.frames, 30);
+  EXPECT_EQ(decoded.total_delay_cs, 200);  // 30 frames at 15 fps
+  // --sample 1 drew sample 1 (sample 0 backwards), not sample 0
+  ASSERT_EQ(run("render --motion " + (dir / "hug.npy") + " --out " + (dir / "h.gif") + " --width 200 --height 150").code, 0);
+  EXPECT_GT(moved_pixels(decode_gif(dir / "h.gif").rgb[0], decoded.rgb[0]), 100);
+
+  ASSERT_EQ(run("export --motion " + (dir / "hug.npy") + " --format bvh --person actor --fps 24 --out " + (dir / "a.bvh")).code, 0);
+  EXPECT_NE(read_file_bytes(dir / "a.bvh").find("Frame Time: 0.04166667\n"), std::string::npos);
+
+  struct Misuse {
+    std::string args, says;
+  };
+  const std::vector<Misuse> misuses = {
+      {"--motion " + (dir / "samples.npy") + " --sample 2 --out " + (dir / "x.gif"), "has 2 samples, --sample 2 does not exist"},
+      {"--motion " + (dir / "hug.npy") + " --motion " + (dir / "hug.npy") + " --out " + (dir / "x.gif"), "give one --motion"},
+      {"--motion " + (dir / "person.npy") + " --out " + (dir / "x.html"), "render draws pairs"},
+      {"--motion " + (dir / "hug.npy") + " --out " + (dir / "x.jpg"), "--out must end in .html"},
+      {"--motion " + (dir / "hug.npy") + " --out " + (dir / "x.gif") + " --width 8", "--width"},
+  };
+  for (const auto& m : misuses) {
+    auto r = run("render " + m.args);
+    EXPECT_EQ(r.code, 2) << m.args << "\n" << r.output;
+    EXPECT_NE(r.output.find(m.says), std::string::npos) << r.output;
+  }
+  for (const char* name : {"x.gif", "x.html", "x.jpg"}) EXPECT_FALSE(std::filesystem::exists(dir / name)) << name;
+}
+
 TEST(Viewer, PageCarriesEverySampleAsOurJointsAndTheBundle) {
   auto skeleton = Skeleton::default_adult();
   auto a = hug(30), b = hug(12);
   const std::string html = viewer_html({{"first </script>", a}, {"second", b}}, skeleton, 30, "two");
-  const std::string open = "<script type=\"application/json\" id=\"arflow-data\">";
-  const size_t start = html.find(open) + open.size(), end = html.find("</script>", start);
-  auto data = nlohmann::json::parse(html.substr(start, end - start));
+  auto data = viewer_data(html);
   EXPECT_EQ(data["title"], "two");
   ASSERT_EQ(data["samples"].size(), 2u);
   EXPECT_EQ(data["samples"][0]["name"], "first </script>");  // escaped in the page, intact in the data
@@ -481,6 +539,15 @@ TEST(Viewer, HeadlessChromiumShowsBothFiguresMovingAndPlaying) {
     EXPECT_GT(c.green, 1500) << "frame " << frame << ": the reactor is not on screen";
   }
   EXPECT_GT(moved_pixels(shots[0].rgba, shots[1].rgba, 4), 1000) << "the figures did not move between frames 0 and 45";
+  // A penetrating frame gets a red frame around the view (the scrub bar's red ticks are in both).
+  auto hits = penetrating_frames(read_npy(dir / "hug.npy"), Skeleton::default_adult());
+  ASSERT_FALSE(hits[0].item<bool>());
+  ASSERT_TRUE(hits.any().item<bool>()) << "the test hug should touch";
+  const int hit = int(hits.nonzero()[0][0].item<int64_t>());
+  const std::string png = dir / "hit.png";
+  chromium(page + "#play=0&frame=" + std::to_string(hit), dir / "profile", "--screenshot=" + png);
+  const int red_hit = count_colors(read_png(png).rgba, 4).red, red_quiet = count_colors(shots[0].rgba, 4).red;
+  EXPECT_GT(red_hit - red_quiet, 6000) << "frame " << hit << " penetrates: " << red_hit << " red pixels vs " << red_quiet;
   // The frame counter, read back from the DOM: paused at 45, and playing from 0 advances.
   auto paused = chromium(page + "#play=0&frame=45", dir / "profile", "--dump-dom");
   EXPECT_NE(paused.output.find("frame 46 / 60"), std::string::npos) << paused.output.substr(0, 400);

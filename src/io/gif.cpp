@@ -10,6 +10,7 @@
 #include "arflow/errors.h"
 #include "arflow/files.h"
 #include "arflow/pair_layout.h"
+#include "arflow/progress.h"
 #include "arflow/render.h"
 
 #ifdef ARFLOW_WITH_GIF
@@ -188,8 +189,11 @@ void write_gif(const std::string& path, const torch::Tensor& pair_in, const Skel
   check(EGifPutExtensionTrailer(gif), "loop extension");
 
   std::vector<GifPixelType> previous, indices(size_t(o.width) * o.height);
+  std::unique_ptr<Progress> progress;  // about 40 frames a second: a bar for the long ones
+  if (T >= 150) progress = std::make_unique<Progress>("gif", T, T / 4);
   for (int64_t t = 0; t < T; ++t) {
     check_interrupted();
+    if (progress) progress->update(t);
     const Canvas canvas = draw_frame(j[t], camera, hits[t].item<bool>(), o);
     const auto& rgb = canvas.pixels();
     for (size_t i = 0; i < indices.size(); ++i) {
@@ -217,6 +221,7 @@ void write_gif(const std::string& path, const torch::Tensor& pair_in, const Skel
     for (int y = y0; y <= y1; ++y) check(EGifPutLine(gif, &indices[size_t(y) * o.width + x0], x1 - x0 + 1), "frame");
     previous = indices;
   }
+  if (progress) progress->finish();
   if (EGifCloseFile(owner.release(), &error) == GIF_ERROR)
     fail(path, std::string("GIF close failed: ") + GifErrorString(error));
   out.commit();

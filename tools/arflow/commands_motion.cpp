@@ -209,7 +209,7 @@ void register_motion_commands(CLI::App& app, Commands& commands) {
     auto fps = std::make_shared<double>(30.0);
     auto json = std::make_shared<bool>(false);
     auto smplx = std::make_shared<std::string>();
-    sub->add_option("--motion", *path, "motion file: pair [T,56,6], samples [K,T,56,6] or one person [T,56,3]")->required();
+    sub->add_option("--motion", *path, "motion file: pair [T,56,6], samples [K,T,56,6] or one person [T,56,3] (.npy), or one person .bvh")->required();
     sub->add_option("--fps", *fps, "frame rate of the motion (for seconds and speeds)")->check(CLI::PositiveNumber);
     sub->add_flag("--json", *json, "print JSON instead of text");
     sub->add_option("--smplx", *smplx, "SMPLX_NEUTRAL.npz for exact rest joints (default: arflow's skeleton)");
@@ -220,7 +220,7 @@ void register_motion_commands(CLI::App& app, Commands& commands) {
     auto path = std::make_shared<std::string>();
     auto out = std::make_shared<std::string>();
     auto smplx = std::make_shared<std::string>();
-    sub->add_option("--motion", *path, "motion file: pair [T,56,6], samples [K,T,56,6] or one person [T,56,3]")->required();
+    sub->add_option("--motion", *path, "motion file: pair [T,56,6], samples [K,T,56,6] or one person [T,56,3] (.npy), or one person .bvh")->required();
     sub->add_option("--out", *out, "output .npy: [T,2,55,3] for a pair (actor, reactor), [K,T,2,55,3] for samples, [T,55,3] for one person; metres")->required();
     sub->add_option("--smplx", *smplx, "SMPLX_NEUTRAL.npz for exact rest joints (default: arflow's skeleton)");
     commands.push_back({sub, [=] { run_fk(*path, *out, *smplx); }});

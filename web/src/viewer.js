@@ -2,6 +2,8 @@
 // motion in <script type="application/json" id="arflow-data"> (see src/io/viewer.cpp for the
 // fields) and this bundle after it; the page needs no network.
 //
+// Frames where the bodies intersect (data.samples[k].penetrating) get red ticks on the scrub bar,
+// a red counter and a red frame around the view.
 // URL hash parameters (for links and the browser test): #frame=N&sample=K&play=0|1&speed=S
 // window.arflowViewer exposes { ready, frame(), frames(), setFrame(n), setSample(k), play(on) }.
 import {
@@ -43,6 +45,8 @@ style.textContent = `
   #scrub::-moz-range-thumb { width: 12px; height: 20px; border-radius: 3px; background: #333; }
   #counter { min-width: 150px; font-variant-numeric: tabular-nums; }
   #counter.hit { color: #c00; font-weight: 600; }
+  #hitframe { position: absolute; inset: 0 0 54px 0; border: 4px solid #e33; box-sizing: border-box;
+              pointer-events: none; display: none; }
   #legend { position: absolute; left: 12px; top: 10px; background: rgba(255,255,255,.85); padding: 6px 10px;
             border-radius: 4px; }
   .sw { display: inline-block; width: 10px; height: 10px; border-radius: 2px; margin: 0 4px 0 10px; }
@@ -50,6 +54,7 @@ style.textContent = `
 document.head.appendChild(style);
 document.body.innerHTML = `
   <div id="view"></div>
+  <div id="hitframe"></div>
   <div id="legend"><b>${escapeHtml(data.title)}</b>
     <span class="sw" style="background:${data.colors.actor}"></span>actor
     <span class="sw" style="background:${data.colors.reactor}"></span>reactor
@@ -146,11 +151,13 @@ const frameOf = () => Math.min(current().frames - 1, Math.floor(time * data.fps 
 function markPenetration() {  // red ticks on the scrub bar where the bodies intersect
   const s = current();
   const n = s.frames;
-  let stops = [];
+  const stops = [];  // hard stops: transparent up to a tick, red across it, transparent after
   if (s.penetrating) {
-    for (let t = 0; t < n; ++t)
-      if (s.penetrating[t]) stops.push(`#e33 ${(100 * t) / n}%`, `#e33 ${(100 * (t + 1)) / n}%`,
-                                      `transparent ${(100 * (t + 1)) / n}%`);
+    for (let t = 0; t < n; ++t) {
+      if (!s.penetrating[t]) continue;
+      const a = (100 * t) / n, b = (100 * (t + 1)) / n;
+      stops.push(`transparent ${a}%`, `#e33 ${a}%`, `#e33 ${b}%`, `transparent ${b}%`);
+    }
   }
   $('scrub').style.backgroundImage = stops.length ? `linear-gradient(to right, transparent 0%, ${stops.join(', ')})` : 'none';
   const count = s.penetrating ? s.penetrating.reduce((a, b) => a + b, 0) : 0;
@@ -170,7 +177,7 @@ function draw() {
   const s = current(), t = frameOf();
   figures.forEach((f, p) => pose(f, s.persons[p], t));
   const hit = !!(s.penetrating && s.penetrating[t]);
-  figures.forEach((f) => f.material.emissive.set(hit ? 0x550000 : 0x000000));
+  $('hitframe').style.display = hit ? 'block' : 'none';  // a red frame; the bodies keep their colours
   $('scrub').value = String(t);
   $('counter').textContent = `frame ${t + 1} / ${s.frames} · ${(t / data.fps).toFixed(2)} s`;
   $('counter').className = hit ? 'hit' : '';
