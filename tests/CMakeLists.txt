@@ -10,8 +10,9 @@ function(arflow_test name)
     ARFLOW_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/fixtures"
     ARFLOW_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     ARFLOW_BINARY="$<TARGET_FILE:arflow_cli>")
+  # SKIP_REGULAR_EXPRESSION: a GTEST_SKIP (no chromium, no node) shows as "Skipped" in ctest, not "Passed".
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST
-                       PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
+                       PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1" SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 endfunction()
 
 arflow_test(test_motion)

@@ -239,6 +239,15 @@ TEST(Bvh, SampleTakesABvhActorAndRejectsOtherSkeletons) {
   auto out = read_npy(dir / "out.npy");
   EXPECT_EQ(out.sizes(), pair.sizes());
   EXPECT_LT(max_abs_diff(out.narrow(-1, 0, 3), pair.narrow(-1, 0, 3)), 1e-5);
+  // a 24 fps BVH (Blender's default) is resampled to 30 fps for the model; export keeps its rate
+  ASSERT_EQ(run("export --motion " + (dir / "hug.npy") + " --format bvh --person actor --fps 24 --out " + (dir / "a24.bvh")).code, 0);
+  auto resampled = run("sample --model " + (dir / "run") + " --actor " + (dir / "a24.bvh") + " --out " + (dir / "out24.npy"));
+  ASSERT_EQ(resampled.code, 0) << resampled.output;
+  EXPECT_NE(resampled.output.find("24 fps resampled to the models' 30 fps (20 -> 24 frames)"), std::string::npos) << resampled.output;
+  EXPECT_EQ(read_npy(dir / "out24.npy").size(0), 24);
+  ASSERT_EQ(run("export --motion " + (dir / "a24.bvh") + " --format bvh --out " + (dir / "again.bvh")).code, 0);
+  EXPECT_NE(read_file_bytes(dir / "again.bvh").find("Frame Time: 0.04166667\n"), std::string::npos);
+  EXPECT_NE(run("info --motion " + (dir / "a24.bvh")).output.find("20 frames (0.83 s at 24 fps)"), std::string::npos);
   // a BVH of another skeleton: one line naming the file, exit 2, no output
   std::string other = read_file_bytes(dir / "actor.bvh");
   other.replace(other.find("JOINT left_wrist"), 16, "JOINT LeftHand");
@@ -378,7 +387,7 @@ TEST(Gif, OneLoopingFrameOfBothPersonsPerMotionFrameAtTheRightSpeed) {
   }
   EXPECT_GT(moved_pixels(gif.rgb[0], gif.rgb[44]), 200);
   // the red bar marks exactly the penetrating frames
-  auto hits = penetrating_frames(pair, Skeleton::default_adult());
+  auto hits = penetrating_frames(pair_joints(Skeleton::default_adult(), pair));
   for (int t = 0; t < 45; ++t) EXPECT_EQ(count_colors(gif.rgb[t]).red > 300, hits[t].item<bool>()) << "frame " << t;
 }
 
@@ -386,7 +395,7 @@ TEST(Gif, TwoBodiesInOnePlacePenetrateInEveryFrame) {
   TempDir dir;
   auto pair = hug(6);
   pair.narrow(-1, 3, 3).copy_(pair.narrow(-1, 0, 3));  // reactor = actor
-  EXPECT_TRUE(penetrating_frames(pair, Skeleton::default_adult()).all().item<bool>());
+  EXPECT_TRUE(penetrating_frames(pair_joints(Skeleton::default_adult(), pair)).all().item<bool>());
   write_gif(dir / "same.gif", pair, Skeleton::default_adult(), GifOptions{});
   for (const auto& frame : decode_gif(dir / "same.gif").rgb) EXPECT_GT(count_colors(frame).red, 300);
 }
@@ -540,7 +549,7 @@ TEST(Viewer, HeadlessChromiumShowsBothFiguresMovingAndPlaying) {
   }
   EXPECT_GT(moved_pixels(shots[0].rgba, shots[1].rgba, 4), 1000) << "the figures did not move between frames 0 and 45";
   // A penetrating frame gets a red frame around the view (the scrub bar's red ticks are in both).
-  auto hits = penetrating_frames(read_npy(dir / "hug.npy"), Skeleton::default_adult());
+  auto hits = penetrating_frames(pair_joints(Skeleton::default_adult(), read_npy(dir / "hug.npy")));
   ASSERT_FALSE(hits[0].item<bool>());
   ASSERT_TRUE(hits.any().item<bool>()) << "the test hug should touch";
   const int hit = int(hits.nonzero()[0][0].item<int64_t>());

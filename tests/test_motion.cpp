@@ -126,6 +126,52 @@ TEST(Rotation, GradientsMatchFiniteDifferences) {
   EXPECT_LT(gradient_error(back_to_aa, axis_angle_to_rotation_6d(aa)), 1e-6);
 }
 
+TEST(Rotation, SlerpTurnsAtConstantSpeedTheShortWayRound) {
+  // q0 = identity, q1 = 2.5 rad about a fixed axis: slerp(w) = w * 2.5 rad about that axis (closed form).
+  auto axis = torch::tensor({0.3, -0.5, 0.8}, torch::kFloat64);
+  axis = axis / axis.norm();
+  auto q0 = torch::tensor({1.0, 0.0, 0.0, 0.0}, torch::kFloat64).expand({5, 4});
+  auto q1 = matrix_to_quaternion(axis_angle_to_matrix(axis * 2.5)).expand({5, 4});
+  auto w = torch::tensor({0.0, 0.25, 0.5, 0.9, 1.0}, torch::kFloat64);
+  auto expected = (w.unsqueeze(-1) * 2.5) * axis;  // [5,3]
+  EXPECT_LT(max_abs_diff(quaternion_to_axis_angle(slerp(q0, q1, w)), expected), 1e-12);
+  EXPECT_LT(max_abs_diff(quaternion_to_axis_angle(slerp(q0, -q1, w)), expected), 1e-12);  // -q1: same rotation
+  // nearly equal rotations take the linear branch and stay unit
+  auto q2 = matrix_to_quaternion(axis_angle_to_matrix(axis * 1e-9)).expand({5, 4});
+  EXPECT_LT(max_abs_diff(slerp(q0, q2, w).norm(2, -1), torch::ones({5}, torch::kFloat64)), 1e-15);
+}
+
+TEST(PairLayout, PairJointsIsBothPersonsJointsInOneCall) {
+  torch::manual_seed(6);
+  auto pair = torch::randn({2, 4, kNumRows, 6}, torch::kFloat64) * 0.4;  // [K,T,56,6]
+  auto skeleton = Skeleton::default_adult();
+  auto joints = pair_joints(skeleton, pair);
+  ASSERT_EQ(joints.sizes(), (std::vector<int64_t>{2, 4, 2, kNumJoints, 3}));
+  EXPECT_LT(max_abs_diff(joints.select(2, 0), person_joints(skeleton, pair.narrow(-1, 0, 3))), 1e-12);
+  EXPECT_LT(max_abs_diff(joints.select(2, 1), person_joints(skeleton, pair.narrow(-1, 3, 3))), 1e-12);
+}
+
+TEST(PairLayout, ResampleMotionKeepsConstantSpeedMotionExact) {
+  // one person at 24 fps: the left elbow turns at 0.48 rad/s about x, the root walks 1.2 m/s in z
+  const int64_t T = 25;
+  auto person = torch::zeros({T, kNumRows, 3}, torch::kFloat64);
+  auto t = torch::arange(T, torch::kFloat64) / 24.0;  // seconds
+  person.select(1, joint_index("left_elbow")).select(1, 0).copy_(0.48 * t);
+  person.select(1, kTranslationRow).select(1, 2).copy_(1.2 * t);
+  auto at30 = resample_motion(person, 24, 30);
+  ASSERT_EQ(at30.size(0), 31);  // 1 s: frames 0..30
+  auto t30 = torch::arange(31, torch::kFloat64) / 30.0;
+  EXPECT_LT(max_abs_diff(at30.select(1, joint_index("left_elbow")).select(1, 0), 0.48 * t30), 1e-12);
+  EXPECT_LT(max_abs_diff(at30.select(1, kTranslationRow).select(1, 2), 1.2 * t30), 1e-12);
+  // same rate: the same motion; a pair resamples both persons
+  torch::manual_seed(5);
+  auto pair = torch::cat({person, person.flip(0)}, 2);
+  pair.narrow(1, 0, kNumJoints).narrow(2, 3, 3).copy_(random_axis_angle(T * kNumJoints, 3.0, torch::kFloat64).view({T, kNumJoints, 3}));
+  EXPECT_LT(max_abs_diff(axis_angle_to_matrix(resample_motion(pair, 30, 30).narrow(1, 0, kNumJoints).narrow(2, 3, 3)),
+                         axis_angle_to_matrix(pair.narrow(1, 0, kNumJoints).narrow(2, 3, 3))), 1e-12);
+  EXPECT_EQ(resample_motion(pair, 30, 60).size(0), 49);
+}
+
 TEST(Rotation, RejectsWrongShapes) {
   EXPECT_THROW(axis_angle_to_matrix(torch::zeros({4, 2})), UserError);
   EXPECT_THROW(rotation_6d_to_matrix(torch::zeros({4, 5})), UserError);

@@ -10,6 +10,9 @@ std::string read_file_bytes(const std::string& path);
 // UserError "<path>: cannot open (...)" unless the file exists and can be read.
 void require_readable(const std::string& path);
 
+// Whether `text` ends with `suffix` (file extensions: ends_with(path, ".bvh")).
+bool ends_with(const std::string& text, const std::string& suffix);
+
 // An output file under construction. Write to temp_path(); commit() renames it onto the final path
 // (atomic on POSIX). If the object dies uncommitted (exception, interrupt), the temporary is removed.
 class AtomicOutput {

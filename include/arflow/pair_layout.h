@@ -42,6 +42,9 @@ RotationsAndTranslation features_to_rotations(const torch::Tensor& features);
 RotationsAndTranslation person_to_rotations(const torch::Tensor& person);
 // World joint positions of one person: axis-angle [...,56,3] -> [...,55,3] (FK on `skeleton`).
 torch::Tensor person_joints(const Skeleton& skeleton, const torch::Tensor& person);
+// World joint positions of both persons, one FK call: pair axis-angle [...,T,56,6] ->
+// [...,T,2,55,3] (actor, reactor).
+torch::Tensor pair_joints(const Skeleton& skeleton, const torch::Tensor& pair);
 
 // Checks a motion tensor read from `where` (a file name for messages): float, finite, and of shape
 // [T,56,6] or [K,T,56,6] (pairs) or [T,56,3] (one person) with T >= 1. Returns it as float32.
@@ -49,15 +52,21 @@ enum class MotionKind { Pair, PairSamples, Person };
 struct CheckedMotion {
   torch::Tensor data;
   MotionKind kind;
+  double fps = 0;  // the frame rate the file states (BVH's Frame Time); 0 where it states none (.npy)
 };
 CheckedMotion check_motion(const torch::Tensor& motion, const std::string& where);
 
 }  // namespace arflow
 
 namespace arflow {
+// Resamples a motion to another frame rate: rotations by slerp between the two nearest frames,
+// the translation linearly; frame k of the result is at time k / to_fps.
+// motion: [T,56,C] axis-angle, C = 3 (a person) or 6 (a pair) -> [floor((T-1) to/from) + 1,56,C]
+torch::Tensor resample_motion(const torch::Tensor& motion, double from_fps, double to_fps);
+
 // Reads a motion file and checks it with check_motion (messages name the file): .npy as is, or a
-// .bvh of one person on the SMPL-X skeleton (bvh.h; translation relative to `skeleton`; a warning
-// on stderr when its frame rate is not kMotionFps).
+// .bvh of one person on the SMPL-X skeleton (bvh.h; translation relative to `skeleton`; its frame
+// rate in `fps`).
 constexpr double kMotionFps = 30;  // NTU's and our benchmark's frame rate
 CheckedMotion read_motion_file(const std::string& path, const Skeleton& skeleton = Skeleton::default_adult());
 }  // namespace arflow

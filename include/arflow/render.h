@@ -39,9 +39,9 @@ class Canvas {
 Canvas contact_sheet(const torch::Tensor& pair, const Skeleton& skeleton, int panels);
 
 // Frames in which the two bodies (capsules, body.h) reach more than kPenetratingDepth into each
-// other. pair: [T,56,6] -> [T] bool.
+// other. joints: [...,T,2,55,3] (pair_joints of a pair) -> [...,T] bool.
 constexpr double kPenetratingDepth = 0.01;  // metres
-torch::Tensor penetrating_frames(const torch::Tensor& pair, const Skeleton& skeleton);
+torch::Tensor penetrating_frames(const torch::Tensor& joints);
 
 struct GifOptions {
   double fps = 30;  // GIF delays are hundredths of a second: rounded so that the total duration is exact

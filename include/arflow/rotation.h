@@ -28,6 +28,10 @@ torch::Tensor rotation_6d_to_matrix(const torch::Tensor& d6);
 torch::Tensor axis_angle_to_rotation_6d(const torch::Tensor& aa);
 torch::Tensor rotation_6d_to_axis_angle(const torch::Tensor& d6);
 
+// Spherical linear interpolation of unit quaternions, the shorter way round:
+// q0, q1: [...,4] (w,x,y,z); w: [...] in [0,1] (0 -> q0, 1 -> q1) -> [...,4], unit.
+torch::Tensor slerp(const torch::Tensor& q0, const torch::Tensor& q1, const torch::Tensor& w);
+
 // Skew-symmetric cross-product matrix: v [...,3] -> [v]_x [...,3,3]
 torch::Tensor skew(const torch::Tensor& v);
 

@@ -27,6 +27,10 @@ void require_readable(const std::string& path) {
   if (!in) fail(path, std::string("cannot open (") + std::strerror(errno) + ")");
 }
 
+bool ends_with(const std::string& text, const std::string& suffix) {
+  return text.size() >= suffix.size() && text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
 AtomicOutput::AtomicOutput(std::string final_path)
     : final_path_(std::move(final_path)),
       temp_path_(final_path_ + ".tmp-" + std::to_string(::getpid())) {}

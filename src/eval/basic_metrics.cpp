@@ -12,9 +12,7 @@ torch::Tensor canonical_joints(const Skeleton& skeleton, const torch::Tensor& pa
   auto pairs = pairs_in.to(torch::kFloat64);
   if (pairs.dim() != 4 || pairs.size(2) != kNumRows || pairs.size(3) != 6)
     fail("canonical_joints", "pairs must be [N,T,56,6], got " + c10::str(pairs.sizes()));
-  std::vector<torch::Tensor> persons;
-  for (int p = 0; p < 2; ++p) persons.push_back(person_joints(skeleton, pairs.narrow(-1, 3 * p, 3)));  // [N,T,55,3]
-  auto joints = torch::stack(persons, 1);                                                   // [N,2,T,55,3]
+  auto joints = pair_joints(skeleton, pairs).transpose(1, 2);                              // [N,2,T,55,3]
   auto R0 = axis_angle_to_matrix(pairs.select(1, 0).select(1, 0).narrow(-1, 0, 3));         // [N,3,3]
   auto yaw = torch::atan2(R0.select(-1, 2).select(-1, 0), R0.select(-1, 2).select(-1, 2));  // forward = R0 e_z
   auto c = torch::cos(yaw), s = torch::sin(yaw), z = torch::zeros_like(yaw), o = torch::ones_like(yaw);

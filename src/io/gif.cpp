@@ -152,9 +152,9 @@ void write_gif(const std::string& path, const torch::Tensor& pair_in, const Skel
   if (pair.dim() != 3 || pair.size(-1) != 6) fail(path, "a GIF shows one pair [T,56,6]");
   if (o.width < 16 || o.height < 16 || o.width > 4096 || o.height > 4096) fail(path, "GIF size must be 16..4096 pixels");
   const int64_t T = pair.size(0);
-  auto joints = torch::stack({person_joints(skeleton, pair.narrow(-1, 0, 3)), person_joints(skeleton, pair.narrow(-1, 3, 3))}, 1)
-                    .to(torch::kFloat64).contiguous();  // [T,2,55,3]
-  auto hits = penetrating_frames(pair, skeleton).contiguous();
+  auto joints = pair_joints(skeleton, pair);  // [T,2,55,3]
+  auto hits = penetrating_frames(joints).contiguous();
+  joints = joints.to(torch::kFloat64).contiguous();
   auto j = joints.accessor<double, 4>();
   const Camera camera = Camera::beside(j[0], o);
 

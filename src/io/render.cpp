@@ -87,8 +87,7 @@ Canvas contact_sheet(const torch::Tensor& pair_in, const Skeleton& skeleton, int
   if (pair.size(-1) != 6) fail("contact_sheet", "needs a pair [T,56,6]");
   const int64_t T = pair.size(0);
   panels = static_cast<int>(std::clamp<int64_t>(panels, 1, T));
-  std::vector<torch::Tensor> joints;  // [T,55,3] each
-  for (int p = 0; p < 2; ++p) joints.push_back(person_joints(skeleton, pair.narrow(-1, 3 * p, 3)).to(torch::kFloat64));
+  auto joints = pair_joints(skeleton, pair).to(torch::kFloat64).transpose(0, 1);  // [2,T,55,3]
   // Camera: right = horizontal direction actor -> reactor at frame 0; up = y.
   auto d = (joints[1][0][0] - joints[0][0][0]).index_put_({1}, 0.0);
   if (d.norm().item<double>() < 1e-6) d = torch::tensor({1.0, 0.0, 0.0}, torch::kFloat64);
@@ -125,10 +124,9 @@ Canvas contact_sheet(const torch::Tensor& pair_in, const Skeleton& skeleton, int
   return canvas;
 }
 
-torch::Tensor penetrating_frames(const torch::Tensor& pair, const Skeleton& skeleton) {
-  auto actor = person_joints(skeleton, pair.narrow(-1, 0, 3));    // [T,55,3]
-  auto reactor = person_joints(skeleton, pair.narrow(-1, 3, 3));  // [T,55,3]
-  auto depth = torch::maximum(penetration_depth(actor, reactor), penetration_depth(reactor, actor));  // [T]
+torch::Tensor penetrating_frames(const torch::Tensor& joints) {
+  auto actor = joints.select(-3, 0), reactor = joints.select(-3, 1);  // [...,T,55,3]
+  auto depth = torch::maximum(penetration_depth(actor, reactor), penetration_depth(reactor, actor));  // [...,T]
   return depth > kPenetratingDepth;
 }
 

@@ -65,11 +65,12 @@ std::string viewer_html(const std::vector<ViewerMotion>& motions, const Skeleton
   for (const auto& motion : motions) {
     auto pair = check_motion(motion.pair, motion.name).data;
     if (pair.dim() != 3 || pair.size(-1) != 6) fail(motion.name, "the viewer shows pairs [T,56,6]");
-    auto hits = penetrating_frames(pair, skeleton).to(torch::kInt32).contiguous();
+    auto joints = pair_joints(skeleton, pair);  // [T,2,55,3]
+    auto hits = penetrating_frames(joints).to(torch::kInt32).contiguous();
     data["samples"].push_back({{"name", motion.name},
                                {"frames", pair.size(0)},
-                               {"actor", joints_base64(person_joints(skeleton, pair.narrow(-1, 0, 3)))},
-                               {"reactor", joints_base64(person_joints(skeleton, pair.narrow(-1, 3, 3)))},
+                               {"actor", joints_base64(joints.select(1, 0))},
+                               {"reactor", joints_base64(joints.select(1, 1))},
                                {"penetrating", std::vector<int>(hits.data_ptr<int>(), hits.data_ptr<int>() + hits.numel())}});
   }
   return "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"

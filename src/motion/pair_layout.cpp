@@ -1,10 +1,11 @@
 #include "arflow/pair_layout.h"
 
 #include <cmath>
-#include <iostream>
 
 #include "arflow/bvh.h"
 #include "arflow/errors.h"
+#include "arflow/files.h"
+#include "arflow/npy.h"
 #include "arflow/rotation.h"
 
 namespace arflow {
@@ -68,6 +69,15 @@ torch::Tensor person_joints(const Skeleton& skeleton, const torch::Tensor& perso
   return forward_kinematics(skeleton, rt.rotations, rt.translation).joints;
 }
 
+torch::Tensor pair_joints(const Skeleton& skeleton, const torch::Tensor& pair) {
+  if (pair.dim() < 2 || pair.size(-2) != kNumRows || pair.size(-1) != 6)
+    fail("pair_joints", "expected [...,56,6], got " + c10::str(pair.sizes()));
+  auto sizes = pair.sizes().vec();
+  sizes.back() = 2;
+  sizes.push_back(3);
+  return person_joints(skeleton, pair.reshape(sizes).transpose(-2, -3));  // [...,2,56,3] -> [...,2,55,3]
+}
+
 CheckedMotion check_motion(const torch::Tensor& motion, const std::string& where) {
   if (!motion.is_floating_point())
     fail(where, std::string("motion must be float32 (or float64), got ") +
@@ -94,19 +104,31 @@ CheckedMotion check_motion(const torch::Tensor& motion, const std::string& where
   return {data.contiguous(), kind};
 }
 
-}  // namespace arflow
-
-#include "arflow/npy.h"
-
-namespace arflow {
-CheckedMotion read_motion_file(const std::string& path, const Skeleton& skeleton) {
-  const bool bvh = path.size() > 4 && path.compare(path.size() - 4, 4, ".bvh") == 0;
-  if (!bvh) return check_motion(read_npy(path), path);
-  auto motion = read_bvh(path, skeleton);
-  const double fps = 1.0 / motion.frame_time_s;
-  if (std::abs(fps - kMotionFps) > 0.01 * kMotionFps)
-    std::cerr << "arflow: warning: " << path << ": " << fps << " fps; arflow's motions are " << kMotionFps
-              << " fps (resample it for the models)\n";
-  return {motion.person, MotionKind::Person};
+torch::Tensor resample_motion(const torch::Tensor& motion, double from_fps, double to_fps) {
+  TORCH_CHECK(motion.dim() == 3 && motion.size(1) == kNumRows && motion.size(2) % 3 == 0 && from_fps > 0 && to_fps > 0,
+              "resample_motion: [T,56,3|6] and positive frame rates");
+  const int64_t T = motion.size(0);
+  const int64_t out_frames = int64_t(std::floor((T - 1) * to_fps / from_fps + 1e-9)) + 1;
+  auto source = torch::arange(out_frames, torch::kFloat64) * (from_fps / to_fps);  // [T'] source frame times
+  auto i0 = source.floor().to(torch::kLong).clamp_max(T - 1), i1 = (i0 + 1).clamp_max(T - 1);
+  auto w = (source - i0.to(torch::kFloat64)).to(motion.dtype());                    // [T']
+  auto a = motion.index_select(0, i0), b = motion.index_select(0, i1);            // [T',56,C]
+  std::vector<torch::Tensor> persons;
+  for (int64_t c = 0; c < motion.size(2); c += 3) {
+    auto ra = a.narrow(2, c, 3), rb = b.narrow(2, c, 3);
+    auto q = slerp(matrix_to_quaternion(axis_angle_to_matrix(ra.narrow(1, 0, kNumJoints))),
+                   matrix_to_quaternion(axis_angle_to_matrix(rb.narrow(1, 0, kNumJoints))),
+                   w.unsqueeze(1).expand({out_frames, kNumJoints}));
+    auto translation = torch::lerp(ra.narrow(1, kTranslationRow, 1), rb.narrow(1, kTranslationRow, 1), w.view({-1, 1, 1}));
+    persons.push_back(torch::cat({quaternion_to_axis_angle(q), translation}, 1));
+  }
+  return torch::cat(persons, 2);
 }
+
+CheckedMotion read_motion_file(const std::string& path, const Skeleton& skeleton) {
+  if (!ends_with(path, ".bvh")) return check_motion(read_npy(path), path);
+  auto motion = read_bvh(path, skeleton);
+  return {motion.person, MotionKind::Person, 1.0 / motion.frame_time_s};
+}
+
 }  // namespace arflow

@@ -124,4 +124,21 @@ torch::Tensor rotation_6d_to_axis_angle(const torch::Tensor& d6) {
   return matrix_to_axis_angle(rotation_6d_to_matrix(d6));
 }
 
+torch::Tensor slerp(const torch::Tensor& q0, const torch::Tensor& q1_in, const torch::Tensor& w_in) {
+  check_last_dims(q0, {4}, "slerp");
+  check_last_dims(q1_in, {4}, "slerp");
+  auto dot = (q0 * q1_in).sum(-1, true);
+  auto q1 = torch::where(dot < 0, -q1_in, q1_in);  // q and -q are one rotation: take the short arc
+  dot = dot.abs().clamp_max(1.0);
+  auto w = w_in.unsqueeze(-1).to(q0.dtype());
+  auto omega = torch::acos(dot);
+  auto s = torch::sin(omega);
+  auto near = s < 1e-6;  // (nearly) the same rotation: linear interpolation, then normalise
+  auto safe_s = torch::where(near, torch::ones_like(s), s);
+  auto a = torch::where(near, 1 - w, torch::sin((1 - w) * omega) / safe_s);
+  auto b = torch::where(near, w, torch::sin(w * omega) / safe_s);
+  auto q = a * q0 + b * q1;
+  return q / q.norm(2, -1, true);
+}
+
 }  // namespace arflow

@@ -66,7 +66,7 @@ struct SampleFlags {
 std::pair<torch::Tensor, torch::Tensor> read_known_person(const SampleFlags& f) {
   torch::Tensor motion;
   std::string where = f.actor;
-  if (f.actor.size() > 3 && f.actor.compare(f.actor.size() - 3, 3, ".h5") == 0) {
+  if (ends_with(f.actor, ".h5")) {
     if (f.key.empty()) fail(f.actor, "an .h5 input needs --key (see arflow data --data FILE)");
     motion = find_sequence(read_dataset(f.actor), f.key).motion;
     where = f.actor + "[" + f.key + "]";
@@ -74,6 +74,11 @@ std::pair<torch::Tensor, torch::Tensor> read_known_person(const SampleFlags& f) 
     auto m = read_motion_file(f.actor);
     if (m.kind == MotionKind::PairSamples) fail(f.actor, "holds several samples; give one pair [T,56,6] or a person [T,56,3]");
     motion = m.data;
+    if (m.fps > 0 && std::abs(m.fps - kMotionFps) > 1e-3 * kMotionFps) {  // e.g. Blender's 24 fps
+      motion = resample_motion(m.data, m.fps, kMotionFps);
+      std::cerr << "arflow: " << f.actor << ": " << m.fps << " fps resampled to the models' " << kMotionFps << " fps ("
+                << m.data.size(0) << " -> " << motion.size(0) << " frames)\n";
+    }
   }
   if (motion.size(-1) == 3) return {motion, motion[0][kTranslationRow].clone()};
   // A pair: the origin is its actor's first frame (the paper's protocol, also for --reverse).

@@ -7,6 +7,7 @@
 
 #include "arflow/bvh.h"
 #include "arflow/errors.h"
+#include "arflow/files.h"
 #include "arflow/npy.h"
 #include "arflow/npz.h"
 #include "arflow/pair_layout.h"
@@ -35,9 +36,10 @@ std::vector<std::pair<std::string, torch::Tensor>> persons_of(const CheckedMotio
   return {{"actor", m.data.narrow(-1, 0, 3)}, {"reactor", m.data.narrow(-1, 3, 3)}};
 }
 
-void run_info(const std::string& path, double fps, bool as_json, const std::string& smplx) {
+void run_info(const std::string& path, double fps_flag, bool as_json, const std::string& smplx) {
   auto skeleton = Skeleton::load(smplx);
   auto motion = read_motion_file(path, skeleton);
+  const double fps = fps_flag > 0 ? fps_flag : motion.fps > 0 ? motion.fps : kMotionFps;
   const auto& d = motion.data;
   const int64_t frames = motion.kind == MotionKind::PairSamples ? d.size(1) : d.size(0);
   nlohmann::json out = {{"file", path},
@@ -74,10 +76,8 @@ void run_info(const std::string& path, double fps, bool as_json, const std::stri
 void run_fk(const std::string& path, const std::string& out_path, const std::string& smplx) {
   auto skeleton = Skeleton::load(smplx);
   auto motion = read_motion_file(path, skeleton);
-  std::vector<torch::Tensor> joints;
-  for (const auto& [name, person] : persons_of(motion)) joints.push_back(person_joints(skeleton, person));
   // pairs: [...,T,2,55,3] (actor, reactor); one person: [T,55,3]
-  auto result = joints.size() == 1 ? joints[0] : torch::stack(joints, -3);
+  auto result = motion.kind == MotionKind::Person ? person_joints(skeleton, motion.data) : pair_joints(skeleton, motion.data);
   write_npy(out_path, result.contiguous());
   std::cerr << "arflow: wrote " << out_path << " " << c10::str(result.sizes()) << "\n";
 }
@@ -104,10 +104,6 @@ torch::Tensor pick_sample(const CheckedMotion& motion, const std::string& path, 
   return motion.data;
 }
 
-bool ends_with(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
 // PATH.bvh -> PATH_<who>.bvh
 std::string with_suffix(const std::string& path, const std::string& who) {
   const bool bvh = ends_with(path, ".bvh");
@@ -117,12 +113,13 @@ std::string with_suffix(const std::string& path, const std::string& who) {
 struct ExportFlags {
   std::string path, format = "npz", out, person = "both", smplx;
   int sample = 0;
-  double fps = kMotionFps;
+  double fps = 0;  // 0: the input's own (a .bvh's), else kMotionFps
 };
 
 void run_export(const ExportFlags& f) {
   auto skeleton = Skeleton::load(f.smplx);
   auto motion = read_motion_file(f.path, skeleton);
+  const double fps = f.fps > 0 ? f.fps : motion.fps > 0 ? motion.fps : kMotionFps;
   auto data = pick_sample(motion, f.path, f.sample);
   std::vector<std::pair<std::string, torch::Tensor>> persons;  // (name, [T,56,3])
   if (motion.kind == MotionKind::Person) {
@@ -135,8 +132,8 @@ void run_export(const ExportFlags& f) {
     if (!ends_with(f.out, ".bvh")) fail(f.out, "--format bvh writes a .bvh file: give --out NAME.bvh");
     for (const auto& [who, person] : persons) {
       const std::string out = persons.size() > 1 ? with_suffix(f.out, who) : f.out;
-      write_bvh(out, person, skeleton, f.fps);
-      std::cerr << "arflow: wrote " << out << " (" << person.size(0) << " frames at " << f.fps << " fps)\n";
+      write_bvh(out, person, skeleton, fps);
+      std::cerr << "arflow: wrote " << out << " (" << person.size(0) << " frames at " << fps << " fps)\n";
     }
     return;
   }
@@ -206,11 +203,11 @@ void register_motion_commands(CLI::App& app, Commands& commands) {
   {
     auto* sub = app.add_subcommand("info", "Check a motion .npy file and print its shape and simple statistics");
     auto path = std::make_shared<std::string>();
-    auto fps = std::make_shared<double>(30.0);
+    auto fps = std::make_shared<double>(0.0);
     auto json = std::make_shared<bool>(false);
     auto smplx = std::make_shared<std::string>();
     sub->add_option("--motion", *path, "motion file: pair [T,56,6], samples [K,T,56,6] or one person [T,56,3] (.npy), or one person .bvh")->required();
-    sub->add_option("--fps", *fps, "frame rate of the motion (for seconds and speeds)")->check(CLI::PositiveNumber);
+    sub->add_option("--fps", *fps, "frame rate of the motion, for seconds and speeds (default: a .bvh's own, else 30)")->check(CLI::PositiveNumber);
     sub->add_flag("--json", *json, "print JSON instead of text");
     sub->add_option("--smplx", *smplx, "SMPLX_NEUTRAL.npz for exact rest joints (default: arflow's skeleton)");
     commands.push_back({sub, [=] { run_info(*path, *fps, *json, *smplx); }});
@@ -235,7 +232,7 @@ void register_motion_commands(CLI::App& app, Commands& commands) {
     sub->add_option("--person", f->person, "actor, reactor, or both (npz: arrays prefixed actor_/reactor_; bvh: one file each)")
         ->check(CLI::IsMember({"actor", "reactor", "both"}));
     sub->add_option("--sample", f->sample, "which sample of a [K,T,56,6] file (0-based)")->check(CLI::NonNegativeNumber);
-    sub->add_option("--fps", f->fps, "bvh: frame rate written as Frame Time")->check(CLI::Range(1.0, 1000.0));
+    sub->add_option("--fps", f->fps, "bvh: frame rate written as Frame Time (default: a .bvh input's own, else 30)")->check(CLI::Range(1.0, 1000.0));
     sub->add_option("--smplx", f->smplx, "SMPLX_NEUTRAL.npz: bvh rest offsets from its exact rest joints (default: arflow's skeleton)");
     commands.push_back({sub, [=] { run_export(*f); }});
   }
