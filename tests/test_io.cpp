@@ -283,6 +283,21 @@ TEST(Body, SdfMatchesAFloat64LoopOverCapsules) {
   }
 }
 
+TEST(Body, LongClipsGoInChunksWithTheSameDepths) {
+  torch::manual_seed(7);
+  auto skeleton = Skeleton::default_adult();
+  auto a = person_joints(skeleton, random_person(300));
+  auto b = a + torch::rand({300, 1, 1}) * torch::tensor({1.5f, 0.0f, 0.0f});  // 0..1.5 m beside: some overlap
+  auto depth = penetration_depth(a, b);  // 300 frames: three chunks
+  ASSERT_EQ(depth.sizes(), (std::vector<int64_t>{300}));
+  EXPECT_GT((depth > 0).sum().item<int64_t>(), 30);   // some frames overlap,
+  EXPECT_GT((depth == 0).sum().item<int64_t>(), 30);  // some do not: the comparison below means something
+  for (int64_t t : {0, 127, 128, 255, 256, 299})
+    EXPECT_EQ(depth[t].item<float>(), penetration_depth(a.narrow(0, t, 1), b.narrow(0, t, 1))[0].item<float>()) << t;
+  EXPECT_EQ(penetration_depth(a.view({3, 100, kNumJoints, 3}), b.view({3, 100, kNumJoints, 3})).sizes(),
+            (std::vector<int64_t>{3, 100}));
+}
+
 TEST(Body, PenetrationIsZeroApartAndTheOverlapWhenMovedTogether) {
   auto skeleton = Skeleton::default_adult();
   auto rest = torch::zeros({1, kNumRows, 3});
@@ -443,6 +458,13 @@ TEST(Render, CliWritesEachFormatWithItsFlagsAndRejectsMisuse) {
 
   ASSERT_EQ(run("export --motion " + (dir / "hug.npy") + " --format bvh --person actor --fps 24 --out " + (dir / "a.bvh")).code, 0);
   EXPECT_NE(read_file_bytes(dir / "a.bvh").find("Frame Time: 0.04166667\n"), std::string::npos);
+
+  // a long GIF (1,500 frames, about 3 s of work) reports progress; a short one stays quiet
+  write_npy(dir / "long.npy", a.repeat({50, 1, 1}));
+  auto long_gif = run("render --motion " + (dir / "long.npy") + " --out " + (dir / "long.gif") + " --width 64 --height 48");
+  ASSERT_EQ(long_gif.code, 0) << long_gif.output;
+  EXPECT_NE(long_gif.output.find("1500/1500"), std::string::npos) << long_gif.output;
+  EXPECT_EQ(gif.output.find("30/30"), std::string::npos) << gif.output;
 
   struct Misuse {
     std::string args, says;

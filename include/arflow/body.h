@@ -20,7 +20,8 @@ torch::Tensor body_sdf(const torch::Tensor& points, const torch::Tensor& joints)
 
 // How deep one body reaches into the other, per frame: the largest (radius − SDF of body A) over
 // points sampled along body B's capsule axes (5 per bone), clamped at 0. A joint-level stand-in for
-// the intersection volume (metres of overlap, not litres).
+// the intersection volume (metres of overlap, not litres). Runs 128 frames at a time, so memory
+// stays bounded (~0.3 GB) for clips of any length.
 // a_joints, b_joints: [...,T,55,3] -> [...,T]
 torch::Tensor penetration_depth(const torch::Tensor& a_joints, const torch::Tensor& b_joints);
 

@@ -24,6 +24,8 @@ class Canvas {
   int height() const { return height_; }
   void disc(double x, double y, double radius, Rgb color);
   void line(double x0, double y0, double x1, double y1, double thickness, Rgb color);
+  // Fills rows y0..y1 and columns x0..x1 (inclusive, clipped to the canvas).
+  void fill_rect(int x0, int y0, int x1, int y1, Rgb color);
   const std::vector<uint8_t>& pixels() const { return pixels_; }  // RGB, row-major
   // PNG via libpng; atomic. UserError when built without libpng.
   void write_png(const std::string& path) const;

@@ -88,7 +88,11 @@ std::vector<Rgb> palette() {
   return colors;
 }
 
-void draw_floor(Canvas& canvas, const Camera& camera) {
+// What every frame shares (the camera is fixed): background, the floor below the horizon, its grid.
+Canvas draw_scenery(const Camera& camera, const GifOptions& o) {
+  Canvas canvas(o.width, o.height, kBackground);
+  const Vec3 far = camera.project({camera.eye[0] + camera.forward[0] * 100, 0, camera.eye[2] + camera.forward[2] * 100});
+  canvas.fill_rect(0, std::clamp(int(far[1]), 0, o.height), o.width - 1, o.height - 1, kFloor);
   const double x0 = std::round(camera.eye[0]), z0 = std::round(camera.eye[2]);
   for (double u = -8; u <= 8; u += 0.5)
     for (int axis = 0; axis < 2; ++axis) {  // grid lines, clipped to in front of the camera
@@ -101,17 +105,13 @@ void draw_floor(Canvas& canvas, const Camera& camera) {
         if (a[2] > 0.3 && b[2] > 0.3) canvas.line(a[0], a[1], b[0], b[1], 1, kGrid);
       }
     }
+  return canvas;
 }
 
-// joints: [2,55,3] accessor of one frame.
+// One frame: the two bodies over a copy of the scenery. joints: [2,55,3] accessor of one frame.
 Canvas draw_frame(const torch::TensorAccessor<double, 3>& joints, const Camera& camera, bool penetrating,
-                  const GifOptions& o) {
-  Canvas canvas(o.width, o.height, kBackground);
-  // the floor: horizon and below
-  const Vec3 far = camera.project({camera.eye[0] + camera.forward[0] * 100, 0, camera.eye[2] + camera.forward[2] * 100});
-  const int horizon = std::clamp(int(far[1]), 0, o.height);
-  for (int y = horizon; y < o.height; ++y) canvas.line(0, y, o.width - 1, y, 1, kFloor);
-  draw_floor(canvas, camera);
+                  const Canvas& scenery) {
+  Canvas canvas = scenery;
   struct Bone {
     double depth;
     Vec3 a, b;  // projected ends
@@ -140,7 +140,7 @@ Canvas draw_frame(const torch::TensorAccessor<double, 3>& joints, const Camera& 
     const double lift = 0.35 * r;  // light from above
     canvas.line(bone.a[0], bone.a[1] - lift, bone.b[0], bone.b[1] - lift, 0.7 * r, shade(base, level, true));
   }
-  if (penetrating) canvas.line(0, 3, o.width - 1, 3, 6, kAlarm);
+  if (penetrating) canvas.fill_rect(0, 0, canvas.width() - 1, 6, kAlarm);
   return canvas;
 }
 
@@ -157,6 +157,7 @@ void write_gif(const std::string& path, const torch::Tensor& pair_in, const Skel
   joints = joints.to(torch::kFloat64).contiguous();
   auto j = joints.accessor<double, 4>();
   const Camera camera = Camera::beside(j[0], o);
+  const Canvas scenery = draw_scenery(camera, o);
 
   const auto colors = palette();
   std::map<uint32_t, uint8_t> index_of;
@@ -189,12 +190,12 @@ void write_gif(const std::string& path, const torch::Tensor& pair_in, const Skel
   check(EGifPutExtensionTrailer(gif), "loop extension");
 
   std::vector<GifPixelType> previous, indices(size_t(o.width) * o.height);
-  std::unique_ptr<Progress> progress;  // about 40 frames a second: a bar for the long ones
-  if (T >= 150) progress = std::make_unique<Progress>("gif", T, T / 4);
+  std::unique_ptr<Progress> progress;  // a bar for the long ones
+  if (T >= 1500) progress = std::make_unique<Progress>("gif", T, T / 4);  // about 3 s and more
   for (int64_t t = 0; t < T; ++t) {
     check_interrupted();
     if (progress) progress->update(t);
-    const Canvas canvas = draw_frame(j[t], camera, hits[t].item<bool>(), o);
+    const Canvas canvas = draw_frame(j[t], camera, hits[t].item<bool>(), scenery);
     const auto& rgb = canvas.pixels();
     for (size_t i = 0; i < indices.size(); ++i) {
       const uint32_t key = (rgb[3 * i] << 16) | (rgb[3 * i + 1] << 8) | rgb[3 * i + 2];

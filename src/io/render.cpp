@@ -44,6 +44,15 @@ void Canvas::line(double x0, double y0, double x1, double y1, double thickness, 
   }
 }
 
+void Canvas::fill_rect(int x0, int y0, int x1, int y1, Rgb color) {
+  x0 = std::max(0, x0), y0 = std::max(0, y0), x1 = std::min(width_ - 1, x1), y1 = std::min(height_ - 1, y1);
+  for (int y = y0; y <= y1; ++y)
+    for (int x = x0; x <= x1; ++x) {
+      uint8_t* p = &pixels_[(static_cast<size_t>(y) * width_ + x) * 3];
+      p[0] = color.r, p[1] = color.g, p[2] = color.b;
+    }
+}
+
 void Canvas::write_png(const std::string& path) const {
 #ifdef ARFLOW_WITH_PNG
   AtomicOutput out(path);

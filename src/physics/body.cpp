@@ -1,5 +1,7 @@
 #include "arflow/body.h"
 
+#include <algorithm>
+
 namespace arflow {
 
 const std::array<float, kNumJoints> kCapsuleRadius = [] {
@@ -57,7 +59,11 @@ torch::Tensor body_sdf(const torch::Tensor& points, const torch::Tensor& joints)
   return std::get<0>((distance - bones.radius).min(-1));
 }
 
-torch::Tensor penetration_depth(const torch::Tensor& a_joints, const torch::Tensor& b_joints) {
+namespace {
+
+// penetration_depth of one batch of frames: a, b [N,55,3] -> [N]. Its intermediates are
+// [N,270,54,3]: the public function feeds it bounded chunks.
+torch::Tensor penetration_depth_chunk(const torch::Tensor& a_joints, const torch::Tensor& b_joints) {
   auto bones = bones_of(b_joints);
   auto u = torch::linspace(0, 1, 5, b_joints.options()).view({5, 1, 1});                   // [5,1,1]
   auto points = bones.start.unsqueeze(-3) + u * (bones.end - bones.start).unsqueeze(-3);  // [...,5,54,3]
@@ -66,6 +72,23 @@ torch::Tensor penetration_depth(const torch::Tensor& a_joints, const torch::Tens
   sizes.insert(sizes.end() - 1, 5 * (kNumJoints - 1));
   auto depth = bones.radius.repeat({5}) - body_sdf(points.reshape(sizes), a_joints);        // [...,270]
   return std::get<0>(depth.max(-1)).clamp_min(0);
+}
+
+}  // namespace
+
+torch::Tensor penetration_depth(const torch::Tensor& a_joints, const torch::Tensor& b_joints) {
+  TORCH_CHECK(a_joints.sizes() == b_joints.sizes() && a_joints.size(-2) == kNumJoints && a_joints.size(-1) == 3,
+              "penetration_depth: two [...,55,3] of the same shape");
+  auto frames = a_joints.sizes().vec();
+  frames.resize(frames.size() - 2);  // the leading dims
+  auto a = a_joints.reshape({-1, kNumJoints, 3}), b = b_joints.reshape({-1, kNumJoints, 3});
+  constexpr int64_t kChunk = 128;  // frames at a time: about 66 MB per float32 intermediate
+  std::vector<torch::Tensor> depths;
+  for (int64_t start = 0; start < a.size(0); start += kChunk) {
+    const int64_t n = std::min(kChunk, a.size(0) - start);
+    depths.push_back(penetration_depth_chunk(a.narrow(0, start, n), b.narrow(0, start, n)));
+  }
+  return (depths.empty() ? torch::zeros({0}, a.options()) : torch::cat(depths)).reshape(frames);
 }
 
 }  // namespace arflow
