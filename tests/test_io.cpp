@@ -187,6 +187,59 @@ TEST(Bvh, OtherSkeletonsAndBrokenFilesAreUserErrorsNamingTheFile) {
     inches.replace(p, end - p, "OFFSET " + std::to_string(x * 39.37) + " " + std::to_string(y * 39.37) + " " + std::to_string(z * 39.37));
   }
   EXPECT_NE(message(inches).find("neither metres nor centimetres"), std::string::npos);
+  // hostile or mistaken numbers: clear errors, no huge allocation, no wrap-around
+  EXPECT_NE(message(replaced("Frame Time: 0.03333333", "Frame Time: 33.333")).find("Frame Time must be 0.0001 to 1 seconds"),
+            std::string::npos);
+  EXPECT_NE(message(replaced("Frames: 3", "Frames: 2305843009213693952")).find("MOTION has"), std::string::npos);
+  EXPECT_NE(message(replaced("Zrotation Xrotation Yrotation", "Zrotation Xrotation Zrotation")).find("listed twice"),
+            std::string::npos);
+  std::string deep = "HIERARCHY\nROOT pelvis\n{\nOFFSET 0 0 0\nCHANNELS 3 Xposition Yposition Zposition\n";
+  for (int i = 0; i < 100; ++i) deep += "JOINT j" + std::to_string(i) + "\n{\nOFFSET 0 0 0\nCHANNELS 0\n";
+  EXPECT_NE(message(deep).find("more than 64 joints deep"), std::string::npos);
+}
+
+TEST(Bvh, StillPositionChannelsBelowTheRootAreIgnoredMovingOnesRejected) {
+  // Blender's exporter writes CHANNELS 6 on unconnected bones, the position holding the OFFSET.
+  torch::manual_seed(8);
+  auto skeleton = Skeleton::default_adult();
+  auto person = random_person(3);
+  const std::string text = bvh_text(person, skeleton, 30);
+  // left_knee gets Xposition Yposition Zposition first; its values: its OFFSET in every frame
+  const size_t knee = text.find("JOINT left_knee");
+  const size_t channels = text.find("CHANNELS 3 Zrotation Xrotation Yrotation", knee);
+  std::istringstream offset_line(text.substr(text.find("OFFSET", knee) + 6));
+  double ox, oy, oz;
+  offset_line >> ox >> oy >> oz;
+  std::vector<std::string> names;
+  for (size_t p = text.find("JOINT "); p != std::string::npos && p < text.find("MOTION"); p = text.find("JOINT ", p + 1))
+    names.push_back(text.substr(p + 6, text.find('\n', p) - p - 6));
+  const size_t rank = std::find(names.begin(), names.end(), "left_knee") - names.begin() + 1;
+  auto with_positions = [&](double dx) {
+    std::string s = text;
+    s.replace(channels, 40, "CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation");
+    const size_t motion = s.find('\n', s.find("Frame Time:")) + 1;
+    std::istringstream lines(s.substr(motion));
+    std::string rebuilt = s.substr(0, motion);
+    for (std::string line; std::getline(lines, line);) {
+      std::istringstream words(line);
+      std::vector<std::string> v;
+      for (std::string w; words >> w;) v.push_back(w);
+      const size_t at = 3 + 3 * rank;  // the knee's first rotation value
+      v.insert(v.begin() + at, {std::to_string(ox + dx), std::to_string(oy), std::to_string(oz)});
+      for (size_t i = 0; i < v.size(); ++i) rebuilt += (i ? " " : "") + v[i];
+      rebuilt += "\n";
+    }
+    return rebuilt;
+  };
+  auto still = parse_bvh(with_positions(0), "still.bvh", skeleton).person;
+  EXPECT_LT(max_abs_diff(still, parse_bvh(text, "plain.bvh", skeleton).person), 1e-6);
+  try {
+    parse_bvh(with_positions(0.05), "moving.bvh", skeleton);
+    ADD_FAILURE() << "a moving knee position was accepted";
+  } catch (const UserError& e) {
+    EXPECT_NE(std::string(e.what()).find("moving.bvh: joint left_knee's Xposition channel moves it"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(Bvh, ThreeJsBvhLoaderPlaysOurFileToOurForwardKinematics) {
@@ -452,6 +505,11 @@ TEST(Render, CliWritesEachFormatWithItsFlagsAndRejectsMisuse) {
   EXPECT_EQ(decoded.height, 150);
   EXPECT_EQ(decoded.frames, 30);
   EXPECT_EQ(decoded.total_delay_cs, 200);  // 30 frames at 15 fps
+  // above 50 fps every other frame is kept, at delays browsers honour: 30 frames at 60 fps = 0.5 s
+  ASSERT_EQ(run("render --motion " + (dir / "hug.npy") + " --out " + (dir / "fast.gif") + " --width 64 --height 48 --fps 60").code, 0);
+  auto fast = decode_gif(dir / "fast.gif");
+  EXPECT_EQ(fast.frames, 15);
+  EXPECT_EQ(fast.total_delay_cs, 50);
   // --sample 1 drew sample 1 (sample 0 backwards), not sample 0
   ASSERT_EQ(run("render --motion " + (dir / "hug.npy") + " --out " + (dir / "h.gif") + " --width 200 --height 150").code, 0);
   EXPECT_GT(moved_pixels(decode_gif(dir / "h.gif").rgb[0], decoded.rgb[0]), 100);
@@ -487,9 +545,10 @@ TEST(Render, CliWritesEachFormatWithItsFlagsAndRejectsMisuse) {
 TEST(Viewer, PageCarriesEverySampleAsOurJointsAndTheBundle) {
   auto skeleton = Skeleton::default_adult();
   auto a = hug(30), b = hug(12);
-  const std::string html = viewer_html({{"first </script>", a}, {"second", b}}, skeleton, 30, "two");
+  const std::string html = viewer_html({{"first </script>", a}, {"second", b}}, skeleton, 30, "two <!--<script>");
   auto data = viewer_data(html);
-  EXPECT_EQ(data["title"], "two");
+  EXPECT_EQ(data["title"], "two <!--<script>");  // intact in the data, no '<' in the page's JSON
+  EXPECT_EQ(html.find("<!--"), std::string::npos);
   ASSERT_EQ(data["samples"].size(), 2u);
   EXPECT_EQ(data["samples"][0]["name"], "first </script>");  // escaped in the page, intact in the data
   EXPECT_EQ(data["samples"][1]["frames"], 12);
@@ -586,5 +645,7 @@ TEST(Viewer, HeadlessChromiumShowsBothFiguresMovingAndPlaying) {
   const size_t at = playing.output.find("id=\"counter\"");
   ASSERT_NE(at, std::string::npos) << playing.output.substr(0, 400);
   const std::string counter = playing.output.substr(at, 60);
-  EXPECT_EQ(counter.find("frame 1 /"), std::string::npos) << "playback did not advance: " << counter;
+  const size_t number = counter.find(">frame ");
+  ASSERT_NE(number, std::string::npos) << counter;
+  EXPECT_GT(std::atoi(counter.c_str() + number + 7), 1) << "playback did not advance: " << counter;
 }

@@ -9,7 +9,8 @@
 // long. Children appear in SMPL-X joint order. Frame Time = 1/fps.
 //
 // What we read: any BVH whose joints are exactly the 55 SMPL-X joints (by name, same parents,
-// any order in the file, any rotation channel order per joint, End Sites ignored), whose bones
+// any order in the file, any rotation channel order per joint, End Sites ignored, position channels
+// below the root only if they hold still at the OFFSET or 0 (Blender writes such), ignored), whose bones
 // point as ours do (within 30 degrees) and whose bone lengths are ours in metres or in centimetres
 // (detected, scaled). Root world position = root OFFSET + position channels (as three.js's
 // BVHLoader reads it). Anything else is a UserError naming the file (and the line or joint).

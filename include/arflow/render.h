@@ -46,10 +46,12 @@ constexpr double kPenetratingDepth = 0.01;  // metres
 torch::Tensor penetrating_frames(const torch::Tensor& joints);
 
 struct GifOptions {
-  double fps = 30;  // GIF delays are hundredths of a second: rounded so that the total duration is exact
+  // GIF delays are hundredths of a second: rounded so that the total duration is exact. Browsers
+  // slow delays under 2 cs down to 10 cs, so above 50 fps only every ceil(fps/50)-th frame is kept.
+  double fps = 30;
   int width = 480, height = 360;
 };
-// An animated GIF of a pair motion [T,56,6], one GIF frame per motion frame, from a fixed camera
+// An animated GIF of a pair motion [T,56,6], one GIF frame per motion frame (up to 50 fps), from a fixed camera
 // beside the pair (perpendicular to the line between them at frame 0, 20 degrees above, 40 degree
 // field of view): shaded capsules on a grid floor, actor blue, reactor green, a red bar on top in
 // penetrating frames. Loops forever. Atomic; UserError when built without giflib.

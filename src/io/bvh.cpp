@@ -181,7 +181,10 @@ struct BvhJoint {
   int first_value;                    // index of its first channel within a frame's values
 };
 
-void parse_joint(Tokens& tok, int parent, std::vector<BvhJoint>& joints, int& values) {
+constexpr int kMaxDepth = 64;  // SMPL-X is 15 deep; a limit keeps a hostile file from exhausting the stack
+
+void parse_joint(Tokens& tok, int parent, std::vector<BvhJoint>& joints, int& values, int depth) {
+  if (depth > kMaxDepth) tok.error("the hierarchy is more than " + std::to_string(kMaxDepth) + " joints deep");
   BvhJoint joint;
   joint.name = tok.take();
   joint.parent = parent;
@@ -195,6 +198,8 @@ void parse_joint(Tokens& tok, int parent, std::vector<BvhJoint>& joints, int& va
     std::string c = tok.take();
     static const char* valid[] = {"Xposition", "Yposition", "Zposition", "Xrotation", "Yrotation", "Zrotation"};
     if (std::find(std::begin(valid), std::end(valid), c) == std::end(valid)) tok.error("unknown channel '" + c + "'");
+    if (std::find(joint.channels.begin(), joint.channels.end(), c) != joint.channels.end())
+      tok.error("channel '" + c + "' is listed twice");
     joint.channels.push_back(c);
   }
   joint.first_value = values;
@@ -204,7 +209,7 @@ void parse_joint(Tokens& tok, int parent, std::vector<BvhJoint>& joints, int& va
   while (tok.peek() != "}") {
     const std::string keyword = tok.take();
     if (keyword == "JOINT") {
-      parse_joint(tok, index, joints, values);
+      parse_joint(tok, index, joints, values, depth + 1);
     } else if (keyword == "End") {
       tok.expect("Site");
       tok.expect("{");
@@ -243,11 +248,27 @@ std::vector<int> match_smplx(const std::vector<BvhJoint>& joints, const std::str
                       (parent < 0 ? "none" : joints[parent].name) + ", SMPL-X's is " + kJointNames[kParents[j]]);
   }
   if (joints[file_index[0]].parent != -1) fail(where, "is not an SMPL-X skeleton: pelvis is not the root");
-  for (int j = 1; j < kNumJoints; ++j)
-    for (const auto& c : joints[file_index[j]].channels)
-      if (c.find("position") != std::string::npos)
-        fail(where, std::string("joint ") + kJointNames[j] + " has position channels: arflow reads translation on the root only");
   return file_index;
+}
+
+// Position channels below the root (Blender's exporter writes them for unconnected bones) are
+// accepted when they hold still at the joint's OFFSET or at 0, and ignored; moving ones are rejected.
+// values: [T, channels per frame]
+void check_static_positions(const std::vector<BvhJoint>& joints, const std::vector<int>& file_index,
+                            const torch::Tensor& values, const std::string& where) {
+  for (int j = 1; j < kNumJoints; ++j) {
+    const BvhJoint& joint = joints[file_index[j]];
+    for (size_t i = 0; i < joint.channels.size(); ++i) {
+      if (joint.channels[i].find("position") == std::string::npos) continue;
+      const double offset = joint.offset[joint.channels[i][0] - 'X'];
+      auto column = values.select(1, joint.first_value + int(i));
+      const double from_offset = (column - offset).abs().max().item<double>(), from_zero = column.abs().max().item<double>();
+      if (from_offset > 1e-5 + 1e-4 * std::abs(offset) && from_zero > 1e-5)
+        fail(where, std::string("joint ") + kJointNames[j] + "'s " + joint.channels[i] + " channel moves it (by up to " +
+                        std::to_string(std::min(from_offset, from_zero)) +
+                        "): arflow takes translation on the root only (export with root translation only)");
+    }
+  }
 }
 
 // Units of the file's offsets relative to ours (1 for metres, 0.01 for centimetres); rejects bones
@@ -286,20 +307,23 @@ BvhMotion parse_bvh(const std::string& text, const std::string& where, const Ske
   tok.expect("ROOT");
   std::vector<BvhJoint> joints;
   int values_per_frame = 0;
-  parse_joint(tok, -1, joints, values_per_frame);
+  parse_joint(tok, -1, joints, values_per_frame, 0);
+  if (values_per_frame == 0) fail(where, "has no channels: no motion to read");
   tok.expect("MOTION");
   tok.expect("Frames:");
+  const std::string frames_text = tok.peek();
   const double frames = tok.number();
   if (frames < 1 || frames != std::floor(frames)) tok.error("Frames: needs a whole number >= 1");
   tok.expect("Frame");
   tok.expect("Time:");
   const double frame_time = tok.number();
-  if (!(frame_time > 0)) tok.error("Frame Time must be positive");
+  if (!(frame_time >= 1e-4 && frame_time <= 1))
+    tok.error("Frame Time must be 0.0001 to 1 seconds (1 to 10,000 fps), found " + std::to_string(frame_time));
+  const size_t present = tok.items.size() - tok.next;
+  if (frames * values_per_frame != double(present))  // in double: a huge Frames: cannot wrap around
+    fail(where, "MOTION has " + std::to_string(present) + " values, " + frames_text + " frames x " +
+                    std::to_string(values_per_frame) + " channels need " + std::to_string(frames * values_per_frame));
   const int64_t T = int64_t(frames);
-  const size_t needed = size_t(T) * values_per_frame;
-  if (tok.items.size() - tok.next != needed)
-    fail(where, "MOTION has " + std::to_string(tok.items.size() - tok.next) + " values, " + std::to_string(T) +
-                    " frames x " + std::to_string(values_per_frame) + " channels need " + std::to_string(needed));
   auto values = torch::empty({T, values_per_frame}, torch::kFloat64);
   auto v = values.accessor<double, 2>();
   for (int64_t t = 0; t < T; ++t)
@@ -307,6 +331,7 @@ BvhMotion parse_bvh(const std::string& text, const std::string& where, const Ske
 
   const auto file_index = match_smplx(joints, where);
   const double scale = offset_scale(joints, file_index, skeleton, where);
+  check_static_positions(joints, file_index, values, where);
   auto person = torch::zeros({T, kNumRows, 3}, torch::kFloat64);
   for (int j = 0; j < kNumJoints; ++j) {
     const BvhJoint& joint = joints[file_index[j]];
@@ -319,7 +344,7 @@ BvhMotion parse_bvh(const std::string& text, const std::string& where, const Ske
       if (joint.channels[i].find("rotation") != std::string::npos) {
         angles.select(1, int(order.size())).copy_(column);
         order += axis;
-      } else {
+      } else if (j == 0) {  // below the root they are static (checked) and ignored
         position.select(1, axis - 'X').copy_(column);
       }
     }

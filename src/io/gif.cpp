@@ -192,7 +192,10 @@ void write_gif(const std::string& path, const torch::Tensor& pair_in, const Skel
   std::vector<GifPixelType> previous, indices(size_t(o.width) * o.height);
   std::unique_ptr<Progress> progress;  // a bar for the long ones
   if (T >= 1500) progress = std::make_unique<Progress>("gif", T, T / 4);  // about 3 s and more
-  for (int64_t t = 0; t < T; ++t) {
+  // Browsers play delays under 2 cs as 10 cs: above 50 fps, keep every `stride`-th frame.
+  const int64_t stride = std::max<int64_t>(1, int64_t(std::ceil(o.fps / 50.0 - 1e-9)));
+  const double gif_fps = o.fps / stride;
+  for (int64_t t = 0, k = 0; t < T; t += stride, ++k) {
     check_interrupted();
     if (progress) progress->update(t);
     const Canvas canvas = draw_frame(j[t], camera, hits[t].item<bool>(), scenery);
@@ -213,7 +216,7 @@ void write_gif(const std::string& path, const torch::Tensor& pair_in, const Skel
       if (x1 < 0) x0 = y0 = x1 = y1 = 0;  // identical frame: one pixel
     }
     GraphicsControlBlock control{DISPOSE_DO_NOT, false,
-                                 int(std::lround(100.0 * (t + 1) / o.fps) - std::lround(100.0 * t / o.fps)),
+                                 int(std::lround(100.0 * (k + 1) / gif_fps) - std::lround(100.0 * k / gif_fps)),
                                  NO_TRANSPARENT_COLOR};
     GifByteType extension[4];
     EGifGCBToExtension(&control, extension);

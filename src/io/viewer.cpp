@@ -44,10 +44,13 @@ std::string hex(Rgb c) {
   return buf;
 }
 
-// JSON inside <script>: "</" must not appear (it could close the element).
-std::string script_safe(std::string s) {
-  for (size_t at = s.find("</"); at != std::string::npos; at = s.find("</", at + 2)) s.replace(at, 2, "<\\/");
-  return s;
+// JSON inside <script>: no '<' at all (`</script` would close the element, `<!--<script` would
+// hide its end); \u003c is the same character to the JSON parser.
+std::string script_safe(const std::string& json) {
+  std::string out;
+  out.reserve(json.size());
+  for (char c : json) out += c == '<' ? std::string("\\u003c") : std::string(1, c);
+  return out;
 }
 
 }  // namespace
@@ -77,7 +80,7 @@ std::string viewer_html(const std::vector<ViewerMotion>& motions, const Skeleton
          "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
          "<meta name=\"generator\" content=\"arflow " ARFLOW_VERSION "\">\n<title>arflow</title>\n</head>\n<body>\n"
          "<script type=\"application/json\" id=\"arflow-data\">" +
-         script_safe(data.dump()) + "</script>\n<script>\n" + kViewerBundle + "\n</script>\n</body>\n</html>\n";
+         script_safe(data.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)) + "</script>\n<script>\n" + kViewerBundle + "\n</script>\n</body>\n</html>\n";
 }
 
 void write_viewer(const std::string& path, const std::vector<ViewerMotion>& motions, const Skeleton& skeleton,

@@ -144,9 +144,10 @@ const hash = new URLSearchParams(location.hash.slice(1));
 let sampleIndex = Math.min(Math.max(0, parseInt(hash.get('sample') || '0', 10) || 0), samples.length - 1);
 let time = 0;  // seconds into the sample
 let playing = hash.get('play') !== '0';
-let speed = parseFloat(hash.get('speed') || '1') || 1;
+let speed = Math.min(4, Math.max(0.05, parseFloat(hash.get('speed') || '1') || 1));
 const current = () => samples[sampleIndex];
-const frameOf = () => Math.min(current().frames - 1, Math.floor(time * data.fps + 1e-6));
+const frameOf = () => Math.min(current().frames - 1, Math.max(0, Math.floor(time * data.fps + 1e-6)));
+const timeOf = (n) => Math.min(current().frames - 1, Math.max(0, Math.floor(Number(n) || 0))) / data.fps;
 
 function markPenetration() {  // red ticks on the scrub bar where the bodies intersect
   const s = current();
@@ -209,19 +210,21 @@ function tick(now) {
 
 $('play').onclick = () => { playing = !playing; draw(); };
 $('scrub').oninput = (e) => { playing = false; time = Number(e.target.value) / data.fps; draw(); };
+if (![...$('speed').options].some((o) => Number(o.value) === speed)) $('speed').add(new Option(`${speed}x`, String(speed)));
 $('speed').value = String(speed);
 $('speed').onchange = (e) => { speed = Number(e.target.value); };
 $('sample').onchange = (e) => setSample(Number(e.target.value));
 window.addEventListener('keydown', (e) => {
+  if (e.target.tagName === 'INPUT' || e.target.tagName === 'SELECT') return;  // the control's own keys
   if (e.code === 'Space') { playing = !playing; e.preventDefault(); }
-  if (e.code === 'ArrowRight') { playing = false; time = (frameOf() + 1) / data.fps; }
-  if (e.code === 'ArrowLeft') { playing = false; time = Math.max(0, frameOf() - 1) / data.fps; }
+  if (e.code === 'ArrowRight') { playing = false; time = timeOf(frameOf() + 1); }
+  if (e.code === 'ArrowLeft') { playing = false; time = timeOf(frameOf() - 1); }
   draw();
 });
 controls.addEventListener('change', () => renderer.render(scene, camera));
 window.addEventListener('resize', resize);
 
-if (hash.has('frame')) time = Math.max(0, parseInt(hash.get('frame'), 10) || 0) / data.fps;
+if (hash.has('frame')) time = Math.max(0, parseInt(hash.get('frame'), 10) || 0) / data.fps;  // clamped by setSample
 frameCamera(current());
 setSample(sampleIndex);
 resize();
@@ -231,7 +234,7 @@ window.arflowViewer = {
   ready: true,
   frame: frameOf,
   frames: () => current().frames,
-  setFrame: (n) => { playing = false; time = n / data.fps; draw(); },
+  setFrame: (n) => { playing = false; time = timeOf(n); draw(); },
   setSample,
   play: (on) => { playing = !!on; draw(); },
 };
