@@ -15,6 +15,7 @@
 #include "arflow/errors.h"
 #include "arflow/files.h"
 #include "arflow/npy.h"
+#include "arflow/npz.h"
 #include "arflow/pair_layout.h"
 #include "arflow/render.h"
 #include "arflow/rotation.h"
@@ -310,6 +311,32 @@ TEST(Bvh, SampleTakesABvhActorAndRejectsOtherSkeletons) {
   EXPECT_NE(rejected.output.find("arflow: error: " + (dir / "other.bvh") + ": is not an SMPL-X skeleton"), std::string::npos)
       << rejected.output;
   EXPECT_FALSE(std::filesystem::exists(dir / "bad.npy"));
+}
+
+TEST(Bvh, ExportAndImportUseTheSmplxRestJointsWhenGiven) {
+  TempDir dir;
+  // An SMPL-X file whose rest joints are ours, each moved up to 1 cm (J_regressor = identity).
+  torch::manual_seed(9);
+  auto rest = Skeleton::default_adult().rest_joints.to(torch::kFloat64);
+  auto moved = rest + (torch::rand({kNumJoints, 3}, torch::kFloat64) - 0.5) * 0.02;
+  write_npz(dir / "SMPLX_NEUTRAL.npz", {{"v_template", moved}, {"J_regressor", torch::eye(kNumJoints, torch::kFloat64)}});
+  auto pair = hug(10);
+  write_npy(dir / "hug.npy", pair);
+  const std::string smplx = " --smplx " + (dir / "SMPLX_NEUTRAL.npz");
+  ASSERT_EQ(run("export --motion " + (dir / "hug.npy") + " --format bvh --person reactor --out " + (dir / "r.bvh") + smplx).code, 0);
+  const std::string text = read_file_bytes(dir / "r.bvh");
+  const size_t knee = text.find("OFFSET", text.find("JOINT left_knee"));
+  std::istringstream offset(text.substr(knee + 6));
+  double x, y, z;
+  offset >> x >> y >> z;
+  auto expected = moved[joint_index("left_knee")] - moved[joint_index("left_hip")];
+  EXPECT_NEAR(x, expected[0].item<double>(), 1e-6);
+  EXPECT_NEAR(y, expected[1].item<double>(), 1e-6);
+  EXPECT_NEAR(z, expected[2].item<double>(), 1e-6);
+  // read back on the same skeleton: the reactor's joints on that skeleton
+  ASSERT_EQ(run("fk --motion " + (dir / "r.bvh") + " --out " + (dir / "j.npy") + smplx).code, 0);
+  auto smplx_skeleton = Skeleton::from_smplx_npz(dir / "SMPLX_NEUTRAL.npz");
+  EXPECT_LT(max_abs_diff(read_npy(dir / "j.npy"), person_joints(smplx_skeleton, pair.narrow(-1, 3, 3))), 1e-5);
 }
 
 // ---------------------------------------------------------------- the capsule body
