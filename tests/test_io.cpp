@@ -4,6 +4,7 @@
 #include <gif_lib.h>
 #include <png.h>
 
+#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -53,6 +54,23 @@ torch::Tensor hug(int64_t frames = 60) {
   SynthOptions options;
   options.frames = frames;
   return synth_sequence(3, 7, options).motion;  // class 3 = hug
+}
+
+// Position of a joint in a BVH file's depth-first joint list (pelvis 0): its rotation values in a
+// frame of our files start at 3 + 3 * rank (after the root's 3 position values).
+size_t bvh_rank(const std::string& text, const std::string& joint) {
+  std::vector<std::string> names;
+  for (size_t p = text.find("JOINT "); p != std::string::npos && p < text.find("MOTION"); p = text.find("JOINT ", p + 1))
+    names.push_back(text.substr(p + 6, text.find('\n', p) - p - 6));
+  return std::find(names.begin(), names.end(), joint) - names.begin() + 1;
+}
+
+// The OFFSET of a joint in a BVH file.
+std::array<double, 3> bvh_offset(const std::string& text, const std::string& joint) {
+  std::istringstream line(text.substr(text.find("OFFSET", text.find("JOINT " + joint + "\n")) + 6));
+  std::array<double, 3> offset{};
+  line >> offset[0] >> offset[1] >> offset[2];
+  return offset;
 }
 
 bool have(const std::string& program) { return run_shell("command -v " + program).code == 0; }
@@ -140,10 +158,7 @@ TEST(Bvh, ReadsCentimetresAndOtherChannelOrders) {
   yxz.replace(channels, 40, "CHANNELS 3 Yrotation Xrotation Zrotation");
   auto R_file = person_to_rotations(parse_bvh(yxz, "yxz.bvh", skeleton).person.to(torch::kFloat64)).rotations;
   // the elbow's three values in frame 0: find its position in the depth-first channel list
-  std::vector<std::string> names;
-  for (size_t p = text.find("JOINT "); p != std::string::npos && p < text.find("MOTION"); p = text.find("JOINT ", p + 1))
-    names.push_back(text.substr(p + 6, text.find('\n', p) - p - 6));
-  const size_t rank = std::find(names.begin(), names.end(), "left_elbow") - names.begin() + 1;  // + pelvis
+  const size_t rank = bvh_rank(text, "left_elbow");
   std::istringstream frame0(text.substr(text.find('\n', text.find("Frame Time:")) + 1));
   std::vector<double> values(6 + 3 * kNumJoints);
   for (double& v : values) frame0 >> v;
@@ -208,13 +223,8 @@ TEST(Bvh, StillPositionChannelsBelowTheRootAreIgnoredMovingOnesRejected) {
   // left_knee gets Xposition Yposition Zposition first; its values: its OFFSET in every frame
   const size_t knee = text.find("JOINT left_knee");
   const size_t channels = text.find("CHANNELS 3 Zrotation Xrotation Yrotation", knee);
-  std::istringstream offset_line(text.substr(text.find("OFFSET", knee) + 6));
-  double ox, oy, oz;
-  offset_line >> ox >> oy >> oz;
-  std::vector<std::string> names;
-  for (size_t p = text.find("JOINT "); p != std::string::npos && p < text.find("MOTION"); p = text.find("JOINT ", p + 1))
-    names.push_back(text.substr(p + 6, text.find('\n', p) - p - 6));
-  const size_t rank = std::find(names.begin(), names.end(), "left_knee") - names.begin() + 1;
+  const auto knee_offset = bvh_offset(text, "left_knee");  // captured below: an array, not a structured binding
+  const size_t rank = bvh_rank(text, "left_knee");
   auto with_positions = [&](double dx) {
     std::string s = text;
     s.replace(channels, 40, "CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation");
@@ -226,7 +236,7 @@ TEST(Bvh, StillPositionChannelsBelowTheRootAreIgnoredMovingOnesRejected) {
       std::vector<std::string> v;
       for (std::string w; words >> w;) v.push_back(w);
       const size_t at = 3 + 3 * rank;  // the knee's first rotation value
-      v.insert(v.begin() + at, {std::to_string(ox + dx), std::to_string(oy), std::to_string(oz)});
+      v.insert(v.begin() + at, {std::to_string(knee_offset[0] + dx), std::to_string(knee_offset[1]), std::to_string(knee_offset[2])});
       for (size_t i = 0; i < v.size(); ++i) rebuilt += (i ? " " : "") + v[i];
       rebuilt += "\n";
     }
@@ -325,10 +335,7 @@ TEST(Bvh, ExportAndImportUseTheSmplxRestJointsWhenGiven) {
   const std::string smplx = " --smplx " + (dir / "SMPLX_NEUTRAL.npz");
   ASSERT_EQ(run("export --motion " + (dir / "hug.npy") + " --format bvh --person reactor --out " + (dir / "r.bvh") + smplx).code, 0);
   const std::string text = read_file_bytes(dir / "r.bvh");
-  const size_t knee = text.find("OFFSET", text.find("JOINT left_knee"));
-  std::istringstream offset(text.substr(knee + 6));
-  double x, y, z;
-  offset >> x >> y >> z;
+  const auto [x, y, z] = bvh_offset(text, "left_knee");
   auto expected = moved[joint_index("left_knee")] - moved[joint_index("left_hip")];
   EXPECT_NEAR(x, expected[0].item<double>(), 1e-6);
   EXPECT_NEAR(y, expected[1].item<double>(), 1e-6);
