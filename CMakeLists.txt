@@ -8,11 +8,14 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-# The core needs LibTorch alone; everything else is optional.
+# ---- Options, all here. The core needs LibTorch and nlohmann-json alone; every part below is
+# optional (a CI step builds with all of them OFF and runs the tests that apply).
 option(ARFLOW_WITH_HDF5 "ReGenNet-format .h5 datasets (HDF5 C++ API)" ON)
-option(ARFLOW_WITH_NPZ "Read/write .npz files (libzip)" ON)
+option(ARFLOW_WITH_NPZ "Read/write .npz files and SMPL-X model files (libzip)" ON)
 option(ARFLOW_WITH_SYNTH "The synthetic interaction benchmark generator (Eigen3)" ON)
-option(ARFLOW_BUILD_CLI "Build the arflow command line (needs CLI11, nlohmann-json)" ON)
+option(ARFLOW_WITH_PNG "PNG pictures (libpng)" ON)
+option(ARFLOW_WITH_GIF "Animated GIFs (giflib)" ON)
+option(ARFLOW_BUILD_CLI "Build the arflow command line (needs CLI11)" ON)
 option(ARFLOW_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ARFLOW_BUILD_BENCH "Build the Google Benchmark programs" ON)
 
@@ -32,6 +35,7 @@ add_library(arflow
   src/common/errors.cpp
   src/common/files.cpp
   src/common/progress.cpp
+  src/common/memory.cpp
   src/motion/rotation.cpp
   src/motion/skeleton.cpp
   src/motion/pair_layout.cpp
@@ -42,15 +46,19 @@ add_library(arflow
   src/io/gif.cpp
   src/io/viewer.cpp
   src/io/bvh.cpp
+  src/io/motion_file.cpp
   src/physics/body.cpp
   ${CMAKE_BINARY_DIR}/generated/viewer_bundle.cpp
   src/flow/path.cpp
+  src/flow/sampler.cpp
   src/flow/generate.cpp
   src/model/decoder.cpp
   src/train/config.cpp
+  src/train/checkpoint.cpp
   src/train/losses.cpp
   src/train/trainer.cpp
   src/eval/basic_metrics.cpp
+  src/eval/evaluate.cpp
 )
 # The HTML viewer's script (three.js + web/src/viewer.js, built by `make web`, checked in) is
 # compiled into the library so that `arflow render --out X.html` needs no files at run time.
@@ -79,14 +87,12 @@ if(ARFLOW_WITH_NPZ)
   target_compile_definitions(arflow PUBLIC ARFLOW_WITH_NPZ=1)
 endif()
 
-option(ARFLOW_WITH_PNG "PNG pictures (libpng)" ON)
 if(ARFLOW_WITH_PNG)
   find_package(PNG REQUIRED)
   target_link_libraries(arflow PRIVATE PNG::PNG)
   target_compile_definitions(arflow PUBLIC ARFLOW_WITH_PNG=1)
 endif()
 
-option(ARFLOW_WITH_GIF "Animated GIFs (giflib)" ON)
 if(ARFLOW_WITH_GIF)
   find_package(GIF 5 REQUIRED)
   target_link_libraries(arflow PRIVATE GIF::GIF)

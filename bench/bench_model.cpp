@@ -4,9 +4,13 @@
 #include <benchmark/benchmark.h>
 #include <torch/torch.h>
 
+#include <filesystem>
+
 #include "arflow/flow.h"
 #include "arflow/model.h"
 #include "arflow/pair_layout.h"
+#include "arflow/sampler.h"
+#include "arflow/synth.h"
 #include "arflow/train.h"
 
 using namespace arflow;
@@ -21,6 +25,10 @@ ARFlowNet make_net(const std::string& preset) {
 Predictor predictor(ARFlowNet net) {
   return [net](const torch::Tensor& x, const torch::Tensor& t) mutable { return net->forward(x, t); };
 }
+torch::Tensor sample_forward(ARFlowNet net, const torch::Tensor& x0) {
+  SamplerOptions o;  // 5 steps, x1-prediction, forward
+  return sample(predictor(net), x0, o);
+}
 }  // namespace
 
 // Offline: a batch of 64 actors x 60 frames, 5 Euler steps (peer: 6.37 s, 1 thread).
@@ -28,7 +36,7 @@ static void BM_SampleOfflinePaper(benchmark::State& state) {
   torch::set_num_threads(static_cast<int>(state.range(0)));
   auto net = make_net("paper");
   auto x0 = torch::randn({64, 60, kFeatureDim});
-  for (auto _ : state) benchmark::DoNotOptimize(sample_forward(predictor(net), x0, 5, PredictionType::X1, 1e-4));
+  for (auto _ : state) benchmark::DoNotOptimize(sample_forward(net, x0));
 }
 BENCHMARK(BM_SampleOfflinePaper)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(2);
 
@@ -38,27 +46,28 @@ static void BM_StreamNaivePaper(benchmark::State& state) {
   torch::set_num_threads(1);
   auto net = make_net("paper");
   auto x0 = torch::randn({1, state.range(0), kFeatureDim});
-  for (auto _ : state) benchmark::DoNotOptimize(sample_forward(predictor(net), x0, 5, PredictionType::X1, 1e-4));
+  for (auto _ : state) benchmark::DoNotOptimize(sample_forward(net, x0));
 }
 BENCHMARK(BM_StreamNaivePaper)->Arg(10)->Arg(60)->Arg(150)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// One training step (forward, L_fm + L_inter, backward, AdamW) at batch 32 x 60 (peer, paper
-// config, L_fm only: 1.81 s).
+// One training step of the ARFlow method (forward, L_fm + L_inter, backward, AdamW) at batch
+// 32 x 60 (peer, paper config, L_fm only: 1.81 s).
 static void BM_TrainStep(benchmark::State& state, const std::string& preset) {
   torch::set_num_threads(static_cast<int>(state.range(0)));
   torch::manual_seed(0);
   auto config = config_preset(preset);
-  ARFlowNet net(config.model);
+  auto method = make_arflow_method(config, Skeleton::default_adult());
+  auto net = method->make_network();
   net->train();
   torch::optim::AdamW opt(net->parameters(), torch::optim::AdamWOptions(1e-4));
-  auto skeleton = Skeleton::default_adult();
-  auto x0 = torch::randn({32, 60, kFeatureDim}) * 0.3, x1 = torch::randn({32, 60, kFeatureDim}) * 0.3;
-  auto mask = torch::ones({32, 60}, torch::kBool);
+  Batch b;
+  b.x_0 = torch::randn({32, 60, kFeatureDim}) * 0.3;
+  b.x_1 = torch::randn({32, 60, kFeatureDim}) * 0.3;
+  b.mask = torch::ones({32, 60}, torch::kBool);
+  b.labels = torch::zeros({32}, torch::kLong);
+  const FeatureStats stats{torch::zeros({kFeatureDim}), torch::ones({kFeatureDim})};
   for (auto _ : state) {
-    auto t = torch::rand({32});
-    auto p = net->forward(interpolate(x0, x1, t, 1e-4), t);
-    auto loss = flow_matching_loss(p.x1_hat, x1, mask) + flow_matching_loss(p.x0_hat, x0, mask) +
-                interaction_loss(skeleton, x0, x1, p.x1_hat, mask);
+    auto loss = method->loss(*net, b, stats).total;
     opt.zero_grad();
     loss.backward();
     opt.step();
@@ -66,5 +75,40 @@ static void BM_TrainStep(benchmark::State& state, const std::string& preset) {
 }
 BENCHMARK_CAPTURE(BM_TrainStep, small, std::string("small"))->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
 BENCHMARK_CAPTURE(BM_TrainStep, paper, std::string("paper"))->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+
+// The whole training loop (tiny config, 64 synthetic sequences of 60 frames, 1 thread): 300 steps
+// of a fresh run, and 300 steps of a run resumed from a checkpoint at step 300. The issue measured
+// a resumed run at half the speed of a fresh one; these two rows must agree.
+static void BM_TrainLoop(benchmark::State& state, bool resumed) {
+  torch::set_num_threads(1);
+  const auto dir = std::filesystem::temp_directory_path() / ("arflow_bench_loop_" + std::to_string(resumed));
+  std::filesystem::remove_all(dir);
+  SynthOptions so;
+  write_synth_dataset(dir.string(), 64, 2, so);
+  TrainOptions o;
+  o.data = (dir / "synth_train.h5").string();
+  o.config = config_preset("tiny");
+  o.config.train.save_every = 300;
+  o.config.train.log_every = 100;
+  o.seed = 1;
+  int run = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    o.out = (dir / ("run" + std::to_string(run++))).string();
+    o.resume = false;
+    o.config.train.steps = 300;
+    if (resumed) {
+      train(o);  // to step 300, not timed
+      o.resume = true;
+      o.config.train.steps = 600;
+    }
+    state.ResumeTiming();
+    train(o);
+  }
+  state.counters["steps_per_s"] = benchmark::Counter(300.0 * state.iterations(), benchmark::Counter::kIsRate);
+  std::filesystem::remove_all(dir);
+}
+BENCHMARK_CAPTURE(BM_TrainLoop, fresh, false)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
+BENCHMARK_CAPTURE(BM_TrainLoop, resumed, true)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
 
 BENCHMARK_MAIN();

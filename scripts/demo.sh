@@ -27,6 +27,11 @@ for pick in "N000000A001 push" "N000003A004 hug" "N000005A006 kick" "N000001A002
 done
 $arflow eval --model "$out/run" --data "$out/data/synth_test.h5" --train-data "$out/data/synth_train.h5" \
   --samples 200 --json "$out/eval.json"
+# Reverse: the same model generates the actor of the real hug's reactor (the actor is never read).
+$arflow sample --model "$out/run" --actor "$out/hug_truth.npy" --reverse --out "$out/hug_reverse.npy" --steps 5
+$arflow eval --model "$out/run" --data "$out/data/synth_test.h5" --train-data "$out/data/synth_train.h5" \
+  --samples 200 --reverse --json "$out/eval_reverse.json"
+viewer_inputs+=(--motion "$out/hug_reverse.npy")
 $arflow export --motion "$out/hug_generated.npy" --format npz --out "$out/hug_generated_smplx.npz"
 $arflow export --motion "$out/hug_generated.npy" --format bvh --out "$out/hug_generated.bvh"
 $arflow render --motion "$out/hug_generated.npy" --out "$out/hug_generated.gif"
@@ -35,7 +40,8 @@ echo
 echo "demo took $(( $(date +%s) - start )) s after the build."
 echo "not yet available: RE-GUID guidance (see the open issues)."
 echo "outputs in $out/: data/ (benchmark), run/ (model.pt, log.jsonl, loss.html), *_truth/_generated .npy + .png"
-echo "  (actor blue, reactor green), eval.json, hug_generated_smplx.npz (SMPL-X parameters),"
+echo "  (actor blue, reactor green), eval.json, eval_reverse.json, hug_reverse.npy (a generated actor),"
+echo "  hug_generated_smplx.npz (SMPL-X parameters),"
 echo "  hug_generated_{actor,reactor}.bvh (Blender: File > Import > BVH), hug_generated.gif"
 echo
 echo "open the viewer: $(cd "$out" && pwd)/viewer.html"

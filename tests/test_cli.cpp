@@ -2,6 +2,8 @@
 #include <cstdio>
 #include <filesystem>
 
+#include <nlohmann/json.hpp>
+
 #include "arflow/files.h"
 #include "arflow/npy.h"
 #include "arflow/npz.h"
@@ -156,7 +158,7 @@ TEST(Cli, PlannedSubcommandsSayNotAvailable) {
 }
 
 #include "arflow/dataset.h"
-#include "arflow/train.h"
+#include "arflow/generate.h"
 
 TEST(Cli, SynthWritesBothSplitsDeterministicallyAndDataReadsThem) {
   TempDir dir;
@@ -186,10 +188,11 @@ TEST(Cli, BadDatasetFilesExitTwoNamingFileAndKey) {
   TempDir dir;
   write_file_atomic(dir / "text.h5", "plain text");
   write_dataset(dir / "nan.h5", {"a"}, {{"N000000A001", torch::zeros({4, 56, 6}), 0, {}}});
+  write_dataset(dir / "a027.h5", {}, {{"S001C001P001R001A027", torch::zeros({4, 56, 6}), 0, {}}});
   for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
            {"data --data " + (dir / "missing.h5"), (dir / "missing.h5") + ": cannot open"},
            {"data --data " + (dir / "text.h5"), (dir / "text.h5") + ": not an HDF5 file"},
-           {"data --data " + (dir / "nan.h5") + " --flavour ntu", (dir / "nan.h5") + "[N000000A001]: NTU action A001 is not one of the 26"},
+           {"data --data " + (dir / "a027.h5") + " --flavour ntu", (dir / "a027.h5") + "[S001C001P001R001A027]: NTU action A027 is not a two-person class"},
            {"data --data " + (dir / "nan.h5") + " --flavour nonsense", "--flavour"},
            {"data --data " + (dir / "nan.h5") + " --key N000009A001 --out " + (dir / "x.npy"), (dir / "nan.h5") + ": no sequence with key 'N000009A001'"}}) {
     auto r = run(args);
@@ -212,6 +215,10 @@ TEST(Cli, TrainResumeSampleEndToEnd) {
   // Resume to 30 steps; starting over without --resume is refused.
   auto again = run("train --data " + data + " --out " + runp + " --config tiny --steps 30 --resume");
   EXPECT_EQ(again.code, 0) << again.output;
+  auto done = run("train --data " + data + " --out " + runp + " --config tiny --steps 30 --resume");
+  EXPECT_EQ(done.code, 0) << done.output;
+  EXPECT_NE(done.output.find("already at step 30 of 30: nothing to do"), std::string::npos) << done.output;
+  EXPECT_EQ(done.output.find("loss 0.0000"), std::string::npos) << done.output;
   auto over = run("train --data " + data + " --out " + runp + " --config tiny --steps 30");
   EXPECT_EQ(over.code, 2);
   EXPECT_NE(over.output.find("already exists"), std::string::npos) << over.output;
@@ -232,9 +239,33 @@ TEST(Cli, TrainResumeSampleEndToEnd) {
   auto rev = read_npy(dir / "rev.npy");
   EXPECT_TRUE(torch::equal(rev.narrow(-1, 3, 3), read_npy(dir / "pair.npy").narrow(-1, 3, 3)));  // reactor kept
   EXPECT_TRUE(torch::isfinite(rev).all().item<bool>());
+  // Reverse never reads the actor: the same from the reactor alone, and from a pair whose actor is
+  // somewhere else entirely.
+  auto pair = read_npy(dir / "pair.npy");
+  write_npy(dir / "reactor.npy", pair.narrow(-1, 3, 3).contiguous());
+  auto moved = pair.clone();
+  moved.narrow(-1, 0, 3).copy_(torch::randn({30, 56, 3}));
+  write_npy(dir / "moved.npy", moved);
+  for (const char* input : {"reactor.npy", "moved.npy"}) {
+    auto r = run("sample --model " + runp + " --actor " + (dir / input) + " --reverse --out " + (dir / "rev2.npy"));
+    ASSERT_EQ(r.code, 0) << r.output;
+    EXPECT_TRUE(torch::equal(read_npy(dir / "rev2.npy"), rev)) << input;
+  }
+  // A clip longer than the training clips: one warning.
+  write_npy(dir / "long.npy", torch::cat({pair, pair, pair}).contiguous());
+  auto longer = run("sample --model " + runp + " --actor " + (dir / "long.npy") + " --out " + (dir / "l.npy"));
+  ASSERT_EQ(longer.code, 0) << longer.output;
+  EXPECT_NE(longer.output.find("warning: the motion has 90 frames; the model was trained on clips of 60"), std::string::npos)
+      << longer.output;
   auto ev = run("eval --model " + runp + " --data " + (dir / "d/synth_test.h5") + " --train-data " + data + " --samples 4");
   EXPECT_EQ(ev.code, 0) << ev.output;
-  EXPECT_NE(ev.output.find("baseline: mean reaction"), std::string::npos) << ev.output;
+  EXPECT_NE(ev.output.find("baseline: mean partner"), std::string::npos) << ev.output;
+  auto evr = run("eval --model " + runp + " --data " + (dir / "d/synth_test.h5") + " --train-data " + data +
+                 " --samples 4 --reverse --json " + (dir / "rev.json"));
+  EXPECT_EQ(evr.code, 0) << evr.output;
+  auto j = nlohmann::json::parse(read_file_bytes(dir / "rev.json"));
+  EXPECT_EQ(j["direction"], "reverse");
+  EXPECT_EQ(j["rows"].size(), 4u);
   // Not yet available and bad inputs.
   EXPECT_EQ(run("sample --model " + runp + " --actor " + (dir / "pair.npy") + " --guidance re-guid --out x.npy").code, 2);
   std::filesystem::create_directories(dir / "bad");
@@ -275,8 +306,8 @@ TEST(Cli, CtrlCDuringTrainingSavesACheckpointThatResumes) {
   pclose(pipe);
   EXPECT_EQ(std::atoi(buffer), 130) << read_file_bytes(dir / "log.txt");
   EXPECT_NE(read_file_bytes(dir / "log.txt").find("interrupted at step"), std::string::npos) << read_file_bytes(dir / "log.txt");
-  auto saved = load_run(dir / "run");  // the checkpoint was written on Ctrl-C (no periodic save ran)
-  EXPECT_GT(saved.step, 0);
+  auto saved = load_model(dir / "run");  // the checkpoint was written on Ctrl-C (no periodic save ran)
+  EXPECT_GT(saved->step(), 0);
   int files = 0;
   for (auto& e : std::filesystem::directory_iterator(dir / "run")) files += e.path().string().find(".tmp-") != std::string::npos;
   EXPECT_EQ(files, 0);  // no temporary left behind

@@ -194,14 +194,32 @@ void write_raw_h5(const std::string& path, const std::vector<std::pair<std::stri
 
 }  // namespace
 
-TEST(Dataset, KeyParsersForNtuChi3dAndSynth) {
+TEST(Dataset, KeyParsersReadReGenNetsKeys) {
+  // ReGenNet's feeder: NTU label = int(key[i+1:i+4]) - 1 with i = key.rfind('A'), keys A001..A026;
+  // Chi3D label = int(key.split('_')[-1]), 0..7.
+  EXPECT_EQ(label_from_key("S001C001P001R001A001", Flavour::Ntu, {}, "f"), 0);
+  EXPECT_EQ(label_from_key("S001C001P001R001A011", Flavour::Ntu, {}, "f"), 10);
+  EXPECT_EQ(label_from_key("S018C001P008R001A012", Flavour::Ntu, {}, "f"), 11);
+  EXPECT_EQ(label_from_key("S018C001P008R002A026", Flavour::Ntu, {}, "f"), 25);
+  EXPECT_EQ(label_from_key("A007_S001A003", Flavour::Ntu, {}, "f"), 2);  // the last 'A' counts
+  EXPECT_NE(expect_user_error([] { label_from_key("S001C001P001R001A027", Flavour::Ntu, {}, "x.h5"); })
+                .find("x.h5[S001C001P001R001A027]: NTU action A027 is not a two-person class"), std::string::npos);
+  EXPECT_THROW(label_from_key("S001C001P001R001A0", Flavour::Ntu, {}, "f"), UserError);
+  EXPECT_EQ(label_from_key("s02_Grab_0", Flavour::Chi3d, {}, "f"), 0);
+  EXPECT_EQ(label_from_key("s03_Hug 2_4", Flavour::Chi3d, {}, "f"), 4);
+  EXPECT_EQ(label_from_key("s04_7", Flavour::Chi3d, {}, "f"), 7);
+  EXPECT_THROW(label_from_key("s04_Push_8", Flavour::Chi3d, {}, "f"), UserError);
+  EXPECT_THROW(label_from_key("s04_Push_123", Flavour::Chi3d, {}, "f"), UserError);
+}
+
+TEST(Dataset, KeyParsersAlsoReadNtuNumbersAndChi3dNames) {
   EXPECT_EQ(label_from_key("S001C001P001R001A050", Flavour::Ntu, {}, "f"), 0);
   EXPECT_EQ(label_from_key("S001C001P001R001A060", Flavour::Ntu, {}, "f"), 10);
   EXPECT_EQ(label_from_key("S018C001P008R001A106", Flavour::Ntu, {}, "f"), 11);
   EXPECT_EQ(label_from_key("S018C001P008R002A120", Flavour::Ntu, {}, "f"), 25);
   EXPECT_EQ(ntu_class_names().size(), 26u);
-  EXPECT_NE(expect_user_error([] { label_from_key("S001C001P001R001A001", Flavour::Ntu, {}, "x.h5"); })
-                .find("x.h5[S001C001P001R001A001]: NTU action A001 is not one of the 26"), std::string::npos);
+  EXPECT_NE(expect_user_error([] { label_from_key("S001C001P001R001A061", Flavour::Ntu, {}, "x.h5"); })
+                .find("x.h5[S001C001P001R001A061]: NTU action A061 is not a two-person class"), std::string::npos);
   EXPECT_THROW(label_from_key("no_label_here", Flavour::Ntu, {}, "f"), UserError);
   EXPECT_EQ(label_from_key("s02_Grab", Flavour::Chi3d, {}, "f"), 0);
   EXPECT_EQ(label_from_key("s03_HoldingHands", Flavour::Chi3d, {}, "f"), 3);
@@ -234,6 +252,18 @@ TEST(Dataset, WriteReadRoundTripAndFlavourDetection) {
   auto chi = read_dataset(dir / "chi3d.h5");
   EXPECT_EQ(chi.flavour, Flavour::Chi3d);
   EXPECT_EQ(chi.sequences[1].label, 5);
+  // Files with exactly ReGenNet's keys: NTU120-AS (A001..A026) and Chi3D-AS (_<0..7>), detected.
+  write_raw_h5(dir / "regennet_ntu.h5", {{"S001C001P001R001A001", small_motion(4)}, {"S017C003P020R002A026", small_motion(4)}});
+  auto rn = read_dataset(dir / "regennet_ntu.h5");
+  EXPECT_EQ(rn.flavour, Flavour::Ntu);
+  EXPECT_EQ(rn.sequences[0].label, 0);
+  EXPECT_EQ(rn.sequences[1].label, 25);
+  write_raw_h5(dir / "regennet_chi3d.h5", {{"s02_Hug 1_4", small_motion(4)}, {"s03_Push 2_7", small_motion(4)}});
+  auto rc = read_dataset(dir / "regennet_chi3d.h5");
+  EXPECT_EQ(rc.flavour, Flavour::Chi3d);
+  EXPECT_EQ(rc.sequences[0].label, 4);
+  EXPECT_EQ(rc.sequences[1].label, 7);
+  EXPECT_EQ(rc.classes[rc.sequences[1].label], "Push");
 }
 
 TEST(Dataset, BadFilesNameTheFileAndKey) {
@@ -322,7 +352,42 @@ TEST(Loader, BatchesAreDeterministicResumableAndPrefetchDoesNotChangeThem) {
   o.seed = 4;
   BatchLoader other(data, o);
   EXPECT_FALSE(torch::equal(other.next().x_0, BatchLoader(data, LoaderOptions{23, 40, 3}).next().x_0));
-  auto stats = data.feature_stats();
-  EXPECT_EQ(stats.mean.sizes(), (std::vector<int64_t>{336}));
-  EXPECT_GT(stats.std.min().item<float>(), 0);
+}
+
+TEST(Loader, StatsAreThoseOfTrainingClipsAndConstantFeaturesAreNotScaled) {
+  // Two sequences walking along z, 40 frames, clips of 10: the statistics are the real frames' of
+  // the clips the loader makes (origin at each clip's start), not of the whole sequences.
+  std::vector<RawSequence> seqs;
+  for (int i = 0; i < 2; ++i) {
+    auto m = torch::zeros({40, kNumRows, 6});
+    m.select(1, kTranslationRow).select(1, 2).copy_(torch::arange(40) * 0.1);   // actor walks 0.1 m a frame
+    m.select(1, kTranslationRow).select(1, 5).copy_(torch::arange(40) * 0.1 + 1);
+    m.select(1, 1).select(1, 0).copy_(torch::linspace(-0.5, 0.5, 40) * (i + 1));  // left hip swings
+    seqs.push_back({"N00000" + std::to_string(i) + "A001", m, 0, {}});
+  }
+  MotionDataset data(RawDataset{"mem", Flavour::Synth, {"walk"}, seqs});
+  LoaderOptions o{4, 10, 1};
+  auto stats = training_clip_stats(data, o);
+  // Recompute by hand over one epoch of the same loader.
+  o.prefetch = 0;
+  BatchLoader loader(data, o);
+  std::vector<torch::Tensor> frames;
+  for (int64_t b = 0; b < loader.batches_per_epoch(); ++b) {
+    auto batch = loader.next();
+    for (int64_t i = 0; i < batch.x_0.size(0); ++i) {
+      const int64_t n = batch.lengths[i].item<int64_t>();
+      frames.push_back(batch.x_0[i].narrow(0, 0, n));
+      frames.push_back(batch.x_1[i].narrow(0, 0, n));
+    }
+  }
+  auto all = torch::cat(frames).to(torch::kFloat64);
+  const int64_t tz = kTranslationRow * 6 + 2;  // actor/reactor z translation, relative to the clip start
+  EXPECT_NEAR(stats.mean[tz].item<double>(), all.select(1, tz).mean().item<double>(), 1e-5);
+  EXPECT_NEAR(stats.std[tz].item<double>(), all.select(1, tz).std().item<double>(), 1e-5);
+  EXPECT_LT(stats.mean[tz].item<double>(), 1.5);  // whole sequences would give a mean near 2.4
+  // The hip's 6D entries vary; the rotation rows that never move are centred and not scaled.
+  EXPECT_LT(stats.std[6 + 4].item<double>(), 0.9);
+  EXPECT_GT(stats.std[6 + 4].item<double>(), kConstantStd);
+  EXPECT_EQ(stats.std[2 * 6].item<float>(), 1.0f);          // joint 2's rotation never changes
+  EXPECT_NEAR(stats.mean[2 * 6].item<float>(), 1.0f, 1e-6);  // its first 6D entry is 1 (identity)
 }

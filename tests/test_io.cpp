@@ -16,6 +16,7 @@
 #include "arflow/errors.h"
 #include "arflow/files.h"
 #include "arflow/npy.h"
+#include "arflow/motion_file.h"
 #include "arflow/npz.h"
 #include "arflow/pair_layout.h"
 #include "arflow/render.h"
@@ -342,7 +343,7 @@ TEST(Bvh, ExportAndImportUseTheSmplxRestJointsWhenGiven) {
   EXPECT_NEAR(z, expected[2].item<double>(), 1e-6);
   // read back on the same skeleton: the reactor's joints on that skeleton
   ASSERT_EQ(run("fk --motion " + (dir / "r.bvh") + " --out " + (dir / "j.npy") + smplx).code, 0);
-  auto smplx_skeleton = Skeleton::from_smplx_npz(dir / "SMPLX_NEUTRAL.npz");
+  auto smplx_skeleton = read_smplx_skeleton(dir / "SMPLX_NEUTRAL.npz");
   EXPECT_LT(max_abs_diff(read_npy(dir / "j.npy"), person_joints(smplx_skeleton, pair.narrow(-1, 3, 3))), 1e-5);
 }
 

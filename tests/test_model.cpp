@@ -2,7 +2,9 @@
 #include <filesystem>
 
 #include "arflow/errors.h"
+#include "arflow/checkpoint.h"
 #include "arflow/files.h"
+#include "arflow/generate.h"
 #include "arflow/model.h"
 #include "arflow/pair_layout.h"
 #include "arflow/rotation.h"
@@ -29,6 +31,65 @@ TEST(Model, PaperConfigHasTheCountedParametersCloseToThePapers) {
   ARFlowNet net(config_preset("paper").model);
   EXPECT_EQ(net->parameter_count(), paper_parameter_count());
   EXPECT_EQ(net->parameter_count(), 17864864);  // the paper reports 17.87M
+}
+
+TEST(Model, WithoutTheX0HeadThePaperConfigHasOneHeadLess) {
+  auto c = config_preset("paper").model;
+  c.x0_head = false;
+  ARFlowNet net(c);
+  EXPECT_EQ(net->parameter_count(), paper_parameter_count() - (512 * 336 + 336));  // 17.69M
+  auto p = net->forward(torch::randn({1, 3, kFeatureDim}), torch::tensor({0.5f}));
+  EXPECT_TRUE(p.x1_hat.defined());
+  EXPECT_FALSE(p.x0_hat.defined());
+}
+
+TEST(Model, KvCachedDecodingEqualsTheFullForward) {
+  torch::manual_seed(2);
+  auto c = config_preset("tiny").model;
+  c.dropout = 0;
+  c.num_classes = 3;
+  ARFlowNet net(c);
+  net->eval();
+  torch::NoGradGuard no_grad;
+  auto x = torch::randn({2, 9, kFeatureDim}), t = torch::tensor({0.3f, 0.7f});
+  auto labels = torch::tensor({1, -1}, torch::kLong);
+  auto full = net->forward(x, t, labels);
+  // One frame at a time, then chunks of 4 + 5.
+  std::vector<KVCache> caches;
+  std::vector<torch::Tensor> one_by_one;
+  for (int64_t h = 0; h < 9; ++h) one_by_one.push_back(net->forward_cached(x.narrow(1, h, 1), t, labels, caches).x1_hat);
+  EXPECT_LT(max_abs_diff(torch::cat(one_by_one, 1), full.x1_hat), 1e-5);
+  EXPECT_EQ(caches.size(), size_t(c.layers));
+  EXPECT_EQ(caches[0].length(), 10);  // z + 9 frames
+  std::vector<KVCache> chunked;
+  auto a = net->forward_cached(x.narrow(1, 0, 4), t, labels, chunked);
+  auto b = net->forward_cached(x.narrow(1, 4, 5), t, labels, chunked);
+  EXPECT_LT(max_abs_diff(torch::cat({a.x0_hat, b.x0_hat}, 1), full.x0_hat), 1e-5);
+  c.causal = false;
+  ARFlowNet offline(c);
+  std::vector<KVCache> none;
+  EXPECT_THROW(offline->forward_cached(x, t, labels, none), UserError);
+}
+
+TEST(Model, PaddingFramesAreHiddenFromEveryTokenOffline) {
+  torch::manual_seed(4);
+  auto c = config_preset("tiny").model;
+  c.dropout = 0;
+  c.causal = false;
+  ARFlowNet net(c);
+  auto x = torch::randn({2, 8, kFeatureDim}), t = torch::rand({2});
+  auto valid = torch::ones({2, 8}, torch::kBool);
+  valid[0].narrow(0, 5, 3).fill_(false);  // sample 0: 5 real frames + 3 of padding
+  auto other = x.clone();
+  other[0].narrow(0, 5, 3).add_(torch::randn({3, kFeatureDim}) * 3);
+  auto a = net->forward(x, t, {}, valid), b = net->forward(other, t, {}, valid);
+  EXPECT_LT(max_abs_diff(a.x1_hat[0].narrow(0, 0, 5), b.x1_hat[0].narrow(0, 0, 5)), 1e-6);
+  EXPECT_LT(max_abs_diff(a.x1_hat[1], b.x1_hat[1]), 1e-6);
+  // The same clip cut to its 5 real frames gives the same output on them.
+  auto cut = net->forward(x[0].narrow(0, 0, 5).unsqueeze(0), t.narrow(0, 0, 1));
+  EXPECT_LT(max_abs_diff(cut.x1_hat[0], a.x1_hat[0].narrow(0, 0, 5)), 1e-5);
+  // Without the mask the padding is seen.
+  EXPECT_GT(max_abs_diff(net->forward(x, t).x1_hat[0].narrow(0, 0, 5), net->forward(other, t).x1_hat[0].narrow(0, 0, 5)), 1e-4);
 }
 
 TEST(Model, OnlineOutputAtAFrameIgnoresLaterFramesOfflineDoesNot) {
@@ -67,34 +128,158 @@ TEST(Losses, FlowMatchingLossIsTheMaskedMeanSquare) {
   EXPECT_NEAR(flow_matching_loss(pred, target, mask).item<float>(), (1 + 1 + 4 + 4) / 4.0, 1e-6);
 }
 
-TEST(Losses, InteractionLossByHand) {
-  const int64_t T = 4;
-  auto person = [&](double z) {
-    auto p = torch::randn({T, kNumRows, 3}, torch::kFloat64) * 0.3;
-    p.select(1, kTranslationRow).zero_();
-    p.select(1, kTranslationRow).select(1, 2).fill_(z);
-    return person_to_features(p, torch::zeros({3}, torch::kFloat64)).reshape({1, T, kFeatureDim});
-  };
-  auto x0 = person(0), x1 = person(1.0);
+namespace {
+// A random person's features [1,T,336] (float64): small joint rotations, root at (x, 0, z).
+torch::Tensor random_person(int64_t T, double x, double z) {
+  auto p = torch::randn({T, kNumRows, 3}, torch::kFloat64) * 0.3;
+  p.select(1, kTranslationRow).zero_();
+  p.select(1, kTranslationRow).select(1, 0).fill_(x);
+  p.select(1, kTranslationRow).select(1, 2).fill_(z);
+  return person_to_features(p, torch::zeros({3}, torch::kFloat64)).reshape({1, T, kFeatureDim});
+}
+// Both persons moved by one rigid motion: rotation by `yaw` about the vertical axis through the
+// world origin, then a shift. features [1,T,336] -> same.
+torch::Tensor move_rigidly(const torch::Tensor& features, double yaw, const torch::Tensor& shift) {
+  auto f = features.clone().reshape({1, -1, kNumRows, 6});
+  auto Ry = axis_angle_to_matrix(torch::tensor({0.0, yaw, 0.0}, torch::kFloat64));
+  auto root = rotation_6d_to_matrix(f.select(2, 0));
+  f.select(2, 0).copy_(matrix_to_rotation_6d(torch::matmul(Ry, root)));
+  // The pelvis (rest offset p0 + translation) must move rigidly: t' = Ry (t + p0) - p0 + shift.
+  auto p0 = Skeleton::default_adult().rest_joints[0].to(torch::kFloat64);
+  auto t = f.select(2, kTranslationRow).narrow(-1, 0, 3);
+  t.copy_(torch::matmul(t + p0, Ry.t()) - p0 + shift);
+  return f.reshape({1, -1, kFeatureDim});
+}
+double inter(const torch::Tensor& x0, const torch::Tensor& x1, const torch::Tensor& x1_hat) {
+  auto mask = torch::ones({x0.size(0), x0.size(1)}, torch::kBool);
+  return interaction_loss(Skeleton::default_adult(), x0, x1, x1_hat, mask).total().item<double>();
+}
+}  // namespace
+
+TEST(Losses, InteractionLossDependsOnTheActor) {
+  torch::manual_seed(3);
+  const int64_t T = 5;
+  auto x0 = random_person(T, 0, 0), x1 = random_person(T, 0.2, 0.8), x1_hat = random_person(T, -0.1, 1.1);
+  const double base = inter(x0, x1, x1_hat);
+  EXPECT_GT(base, 1e-4);
+  EXPECT_LT(inter(x0, x1, x1), 1e-20);  // the truth itself: 0, whatever the actor
+  // Only the actor moves (steps towards the reactors / turns / changes pose): the loss changes.
+  auto stepped = x0.clone().reshape({1, T, kNumRows, 6});
+  stepped.select(2, kTranslationRow).select(-1, 2).add_(0.5);
+  EXPECT_GT(std::abs(inter(stepped.reshape({1, T, kFeatureDim}), x1, x1_hat) - base), 1e-3);
+  EXPECT_GT(std::abs(inter(move_rigidly(x0, 1.0, torch::zeros({3}, torch::kFloat64)), x1, x1_hat) - base), 1e-3);
+  EXPECT_GT(std::abs(inter(random_person(T, 0, 0), x1, x1_hat) - base), 1e-4);
+  // Both persons (and the prediction) moved by one rigid motion about the vertical: unchanged.
+  const auto shift = torch::tensor({1.5, 0.0, -2.0}, torch::kFloat64);
+  for (double yaw : {0.7, -2.5, 3.1}) {
+    const double moved = inter(move_rigidly(x0, yaw, shift), move_rigidly(x1, yaw, shift), move_rigidly(x1_hat, yaw, shift));
+    EXPECT_NEAR(moved, base, 1e-9 * std::max(1.0, base)) << yaw;
+  }
+  // Each part is reported and they add up to the total.
   auto mask = torch::ones({1, T}, torch::kBool);
-  auto skeleton = Skeleton::default_adult();
-  EXPECT_LT(interaction_loss(skeleton, x0, x1, x1, mask).item<double>(), 1e-20);
-  // Shifting the reactor by delta moves every joint and the translation by delta; q is unchanged:
-  // loss = mean_c(delta_c^2) [theta] + 0 [q] + mean_c(delta_c^2) [gamma] = 2 |delta|^2 / 3.
-  auto shifted = x1.clone().reshape({1, T, kNumRows, 6});
-  shifted.select(2, kTranslationRow).narrow(2, 0, 3).add_(torch::tensor({0.1, -0.2, 0.3}, torch::kFloat64));
-  const double expected = 2 * (0.01 + 0.04 + 0.09) / 3;
-  EXPECT_NEAR(interaction_loss(skeleton, x0, x1, shifted.reshape({1, T, kFeatureDim}), mask).item<double>(), expected, 1e-10);
-  // A rotated root: only theta and q change; q term = mean of |R0^T (R - R')|^2 entries.
-  auto turned = x1.clone().reshape({1, T, kNumRows, 6});
-  auto R = rotation_6d_to_matrix(turned.select(2, 0));
-  auto Rz = axis_angle_to_matrix(torch::tensor({0.0, 0.0, 0.5}, torch::kFloat64));
-  turned.select(2, 0).copy_(matrix_to_rotation_6d(torch::matmul(R, Rz)));
-  EXPECT_GT(interaction_loss(skeleton, x0, x1, turned.reshape({1, T, kFeatureDim}), mask).item<double>(), 1e-4);
-  // Gradient flows to x1_hat.
-  auto y = shifted.reshape({1, T, kFeatureDim}).clone().requires_grad_(true);
-  interaction_loss(skeleton, x0, x1, y, mask).backward();
-  EXPECT_GT(y.grad().abs().sum().item<double>(), 0);
+  auto terms = interaction_loss(Skeleton::default_adult(), x0, x1, x1_hat, mask);
+  EXPECT_NEAR((terms.body + terms.orient + terms.transl).item<double>(), base, 1e-12);
+  for (const auto& part : {terms.body, terms.orient, terms.transl}) EXPECT_GT(part.item<double>(), 0);
+}
+
+TEST(Losses, InteractionLossByHandOnAToyPose) {
+  // One frame, everybody in the rest pose. Actor at the origin, true reactor 1 m ahead facing it
+  // (turned by pi), predicted reactor 2 m ahead turned by pi - a.
+  const double a = 0.5;
+  auto person = [](double z, double yaw) {
+    auto p = torch::zeros({1, kNumRows, 3}, torch::kFloat64);
+    p[0][0][1] = yaw;
+    p[0][kTranslationRow][2] = z;
+    return person_to_features(p, torch::zeros({3}, torch::kFloat64)).reshape({1, 1, kFeatureDim});
+  };
+  auto x0 = person(0, 0), x1 = person(1, M_PI), x1_hat = person(2, M_PI - a);
+  auto mask = torch::ones({1, 1}, torch::kBool);
+  auto terms = interaction_loss(Skeleton::default_adult(), x0, x1, x1_hat, mask);
+  // orient: angles pi (truth) and pi - a (prediction); transl: distances 1 and 2. (Tolerance 1e-7:
+  // safe_norm is within eps = 1e-8 of the norm.)
+  EXPECT_NEAR(terms.orient.item<double>(), a * a, 1e-7);
+  EXPECT_NEAR(terms.transl.item<double>(), 1.0, 1e-7);
+  // body: pelvis-relative joints r_j (rest pose) against R_y(yaw) r_j: |r - R_y(y) r| = 2 sin(y/2) rho_j
+  // with rho_j the horizontal distance of joint j from the pelvis axis.
+  auto rest = Skeleton::default_adult().rest_joints.to(torch::kFloat64);
+  auto rel = rest - rest[0];
+  auto rho = (rel.select(1, 0).pow(2) + rel.select(1, 2).pow(2)).sqrt();
+  auto d_true = 2 * std::sin(M_PI / 2) * rho, d_pred = 2 * std::sin((M_PI - a) / 2) * rho;
+  EXPECT_NEAR(terms.body.item<double>(), (d_true - d_pred).pow(2).mean().item<double>(), 1e-7);
+  EXPECT_GT(terms.body.item<double>(), 1e-5);
+}
+
+TEST(Losses, InteractionLossGradientMatchesFiniteDifferencesAndIsFiniteAtZeroAndPi) {
+  torch::manual_seed(5);
+  const int64_t T = 3;
+  auto mask = torch::ones({1, T}, torch::kBool);
+  const auto skeleton = Skeleton::default_adult();
+  auto x0 = random_person(T, 0, 0), x1 = random_person(T, 0.1, 0.9);
+  auto check = [&](const torch::Tensor& at, const std::string& what) {
+    auto y = at.clone().requires_grad_(true);
+    interaction_loss(skeleton, x0, x1, y, mask).total().backward();
+    auto grad = y.grad();
+    EXPECT_TRUE(torch::isfinite(grad).all().item<bool>()) << what;
+    // Central differences on 40 random coordinates (float64).
+    auto index = torch::randint(0, at.numel(), {40}, torch::kLong);
+    double worst = 0;
+    for (int64_t k = 0; k < 40; ++k) {
+      const int64_t i = index[k].item<int64_t>();
+      const double h = 1e-6;
+      auto plus = at.clone(), minus = at.clone();
+      plus.view({-1})[i] += h;
+      minus.view({-1})[i] -= h;
+      const double fd = (interaction_loss(skeleton, x0, x1, plus, mask).total().item<double>() -
+                         interaction_loss(skeleton, x0, x1, minus, mask).total().item<double>()) / (2 * h);
+      worst = std::max(worst, std::abs(fd - grad.view({-1})[i].item<double>()));
+    }
+    return worst;
+  };
+  EXPECT_LT(check(random_person(T, -0.2, 1.2), "generic"), 1e-6);
+  // The prediction on top of the actor: every joint distance, the angle and the translation
+  // distance are 0 (and the reactor turned by pi: the angle is pi). Gradients stay finite.
+  check(x0, "distances and angle 0");
+  check(move_rigidly(x0, M_PI, torch::zeros({3}, torch::kFloat64)), "angle pi");
+}
+
+TEST(Training, TheLogHasEveryPartOfTheLoss) {
+  TempDir dir;
+  SynthOptions so;
+  so.frames = 20;
+  write_synth_dataset(dir.path().string(), 8, 2, so);
+  TrainOptions o;
+  o.data = dir / "synth_train.h5";
+  o.out = dir / "run";
+  o.config = config_preset("tiny");
+  o.config.train.steps = 5;
+  o.config.train.log_every = 5;
+  train(o);
+  auto text = read_file_bytes(dir / "run/log.jsonl");
+  auto record = nlohmann::json::parse(text.substr(0, text.find('\n')));
+  for (const char* key : {"loss", "l_fm", "l_inter", "l_inter_body", "l_inter_orient", "l_inter_transl", "lr", "grad_norm"})
+    EXPECT_TRUE(record.contains(key)) << key;
+  EXPECT_NEAR(record["l_inter"].get<double>(), record["l_inter_body"].get<double>() + record["l_inter_orient"].get<double>() +
+                                                   record["l_inter_transl"].get<double>(), 1e-6);
+  EXPECT_NEAR(record["loss"].get<double>(), record["l_fm"].get<double>() + record["l_inter"].get<double>(), 1e-6);
+}
+
+TEST(Sampler, MultiStepGenerationIsCausalOnline) {
+  // Changing actor frames after h leaves every generated frame <= h bit-identical (5 steps).
+  torch::manual_seed(6);
+  auto c = config_preset("tiny");
+  c.model.dropout = 0;
+  FeatureStats stats{torch::zeros({kFeatureDim}), torch::ones({kFeatureDim})};
+  auto model = make_arflow_model(c, ARFlowNet(c.model).ptr(), stats, 0, torch::kCPU);
+  auto x0 = torch::randn({2, 12, kFeatureDim});
+  auto later = x0.clone();
+  later.narrow(1, 7, 5).add_(torch::randn({2, 5, kFeatureDim}));
+  GenerateOptions g;
+  for (bool reverse : {false, true}) {
+    g.reverse = reverse;
+    auto a = model->generate(x0, {}, g), b = model->generate(later, {}, g);
+    EXPECT_EQ(max_abs_diff(a.narrow(1, 0, 7), b.narrow(1, 0, 7)), 0.0) << reverse;
+    EXPECT_GT(max_abs_diff(a.narrow(1, 7, 5), b.narrow(1, 7, 5)), 1e-4) << reverse;
+  }
 }
 
 namespace {
@@ -111,21 +296,32 @@ TrainOptions tiny_run(const std::string& data, const std::string& out, int steps
 }
 }  // namespace
 
+// The weights a run's checkpoint holds (its EMA) and its step.
+std::pair<ARFlowNet, int64_t> run_weights(const std::string& dir) {
+  const Config c = read_run_config(dir);
+  ARFlowNet net(c.model);
+  auto info = load_checkpoint(dir + "/model.pt", c, {{"ema", net.ptr().get()}}, nullptr, false);
+  return {net, info.step};
+}
+
 TEST(Training, ResumeContinuesExactlyAndCheckpointsAreChecked) {
   TempDir dir;
   SynthOptions so;
   so.frames = 30;
   write_synth_dataset(dir.path().string(), 20, 4, so);
   const std::string data = dir / "synth_train.h5";
-  train(tiny_run(data, dir / "straight", 20));
+  EXPECT_TRUE(train(tiny_run(data, dir / "straight", 20)));
   train(tiny_run(data, dir / "resumed", 10));
   auto again = tiny_run(data, dir / "resumed", 20);
   again.resume = true;
-  train(again);
-  auto a = load_run(dir / "straight"), b = load_run(dir / "resumed");
-  EXPECT_EQ(a.step, 20);
-  EXPECT_EQ(b.step, 20);
-  auto pa = a.net->parameters(), pb = b.net->parameters();
+  EXPECT_TRUE(train(again));
+  EXPECT_FALSE(train(again));  // already at step 20: nothing to do
+  auto [na, step_a] = run_weights(dir / "straight");
+  auto [nb, step_b] = run_weights(dir / "resumed");
+  EXPECT_EQ(step_a, 20);
+  EXPECT_EQ(step_b, 20);
+  EXPECT_EQ(load_model(dir / "straight")->step(), 20);
+  auto pa = na->parameters(), pb = nb->parameters();
   ASSERT_EQ(pa.size(), pb.size());
   double worst = 0;
   for (size_t i = 0; i < pa.size(); ++i) worst = std::max(worst, max_abs_diff(pa[i], pb[i]));
@@ -149,9 +345,9 @@ TEST(Training, ResumeContinuesExactlyAndCheckpointsAreChecked) {
   auto cfg = nlohmann::json::parse(read_file_bytes(dir / "straight/config.json"));
   cfg["model"]["layers"] = 3;
   write_file_atomic(dir / "straight/config.json", cfg.dump());
-  EXPECT_THROW(load_run(dir / "straight"), UserError);
+  EXPECT_THROW(load_model(dir / "straight"), UserError);
   write_file_atomic(dir / "resumed/model.pt", "garbage");
-  EXPECT_THROW(load_run(dir / "resumed"), UserError);
+  EXPECT_THROW(load_model(dir / "resumed"), UserError);
 }
 
 TEST(Training, NonFiniteLossStopsNamingTheStepAndKeepsTheLastGoodCheckpoint) {
@@ -171,7 +367,7 @@ TEST(Training, NonFiniteLossStopsNamingTheStepAndKeepsTheLastGoodCheckpoint) {
     EXPECT_NE(std::string(e.what()).find("non-finite loss or gradient at step"), std::string::npos) << e.what();
   }
   if (std::filesystem::exists(dir / "run/model.pt")) {
-    auto run = load_run(dir / "run");
-    for (const auto& p : run.net->parameters()) EXPECT_TRUE(torch::isfinite(p).all().item<bool>());
+    auto [net, step] = run_weights(dir / "run");
+    for (const auto& p : net->parameters()) EXPECT_TRUE(torch::isfinite(p).all().item<bool>());
   }
 }

@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "arflow/errors.h"
+#include "arflow/motion_file.h"
 #include "arflow/npz.h"
 #include "arflow/pair_layout.h"
 #include "arflow/rotation.h"
@@ -214,6 +215,9 @@ TEST(Skeleton, DefaultIsAnUprightSymmetricAdult) {
 }
 
 TEST(Skeleton, LoadsRestJointsFromAnSmplxNpz) {
+#ifndef ARFLOW_WITH_NPZ
+  GTEST_SKIP() << "built without .npz support (ARFLOW_WITH_NPZ=OFF)";
+#endif
   arflow::testing::TempDir dir;
   const int64_t V = 80;
   auto v_template = torch::randn({V, 3}, torch::kFloat64);
@@ -226,7 +230,7 @@ TEST(Skeleton, LoadsRestJointsFromAnSmplxNpz) {
                                         {"J_regressor", regressor},
                                         {"kintree_table", kintree},
                                         {"f", torch::zeros({10, 3}, torch::kInt32)}});
-  auto skeleton = Skeleton::from_smplx_npz(dir / "SMPLX_NEUTRAL.npz");
+  auto skeleton = read_smplx_skeleton(dir / "SMPLX_NEUTRAL.npz");
   // Independent recompute: J_j = sum_v W[j,v] * v_template[v], in a plain loop.
   auto W = regressor.accessor<double, 2>();
   auto T = v_template.accessor<double, 2>();
@@ -240,6 +244,9 @@ TEST(Skeleton, LoadsRestJointsFromAnSmplxNpz) {
 }
 
 TEST(Skeleton, RejectsBadSmplxFiles) {
+#ifndef ARFLOW_WITH_NPZ
+  GTEST_SKIP() << "built without .npz support (ARFLOW_WITH_NPZ=OFF)";
+#endif
   arflow::testing::TempDir dir;
   write_npz(dir / "no_regressor.npz", {{"v_template", torch::zeros({5, 3})}});
   write_npz(dir / "wrong_joints.npz", {{"v_template", torch::zeros({5, 3})}, {"J_regressor", torch::zeros({24, 5})}});
@@ -249,7 +256,7 @@ TEST(Skeleton, RejectsBadSmplxFiles) {
                                      {"kintree_table", bad_tree}});
   for (std::string name : {"no_regressor.npz", "wrong_joints.npz", "wrong_tree.npz", "missing.npz"}) {
     try {
-      Skeleton::from_smplx_npz(dir / name);
+      read_smplx_skeleton(dir / name);
       ADD_FAILURE() << name << " was accepted";
     } catch (const UserError& e) {
       EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();

@@ -32,7 +32,13 @@ struct TrainConfig {
   double label_dropout = 0.1;  // classifier-free: label replaced by "none" with this probability
   int log_every = 10;
   int save_every = 500;
+  // The paper trains 500K steps (App. G) on a GPU; our paper preset stops at 100K, the budget a
+  // CPU user or a one-GPU day can reach (docs/model.md). Ask for 500K with --steps 500000.
   int steps = 100000;
+  // Clip origin: "actor" (the actor's first-frame root translation, as ReGenNet and the paper) or
+  // "either" (the actor's or the reactor's, chosen at random per clip, so that reverse generation
+  // from a lone reactor, placed at its own start, is in distribution).
+  std::string origin = "actor";
 };
 
 struct Config {

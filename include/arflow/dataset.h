@@ -2,8 +2,10 @@
 // ReGenNet-format datasets (.h5) and the training data pipeline (DESIGN.md §2).
 //
 // File: one float32 dataset [T,56,6] (axis-angle pair, ReGenNet layout) per sequence at the root.
-// Labels come from the keys: NTU120-AS "...A<nnn>..." (NTU classes 50-60, 106-120 -> 0..25),
-// Chi3D-AS "..._<ClassName>" (Grab, Handshake, Hit, HoldingHands, Hug, Kick, Posing, Push -> 0..7),
+// Labels come from the keys, as ReGenNet's feeders read them (data_loaders/a2m/feeder.py):
+// NTU120-AS: the 3 digits after the last 'A' minus 1, A001..A026 -> 0..25 (NTU's own numbers
+// A050-A060, A106-A120 are read too, in that order); Chi3D-AS: the integer after the last '_',
+// 0..7 (Grab, Handshake, Hit, HoldingHands, Hug, Kick, Posing, Push; the class name is read too);
 // ours "N<index:06d>A<class:03d>" with the class names in the root attribute `classes` (JSON list).
 #include <atomic>
 #include <condition_variable>
@@ -42,7 +44,7 @@ struct RawDataset {
 // Label of a key for a flavour (0-based); UserError "<file>[<key>]: ..." when the key has none.
 int label_from_key(const std::string& key, Flavour flavour, const std::vector<std::string>& classes,
                    const std::string& file);
-const std::vector<std::string>& ntu_class_names();    // "A050" ... "A120" (26)
+const std::vector<std::string>& ntu_class_names();    // NTU's "A050" ... "A120" for labels 0..25 (26)
 const std::vector<std::string>& chi3d_class_names();  // Grab ... Push (8)
 
 // The sequence with this key; UserError "<file>: no sequence with key '<key>'" when absent.
@@ -56,11 +58,6 @@ void write_dataset(const std::string& path, const std::vector<std::string>& clas
                    const std::vector<RawSequence>& sequences);
 
 // ---------------------------------------------------------------- training examples
-
-struct FeatureStats {
-  torch::Tensor mean;  // [336]
-  torch::Tensor std;   // [336]
-};
 
 struct Batch {
   torch::Tensor x_0;      // [B,T,336] actor features (6D rotations, translation offset by origin)
@@ -78,6 +75,9 @@ struct LoaderOptions {
   bool shuffle = true;
   bool random_start = true;  // clip start: random (training) or 0 (evaluation)
   bool swap_roles = false;   // the reactor becomes x_0 (reverse generation)
+  // Clip origin (train.origin): false = x_0's person's first frame (the actor's, as ReGenNet);
+  // true = either person's, chosen per clip (seeded by the item's index).
+  bool origin_either = false;
   int prefetch = 2;          // batches prepared ahead by a background thread (0 = none)
 };
 
@@ -90,23 +90,28 @@ class MotionDataset {
   const std::vector<std::string>& classes() const { return classes_; }
   struct Clip {
     torch::Tensor x_0, x_1;  // [frames,336]
-    torch::Tensor origin;    // [3] the first person's root translation at the clip's first frame
+    torch::Tensor origin;    // [3] the root translation at the clip's first frame of x_0's person (or of x_1's)
     int64_t length;          // real frames (the rest repeat the last frame)
   };
   // One clip of `frames` frames from `start` (padded with the last frame past the end).
-  // Translation rows are re-offset so that x_0's person starts at the origin.
-  Clip clip(int64_t index, int64_t start, int64_t frames, bool swap_roles = false) const;
+  // Translation rows are re-offset so that x_0's person (origin_from_x1: x_1's) starts at the origin.
+  Clip clip(int64_t index, int64_t start, int64_t frames, bool swap_roles = false, bool origin_from_x1 = false) const;
   int64_t frames_of(int64_t index) const { return actor_[index].size(0); }
   int label(int64_t index) const { return labels_[index]; }
-  // Mean/std over all frames of both persons' features (std floored at 1e-3; padded translation
-  // channels get mean 0, std 1).
-  FeatureStats feature_stats() const;
 
  private:
   std::vector<torch::Tensor> actor_, reactor_;  // [T,56,6] 6D features, translation in world
   std::vector<int> labels_;
   std::vector<std::string> classes_;
 };
+
+// Mean/std of the features as training sees them: over the real (unpadded) frames of both persons
+// of one epoch of the loader's clips (origin at each clip's start). A feature whose std is below
+// kConstantStd (0.01: 0.6 degrees of a rotation entry, 1 cm of translation) is constant in
+// training: it is centred, not scaled (std 1), so that a small change at inference is not
+// multiplied by 1/std; the padded translation channels get mean 0, std 1.
+constexpr double kConstantStd = 0.01;
+FeatureStats training_clip_stats(const MotionDataset& data, LoaderOptions options);
 
 // Deterministic batches: batch b is a pure function of (seed, b) (epoch permutations and clip
 // starts are seeded by their indices), so resuming at batch b reproduces the same stream.

@@ -1,6 +1,6 @@
 #pragma once
-// The action -> reaction flow (paper §3.1, App. A) and its Euler samplers. Each equation is one
-// function; t broadcasts from [B] (or a scalar) against x: [B,T,D].
+// The action -> reaction flow (paper §3.1, App. A): each equation is one function (the sampler
+// that runs them is sampler.h); t broadcasts from [B] (or a scalar) against x: [B,T,D].
 // Direction: t = 0 is the actor x_0, t = 1 the reactor x_1 (DESIGN.md §5).
 #include <functional>
 #include <vector>
@@ -22,6 +22,8 @@ torch::Tensor velocity_from_x1(const torch::Tensor& x1_hat, const torch::Tensor&
 torch::Tensor x1_from_velocity(const torch::Tensor& v, const torch::Tensor& x_t, const torch::Tensor& t, double sigma_min);
 // Eq. 11: x0_hat = x1_hat + (x_t - (1 + sigma_min t) x1_hat) / (1 - (1 - sigma_min) t)
 torch::Tensor x0_from_x1(const torch::Tensor& x1_hat, const torch::Tensor& x_t, const torch::Tensor& t, double sigma_min);
+// Eq. 4 with Eq. 19 solved for x_0 (v-prediction): x0_hat = x_t - t v  (exact at every t, also t = 1)
+torch::Tensor x0_from_velocity(const torch::Tensor& v, const torch::Tensor& x_t, const torch::Tensor& t);
 // Mirror of Eq. 11 for reverse generation: x1_hat = (x_t - (1 - (1 - sigma_min) t) x0_hat) / t
 torch::Tensor x1_from_x0(const torch::Tensor& x0_hat, const torch::Tensor& x_t, const torch::Tensor& t, double sigma_min);
 // Eq. 9 / 24: x_{n+1} = (1-(1-s)t')/(1-(1-s)t) x_t + (t'-t)/(1-(1-s)t) x1_hat   (t' = t_{n+1})
@@ -43,12 +45,5 @@ struct Prediction {
 using Predictor = std::function<Prediction(const torch::Tensor& x_t, const torch::Tensor& t)>;
 
 enum class PredictionType { X1, V };
-
-// Forward generation x_0 -> x_1 with N Euler steps: Eq. 9 for x1-prediction, Eq. 8 for v.
-// x_0: [B,T,D]. No gradient.
-torch::Tensor sample_forward(const Predictor& G, const torch::Tensor& x_0, int steps, PredictionType type, double sigma_min);
-// Reverse generation x_1 -> x_0 (t from 1 down to 0): the x0_hat head and the mirror of Eq. 11 +
-// Eq. 12 for x1-prediction models; Eq. 8 run backwards for v. x_1: [B,T,D].
-torch::Tensor sample_reverse(const Predictor& G, const torch::Tensor& x_1, int steps, PredictionType type, double sigma_min);
 
 }  // namespace arflow

@@ -18,10 +18,26 @@ namespace arflow {
 // Sinusoidal embedding of positions or continuous times: p: [N] -> [N,d]
 torch::Tensor sinusoidal_embedding(const torch::Tensor& p, int64_t d);
 
-// Multi-head self-attention. x: [B,L,d]; mask: [L,L] additive (0 / -inf) or undefined.
+// Keys and values of the tokens one attention layer has already seen (incremental decoding: the
+// streaming engine runs one new token against them). Empty until the first call fills it.
+struct KVCache {
+  torch::Tensor k, v;  // [B,H,L,dh] each, or undefined
+  int64_t length() const { return k.defined() ? k.size(2) : 0; }
+};
+
+// Additive attention mask for `queries` new tokens against `keys` tokens, the queries being the
+// last `queries` of the keys: causal hides keys after a query's own position; key_valid [B,keys]
+// bool (false = padding) hides padded keys. -> [queries,keys] or [B,1,queries,keys], or undefined
+// when nothing is hidden.
+torch::Tensor attention_mask(int64_t queries, int64_t keys, bool causal, const torch::Tensor& key_valid,
+                             const torch::TensorOptions& options);
+
+// Multi-head self-attention. x: [B,L,d] (new tokens); mask: additive, broadcastable to
+// [B,H,L,L_cache+L], or undefined. With a cache, the new keys/values are appended to it and the
+// queries attend to all of them.
 struct SelfAttentionImpl : torch::nn::Module {
   SelfAttentionImpl(int64_t d, int64_t heads);
-  torch::Tensor forward(const torch::Tensor& x, const torch::Tensor& mask);
+  torch::Tensor forward(const torch::Tensor& x, const torch::Tensor& mask, KVCache* cache = nullptr);
   torch::nn::Linear in_proj{nullptr}, out_proj{nullptr};
   int64_t heads, head_dim;
 };
@@ -30,7 +46,8 @@ TORCH_MODULE(SelfAttention);
 // Post-norm Transformer layer (as PyTorch's TransformerEncoderLayer and ReGenNet): GELU FFN.
 struct TransformerLayerImpl : torch::nn::Module {
   TransformerLayerImpl(int64_t d, int64_t heads, int64_t ff, double dropout);
-  torch::Tensor forward(const torch::Tensor& x, const torch::Tensor& mask);  // x: [B,L,d]
+  // x: [B,L,d]; mask and cache as SelfAttention.
+  torch::Tensor forward(const torch::Tensor& x, const torch::Tensor& mask, KVCache* cache = nullptr);
   SelfAttention attention{nullptr};
   torch::nn::Linear ff1{nullptr}, ff2{nullptr};
   torch::nn::LayerNorm norm1{nullptr}, norm2{nullptr};
@@ -38,11 +55,29 @@ struct TransformerLayerImpl : torch::nn::Module {
 };
 TORCH_MODULE(TransformerLayer);
 
+// G in three parts that training, offline sampling and streaming share: embed (the token z and the
+// frame tokens) -> layers (optionally against per-layer KV caches) -> heads.
 struct ARFlowNetImpl : torch::nn::Module {
   explicit ARFlowNetImpl(const ModelConfig& config);
   // x_t: [B,T,336] (normalised features), t: [B] in [0,1], labels: [B] int64 (-1 = none) or
-  // undefined. Returns x1_hat (+ x0_hat) or v, each [B,T,336].
-  Prediction forward(const torch::Tensor& x_t, const torch::Tensor& t, const torch::Tensor& labels = {});
+  // undefined, frame_valid: [B,T] bool (false on padding frames, which no token then attends to)
+  // or undefined. Returns x1_hat (+ x0_hat) or v, each [B,T,336].
+  Prediction forward(const torch::Tensor& x_t, const torch::Tensor& t, const torch::Tensor& labels = {},
+                     const torch::Tensor& frame_valid = {});
+  // Incremental decoding (online models): runs the new frames x_new: [B,Tn,336] against the
+  // tokens in `caches` (one per layer; empty on the first call, which also runs z) and appends
+  // them. The same numbers as forward() on the whole prefix, frame for frame.
+  Prediction forward_cached(const torch::Tensor& x_new, const torch::Tensor& t, const torch::Tensor& labels,
+                            std::vector<KVCache>& caches);
+
+  // The token z: timestep embedding (+ label embedding): t: [B], labels: [B] or undefined -> [B,1,d]
+  torch::Tensor embed_z(const torch::Tensor& t, const torch::Tensor& labels);
+  // Frame tokens: x_t: [B,T,336] at frame positions first_frame .. first_frame+T-1 -> [B,T,d]
+  torch::Tensor embed_frames(const torch::Tensor& x_t, int64_t first_frame);
+  // The layer stack: h: [B,L,d] -> [B,L,d]; caches: none, or one per layer.
+  torch::Tensor run_layers(torch::Tensor h, const torch::Tensor& mask, std::vector<KVCache>* caches);
+  // Output heads: frame states [B,T,d] -> the prediction.
+  Prediction heads(const torch::Tensor& states);
   int64_t parameter_count() const;
 
   ModelConfig config;
@@ -54,8 +89,5 @@ struct ARFlowNetImpl : torch::nn::Module {
   torch::Tensor positions;  // [max_frames+1, d] buffer
 };
 TORCH_MODULE(ARFlowNet);
-
-// [L,L] additive causal mask (0 on and below the diagonal, -inf above).
-torch::Tensor causal_mask(int64_t L, const torch::TensorOptions& options);
 
 }  // namespace arflow

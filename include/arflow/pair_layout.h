@@ -27,6 +27,11 @@ torch::Tensor person_to_features(const torch::Tensor& person, const torch::Tenso
 // Inverse: features [...,T,56,6] -> axis-angle [...,T,56,3], origin [...,3] added back.
 torch::Tensor features_to_person(const torch::Tensor& features, const torch::Tensor& origin);
 
+// The clip origin: the first-frame root translation of a person, [...,T,56,C] (axis-angle C = 3,
+// features C = 6, or a pair C = 6 whose first three channels are the actor) -> [...,3]. The one
+// place that says "origin = first-frame translation" (ReGenNet offsets both persons by it).
+torch::Tensor origin_of(const torch::Tensor& person);
+
 // pair: [...,T,56,6] axis-angle -> features of both persons, origin = actor's frame-0 translation.
 PairFeatures pair_to_features(const torch::Tensor& pair);
 // Inverse of pair_to_features: -> [...,T,56,6] axis-angle.
@@ -46,6 +51,15 @@ torch::Tensor person_joints(const Skeleton& skeleton, const torch::Tensor& perso
 // [...,T,2,55,3] (actor, reactor).
 torch::Tensor pair_joints(const Skeleton& skeleton, const torch::Tensor& pair);
 
+// Per-feature normalisation of model features, computed on training clips and stored with a run.
+struct FeatureStats {
+  torch::Tensor mean;  // [336]
+  torch::Tensor std;   // [336]
+};
+// Features <-> normalised features: x: [...,336] (on any device); stats mean/std: [336].
+torch::Tensor normalise(const torch::Tensor& x, const FeatureStats& s);
+torch::Tensor denormalise(const torch::Tensor& x, const FeatureStats& s);
+
 // Checks a motion tensor read from `where` (a file name for messages): float, finite, and of shape
 // [T,56,6] or [K,T,56,6] (pairs) or [T,56,3] (one person) with T >= 1. Returns it as float32.
 enum class MotionKind { Pair, PairSamples, Person };
@@ -64,9 +78,4 @@ namespace arflow {
 // motion: [T,56,C] axis-angle, C = 3 (a person) or 6 (a pair) -> [floor((T-1) to/from) + 1,56,C]
 torch::Tensor resample_motion(const torch::Tensor& motion, double from_fps, double to_fps);
 
-// Reads a motion file and checks it with check_motion (messages name the file): .npy as is, or a
-// .bvh of one person on the SMPL-X skeleton (bvh.h; translation relative to `skeleton`; its frame
-// rate in `fps`).
-constexpr double kMotionFps = 30;  // NTU's and our benchmark's frame rate
-CheckedMotion read_motion_file(const std::string& path, const Skeleton& skeleton = Skeleton::default_adult());
 }  // namespace arflow

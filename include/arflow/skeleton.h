@@ -28,11 +28,7 @@ struct Skeleton {
 
   // arflow's authored adult skeleton (1.72 m tall, feet on y = 0 when the root translation is 0).
   static Skeleton default_adult();
-  // Exact SMPL-X rest joints from a user's SMPLX_*.npz: J = J_regressor [55,V] @ v_template [V,3]
-  // (betas = 0). UserError naming the file when it lacks these arrays or has the wrong shapes.
-  static Skeleton from_smplx_npz(const std::string& path);
-  // "" -> default_adult(), otherwise from_smplx_npz(path).
-  static Skeleton load(const std::string& smplx_npz_path_or_empty);
+  // (An SMPL-X model file's exact rest joints: read_smplx_skeleton in motion_file.h.)
 };
 
 struct FkResult {

@@ -1,32 +1,60 @@
 #pragma once
-// Training ARFlow: losses (Eq. 5, 6), the trainer with atomic checkpoints and exact resume, and
-// loading a trained run for sampling.
+// Training: ARFlow's losses (Eq. 5, 6), the one training loop every method runs (warm-up, gradient
+// clipping, non-finite handling, EMA, logging, atomic checkpoints, Ctrl-C, exact resume), and the
+// methods it trains (ARFlow now; the diffusion baseline and the ST-GCN recognizer next).
+// Only src/train and the CLI's train command include this header; using a trained model is
+// generate.h, reading a run is checkpoint.h.
+#include <memory>
 #include <string>
+#include <vector>
 
 #include <torch/torch.h>
 
 #include "arflow/config.h"
 #include "arflow/dataset.h"
-#include "arflow/model.h"
 #include "arflow/skeleton.h"
 
 namespace arflow {
 
-// Features <-> normalised features: x: [...,336]; stats mean/std: [336].
-torch::Tensor normalise(const torch::Tensor& x, const FeatureStats& s);
-torch::Tensor denormalise(const torch::Tensor& x, const FeatureStats& s);
-
 // Eq. 5: mean over real frames (mask [B,T]) and features of |target - prediction|^2. [B,T,D] each.
 torch::Tensor flow_matching_loss(const torch::Tensor& prediction, const torch::Tensor& target, const torch::Tensor& mask);
 
-// Eq. 6: (1/H) sum_h ( |theta(x1,x0) - theta(x1_hat,x0)|^2 + |q(x1,x0) - q(x1_hat,x0)|^2
-//                      + |gamma(x1,x0) - gamma(x1_hat,x0)|^2 ), averaged over the batch, where
-// theta = reactor joints (FK) relative to the actor's pelvis, q = actor root rotation^T reactor root
-// rotation, gamma = reactor translation - actor translation; each squared norm is taken as a mean
-// over its elements (our normalisation, as ReGenNet's masked L2). Inputs are raw (denormalised) features
-// [B,T,336]; mask [B,T]. Differentiable w.r.t. x1_hat.
-torch::Tensor interaction_loss(const Skeleton& skeleton, const torch::Tensor& x_0, const torch::Tensor& x_1,
-                               const torch::Tensor& x1_hat, const torch::Tensor& mask);
+// The three terms of L_inter, as ReGenNet computes them (docs/model.md): scalars that depend on
+// both persons, compared between the truth (actor x_0, reactor x_1) and the prediction (actor x_0,
+// reactor x1_hat), each a masked mean of squared differences, 0-dim tensors:
+//   body:   per joint j, |J_actor,j - J_reactor,j| with J the FK joints of each person relative to
+//           its own pelvis (ReGenNet's rot2xyz adds no translation and subtracts joint 0);
+//   orient: the angle of the relative root rotation R_actor^T R_reactor, radians in [0, pi];
+//   transl: |t_actor - t_reactor| of the root translations.
+struct InteractionTerms {
+  torch::Tensor body, orient, transl;
+  torch::Tensor total() const { return body + orient + transl; }
+};
+// Eq. 6: L_inter = body + orient + transl (each weighted 1, as ReGenNet's lambda defaults).
+// x_0, x_1, x1_hat: raw (denormalised) features [B,T,336]; mask [B,T]. Differentiable w.r.t.
+// x1_hat (and x_0), finite where a distance or an angle is 0 or an angle is pi.
+InteractionTerms interaction_loss(const Skeleton& skeleton, const torch::Tensor& x_0, const torch::Tensor& x_1,
+                                  const torch::Tensor& x1_hat, const torch::Tensor& mask);
+
+// |v| over the last dim with a finite gradient at v = 0 (sqrt(|v|^2 + eps^2) - eps; error < eps).
+torch::Tensor safe_norm(const torch::Tensor& v, double eps = 1e-8);
+
+// What one training step of a method gives the loop.
+struct LossTerms {
+  torch::Tensor total;                                        // 0-dim, differentiable
+  std::vector<std::pair<std::string, torch::Tensor>> parts;   // logged by name ("l_fm", ...)
+};
+
+// A method the loop trains: the network it makes and the loss of a batch.
+class TrainingMethod {
+ public:
+  virtual ~TrainingMethod() = default;
+  virtual std::shared_ptr<torch::nn::Module> make_network() const = 0;
+  // batch: raw features on the training device (x_0, x_1: [B,T,336], mask [B,T], labels [B]);
+  // stats: the run's feature statistics (the method normalises what its network sees).
+  virtual LossTerms loss(torch::nn::Module& net, const Batch& batch, const FeatureStats& stats) const = 0;
+};
+std::unique_ptr<TrainingMethod> make_arflow_method(const Config& config, const Skeleton& skeleton);
 
 struct TrainOptions {
   std::string data;          // training .h5
@@ -40,34 +68,12 @@ struct TrainOptions {
   std::string smplx;         // optional SMPLX_NEUTRAL.npz for the FK of L_inter
 };
 
-// Trains to config.train.steps. RUN/config.json, RUN/model.pt (atomically replaced every save_every
-// steps and at the end), RUN/log.jsonl (one record every log_every steps), RUN/loss.html (chart).
-void train(const TrainOptions& options);
+// The training loop, for any method: to config.train.steps. RUN/config.json, RUN/model.pt
+// (atomically replaced every save_every steps, at the end and on Ctrl-C), RUN/log.jsonl (one record
+// every log_every steps), RUN/loss.html (chart). Returns false when a resumed run was already at
+// its target (nothing done).
+bool train_with(const TrainingMethod& method, const TrainOptions& options);
+// Trains the method config.method names.
+bool train(const TrainOptions& options);
 
-// A trained run ready to sample: the EMA weights when the run has them, in eval mode.
-struct Run {
-  Config config;
-  ARFlowNet net{nullptr};
-  FeatureStats stats;
-  int64_t step = 0;
-  torch::Device device = torch::kCPU;
-  // Predictor on normalised features; labels [B] (or undefined) for label-conditioned models.
-  Predictor predictor(const torch::Tensor& labels = {}) const;
-};
-// UserError "<dir>/model.pt: ..." for a missing/corrupt checkpoint or a config mismatch.
-Run load_run(const std::string& dir, const std::string& device = "cpu");
-
-torch::Device parse_device(const std::string& device);
-
-}  // namespace arflow
-
-namespace arflow {
-// Generates the partner of a known person with a trained run (x1-form Euler sampling, Eq. 9; v-form
-// Eq. 8; reverse: from the reaction back to the action).
-//   person: [T,56,3] axis-angle (the actor; with reverse, the reactor)
-//   origin: [3] the actor's first-frame root translation (the feature offset the model was trained
-//           with; for reverse from a lone reactor, pass the reactor's first-frame translation)
-// Returns [K,T,56,3] axis-angle of the generated partner. Batched over the K samples.
-torch::Tensor generate_partner(const Run& run, const torch::Tensor& person, const torch::Tensor& origin, int count,
-                               int steps, bool reverse, int label = -1);
 }  // namespace arflow

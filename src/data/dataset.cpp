@@ -60,22 +60,34 @@ int label_from_key(const std::string& key, Flavour flavour, const std::vector<st
   std::smatch m;
   switch (flavour) {
     case Flavour::Ntu: {
-      static const std::regex action(R"(A(\d{3}))");
-      if (!std::regex_search(key, m, action)) fail(where, "key has no NTU action label A<nnn>");
-      const int a = std::stoi(m[1]);
+      // ReGenNet's feeder: i = key.rfind('A'); label = int(key[i+1:i+4]) - 1, in 0..25 (the released
+      // keys carry A001..A026). The original NTU numbers A050-A060, A106-A120 are read as well.
+      const auto i = key.rfind('A');
+      if (i == std::string::npos || i + 4 > key.size() || !std::isdigit(key[i + 1]) || !std::isdigit(key[i + 2]) ||
+          !std::isdigit(key[i + 3]))
+        fail(where, "key has no NTU action label A<nnn> (ReGenNet: A001..A026)");
+      const int a = std::stoi(key.substr(i + 1, 3));
+      if (a >= 1 && a <= 26) return a - 1;
       if (a >= 50 && a <= 60) return a - 50;
       if (a >= 106 && a <= 120) return a - 106 + 11;
-      fail(where, "NTU action A" + m[1].str() + " is not one of the 26 two-person classes (50-60, 106-120)");
+      fail(where, "NTU action A" + key.substr(i + 1, 3) +
+                      " is not a two-person class (ReGenNet's A001..A026, or NTU's A050-A060, A106-A120)");
     }
     case Flavour::Chi3d: {
+      // ReGenNet's feeder: label = int(key.split('_')[-1]), an integer 0..7. A class name after the
+      // last '_' (Grab, ..., Push; optionally followed by a repetition number) is read as well.
       const auto underscore = key.rfind('_');
-      const std::string name = underscore == std::string::npos ? "" : key.substr(underscore + 1);
+      const std::string tail = underscore == std::string::npos ? "" : key.substr(underscore + 1);
+      if (!tail.empty() && std::all_of(tail.begin(), tail.end(), [](unsigned char c) { return std::isdigit(c); })) {
+        const int c = tail.size() <= 2 ? std::stoi(tail) : 99;
+        if (c <= 7) return c;
+        fail(where, "Chi3D label " + tail + " is outside 0..7");
+      }
       const auto& names = chi3d_class_names();
-      // Chi3D keys may carry a repetition number after the class ("Hug 2"): match the prefix.
       for (size_t i = 0; i < names.size(); ++i)
-        if (name.rfind(names[i], 0) == 0 && (name.size() == names[i].size() || !std::isalpha(name[names[i].size()])))
+        if (tail.rfind(names[i], 0) == 0 && (tail.size() == names[i].size() || !std::isalpha(tail[names[i].size()])))
           return static_cast<int>(i);
-      fail(where, "key does not end in _<Chi3D class> (Grab, Handshake, Hit, HoldingHands, Hug, Kick, Posing, Push)");
+      fail(where, "key does not end in _<0..7> (ReGenNet's Chi3D labels) or _<Chi3D class name>");
     }
     case Flavour::Synth: {
       static const std::regex synth_key(R"(^N\d{6}A(\d{3})$)");
@@ -110,13 +122,21 @@ std::string read_string_attribute(const H5::Attribute& attr) {
   return value;
 }
 
+// Chi3D when a key ends in _<integer 0..7> or _<Chi3D class name> (and no NTU A<nnn> label
+// comes before it), otherwise NTU.
 Flavour detect_flavour(const std::vector<std::string>& keys, bool has_classes) {
   if (has_classes) return Flavour::Synth;
   for (const auto& key : keys) {
-    const auto underscore = key.rfind('_');
-    if (underscore != std::string::npos)
-      for (const auto& name : chi3d_class_names())
-        if (key.compare(underscore + 1, name.size(), name) == 0) return Flavour::Chi3d;
+    try {
+      label_from_key(key, Flavour::Chi3d, {}, "");
+    } catch (const UserError&) {
+      continue;
+    }
+    try {
+      label_from_key(key, Flavour::Ntu, {}, "");
+    } catch (const UserError&) {
+      return Flavour::Chi3d;
+    }
   }
   return Flavour::Ntu;
 }
@@ -254,7 +274,8 @@ MotionDataset::MotionDataset(const RawDataset& raw) : classes_(raw.classes) {
   }
 }
 
-MotionDataset::Clip MotionDataset::clip(int64_t index, int64_t start, int64_t frames, bool swap_roles) const {
+MotionDataset::Clip MotionDataset::clip(int64_t index, int64_t start, int64_t frames, bool swap_roles,
+                                        bool origin_from_x1) const {
   const auto& first = swap_roles ? reactor_[index] : actor_[index];
   const auto& second = swap_roles ? actor_[index] : reactor_[index];
   const int64_t T = first.size(0);
@@ -266,20 +287,29 @@ MotionDataset::Clip MotionDataset::clip(int64_t index, int64_t start, int64_t fr
     return part.clone();
   };
   auto x_0 = take(first), x_1 = take(second);
-  auto origin = x_0[0][kTranslationRow].narrow(0, 0, 3).clone();
+  auto origin = origin_of(origin_from_x1 ? x_1 : x_0).clone();
   for (auto* x : {&x_0, &x_1}) x->select(1, kTranslationRow).narrow(1, 0, 3).sub_(origin);
   return {x_0.reshape({frames, kFeatureDim}), x_1.reshape({frames, kFeatureDim}), origin, length};
 }
 
-FeatureStats MotionDataset::feature_stats() const {
-  std::vector<torch::Tensor> all;
-  for (int64_t i = 0; i < size(); ++i) {
-    auto c = clip(i, 0, frames_of(i));
-    all.push_back(c.x_0);
-    all.push_back(c.x_1);
+FeatureStats training_clip_stats(const MotionDataset& data, LoaderOptions options) {
+  options.prefetch = 0;
+  BatchLoader loader(data, options);
+  auto sum = torch::zeros({kFeatureDim}, torch::kFloat64), square = torch::zeros({kFeatureDim}, torch::kFloat64);
+  double frames = 0;
+  for (int64_t b = 0; b < loader.batches_per_epoch(); ++b) {
+    Batch batch = loader.next();
+    auto m = batch.mask.to(torch::kFloat64).unsqueeze(-1);  // [B,T,1]
+    for (const auto* x : {&batch.x_0, &batch.x_1}) {
+      auto x64 = x->to(torch::kFloat64) * m;
+      sum += x64.sum(std::vector<int64_t>{0, 1});
+      square += (x64 * x64).sum(std::vector<int64_t>{0, 1});
+    }
+    frames += 2 * m.sum().item<double>();
   }
-  auto x = torch::cat(all).to(torch::kFloat64);
-  auto mean = x.mean(0), std = x.std(0).clamp_min(1e-3);
+  auto mean = sum / frames;
+  auto std = (square / frames - mean * mean).clamp_min(0).sqrt() * std::sqrt(frames / std::max(frames - 1, 1.0));
+  std.masked_fill_(std < kConstantStd, 1);
   auto padded = torch::zeros({kNumRows, 6}, torch::kBool);
   padded[kTranslationRow].narrow(0, 3, 3).fill_(true);
   padded = padded.reshape({kFeatureDim});
@@ -328,7 +358,8 @@ Batch BatchLoader::make(int64_t b) const {
     const int64_t T = data_.frames_of(index);
     int64_t start = 0;
     if (options_.random_start && T > F) start = mix(options_.seed ^ 0xC11F, static_cast<uint64_t>(item)) % (T - F + 1);
-    auto c = data_.clip(index, start, F, options_.swap_roles);
+    const bool origin_from_x1 = options_.origin_either && (mix(options_.seed ^ 0x0419, static_cast<uint64_t>(item)) & 1);
+    auto c = data_.clip(index, start, F, options_.swap_roles, origin_from_x1);
     x0[i] = c.x_0;
     x1[i] = c.x_1;
     origins[i] = c.origin;

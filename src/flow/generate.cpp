@@ -1,27 +1,98 @@
+#include "arflow/generate.h"
+
+#include <iostream>
+
+#include "arflow/checkpoint.h"
 #include "arflow/errors.h"
-#include "arflow/pair_layout.h"
-#include "arflow/train.h"
+#include "arflow/model.h"
 
 namespace arflow {
 
-torch::Tensor generate_partner(const Run& run, const torch::Tensor& person, const torch::Tensor& origin, int count,
-                               int steps, bool reverse, int label) {
+namespace {
+
+class ARFlowModel : public PartnerModel {
+ public:
+  ARFlowModel(Config config, ARFlowNet net, FeatureStats stats, int64_t step, torch::Device device)
+      : config_(std::move(config)), net_(std::move(net)), stats_(std::move(stats)), step_(step), device_(device) {
+    net_->to(device_);
+    net_->eval();
+  }
+  const Config& config() const override { return config_; }
+  int64_t step() const override { return step_; }
+  std::string describe() const override {
+    return "arflow " + config_.name + " (" + (config_.model.predict_v ? "v" : "x1") + "-prediction, " +
+           (config_.model.causal ? "online" : "offline") + ")";
+  }
+
+  torch::Tensor generate(const torch::Tensor& known, const torch::Tensor& labels, const GenerateOptions& g) const override {
+    torch::NoGradGuard no_grad;
+    auto net = net_;
+    torch::Tensor l = labels.defined() ? labels.to(device_) : labels;
+    Predictor G = [net, l](const torch::Tensor& x_t, const torch::Tensor& t) mutable { return net->forward(x_t, t, l); };
+    SamplerOptions o;
+    o.steps = g.steps;
+    o.prediction = config_.model.predict_v ? PredictionType::V : PredictionType::X1;
+    o.direction = g.reverse ? Direction::Reverse : Direction::Forward;
+    o.sigma_min = config_.sigma_min;
+    o.x0_from_head = g.x0_from_head;
+    o.hook = g.hook;
+    auto x = sample(G, normalise(known.to(device_), stats_), o);
+    return denormalise(x, stats_).to(known.device());
+  }
+
+ private:
+  Config config_;
+  ARFlowNet net_;
+  FeatureStats stats_;
+  int64_t step_;
+  torch::Device device_;
+};
+
+}  // namespace
+
+std::unique_ptr<PartnerModel> make_arflow_model(const Config& config, std::shared_ptr<ARFlowNetImpl> net,
+                                                const FeatureStats& stats, int64_t step, torch::Device device) {
+  return std::make_unique<ARFlowModel>(config, ARFlowNet(std::move(net)), stats, step, device);
+}
+
+std::unique_ptr<PartnerModel> load_model(const std::string& dir, const std::string& device) {
+  const Config config = read_run_config(dir);
+  if (config.method != "arflow")
+    fail(dir + "/config.json", "method '" + config.method + "' cannot be loaded yet (planned: the baseline issue)");
+  ARFlowNet net(config.model), ema(config.model);
+  auto info = load_checkpoint(dir + "/model.pt", config, {{"model", net.ptr().get()}, {"ema", ema.ptr().get(), false}},
+                              nullptr, false);
+  const bool has_ema = info.loaded.size() == 2;
+  return make_arflow_model(config, has_ema ? ema.ptr() : net.ptr(), info.stats, info.step, parse_device(device));
+}
+
+torch::Tensor generate_partner(const PartnerModel& model, const torch::Tensor& person, int count,
+                               const GenerateOptions& options, int label) {
   if (count < 1) fail("sample", "--count must be at least 1");
+  const Config& c = model.config();
   const int64_t T = person.size(0);
-  if (T > run.config.model.max_frames)
+  if (T > c.model.max_frames)
     fail("sample", "the motion has " + std::to_string(T) + " frames, the model takes at most " +
-                       std::to_string(run.config.model.max_frames));
-  torch::NoGradGuard no_grad;
-  auto known = normalise(person_to_features(person, origin).reshape({1, T, kFeatureDim}), run.stats)
-                   .expand({count, T, kFeatureDim}).contiguous().to(run.device);
+                       std::to_string(c.model.max_frames));
+  static bool warned_length = false, warned_origin = false;
+  if (T > c.train.clip_frames && !warned_length) {
+    warned_length = true;
+    std::cerr << "arflow: warning: the motion has " << T << " frames; the model was trained on clips of "
+              << c.train.clip_frames << " frames, so frames past " << c.train.clip_frames
+              << " use positions it never saw in training\n";
+  }
+  if (options.reverse && c.train.origin == "actor" && !warned_origin) {
+    warned_origin = true;
+    std::cerr << "arflow: warning: this model was trained with clips placed at the actor's start (train.origin "
+                 "\"actor\"); reverse generation places the clip at the given reactor's start, which it never saw: "
+                 "train with --origin either for reverse generation\n";
+  }
+  auto origin = origin_of(person).to(torch::kFloat32);                                  // [3]
+  auto known = person_to_features(person.to(torch::kFloat32), origin).reshape({1, T, kFeatureDim});
   torch::Tensor labels;
-  if (run.config.model.num_classes > 0) labels = torch::full({count}, label, torch::kLong);
-  const auto type = run.config.model.predict_v ? PredictionType::V : PredictionType::X1;
-  auto G = run.predictor(labels);
-  auto generated = reverse ? sample_reverse(G, known, steps, type, run.config.sigma_min)
-                           : sample_forward(G, known, steps, type, run.config.sigma_min);
-  auto features = denormalise(generated, run.stats).to(torch::kCPU).reshape({count, T, kNumRows, 6});
-  return features_to_person(features, origin.expand({count, 3}));
+  if (c.model.num_classes > 0) labels = torch::full({count}, label, torch::kLong);
+  auto generated = model.generate(known.expand({count, T, kFeatureDim}).contiguous(), labels, options);
+  return features_to_person(generated.reshape({count, T, kNumRows, 6}), origin.expand({count, 3}));
 }
 
 }  // namespace arflow

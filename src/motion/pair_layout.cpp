@@ -2,10 +2,8 @@
 
 #include <cmath>
 
-#include "arflow/bvh.h"
 #include "arflow/errors.h"
 #include "arflow/files.h"
-#include "arflow/npy.h"
 #include "arflow/rotation.h"
 
 namespace arflow {
@@ -43,7 +41,7 @@ torch::Tensor features_to_person(const torch::Tensor& features, const torch::Ten
 PairFeatures pair_to_features(const torch::Tensor& pair) {
   check_rows(pair, 6, "pair_to_features");
   auto actor = pair.narrow(-1, 0, 3), reactor = pair.narrow(-1, 3, 3);
-  auto origin = actor.select(-2, kTranslationRow).select(-2, 0);  // [...,3]
+  auto origin = origin_of(actor);  // [...,3]
   return {person_to_features(actor, origin), person_to_features(reactor, origin), origin};
 }
 
@@ -104,6 +102,18 @@ CheckedMotion check_motion(const torch::Tensor& motion, const std::string& where
   return {data.contiguous(), kind};
 }
 
+torch::Tensor origin_of(const torch::Tensor& person) {
+  return person.select(-3, 0).select(-2, kTranslationRow).narrow(-1, 0, 3);
+}
+
+torch::Tensor normalise(const torch::Tensor& x, const FeatureStats& s) {
+  return (x - s.mean.to(x.device())) / s.std.to(x.device());
+}
+
+torch::Tensor denormalise(const torch::Tensor& x, const FeatureStats& s) {
+  return x * s.std.to(x.device()) + s.mean.to(x.device());
+}
+
 torch::Tensor resample_motion(const torch::Tensor& motion, double from_fps, double to_fps) {
   TORCH_CHECK(motion.dim() == 3 && motion.size(1) == kNumRows && motion.size(2) % 3 == 0 && from_fps > 0 && to_fps > 0,
               "resample_motion: [T,56,3|6] and positive frame rates");
@@ -123,12 +133,6 @@ torch::Tensor resample_motion(const torch::Tensor& motion, double from_fps, doub
     persons.push_back(torch::cat({quaternion_to_axis_angle(q), translation}, 1));
   }
   return torch::cat(persons, 2);
-}
-
-CheckedMotion read_motion_file(const std::string& path, const Skeleton& skeleton) {
-  if (!ends_with(path, ".bvh")) return check_motion(read_npy(path), path);
-  auto motion = read_bvh(path, skeleton);
-  return {motion.person, MotionKind::Person, 1.0 / motion.frame_time_s};
 }
 
 }  // namespace arflow

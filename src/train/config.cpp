@@ -20,7 +20,7 @@ nlohmann::json to_json(const Config& c) {
           {"train", {{"lr", t.lr}, {"warmup", t.warmup}, {"batch", t.batch}, {"clip_frames", t.clip_frames},
                      {"grad_clip", t.grad_clip}, {"weight_decay", t.weight_decay}, {"ema", t.ema},
                      {"lambda_inter", t.lambda_inter}, {"label_dropout", t.label_dropout},
-                     {"log_every", t.log_every}, {"save_every", t.save_every}, {"steps", t.steps}}}};
+                     {"log_every", t.log_every}, {"save_every", t.save_every}, {"steps", t.steps}, {"origin", t.origin}}}};
 }
 
 Config config_from_json(const nlohmann::json& j, const std::string& where) {
@@ -48,7 +48,8 @@ Config config_from_json(const nlohmann::json& j, const std::string& where) {
                m["causal"], m["predict_v"], m["x0_head"], m["num_classes"]};
     auto& t = merged["train"];
     c.train = {t["lr"], t["warmup"], t["batch"], t["clip_frames"], t["grad_clip"], t["weight_decay"], t["ema"],
-               t["lambda_inter"], t["label_dropout"], t["log_every"], t["save_every"], t["steps"]};
+               t["lambda_inter"], t["label_dropout"], t["log_every"], t["save_every"], t["steps"], t["origin"]};
+    if (c.train.origin != "actor" && c.train.origin != "either") fail(where, "train.origin must be actor or either");
     if (c.model.d_model % c.model.heads != 0) fail(where, "model.d_model must be divisible by model.heads");
     if (c.model.layers < 1 || c.model.d_model < 1 || c.model.ff < 1) fail(where, "model sizes must be positive");
     if (c.method != "arflow" && c.method != "regennet") fail(where, "method must be arflow or regennet");
@@ -64,7 +65,7 @@ const nlohmann::json& presets() {
   static const nlohmann::json p = nlohmann::json::parse(R"({
     "paper": {},
     "small": {"model": {"layers": 4, "d_model": 192, "heads": 4, "ff": 384},
-              "train": {"lr": 4e-4, "warmup": 100, "save_every": 200, "steps": 1500}},
+              "train": {"lr": 4e-4, "warmup": 100, "save_every": 200, "steps": 1500, "origin": "either"}},
     "tiny":  {"model": {"layers": 2, "d_model": 32, "heads": 2, "ff": 64, "max_frames": 300},
               "train": {"lr": 1e-3, "warmup": 5, "batch": 4, "log_every": 5, "save_every": 10, "steps": 20}}
   })");

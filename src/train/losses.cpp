@@ -1,15 +1,10 @@
+// ARFlow's losses (Eq. 5, 6) and the ARFlow training method the loop runs.
+#include "arflow/flow.h"
+#include "arflow/model.h"
 #include "arflow/pair_layout.h"
 #include "arflow/train.h"
 
 namespace arflow {
-
-torch::Tensor normalise(const torch::Tensor& x, const FeatureStats& s) {
-  return (x - s.mean.to(x.device())) / s.std.to(x.device());
-}
-
-torch::Tensor denormalise(const torch::Tensor& x, const FeatureStats& s) {
-  return x * s.std.to(x.device()) + s.mean.to(x.device());
-}
 
 torch::Tensor flow_matching_loss(const torch::Tensor& prediction, const torch::Tensor& target, const torch::Tensor& mask) {
   auto m = mask.to(prediction.dtype()).unsqueeze(-1);                // [B,T,1]
@@ -17,42 +12,115 @@ torch::Tensor flow_matching_loss(const torch::Tensor& prediction, const torch::T
   return squared.sum() / (m.sum() * prediction.size(-1)).clamp_min(1);
 }
 
-namespace {
-struct Relative {
-  torch::Tensor theta, q, gamma;  // [B,T,55,3], [B,T,3,3], [B,T,3]
-};
-// theta/q/gamma of a reactor given the actor's root (pelvis position, root rotation, translation).
-Relative relative_to_actor(const Skeleton& skeleton, const torch::Tensor& reactor, const torch::Tensor& actor_pelvis,
-                           const torch::Tensor& actor_root, const torch::Tensor& actor_translation) {
-  const auto shape = reactor.sizes();
-  auto rt = features_to_rotations(reactor.reshape({shape[0], shape[1], kNumRows, 6}));
-  auto fk = forward_kinematics(skeleton, rt.rotations, rt.translation);
-  return {fk.joints - actor_pelvis.unsqueeze(-2),
-          torch::matmul(actor_root.transpose(-1, -2), rt.rotations.select(-3, 0)),
-          rt.translation - actor_translation};
+torch::Tensor safe_norm(const torch::Tensor& v, double eps) {
+  return (v.pow(2).sum(-1) + eps * eps).sqrt() - eps;
 }
+
+namespace {
+
+// What L_inter reads of one person: features [B,T,336] ->
+struct InteractionState {
+  torch::Tensor joints;       // [B,T,55,3] FK joints relative to the person's own pelvis
+  torch::Tensor root;         // [B,T,3,3] root (global orientation) rotation
+  torch::Tensor translation;  // [B,T,3] root translation
+};
+InteractionState interaction_state(const Skeleton& skeleton, const torch::Tensor& features) {
+  auto rt = features_to_rotations(features.reshape({features.size(0), features.size(1), kNumRows, 6}));
+  auto joints = forward_kinematics(skeleton, rt.rotations, rt.translation).joints;
+  return {joints - joints.narrow(-2, 0, 1), rt.rotations.select(-3, 0), rt.translation};
+}
+
+// Rotation angle of R: [...,3,3] -> [...] in [0, pi], as atan2(|w|, tr R - 1) with w the axis
+// vector of R - R^T (|w| = 2 sin angle, tr R - 1 = 2 cos angle): unlike acos((tr R - 1) / 2) its
+// gradient is finite at 0 and pi (safe_norm at w = 0; atan2 is smooth away from (0, 0)).
+torch::Tensor rotation_angle(const torch::Tensor& R) {
+  auto e = [&](int i, int j) { return R.select(-2, i).select(-1, j); };
+  auto w = torch::stack({e(2, 1) - e(1, 2), e(0, 2) - e(2, 0), e(1, 0) - e(0, 1)}, -1);
+  auto trace = e(0, 0) + e(1, 1) + e(2, 2);
+  return torch::atan2(safe_norm(w), trace - 1);
+}
+
+// The scalars of a pair that L_inter compares: per-joint distances [B,T,55], relative root angle
+// [B,T], translation distance [B,T].
+struct PairScalars {
+  torch::Tensor joint_distance, root_angle, translation_distance;
+};
+PairScalars pair_scalars(const InteractionState& actor, const InteractionState& reactor) {
+  return {safe_norm(actor.joints - reactor.joints),
+          rotation_angle(torch::matmul(actor.root.transpose(-1, -2), reactor.root)),
+          safe_norm(actor.translation - reactor.translation)};
+}
+
+// Masked mean of |a - b|^2 over the real frames (mask [B,T]) and any trailing dims of a: [B,T,...].
+torch::Tensor masked_mse(const torch::Tensor& a, const torch::Tensor& b, const torch::Tensor& mask) {
+  auto squared = (a - b).pow(2);
+  const int64_t per_frame = squared.numel() / std::max<int64_t>(squared.size(0) * squared.size(1), 1);
+  auto m = mask.to(squared.dtype()).reshape({mask.size(0), mask.size(1)});
+  auto summed = squared.reshape({squared.size(0), squared.size(1), -1}).sum(-1);
+  return (summed * m).sum() / (m.sum() * per_frame).clamp_min(1);
+}
+
 }  // namespace
 
-torch::Tensor interaction_loss(const Skeleton& skeleton, const torch::Tensor& x_0, const torch::Tensor& x_1,
-                               const torch::Tensor& x1_hat, const torch::Tensor& mask) {
-  const auto shape = x_0.sizes();
-  torch::Tensor pelvis, root, translation;
-  Relative truth;
-  {
-    torch::NoGradGuard no_grad;
-    auto rt = features_to_rotations(x_0.reshape({shape[0], shape[1], kNumRows, 6}));
-    pelvis = forward_kinematics(skeleton, rt.rotations, rt.translation).joints.select(-2, 0);
-    root = rt.rotations.select(-3, 0);
-    translation = rt.translation;
-    truth = relative_to_actor(skeleton, x_1, pelvis, root, translation);
+InteractionTerms interaction_loss(const Skeleton& skeleton, const torch::Tensor& x_0, const torch::Tensor& x_1,
+                                  const torch::Tensor& x1_hat, const torch::Tensor& mask) {
+  const auto actor = interaction_state(skeleton, x_0);
+  const auto truth = pair_scalars(actor, interaction_state(skeleton, x_1));
+  const auto pred = pair_scalars(actor, interaction_state(skeleton, x1_hat));
+  return {masked_mse(truth.joint_distance, pred.joint_distance, mask),  // Eq. 6, body
+          masked_mse(truth.root_angle, pred.root_angle, mask),          // Eq. 6, orientation
+          masked_mse(truth.translation_distance, pred.translation_distance, mask)};  // Eq. 6, translation
+}
+
+namespace {
+
+class ARFlowMethod : public TrainingMethod {
+ public:
+  ARFlowMethod(Config config, Skeleton skeleton) : config_(std::move(config)), skeleton_(std::move(skeleton)) {}
+
+  std::shared_ptr<torch::nn::Module> make_network() const override { return ARFlowNet(config_.model).ptr(); }
+
+  LossTerms loss(torch::nn::Module& module, const Batch& b, const FeatureStats& stats) const override {
+    auto& net = static_cast<ARFlowNetImpl&>(module);
+    const double s = config_.sigma_min;
+    auto x_0 = normalise(b.x_0, stats), x_1 = normalise(b.x_1, stats);
+    const int64_t B = x_0.size(0);
+    auto t = torch::rand({B}, x_0.options());
+    auto x_t = interpolate(x_0, x_1, t, s);  // Eq. 4
+    torch::Tensor labels;
+    if (config_.model.num_classes > 0) {
+      labels = b.labels.clone();
+      labels.masked_fill_(torch::rand({B}) < config_.train.label_dropout, -1);
+    }
+    auto p = net.forward(x_t, t, labels, b.mask);  // padding frames are hidden from every token
+    torch::Tensor fm, x1_hat;
+    if (config_.model.predict_v) {
+      fm = flow_matching_loss(p.v, target_velocity(x_0, x_1, s), b.mask);
+      x1_hat = x1_from_velocity(p.v, x_t, t, s);  // Eq. 23
+    } else {
+      fm = flow_matching_loss(p.x1_hat, x_1, b.mask);  // Eq. 5
+      if (p.x0_hat.defined()) fm = fm + flow_matching_loss(p.x0_hat, x_0, b.mask);
+      x1_hat = p.x1_hat;
+    }
+    LossTerms out{fm, {{"l_fm", fm}}};
+    if (config_.train.lambda_inter > 0) {
+      auto inter = interaction_loss(skeleton_, b.x_0, b.x_1, denormalise(x1_hat, stats), b.mask);
+      out.total = fm + config_.train.lambda_inter * inter.total();
+      out.parts.insert(out.parts.end(), {{"l_inter", inter.total()}, {"l_inter_body", inter.body},
+                                         {"l_inter_orient", inter.orient}, {"l_inter_transl", inter.transl}});
+    }
+    return out;
   }
-  auto pred = relative_to_actor(skeleton, x1_hat, pelvis, root, translation);
-  // Each term is a mean over its elements (joints x coordinates, 3x3 entries, xyz), as ReGenNet's
-  // masked L2 losses, so that lambda_inter = 1 weighs it like L_fm.
-  auto per_frame = (truth.theta - pred.theta).pow(2).mean({-1, -2}) + (truth.q - pred.q).pow(2).mean({-1, -2}) +
-                   (truth.gamma - pred.gamma).pow(2).mean(-1);                     // [B,T]  Eq. 6
-  auto m = mask.to(per_frame.dtype());
-  return (per_frame * m).sum() / m.sum().clamp_min(1);
+
+ private:
+  Config config_;
+  Skeleton skeleton_;
+};
+
+}  // namespace
+
+std::unique_ptr<TrainingMethod> make_arflow_method(const Config& config, const Skeleton& skeleton) {
+  return std::make_unique<ARFlowMethod>(config, skeleton);
 }
 
 }  // namespace arflow

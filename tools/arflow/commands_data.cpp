@@ -10,6 +10,7 @@
 #include "arflow/npy.h"
 #include "arflow/synth.h"
 #include "commands.h"
+#include "flags.h"
 
 namespace arflow::cli {
 
@@ -77,9 +78,9 @@ void register_data_commands(CLI::App& app, Commands& commands) {
     auto skip_bad = std::make_shared<bool>(false);
     auto json = std::make_shared<bool>(false);
     sub->add_option("--data", *path, "dataset file: NTU120-AS, Chi3D-AS or synth .h5")->required();
-    sub->add_option("--flavour", *flavour, "how labels are read from keys: auto, ntu (A<nnn>), chi3d (_<Class>), synth (N<i>A<c> + 'classes' attribute)")
+    sub->add_option("--flavour", *flavour, "how labels are read from keys (as ReGenNet's feeders): auto, ntu (A001..A026 after the last 'A'), chi3d (_<0..7> after the last '_'), synth (N<i>A<c> + 'classes' attribute)")
         ->check(CLI::IsMember({"auto", "ntu", "chi3d", "synth"}));
-    sub->add_flag("--skip-bad", *skip_bad, "skip corrupt sequences with a warning instead of failing");
+    add_skip_bad_flag(sub, *skip_bad);
     sub->add_flag("--json", *json, "print JSON");
     auto key = std::make_shared<std::string>();
     auto out = std::make_shared<std::string>();

@@ -3,26 +3,39 @@
 
 #include "arflow/dataset.h"
 #include "arflow/errors.h"
+#include "arflow/evaluate.h"
 #include "arflow/files.h"
-#include "arflow/metrics.h"
-#include "arflow/progress.h"
-#include "arflow/rotation.h"
+#include "arflow/generate.h"
+#include "arflow/model.h"
+#include "arflow/motion_file.h"
 #include "arflow/npy.h"
 #include "arflow/pair_layout.h"
 #include "arflow/train.h"
 #include "commands.h"
+#include "flags.h"
 
 namespace arflow::cli {
+
+GenerateOptions generate_options(const SamplingFlags& f, bool reverse) {
+  if (f.guidance != "none")
+    fail("--guidance", "'" + f.guidance + "' is not available yet (planned: the RE-GUID issue); use --guidance none");
+  if (f.beta != 0) fail("--beta", "stochastic sampling is not available yet (planned: the RE-GUID issue)");
+  GenerateOptions g;
+  g.steps = f.steps;
+  g.reverse = reverse;
+  g.x0_from_head = f.x0_from == "head";
+  return g;
+}
 
 namespace {
 
 struct TrainFlags {
   std::string data, out, config = "small", method = "arflow", setting = "online", prediction = "x1",
-              condition = "none", device = "cpu", smplx;
+              condition = "none", device = "cpu", smplx, origin;
   int64_t steps = 0, batch = 0, save_every = 0;
   double lr = 0;
   uint64_t seed = 0;
-  bool resume = false, skip_nonfinite = false, skip_bad = false;
+  bool resume = false, skip_nonfinite = false, skip_bad = false, no_x0_head = false;
 };
 
 void run_train(const TrainFlags& f) {
@@ -35,6 +48,8 @@ void run_train(const TrainFlags& f) {
   if (f.batch > 0) o.config.train.batch = static_cast<int>(f.batch);
   if (f.save_every > 0) o.config.train.save_every = static_cast<int>(f.save_every);
   if (f.lr > 0) o.config.train.lr = f.lr;
+  if (!f.origin.empty()) o.config.train.origin = f.origin;
+  if (f.no_x0_head) o.config.model.x0_head = false;
   if (f.condition == "label") {
     o.config.model.num_classes = read_dataset(f.data).classes.size();
   }
@@ -50,26 +65,24 @@ void run_train(const TrainFlags& f) {
   std::cerr << "arflow: training " << o.config.name << " (" << probe->parameter_count() << " parameters, "
             << (o.config.model.causal ? "online" : "offline") << ", " << f.prediction << "-prediction) on "
             << f.data << " for " << o.config.train.steps << " steps -> " << f.out << "\n";
-  train(o);
-  std::cerr << "arflow: wrote " << f.out << "/model.pt, log.jsonl, loss.html\n";
+  if (train(o)) std::cerr << "arflow: wrote " << f.out << "/model.pt, log.jsonl, loss.html\n";
 }
 
 struct SampleFlags {
-  std::string model, actor, key, out, guidance = "none", device = "cpu";
-  int steps = 5, count = 1, label = -1;
-  double beta = 0;
+  std::string model, actor, key, out, device = "cpu";
+  SamplingFlags sampling;
+  int count = 1, label = -1;
   bool reverse = false;
   uint64_t seed = 0;
 };
 
-// The known person [T,56,3] and the origin, from a pair/person .npy or an .h5 + key.
-std::pair<torch::Tensor, torch::Tensor> read_known_person(const SampleFlags& f) {
+// The known person [T,56,3]: a pair's actor (with --reverse its reactor: the actor channels are
+// never read), a person .npy or .bvh, or an .h5 sequence's.
+torch::Tensor read_known_person(const SampleFlags& f) {
   torch::Tensor motion;
-  std::string where = f.actor;
   if (ends_with(f.actor, ".h5")) {
     if (f.key.empty()) fail(f.actor, "an .h5 input needs --key (see arflow data --data FILE)");
     motion = find_sequence(read_dataset(f.actor), f.key).motion;
-    where = f.actor + "[" + f.key + "]";
   } else {
     auto m = read_motion_file(f.actor);
     if (m.kind == MotionKind::PairSamples) fail(f.actor, "holds several samples; give one pair [T,56,6] or a person [T,56,3]");
@@ -80,97 +93,51 @@ std::pair<torch::Tensor, torch::Tensor> read_known_person(const SampleFlags& f) 
                 << m.data.size(0) << " -> " << motion.size(0) << " frames)\n";
     }
   }
-  if (motion.size(-1) == 3) return {motion, motion[0][kTranslationRow].clone()};
-  // A pair: the origin is its actor's first frame (the paper's protocol, also for --reverse).
-  auto origin = motion[0][kTranslationRow].narrow(0, 0, 3).clone();
-  return {motion.narrow(-1, f.reverse ? 3 : 0, 3).contiguous(), origin};
+  if (motion.size(-1) == 3) return motion;
+  return motion.narrow(-1, f.reverse ? 3 : 0, 3).contiguous();
 }
 
 void run_sample(const SampleFlags& f) {
-  if (f.guidance != "none")
-    fail("--guidance", "'" + f.guidance + "' is not available yet (planned: the RE-GUID issue); use --guidance none");
-  if (f.beta != 0) fail("--beta", "stochastic sampling is not available yet (planned: the RE-GUID issue)");
+  const auto options = generate_options(f.sampling, f.reverse);
   torch::manual_seed(f.seed);
-  auto run = load_run(f.model, f.device);
-  if (run.config.model.num_classes > 0 && (f.label < 0 || f.label >= run.config.model.num_classes))
-    fail("--label", "this model is label-conditioned: give --label 0.." + std::to_string(run.config.model.num_classes - 1));
-  auto [person, origin] = read_known_person(f);
-  auto partner = generate_partner(run, person, origin, f.count, f.steps, f.reverse, f.label);  // [K,T,56,3]
+  auto model = load_model(f.model, f.device);
+  const int classes = model->config().model.num_classes;
+  if (classes > 0 && (f.label < 0 || f.label >= classes))
+    fail("--label", "this model is label-conditioned: give --label 0.." + std::to_string(classes - 1));
+  auto person = read_known_person(f);
+  auto partner = generate_partner(*model, person, f.count, options, f.label);  // [K,T,56,3]
   auto known = person.unsqueeze(0).expand_as(partner);
   auto pairs = f.reverse ? torch::cat({partner, known}, -1) : torch::cat({known, partner}, -1);
   write_npy(f.out, (f.count == 1 ? pairs[0] : pairs).contiguous());
   std::cerr << "arflow: wrote " << f.out << " " << c10::str((f.count == 1 ? pairs[0] : pairs).sizes()) << " ("
-            << (f.reverse ? "generated actor" : "generated reactor") << ", " << f.steps << " Euler steps)\n";
+            << (f.reverse ? "generated actor" : "generated reactor") << ", " << options.steps << " Euler steps)\n";
 }
 
 struct EvalFlags {
-  std::string model, data, train_data, json;
-  int samples = 200, steps = 5;
+  std::string model, data, train_data, json, device = "cpu";
+  SamplingFlags sampling;
+  int samples = 200;
+  bool reverse = false;
   uint64_t seed = 0;
   bool skip_bad = false;
 };
 
-// Pairs [N,T,56,6] of the first n sequences, clipped/padded to T frames.
-torch::Tensor first_pairs(const RawDataset& d, int64_t n, int64_t T) {
-  std::vector<torch::Tensor> out;
-  for (int64_t i = 0; i < std::min<int64_t>(n, d.sequences.size()); ++i) {
-    auto m = d.sequences[i].motion;
-    if (m.size(0) >= T) m = m.narrow(0, 0, T);
-    else m = torch::cat({m, m.narrow(0, m.size(0) - 1, 1).expand({T - m.size(0), kNumRows, 6})});
-    out.push_back(m);
-  }
-  return torch::stack(out);
-}
-
 void run_eval(const EvalFlags& f) {
+  const auto g = generate_options(f.sampling, f.reverse);
   torch::manual_seed(f.seed);
-  auto run = load_run(f.model);
-  const int64_t T = run.config.train.clip_frames;
-  const auto skeleton = Skeleton::default_adult();
-  auto test = first_pairs(read_dataset(f.data, Flavour::Auto, f.skip_bad), f.samples, T);
-  auto train = first_pairs(read_dataset(f.train_data, Flavour::Auto, f.skip_bad), 1000, T);
-  const int64_t N = test.size(0);
-  // The model's reactions, one actor at a time (each with its own origin).
-  std::vector<torch::Tensor> generated;
-  Progress progress("eval", N);
-  for (int64_t i = 0; i < N; ++i) {
-    check_interrupted();
-    auto actor = test[i].narrow(-1, 0, 3).contiguous();
-    auto reactor = generate_partner(run, actor, actor[0][kTranslationRow].clone(), 1, f.steps, false)[0];
-    generated.push_back(torch::cat({actor, reactor}, -1));
-    progress.update(i + 1);
-  }
-  progress.finish();
-  auto truth = canonical_joints(skeleton, test), model = canonical_joints(skeleton, torch::stack(generated));
-  auto train_joints = canonical_joints(skeleton, train);
-  // Baseline 1: the actor's own motion turned around and put where reactors stand on average.
-  auto mirror = truth.clone();
-  auto turn = axis_angle_to_matrix(torch::tensor({0.0, M_PI, 0.0}, torch::kFloat64));
-  auto where = train_joints.select(1, 1).select(1, 0).select(1, 0).mean(0);  // mean reactor pelvis at frame 0
-  where[1] = 0;
-  mirror.select(1, 1).copy_(torch::matmul(truth.select(1, 0), turn.t()) + where);
-  // Baseline 2: the training set's mean reaction, frame by frame.
-  auto mean = truth.clone();
-  mean.select(1, 1).copy_(train_joints.select(1, 1).mean(0).unsqueeze(0).expand_as(mean.select(1, 1)));
-  auto ref = reaction_descriptor(train_joints);
-  struct Row {
-    std::string name;
-    double mpjpe, fd;
-  };
-  std::vector<Row> rows = {
-      {"real (test reactions)", 0.0, frechet_distance(reaction_descriptor(truth), ref)},
-      {"arflow " + run.config.name + " (" + (run.config.model.predict_v ? "v" : "x1") + ")", reactor_mpjpe(model, truth),
-       frechet_distance(reaction_descriptor(model), ref)},
-      {"baseline: mirrored actor", reactor_mpjpe(mirror, truth), frechet_distance(reaction_descriptor(mirror), ref)},
-      {"baseline: mean reaction", reactor_mpjpe(mean, truth), frechet_distance(reaction_descriptor(mean), ref)}};
-  std::printf("%d test actors, %d Euler steps, model %s (step %lld)\n", int(N), f.steps, f.model.c_str(), (long long)run.step);
-  std::printf("%-28s %14s %22s\n", "", "reactor MPJPE m", "Frechet dist. to train");
-  nlohmann::json out = nlohmann::json::array();
-  for (const auto& r : rows) {
-    std::printf("%-28s %14.4f %22.4f\n", r.name.c_str(), r.mpjpe, r.fd);
-    out.push_back({{"name", r.name}, {"mpjpe_m", r.mpjpe}, {"frechet", r.fd}});
-  }
-  if (!f.json.empty()) write_file_atomic(f.json, out.dump(1) + "\n");
+  auto model = load_model(f.model, f.device);
+  EvalOptions o;
+  o.samples = f.samples;
+  o.steps = g.steps;
+  o.reverse = f.reverse;
+  auto r = evaluate_generation(*model, read_dataset(f.data, Flavour::Auto, f.skip_bad),
+                               read_dataset(f.train_data, Flavour::Auto, f.skip_bad), Skeleton::default_adult(), o);
+  std::printf("%d test %s, %d Euler steps, %s, model %s (step %lld)\n", int(r.sequences), f.reverse ? "reactors" : "actors",
+              r.steps, f.reverse ? "reverse: generated actors" : "forward: generated reactors", f.model.c_str(),
+              (long long)r.model_step);
+  std::printf("%-44s %16s %22s\n", "", "partner MPJPE m", "Frechet dist. to train");
+  for (const auto& row : r.rows) std::printf("%-44s %16.4f %22.4f\n", row.name.c_str(), row.mpjpe_m, row.frechet);
+  if (!f.json.empty()) write_file_atomic(f.json, to_json(r).dump(1) + "\n");
 }
 
 }  // namespace
@@ -178,15 +145,17 @@ void run_eval(const EvalFlags& f) {
 void register_model_commands(CLI::App& app, Commands& commands) {
   {
     auto f = std::make_shared<EvalFlags>();
-    auto* sub = app.add_subcommand("eval", "Evaluate a model: reactor joint error and a Frechet distance on joint features, against two trivial baselines (the ST-GCN table: planned)");
+    auto* sub = app.add_subcommand("eval", "Evaluate a model: the generated person's joint error and a Frechet distance on joint features, against two trivial baselines (the ST-GCN table: planned)");
     sub->add_option("--model", f->model, "run folder")->required();
     sub->add_option("--data", f->data, "test dataset .h5")->required();
     sub->add_option("--train-data", f->train_data, "training dataset .h5 (reference distribution and baselines)")->required();
-    sub->add_option("--samples", f->samples, "test actors (the first N sequences)")->check(CLI::Range(2, 100000));
-    sub->add_option("--steps", f->steps, "Euler steps")->check(CLI::Range(1, 1000));
+    sub->add_option("--samples", f->samples, "test sequences (the first N)")->check(CLI::Range(2, 100000));
+    sub->add_flag("--reverse", f->reverse, "evaluate reverse generation: each test reactor (placed at its own start; the actor is never read) -> a generated actor");
+    add_sampling_flags(sub, f->sampling);
     sub->add_option("--json", f->json, "also write the table as JSON");
-    sub->add_option("--seed", f->seed, "random seed");
-    sub->add_flag("--skip-bad", f->skip_bad, "skip corrupt sequences with a warning instead of failing");
+    add_device_flag(sub, f->device);
+    add_seed_flag(sub, f->seed);
+    add_skip_bad_flag(sub, f->skip_bad, "--data and --train-data");
     commands.push_back({sub, [f] { run_eval(*f); }});
   }
   {
@@ -203,29 +172,30 @@ void register_model_commands(CLI::App& app, Commands& commands) {
     sub->add_option("--batch", f->batch, "batch size (0 = the config's)")->check(CLI::NonNegativeNumber);
     sub->add_option("--lr", f->lr, "peak learning rate, AdamW with linear warm-up (0 = the config's)")->check(CLI::NonNegativeNumber);
     sub->add_option("--save-every", f->save_every, "checkpoint every N steps (0 = the config's)")->check(CLI::NonNegativeNumber);
-    sub->add_option("--device", f->device, "cpu or cuda")->check(CLI::IsMember({"cpu", "cuda"}));
-    sub->add_option("--seed", f->seed, "fixes initialisation, data order and timesteps");
+    sub->add_option("--origin", f->origin, "clip origin: actor (its first-frame translation, as ReGenNet; the paper preset) or either (the actor's or the reactor's at random per clip, so that --reverse from a lone reactor is in distribution; the small preset). Default: the config's")
+        ->check(CLI::IsMember({"actor", "either"}));
+    sub->add_flag("--no-x0-head", f->no_x0_head, "train x1_hat alone, as the paper (no x0_hat head: no reverse generation for x1-prediction)");
+    add_device_flag(sub, f->device);
+    add_seed_flag(sub, f->seed, "fixes initialisation, data order and timesteps");
     sub->add_flag("--resume", f->resume, "continue RUN/model.pt exactly where it stopped (same config)");
     sub->add_flag("--skip-nonfinite", f->skip_nonfinite, "skip a step whose loss or gradient is NaN/Inf instead of stopping");
-    sub->add_flag("--skip-bad", f->skip_bad, "skip corrupt sequences of --data with a warning instead of failing");
-    sub->add_option("--smplx", f->smplx, "SMPLX_NEUTRAL.npz for the FK of the interaction loss (default: arflow's skeleton)");
+    add_skip_bad_flag(sub, f->skip_bad, "--data");
+    add_smplx_flag(sub, f->smplx, "for the FK of the interaction loss");
     commands.push_back({sub, [f] { run_train(*f); }});
   }
   {
     auto f = std::make_shared<SampleFlags>();
     auto* sub = app.add_subcommand("sample", "Generate reactions to an actor (or, with --reverse, actions to a reaction)");
     sub->add_option("--model", f->model, "run folder written by arflow train")->required();
-    sub->add_option("--actor", f->actor, "pair .npy [T,56,6] (its actor is used), person .npy [T,56,3], a BVH of one person on the SMPL-X skeleton (arflow export --format bvh, or edited in Blender), or .h5 with --key")->required();
+    sub->add_option("--actor", f->actor, "the known person, at most the model's max_frames long (frames past its training clip length use untrained positions: a warning says so): pair .npy [T,56,6] (its actor is used), person .npy [T,56,3], a BVH of one person on the SMPL-X skeleton (arflow export --format bvh, or edited in Blender), or .h5 with --key")->required();
     sub->add_option("--key", f->key, "sequence key in an .h5 --actor");
     sub->add_option("--out", f->out, "output .npy: pair [T,56,6], or [K,T,56,6] with --count K")->required();
-    sub->add_option("--steps", f->steps, "Euler steps (the paper uses 5)")->check(CLI::Range(1, 1000));
-    sub->add_option("--guidance", f->guidance, "none; re-guid and traditional: planned")->check(CLI::IsMember({"none", "re-guid", "traditional"}));
-    sub->add_option("--beta", f->beta, "stochastic sampling strength (Eq. 16; planned, must be 0 for now)");
+    add_sampling_flags(sub, f->sampling);
     sub->add_option("--count", f->count, "samples per actor, batched")->check(CLI::Range(1, 10000));
     sub->add_option("--label", f->label, "action label (0-based) for label-conditioned models");
-    sub->add_flag("--reverse", f->reverse, "generate the actor from the reaction (a pair's reactor, or a person file)");
-    sub->add_option("--device", f->device, "cpu or cuda")->check(CLI::IsMember({"cpu", "cuda"}));
-    sub->add_option("--seed", f->seed, "random seed");
+    sub->add_flag("--reverse", f->reverse, "generate the actor from the reaction (a pair's reactor, whose actor channels are never read, or a person file), placed at the reactor's start");
+    add_device_flag(sub, f->device);
+    add_seed_flag(sub, f->seed);
     commands.push_back({sub, [f] { run_sample(*f); }});
   }
 }

@@ -10,10 +10,12 @@
 #include "arflow/files.h"
 #include "arflow/npy.h"
 #include "arflow/npz.h"
+#include "arflow/motion_file.h"
 #include "arflow/pair_layout.h"
 #include "arflow/render.h"
 #include "arflow/skeleton.h"
 #include "commands.h"
+#include "flags.h"
 
 namespace arflow::cli {
 
@@ -37,7 +39,7 @@ std::vector<std::pair<std::string, torch::Tensor>> persons_of(const CheckedMotio
 }
 
 void run_info(const std::string& path, double fps_flag, bool as_json, const std::string& smplx) {
-  auto skeleton = Skeleton::load(smplx);
+  auto skeleton = load_skeleton(smplx);
   auto motion = read_motion_file(path, skeleton);
   const double fps = fps_flag > 0 ? fps_flag : motion.fps > 0 ? motion.fps : kMotionFps;
   const auto& d = motion.data;
@@ -74,7 +76,7 @@ void run_info(const std::string& path, double fps_flag, bool as_json, const std:
 }
 
 void run_fk(const std::string& path, const std::string& out_path, const std::string& smplx) {
-  auto skeleton = Skeleton::load(smplx);
+  auto skeleton = load_skeleton(smplx);
   auto motion = read_motion_file(path, skeleton);
   // pairs: [...,T,2,55,3] (actor, reactor); one person: [T,55,3]
   auto result = motion.kind == MotionKind::Person ? person_joints(skeleton, motion.data) : pair_joints(skeleton, motion.data);
@@ -117,7 +119,7 @@ struct ExportFlags {
 };
 
 void run_export(const ExportFlags& f) {
-  auto skeleton = Skeleton::load(f.smplx);
+  auto skeleton = load_skeleton(f.smplx);
   auto motion = read_motion_file(f.path, skeleton);
   const double fps = f.fps > 0 ? f.fps : motion.fps > 0 ? motion.fps : kMotionFps;
   auto data = pick_sample(motion, f.path, f.sample);
@@ -157,7 +159,7 @@ void run_render(const RenderFlags& f) {
   const bool html = ends_with(f.out, ".html"), gif = ends_with(f.out, ".gif"), png = ends_with(f.out, ".png");
   if (!html && !gif && !png) fail(f.out, "--out must end in .html (viewer), .gif (animation) or .png (contact sheet)");
   if (!html && f.paths.size() > 1) fail(f.out, "a .gif or .png shows one motion: give one --motion (the viewer takes several)");
-  auto skeleton = Skeleton::load(f.smplx);
+  auto skeleton = load_skeleton(f.smplx);
   std::vector<ViewerMotion> motions;  // the pairs to show, named
   for (const auto& path : f.paths) {
     auto motion = read_motion_file(path, skeleton);
@@ -197,7 +199,7 @@ void register_motion_commands(CLI::App& app, Commands& commands) {
     sub->add_option("--width", f->width, ".gif: width in pixels")->check(CLI::Range(16, 4096));
     sub->add_option("--height", f->height, ".gif: height in pixels")->check(CLI::Range(16, 4096));
     sub->add_option("--title", f->title, ".html: the viewer's title (default: the first file's name)");
-    sub->add_option("--smplx", f->smplx, "SMPLX_NEUTRAL.npz for exact rest joints (default: arflow's skeleton)");
+    add_smplx_flag(sub, f->smplx);
     commands.push_back({sub, [=] { run_render(*f); }});
   }
   {
@@ -209,7 +211,7 @@ void register_motion_commands(CLI::App& app, Commands& commands) {
     sub->add_option("--motion", *path, "motion file: pair [T,56,6], samples [K,T,56,6] or one person [T,56,3] (.npy), or one person .bvh")->required();
     sub->add_option("--fps", *fps, "frame rate of the motion, for seconds and speeds (default: a .bvh's own, else 30)")->check(CLI::PositiveNumber);
     sub->add_flag("--json", *json, "print JSON instead of text");
-    sub->add_option("--smplx", *smplx, "SMPLX_NEUTRAL.npz for exact rest joints (default: arflow's skeleton)");
+    add_smplx_flag(sub, *smplx);
     commands.push_back({sub, [=] { run_info(*path, *fps, *json, *smplx); }});
   }
   {
@@ -219,7 +221,7 @@ void register_motion_commands(CLI::App& app, Commands& commands) {
     auto smplx = std::make_shared<std::string>();
     sub->add_option("--motion", *path, "motion file: pair [T,56,6], samples [K,T,56,6] or one person [T,56,3] (.npy), or one person .bvh")->required();
     sub->add_option("--out", *out, "output .npy: [T,2,55,3] for a pair (actor, reactor), [K,T,2,55,3] for samples, [T,55,3] for one person; metres")->required();
-    sub->add_option("--smplx", *smplx, "SMPLX_NEUTRAL.npz for exact rest joints (default: arflow's skeleton)");
+    add_smplx_flag(sub, *smplx);
     commands.push_back({sub, [=] { run_fk(*path, *out, *smplx); }});
   }
   {
@@ -233,7 +235,7 @@ void register_motion_commands(CLI::App& app, Commands& commands) {
         ->check(CLI::IsMember({"actor", "reactor", "both"}));
     sub->add_option("--sample", f->sample, "which sample of a [K,T,56,6] file (0-based)")->check(CLI::NonNegativeNumber);
     sub->add_option("--fps", f->fps, "bvh: frame rate written as Frame Time (default: a .bvh input's own, else 30)")->check(CLI::Range(1.0, 1000.0));
-    sub->add_option("--smplx", f->smplx, "SMPLX_NEUTRAL.npz: bvh rest offsets from its exact rest joints (default: arflow's skeleton)");
+    add_smplx_flag(sub, f->smplx, "for the bvh rest offsets (its exact rest joints)");
     commands.push_back({sub, [=] { run_export(*f); }});
   }
 }

@@ -5,6 +5,7 @@
 #include <torch/version.h>
 
 #include "arflow/errors.h"
+#include "arflow/memory.h"
 #include "arflow/version.h"
 #include "commands.h"
 
@@ -42,6 +43,7 @@ int main(int argc, char** argv) {
   }
 
   arflow::install_interrupt_handler();
+  arflow::use_steady_allocator();
   try {
     if (threads > 0) torch::set_num_threads(threads);
     for (auto& command : commands)

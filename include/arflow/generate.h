@@ -1,0 +1,56 @@
+#pragma once
+// Using a trained model apart from training it: the one small interface every generation method
+// implements (ARFlow now; the diffusion baseline of the evaluation issue next), loading one from a
+// run folder, and generating the partner of a known person.
+#include <memory>
+#include <string>
+
+#include <torch/torch.h>
+
+#include "arflow/config.h"
+#include "arflow/pair_layout.h"
+#include "arflow/sampler.h"
+
+namespace arflow {
+
+struct GenerateOptions {
+  int steps = 5;           // network evaluations (sampler.h)
+  bool reverse = false;    // given the reaction, generate the action
+  bool x0_from_head = false;
+  StepHook hook;           // guidance / stochastic sampling (sampler.h)
+};
+
+// A trained generator of one person of a pair given the other.
+class PartnerModel {
+ public:
+  virtual ~PartnerModel() = default;
+  virtual const Config& config() const = 0;
+  virtual int64_t step() const = 0;  // training steps it has had
+  // known: [B,T,336] features of the given person, translation relative to the clip origin (the
+  // given person's first-frame root translation), not normalised; labels: [B] int64 or undefined.
+  // -> [B,T,336] features of the generated partner, same origin.
+  virtual torch::Tensor generate(const torch::Tensor& known, const torch::Tensor& labels,
+                                 const GenerateOptions& options) const = 0;
+  // "arflow small (x1-prediction, online)"
+  virtual std::string describe() const = 0;
+};
+
+// Loads RUN/config.json + RUN/model.pt (the EMA weights when the run has them) for the method the
+// config names. UserError "<dir>/...: ..." for a missing/corrupt run or an unknown method.
+std::unique_ptr<PartnerModel> load_model(const std::string& dir, const std::string& device = "cpu");
+
+// The partner of a known person: person: [T,56,3] axis-angle (the actor; with reverse, the
+// reactor). The clip origin is the known person's first-frame translation, so nothing of the
+// unknown person is read. label: for label-conditioned models. Returns [K,T,56,3] axis-angle of
+// the K = count generated partners, batched. Warns once on stderr when T is longer than the clips
+// the model was trained on (those positions were never trained), and when a model trained with
+// the actor's origin (train.origin = "actor") is run in reverse.
+torch::Tensor generate_partner(const PartnerModel& model, const torch::Tensor& person, int count,
+                               const GenerateOptions& options, int label = -1);
+
+// ARFlow's network and statistics as a PartnerModel (for tests and tools holding a network).
+struct ARFlowNetImpl;
+std::unique_ptr<PartnerModel> make_arflow_model(const Config& config, std::shared_ptr<ARFlowNetImpl> net,
+                                                const FeatureStats& stats, int64_t step, torch::Device device);
+
+}  // namespace arflow

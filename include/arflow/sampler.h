@@ -1,0 +1,56 @@
+#pragma once
+// The one sampler of ARFlow (paper Eq. 8/9, 12, Alg. 1-2), for both directions and both
+// parameterisations, with a hook between G's prediction and the interpolation to the next time:
+// that is where RE-GUID moves x1_hat (Eq. 13) and reprojects x0_hat (Eq. 14), where stochastic
+// sampling perturbs them (Eq. 16-17), and where any other guidance edits a step.
+//
+// "N steps" means N evaluations of G on the N+1 grid points t_0 = 0 < t_1 < ... < t_N = 1 (the
+// paper's Alg. 1-2 loop is written for n = 1..N-1 over N grid points; we read N as the number of
+// network evaluations because the paper's Tab. 3 latencies scale with it: docs/model.md).
+#include <functional>
+
+#include <torch/torch.h>
+
+#include "arflow/flow.h"
+
+namespace arflow {
+
+enum class Direction { Forward, Reverse };  // x_0 (actor) -> x_1 (reactor), or back
+
+// One step as the hook sees it. The hook may replace x1_hat and x0_hat; the sampler then moves to
+// t_next on the straight path through them (Eq. 12): x_next = t_next x1_hat + (1-(1-s) t_next) x0_hat.
+struct StepState {
+  int step = 0;            // n = 0 .. N-1
+  double t = 0, t_next = 0;  // grid times (Reverse: t > t_next)
+  torch::Tensor x_t;       // [B,T,D] the state at t
+  torch::Tensor x_start;   // [B,T,D] the known endpoint the run started from (x_0, or x_1 reversed)
+  torch::Tensor x1_hat;    // [B,T,D] predicted reaction endpoint
+  torch::Tensor x0_hat;    // [B,T,D] predicted action endpoint
+};
+// Runs with gradients enabled (the sampler itself runs without): a hook can differentiate a loss
+// of x1_hat through FK, never through G (G's prediction is computed outside the hook).
+using StepHook = std::function<void(StepState&)>;
+
+struct SamplerOptions {
+  int steps = 5;
+  PredictionType prediction = PredictionType::X1;
+  Direction direction = Direction::Forward;
+  double sigma_min = 1e-4;
+  // Forward x1-prediction: x0_hat from Eq. 11 (the paper's, default) or from G's x0 head.
+  bool x0_from_head = false;
+  StepHook hook;  // optional
+};
+
+// The two endpoints implied by G's prediction at (x_t, t), [B,T,D] each:
+//   x1-prediction forward: x1_hat, and x0_hat by Eq. 11 (or the x0 head);
+//   x1-prediction reverse: the x0 head, and x1_hat by the mirror of Eq. 11 (t > 0);
+//   v-prediction: x1_hat by Eq. 23, x0_hat = x_t - t v.
+std::pair<torch::Tensor, torch::Tensor> predicted_endpoints(const Prediction& p, const torch::Tensor& x_t,
+                                                            const torch::Tensor& t, const SamplerOptions& o);
+
+// Generation from the known endpoint x_start: [B,T,D] (x_0 forward, x_1 reverse) with N Euler
+// steps in reprojection form (Eq. 12, which equals Eq. 9 for x1- and Eq. 8 for v-prediction).
+// Returns the other endpoint [B,T,D]. No gradient reaches G.
+torch::Tensor sample(const Predictor& G, const torch::Tensor& x_start, const SamplerOptions& options);
+
+}  // namespace arflow

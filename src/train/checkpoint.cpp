@@ -1,0 +1,111 @@
+#include "arflow/checkpoint.h"
+
+#include "arflow/errors.h"
+#include "arflow/files.h"
+
+namespace arflow {
+
+torch::Device parse_device(const std::string& device) {
+  if (device == "cpu") return torch::kCPU;
+  if (device == "cuda") {
+    if (!torch::cuda::is_available()) fail("--device", "cuda requested but this LibTorch has no usable CUDA device");
+    return torch::kCUDA;
+  }
+  fail("--device", "unknown device '" + device + "' (cpu or cuda)");
+}
+
+namespace {
+torch::Tensor string_tensor(const std::string& s) {
+  return torch::from_blob(const_cast<char*>(s.data()), {static_cast<int64_t>(s.size())}, torch::kUInt8).clone();
+}
+std::string tensor_string(const torch::Tensor& t) {
+  auto c = t.contiguous();
+  return std::string(static_cast<const char*>(c.data_ptr()), c.numel());
+}
+}  // namespace
+
+void save_checkpoint(const std::string& path, const Config& config, const std::vector<NamedModule>& modules,
+                     torch::optim::Optimizer* optimizer, const FeatureStats& stats, int64_t step) {
+  torch::serialize::OutputArchive archive;
+  for (const auto& m : modules) {
+    torch::serialize::OutputArchive part;
+    m.module->save(part);
+    archive.write(m.name, part);
+  }
+  if (optimizer) {
+    torch::serialize::OutputArchive optim;
+    optimizer->save(optim);
+    archive.write("optimizer", optim);
+  }
+  archive.write("step", torch::tensor(step));
+  archive.write("rng", torch::globalContext().defaultGenerator(torch::kCPU).get_state());
+  archive.write("mean", stats.mean);
+  archive.write("std", stats.std);
+  archive.write("architecture", string_tensor(architecture_of(config).dump()));
+  AtomicOutput out(path);
+  archive.save_to(out.temp_path());
+  out.commit();
+}
+
+CheckpointInfo load_checkpoint(const std::string& path, const Config& config, const std::vector<NamedModule>& modules,
+                               torch::optim::Optimizer* optimizer, bool restore_rng) {
+  require_readable(path);
+  torch::serialize::InputArchive archive;
+  try {
+    archive.load_from(path);
+  } catch (const c10::Error& e) {
+    fail(path, "not an arflow checkpoint (" + std::string(e.what_without_backtrace()).substr(0, 120) + ")");
+  }
+  try {
+    torch::Tensor arch;
+    archive.read("architecture", arch);
+    const auto saved = nlohmann::json::parse(tensor_string(arch));
+    if (saved != architecture_of(config))
+      fail(path, "was trained with a different model config: " + saved.dump() + " vs config.json " +
+                     architecture_of(config).dump());
+    CheckpointInfo info;
+    for (const auto& m : modules) {
+      torch::serialize::InputArchive part;
+      if (!archive.try_read(m.name, part)) {
+        if (m.required) fail(path, "has no '" + m.name + "' weights");
+        continue;
+      }
+      m.module->load(part);
+      info.loaded.push_back(m.name);
+    }
+    if (optimizer) {
+      torch::serialize::InputArchive optim;
+      archive.read("optimizer", optim);
+      optimizer->load(optim);
+    }
+    torch::Tensor step, rng;
+    archive.read("step", step);
+    archive.read("mean", info.stats.mean);
+    archive.read("std", info.stats.std);
+    if (restore_rng) {
+      archive.read("rng", rng);
+      at::Generator generator = torch::globalContext().defaultGenerator(torch::kCPU);  // shares the state
+      generator.set_state(rng);
+    }
+    info.step = step.item<int64_t>();
+    return info;
+  } catch (const c10::Error& e) {
+    fail(path, "corrupt or incompatible checkpoint (" + std::string(e.what_without_backtrace()).substr(0, 160) + ")");
+  } catch (const nlohmann::json::exception& e) {
+    fail(path, "corrupt checkpoint (architecture record unreadable)");
+  }
+}
+
+Config read_run_config(const std::string& dir) {
+  const std::string config_path = dir + "/config.json";
+  require_readable(config_path);
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(read_file_bytes(config_path));
+  } catch (const nlohmann::json::exception& e) {
+    fail(config_path, std::string("not valid JSON: ") + e.what());
+  }
+  return config_from_json(j, config_path);
+}
+
+}  // namespace arflow
