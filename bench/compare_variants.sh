@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # The comparisons of docs/model.md: x1- vs v-prediction, with and without the x0 head, forward and
-# leak-free reverse, 3 seeds each at one budget; plus one actor-origin x1 run (reverse out of
-# distribution). Two trainings run at a time, 1 LibTorch thread each (2 cores).
+# leak-free reverse, 3 seeds each at one budget. Two trainings run at a time, 1 LibTorch thread
+# each (2 cores).
 #   bench/compare_variants.sh BUILD_DIR OUT_DIR [STEPS]
 set -euo pipefail
 build=${1:-build}
 out=${2:-/tmp/arflow_compare}
-steps=${3:-600}
+steps=${3:-400}
 arflow="$build/arflow --threads 1"
 mkdir -p "$out"
 [ -f "$out/data/synth_train.h5" ] || $arflow synth --out "$out/data" --train 2000 --test 300 --seed 0
@@ -24,7 +24,6 @@ jobs_list=()
 for seed in 1 2 3; do
   jobs_list+=("x1_s$seed --seed $seed" "v_s$seed --prediction v --seed $seed" "x1nohead_s$seed --no-x0-head --seed $seed")
 done
-jobs_list+=("x1actor_s1 --origin actor --seed 1")
 for ((i = 0; i < ${#jobs_list[@]}; i += 2)); do
   one ${jobs_list[i]} &
   [ $((i + 1)) -lt ${#jobs_list[@]} ] && one ${jobs_list[i + 1]} &
@@ -38,7 +37,7 @@ def rows(path):
 print(f"small config, {steps} steps, batch 32, 2000 train / 200 test sequences, seeds 1-3; mean (min..max)")
 for direction in ("fwd", "rev"):
     print(f"\n{direction}: | variant | partner MPJPE (m) | Frechet |")
-    for variant in ("x1", "v", "x1nohead", "x1actor"):
+    for variant in ("x1", "v", "x1nohead"):
         files = sorted(glob.glob(f"{out}/{variant}_s*.{direction}.json"))
         if not files: continue
         m, f = [], []

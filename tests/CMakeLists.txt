@@ -20,6 +20,7 @@ endfunction()
 # Each program is built when the parts it tests are (with every option OFF: the core's tests).
 arflow_test(test_motion)
 arflow_test(test_flow)
+arflow_test(test_eval)
 if(ARFLOW_WITH_HDF5 AND ARFLOW_WITH_NPZ)
   arflow_test(test_data)
   target_include_directories(test_data PRIVATE ${HDF5_INCLUDE_DIRS})

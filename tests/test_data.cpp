@@ -243,26 +243,21 @@ TEST(Dataset, WriteReadRoundTripAndFlavourDetection) {
   EXPECT_TRUE(torch::equal(back.sequences[1].motion, seqs[1].motion));
   EXPECT_EQ(back.sequences[1].label, 1);
   EXPECT_EQ(back.sequences[0].attributes.at("style"), 1.0);
-  write_raw_h5(dir / "ntu.h5", {{"S001C001P001R001A055", small_motion(4)}, {"S001C001P001R001A110", small_motion(4)}});
-  auto ntu = read_dataset(dir / "ntu.h5");
-  EXPECT_EQ(ntu.flavour, Flavour::Ntu);
-  EXPECT_EQ(ntu.sequences[0].label, 5);
-  EXPECT_EQ(ntu.sequences[1].label, 15);
-  write_raw_h5(dir / "chi3d.h5", {{"s02_Grab", small_motion(4)}, {"s03_Kick", small_motion(4)}});
-  auto chi = read_dataset(dir / "chi3d.h5");
-  EXPECT_EQ(chi.flavour, Flavour::Chi3d);
-  EXPECT_EQ(chi.sequences[1].label, 5);
-  // Files with exactly ReGenNet's keys: NTU120-AS (A001..A026) and Chi3D-AS (_<0..7>), detected.
-  write_raw_h5(dir / "regennet_ntu.h5", {{"S001C001P001R001A001", small_motion(4)}, {"S017C003P020R002A026", small_motion(4)}});
-  auto rn = read_dataset(dir / "regennet_ntu.h5");
-  EXPECT_EQ(rn.flavour, Flavour::Ntu);
-  EXPECT_EQ(rn.sequences[0].label, 0);
-  EXPECT_EQ(rn.sequences[1].label, 25);
-  write_raw_h5(dir / "regennet_chi3d.h5", {{"s02_Hug 1_4", small_motion(4)}, {"s03_Push 2_7", small_motion(4)}});
-  auto rc = read_dataset(dir / "regennet_chi3d.h5");
-  EXPECT_EQ(rc.flavour, Flavour::Chi3d);
-  EXPECT_EQ(rc.sequences[0].label, 4);
-  EXPECT_EQ(rc.sequences[1].label, 7);
+  // Labels and flavour detected from the keys: NTU's numbers and Chi3D's names, then files with
+  // exactly ReGenNet's keys: NTU120-AS (A001..A026) and Chi3D-AS (_<0..7>).
+  auto labels_of = [&](const std::string& name, std::vector<std::string> keys, Flavour flavour, std::vector<int> labels) {
+    std::vector<std::pair<std::string, torch::Tensor>> content;
+    for (const auto& k : keys) content.push_back({k, small_motion(4)});
+    write_raw_h5(dir / name, content);
+    auto d = read_dataset(dir / name);
+    EXPECT_EQ(d.flavour, flavour) << name;
+    for (size_t i = 0; i < labels.size(); ++i) EXPECT_EQ(d.sequences[i].label, labels[i]) << name << " " << keys[i];
+    return d;
+  };
+  labels_of("ntu.h5", {"S001C001P001R001A055", "S001C001P001R001A110"}, Flavour::Ntu, {5, 15});
+  labels_of("chi3d.h5", {"s02_Grab", "s03_Kick"}, Flavour::Chi3d, {0, 5});
+  labels_of("regennet_ntu.h5", {"S001C001P001R001A001", "S017C003P020R002A026"}, Flavour::Ntu, {0, 25});
+  auto rc = labels_of("regennet_chi3d.h5", {"s02_Hug 1_4", "s03_Push 2_7"}, Flavour::Chi3d, {4, 7});
   EXPECT_EQ(rc.classes[rc.sequences[1].label], "Push");
 }
 

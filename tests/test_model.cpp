@@ -280,6 +280,17 @@ TEST(Sampler, MultiStepGenerationIsCausalOnline) {
     EXPECT_EQ(max_abs_diff(a.narrow(1, 0, 7), b.narrow(1, 0, 7)), 0.0) << reverse;
     EXPECT_GT(max_abs_diff(a.narrow(1, 7, 5), b.narrow(1, 7, 5)), 1e-4) << reverse;
   }
+  // A wrapper around G (traditional guidance's place) sees every evaluation; the identity wrapper
+  // changes nothing.
+  int calls = 0;
+  g.reverse = false;
+  g.wrap_predictor = [&](const Predictor& G) {
+    return Predictor([&calls, G](const torch::Tensor& x, const torch::Tensor& t) { ++calls; return G(x, t); });
+  };
+  auto wrapped = model->generate(x0, {}, g);
+  EXPECT_EQ(calls, 5);
+  g.wrap_predictor = nullptr;
+  EXPECT_EQ(max_abs_diff(wrapped, model->generate(x0, {}, g)), 0.0);
 }
 
 namespace {

@@ -55,6 +55,8 @@ struct Config {
 Config config_preset(const std::string& name_or_file);
 nlohmann::json to_json(const Config& c);
 Config config_from_json(const nlohmann::json& j, const std::string& where);
+// A config JSON file (a run's config.json, or --config FILE.json); UserError naming the file.
+Config read_config_file(const std::string& path);
 // The fields a checkpoint's weights depend on; a model refuses to load when they differ.
 nlohmann::json architecture_of(const Config& c);
 

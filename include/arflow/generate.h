@@ -2,6 +2,7 @@
 // Using a trained model apart from training it: the one small interface every generation method
 // implements (ARFlow now; the diffusion baseline of the evaluation issue next), loading one from a
 // run folder, and generating the partner of a known person.
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -18,6 +19,9 @@ struct GenerateOptions {
   bool reverse = false;    // given the reaction, generate the action
   bool x0_from_head = false;
   StepHook hook;           // guidance / stochastic sampling (sampler.h)
+  // Wraps G before sampling (traditional guidance differentiates through G: its wrapper turns
+  // gradients on itself, since the sampler calls G without them). Optional.
+  std::function<Predictor(const Predictor&)> wrap_predictor;
 };
 
 // A trained generator of one person of a pair given the other.

@@ -29,6 +29,7 @@ class ARFlowModel : public PartnerModel {
     auto net = net_;
     torch::Tensor l = labels.defined() ? labels.to(device_) : labels;
     Predictor G = [net, l](const torch::Tensor& x_t, const torch::Tensor& t) mutable { return net->forward(x_t, t, l); };
+    if (g.wrap_predictor) G = g.wrap_predictor(G);
     SamplerOptions o;
     o.steps = g.steps;
     o.prediction = config_.model.predict_v ? PredictionType::V : PredictionType::X1;

@@ -96,16 +96,6 @@ CheckpointInfo load_checkpoint(const std::string& path, const Config& config, co
   }
 }
 
-Config read_run_config(const std::string& dir) {
-  const std::string config_path = dir + "/config.json";
-  require_readable(config_path);
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(read_file_bytes(config_path));
-  } catch (const nlohmann::json::exception& e) {
-    fail(config_path, std::string("not valid JSON: ") + e.what());
-  }
-  return config_from_json(j, config_path);
-}
+Config read_run_config(const std::string& dir) { return read_config_file(dir + "/config.json"); }
 
 }  // namespace arflow

@@ -78,16 +78,19 @@ Config config_preset(const std::string& name) {
     c.name = name;
     return c;
   }
-  if (name.size() > 5 && name.compare(name.size() - 5, 5, ".json") == 0) {
-    nlohmann::json j;
-    try {
-      j = nlohmann::json::parse(read_file_bytes(name));
-    } catch (const nlohmann::json::exception& e) {
-      fail(name, std::string("not valid JSON: ") + e.what());
-    }
-    return config_from_json(j, name);
-  }
+  if (name.size() > 5 && name.compare(name.size() - 5, 5, ".json") == 0) return read_config_file(name);
   fail("--config", "unknown config '" + name + "' (tiny, small, paper, or a .json file)");
+}
+
+Config read_config_file(const std::string& path) {
+  require_readable(path);
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(read_file_bytes(path));
+  } catch (const nlohmann::json::exception& e) {
+    fail(path, std::string("not valid JSON: ") + e.what());
+  }
+  return config_from_json(j, path);
 }
 
 nlohmann::json architecture_of(const Config& c) {
