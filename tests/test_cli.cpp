@@ -260,6 +260,14 @@ TEST(Cli, TrainResumeSampleEndToEnd) {
   auto ev = run("eval --model " + runp + " --data " + (dir / "d/synth_test.h5") + " --train-data " + data + " --samples 4");
   EXPECT_EQ(ev.code, 0) << ev.output;
   EXPECT_NE(ev.output.find("baseline: mean partner"), std::string::npos) << ev.output;
+  // --x0-from head reaches the sampler in eval too.
+  for (const char* source : {"eq11", "head"})
+    ASSERT_EQ(run("eval --model " + runp + " --data " + (dir / "d/synth_test.h5") + " --train-data " + data +
+                  " --samples 4 --x0-from " + source + " --json " + (dir / (std::string(source) + ".json"))).code, 0);
+  auto model_row = [&](const char* source) {
+    return nlohmann::json::parse(read_file_bytes(dir / (std::string(source) + ".json")))["rows"][1]["mpjpe_m"].get<double>();
+  };
+  EXPECT_NE(model_row("eq11"), model_row("head"));
   auto evr = run("eval --model " + runp + " --data " + (dir / "d/synth_test.h5") + " --train-data " + data +
                  " --samples 4 --reverse --json " + (dir / "rev.json"));
   EXPECT_EQ(evr.code, 0) << evr.output;

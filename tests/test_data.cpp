@@ -258,6 +258,8 @@ TEST(Dataset, WriteReadRoundTripAndFlavourDetection) {
   labels_of("chi3d.h5", {"s02_Grab", "s03_Kick"}, Flavour::Chi3d, {0, 5});
   labels_of("regennet_ntu.h5", {"S001C001P001R001A001", "S017C003P020R002A026"}, Flavour::Ntu, {0, 25});
   auto rc = labels_of("regennet_chi3d.h5", {"s02_Hug 1_4", "s03_Push 2_7"}, Flavour::Chi3d, {4, 7});
+  // NTU keys that also end in _<digit>: NTU wins (every key parses as NTU).
+  labels_of("ntu_suffix.h5", {"S001C001P001R001A001_0", "S001C001P001R001A005_1"}, Flavour::Ntu, {0, 4});
   EXPECT_EQ(rc.classes[rc.sequences[1].label], "Push");
 }
 
@@ -369,7 +371,8 @@ TEST(Loader, StatsAreThoseOfTrainingClipsAndConstantFeaturesAreNotScaled) {
   std::vector<torch::Tensor> frames;
   for (int64_t b = 0; b < loader.batches_per_epoch(); ++b) {
     auto batch = loader.next();
-    for (int64_t i = 0; i < batch.x_0.size(0); ++i) {
+    // One epoch exactly: batch 0 holds items 0..3 of 2 sequences; items 2, 3 belong to the next epoch.
+    for (int64_t i = 0; i < batch.x_0.size(0) && b * 4 + i < data.size(); ++i) {
       const int64_t n = batch.lengths[i].item<int64_t>();
       frames.push_back(batch.x_0[i].narrow(0, 0, n));
       frames.push_back(batch.x_1[i].narrow(0, 0, n));

@@ -16,8 +16,7 @@ namespace arflow {
 struct EvalOptions {
   int64_t samples = 200;   // test sequences (the first N)
   int64_t reference = 1000;  // training sequences for the reference distribution and the baselines
-  int steps = 5;
-  bool reverse = false;    // given the reactor, generate the actor (the known person is the reactor)
+  GenerateOptions generate;  // steps, direction (reverse: the known person is the reactor), x0 source, hook
   int64_t batch = 64;      // sequences generated at once
 };
 

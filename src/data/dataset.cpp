@@ -1,6 +1,7 @@
 #include "arflow/dataset.h"
 
 #include <algorithm>
+#include <cctype>
 #include <iostream>
 #include <numeric>
 #include <random>
@@ -63,8 +64,8 @@ int label_from_key(const std::string& key, Flavour flavour, const std::vector<st
       // ReGenNet's feeder: i = key.rfind('A'); label = int(key[i+1:i+4]) - 1, in 0..25 (the released
       // keys carry A001..A026). The original NTU numbers A050-A060, A106-A120 are read as well.
       const auto i = key.rfind('A');
-      if (i == std::string::npos || i + 4 > key.size() || !std::isdigit(key[i + 1]) || !std::isdigit(key[i + 2]) ||
-          !std::isdigit(key[i + 3]))
+      auto digit = [&](size_t k) { return std::isdigit(static_cast<unsigned char>(key[k])) != 0; };
+      if (i == std::string::npos || i + 4 > key.size() || !digit(i + 1) || !digit(i + 2) || !digit(i + 3))
         fail(where, "key has no NTU action label A<nnn> (ReGenNet: A001..A026)");
       const int a = std::stoi(key.substr(i + 1, 3));
       if (a >= 1 && a <= 26) return a - 1;
@@ -85,7 +86,8 @@ int label_from_key(const std::string& key, Flavour flavour, const std::vector<st
       }
       const auto& names = chi3d_class_names();
       for (size_t i = 0; i < names.size(); ++i)
-        if (tail.rfind(names[i], 0) == 0 && (tail.size() == names[i].size() || !std::isalpha(tail[names[i].size()])))
+        if (tail.rfind(names[i], 0) == 0 &&
+            (tail.size() == names[i].size() || !std::isalpha(static_cast<unsigned char>(tail[names[i].size()]))))
           return static_cast<int>(i);
       fail(where, "key does not end in _<0..7> (ReGenNet's Chi3D labels) or _<Chi3D class name>");
     }
@@ -122,23 +124,24 @@ std::string read_string_attribute(const H5::Attribute& attr) {
   return value;
 }
 
-// Chi3D when a key ends in _<integer 0..7> or _<Chi3D class name> (and no NTU A<nnn> label
-// comes before it), otherwise NTU.
+// Chi3D when some key ends in _<integer 0..7> or _<Chi3D class name> and no key carries an NTU
+// label (A<nnn> after the last 'A'), otherwise NTU.
 Flavour detect_flavour(const std::vector<std::string>& keys, bool has_classes) {
   if (has_classes) return Flavour::Synth;
+  auto parses = [](const std::string& key, Flavour f) {
+    try {
+      label_from_key(key, f, {}, "");
+      return true;
+    } catch (const UserError&) {
+      return false;
+    }
+  };
+  bool chi3d = false;
   for (const auto& key : keys) {
-    try {
-      label_from_key(key, Flavour::Chi3d, {}, "");
-    } catch (const UserError&) {
-      continue;
-    }
-    try {
-      label_from_key(key, Flavour::Ntu, {}, "");
-    } catch (const UserError&) {
-      return Flavour::Chi3d;
-    }
+    if (parses(key, Flavour::Ntu)) return Flavour::Ntu;
+    chi3d = chi3d || parses(key, Flavour::Chi3d);
   }
-  return Flavour::Ntu;
+  return chi3d ? Flavour::Chi3d : Flavour::Ntu;
 }
 
 // One sequence: shape/dtype/finiteness checks; UserError naming file[key].
@@ -297,9 +300,12 @@ FeatureStats training_clip_stats(const MotionDataset& data, LoaderOptions option
   BatchLoader loader(data, options);
   auto sum = torch::zeros({kFeatureDim}, torch::kFloat64), square = torch::zeros({kFeatureDim}, torch::kFloat64);
   double frames = 0;
+  const int64_t n = data.size(), B = options.batch_size;
   for (int64_t b = 0; b < loader.batches_per_epoch(); ++b) {
     Batch batch = loader.next();
-    auto m = batch.mask.to(torch::kFloat64).unsqueeze(-1);  // [B,T,1]
+    // Rows past the epoch's n items (the last batch wraps into the next epoch) are left out.
+    auto in_epoch = (torch::arange(B) + b * B < n).to(torch::kFloat64).reshape({B, 1, 1});
+    auto m = batch.mask.to(torch::kFloat64).unsqueeze(-1) * in_epoch;  // [B,T,1]
     for (const auto* x : {&batch.x_0, &batch.x_1}) {
       auto x64 = x->to(torch::kFloat64) * m;
       sum += x64.sum(std::vector<int64_t>{0, 1});

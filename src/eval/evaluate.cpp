@@ -27,9 +27,6 @@ namespace {
 // [N,T,56,6] of the known person and the generated one; batched, each clip at its own origin.
 torch::Tensor generate_all(const PartnerModel& model, const torch::Tensor& pairs, const EvalOptions& o) {
   const int64_t N = pairs.size(0), T = pairs.size(1);
-  GenerateOptions g;
-  g.steps = o.steps;
-  g.reverse = o.reverse;
   std::vector<torch::Tensor> out;
   Progress progress("eval", N);
   for (int64_t first = 0; first < N; first += o.batch) {
@@ -37,7 +34,7 @@ torch::Tensor generate_all(const PartnerModel& model, const torch::Tensor& pairs
     auto known = pairs.narrow(0, first, std::min(o.batch, N - first)).narrow(-1, 0, 3);  // [b,T,56,3]
     auto origin = origin_of(known);                                                      // [b,3]
     auto features = person_to_features(known, origin).reshape({known.size(0), T, kFeatureDim});
-    auto generated = model.generate(features, {}, g).reshape({known.size(0), T, kNumRows, 6});
+    auto generated = model.generate(features, {}, o.generate).reshape({known.size(0), T, kNumRows, 6});
     out.push_back(torch::cat({known, features_to_person(generated, origin)}, -1));
     progress.update(first + known.size(0));
   }
@@ -52,8 +49,9 @@ EvalResult evaluate_generation(const PartnerModel& model, const RawDataset& test
   if (model.config().model.num_classes > 0)
     fail("eval", "label-conditioned models are not evaluated yet (the evaluation issue)");
   const int64_t T = model.config().train.clip_frames;
-  auto test_pairs = first_pairs(test, o.samples, T, o.reverse);
-  auto train_pairs = first_pairs(train, o.reference, T, o.reverse);
+  const bool reverse = o.generate.reverse;
+  auto test_pairs = first_pairs(test, o.samples, T, reverse);
+  auto train_pairs = first_pairs(train, o.reference, T, reverse);
   const int64_t N = test_pairs.size(0);
   auto truth = canonical_joints(skeleton, test_pairs);
   auto generated = canonical_joints(skeleton, generate_all(model, test_pairs, o));
@@ -71,11 +69,11 @@ EvalResult evaluate_generation(const PartnerModel& model, const RawDataset& test
   EvalResult r;
   r.sequences = N;
   r.frames = T;
-  r.steps = o.steps;
-  r.reverse = o.reverse;
+  r.steps = o.generate.steps;
+  r.reverse = reverse;
   r.model = model.describe();
   r.model_step = model.step();
-  const std::string who = o.reverse ? "actions" : "reactions";
+  const std::string who = reverse ? "actions" : "reactions";
   r.rows = {{"real (test " + who + ")", 0.0, frechet_distance(reaction_descriptor(truth), ref)},
             {model.describe(), reactor_mpjpe(generated, truth), frechet_distance(reaction_descriptor(generated), ref)},
             {"baseline: mirrored known person", reactor_mpjpe(mirror, truth), frechet_distance(reaction_descriptor(mirror), ref)},

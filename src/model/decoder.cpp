@@ -127,7 +127,7 @@ Prediction ARFlowNetImpl::forward(const torch::Tensor& x_t, const torch::Tensor&
   auto h = torch::cat({embed_z(t, labels), frames}, 1);                          // [B,1+T,d]
   torch::Tensor key_valid;  // z is always visible, so no query row is fully hidden
   if (frame_valid.defined())
-    key_valid = torch::cat({torch::ones({B, 1}, torch::kBool), frame_valid.to(torch::kBool).cpu()}, 1);
+    key_valid = torch::cat({torch::ones({B, 1}, frame_valid.options().dtype(torch::kBool)), frame_valid.to(torch::kBool)}, 1);
   auto mask = attention_mask(T + 1, T + 1, config.causal, key_valid, h.options());
   return heads(run_layers(h, mask, nullptr).narrow(1, 1, T));
 }

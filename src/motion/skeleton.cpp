@@ -108,8 +108,8 @@ const Levels& tree_levels() {
   return levels;
 }
 
-torch::Tensor index_tensor(const std::vector<int64_t>& v) {
-  return torch::tensor(v, torch::kLong);
+torch::Tensor index_tensor(const std::vector<int64_t>& v, const torch::Device& device) {
+  return torch::tensor(v, torch::kLong).to(device);
 }
 
 }  // namespace
@@ -154,9 +154,9 @@ FkResult forward_kinematics(const Skeleton& skeleton, const torch::Tensor& rotat
   auto p_prev = (translation + offsets[0]).unsqueeze(-2);                        // [...,1,3]
   std::vector<torch::Tensor> R_levels{R_prev}, p_levels{p_prev};
   for (size_t l = 1; l < L.joints.size(); ++l) {
-    auto joints = index_tensor(L.joints[l]);
-    auto R_parent = R_prev.index_select(-3, index_tensor(L.parent_slot[l]));    // [...,n,3,3]
-    auto p_parent = p_prev.index_select(-2, index_tensor(L.parent_slot[l]));    // [...,n,3]
+    auto joints = index_tensor(L.joints[l], rotations.device());
+    auto R_parent = R_prev.index_select(-3, index_tensor(L.parent_slot[l], rotations.device()));    // [...,n,3,3]
+    auto p_parent = p_prev.index_select(-2, index_tensor(L.parent_slot[l], rotations.device()));    // [...,n,3]
     auto local = rotations.index_select(-3, joints);                             // [...,n,3,3]
     auto offset = offsets.index_select(0, joints).unsqueeze(-1);                 // [n,3,1]
     R_prev = torch::matmul(R_parent, local);
@@ -164,7 +164,7 @@ FkResult forward_kinematics(const Skeleton& skeleton, const torch::Tensor& rotat
     R_levels.push_back(R_prev);
     p_levels.push_back(p_prev);
   }
-  auto order = index_tensor(L.joint_order_to_level_order);
+  auto order = index_tensor(L.joint_order_to_level_order, rotations.device());
   return {torch::cat(p_levels, -2).index_select(-2, order),
           torch::cat(R_levels, -3).index_select(-3, order)};
 }

@@ -90,7 +90,7 @@ class ARFlowMethod : public TrainingMethod {
     torch::Tensor labels;
     if (config_.model.num_classes > 0) {
       labels = b.labels.clone();
-      labels.masked_fill_(torch::rand({B}) < config_.train.label_dropout, -1);
+      labels.masked_fill_((torch::rand({B}) < config_.train.label_dropout).to(labels.device()), -1);
     }
     auto p = net.forward(x_t, t, labels, b.mask);  // padding frames are hidden from every token
     torch::Tensor fm, x1_hat;

@@ -128,8 +128,7 @@ void run_eval(const EvalFlags& f) {
   auto model = load_model(f.model, f.device);
   EvalOptions o;
   o.samples = f.samples;
-  o.steps = g.steps;
-  o.reverse = f.reverse;
+  o.generate = g;
   auto r = evaluate_generation(*model, read_dataset(f.data, Flavour::Auto, f.skip_bad),
                                read_dataset(f.train_data, Flavour::Auto, f.skip_bad), Skeleton::default_adult(), o);
   std::printf("%d test %s, %d Euler steps, %s, model %s (step %lld)\n", int(r.sequences), f.reverse ? "reactors" : "actors",
