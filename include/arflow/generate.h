@@ -52,6 +52,12 @@ std::unique_ptr<PartnerModel> load_model(const std::string& dir, const std::stri
 torch::Tensor generate_partner(const PartnerModel& model, const torch::Tensor& person, int count,
                                const GenerateOptions& options, int label = -1);
 
+// The partners of B known persons at once, each clip at its own origin (its first-frame
+// translation): persons: [B,T,56,3] axis-angle, labels: [B] or undefined -> [B,T,56,3]. No checks
+// or warnings (generate_partner adds them).
+torch::Tensor generate_partners(const PartnerModel& model, const torch::Tensor& persons, const GenerateOptions& options,
+                                const torch::Tensor& labels = {});
+
 // ARFlow's network and statistics as a PartnerModel (for tests and tools holding a network).
 struct ARFlowNetImpl;
 std::unique_ptr<PartnerModel> make_arflow_model(const Config& config, std::shared_ptr<ARFlowNetImpl> net,

@@ -26,16 +26,13 @@ namespace {
 // The generated partner of every known person (channels 0:3 of pairs [N,T,56,6]) -> pairs
 // [N,T,56,6] of the known person and the generated one; batched, each clip at its own origin.
 torch::Tensor generate_all(const PartnerModel& model, const torch::Tensor& pairs, const EvalOptions& o) {
-  const int64_t N = pairs.size(0), T = pairs.size(1);
+  const int64_t N = pairs.size(0);
   std::vector<torch::Tensor> out;
   Progress progress("eval", N);
   for (int64_t first = 0; first < N; first += o.batch) {
     check_interrupted();
-    auto known = pairs.narrow(0, first, std::min(o.batch, N - first)).narrow(-1, 0, 3);  // [b,T,56,3]
-    auto origin = origin_of(known);                                                      // [b,3]
-    auto features = person_to_features(known, origin).reshape({known.size(0), T, kFeatureDim});
-    auto generated = model.generate(features, {}, o.generate).reshape({known.size(0), T, kNumRows, 6});
-    out.push_back(torch::cat({known, features_to_person(generated, origin)}, -1));
+    auto known = pairs.narrow(0, first, std::min(o.batch, N - first)).narrow(-1, 0, 3).contiguous();  // [b,T,56,3]
+    out.push_back(torch::cat({known, generate_partners(model, known, o.generate)}, -1));
     progress.update(first + known.size(0));
   }
   progress.finish();

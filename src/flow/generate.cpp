@@ -88,12 +88,19 @@ torch::Tensor generate_partner(const PartnerModel& model, const torch::Tensor& p
                  "\"actor\"); reverse generation places the clip at the given reactor's start, which it never saw: "
                  "train with --origin either for reverse generation\n";
   }
-  auto origin = origin_of(person).to(torch::kFloat32);                                  // [3]
-  auto known = person_to_features(person.to(torch::kFloat32), origin).reshape({1, T, kFeatureDim});
   torch::Tensor labels;
   if (c.model.num_classes > 0) labels = torch::full({count}, label, torch::kLong);
-  auto generated = model.generate(known.expand({count, T, kFeatureDim}).contiguous(), labels, options);
-  return features_to_person(generated.reshape({count, T, kNumRows, 6}), origin.expand({count, 3}));
+  auto persons = person.to(torch::kFloat32).unsqueeze(0).expand({count, T, kNumRows, 3}).contiguous();
+  return generate_partners(model, persons, options, labels);
+}
+
+torch::Tensor generate_partners(const PartnerModel& model, const torch::Tensor& persons, const GenerateOptions& options,
+                                const torch::Tensor& labels) {
+  const int64_t B = persons.size(0), T = persons.size(1);
+  auto origin = origin_of(persons);                                                        // [B,3]
+  auto known = person_to_features(persons, origin).reshape({B, T, kFeatureDim});
+  auto generated = model.generate(known, labels, options).reshape({B, T, kNumRows, 6});
+  return features_to_person(generated, origin);
 }
 
 }  // namespace arflow
