@@ -48,6 +48,8 @@ add_library(arflow
   src/io/bvh.cpp
   src/io/motion_file.cpp
   src/physics/body.cpp
+  src/physics/physics.cpp
+  src/flow/guidance.cpp
   ${CMAKE_BINARY_DIR}/generated/viewer_bundle.cpp
   src/flow/path.cpp
   src/flow/sampler.cpp

@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "arflow/flow.h"
+#include "arflow/guidance.h"
 #include "arflow/model.h"
 #include "arflow/pair_layout.h"
 #include "arflow/sampler.h"
@@ -110,5 +111,40 @@ static void BM_TrainLoop(benchmark::State& state, bool resumed) {
 }
 BENCHMARK_CAPTURE(BM_TrainLoop, fresh, false)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
 BENCHMARK_CAPTURE(BM_TrainLoop, resumed, true)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
+
+// One sampling step with and without guidance (paper Tab. 5's time per step), batch 16 x 60 frames
+// of real synthetic pairs (every class: half of them touch), 2 threads. G is the config's network
+// (random weights, so its cost is real), but its prediction is replaced by the true reaction
+// (plus 0 x G's, which keeps the graph through G for traditional guidance), so that the guidance
+// losses are evaluated on real poses, contacts and all. Reported: ms per step for the batch.
+static void BM_GuidedStep(benchmark::State& state, const std::string& preset, GuidanceKind kind) {
+  torch::set_num_threads(2);
+  auto net = make_net(preset);
+  std::vector<torch::Tensor> pairs;
+  for (int i = 0; i < 16; ++i) pairs.push_back(synth_sequence(i % 10, 100 + i, SynthOptions{}).motion.narrow(0, 0, 60));
+  auto f = pair_to_features(torch::stack(pairs));
+  auto x0_raw = f.actor.reshape({16, 60, kFeatureDim}), x1_raw = f.reactor.reshape({16, 60, kFeatureDim});
+  auto all = torch::cat({x0_raw, x1_raw}).reshape({-1, kFeatureDim});
+  const FeatureStats stats{all.mean(0), all.std(0).clamp_min(0.01)};
+  auto x0 = normalise(x0_raw, stats), x1 = normalise(x1_raw, stats);
+  Predictor G = [net, x1](const torch::Tensor& x, const torch::Tensor& t) mutable {
+    auto p = net->forward(x, t);
+    return Prediction{x1 + 0 * p.x1_hat, p.x0_hat, {}};
+  };
+  GuidanceOptions g;
+  g.kind = kind;
+  SamplerOptions o;
+  o.steps = 1;
+  auto parts = make_guidance(g, Skeleton::default_adult(), stats, o, x0);
+  o.hook = parts.hook;
+  if (parts.wrap_predictor) G = parts.wrap_predictor(G);
+  for (auto _ : state) benchmark::DoNotOptimize(sample(G, x0, o));
+}
+BENCHMARK_CAPTURE(BM_GuidedStep, small_none, std::string("small"), GuidanceKind::None)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2);
+BENCHMARK_CAPTURE(BM_GuidedStep, small_reguid, std::string("small"), GuidanceKind::ReGuid)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2);
+BENCHMARK_CAPTURE(BM_GuidedStep, small_traditional, std::string("small"), GuidanceKind::Traditional)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2);
+BENCHMARK_CAPTURE(BM_GuidedStep, paper_none, std::string("paper"), GuidanceKind::None)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2);
+BENCHMARK_CAPTURE(BM_GuidedStep, paper_reguid, std::string("paper"), GuidanceKind::ReGuid)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2);
+BENCHMARK_CAPTURE(BM_GuidedStep, paper_traditional, std::string("paper"), GuidanceKind::Traditional)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2);
 
 BENCHMARK_MAIN();

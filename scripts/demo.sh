@@ -2,7 +2,9 @@
 # make demo: synthesise the benchmark, train the `small` ARFlow model (about 8 minutes on 2 cores),
 # sample reactions for a few test actors, evaluate against two trivial baselines, draw pictures.
 # Ends by writing demo/out/viewer.html (every generated reaction next to the real one) and a GIF.
-# RE-GUID guidance joins when its issue lands.
+# Sampling uses RE-GUID (the default: lambda_pene 2, zeta 0.5, w 0.7, beta 0.001); the evaluation
+# runs with and without it and prints the intersection frequency / volume of both next to the real
+# data's.
 set -euo pipefail
 build=${1:-build}
 out=demo/out
@@ -26,7 +28,9 @@ for pick in "N000000A001 push" "N000003A004 hug" "N000005A006 kick" "N000001A002
   $arflow render --motion "$out/$2_generated.npy" --out "$out/$2_generated.png"
 done
 $arflow eval --model "$out/run" --data "$out/data/synth_test.h5" --train-data "$out/data/synth_train.h5" \
-  --samples 200 --json "$out/eval.json"
+  --samples 200 --json "$out/eval.json" | tee "$out/eval.txt"
+$arflow eval --model "$out/run" --data "$out/data/synth_test.h5" --train-data "$out/data/synth_train.h5" \
+  --samples 200 --guidance none --beta 0 --json "$out/eval_unguided.json" | tee "$out/eval_unguided.txt"
 # Reverse: the same model generates the actor of the real hug's reactor (the actor is never read).
 $arflow sample --model "$out/run" --actor "$out/hug_truth.npy" --reverse --out "$out/hug_reverse.npy" --steps 5
 $arflow eval --model "$out/run" --data "$out/data/synth_test.h5" --train-data "$out/data/synth_train.h5" \
@@ -38,9 +42,12 @@ $arflow render --motion "$out/hug_generated.npy" --out "$out/hug_generated.gif"
 $arflow render "${viewer_inputs[@]}" --out "$out/viewer.html" --title "arflow demo: generated reactions and the real ones"
 echo
 echo "demo took $(( $(date +%s) - start )) s after the build."
-echo "not yet available: RE-GUID guidance (see the open issues)."
+# The IF % and IV cm3 columns of the real row and of the model row, guided and not.
+physical() { awk -v row="$2" '$1 == row { n = NF; print "IF " $(n-2) " %, IV " $(n-1) " cm3" ; exit }' "$1"; }
+echo "body intersection (200 test actors): real $(physical "$out/eval.txt" real)"
+echo "  unguided: $(physical "$out/eval_unguided.txt" arflow)   RE-GUID: $(physical "$out/eval.txt" arflow)"
 echo "outputs in $out/: data/ (benchmark), run/ (model.pt, log.jsonl, loss.html), *_truth/_generated .npy + .png"
-echo "  (actor blue, reactor green), eval.json, eval_reverse.json, hug_reverse.npy (a generated actor),"
+echo "  (actor blue, reactor green), eval.json (RE-GUID), eval_unguided.json, eval_reverse.json, hug_reverse.npy (a generated actor),"
 echo "  hug_generated_smplx.npz (SMPL-X parameters),"
 echo "  hug_generated_{actor,reactor}.bvh (Blender: File > Import > BVH), hug_generated.gif"
 echo

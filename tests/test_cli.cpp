@@ -274,8 +274,33 @@ TEST(Cli, TrainResumeSampleEndToEnd) {
   auto j = nlohmann::json::parse(read_file_bytes(dir / "rev.json"));
   EXPECT_EQ(j["direction"], "reverse");
   EXPECT_EQ(j["rows"].size(), 4u);
-  // Not yet available and bad inputs.
-  EXPECT_EQ(run("sample --model " + runp + " --actor " + (dir / "pair.npy") + " --guidance re-guid --out x.npy").code, 2);
+  for (const char* column : {"if_percent", "iv_cm3", "skate_cm", "diversity"}) EXPECT_TRUE(j["rows"][1].contains(column)) << column;
+  EXPECT_NE(j["guidance"].get<std::string>().find("re-guid lambda_pene=2"), std::string::npos);
+  EXPECT_NE(evr.output.find("IF %"), std::string::npos) << evr.output;
+  // Guidance through the binary: RE-GUID (the default) with beta 0.05 gives K different reactions
+  // and is seeded; --beta 0 --guidance none gives K equal ones; traditional guidance runs.
+  ASSERT_EQ(run("sample --model " + runp + " --actor " + (dir / "pair.npy") + " --count 3 --beta 0.05 --out " + (dir / "g1.npy")).code, 0);
+  ASSERT_EQ(run("sample --model " + runp + " --actor " + (dir / "pair.npy") + " --count 3 --beta 0.05 --out " + (dir / "g2.npy")).code, 0);
+  auto g1 = read_npy(dir / "g1.npy");
+  EXPECT_TRUE(torch::equal(g1, read_npy(dir / "g2.npy")));
+  EXPECT_GT(max_abs_diff(g1[0], g1[1]), 1e-2);
+  ASSERT_EQ(run("sample --model " + runp + " --actor " + (dir / "pair.npy") + " --count 2 --guidance none --beta 0 --out " +
+                (dir / "g3.npy")).code, 0);
+  auto g3 = read_npy(dir / "g3.npy");
+  EXPECT_LT(max_abs_diff(g3[0], g3[1]), 1e-4);  // alike up to the batch's float rounding
+  ASSERT_EQ(run("sample --model " + runp + " --actor " + (dir / "pair.npy") + " --guidance traditional --lambda-foot 0.5 --out " +
+                (dir / "g4.npy")).code, 0);
+  EXPECT_TRUE(torch::isfinite(read_npy(dir / "g4.npy")).all().item<bool>());
+  // Guidance values out of range: a clear error, exit 2, nothing written.
+  for (const char* bad_flag : {"--lambda-pene -1", "--w 1.5", "--w -0.1", "--beta 2", "--beta -0.5", "--zeta -1",
+                               "--lambda-foot -0.5", "--w nan"}) {
+    auto r = run("sample --model " + runp + " --actor " + (dir / "pair.npy") + " " + bad_flag + " --out " + (dir / "x.npy"));
+    EXPECT_EQ(r.code, 2) << bad_flag;
+    const std::string flag = std::string(bad_flag).substr(0, std::string(bad_flag).find(' '));
+    EXPECT_NE(r.output.find("arflow: error: " + flag), std::string::npos) << r.output;
+    EXPECT_FALSE(std::filesystem::exists(dir / "x.npy")) << bad_flag;
+  }
+  // Bad inputs.
   std::filesystem::create_directories(dir / "bad");
   write_file_atomic(dir / "bad/config.json", read_file_bytes(runp + "/config.json"));
   write_file_atomic(dir / "bad/model.pt", "this is not a checkpoint");

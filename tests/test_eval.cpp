@@ -36,3 +36,16 @@ TEST(Frechet, MatchesTheClosedFormForGaussiansWithCommutingCovariances) {
   EXPECT_NEAR(frechet_distance(A + torch::tensor({0.5, 0.0, 0.0, 0.0}, torch::kFloat64), A), 0.25, 1e-9);
   EXPECT_THROW(frechet_distance(A.narrow(0, 0, 1), B), UserError);
 }
+
+TEST(Diversity, ZeroForIdenticalRowsAndScalesWithTheSpread) {
+  auto same = torch::ones({20, 5}, torch::kFloat64);
+  EXPECT_EQ(diversity(same), 0.0);
+  torch::manual_seed(2);
+  auto spread = torch::randn({200, 5}, torch::kFloat64);
+  torch::manual_seed(3);
+  const double d = diversity(spread);
+  EXPECT_GT(d, 1.0);  // E|a - b| for 5-d standard normals is about 3
+  torch::manual_seed(3);
+  EXPECT_NEAR(diversity(spread * 2), 2 * d, 1e-12);  // same pairs, twice the distances
+  EXPECT_THROW(diversity(torch::ones({1, 5})), std::exception);
+}

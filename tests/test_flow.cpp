@@ -1,5 +1,11 @@
-// src/flow: the probability path, its conversions (Eq. 4, 7/21, 8, 9/24, 11, 12, 19, 23) and samplers.
+// src/flow: the probability path, its conversions (Eq. 4, 7/21, 8, 9/24, 11, 12, 19, 23), samplers
+// and guidance (Alg. 1-2, Eq. 13-17).
+#include "arflow/config.h"
 #include "arflow/flow.h"
+#include "arflow/generate.h"
+#include "arflow/guidance.h"
+#include "arflow/model.h"
+#include "arflow/physics.h"
 #include "arflow/sampler.h"
 #include "arflow/errors.h"
 #include "test_helpers.h"
@@ -166,4 +172,187 @@ TEST(FlowSampler, TheHookSeesEachStepWithGradientsAndItsEditsAreUsed) {
   auto head = options(3, PredictionType::X1);
   head.x0_from_head = true;
   EXPECT_LT(max_abs_diff(sample(oracle, x0, head), x1 + kSigma * x0), 1e-12);
+}
+
+// ---------------------------------------------------------------- guidance (Alg. 1-2, Eq. 13-17)
+
+namespace {
+
+// An interpenetrating pair in normalised features: the actor standing still at the origin, the
+// reactor (what G predicts) standing 0.15 m in front, the bodies deep in each other.
+struct Scene {
+  FeatureStats stats;
+  torch::Tensor origin;     // [B,3]
+  torch::Tensor x0, x1;     // [B,T,336] normalised: actor, penetrating reactor
+};
+Scene penetrating_scene(int64_t B, int64_t T, torch::ScalarType dtype = torch::kFloat32) {
+  torch::manual_seed(21);
+  auto person = [&](double z) {
+    auto p = torch::zeros({B, T, kNumRows, 3}, torch::kFloat64);
+    p.narrow(2, 1, kNumJoints - 1).copy_(torch::randn({B, T, kNumJoints - 1, 3}, torch::kFloat64) * 0.1);
+    p.select(2, 0).select(-1, 1).fill_(z > 0 ? M_PI : 0);  // the reactor faces the actor
+    p.select(2, kTranslationRow).select(-1, 2).fill_(z);
+    return p.to(dtype);
+  };
+  auto actor = person(0), reactor = person(0.15);
+  Scene s;
+  s.origin = origin_of(actor);
+  auto f0 = person_to_features(actor, s.origin).reshape({B, T, kFeatureDim});
+  auto f1 = person_to_features(reactor, s.origin).reshape({B, T, kFeatureDim});
+  auto both = torch::cat({f0, f1}).reshape({-1, kFeatureDim});
+  s.stats = {both.mean(0), both.std(0).clamp_min(0.05)};
+  s.x0 = normalise(f0, s.stats);
+  s.x1 = normalise(f1, s.stats);
+  return s;
+}
+
+// G that predicts the penetrating reactor plus whatever the state deviates from the straight path
+// x0 -> x1 (so guidance pushes persist and G has a Jacobian for traditional guidance). Reverse:
+// the x0 head predicts the actor plus the deviation.
+Predictor follower(const Scene& s) {
+  return [s](const torch::Tensor& x_t, const torch::Tensor& t) {
+    auto deviation = x_t - interpolate(s.x0, s.x1, t, kSigma);
+    return Prediction{s.x1 + deviation, s.x0 + deviation, {}};
+  };
+}
+
+PhysicalMetrics scene_metrics(const Scene& s, const torch::Tensor& known, const torch::Tensor& generated) {
+  const auto skeleton = Skeleton::default_adult();
+  auto joints = [&](const torch::Tensor& x) {
+    auto raw = denormalise(x, s.stats).reshape({x.size(0), x.size(1), kNumRows, 6});
+    return person_joints(skeleton, features_to_person(raw, s.origin));
+  };
+  return physical_metrics(torch::stack({joints(known), joints(generated)}, 1));
+}
+
+torch::Tensor guided_sample(const Scene& s, const GuidanceOptions& g, Direction direction = Direction::Forward) {
+  auto o = options(5, PredictionType::X1, direction);
+  const auto& start = direction == Direction::Forward ? s.x0 : s.x1;
+  auto parts = make_guidance(g, Skeleton::default_adult(), s.stats, o, start);
+  o.hook = parts.hook;
+  Predictor G = follower(s);
+  if (parts.wrap_predictor) G = parts.wrap_predictor(G);
+  return sample(G, start, o);
+}
+
+GuidanceOptions guidance(GuidanceKind kind, double lambda, double w = 0.7, double beta = 0) {
+  GuidanceOptions g;
+  g.kind = kind;
+  g.lambda_pene = lambda;
+  g.w = w;
+  g.beta = beta;
+  return g;
+}
+
+}  // namespace
+
+TEST(Guidance, WithoutStrengthCorrectionOrRandomnessItIsPlainSamplingBitForBit) {
+  auto s = penetrating_scene(2, 8);
+  for (auto direction : {Direction::Forward, Direction::Reverse}) {
+    const auto& start = direction == Direction::Forward ? s.x0 : s.x1;
+    auto plain = sample(follower(s), start, options(5, PredictionType::X1, direction));
+    EXPECT_TRUE(torch::equal(guided_sample(s, guidance(GuidanceKind::ReGuid, 0, 1, 0), direction), plain));
+    EXPECT_TRUE(torch::equal(guided_sample(s, guidance(GuidanceKind::Traditional, 0, 0.3, 0), direction), plain));
+    EXPECT_TRUE(torch::equal(guided_sample(s, guidance(GuidanceKind::None, 2, 0.3, 0), direction), plain));
+    EXPECT_FALSE(torch::equal(guided_sample(s, guidance(GuidanceKind::ReGuid, 0, 0.7, 0), direction), plain));  // w acts
+  }
+}
+
+TEST(Guidance, ReGuidAndTraditionalLowerIntersectionOfAnInterpenetratingPair) {
+  auto s = penetrating_scene(2, 8);
+  const auto none = scene_metrics(s, s.x0, guided_sample(s, guidance(GuidanceKind::None, 0)));
+  EXPECT_EQ(none.if_percent, 100);
+  EXPECT_GT(none.iv_cm3, 1000);
+  for (auto kind : {GuidanceKind::ReGuid, GuidanceKind::Traditional}) {
+    const auto guided = scene_metrics(s, s.x0, guided_sample(s, guidance(kind, 2)));
+    EXPECT_LT(guided.iv_cm3, none.iv_cm3 / 4) << int(kind);
+    EXPECT_LT(guided.if_percent, none.if_percent) << int(kind);
+  }
+  // reverse: the generated actor is pushed out of the known reactor
+  const auto none_r = scene_metrics(s, s.x1, guided_sample(s, guidance(GuidanceKind::None, 0), Direction::Reverse));
+  const auto re_r = scene_metrics(s, s.x1, guided_sample(s, guidance(GuidanceKind::ReGuid, 2), Direction::Reverse));
+  EXPECT_LT(re_r.iv_cm3, none_r.iv_cm3 / 4);
+}
+
+TEST(Guidance, Eq13IsTheGradientStepInRawFeaturesWithFiniteDifferences) {
+  auto s = penetrating_scene(1, 2, torch::kFloat64);
+  const GuidanceLoss loss(Skeleton::default_adult(), denormalise(s.x0, s.stats), 0.5, 0);
+  auto stepped = guided_endpoint(s.x1, loss, s.stats, 2.0);
+  auto grad_raw = (s.x1 - stepped) * s.stats.std / 2.0;  // what Eq. 13 says it subtracted, in raw units
+  auto raw = denormalise(s.x1, s.stats);
+  EXPECT_GT(grad_raw.abs().max().item<double>(), 1e-3);
+  // translation x, z of frame 1 and a few rotation entries
+  for (int64_t k : {kTranslationRow * 6 + 0, kTranslationRow * 6 + 2, 3, 40, 100}) {
+    const double h = 1e-6;
+    auto e = torch::zeros_like(raw);
+    e[0][1][k] = h;
+    const double fd = (loss(raw + e).item<double>() - loss(raw - e).item<double>()) / (2 * h);
+    EXPECT_NEAR(grad_raw[0][1][k].item<double>(), fd, 1e-6 + 1e-4 * std::abs(fd)) << k;
+  }
+}
+
+TEST(Guidance, Eq14Eq16Eq17AndTheRandomDirection) {
+  auto a = rand64({2, 3, 4}), b = rand64({2, 3, 4}), r = rand64({2, 3, 4});
+  EXPECT_LT(max_abs_diff(corrected_start(a, b, 0.7), 0.7 * a + 0.3 * b), 1e-15);  // Eq. 14
+  EXPECT_LT(max_abs_diff(mixed_direction(a, b, r, 0.25), 0.75 * (a - b) + 0.25 * r), 1e-15);  // Eq. 16
+  // Eq. 17 with beta = 0 is Eq. 12; its mirror for reverse likewise
+  for (double t : {0.2, 0.6, 1.0}) {
+    EXPECT_LT(max_abs_diff(stochastic_reproject(b, a, mixed_direction(a, b, r, 0), t, kSigma), reproject(b, a, t, kSigma)), 1e-14);
+    EXPECT_LT(max_abs_diff(stochastic_reproject_reverse(a, mixed_direction(b, a, r, 0), t, kSigma), reproject(b, a, t, kSigma)), 1e-14);
+  }
+  torch::manual_seed(3);
+  auto d = random_direction(a);
+  EXPECT_LT(max_abs_diff(d.norm(2, -1), a.norm(2, -1)), 1e-12);  // each frame as long as d's
+  torch::manual_seed(3);
+  EXPECT_TRUE(torch::equal(random_direction(a), d));
+}
+
+TEST(Guidance, StochasticSamplingIsSeededAndGivesDifferentReactions) {
+  auto s = penetrating_scene(3, 6);
+  s.x0 = s.x0[0].expand_as(s.x0).contiguous();  // one actor three times
+  s.x1 = s.x1[0].expand_as(s.x1).contiguous();
+  auto run = [&](uint64_t seed, double beta) {
+    torch::manual_seed(seed);
+    return guided_sample(s, guidance(GuidanceKind::ReGuid, 2, 0.7, beta));
+  };
+  auto first = run(1, 0.05);
+  EXPECT_TRUE(torch::equal(first, run(1, 0.05)));
+  EXPECT_FALSE(torch::equal(first, run(2, 0.05)));
+  EXPECT_GT(max_abs_diff(first[0], first[1]), 1e-3);  // three different reactions to one actor
+  EXPECT_TRUE(torch::equal(run(1, 0)[0], run(2, 0)[1]));  // beta = 0: deterministic, all alike
+  // more beta, more spread
+  auto spread = [](const torch::Tensor& x) { return (x - x.mean(0)).pow(2).mean().item<double>(); };
+  EXPECT_GT(spread(run(1, 0.2)), spread(first));
+}
+
+TEST(Guidance, OutOfRangeValuesAreUserErrors) {
+  for (auto bad : {guidance(GuidanceKind::ReGuid, -1), guidance(GuidanceKind::ReGuid, 2, 1.5),
+                   guidance(GuidanceKind::ReGuid, 2, 0.7, -0.1), guidance(GuidanceKind::ReGuid, 2, 0.7, 1.01),
+                   guidance(GuidanceKind::ReGuid, 2, std::nan(""))})
+    EXPECT_THROW(check_guidance(bad), UserError);
+  EXPECT_NO_THROW(check_guidance(guidance(GuidanceKind::ReGuid, 0, 1, 1)));
+  EXPECT_EQ(parse_guidance("re-guid"), GuidanceKind::ReGuid);
+  EXPECT_THROW(parse_guidance("reguid"), UserError);
+}
+
+TEST(Guidance, NoGradientReachesTheNetworkAndGuidedModelsGenerate) {
+  auto config = config_preset("tiny");
+  torch::manual_seed(4);
+  auto net = std::make_shared<ARFlowNetImpl>(config.model);
+  auto s = penetrating_scene(2, 8);
+  auto model = make_arflow_model(config, net, s.stats, 0, torch::kCPU);
+  auto known = denormalise(s.x0, s.stats);
+  GenerateOptions plain;
+  auto reference = model->generate(known, {}, plain);
+  for (auto kind : {GuidanceKind::ReGuid, GuidanceKind::Traditional}) {
+    GenerateOptions g;
+    g.guidance = guidance(kind, 2, 0.7, 0.001);
+    auto out = model->generate(known, {}, g);
+    EXPECT_TRUE(torch::isfinite(out).all().item<bool>());
+    EXPECT_FALSE(torch::equal(out, reference));
+    for (const auto& p : net->parameters()) EXPECT_FALSE(p.grad().defined()) << int(kind);  // never through G's weights
+  }
+  GenerateOptions off;
+  off.guidance = guidance(GuidanceKind::ReGuid, 0, 1, 0);
+  EXPECT_TRUE(torch::equal(model->generate(known, {}, off), reference));  // the model path is bit for bit too
 }

@@ -9,6 +9,7 @@
 
 #include "arflow/dataset.h"
 #include "arflow/generate.h"
+#include "arflow/physics.h"
 #include "arflow/skeleton.h"
 
 namespace arflow {
@@ -24,6 +25,8 @@ struct EvalRow {
   std::string name;
   double mpjpe_m;   // mean per-joint position error of the generated person, metres
   double frechet;   // Fréchet distance of reaction descriptors to the training set's
+  double diversity; // mean distance between the descriptors of random pairs of sequences (Guo et al. 2020's Div, on our descriptor)
+  PhysicalMetrics physical;  // IV / IF of the pair, skate of the generated (or real) person
 };
 
 struct EvalResult {
@@ -32,6 +35,8 @@ struct EvalResult {
   bool reverse = false;
   std::string model;  // PartnerModel::describe()
   int64_t model_step = 0;
+  double generate_seconds = 0;  // wall time of generating the N partners (batched)
+  std::string guidance;  // "none", "re-guid ...", "traditional ..." with its parameters
   std::vector<EvalRow> rows;  // real, the model, mirrored-actor baseline, mean-reaction baseline
 };
 

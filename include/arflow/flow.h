@@ -33,6 +33,26 @@ torch::Tensor euler_step_v(const torch::Tensor& x_t, const torch::Tensor& v, dou
 // Eq. 12 (the reprojection form of Eq. 9): x_{n+1} = t' x1_hat + (1 - (1 - s) t') x0_hat
 torch::Tensor reproject(const torch::Tensor& x1_hat, const torch::Tensor& x0_hat, double t_next, double sigma_min);
 
+// Eq. 14 (RE-GUID's direction correction): x0_hat* = w x0_hat + (1 - w) x_0, the predicted start
+// pulled toward the true one (w = 1: no correction).
+torch::Tensor corrected_start(const torch::Tensor& x0_hat, const torch::Tensor& x_0, double w);
+
+// Eq. 16: d_mix = d + beta (d_random - d) with d = x0_star - x1_prime, the projection direction
+// mixed with a random one (beta = 0: d).
+torch::Tensor mixed_direction(const torch::Tensor& x0_star, const torch::Tensor& x1_prime, const torch::Tensor& d_random,
+                              double beta);
+
+// Eq. 17: x_{n+1} = x1_prime + (1 - t') d_mix + sigma_min t' x0_star (equals Eq. 12 when
+// d_mix = x0_star - x1_prime).
+torch::Tensor stochastic_reproject(const torch::Tensor& x1_prime, const torch::Tensor& x0_star, const torch::Tensor& d_mix,
+                                   double t_next, double sigma_min);
+
+// Mirror of Eq. 17 for reverse generation (the generated endpoint is x_0, t runs down to 0):
+// x_{n+1} = x0_prime + t' d_mix + sigma_min t' x0_prime, d_mix from d = x1_star - x0_prime; equals
+// Eq. 12 when d_mix = x1_star - x0_prime.
+torch::Tensor stochastic_reproject_reverse(const torch::Tensor& x0_prime, const torch::Tensor& d_mix, double t_next,
+                                           double sigma_min);
+
 // The time grid t_1 = 0 < ... < t_{N+1} = 1 for N Euler steps (uniform).
 std::vector<double> time_grid(int steps);
 

@@ -9,6 +9,7 @@
 #include <torch/torch.h>
 
 #include "arflow/config.h"
+#include "arflow/guidance.h"
 #include "arflow/pair_layout.h"
 #include "arflow/sampler.h"
 
@@ -18,7 +19,9 @@ struct GenerateOptions {
   int steps = 5;           // network evaluations (sampler.h)
   bool reverse = false;    // given the reaction, generate the action
   bool x0_from_head = false;
-  StepHook hook;           // guidance / stochastic sampling (sampler.h)
+  GuidanceOptions guidance;  // RE-GUID / traditional guidance / stochastic sampling (guidance.h)
+  Skeleton skeleton = Skeleton::default_adult();  // the FK of guidance's losses
+  StepHook hook;           // any other edit of a step, run after guidance's (sampler.h)
   // Wraps G before sampling (traditional guidance differentiates through G: its wrapper turns
   // gradients on itself, since the sampler calls G without them). Optional.
   std::function<Predictor(const Predictor&)> wrap_predictor;

@@ -18,6 +18,10 @@ double reactor_mpjpe(const torch::Tensor& a, const torch::Tensor& b);
 // frames x 3 -> [N,288]. joints: [N,2,T,55,3].
 torch::Tensor reaction_descriptor(const torch::Tensor& joints);
 
+// Diversity (as Guo et al. 2020, on any features [N,F]): the mean distance between the features of
+// N/2 random disjoint pairs of rows (torch's global generator). N >= 2.
+double diversity(const torch::Tensor& features);
+
 // Fréchet distance between Gaussians fitted to two feature sets [N,F] and [M,F] (as FID):
 // |mu_a - mu_b|^2 + tr(S_a + S_b - 2 (S_a^1/2 S_b S_a^1/2)^1/2), in float64.
 double frechet_distance(const torch::Tensor& a, const torch::Tensor& b);

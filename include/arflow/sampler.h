@@ -26,6 +26,9 @@ struct StepState {
   torch::Tensor x_start;   // [B,T,D] the known endpoint the run started from (x_0, or x_1 reversed)
   torch::Tensor x1_hat;    // [B,T,D] predicted reaction endpoint
   torch::Tensor x0_hat;    // [B,T,D] predicted action endpoint
+  // Left undefined, the sampler moves by Eq. 12 through x1_hat and x0_hat; a hook that sets it
+  // (stochastic sampling, Eq. 17; traditional guidance, Alg. 1) chooses the next state itself.
+  torch::Tensor x_next;    // [B,T,D]
 };
 // Runs with gradients enabled (the sampler itself runs without): a hook can differentiate a loss
 // of x1_hat through FK, never through G (G's prediction is computed outside the hook).

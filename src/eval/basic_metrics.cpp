@@ -34,6 +34,14 @@ torch::Tensor reaction_descriptor(const torch::Tensor& joints) {
   return joints.select(1, 1).index_select(1, frames).index_select(2, body).reshape({joints.size(0), -1});
 }
 
+double diversity(const torch::Tensor& features) {
+  const int64_t n = features.size(0) / 2;
+  if (n < 1) fail("diversity", "needs at least 2 rows");
+  auto order = torch::randperm(2 * n, torch::kLong);
+  auto f = features.to(torch::kFloat64);
+  return (f.index_select(0, order.narrow(0, 0, n)) - f.index_select(0, order.narrow(0, n, n))).norm(2, -1).mean().item<double>();
+}
+
 namespace {
 torch::Tensor symmetric_sqrt(const torch::Tensor& m) {
   auto eig = torch::linalg::eigh(m, "L");

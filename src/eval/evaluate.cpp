@@ -1,5 +1,7 @@
 #include "arflow/evaluate.h"
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "arflow/errors.h"
@@ -51,7 +53,10 @@ EvalResult evaluate_generation(const PartnerModel& model, const RawDataset& test
   auto train_pairs = first_pairs(train, o.reference, T, reverse);
   const int64_t N = test_pairs.size(0);
   auto truth = canonical_joints(skeleton, test_pairs);
-  auto generated = canonical_joints(skeleton, generate_all(model, test_pairs, o));
+  const auto started = std::chrono::steady_clock::now();
+  auto generated_pairs = generate_all(model, test_pairs, o);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  auto generated = canonical_joints(skeleton, generated_pairs);
   auto train_joints = canonical_joints(skeleton, train_pairs);
   // Baseline 1: the known person's own motion turned around and put where partners stand on average.
   auto mirror = truth.clone();
@@ -71,17 +76,27 @@ EvalResult evaluate_generation(const PartnerModel& model, const RawDataset& test
   r.model = model.describe();
   r.model_step = model.step();
   const std::string who = reverse ? "actions" : "reactions";
-  r.rows = {{"real (test " + who + ")", 0.0, frechet_distance(reaction_descriptor(truth), ref)},
-            {model.describe(), reactor_mpjpe(generated, truth), frechet_distance(reaction_descriptor(generated), ref)},
-            {"baseline: mirrored known person", reactor_mpjpe(mirror, truth), frechet_distance(reaction_descriptor(mirror), ref)},
-            {"baseline: mean partner", reactor_mpjpe(mean, truth), frechet_distance(reaction_descriptor(mean), ref)}};
+  auto row = [&](const std::string& name, const torch::Tensor& joints) {
+    auto descriptor = reaction_descriptor(joints);
+    return EvalRow{name, reactor_mpjpe(joints, truth), frechet_distance(descriptor, ref), diversity(descriptor),
+                   physical_metrics(joints)};
+  };
+  r.generate_seconds = seconds;
+  r.guidance = describe(o.generate.guidance);
+  r.rows = {row("real (test " + who + ")", truth), row(model.describe(), generated),
+            row("baseline: mirrored known person", mirror), row("baseline: mean partner", mean)};
   return r;
 }
 
 nlohmann::json to_json(const EvalResult& r) {
   nlohmann::json rows = nlohmann::json::array();
-  for (const auto& row : r.rows) rows.push_back({{"name", row.name}, {"mpjpe_m", row.mpjpe_m}, {"frechet", row.frechet}});
-  return {{"sequences", r.sequences}, {"frames", r.frames}, {"steps", r.steps},
+  for (const auto& row : r.rows)
+    rows.push_back({{"name", row.name}, {"mpjpe_m", row.mpjpe_m}, {"frechet", row.frechet}, {"diversity", row.diversity},
+                    {"if_percent", row.physical.if_percent}, {"iv_cm3", row.physical.iv_cm3},
+                    {"skate_cm", row.physical.skate_cm}});
+  return {{"sequences", r.sequences}, {"frames", r.frames}, {"steps", r.steps}, {"guidance", r.guidance},
+          {"generate_seconds", r.generate_seconds},
+          {"ms_per_step_per_sequence", 1e3 * r.generate_seconds / std::max(1, r.steps) / std::max<int64_t>(1, r.sequences)},
           {"direction", r.reverse ? "reverse" : "forward"}, {"model", r.model}, {"model_step", r.model_step},
           {"rows", rows}};
 }

@@ -25,6 +25,7 @@ class ARFlowModel : public PartnerModel {
   }
 
   torch::Tensor generate(const torch::Tensor& known, const torch::Tensor& labels, const GenerateOptions& g) const override {
+    check_guidance(g.guidance);
     torch::NoGradGuard no_grad;
     auto net = net_;
     torch::Tensor l = labels.defined() ? labels.to(device_) : labels;
@@ -36,8 +37,17 @@ class ARFlowModel : public PartnerModel {
     o.direction = g.reverse ? Direction::Reverse : Direction::Forward;
     o.sigma_min = config_.sigma_min;
     o.x0_from_head = g.x0_from_head;
+    auto x_start = normalise(known.to(device_), stats_);
     o.hook = g.hook;
-    auto x = sample(G, normalise(known.to(device_), stats_), o);
+    if (g.guidance.active()) {
+      auto parts = make_guidance(g.guidance, g.skeleton, stats_, o, x_start);
+      if (parts.wrap_predictor) G = parts.wrap_predictor(G);
+      o.hook = [guide = parts.hook, user = g.hook](StepState& s) {
+        guide(s);
+        if (user) user(s);
+      };
+    }
+    auto x = sample(G, x_start, o);
     return denormalise(x, stats_).to(known.device());
   }
 

@@ -57,6 +57,26 @@ torch::Tensor reproject(const torch::Tensor& x1_hat, const torch::Tensor& x0_hat
   return t_next * x1_hat + (1 - (1 - sigma_min) * t_next) * x0_hat;  // Eq. 12
 }
 
+torch::Tensor corrected_start(const torch::Tensor& x0_hat, const torch::Tensor& x_0, double w) {
+  return w * x0_hat + (1 - w) * x_0;  // Eq. 14
+}
+
+torch::Tensor mixed_direction(const torch::Tensor& x0_star, const torch::Tensor& x1_prime, const torch::Tensor& d_random,
+                              double beta) {
+  auto d = x0_star - x1_prime;
+  return d + beta * (d_random - d);  // Eq. 16
+}
+
+torch::Tensor stochastic_reproject(const torch::Tensor& x1_prime, const torch::Tensor& x0_star, const torch::Tensor& d_mix,
+                                   double t_next, double sigma_min) {
+  return x1_prime + (1 - t_next) * d_mix + sigma_min * t_next * x0_star;  // Eq. 17
+}
+
+torch::Tensor stochastic_reproject_reverse(const torch::Tensor& x0_prime, const torch::Tensor& d_mix, double t_next,
+                                           double sigma_min) {
+  return x0_prime + t_next * d_mix + sigma_min * t_next * x0_prime;  // mirror of Eq. 17
+}
+
 std::vector<double> time_grid(int steps) {
   if (steps < 1) fail("sampler", "the number of steps must be at least 1");
   std::vector<double> grid(steps + 1);

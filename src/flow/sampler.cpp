@@ -40,7 +40,7 @@ torch::Tensor sample(const Predictor& G, const torch::Tensor& x_start, const Sam
       torch::AutoGradMode enable_grad(true);
       o.hook(s);
     }
-    x = reproject(s.x1_hat.detach(), s.x0_hat.detach(), s.t_next, o.sigma_min);  // Eq. 12
+    x = s.x_next.defined() ? s.x_next.detach() : reproject(s.x1_hat.detach(), s.x0_hat.detach(), s.t_next, o.sigma_min);  // Eq. 12
   }
   return x;
 }

@@ -1,6 +1,8 @@
 #include "arflow/body.h"
 
 #include <algorithm>
+#include <string>
+#include <vector>
 
 namespace arflow {
 
@@ -31,11 +33,21 @@ const std::array<float, kNumJoints> kCapsuleRadius = [] {
 
 namespace {
 
-// Bone segments of a body: starts [...,54,3], ends [...,54,3], radii [54].
-struct Bones {
-  torch::Tensor start, end, radius;
-};
-Bones bones_of(const torch::Tensor& joints) {
+torch::Tensor index_tensor(const std::vector<int64_t>& v, const torch::Tensor& like) {
+  return torch::tensor(v, torch::kLong).to(like.device());
+}
+
+Capsules capsules_between(const torch::Tensor& joints, const std::vector<int64_t>& from, const std::vector<int64_t>& to,
+                          const std::vector<float>& radius) {
+  return {joints.index_select(-2, index_tensor(from, joints)), joints.index_select(-2, index_tensor(to, joints)),
+          torch::tensor(radius).to(joints.options())};
+}
+
+double dot_clamp_eps(torch::ScalarType t) { return t == torch::kFloat64 ? 1e-24 : 1e-12; }
+
+}  // namespace
+
+Capsules body_capsules(const torch::Tensor& joints) {
   std::vector<int64_t> parent, child;
   std::vector<float> radius;
   for (int j = 1; j < kNumJoints; ++j) {
@@ -43,20 +55,69 @@ Bones bones_of(const torch::Tensor& joints) {
     child.push_back(j);
     radius.push_back(kCapsuleRadius[j]);
   }
-  auto index = [&](const std::vector<int64_t>& v) { return torch::tensor(v, torch::kLong).to(joints.device()); };
-  return {joints.index_select(-2, index(parent)), joints.index_select(-2, index(child)),
-          torch::tensor(radius).to(joints.options())};
+  return capsules_between(joints, parent, child, radius);
 }
 
-}  // namespace
+Capsules collision_capsules(const torch::Tensor& joints) {
+  std::vector<int64_t> parent, child;
+  std::vector<float> radius;
+  for (int j = 1; j < 25; ++j) {
+    parent.push_back(kParents[j]);
+    child.push_back(j);
+    radius.push_back(kCapsuleRadius[j]);
+  }
+  for (const char* side : {"left", "right"}) {
+    parent.push_back(joint_index(std::string(side) + "_wrist"));
+    child.push_back(joint_index(std::string(side) + "_middle1"));
+    radius.push_back(0.04f);
+  }
+  return capsules_between(joints, parent, child, radius);
+}
+
+AxisPoints axis_points(const Capsules& c, int k) {
+  auto u = ((torch::arange(k, c.start.options()) + 0.5) / k).view({k, 1});      // [k,1]
+  auto points = c.start.unsqueeze(-2) + u * (c.end - c.start).unsqueeze(-2);  // [...,C,k,3]
+  auto sizes = c.start.sizes().vec();
+  sizes[sizes.size() - 2] *= k;
+  return {points.reshape(sizes), c.radius.repeat_interleave(k)};
+}
+
+torch::Tensor point_segment_distance(const torch::Tensor& p, const torch::Tensor& a, const torch::Tensor& b) {
+  auto ab = b - a, ap = p - a;
+  auto u = ((ap * ab).sum(-1) / (ab * ab).sum(-1).clamp_min(dot_clamp_eps(p.scalar_type()))).clamp(0, 1);
+  auto v = ap - u.unsqueeze(-1) * ab;
+  auto d2 = (v * v).sum(-1);
+  // sqrt with gradient 0 (not NaN) at exactly 0
+  return torch::where(d2 > 0, d2.clamp_min(dot_clamp_eps(p.scalar_type())).sqrt(), torch::zeros_like(d2));
+}
+
+torch::Tensor segment_segment_distance(const torch::Tensor& p1, const torch::Tensor& q1, const torch::Tensor& p2,
+                                       const torch::Tensor& q2) {
+  // Closest points p1 + s d1 and p2 + t d2 (Ericson, Real-Time Collision Detection, 5.1.9),
+  // every case evaluated and the right one chosen per element.
+  const double eps = dot_clamp_eps(p1.scalar_type());
+  auto d1 = q1 - p1, d2 = q2 - p2, r = p1 - p2;
+  auto dot = [](const torch::Tensor& x, const torch::Tensor& y) { return (x * y).sum(-1); };
+  auto a = dot(d1, d1), e = dot(d2, d2), f = dot(d2, r), c = dot(d1, r), b = dot(d1, d2);
+  auto a_safe = a.clamp_min(eps), e_safe = e.clamp_min(eps);
+  auto denom = a * e - b * b;
+  auto s = torch::where(denom > 1e-9 * a * e, ((b * f - c * e) / denom.clamp_min(eps)).clamp(0, 1), torch::zeros_like(a));
+  auto t = (b * s + f) / e_safe;
+  s = torch::where(t < 0, (-c / a_safe).clamp(0, 1), torch::where(t > 1, ((b - c) / a_safe).clamp(0, 1), s));
+  t = t.clamp(0, 1);
+  const auto point1 = a <= eps, point2 = e <= eps;  // segments of length 0
+  s = torch::where(point1, torch::zeros_like(s), torch::where(point2, (-c / a_safe).clamp(0, 1), s));
+  t = torch::where(point2, torch::zeros_like(t), torch::where(point1, (f / e_safe).clamp(0, 1), t));
+  return (p1 + s.unsqueeze(-1) * d1 - p2 - t.unsqueeze(-1) * d2).norm(2, -1);
+}
+
+torch::Tensor capsule_sdf(const torch::Tensor& points, const Capsules& c) {
+  auto distance = point_segment_distance(points.unsqueeze(-2), c.start.unsqueeze(-3), c.end.unsqueeze(-3));  // [...,P,C]
+  return std::get<0>((distance - c.radius).min(-1));
+}
 
 torch::Tensor body_sdf(const torch::Tensor& points, const torch::Tensor& joints) {
-  auto bones = bones_of(joints);
-  auto a = bones.start.unsqueeze(-3), ab = (bones.end - bones.start).unsqueeze(-3);  // [...,1,54,3]
-  auto ap = points.unsqueeze(-2) - a;                                                // [...,P,54,3]
-  auto u = ((ap * ab).sum(-1) / (ab * ab).sum(-1).clamp_min(1e-12)).clamp(0, 1);     // [...,P,54]
-  auto distance = (ap - u.unsqueeze(-1) * ab).norm(2, -1);                           // [...,P,54]
-  return std::get<0>((distance - bones.radius).min(-1));
+  return capsule_sdf(points, body_capsules(joints));
 }
 
 namespace {
@@ -64,13 +125,8 @@ namespace {
 // penetration_depth of one batch of frames: a, b [N,55,3] -> [N]. Its intermediates are
 // [N,270,54,3]: the public function feeds it bounded chunks.
 torch::Tensor penetration_depth_chunk(const torch::Tensor& a_joints, const torch::Tensor& b_joints) {
-  auto bones = bones_of(b_joints);
-  auto u = torch::linspace(0, 1, 5, b_joints.options()).view({5, 1, 1});                   // [5,1,1]
-  auto points = bones.start.unsqueeze(-3) + u * (bones.end - bones.start).unsqueeze(-3);  // [...,5,54,3]
-  auto sizes = points.sizes().vec();
-  sizes.erase(sizes.end() - 3, sizes.end() - 1);
-  sizes.insert(sizes.end() - 1, 5 * (kNumJoints - 1));
-  auto depth = bones.radius.repeat({5}) - body_sdf(points.reshape(sizes), a_joints);        // [...,270]
+  auto on_b = axis_points(body_capsules(b_joints), 5);                                  // [N,270,3]
+  auto depth = on_b.radius - body_sdf(on_b.points, a_joints);                            // [N,270]
   return std::get<0>(depth.max(-1)).clamp_min(0);
 }
 

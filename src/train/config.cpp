@@ -60,12 +60,15 @@ Config config_from_json(const nlohmann::json& j, const std::string& where) {
   }
 }
 
-// Presets as overlays on the paper config (App. G: 8 layers, d = 512, 4 heads, ff 1024).
+// Presets as overlays on the paper config (App. G: 8 layers, d = 512, 4 heads, ff 1024). `small`
+// trains without L_inter: at CPU budgets it pulls the near-constant 6D features off the rotation
+// manifold and forward sampling diverges (docs/model.md, "L_inter and the constant features").
 const nlohmann::json& presets() {
   static const nlohmann::json p = nlohmann::json::parse(R"({
     "paper": {},
     "small": {"model": {"layers": 4, "d_model": 192, "heads": 4, "ff": 384},
-              "train": {"lr": 4e-4, "warmup": 100, "save_every": 200, "steps": 1500, "origin": "either"}},
+              "train": {"lr": 4e-4, "warmup": 100, "save_every": 200, "steps": 1500, "origin": "either",
+                        "lambda_inter": 0}},
     "tiny":  {"model": {"layers": 2, "d_model": 32, "heads": 2, "ff": 64, "max_frames": 300},
               "train": {"lr": 1e-3, "warmup": 5, "batch": 4, "log_every": 5, "save_every": 10, "steps": 20}}
   })");

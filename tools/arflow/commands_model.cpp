@@ -17,13 +17,17 @@
 namespace arflow::cli {
 
 GenerateOptions generate_options(const SamplingFlags& f, bool reverse) {
-  if (f.guidance != "none")
-    fail("--guidance", "'" + f.guidance + "' is not available yet (planned: the RE-GUID issue); use --guidance none");
-  if (f.beta != 0) fail("--beta", "stochastic sampling is not available yet (planned: the RE-GUID issue)");
   GenerateOptions g;
   g.steps = f.steps;
   g.reverse = reverse;
   g.x0_from_head = f.x0_from == "head";
+  g.guidance.kind = parse_guidance(f.guidance);
+  g.guidance.lambda_pene = f.lambda_pene;
+  g.guidance.zeta = f.zeta;
+  g.guidance.w = f.w;
+  g.guidance.lambda_foot = f.lambda_foot;
+  g.guidance.beta = f.beta;
+  check_guidance(g.guidance);
   return g;
 }
 
@@ -69,7 +73,7 @@ void run_train(const TrainFlags& f) {
 }
 
 struct SampleFlags {
-  std::string model, actor, key, out, device = "cpu";
+  std::string model, actor, key, out, device = "cpu", smplx;
   SamplingFlags sampling;
   int count = 1, label = -1;
   bool reverse = false;
@@ -98,7 +102,8 @@ torch::Tensor read_known_person(const SampleFlags& f) {
 }
 
 void run_sample(const SampleFlags& f) {
-  const auto options = generate_options(f.sampling, f.reverse);
+  auto options = generate_options(f.sampling, f.reverse);
+  options.skeleton = load_skeleton(f.smplx);
   torch::manual_seed(f.seed);
   auto model = load_model(f.model, f.device);
   const int classes = model->config().model.num_classes;
@@ -114,7 +119,7 @@ void run_sample(const SampleFlags& f) {
 }
 
 struct EvalFlags {
-  std::string model, data, train_data, json, device = "cpu";
+  std::string model, data, train_data, json, device = "cpu", smplx;
   SamplingFlags sampling;
   int samples = 200;
   bool reverse = false;
@@ -123,19 +128,24 @@ struct EvalFlags {
 };
 
 void run_eval(const EvalFlags& f) {
-  const auto g = generate_options(f.sampling, f.reverse);
+  auto g = generate_options(f.sampling, f.reverse);
+  const auto skeleton = load_skeleton(f.smplx);
+  g.skeleton = skeleton;
   torch::manual_seed(f.seed);
   auto model = load_model(f.model, f.device);
   EvalOptions o;
   o.samples = f.samples;
   o.generate = g;
   auto r = evaluate_generation(*model, read_dataset(f.data, Flavour::Auto, f.skip_bad),
-                               read_dataset(f.train_data, Flavour::Auto, f.skip_bad), Skeleton::default_adult(), o);
-  std::printf("%d test %s, %d Euler steps, %s, model %s (step %lld)\n", int(r.sequences), f.reverse ? "reactors" : "actors",
-              r.steps, f.reverse ? "reverse: generated actors" : "forward: generated reactors", f.model.c_str(),
-              (long long)r.model_step);
-  std::printf("%-44s %16s %22s\n", "", "partner MPJPE m", "Frechet dist. to train");
-  for (const auto& row : r.rows) std::printf("%-44s %16.4f %22.4f\n", row.name.c_str(), row.mpjpe_m, row.frechet);
+                               read_dataset(f.train_data, Flavour::Auto, f.skip_bad), skeleton, o);
+  std::printf("%d test %s, %d Euler steps, %s, model %s (step %lld)\nsampling: %s, %.3f ms per step per sequence\n",
+              int(r.sequences), f.reverse ? "reactors" : "actors", r.steps,
+              f.reverse ? "reverse: generated actors" : "forward: generated reactors", f.model.c_str(),
+              (long long)r.model_step, r.guidance.c_str(), 1e3 * r.generate_seconds / r.steps / r.sequences);
+  std::printf("%-44s %9s %10s %9s %8s %10s %9s\n", "", "MPJPE m", "Frechet", "Div.", "IF %", "IV cm3", "Skate cm");
+  for (const auto& row : r.rows)
+    std::printf("%-44s %9.4f %10.4f %9.4f %8.2f %10.2f %9.3f\n", row.name.c_str(), row.mpjpe_m, row.frechet, row.diversity,
+                row.physical.if_percent, row.physical.iv_cm3, row.physical.skate_cm);
   if (!f.json.empty()) write_file_atomic(f.json, to_json(r).dump(1) + "\n");
 }
 
@@ -155,6 +165,7 @@ void register_model_commands(CLI::App& app, Commands& commands) {
     add_device_flag(sub, f->device);
     add_seed_flag(sub, f->seed);
     add_skip_bad_flag(sub, f->skip_bad, "--data and --train-data");
+    add_smplx_flag(sub, f->smplx, "for the FK of guidance and of the metrics");
     commands.push_back({sub, [f] { run_eval(*f); }});
   }
   {
@@ -194,7 +205,8 @@ void register_model_commands(CLI::App& app, Commands& commands) {
     sub->add_option("--label", f->label, "action label (0-based) for label-conditioned models");
     sub->add_flag("--reverse", f->reverse, "generate the actor from the reaction (a pair's reactor, whose actor channels are never read, or a person file), placed at the reactor's start");
     add_device_flag(sub, f->device);
-    add_seed_flag(sub, f->seed);
+    add_seed_flag(sub, f->seed, "fixes the random numbers of --beta: same seed, same output");
+    add_smplx_flag(sub, f->smplx, "for the FK of guidance");
     commands.push_back({sub, [f] { run_sample(*f); }});
   }
 }

@@ -22,21 +22,26 @@ inline void add_skip_bad_flag(CLI::App* sub, bool& skip_bad, const std::string& 
   sub->add_flag("--skip-bad", skip_bad, "skip corrupt sequences of " + what + " with a warning instead of failing");
 }
 
-// How a trained model generates: sample, eval (and stream, later).
+// How a trained model generates: sample, eval (and stream, later). Defaults are the paper's
+// (App. G; beta = 0.001 is Tab. C.1's chosen row).
 struct SamplingFlags {
   int steps = 5;
-  std::string guidance = "none", x0_from = "eq11";
-  double beta = 0;
+  std::string guidance = "re-guid", x0_from = "eq11";
+  double lambda_pene = 2, zeta = 0.5, w = 0.7, lambda_foot = 0, beta = 0.001;
 };
 inline void add_sampling_flags(CLI::App* sub, SamplingFlags& f) {
   sub->add_option("--steps", f.steps, "Euler steps = network evaluations (the paper uses 5)")->check(CLI::Range(1, 1000));
-  sub->add_option("--guidance", f.guidance, "none; re-guid and traditional: planned (the physical-plausibility issue)")
+  sub->add_option("--guidance", f.guidance, "re-guid: push the predicted partner out of the known person's body, then reproject toward the true start (Alg. 2, the paper's); traditional: the gradient through the network added after each Euler step (Alg. 1, slower); none")
       ->check(CLI::IsMember({"none", "re-guid", "traditional"}));
-  sub->add_option("--beta", f.beta, "stochastic sampling strength (Eq. 16; planned, must be 0 for now)");
+  sub->add_option("--lambda-pene", f.lambda_pene, "guidance strength lambda_pene (Eq. 13), 0 or more");
+  sub->add_option("--zeta", f.zeta, "safe distance of the penetration loss, in units of 0.1 m: body surfaces closer than zeta x 0.1 m are pushed apart (Eq. 10), 0 or more");
+  sub->add_option("--w", f.w, "re-guid: weight of the predicted start against the true one (Eq. 14), in [0,1]; 1 = no correction");
+  sub->add_option("--lambda-foot", f.lambda_foot, "weight of the foot-slide term in the guidance loss (App. D.4; the paper uses 0.5), 0 or more");
+  sub->add_option("--beta", f.beta, "stochastic sampling: share of each step's direction that is random (Eq. 16-17), in [0,1]; 0 = deterministic. Works with any --guidance");
   sub->add_option("--x0-from", f.x0_from, "forward x1-prediction: x0_hat by Eq. 11 (eq11, the paper's) or from the model's x0 head (head)")
       ->check(CLI::IsMember({"eq11", "head"}));
 }
-// UserError for what is not available yet; the options for generate_partner.
+// The options for generate_partner; UserError "--flag: ..." for a value out of range.
 GenerateOptions generate_options(const SamplingFlags& f, bool reverse);
 
 }  // namespace arflow::cli

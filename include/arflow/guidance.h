@@ -1,0 +1,90 @@
+#pragma once
+// Guidance of ARFlow's sampling toward physically plausible partners (paper Sec. 3.2, Alg. 1-2,
+// Eq. 13-17, App. D.4): RE-GUID, the traditional gradient guidance it is compared with, and
+// stochastic sampling. Each is a sampler StepHook (plus, for traditional guidance, a wrapper of G
+// that differentiates through it), built for one generation call by make_guidance.
+//
+// Spaces: the sampler runs on normalised features; the loss gradient is taken in the raw feature
+// space (6D rotations and metres, the space of the paper and of ReGenNet, which normalise
+// nothing) and the step applied there: x_raw' = x_raw - lambda grad L(x_raw), which on normalised
+// features is x' = x - lambda grad L / std.
+#include <functional>
+#include <string>
+
+#include <torch/torch.h>
+
+#include "arflow/pair_layout.h"
+#include "arflow/sampler.h"
+#include "arflow/skeleton.h"
+
+namespace arflow {
+
+enum class GuidanceKind { None, ReGuid, Traditional };
+
+struct GuidanceOptions {
+  GuidanceKind kind = GuidanceKind::None;
+  double lambda_pene = 2;  // guidance strength (Eq. 13; Alg. 1 line 9)
+  double zeta = 0.5;       // safe distance of L_pene, in units of kPenetrationUnit = 0.1 m (Eq. 10)
+  double w = 0.7;          // RE-GUID's weight of the predicted start x0_hat against the true x_0 (Eq. 14)
+  double lambda_foot = 0;  // weight of the foot-slide loss in L_ref-guid = L_pene + lambda_foot L_foot (App. D.4)
+  double beta = 0;         // stochastic sampling (Eq. 16-17) with any kind; 0 = deterministic
+  bool active() const { return kind != GuidanceKind::None || beta > 0; }
+};
+
+// "none" | "re-guid" | "traditional"; UserError otherwise.
+GuidanceKind parse_guidance(const std::string& name);
+// "none", or e.g. "re-guid lambda_pene=2 zeta=0.5 w=0.7 lambda_foot=0 beta=0.001" (for tables).
+std::string describe(const GuidanceOptions& options);
+// UserError "<flag>: ..." for a negative lambda or zeta, or w or beta outside [0, 1].
+void check_guidance(const GuidanceOptions& options);
+
+// The loss guidance descends: L_ref-guid = L_pene + lambda_foot L_foot of the generated person
+// against the known one (physics.h), as a function of the generated person's raw features.
+class GuidanceLoss {
+ public:
+  // known_raw: [B,T,336] raw features of the known person (same clip origin as the generated one).
+  GuidanceLoss(const Skeleton& skeleton, const torch::Tensor& known_raw, double zeta, double lambda_foot);
+  // generated_raw: [B,T,336] -> scalar, differentiable through FK.
+  torch::Tensor operator()(const torch::Tensor& generated_raw) const;
+  // Its gradient d L / d generated_raw [B,T,336], computed (FK backward included) only on the
+  // frames within reach of zeta (penetration_frames; all frames when lambda_foot > 0, whose term
+  // couples neighbours): the others are exactly 0.
+  torch::Tensor gradient(const torch::Tensor& generated_raw) const;
+  // joints of raw features [B,T,336] -> [B,T,55,3]
+  torch::Tensor joints(const torch::Tensor& raw) const;
+
+ private:
+  Skeleton skeleton_;
+  torch::Tensor known_joints_;  // [B,T,55,3]
+  torch::Tensor floor_;         // [B,T,4] the known person's causal foot floor
+  double zeta_, lambda_foot_;
+};
+
+// Eq. 13 (RE-GUID's guidance at the predicted endpoint), on normalised features x_hat [B,T,336]:
+// the raw endpoint moves by -lambda grad L (no gradient through G: only through FK) -> [B,T,336].
+torch::Tensor guided_endpoint(const torch::Tensor& x_hat, const GuidanceLoss& loss, const FeatureStats& stats,
+                              double lambda);
+
+// d_random of Eq. 16, which the paper leaves undefined: a Gaussian direction per frame, scaled to
+// the length of d in that frame, so that beta is the share of the step that is random whatever
+// the step's size. Drawn on the CPU from torch's global generator (seeded: --seed), then moved.
+// d: [B,T,D] -> [B,T,D]
+torch::Tensor random_direction(const torch::Tensor& d);
+
+// What a guided generation adds to the sampler.
+struct GuidanceParts {
+  StepHook hook;
+  std::function<Predictor(const Predictor&)> wrap_predictor;  // traditional guidance only
+};
+
+// The hook (and wrapper) of one generation from the known endpoint x_start (normalised [B,T,336];
+// x_0 forward, x_1 reverse), for a sampler with `sampler`'s prediction, direction and sigma_min:
+//   re-guid: generated endpoint by Eq. 13, the known side's prediction by Eq. 14, then Eq. 12;
+//   traditional: Eq. 12 (= Eq. 9), then x_next -= lambda grad_{x_t} L(generated endpoint of G(x_t))
+//     through G (Alg. 1);
+//   beta > 0 (either, or none): Eq. 16-17 instead of Eq. 12.
+// Reverse generation swaps the roles: the generated endpoint is x0_hat, the known one x1_hat.
+GuidanceParts make_guidance(const GuidanceOptions& options, const Skeleton& skeleton, const FeatureStats& stats,
+                            const SamplerOptions& sampler, const torch::Tensor& x_start);
+
+}  // namespace arflow

@@ -1,0 +1,165 @@
+#include "arflow/guidance.h"
+
+#include <memory>
+#include <sstream>
+
+#include "arflow/errors.h"
+#include "arflow/physics.h"
+
+namespace arflow {
+
+GuidanceKind parse_guidance(const std::string& name) {
+  if (name == "none") return GuidanceKind::None;
+  if (name == "re-guid") return GuidanceKind::ReGuid;
+  if (name == "traditional") return GuidanceKind::Traditional;
+  fail("--guidance", "'" + name + "' is not one of none, re-guid, traditional");
+}
+
+std::string describe(const GuidanceOptions& o) {
+  auto num = [](double v) {
+    std::ostringstream s;
+    s << v;
+    return s.str();
+  };
+  std::string kind = o.kind == GuidanceKind::ReGuid ? "re-guid" : o.kind == GuidanceKind::Traditional ? "traditional" : "none";
+  std::string out = kind;
+  if (o.kind != GuidanceKind::None) {
+    out += " lambda_pene=" + num(o.lambda_pene) + " zeta=" + num(o.zeta);
+    if (o.kind == GuidanceKind::ReGuid) out += " w=" + num(o.w);
+    out += " lambda_foot=" + num(o.lambda_foot);
+  }
+  return out + " beta=" + num(o.beta);
+}
+
+void check_guidance(const GuidanceOptions& o) {
+  auto in = [](double v, double lo, double hi) { return v >= lo && v <= hi; };  // false for NaN
+  if (!in(o.lambda_pene, 0, 1e9)) fail("--lambda-pene", "must be 0 or more, got " + std::to_string(o.lambda_pene));
+  if (!in(o.lambda_foot, 0, 1e9)) fail("--lambda-foot", "must be 0 or more, got " + std::to_string(o.lambda_foot));
+  if (!in(o.zeta, 0, 1e9)) fail("--zeta", "must be 0 or more, got " + std::to_string(o.zeta));
+  if (!in(o.w, 0, 1)) fail("--w", "must be in [0, 1], got " + std::to_string(o.w));
+  if (!in(o.beta, 0, 1)) fail("--beta", "must be in [0, 1], got " + std::to_string(o.beta));
+}
+
+GuidanceLoss::GuidanceLoss(const Skeleton& skeleton, const torch::Tensor& known_raw, double zeta, double lambda_foot)
+    : skeleton_(skeleton), zeta_(zeta), lambda_foot_(lambda_foot) {
+  torch::NoGradGuard no_grad;
+  skeleton_.rest_joints = skeleton.rest_joints.to(known_raw.device());
+  known_joints_ = joints(known_raw);
+  floor_ = foot_floor(known_joints_, true);
+}
+
+torch::Tensor GuidanceLoss::joints(const torch::Tensor& raw) const {
+  auto rt = features_to_rotations(raw.reshape({raw.size(0), raw.size(1), kNumRows, 6}));
+  return forward_kinematics(skeleton_, rt.rotations, rt.translation).joints;
+}
+
+torch::Tensor GuidanceLoss::operator()(const torch::Tensor& generated_raw) const {
+  auto j = joints(generated_raw);
+  auto loss = penetration_loss(j, known_joints_, zeta_);
+  if (lambda_foot_ > 0) loss = loss + lambda_foot_ * foot_slide_loss(j, floor_);
+  return loss;
+}
+
+torch::Tensor GuidanceLoss::gradient(const torch::Tensor& generated_raw) const {
+  if (lambda_foot_ > 0) {
+    auto raw = generated_raw.detach().requires_grad_(true);
+    return torch::autograd::grad({(*this)(raw)}, {raw})[0];
+  }
+  const int64_t B = generated_raw.size(0), T = generated_raw.size(1);
+  auto flat = generated_raw.detach().reshape({B * T, 1, kFeatureDim});
+  auto grad = torch::zeros_like(flat);
+  torch::Tensor frames;
+  {
+    torch::NoGradGuard no_grad;
+    frames = penetration_frames(joints(generated_raw.detach()), known_joints_, zeta_).flatten().nonzero().squeeze(-1);
+  }
+  if (frames.size(0) == 0) return grad.view_as(generated_raw);
+  auto near = flat.index_select(0, frames).requires_grad_(true);                                 // [F',1,336]
+  auto other = known_joints_.reshape({B * T, 1, kNumJoints, 3}).index_select(0, frames);         // [F',1,55,3]
+  auto g = torch::autograd::grad({penetration_loss(joints(near), other, zeta_)}, {near})[0];
+  return grad.index_copy_(0, frames, g).view_as(generated_raw);
+}
+
+torch::Tensor guided_endpoint(const torch::Tensor& x_hat, const GuidanceLoss& loss, const FeatureStats& stats,
+                              double lambda) {
+  auto grad = loss.gradient(denormalise(x_hat.detach(), stats));
+  return x_hat - lambda * grad / stats.std.to(x_hat.device());  // Eq. 13: raw - lambda grad, normalised
+}
+
+torch::Tensor random_direction(const torch::Tensor& d) {
+  auto noise = torch::randn(d.sizes(), torch::kFloat32).to(d.options());
+  auto norm = [](const torch::Tensor& x) { return x.norm(2, -1, true); };
+  return noise / norm(noise).clamp_min(1e-12) * norm(d);
+}
+
+namespace {
+
+// The two endpoints of a step seen as the generated one and the known one.
+struct Ends {
+  torch::Tensor& generated;
+  torch::Tensor& known;
+};
+Ends ends_of(StepState& s, Direction direction) {
+  if (direction == Direction::Forward) return {s.x1_hat, s.x0_hat};
+  return {s.x0_hat, s.x1_hat};
+}
+
+// Eq. 16-17 (or their mirror) from the step's endpoints.
+torch::Tensor stochastic_next(const StepState& s, Direction direction, double beta, double sigma_min) {
+  if (direction == Direction::Forward) {
+    auto d_mix = mixed_direction(s.x0_hat, s.x1_hat, random_direction(s.x0_hat - s.x1_hat), beta);
+    return stochastic_reproject(s.x1_hat, s.x0_hat, d_mix, s.t_next, sigma_min);
+  }
+  auto d_mix = mixed_direction(s.x1_hat, s.x0_hat, random_direction(s.x1_hat - s.x0_hat), beta);
+  return stochastic_reproject_reverse(s.x0_hat, d_mix, s.t_next, sigma_min);
+}
+
+}  // namespace
+
+GuidanceParts make_guidance(const GuidanceOptions& o, const Skeleton& skeleton, const FeatureStats& stats,
+                            const SamplerOptions& sampler, const torch::Tensor& x_start) {
+  check_guidance(o);
+  GuidanceParts parts;
+  if (!o.active()) return parts;
+  const bool pushes = o.kind != GuidanceKind::None && o.lambda_pene > 0;
+  std::shared_ptr<GuidanceLoss> loss;
+  if (pushes) loss = std::make_shared<GuidanceLoss>(skeleton, denormalise(x_start, stats), o.zeta, o.lambda_foot);
+  const Direction direction = sampler.direction;
+  const double sigma_min = sampler.sigma_min;
+  auto through_g = std::make_shared<torch::Tensor>();  // traditional: grad_{x_t} L of this step
+
+  if (o.kind == GuidanceKind::Traditional && pushes) {
+    SamplerOptions endpoints = sampler;
+    endpoints.hook = nullptr;
+    parts.wrap_predictor = [loss, stats, endpoints, through_g](const Predictor& G) -> Predictor {
+      return [G, loss, stats, endpoints, through_g](const torch::Tensor& x_t, const torch::Tensor& t) {
+        torch::AutoGradMode enable_grad(true);
+        auto x = x_t.detach().requires_grad_(true);
+        auto p = G(x, t);
+        auto [x1_hat, x0_hat] = predicted_endpoints(p, x, t, endpoints);
+        auto generated = endpoints.direction == Direction::Forward ? x1_hat : x0_hat;
+        *through_g = torch::autograd::grad({(*loss)(denormalise(generated, stats))}, {x})[0];  // Alg. 1 line 9, through G
+        return Prediction{p.x1_hat.defined() ? p.x1_hat.detach() : p.x1_hat,
+                          p.x0_hat.defined() ? p.x0_hat.detach() : p.x0_hat, p.v.defined() ? p.v.detach() : p.v};
+      };
+    };
+  }
+
+  parts.hook = [o, pushes, loss, stats, direction, sigma_min, through_g](StepState& s) {
+    if (o.kind == GuidanceKind::ReGuid) {
+      auto e = ends_of(s, direction);
+      if (pushes) e.generated = guided_endpoint(e.generated, *loss, stats, o.lambda_pene);  // Eq. 13
+      e.known = corrected_start(e.known, s.x_start, o.w);                                 // Eq. 14
+    }
+    if (o.beta > 0) s.x_next = stochastic_next(s, direction, o.beta, sigma_min);  // Eq. 16-17
+    if (o.kind == GuidanceKind::Traditional && pushes) {
+      auto next = s.x_next.defined() ? s.x_next : reproject(s.x1_hat, s.x0_hat, s.t_next, sigma_min);  // Eq. 9 as Eq. 12
+      // raw x -= lambda grad_raw L, on normalised features: the normalised gradient over std^2
+      auto std2 = stats.std.to(next.device()).pow(2);
+      s.x_next = next - o.lambda_pene * *through_g / std2;
+    }
+  };
+  return parts;
+}
+
+}  // namespace arflow

@@ -1,0 +1,230 @@
+// src/physics: capsule geometry (segment distances, SDF), the physical metrics (IV Eq. 25, IF
+// Eq. 26, skate) and the guidance losses (L_pene Eq. 10, the foot-slide term of App. D.4).
+#include <cmath>
+
+#include "arflow/body.h"
+#include "arflow/pair_layout.h"
+#include "arflow/physics.h"
+#include "test_helpers.h"
+
+using namespace arflow;
+using arflow::testing::max_abs_diff;
+
+namespace {
+
+torch::Tensor vec(double x, double y, double z) { return torch::tensor({x, y, z}, torch::kFloat64); }
+
+// One capsule per frame: [1,1,3] ends, radius [1].
+Capsules one(const torch::Tensor& a, const torch::Tensor& b, double r) {
+  return {a.view({1, 1, 3}), b.view({1, 1, 3}), torch::tensor({r}, torch::kFloat64)};
+}
+
+// A person standing (rest pose with small random joint rotations) at a root translation: [T,55,3].
+torch::Tensor standing(int64_t T, const torch::Tensor& translation, double wiggle = 0.15, uint64_t seed = 1) {
+  torch::manual_seed(seed);
+  auto person = torch::zeros({T, kNumRows, 3}, torch::kFloat64);
+  person.narrow(1, 1, kNumJoints - 1).copy_(torch::randn({T, kNumJoints - 1, 3}, torch::kFloat64) * wiggle);
+  person.select(1, kTranslationRow).copy_(translation.expand({T, 3}));
+  return person_joints(Skeleton::default_adult(), person);
+}
+
+// Closest distance of two segments by dense sampling of both (float64).
+double brute_segment_distance(const torch::Tensor& p1, const torch::Tensor& q1, const torch::Tensor& p2, const torch::Tensor& q2) {
+  auto u = torch::linspace(0, 1, 2001, torch::kFloat64).unsqueeze(-1);
+  auto a = p1 + u * (q1 - p1), b = p2 + u * (q2 - p2);  // [2001,3]
+  return torch::cdist(a, b).min().item<double>();
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------- geometry
+
+TEST(Capsule, SdfIsTheClosedFormNegativeInsideZeroOnTheSurfaceUnitGradientOutside) {
+  auto c = one(vec(0, 0, 0), vec(0, 0.4, 0), 0.1);
+  auto sdf = [&](const torch::Tensor& p) { return capsule_sdf(p.view({1, 1, 3}), c).squeeze(); };
+  EXPECT_NEAR(sdf(vec(0, 0.2, 0)).item<double>(), -0.1, 1e-12);        // on the axis: -r
+  EXPECT_NEAR(sdf(vec(0.1, 0.3, 0)).item<double>(), 0.0, 1e-12);       // on the side
+  EXPECT_NEAR(sdf(vec(0, 0.5, 0)).item<double>(), 0.0, 1e-12);         // on the top cap
+  EXPECT_NEAR(sdf(vec(0.3, 0.7, 0.4)).item<double>(), std::sqrt(0.09 + 0.09 + 0.16) - 0.1, 1e-12);  // past the end
+  EXPECT_NEAR(sdf(vec(0.03, 0.1, -0.04)).item<double>(), 0.05 - 0.1, 1e-12);                        // inside
+  torch::manual_seed(3);
+  for (int i = 0; i < 20; ++i) {  // outside: |grad| = 1
+    auto p = (torch::randn({3}, torch::kFloat64) * 0.5).requires_grad_(true);
+    auto d = sdf(p);
+    if (d.item<double>() <= 1e-3) continue;
+    auto g = torch::autograd::grad({d}, {p})[0];
+    EXPECT_NEAR(g.norm().item<double>(), 1.0, 1e-9);
+  }
+}
+
+TEST(Capsule, SegmentDistanceMatchesDenseSamplingAlsoForPointsAndParallelSegments) {
+  torch::manual_seed(5);
+  for (int i = 0; i < 40; ++i) {
+    auto p1 = torch::randn({3}, torch::kFloat64), q1 = torch::randn({3}, torch::kFloat64);
+    auto p2 = torch::randn({3}, torch::kFloat64), q2 = torch::randn({3}, torch::kFloat64);
+    if (i % 5 == 1) q1 = p1.clone();                       // a point and a segment
+    if (i % 5 == 2) q2 = p2.clone();
+    if (i % 5 == 3) q1 = p1.clone(), q2 = p2.clone();      // two points
+    if (i % 5 == 4) q2 = p2 + (q1 - p1) * 0.7;             // parallel
+    const double d = segment_segment_distance(p1, q1, p2, q2).item<double>();
+    EXPECT_NEAR(d, brute_segment_distance(p1, q1, p2, q2), 2e-3) << i;
+    EXPECT_LE(d, brute_segment_distance(p1, q1, p2, q2) + 1e-12) << i;  // the exact one is never larger
+  }
+  // batched like the single calls
+  auto P = torch::randn({4, 5, 3}, torch::kFloat64), Q = torch::randn({4, 5, 3}, torch::kFloat64);
+  auto batched = segment_segment_distance(P, Q, P.flip(0), Q.flip(1));
+  EXPECT_NEAR(batched[2][3].item<double>(),
+              segment_segment_distance(P[2][3], Q[2][3], P.flip(0)[2][3], Q.flip(1)[2][3]).item<double>(), 1e-14);
+}
+
+// ---------------------------------------------------------------- IV / IF
+
+TEST(Intersection, TwoSpheresGiveTheLensVolumeAndApartNothing) {
+  const double r = 0.1;
+  torch::manual_seed(11);
+  for (double d : {0.05, 0.1, 0.15, 0.05, 0.1, 0.15, 0.1, 0.15}) {
+    auto c = torch::rand({3}, torch::kFloat64);  // anywhere against the lattice
+    auto dir = torch::randn({3}, torch::kFloat64);
+    dir = dir / dir.norm();
+    auto a = one(c, c, r), b = one(c + d * dir, c + d * dir, r);
+    const double lens = M_PI * (4 * r + d) * std::pow(2 * r - d, 2) / 12;  // closed form, equal radii
+    const double v = intersection_volume(a, b)[0].item<double>();
+    EXPECT_NEAR(v / lens, 1.0, 0.02) << d;
+    EXPECT_TRUE(capsules_intersect(a, b)[0].item<bool>());
+    EXPECT_EQ(intersection_volume(b, a)[0].item<double>(), v);  // symmetric
+  }
+  auto a = one(vec(0, 1, 0), vec(0, 1, 0), r), apart = one(vec(0.2001, 1, 0), vec(0.2001, 1, 0), r);
+  EXPECT_EQ(intersection_volume(a, apart)[0].item<double>(), 0.0);
+  EXPECT_FALSE(capsules_intersect(a, apart)[0].item<bool>());
+  auto touching = one(vec(0.1999, 1, 0), vec(0.1999, 1, 0), r);  // overlap too thin for the lattice: IF sees it
+  EXPECT_TRUE(capsules_intersect(a, touching)[0].item<bool>());
+}
+
+TEST(Intersection, ACapsuleInsideAnotherGivesItsOwnVolumeCountedOnce) {
+  auto big = one(vec(0, 0, 0), vec(0.6, 0.1, 0), 0.2);
+  auto small = one(vec(0.2, 0.05, 0.02), vec(0.4, 0.08, -0.01), 0.1);
+  const double length = (vec(0.4, 0.08, -0.01) - vec(0.2, 0.05, 0.02)).norm().item<double>();
+  const double volume = M_PI * 0.01 * length + 4.0 / 3.0 * M_PI * 0.001;
+  EXPECT_NEAR(intersection_volume(big, small)[0].item<double>() / volume, 1.0, 0.02);
+  // Three copies of the big capsule in one body: the union, not three times it.
+  Capsules three{big.start.expand({1, 3, 3}), big.end.expand({1, 3, 3}), torch::full({3}, 0.2, torch::kFloat64)};
+  EXPECT_NEAR(intersection_volume(three, small)[0].item<double>() / volume, 1.0, 0.02);
+}
+
+TEST(Intersection, BodiesInChunksAndBatchesGiveTheSameFrames) {
+  auto a = standing(300, vec(0, 0, 0), 0.3, 2);
+  auto shift = torch::linspace(0.25, 1.2, 300, torch::kFloat64).view({300, 1, 1}) * vec(0, 0, 1);
+  auto b = standing(300, vec(0, 0, 0), 0.3, 3) + shift;  // walks away from a: overlap, then none
+  auto A = body_capsules(a), B = body_capsules(b);
+  auto iv = intersection_volume(A, B);
+  auto hit = capsules_intersect(A, B);
+  EXPECT_GT(iv[0].item<double>(), 1e-4);   // 0.25 m apart: more than 100 cm³
+  EXPECT_EQ(iv[299].item<double>(), 0.0);
+  EXPECT_FALSE(hit[299].item<bool>());
+  EXPECT_TRUE(torch::equal(hit.logical_not(), hit.logical_not() & (iv == 0)));  // no volume without an intersection
+  for (int64_t t : {0, 100, 255, 256, 299}) {
+    Capsules a1{A.start.narrow(0, t, 1), A.end.narrow(0, t, 1), A.radius};
+    Capsules b1{B.start.narrow(0, t, 1), B.end.narrow(0, t, 1), B.radius};
+    EXPECT_EQ(intersection_volume(a1, b1)[0].item<double>(), iv[t].item<double>()) << t;
+  }
+}
+
+TEST(PhysicalMetrics, IfAndIvOfPairsAndTheSkateOfASlidingFoot) {
+  const int64_t T = 6;
+  auto a = standing(T, vec(0, 0, 0), 0.0);
+  auto far = standing(T, vec(3, 0, 0), 0.0);
+  auto near = standing(T, vec(0.3, 0, 0.05), 0.0);  // side by side, the arms and shoulders overlapping
+  auto m_far = physical_metrics(torch::stack({a, far}).unsqueeze(0));
+  EXPECT_EQ(m_far.if_percent, 0.0);
+  EXPECT_EQ(m_far.iv_cm3, 0.0);
+  EXPECT_EQ(m_far.frames, T);
+  EXPECT_EQ(m_far.skate_cm, 0.0);  // standing still
+  // half the pairs overlap in every frame: IF 50 %, IV half the overlapping pair's volume
+  auto both = torch::stack({torch::stack({a, far}), torch::stack({a, near})});
+  auto m = physical_metrics(both);
+  EXPECT_NEAR(m.if_percent, 50.0, 1e-9);
+  auto alone = physical_metrics(torch::stack({a, near}).unsqueeze(0));
+  EXPECT_NEAR(m.iv_cm3, alone.iv_cm3 / 2, 1e-6);
+  EXPECT_GT(alone.iv_cm3, 10);
+  // A person gliding 1 cm a frame along x with the feet on the floor: skate 1 cm. Lifted 10 cm
+  // above the known person's floor for the whole clip: not in contact, no skate.
+  auto glide = far + torch::arange(T, torch::kFloat64).view({T, 1, 1}) * vec(0.01, 0, 0);
+  EXPECT_NEAR(physical_metrics(torch::stack({a, glide}).unsqueeze(0)).skate_cm, 1.0, 1e-9);
+  auto lifted = glide + vec(0, 0.1, 0);
+  EXPECT_EQ(physical_metrics(torch::stack({a, lifted}).unsqueeze(0)).skate_cm, 0.0);
+  EXPECT_THROW(physical_metrics(a), std::exception);
+}
+
+// ---------------------------------------------------------------- guidance losses
+
+namespace {
+
+// Eq. 10 recomputed densely in float64: every point of the person against every collision capsule
+// of the other, min, hinge, the documented weight.
+double dense_penetration_loss(const torch::Tensor& joints, const torch::Tensor& other, double zeta) {
+  auto j = joints.to(torch::kFloat64).reshape({-1, kNumJoints, 3}), o = other.to(torch::kFloat64).reshape({-1, kNumJoints, 3});
+  auto pts = axis_points(collision_capsules(j), kPointsPerCapsule);
+  auto sdf = capsule_sdf(pts.points, collision_capsules(o)) - pts.radius;  // [F,P]
+  return torch::relu(zeta - sdf / kPenetrationUnit).sum().item<double>() / (pts.points.size(1) * kGuidanceFrames);
+}
+
+}  // namespace
+
+TEST(PenetrationLoss, EqualsADenseFloat64RecomputeAndDependsOnTheOtherPerson) {
+  auto a = standing(12, vec(0, 0, 0), 0.3, 7);
+  for (double dx : {0.05, 0.25, 0.45, 3.0}) {
+    auto b = standing(12, vec(dx, 0, 0.1), 0.3, 8);
+    for (double zeta : {0.0, 0.5, 2.0}) {
+      const double sparse = penetration_loss(b.to(torch::kFloat32), a.to(torch::kFloat32), zeta).item<double>();
+      const double dense = dense_penetration_loss(b, a, zeta);
+      EXPECT_NEAR(sparse, dense, 1e-5 * std::max(1.0, dense)) << dx << " " << zeta;
+    }
+  }
+  // Moving only the other person changes it; far apart it is 0.
+  auto b = standing(12, vec(0.2, 0, 0), 0.3, 8);
+  const double close = penetration_loss(b, a, 0.5).item<double>();
+  EXPECT_GT(close, 0);
+  EXPECT_NE(penetration_loss(b, a + vec(0.05, 0, 0), 0.5).item<double>(), close);
+  EXPECT_EQ(penetration_loss(b, a + vec(5, 0, 0), 0.5).item<double>(), 0.0);
+  // zeta widens it: a margin of 0.2 m reaches points that 0 does not
+  EXPECT_GT(penetration_loss(b, a, 2.0).item<double>(), penetration_loss(b, a, 0.0).item<double>());
+}
+
+TEST(PenetrationLoss, GradientMatchesFiniteDifferencesAndPushesThePersonsApart) {
+  auto a = standing(3, vec(0, 0, 0), 0.2, 9);
+  auto t = torch::tensor({0.25, 0.0, 0.05}, torch::kFloat64).requires_grad_(true);  // the other's root translation
+  auto b0 = standing(3, vec(0, 0, 0), 0.2, 10);
+  auto loss = [&](const torch::Tensor& shift) { return penetration_loss(b0 + shift, a, 0.5); };
+  auto g = torch::autograd::grad({loss(t)}, {t})[0];
+  for (int k = 0; k < 3; ++k) {
+    const double h = 1e-6;
+    auto e = torch::zeros({3}, torch::kFloat64);
+    e[k] = h;
+    const double fd = (loss(t.detach() + e).item<double>() - loss(t.detach() - e).item<double>()) / (2 * h);
+    EXPECT_NEAR(g[k].item<double>(), fd, 1e-5 * std::max(1.0, std::abs(fd))) << k;
+  }
+  EXPECT_LT(g[0].item<double>(), 0);  // b stands at +x of a: descending moves it further along +x
+  // one descent step lowers it
+  EXPECT_LT(loss(t.detach() - 0.05 * g).item<double>(), loss(t.detach()).item<double>());
+}
+
+TEST(FootSlideLoss, ContactFeetThatSlideArePenalisedLiftedOrStillOnesAreNot) {
+  const int64_t T = 10;
+  auto still = standing(T, vec(0, 0, 0), 0.0);
+  auto floor = foot_floor(still, true);
+  EXPECT_EQ(floor.sizes(), (std::vector<int64_t>{T, 4}));
+  EXPECT_EQ(foot_floor(still).sizes(), (std::vector<int64_t>{1, 4}));
+  EXPECT_TRUE(foot_contacts(still, floor).all().item<bool>());
+  EXPECT_NEAR(foot_slide_loss(still, floor).item<double>(), 0.0, 1e-9);
+  auto slide = (torch::arange(T, torch::kFloat64).view({T, 1, 1}) * vec(0.02, 0, 0)).requires_grad_(true);
+  auto sliding = foot_slide_loss(still + slide, floor);
+  // 9 frame pairs x 4 foot joints, each 0.02 m = 0.2 units, squared, / (104 x 60)
+  EXPECT_NEAR(sliding.item<double>(), 9 * 4 * 0.04 / (104.0 * 60), 1e-12);
+  auto g = torch::autograd::grad({sliding}, {slide})[0];
+  EXPECT_GT(g.abs().sum().item<double>(), 0);
+  EXPECT_EQ(foot_slide_loss(still + slide.detach() + vec(0, 0.2, 0), floor).item<double>(), 0.0);  // lifted: no contact
+  // causal floor: a frame's floor never looks at later frames
+  auto sinking = still - torch::arange(T, torch::kFloat64).view({T, 1, 1}) * vec(0, 0.01, 0);
+  auto causal = foot_floor(sinking, true);
+  EXPECT_TRUE(torch::equal(causal[3], foot_floor(sinking.narrow(0, 0, 4), true)[3]));
+}
