@@ -195,16 +195,23 @@ torch::Tensor capsules_intersect(const Capsules& a, const Capsules& b) {
 
 torch::Tensor intersection_volume(const Capsules& a, const Capsules& b, double h) { return intersect(a, b, h).volume; }
 
+namespace {
+
+// The foot joints of a person: joints [...,T,55,3] -> [...,T,4,3] (kFootJoints order).
+torch::Tensor foot_joints(const torch::Tensor& joints) {
+  return joints.index_select(-2, torch::tensor(std::vector<int64_t>(kFootJoints, kFootJoints + 4)).to(joints.device()));
+}
+
+}  // namespace
+
 torch::Tensor foot_floor(const torch::Tensor& joints, bool causal) {
-  auto height = joints.index_select(-2, torch::tensor(std::vector<int64_t>(kFootJoints, kFootJoints + 4)).to(joints.device()))
-                    .select(-1, 1);  // [...,T,4]
+  auto height = foot_joints(joints).select(-1, 1);  // [...,T,4]
   if (causal) return std::get<0>(height.cummin(-2));
   return std::get<0>(height.min(-2, true));
 }
 
 torch::Tensor foot_contacts(const torch::Tensor& joints, const torch::Tensor& floor) {
-  auto height = joints.index_select(-2, torch::tensor(std::vector<int64_t>(kFootJoints, kFootJoints + 4)).to(joints.device()))
-                    .select(-1, 1);
+  auto height = foot_joints(joints).select(-1, 1);
   return height < floor + kFootContactHeight;
 }
 
@@ -217,7 +224,7 @@ struct FootSteps {
 };
 FootSteps foot_steps(const torch::Tensor& joints, const torch::Tensor& floor) {
   const int64_t T = joints.size(-3);
-  auto feet = joints.index_select(-2, torch::tensor(std::vector<int64_t>(kFootJoints, kFootJoints + 4)).to(joints.device()));
+  auto feet = foot_joints(joints);
   auto contact = foot_contacts(joints.detach(), floor);
   auto both = contact.narrow(-2, 1, T - 1) & contact.narrow(-2, 0, T - 1);
   auto move = (feet.narrow(-3, 1, T - 1) - feet.narrow(-3, 0, T - 1)) * torch::tensor({1.0, 0.0, 1.0}, joints.options());
