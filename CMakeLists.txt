@@ -55,6 +55,8 @@ add_library(arflow
   src/flow/sampler.cpp
   src/flow/generate.cpp
   src/model/decoder.cpp
+  src/stream/reactor.cpp
+  src/stream/frames.cpp
   src/train/config.cpp
   src/train/checkpoint.cpp
   src/train/losses.cpp
@@ -118,7 +120,8 @@ endif()
 if(ARFLOW_BUILD_CLI)
   find_package(CLI11 REQUIRED)
   add_executable(arflow_cli tools/arflow/main.cpp tools/arflow/commands_motion.cpp
-                            tools/arflow/commands_data.cpp tools/arflow/commands_model.cpp)
+                            tools/arflow/commands_data.cpp tools/arflow/commands_model.cpp
+                            tools/arflow/commands_stream.cpp tools/arflow/commands_bench.cpp)
   set_target_properties(arflow_cli PROPERTIES OUTPUT_NAME arflow
                         RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
   target_link_libraries(arflow_cli PRIVATE arflow CLI11::CLI11 nlohmann_json::nlohmann_json)

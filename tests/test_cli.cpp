@@ -1,6 +1,8 @@
 // End-to-end tests of the real `arflow` binary: help, version, bad input, fk and export.
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iomanip>
 
 #include <nlohmann/json.hpp>
 
@@ -150,7 +152,7 @@ TEST(Cli, ExportNpzHoldsSmplxParameterArrays) {
 }
 
 TEST(Cli, PlannedSubcommandsSayNotAvailable) {
-  for (const char* sub : {"stream", "bench", "recognizer"}) {
+  for (const char* sub : {"recognizer"}) {
     auto r = run(sub);
     EXPECT_EQ(r.code, 2) << sub;
     EXPECT_NE(r.output.find("not available yet"), std::string::npos) << r.output;
@@ -159,6 +161,91 @@ TEST(Cli, PlannedSubcommandsSayNotAvailable) {
 
 #include "arflow/dataset.h"
 #include "arflow/generate.h"
+#include "arflow/stream.h"
+
+TEST(Cli, StreamThroughAPipeEqualsSampleAndSkipsBadFrames) {
+  TempDir dir;
+  ASSERT_EQ(run("synth --out " + (dir / "d") + " --train 12 --test 4 --frames 30").code, 0);
+  const std::string runp = dir / "run";
+  ASSERT_EQ(run("train --data " + (dir / "d/synth_train.h5") + " --out " + runp + " --config tiny --steps 10").code, 0);
+  ASSERT_EQ(run("data --data " + (dir / "d/synth_train.h5") + " --key N000001A002 --out " + (dir / "pair.npy")).code, 0);
+  auto pair = read_npy(dir / "pair.npy");  // [30,56,6]
+  // Unguided and deterministic: the stream must be offline sampling exactly (RE-GUID's exactness is
+  // tested in test_stream, where the push is sure to act; here it is checked more loosely below).
+  const std::string flags = " --model " + runp + " --guidance none --beta 0";
+  ASSERT_EQ(run("sample --actor " + (dir / "pair.npy") + " --out " + (dir / "offline.npy") + flags).code, 0);
+  auto offline = read_npy(dir / "offline.npy").narrow(-1, 3, 3);  // the generated reactor [30,56,3]
+  // jsonl: nested and flat frames, with bad lines among them (lines 3, 6, 10 and 14 of the input).
+  {
+    std::ofstream in(dir / "in.jsonl");
+    std::string flat_bad = "[1e39";
+    for (int i = 1; i < 168; ++i) flat_bad += ",0";
+    flat_bad += "]";
+    int frame = 0;
+    for (int line = 1; frame < 30; ++line) {
+      if (line == 3) { in << "not json\n"; continue; }
+      if (line == 6) { in << "[[0,0,0]]\n"; continue; }
+      if (line == 10) { in << flat_bad << "\n"; continue; }
+      if (line == 14) { in << "\n{\"frame\": 1}\n"; continue; }  // a blank line is not a frame
+      auto actor = pair[frame++].narrow(-1, 0, 3);
+      if (line % 2) {
+        in << json_frame(actor) << "\n";
+      } else {
+        auto flat = actor.contiguous();
+        in << "[" << std::setprecision(9);
+        for (int i = 0; i < 168; ++i) in << (i ? "," : "") << flat.data_ptr<float>()[i];
+        in << "]\n";
+      }
+    }
+  }
+  auto s = arflow::testing::run_shell("(" + std::string(ARFLOW_BINARY) + " stream" + flags + " < " + (dir / "in.jsonl") + " > " +
+                                      (dir / "out.jsonl") + ")");
+  ASSERT_EQ(s.code, 0) << s.output;
+  for (const char* line : {"arflow: error: frame 3: not JSON (skipped)", "arflow: error: frame 6: expected 56 rows",
+                           "arflow: error: frame 10: a value is not a finite float32", "arflow: error: frame 14: expected an array",
+                           "34 frames in, 30 reactions out, 4 skipped"})
+    EXPECT_NE(s.output.find(line), std::string::npos) << line << "\n" << s.output;
+  std::ifstream out(dir / "out.jsonl");
+  std::vector<torch::Tensor> frames;
+  for (std::string line; std::getline(out, line);) frames.push_back(parse_json_frame(line));
+  ASSERT_EQ(frames.size(), 30u);
+  EXPECT_LT(arflow::testing::motion_diff(torch::stack(frames), offline), 1e-4);
+  // f32: 30 raw frames and 10 stray bytes at the end.
+  {
+    std::ofstream in(dir / "in.f32", std::ios::binary);
+    auto actor = pair.narrow(-1, 0, 3).contiguous();
+    in.write(reinterpret_cast<const char*>(actor.data_ptr<float>()), actor.numel() * 4);
+    in.write("0123456789", 10);
+  }
+  auto b = arflow::testing::run_shell("(" + std::string(ARFLOW_BINARY) + " stream --format f32" + flags + " < " +
+                                      (dir / "in.f32") + " > " + (dir / "out.f32") + ")");
+  ASSERT_EQ(b.code, 0) << b.output;
+  EXPECT_NE(b.output.find("frame 31: incomplete: 10 of 672 bytes"), std::string::npos) << b.output;
+  auto bytes = read_file_bytes(dir / "out.f32");
+  ASSERT_EQ(bytes.size(), 30u * 672);
+  auto raw = torch::from_blob(bytes.data(), {30, 56, 3}, torch::kFloat32);
+  EXPECT_LT(arflow::testing::motion_diff(raw, offline), 1e-4);
+  // The defaults (RE-GUID, beta 0 for determinism): the penetration loss is piecewise (a hinge, the
+  // nearest capsule), and its gradient is divided by the feature std, so the 1e-6 difference of
+  // G's matrix-vector and matrix-matrix paths can grow; measured 1.4e-4 here (docs/streaming.md).
+  const std::string guided = " --model " + runp + " --beta 0";
+  ASSERT_EQ(run("sample --actor " + (dir / "pair.npy") + " --out " + (dir / "guided.npy") + guided).code, 0);
+  auto g = arflow::testing::run_shell("(" + std::string(ARFLOW_BINARY) + " stream --format f32" + guided + " < " +
+                                      (dir / "in.f32") + " > " + (dir / "guided.f32") + ")");
+  ASSERT_EQ(g.code, 0) << g.output;
+  auto guided_bytes = read_file_bytes(dir / "guided.f32");
+  ASSERT_EQ(guided_bytes.size(), 30u * 672);
+  EXPECT_LT(arflow::testing::motion_diff(torch::from_blob(guided_bytes.data(), {30, 56, 3}, torch::kFloat32),
+                                         read_npy(dir / "guided.npy").narrow(-1, 3, 3)),
+            1e-3);
+  // Bad flags and what streaming cannot do: exit 2 with one line.
+  EXPECT_EQ(run("stream --format csv" + flags).code, 2);
+  auto trad = run("stream --guidance traditional" + guided);
+  EXPECT_EQ(trad.code, 2);
+  EXPECT_NE(trad.output.find("arflow: error: --guidance: traditional guidance"), std::string::npos) << trad.output;
+  EXPECT_EQ(run("stream --lambda-foot 0.5" + guided).code, 2);
+  EXPECT_EQ(run("stream --context 100000" + flags).code, 2);
+}
 
 TEST(Cli, SynthWritesBothSplitsDeterministicallyAndDataReadsThem) {
   TempDir dir;

@@ -71,6 +71,46 @@ TEST(Model, KvCachedDecodingEqualsTheFullForward) {
   EXPECT_THROW(offline->forward_cached(x, t, labels, none), UserError);
 }
 
+TEST(Model, StreamsOfDifferentLengthsBatchedEqualEachStreamAlone) {
+  // forward_streams runs one new frame of each of S streams at once (linear layers on all rows,
+  // attention per stream against its own cache): each row must equal that stream's full forward.
+  torch::manual_seed(5);
+  auto c = config_preset("tiny").model;
+  c.num_classes = 3;
+  ARFlowNet net(c);
+  net->eval();
+  torch::NoGradGuard no_grad;
+  auto x = torch::randn({2, 7, kFeatureDim});
+  auto t = torch::tensor({0.4f, 0.4f});
+  auto labels = torch::tensor({2, -1}, torch::kLong);
+  auto full = net->forward(x, t, labels).x1_hat;  // [2,7,336]
+  std::vector<std::vector<KVCache>> caches(2);
+  net->prime(t.narrow(0, 0, 1), labels.narrow(0, 0, 1), caches[0]);
+  net->prime(t.narrow(0, 1, 1), labels.narrow(0, 1, 1), caches[1]);
+  net->forward_cached(x.narrow(0, 0, 1).narrow(1, 0, 3), t.narrow(0, 0, 1), labels.narrow(0, 0, 1), caches[0]);  // stream 0 is 3 frames ahead
+  for (int64_t h = 0; h < 4; ++h) {
+    auto rows = torch::cat({x.narrow(0, 0, 1).narrow(1, 3 + h, 1), x.narrow(0, 1, 1).narrow(1, h, 1)});  // [2,1,336]
+    auto out = net->forward_streams(rows, {&caches[0], &caches[1]}).x1_hat;
+    EXPECT_LT(max_abs_diff(out[0][0], full[0][3 + h]), 1e-5) << h;
+    EXPECT_LT(max_abs_diff(out[1][0], full[1][h]), 1e-5) << h;
+  }
+  EXPECT_EQ(caches[0][0].length(), 8);  // z + 7 frames
+  EXPECT_EQ(caches[1][0].length(), 5);
+  // One stream alone goes through matrix-vector products (project): the same numbers.
+  auto one = net->forward_streams(x.narrow(0, 1, 1).narrow(1, 4, 1), {&caches[1]}).x1_hat;
+  EXPECT_LT(max_abs_diff(one[0][0], full[1][4]), 1e-5);
+}
+
+TEST(Model, ProjectOfOneRowEqualsLinear) {
+  torch::manual_seed(6);
+  torch::nn::Linear linear(5, 3);
+  auto x = torch::randn({1, 1, 5});
+  EXPECT_EQ(project(linear, x).sizes(), (std::vector<int64_t>{1, 1, 3}));
+  EXPECT_LT(max_abs_diff(project(linear, x), linear(x)), 1e-6);
+  auto many = torch::randn({4, 5});
+  EXPECT_LT(max_abs_diff(project(linear, many), linear(many)), 1e-6);
+}
+
 TEST(Model, PaddingFramesAreHiddenFromEveryTokenOffline) {
   torch::manual_seed(4);
   auto c = config_preset("tiny").model;

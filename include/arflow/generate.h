@@ -63,6 +63,19 @@ torch::Tensor generate_partners(const PartnerModel& model, const torch::Tensor& 
 
 // ARFlow's network and statistics as a PartnerModel (for tests and tools holding a network).
 struct ARFlowNetImpl;
+
+// The parts of a trained ARFlow run, for code that runs G itself (the streaming engine): the
+// EMA weights when the run has them, in eval mode on `device`.
+struct ARFlowRun {
+  Config config;
+  std::shared_ptr<ARFlowNetImpl> net;
+  FeatureStats stats;
+  int64_t step = 0;
+  torch::Device device = torch::kCPU;
+};
+// UserError as load_model; also for a run of another method.
+ARFlowRun load_arflow_run(const std::string& dir, const std::string& device = "cpu");
+
 std::unique_ptr<PartnerModel> make_arflow_model(const Config& config, std::shared_ptr<ARFlowNetImpl> net,
                                                 const FeatureStats& stats, int64_t step, torch::Device device);
 

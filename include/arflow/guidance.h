@@ -28,6 +28,10 @@ struct GuidanceOptions {
   double w = 0.7;          // RE-GUID's weight of the predicted start x0_hat against the true x_0 (Eq. 14)
   double lambda_foot = 0;  // weight of the foot-slide loss in L_ref-guid = L_pene + lambda_foot L_foot (App. D.4)
   double beta = 0;         // stochastic sampling (Eq. 16-17) with any kind; 0 = deterministic
+  // The Gaussian source of beta's random direction: a CPU float tensor of standard normals shaped
+  // like its argument. Unset: torch's global generator (the streaming engine gives each session
+  // its own seeded generator).
+  std::function<torch::Tensor(const torch::Tensor& like)> noise;
   bool active() const { return kind != GuidanceKind::None || beta > 0; }
 };
 
@@ -67,9 +71,10 @@ torch::Tensor guided_endpoint(const torch::Tensor& x_hat, const GuidanceLoss& lo
 
 // d_random of Eq. 16, which the paper leaves undefined: a Gaussian direction per frame, scaled to
 // the length of d in that frame, so that beta is the share of the step that is random whatever
-// the step's size. Drawn on the CPU from torch's global generator (seeded: --seed), then moved.
-// d: [B,T,D] -> [B,T,D]
-torch::Tensor random_direction(const torch::Tensor& d);
+// the step's size. Drawn on the CPU from `noise` (GuidanceOptions::noise), or else from torch's
+// global generator (seeded: --seed), then moved. d: [B,T,D] -> [B,T,D]
+torch::Tensor random_direction(const torch::Tensor& d,
+                               const std::function<torch::Tensor(const torch::Tensor&)>& noise = nullptr);
 
 // What a guided generation adds to the sampler.
 struct GuidanceParts {

@@ -19,11 +19,25 @@ namespace arflow {
 torch::Tensor sinusoidal_embedding(const torch::Tensor& p, int64_t d);
 
 // Keys and values of the tokens one attention layer has already seen (incremental decoding: the
-// streaming engine runs one new token against them). Empty until the first call fills it.
+// streaming engine runs one new token against them). Storage grows by doubling, so appending a
+// token copies only that token. Empty until the first append.
 struct KVCache {
-  torch::Tensor k, v;  // [B,H,L,dh] each, or undefined
-  int64_t length() const { return k.defined() ? k.size(2) : 0; }
+  torch::Tensor k, v;  // storage [B,H,capacity,dh] each, or undefined
+  int64_t used = 0;    // tokens held
+  int64_t length() const { return used; }
+  // k_new, v_new: [B,H,L,dh]
+  void append(const torch::Tensor& k_new, const torch::Tensor& v_new);
+  torch::Tensor keys() const { return k.narrow(2, 0, used); }    // [B,H,used,dh]
+  torch::Tensor values() const { return v.narrow(2, 0, used); }  // [B,H,used,dh]
+  void clear() { used = 0; }
 };
+// The caches one attention layer runs against: none; one for the whole batch (all rows the same
+// length); or one per batch row, each of batch 1 and its own length (independent streams).
+using CacheRefs = std::vector<KVCache*>;
+
+// linear(x) for x: [...,in] -> [...,out]; a single row goes through matrix-vector (addmv), which
+// reads the weights once at sgemv speed, where linear's sgemm path is 3-4x slower for one row.
+torch::Tensor project(const torch::nn::Linear& linear, const torch::Tensor& x);
 
 // Additive attention mask for `queries` new tokens against `keys` tokens, the queries being the
 // last `queries` of the keys: causal hides keys after a query's own position; key_valid [B,keys]
@@ -33,11 +47,12 @@ torch::Tensor attention_mask(int64_t queries, int64_t keys, bool causal, const t
                              const torch::TensorOptions& options);
 
 // Multi-head self-attention. x: [B,L,d] (new tokens); mask: additive, broadcastable to
-// [B,H,L,L_cache+L], or undefined. With a cache, the new keys/values are appended to it and the
-// queries attend to all of them.
+// [B,H,L,L_cache+L], or undefined. With caches (CacheRefs), the new keys/values are appended to
+// them and the queries attend to all of them; with one cache per row, each row's L new tokens
+// attend causally to its own cache and `mask` is not used.
 struct SelfAttentionImpl : torch::nn::Module {
   SelfAttentionImpl(int64_t d, int64_t heads);
-  torch::Tensor forward(const torch::Tensor& x, const torch::Tensor& mask, KVCache* cache = nullptr);
+  torch::Tensor forward(const torch::Tensor& x, const torch::Tensor& mask, const CacheRefs& caches = {});
   torch::nn::Linear in_proj{nullptr}, out_proj{nullptr};
   int64_t heads, head_dim;
 };
@@ -46,8 +61,8 @@ TORCH_MODULE(SelfAttention);
 // Post-norm Transformer layer (as PyTorch's TransformerEncoderLayer and ReGenNet): GELU FFN.
 struct TransformerLayerImpl : torch::nn::Module {
   TransformerLayerImpl(int64_t d, int64_t heads, int64_t ff, double dropout);
-  // x: [B,L,d]; mask and cache as SelfAttention.
-  torch::Tensor forward(const torch::Tensor& x, const torch::Tensor& mask, KVCache* cache = nullptr);
+  // x: [B,L,d]; mask and caches as SelfAttention.
+  torch::Tensor forward(const torch::Tensor& x, const torch::Tensor& mask, const CacheRefs& caches = {});
   SelfAttention attention{nullptr};
   torch::nn::Linear ff1{nullptr}, ff2{nullptr};
   torch::nn::LayerNorm norm1{nullptr}, norm2{nullptr};
@@ -69,13 +84,26 @@ struct ARFlowNetImpl : torch::nn::Module {
   // them. The same numbers as forward() on the whole prefix, frame for frame.
   Prediction forward_cached(const torch::Tensor& x_new, const torch::Tensor& t, const torch::Tensor& labels,
                             std::vector<KVCache>& caches);
+  // Runs the token z alone into empty per-layer caches (a stream's start): t: [B], labels: [B] or
+  // undefined.
+  void prime(const torch::Tensor& t, const torch::Tensor& labels, std::vector<KVCache>& caches);
+  // Starts S streams at once, in one pass: empties streams[s] and runs into it the token z of
+  // t[s] (labels[s]) followed by the frames x[s] at positions 0..L-1. t: [S], labels: [S] or
+  // undefined, x: [S,L,336] (L may be 0).
+  void start_streams(const torch::Tensor& t, const torch::Tensor& labels, const torch::Tensor& x,
+                     const std::vector<std::vector<KVCache>*>& streams);
+  // One new frame for each of S independent streams at once (the streaming engine's push_batch):
+  // x_new: [S,1,336]; streams[s] = stream s's per-layer caches of batch 1, primed (z in them), of
+  // any lengths. Linear layers run once for all S rows; attention per stream. -> [S,1,336] heads.
+  Prediction forward_streams(const torch::Tensor& x_new, const std::vector<std::vector<KVCache>*>& streams);
 
   // The token z: timestep embedding (+ label embedding): t: [B], labels: [B] or undefined -> [B,1,d]
   torch::Tensor embed_z(const torch::Tensor& t, const torch::Tensor& labels);
-  // Frame tokens: x_t: [B,T,336] at frame positions first_frame .. first_frame+T-1 -> [B,T,d]
-  torch::Tensor embed_frames(const torch::Tensor& x_t, int64_t first_frame);
-  // The layer stack: h: [B,L,d] -> [B,L,d]; caches: none, or one per layer.
-  torch::Tensor run_layers(torch::Tensor h, const torch::Tensor& mask, std::vector<KVCache>* caches);
+  // Frame tokens: x_t: [B,T,336] at frame positions first_frame .. first_frame+T-1 -> [B,T,d];
+  // first_frames: one for all rows, or one per row.
+  torch::Tensor embed_frames(const torch::Tensor& x_t, const std::vector<int64_t>& first_frames);
+  // The layer stack: h: [B,L,d] -> [B,L,d]; per_layer: empty (no caches) or layer i's CacheRefs.
+  torch::Tensor run_layers(torch::Tensor h, const torch::Tensor& mask, const std::vector<CacheRefs>& per_layer = {});
   // Output heads: frame states [B,T,d] -> the prediction.
   Prediction heads(const torch::Tensor& states);
   int64_t parameter_count() const;

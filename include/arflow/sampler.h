@@ -51,6 +51,14 @@ struct SamplerOptions {
 std::pair<torch::Tensor, torch::Tensor> predicted_endpoints(const Prediction& p, const torch::Tensor& x_t,
                                                             const torch::Tensor& t, const SamplerOptions& o);
 
+// Step n's grid times (t, t_next): t_n, t_{n+1} forward; t_{N-n}, t_{N-n-1} reverse.
+std::pair<double, double> step_times(int n, const SamplerOptions& o);
+
+// One step from G's prediction p at s.x_t, s (step, t, t_next, x_t, x_start) filled by the caller:
+// sets s.x1_hat and s.x0_hat, runs the hook (with gradients enabled) and returns the next state
+// [B,T,D] (the hook's x_next, or Eq. 12). The offline sampler and the streaming engine share it.
+torch::Tensor advance(const Prediction& p, StepState& s, const SamplerOptions& o);
+
 // Generation from the known endpoint x_start: [B,T,D] (x_0 forward, x_1 reverse) with N Euler
 // steps in reprojection form (Eq. 12, which equals Eq. 9 for x1- and Eq. 8 for v-prediction).
 // Returns the other endpoint [B,T,D]. No gradient reaches G.

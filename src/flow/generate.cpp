@@ -66,15 +66,27 @@ std::unique_ptr<PartnerModel> make_arflow_model(const Config& config, std::share
   return std::make_unique<ARFlowModel>(config, ARFlowNet(std::move(net)), stats, step, device);
 }
 
-std::unique_ptr<PartnerModel> load_model(const std::string& dir, const std::string& device) {
-  const Config config = read_run_config(dir);
-  if (config.method != "arflow")
-    fail(dir + "/config.json", "method '" + config.method + "' cannot be loaded yet (planned: the baseline issue)");
-  ARFlowNet net(config.model), ema(config.model);
-  auto info = load_checkpoint(dir + "/model.pt", config, {{"model", net.ptr().get()}, {"ema", ema.ptr().get(), false}},
-                              nullptr, false);
+ARFlowRun load_arflow_run(const std::string& dir, const std::string& device) {
+  ARFlowRun run;
+  run.config = read_run_config(dir);
+  if (run.config.method != "arflow")
+    fail(dir + "/config.json", "method '" + run.config.method + "' cannot be loaded yet (planned: the baseline issue)");
+  ARFlowNet net(run.config.model), ema(run.config.model);
+  auto info = load_checkpoint(dir + "/model.pt", run.config,
+                              {{"model", net.ptr().get()}, {"ema", ema.ptr().get(), false}}, nullptr, false);
   const bool has_ema = info.loaded.size() == 2;
-  return make_arflow_model(config, has_ema ? ema.ptr() : net.ptr(), info.stats, info.step, parse_device(device));
+  run.net = has_ema ? ema.ptr() : net.ptr();
+  run.stats = info.stats;
+  run.step = info.step;
+  run.device = parse_device(device);
+  run.net->to(run.device);
+  run.net->eval();
+  return run;
+}
+
+std::unique_ptr<PartnerModel> load_model(const std::string& dir, const std::string& device) {
+  auto run = load_arflow_run(dir, device);
+  return make_arflow_model(run.config, run.net, run.stats, run.step, run.device);
 }
 
 torch::Tensor generate_partner(const PartnerModel& model, const torch::Tensor& person, int count,

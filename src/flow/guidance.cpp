@@ -86,8 +86,8 @@ torch::Tensor guided_endpoint(const torch::Tensor& x_hat, const GuidanceLoss& lo
   return x_hat - lambda * grad / stats.std.to(x_hat.device());  // Eq. 13: raw - lambda grad, normalised
 }
 
-torch::Tensor random_direction(const torch::Tensor& d) {
-  auto noise = torch::randn(d.sizes(), torch::kFloat32).to(d.options());
+torch::Tensor random_direction(const torch::Tensor& d, const std::function<torch::Tensor(const torch::Tensor&)>& source) {
+  auto noise = (source ? source(d) : torch::randn(d.sizes(), torch::kFloat32)).to(d.options());
   auto norm = [](const torch::Tensor& x) { return x.norm(2, -1, true); };
   return noise / norm(noise).clamp_min(1e-12) * norm(d);
 }
@@ -105,12 +105,13 @@ Ends ends_of(StepState& s, Direction direction) {
 }
 
 // Eq. 16-17 (or their mirror) from the step's endpoints.
-torch::Tensor stochastic_next(const StepState& s, Direction direction, double beta, double sigma_min) {
+torch::Tensor stochastic_next(const StepState& s, Direction direction, const GuidanceOptions& o, double sigma_min) {
+  const double beta = o.beta;
   if (direction == Direction::Forward) {
-    auto d_mix = mixed_direction(s.x0_hat, s.x1_hat, random_direction(s.x0_hat - s.x1_hat), beta);
+    auto d_mix = mixed_direction(s.x0_hat, s.x1_hat, random_direction(s.x0_hat - s.x1_hat, o.noise), beta);
     return stochastic_reproject(s.x1_hat, s.x0_hat, d_mix, s.t_next, sigma_min);
   }
-  auto d_mix = mixed_direction(s.x1_hat, s.x0_hat, random_direction(s.x1_hat - s.x0_hat), beta);
+  auto d_mix = mixed_direction(s.x1_hat, s.x0_hat, random_direction(s.x1_hat - s.x0_hat, o.noise), beta);
   return stochastic_reproject_reverse(s.x0_hat, d_mix, s.t_next, sigma_min);
 }
 
@@ -151,7 +152,7 @@ GuidanceParts make_guidance(const GuidanceOptions& o, const Skeleton& skeleton, 
       if (pushes) e.generated = guided_endpoint(e.generated, *loss, stats, o.lambda_pene);  // Eq. 13
       e.known = corrected_start(e.known, s.x_start, o.w);                                 // Eq. 14
     }
-    if (o.beta > 0) s.x_next = stochastic_next(s, direction, o.beta, sigma_min);  // Eq. 16-17
+    if (o.beta > 0) s.x_next = stochastic_next(s, direction, o, sigma_min);  // Eq. 16-17
     if (o.kind == GuidanceKind::Traditional && pushes) {
       auto next = s.x_next.defined() ? s.x_next : reproject(s.x1_hat, s.x0_hat, s.t_next, sigma_min);  // Eq. 9 as Eq. 12
       // raw x -= lambda grad_raw L, on normalised features: the normalised gradient over std^2

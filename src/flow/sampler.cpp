@@ -22,25 +22,33 @@ std::pair<torch::Tensor, torch::Tensor> predicted_endpoints(const Prediction& p,
   return {p.x1_hat, x0_from_x1(p.x1_hat, x_t, t, o.sigma_min)};  // Eq. 11
 }
 
+std::pair<double, double> step_times(int n, const SamplerOptions& o) {
+  const auto grid = time_grid(o.steps);
+  if (o.direction == Direction::Forward) return {grid[n], grid[n + 1]};
+  return {grid[o.steps - n], grid[o.steps - n - 1]};
+}
+
+torch::Tensor advance(const Prediction& p, StepState& s, const SamplerOptions& o) {
+  auto t = torch::full({s.x_t.size(0)}, s.t, s.x_t.options());
+  std::tie(s.x1_hat, s.x0_hat) = predicted_endpoints(p, s.x_t, t, o);
+  if (o.hook) {
+    torch::AutoGradMode enable_grad(true);
+    o.hook(s);
+  }
+  if (s.x_next.defined()) return s.x_next.detach();
+  return reproject(s.x1_hat.detach(), s.x0_hat.detach(), s.t_next, o.sigma_min);  // Eq. 12
+}
+
 torch::Tensor sample(const Predictor& G, const torch::Tensor& x_start, const SamplerOptions& o) {
   torch::NoGradGuard no_grad;
-  const auto grid = time_grid(o.steps);
-  const bool forward = o.direction == Direction::Forward;
   auto x = x_start;
   for (int n = 0; n < o.steps; ++n) {
     StepState s;
     s.step = n;
-    s.t = forward ? grid[n] : grid[o.steps - n];
-    s.t_next = forward ? grid[n + 1] : grid[o.steps - n - 1];
+    std::tie(s.t, s.t_next) = step_times(n, o);
     s.x_t = x;
     s.x_start = x_start;
-    auto t = torch::full({x.size(0)}, s.t, x.options());
-    std::tie(s.x1_hat, s.x0_hat) = predicted_endpoints(G(x, t), x, t, o);
-    if (o.hook) {
-      torch::AutoGradMode enable_grad(true);
-      o.hook(s);
-    }
-    x = s.x_next.defined() ? s.x_next.detach() : reproject(s.x1_hat.detach(), s.x0_hat.detach(), s.t_next, o.sigma_min);  // Eq. 12
+    x = advance(G(x, torch::full({x.size(0)}, s.t, x.options())), s, o);
   }
   return x;
 }

@@ -1,5 +1,6 @@
 #include "arflow/model.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "arflow/errors.h"
@@ -30,27 +31,74 @@ torch::Tensor attention_mask(int64_t queries, int64_t keys, bool causal, const t
   return mask;
 }
 
+void KVCache::append(const torch::Tensor& k_new, const torch::Tensor& v_new) {
+  const int64_t L = k_new.size(2);
+  if (!k.defined() || used + L > k.size(2)) {  // grow by doubling; keep what is held
+    const int64_t capacity = std::max<int64_t>({16, used + L, k.defined() ? 2 * k.size(2) : 0});
+    auto sizes = k_new.sizes().vec();
+    sizes[2] = capacity;
+    auto k2 = torch::empty(sizes, k_new.options()), v2 = torch::empty(sizes, v_new.options());
+    if (used > 0) {
+      k2.narrow(2, 0, used).copy_(keys());
+      v2.narrow(2, 0, used).copy_(values());
+    }
+    k = k2;
+    v = v2;
+  }
+  k.narrow(2, used, L).copy_(k_new);
+  v.narrow(2, used, L).copy_(v_new);
+  used += L;
+}
+
+torch::Tensor project(const torch::nn::Linear& linear, const torch::Tensor& x) {
+  const int64_t in = x.size(-1);
+  if (x.numel() != in) return linear.ptr()->forward(x);
+  auto sizes = x.sizes().vec();
+  sizes.back() = linear->weight.size(0);
+  auto y = linear->bias.defined() ? torch::addmv(linear->bias, linear->weight, x.reshape({in}))
+                                  : torch::mv(linear->weight, x.reshape({in}));
+  return y.view(sizes);
+}
+
 SelfAttentionImpl::SelfAttentionImpl(int64_t d, int64_t heads_) : heads(heads_), head_dim(d / heads_) {
   in_proj = register_module("in_proj", torch::nn::Linear(d, 3 * d));
   out_proj = register_module("out_proj", torch::nn::Linear(d, d));
 }
 
-torch::Tensor SelfAttentionImpl::forward(const torch::Tensor& x, const torch::Tensor& mask, KVCache* cache) {
-  const int64_t B = x.size(0), L = x.size(1);
-  auto qkv = in_proj(x).reshape({B, L, 3, heads, head_dim}).permute({2, 0, 3, 1, 4});  // [3,B,H,L,dh]
-  auto q = qkv[0], k = qkv[1], v = qkv[2];
-  if (cache) {
-    if (cache->length() > 0) {
-      k = torch::cat({cache->k, k}, 2);  // [B,H,L_cache+L,dh]
-      v = torch::cat({cache->v, v}, 2);
-    }
-    cache->k = k;
-    cache->v = v;
-  }
-  auto scores = torch::matmul(q, k.transpose(-2, -1)) / std::sqrt(double(head_dim));  // [B,H,L,L_keys]
+namespace {
+// Scaled dot-product attention: q: [B,H,L,dh], k, v: [B,H,L_keys,dh], mask additive or undefined
+// -> [B,H,L,dh]
+torch::Tensor attend(const torch::Tensor& q, const torch::Tensor& k, const torch::Tensor& v, const torch::Tensor& mask) {
+  auto scores = torch::matmul(q, k.transpose(-2, -1)) / std::sqrt(double(q.size(-1)));  // [B,H,L,L_keys]
   if (mask.defined()) scores = scores + mask;
-  auto out = torch::matmul(torch::softmax(scores, -1), v);                            // [B,H,L,dh]
-  return out_proj(out.transpose(1, 2).reshape({B, L, heads * head_dim}));
+  return torch::matmul(torch::softmax(scores, -1), v);
+}
+}  // namespace
+
+torch::Tensor SelfAttentionImpl::forward(const torch::Tensor& x, const torch::Tensor& mask, const CacheRefs& caches) {
+  const int64_t B = x.size(0), L = x.size(1);
+  auto qkv = project(in_proj, x).reshape({B, L, 3, heads, head_dim}).permute({2, 0, 3, 1, 4});  // [3,B,H,L,dh]
+  auto q = qkv[0], k = qkv[1], v = qkv[2];
+  torch::Tensor out;
+  if (caches.size() <= 1) {  // no cache, or one for the whole batch
+    if (!caches.empty()) {
+      caches[0]->append(k, v);
+      k = caches[0]->keys();  // [B,H,L_cache+L,dh]
+      v = caches[0]->values();
+    }
+    out = attend(q, k, v, mask);
+  } else {  // one stream per row, each against its own cache
+    if (int64_t(caches.size()) != B) fail("model", "one cache per batch row expected");
+    std::vector<torch::Tensor> rows;
+    for (int64_t b = 0; b < B; ++b) {
+      KVCache& c = *caches[b];
+      c.append(k.narrow(0, b, 1), v.narrow(0, b, 1));
+      auto causal = L > 1 ? attention_mask(L, c.length(), true, {}, x.options()) : torch::Tensor();
+      rows.push_back(attend(q.narrow(0, b, 1), c.keys(), c.values(), causal));
+    }
+    out = torch::cat(rows, 0);
+  }
+  return project(out_proj, out.transpose(1, 2).reshape({B, L, heads * head_dim}));
 }
 
 TransformerLayerImpl::TransformerLayerImpl(int64_t d, int64_t heads, int64_t ff, double dropout) {
@@ -62,9 +110,9 @@ TransformerLayerImpl::TransformerLayerImpl(int64_t d, int64_t heads, int64_t ff,
   drop = register_module("drop", torch::nn::Dropout(dropout));
 }
 
-torch::Tensor TransformerLayerImpl::forward(const torch::Tensor& x, const torch::Tensor& mask, KVCache* cache) {
-  auto h = norm1(x + drop(attention(x, mask, cache)));
-  return norm2(h + drop(ff2(drop(F::gelu(ff1(h))))));
+torch::Tensor TransformerLayerImpl::forward(const torch::Tensor& x, const torch::Tensor& mask, const CacheRefs& caches) {
+  auto h = norm1(x + drop(attention(x, mask, caches)));
+  return norm2(h + drop(project(ff2, drop(F::gelu(project(ff1, h))))));
 }
 
 ARFlowNetImpl::ARFlowNetImpl(const ModelConfig& c) : config(c) {
@@ -92,20 +140,25 @@ torch::Tensor ARFlowNetImpl::embed_z(const torch::Tensor& t, const torch::Tensor
   return z.unsqueeze(1);
 }
 
-torch::Tensor ARFlowNetImpl::embed_frames(const torch::Tensor& x_t, int64_t first_frame) {
+torch::Tensor ARFlowNetImpl::embed_frames(const torch::Tensor& x_t, const std::vector<int64_t>& first_frames) {
   if (x_t.dim() != 3 || x_t.size(2) != kFeatureDim)
     fail("model", "x_t must be [B,T,336], got " + c10::str(x_t.sizes()));
-  const int64_t T = x_t.size(1);
-  if (first_frame + T > config.max_frames)
-    fail("model", "clip of " + std::to_string(first_frame + T) + " frames is longer than the model's max_frames " +
-                      std::to_string(config.max_frames));
-  return input(x_t) + positions.narrow(0, 1 + first_frame, T);  // position 0 is z's place
+  const int64_t B = x_t.size(0), T = x_t.size(1);
+  if (first_frames.size() != 1 && int64_t(first_frames.size()) != B) fail("model", "one first frame, or one per row");
+  std::vector<torch::Tensor> rows;
+  for (int64_t first : first_frames) {
+    if (first + T > config.max_frames)
+      fail("model", "clip of " + std::to_string(first + T) + " frames is longer than the model's max_frames " +
+                        std::to_string(config.max_frames));
+    rows.push_back(positions.narrow(0, 1 + first, T));  // position 0 is z's place
+  }
+  return project(input, x_t) + (rows.size() == 1 ? rows[0] : torch::stack(rows));  // [T,d] or [B,T,d]
 }
 
-torch::Tensor ARFlowNetImpl::run_layers(torch::Tensor h, const torch::Tensor& mask, std::vector<KVCache>* caches) {
-  if (caches && caches->size() != layers->size()) caches->resize(layers->size());
+torch::Tensor ARFlowNetImpl::run_layers(torch::Tensor h, const torch::Tensor& mask, const std::vector<CacheRefs>& per_layer) {
+  if (!per_layer.empty() && per_layer.size() != layers->size()) fail("model", "one CacheRefs per layer expected");
   for (size_t i = 0; i < layers->size(); ++i)
-    h = layers[i]->as<TransformerLayer>()->forward(h, mask, caches ? &(*caches)[i] : nullptr);
+    h = layers[i]->as<TransformerLayer>()->forward(h, mask, per_layer.empty() ? CacheRefs{} : per_layer[i]);
   return h;
 }
 
@@ -122,26 +175,66 @@ Prediction ARFlowNetImpl::heads(const torch::Tensor& states) {
 
 Prediction ARFlowNetImpl::forward(const torch::Tensor& x_t, const torch::Tensor& t, const torch::Tensor& labels,
                                   const torch::Tensor& frame_valid) {
-  auto frames = embed_frames(x_t, 0);                                            // [B,T,d]
+  auto frames = embed_frames(x_t, {0});                                          // [B,T,d]
   const int64_t B = frames.size(0), T = frames.size(1);
   auto h = torch::cat({embed_z(t, labels), frames}, 1);                          // [B,1+T,d]
   torch::Tensor key_valid;  // z is always visible, so no query row is fully hidden
   if (frame_valid.defined())
     key_valid = torch::cat({torch::ones({B, 1}, frame_valid.options().dtype(torch::kBool)), frame_valid.to(torch::kBool)}, 1);
   auto mask = attention_mask(T + 1, T + 1, config.causal, key_valid, h.options());
-  return heads(run_layers(h, mask, nullptr).narrow(1, 1, T));
+  return heads(run_layers(h, mask).narrow(1, 1, T));
+}
+
+namespace {
+// Layer i's reference to each stream's layer-i cache: streams[s][i] -> per_layer[i][s].
+std::vector<CacheRefs> per_layer_refs(const std::vector<std::vector<KVCache>*>& streams, size_t layers) {
+  std::vector<CacheRefs> refs(layers);
+  for (auto* stream : streams) {
+    if (stream->size() != layers) stream->resize(layers);
+    for (size_t i = 0; i < layers; ++i) refs[i].push_back(&(*stream)[i]);
+  }
+  return refs;
+}
+}  // namespace
+
+void ARFlowNetImpl::prime(const torch::Tensor& t, const torch::Tensor& labels, std::vector<KVCache>& caches) {
+  if (!config.causal) fail("model", "incremental decoding needs an online (causal) model");
+  for (auto& c : caches) c.clear();
+  run_layers(embed_z(t, labels), {}, per_layer_refs({&caches}, layers->size()));
+}
+
+void ARFlowNetImpl::start_streams(const torch::Tensor& t, const torch::Tensor& labels, const torch::Tensor& x,
+                                  const std::vector<std::vector<KVCache>*>& streams) {
+  if (!config.causal) fail("model", "incremental decoding needs an online (causal) model");
+  if (x.size(0) != int64_t(streams.size()) || t.size(0) != x.size(0)) fail("model", "start_streams: one row per stream");
+  for (auto* stream : streams)
+    for (auto& c : *stream) c.clear();
+  auto h = torch::cat({embed_z(t, labels), embed_frames(x, {0})}, 1);  // [S,1+L,d]
+  run_layers(h, {}, per_layer_refs(streams, layers->size()));  // one cache per row: causal within each
 }
 
 Prediction ARFlowNetImpl::forward_cached(const torch::Tensor& x_new, const torch::Tensor& t, const torch::Tensor& labels,
                                          std::vector<KVCache>& caches) {
   if (!config.causal) fail("model", "incremental decoding needs an online (causal) model");
-  const int64_t past = caches.empty() ? 0 : caches[0].length();  // tokens seen: z + earlier frames
-  auto h = embed_frames(x_new, std::max<int64_t>(past - 1, 0));
+  if (caches.empty() || caches[0].length() == 0) prime(t, labels, caches);
+  const int64_t past = caches[0].length();  // tokens seen: z + earlier frames
+  auto h = embed_frames(x_new, {past - 1});
   const int64_t T = h.size(1);
-  if (past == 0) h = torch::cat({embed_z(t, labels), h}, 1);
-  const int64_t queries = h.size(1);
-  auto mask = attention_mask(queries, past + queries, true, {}, h.options());
-  return heads(run_layers(h, mask, &caches).narrow(1, queries - T, T));
+  auto mask = attention_mask(T, past + T, true, {}, h.options());
+  return heads(run_layers(h, mask, per_layer_refs({&caches}, layers->size())));
+}
+
+Prediction ARFlowNetImpl::forward_streams(const torch::Tensor& x_new, const std::vector<std::vector<KVCache>*>& streams) {
+  if (!config.causal) fail("model", "incremental decoding needs an online (causal) model");
+  if (x_new.size(0) != int64_t(streams.size()) || x_new.size(1) != 1)
+    fail("model", "forward_streams takes one frame per stream: [S,1,336]");
+  std::vector<int64_t> first;
+  for (auto* stream : streams) {
+    if (stream->empty() || (*stream)[0].length() == 0) fail("model", "forward_streams needs primed caches");
+    first.push_back((*stream)[0].length() - 1);
+  }
+  auto h = embed_frames(x_new, first);
+  return heads(run_layers(h, {}, per_layer_refs(streams, layers->size())));
 }
 
 int64_t ARFlowNetImpl::parameter_count() const {

@@ -248,8 +248,6 @@ void register_planned_commands(CLI::App& app, Commands& commands) {
   };
   const Planned planned[] = {
       {"recognizer", "Train the ST-GCN action recognizer used by eval", "the evaluation issue"},
-      {"stream", "Real-time reactions: actor frames on stdin, reaction frames on stdout", "the streaming issue"},
-      {"bench", "Latency and throughput benchmarks", "the benchmark issue"},
   };
   for (const auto& p : planned) {
     auto* sub = app.add_subcommand(p.name, std::string(p.description) + " [not available yet]");

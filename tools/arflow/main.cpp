@@ -27,6 +27,8 @@ int main(int argc, char** argv) {
   arflow::cli::register_motion_commands(app, commands);
   arflow::cli::register_data_commands(app, commands);
   arflow::cli::register_model_commands(app, commands);
+  arflow::cli::register_stream_commands(app, commands);
+  arflow::cli::register_bench_commands(app, commands);
   arflow::cli::register_planned_commands(app, commands);
 
   try {

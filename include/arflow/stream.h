@@ -1,0 +1,99 @@
+#pragma once
+// The real-time reaction engine (DESIGN.md §5, last point; docs/streaming.md): actor frames come
+// one at a time, and each gets its reaction frame at once, without the future.
+//
+// Why it is exact: with the causal mask and beta = 0, frame h's state at every Euler step depends
+// only on frames <= h at that step. So the engine keeps, for each of the N steps, a per-layer KV
+// cache of the tokens the offline sampler would have at that step (z_n and the earlier frames'
+// states x_{t_n}), and a new frame costs one token per step per layer. Its output equals offline
+// `arflow sample` on the same clip (tests: 1e-4), unguided and with RE-GUID (the penetration
+// gradient of a frame needs only that frame of the actor).
+//
+// Bounded memory: each session keeps at most `context` frames (the training clip length by
+// default). When a frame arrives and the context is full, the oldest half slides out and the
+// newest half is re-encoded at positions 0.. from the states it had (one batched pass per step):
+// positions stay within those the model was trained on, frames keep between context/2 and context
+// frames of history, and from the first slide on the output is no longer the offline result on
+// the whole clip (that one sees all earlier frames, at positions past training). The re-encoding
+// frame costs more (docs/benchmarks.md).
+//
+// Threads: a StreamEngine (weights, read-only) may serve sessions on several threads at once; a
+// Reactor session is used by one thread at a time (push_batch: by the calling thread only).
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <torch/torch.h>
+
+#include "arflow/generate.h"
+#include "arflow/model.h"
+
+namespace arflow {
+
+struct StreamOptions {
+  // steps, reverse (given the reaction, generate the action), x0_from_head, skeleton and guidance:
+  // none or re-guid, with or without beta. Traditional guidance (it differentiates G over the
+  // whole clip) and the foot-slide term (it couples frame h to frame h+1, which has not arrived)
+  // are refused.
+  GenerateOptions generate;
+  int64_t context = 0;  // frames a session keeps (>= 1); 0 = the run's training clip length
+  int label = -1;       // action label for label-conditioned models
+  uint64_t seed = 0;    // the session's own generator for beta
+};
+
+// One loaded model, shared by sessions.
+class StreamEngine {
+ public:
+  explicit StreamEngine(ARFlowRun run);
+  static std::shared_ptr<StreamEngine> load(const std::string& dir, const std::string& device = "cpu");
+  const ARFlowRun& run() const { return run_; }
+  ARFlowNetImpl& net() const { return *run_.net; }
+
+ private:
+  ARFlowRun run_;
+};
+
+class Reactor {
+ public:
+  // UserError "--flag: ..." for options streaming cannot honour; "stream: ..." for an offline model.
+  Reactor(std::shared_ptr<const StreamEngine> engine, const StreamOptions& options);
+  // frame: [56,3] axis-angle of the known person (the actor; with reverse, the reactor), world
+  // coordinates -> [56,3] the partner's frame, CPU float32. UserError for a wrong shape or a
+  // non-finite value (the session is unchanged then).
+  torch::Tensor push(const torch::Tensor& frame);
+  // One frame for each session at once (linear layers on all of them together): frames [S,56,3]
+  // -> [S,56,3]. The sessions share one engine and the same steps, direction and guidance.
+  static torch::Tensor push_batch(const std::vector<Reactor*>& sessions, const torch::Tensor& frames);
+  // Forgets every frame (the next push starts a new clip, with a new origin) and reseeds.
+  void reset();
+  int64_t frames() const { return pushed_; }                          // pushed since the start / reset
+  int64_t context_frames() const { return int64_t(tokens_.size()); }  // held in the caches now
+  int64_t context() const { return context_; }
+  const StreamOptions& options() const { return options_; }
+
+ private:
+  void start(const torch::Tensor& origin);  // origin: [3]
+  void slide();
+  void encode();
+  torch::Tensor labels() const;  // [1] or undefined
+
+  std::shared_ptr<const StreamEngine> engine_;
+  StreamOptions options_;
+  SamplerOptions sampler_;
+  int64_t context_ = 0, pushed_ = 0;
+  torch::Tensor origin_;                       // [3] the clip origin: the first frame's translation
+  std::vector<std::vector<KVCache>> caches_;   // [step][layer]
+  std::deque<torch::Tensor> tokens_;           // per held frame: its state at every step [N,336]
+  at::Generator generator_;
+};
+
+// The frame formats of `arflow stream`. A JSON frame is 56x3 numbers, nested [[x,y,z],...] or flat
+// [x0,...,x167]; UserError (what is wrong, not where) for anything else, NaN/Inf included.
+torch::Tensor parse_json_frame(const std::string& line);  // -> [56,3]
+std::string json_frame(const torch::Tensor& frame);       // [56,3] -> "[[x,y,z],...]" (nested)
+// 168 float32 values (little-endian on this machine's order) -> [56,3]; UserError if not finite.
+torch::Tensor f32_frame(const float* values);
+
+}  // namespace arflow

@@ -1,0 +1,152 @@
+#include <ATen/CPUGeneratorImpl.h>
+
+#include "arflow/errors.h"
+#include "arflow/guidance.h"
+#include "arflow/pair_layout.h"
+#include "arflow/stream.h"
+
+namespace arflow {
+
+StreamEngine::StreamEngine(ARFlowRun run) : run_(std::move(run)) {
+  if (!run_.config.model.causal)
+    fail("stream", "this model is offline (non-causal): streaming needs an online model (train --setting online)");
+  run_.net->eval();
+}
+
+std::shared_ptr<StreamEngine> StreamEngine::load(const std::string& dir, const std::string& device) {
+  return std::make_shared<StreamEngine>(load_arflow_run(dir, device));
+}
+
+Reactor::Reactor(std::shared_ptr<const StreamEngine> engine, const StreamOptions& options)
+    : engine_(std::move(engine)), options_(options) {
+  const auto& g = options_.generate;
+  check_guidance(g.guidance);
+  if (g.guidance.kind == GuidanceKind::Traditional)
+    fail("--guidance", "traditional guidance differentiates G over the whole clip, which a stream does not have: use re-guid or none");
+  if (g.guidance.lambda_foot > 0)
+    fail("--lambda-foot", "the foot-slide term couples each frame to the next, which has not arrived when streaming: use 0");
+  const Config& c = engine_->run().config;
+  context_ = options_.context > 0 ? options_.context : c.train.clip_frames;
+  if (options_.context < 0 || context_ > c.model.max_frames)
+    fail("--context", "must be 1.." + std::to_string(c.model.max_frames) + " frames (the model's max_frames), got " +
+                          std::to_string(options_.context));
+  const int classes = c.model.num_classes;
+  if (classes > 0 && (options_.label < 0 || options_.label >= classes))
+    fail("--label", "this model is label-conditioned: give --label 0.." + std::to_string(classes - 1));
+  sampler_.steps = g.steps;
+  sampler_.prediction = c.model.predict_v ? PredictionType::V : PredictionType::X1;
+  sampler_.direction = g.reverse ? Direction::Reverse : Direction::Forward;
+  sampler_.sigma_min = c.sigma_min;
+  sampler_.x0_from_head = g.x0_from_head;
+  reset();
+}
+
+void Reactor::reset() {
+  pushed_ = 0;
+  tokens_.clear();
+  caches_.assign(sampler_.steps, {});
+  origin_ = torch::Tensor();
+  generator_ = at::make_generator<at::CPUGeneratorImpl>(options_.seed);
+}
+
+torch::Tensor Reactor::labels() const {
+  if (engine_->run().config.model.num_classes == 0) return {};
+  return torch::full({1}, options_.label, torch::TensorOptions().dtype(torch::kLong).device(engine_->run().device));
+}
+
+// Every step's caches from z and the held frames' states at that step, all steps in one pass.
+void Reactor::encode() {
+  const auto dev = engine_->run().device;
+  const int N = sampler_.steps;
+  std::vector<double> times;
+  std::vector<std::vector<KVCache>*> streams;
+  for (int n = 0; n < N; ++n) {
+    times.push_back(step_times(n, sampler_).first);
+    streams.push_back(&caches_[n]);
+  }
+  auto t = torch::tensor(times, torch::TensorOptions().dtype(torch::kFloat32)).to(dev);
+  auto l = labels();
+  if (l.defined()) l = l.expand({N});
+  torch::Tensor x = torch::empty({N, 0, kFeatureDim}, t.options());
+  if (!tokens_.empty()) x = torch::stack(std::vector<torch::Tensor>(tokens_.begin(), tokens_.end()), 1);  // [N,held,336]
+  engine_->net().start_streams(t, l, x, streams);
+}
+
+void Reactor::start(const torch::Tensor& origin) {
+  origin_ = origin;
+  encode();
+}
+
+void Reactor::slide() {
+  const int64_t drop = std::max<int64_t>(context_ / 2, 1);
+  for (int64_t i = 0; i < drop; ++i) tokens_.pop_front();
+  encode();
+}
+
+torch::Tensor Reactor::push(const torch::Tensor& frame) {
+  if (frame.dim() != 2 || frame.size(0) != kNumRows || frame.size(1) != 3)
+    fail("stream", "a frame is [56,3] axis-angle, got " + c10::str(frame.sizes()));
+  return push_batch({this}, frame.unsqueeze(0))[0];
+}
+
+torch::Tensor Reactor::push_batch(const std::vector<Reactor*>& sessions, const torch::Tensor& frames_in) {
+  const int64_t S = int64_t(sessions.size());
+  if (S == 0) fail("stream", "push_batch needs at least one session");
+  if (frames_in.dim() != 3 || frames_in.size(0) != S || frames_in.size(1) != kNumRows || frames_in.size(2) != 3)
+    fail("stream", "push_batch takes [S,56,3] for S = " + std::to_string(S) + " sessions, got " + c10::str(frames_in.sizes()));
+  if (!torch::isfinite(frames_in).all().item<bool>()) fail("stream", "a frame has a NaN or infinite value");
+  Reactor& first = *sessions[0];
+  const std::string how = describe(first.options_.generate.guidance);
+  for (auto* r : sessions)
+    if (r->engine_ != first.engine_ || r->sampler_.steps != first.sampler_.steps ||
+        r->sampler_.direction != first.sampler_.direction || r->sampler_.x0_from_head != first.sampler_.x0_from_head ||
+        describe(r->options_.generate.guidance) != how)
+      fail("stream", "push_batch needs sessions of one engine with the same steps, direction and guidance");
+  torch::NoGradGuard no_grad;
+  const ARFlowRun& run = first.engine_->run();
+  auto frames = frames_in.to(run.device, torch::kFloat32).unsqueeze(1);  // [S,1,56,3]
+
+  std::vector<torch::Tensor> origins;
+  for (int64_t s = 0; s < S; ++s) {
+    Reactor& r = *sessions[s];
+    if (r.pushed_ == 0) r.start(origin_of(frames[s]));
+    else if (r.context_frames() == r.context_) r.slide();
+    origins.push_back(r.origin_);
+  }
+  auto origin = torch::stack(origins);                                                          // [S,3]
+  auto x_start = normalise(person_to_features(frames, origin).reshape({S, 1, kFeatureDim}), run.stats);  // [S,1,336]
+
+  SamplerOptions o = first.sampler_;
+  GuidanceOptions guidance = first.options_.generate.guidance;
+  guidance.noise = [&sessions](const torch::Tensor& like) {  // each session draws its own rows
+    std::vector<torch::Tensor> rows;
+    auto row_sizes = like.sizes().vec();
+    row_sizes[0] = 1;
+    for (auto* r : sessions) rows.push_back(torch::randn(row_sizes, r->generator_, torch::kFloat32));
+    return torch::cat(rows);
+  };
+  if (guidance.active()) o.hook = make_guidance(guidance, first.options_.generate.skeleton, run.stats, o, x_start).hook;
+
+  std::vector<std::vector<KVCache>*> streams(S);
+  std::vector<torch::Tensor> states;  // x at each step [S,1,336]
+  auto x = x_start;
+  for (int n = 0; n < o.steps; ++n) {
+    for (int64_t s = 0; s < S; ++s) streams[s] = &sessions[s]->caches_[n];
+    StepState st;
+    st.step = n;
+    std::tie(st.t, st.t_next) = step_times(n, o);
+    st.x_t = x;
+    st.x_start = x_start;
+    states.push_back(x);
+    x = advance(first.engine_->net().forward_streams(x, streams), st, o);
+  }
+  auto held = torch::stack(states, 1).squeeze(2);  // [S,N,336]
+  for (int64_t s = 0; s < S; ++s) {
+    sessions[s]->tokens_.push_back(held[s].clone());
+    ++sessions[s]->pushed_;
+  }
+  auto partner = features_to_person(denormalise(x, run.stats).reshape({S, 1, kNumRows, 6}), origin);  // [S,1,56,3]
+  return partner.squeeze(1).cpu();
+}
+
+}  // namespace arflow

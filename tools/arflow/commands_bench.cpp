@@ -1,0 +1,288 @@
+// arflow bench: the machine's ceilings, then streaming (KV-cached engine vs recomputing the prefix),
+// many sessions at once, offline sampling and a training step, with the PyTorch peer
+// (../shared/peers/arflow_ref.py) run in the same process tree when python3-torch is installed
+// (DESIGN.md §7). Prints tables; --json writes every number.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "arflow/errors.h"
+#include "arflow/files.h"
+#include "arflow/model.h"
+#include "arflow/pair_layout.h"
+#include "arflow/sampler.h"
+#include "arflow/stream.h"
+#include "arflow/train.h"
+#include "commands.h"
+
+namespace arflow::cli {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// Median seconds of `reps` timed runs of f after one untimed warm-up run.
+template <typename F>
+double median_seconds(F f, int reps) {
+  f();
+  std::vector<double> t;
+  for (int i = 0; i < reps; ++i) {
+    auto t0 = Clock::now();
+    f();
+    t.push_back(since(t0));
+  }
+  std::sort(t.begin(), t.end());
+  return t[t.size() / 2];
+}
+
+double quantile(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, size_t(q * double(v.size() - 1) + 0.5))];
+}
+
+struct BenchFlags {
+  std::string config = "paper", model, peer, json;
+  bool quick = false, full = false;
+};
+
+// Matrix-product FLOPs of one evaluation of G on B sequences of T frames (linear layers on every
+// token, attention scores and values over the 1+T tokens).
+double forward_flops(const ARFlowNetImpl& net, int64_t B, int64_t T) {
+  double weights = 0;  // multiply-adds per token of the linear layers
+  for (const auto& p : net.named_parameters())
+    if (p.value().dim() == 2 && p.key().find("label_embedding") == std::string::npos) weights += double(p.value().numel());
+  const double tokens = double(T + 1);
+  return double(B) * (2 * weights * tokens + net.config.layers * 4.0 * tokens * tokens * net.config.d_model);
+}
+
+// A smooth synthetic actor: [T,56,3] (a pose drifting slowly, the root walking).
+torch::Tensor synthetic_actor(int64_t T) {
+  torch::manual_seed(3);
+  auto base = torch::randn({1, kNumRows, 3}) * 0.2, drift = torch::randn({1, kNumRows, 3}) * 0.004;
+  auto actor = base + torch::arange(T, torch::kFloat32).reshape({T, 1, 1}) * drift;
+  auto root = actor.select(1, kNumRows - 1);
+  root.select(1, 0).copy_(0.01 * torch::arange(T, torch::kFloat32));
+  root.select(1, 1).fill_(0.9);
+  root.select(1, 2).fill_(0.0);
+  return actor;
+}
+
+struct Machine {
+  double sgemm_gflops = 0, copy_gbs = 0;
+};
+Machine ceilings(int reps) {
+  Machine m;
+  auto a = torch::randn({2048, 2048}), b = torch::randn({2048, 2048});
+  m.sgemm_gflops = 2.0 * 2048 * 2048 * 2048 / median_seconds([&] { torch::mm(a, b); }, reps) / 1e9;
+  auto src = torch::ones({64 << 20}), dst = torch::empty({64 << 20});  // 256 MB each
+  m.copy_gbs = 2.0 * 256 * (1 << 20) / median_seconds([&] { dst.copy_(src); }, reps) / 1e9;
+  return m;
+}
+
+// The peer's JSON, or null when python3-torch or the file is missing.
+nlohmann::json run_peer(const std::string& path, bool quick) {
+  if (path.empty() || !std::ifstream(path)) return nullptr;
+  std::string python;  // the first python3 that has torch (a pyenv shim may come before Debian's)
+  for (const char* candidate : {"python3", "/usr/bin/python3"})
+    if (std::system((std::string(candidate) + " -c 'import torch' > /dev/null 2>&1").c_str()) == 0) {
+      python = candidate;
+      break;
+    }
+  if (python.empty()) return nullptr;
+  const std::string command = python + " '" + path + "' --threads " + std::to_string(torch::get_num_threads()) + (quick ? " --quick" : "");
+  std::cerr << "arflow: bench: running the peer: " << command << "\n";
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return nullptr;
+  std::string out;
+  char buf[4096];
+  while (size_t n = fread(buf, 1, sizeof buf, pipe)) out.append(buf, n);
+  if (pclose(pipe) != 0) return nullptr;
+  auto j = nlohmann::json::parse(out, nullptr, false);
+  return j.is_discarded() ? nlohmann::json(nullptr) : j;
+}
+
+void run_bench(const BenchFlags& f) {
+  torch::NoGradGuard no_grad;
+  const int reps = f.quick ? 1 : 3;
+  std::printf("arflow bench: %s, %d LibTorch thread(s)\n", f.model.empty() ? ("config " + f.config + ", random weights").c_str()
+                                                                          : ("run " + f.model).c_str(),
+              torch::get_num_threads());
+  const Machine m = ceilings(reps);
+  std::printf("ceilings: sgemm 2048^3 %.1f GFLOP/s, copy 256 MB %.1f GB/s (read + write)\n\n", m.sgemm_gflops, m.copy_gbs);
+  nlohmann::json out = {{"threads", torch::get_num_threads()}, {"sgemm_gflops", m.sgemm_gflops}, {"copy_gbs", m.copy_gbs}};
+
+  ARFlowRun run;
+  if (!f.model.empty()) {
+    run = load_arflow_run(f.model, "cpu");
+  } else {
+    torch::manual_seed(0);
+    run.config = config_preset(f.config);
+    run.config.model.max_frames = std::max(run.config.model.max_frames, 160);
+    run.net = std::make_shared<ARFlowNetImpl>(run.config.model);
+    run.net->eval();
+    run.stats = {torch::zeros({kFeatureDim}), torch::full({kFeatureDim}, 0.3f)};
+  }
+  auto engine = std::make_shared<StreamEngine>(run);
+  ARFlowNetImpl& net = engine->net();
+  out["config"] = run.config.name;
+  out["parameters"] = net.parameter_count();
+
+  // Streaming, batch 1: per-frame latency by frame index, cached vs recomputing the prefix.
+  const int64_t T = 150;
+  const std::vector<int64_t> marks = {10, 60, 150};
+  auto actor = synthetic_actor(T);
+  std::printf("streaming, 1 session, %d steps, context %lld frames (frames past it slide: the oldest half out)\n",
+              5, (long long)run.config.train.clip_frames);
+  std::printf("%-10s %10s %10s %10s %10s %10s\n", "guidance", "frame 10", "frame 60", "frame 150", "p50", "p99");
+  for (const std::string guidance : {"none", "re-guid"}) {
+    StreamOptions o;
+    o.generate.guidance.kind = parse_guidance(guidance);
+    std::vector<std::vector<double>> at(T);
+    std::vector<double> all;
+    for (int r = 0; r < (f.quick ? 2 : 5); ++r) {
+      Reactor reactor(engine, o);
+      for (int64_t h = 0; h < T; ++h) {
+        auto t0 = Clock::now();
+        reactor.push(actor[h]);
+        const double ms = 1e3 * since(t0);
+        if (r > 0) {  // the first session warms up
+          at[h].push_back(ms);
+          all.push_back(ms);
+        }
+      }
+    }
+    std::printf("%-10s", guidance.c_str());
+    for (int64_t h : marks) {
+      std::printf(" %7.2f ms", quantile(at[h - 1], 0.5));
+      out["stream"][guidance]["frame" + std::to_string(h) + "_ms"] = quantile(at[h - 1], 0.5);
+    }
+    std::printf(" %7.2f ms %7.2f ms\n", quantile(all, 0.5), quantile(all, 0.99));
+    out["stream"][guidance]["p50_ms"] = quantile(all, 0.5);
+    out["stream"][guidance]["p99_ms"] = quantile(all, 0.99);
+  }
+  SamplerOptions so;  // 5 steps, x1-prediction
+  Predictor G = [&net](const torch::Tensor& x, const torch::Tensor& t) { return net.forward(x, t); };
+  auto x = torch::randn({1, T, kFeatureDim});
+  std::printf("%-10s", "naive");
+  for (int64_t h : marks) {
+    if (h > run.config.model.max_frames) continue;
+    const double ms = 1e3 * median_seconds([&] { sample(G, x.narrow(1, 0, h), so); }, reps);
+    std::printf(" %7.2f ms", ms);
+    out["stream"]["naive"]["frame" + std::to_string(h) + "_ms"] = ms;
+  }
+  std::printf("   (recompute frames 1..h at every frame, unguided)\n\n");
+
+  // Many sessions at once: push_batch.
+  {
+    const int S = 16;
+    std::vector<std::unique_ptr<Reactor>> sessions;
+    std::vector<Reactor*> refs;
+    for (int s = 0; s < S; ++s) {
+      sessions.push_back(std::make_unique<Reactor>(engine, StreamOptions{}));
+      refs.push_back(sessions.back().get());
+    }
+    const int64_t frames = f.quick ? 30 : 90;
+    std::vector<double> ms;
+    auto t_all = Clock::now();
+    for (int64_t h = 0; h < frames; ++h) {
+      auto t0 = Clock::now();
+      Reactor::push_batch(refs, actor[h].unsqueeze(0).expand({S, kNumRows, 3}).contiguous());
+      ms.push_back(1e3 * since(t0));
+    }
+    const double fps = double(S * frames) / since(t_all);
+    std::printf("%d sessions with push_batch, %lld frames each, unguided: %.0f frames/s, per push p50 %.1f ms, p99 %.1f ms\n\n", S,
+                (long long)frames, fps, quantile(ms, 0.5), quantile(ms, 0.99));
+    out["push_batch16"] = {{"frames_per_s", fps}, {"p50_ms", quantile(ms, 0.5)}, {"p99_ms", quantile(ms, 0.99)}};
+  }
+
+  // Offline sampling, batch 64 x 60.
+  std::printf("offline sampling, batch 64 x 60 frames, unguided\n%-6s %10s %14s %10s %12s\n", "steps", "seconds", "ms per frame",
+              "GFLOP/s", "of sgemm");
+  auto x0 = torch::randn({64, 60, kFeatureDim});
+  std::vector<int> step_counts = {2, 5, 10};
+  if (f.full) step_counts.push_back(100);
+  for (int steps : step_counts) {
+    SamplerOptions o;
+    o.steps = steps;
+    const double s = steps >= 10 ? median_seconds([&] { sample(G, x0, o); }, 1) : median_seconds([&] { sample(G, x0, o); }, reps);
+    const double gflops = forward_flops(net, 64, 60) * steps / s / 1e9;
+    std::printf("%-6d %10.3f %14.3f %10.1f %11.0f%%\n", steps, s, 1e3 * s / (64 * 60), gflops, 100 * gflops / m.sgemm_gflops);
+    out["offline"][std::to_string(steps)] = {{"s", s}, {"gflops", gflops}};
+  }
+
+  // One training step, batch 32 x 60 (L_fm + the config's L_inter, backward, AdamW).
+  {
+    torch::AutoGradMode grad(true);
+    torch::manual_seed(0);
+    auto method = make_arflow_method(run.config, Skeleton::default_adult());
+    auto train_net = method->make_network();
+    train_net->train();
+    torch::optim::AdamW opt(train_net->parameters(), torch::optim::AdamWOptions(1e-4));
+    Batch b;
+    b.x_0 = torch::randn({32, 60, kFeatureDim}) * 0.3;
+    b.x_1 = torch::randn({32, 60, kFeatureDim}) * 0.3;
+    b.mask = torch::ones({32, 60}, torch::kBool);
+    b.labels = torch::zeros({32}, torch::kLong);
+    const FeatureStats stats{torch::zeros({kFeatureDim}), torch::ones({kFeatureDim})};
+    const double s = median_seconds(
+        [&] {
+          auto loss = method->loss(*train_net, b, stats).total;
+          opt.zero_grad();
+          loss.backward();
+          opt.step();
+        },
+        reps);
+    const double gflops = 3 * forward_flops(net, 32, 60) / s / 1e9;  // forward + 2x for backward
+    std::printf("training step, batch 32 x 60, lambda_inter %g: %.3f s, %.1f GFLOP/s, %.0f%% of sgemm\n\n",
+                run.config.train.lambda_inter, s, gflops, 100 * gflops / m.sgemm_gflops);
+    out["train_step_s"] = s;
+  }
+
+  // The peer, in the same run.
+  auto peer = run_peer(f.peer, f.quick);
+  if (peer.is_null()) {
+    std::printf("peer: not run (%s)\n", f.peer.empty() ? "no --peer" : "python3-torch or the file is missing");
+  } else {
+    out["peer"] = peer;
+    auto ratio = [](double ours, double theirs) { return theirs > 0 ? ours / theirs : 0.0; };
+    std::printf("peer (%s, torch %s, %d params): ours / peer\n", f.peer.c_str(), peer.value("torch", "?").c_str(),
+                peer.value("params", 0));
+    const double off = out["offline"]["5"]["s"], p_off = peer.value("offline_b64_T60_5steps_s", 0.0);
+    std::printf("  offline 64x60, 5 steps: %.3f s vs %.3f s = %.2f\n", off, p_off, ratio(off, p_off));
+    for (int64_t h : marks) {
+      const std::string k = "frame" + std::to_string(h) + "_ms";
+      const double cached = out["stream"]["none"][k], naive = out["stream"]["naive"][k],
+                   p = peer.value("stream_naive_ms_frame" + std::to_string(h), 0.0);
+      std::printf("  stream frame %3lld: ours cached %.2f ms, ours naive %.2f ms, peer naive %.2f ms = %.3f (cached), %.2f (naive)\n",
+                  (long long)h, cached, naive, p, ratio(cached, p), ratio(naive, p));
+    }
+    const double tr = out["train_step_s"], p_tr = peer.value("train_b32_T60_step_s", 0.0);
+    std::printf("  training step 32x60: %.3f s vs %.3f s = %.2f\n", tr, p_tr, ratio(tr, p_tr));
+  }
+  if (!f.json.empty()) {
+    std::ofstream(f.json) << out.dump(1) << "\n";
+    std::cerr << "arflow: wrote " << f.json << "\n";
+  }
+}
+
+}  // namespace
+
+void register_bench_commands(CLI::App& app, Commands& commands) {
+  auto f = std::make_shared<BenchFlags>();
+  auto* sub = app.add_subcommand("bench", "Latency and throughput: streaming, many sessions, offline sampling, a training step, and the PyTorch peer");
+  sub->footer("Use the global --threads to fix LibTorch's intra-op threads (DESIGN.md §7 measures with 1). Record results in docs/benchmarks.md.");
+  sub->add_option("--config", f->config, "network preset with random weights (tiny, small, paper)")->check(CLI::IsMember({"tiny", "small", "paper"}));
+  sub->add_option("--model", f->model, "time a trained run instead (its config and weights)");
+  sub->add_option("--peer", f->peer, "the PyTorch peer script (../shared/peers/arflow_ref.py), run when python3-torch is installed");
+  sub->add_option("--json", f->json, "also write every number to this JSON file");
+  sub->add_flag("--quick", f->quick, "one timed repetition instead of three, fewer frames (a smoke run)");
+  sub->add_flag("--full", f->full, "also time 100-step offline sampling (minutes with the paper config)");
+  commands.push_back({sub, [f] { run_bench(*f); }});
+}
+
+}  // namespace arflow::cli
