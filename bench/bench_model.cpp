@@ -42,7 +42,7 @@ static void BM_SampleOfflinePaper(benchmark::State& state) {
 BENCHMARK(BM_SampleOfflinePaper)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(2);
 
 // Naive streaming: when frame h arrives, rerun the 5 steps on frames 1..h (peer: 67 / 121 / 219 ms
-// at h = 10 / 60 / 150). The KV-cache engine of the streaming issue is the real answer.
+// at h = 10 / 60 / 150). The KV-cached engine (src/stream/) is timed by `arflow bench`.
 static void BM_StreamNaivePaper(benchmark::State& state) {
   torch::set_num_threads(1);
   auto net = make_net("paper");
@@ -51,31 +51,8 @@ static void BM_StreamNaivePaper(benchmark::State& state) {
 }
 BENCHMARK(BM_StreamNaivePaper)->Arg(10)->Arg(60)->Arg(150)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// One training step of the ARFlow method (forward, L_fm + L_inter, backward, AdamW) at batch
-// 32 x 60 (peer, paper config, L_fm only: 1.81 s).
-static void BM_TrainStep(benchmark::State& state, const std::string& preset) {
-  torch::set_num_threads(static_cast<int>(state.range(0)));
-  torch::manual_seed(0);
-  auto config = config_preset(preset);
-  auto method = make_arflow_method(config, Skeleton::default_adult());
-  auto net = method->make_network();
-  net->train();
-  torch::optim::AdamW opt(net->parameters(), torch::optim::AdamWOptions(1e-4));
-  Batch b;
-  b.x_0 = torch::randn({32, 60, kFeatureDim}) * 0.3;
-  b.x_1 = torch::randn({32, 60, kFeatureDim}) * 0.3;
-  b.mask = torch::ones({32, 60}, torch::kBool);
-  b.labels = torch::zeros({32}, torch::kLong);
-  const FeatureStats stats{torch::zeros({kFeatureDim}), torch::ones({kFeatureDim})};
-  for (auto _ : state) {
-    auto loss = method->loss(*net, b, stats).total;
-    opt.zero_grad();
-    loss.backward();
-    opt.step();
-  }
-}
-BENCHMARK_CAPTURE(BM_TrainStep, small, std::string("small"))->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
-BENCHMARK_CAPTURE(BM_TrainStep, paper, std::string("paper"))->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+// One training step (forward, losses, backward, AdamW, by phase, warm-up and median, the peer in
+// the same run): `arflow bench` (tools/arflow/commands_bench.cpp).
 
 // The whole training loop (tiny config, 64 synthetic sequences of 60 frames, 1 thread): 300 steps
 // of a fresh run, and 300 steps of a run resumed from a checkpoint at step 300. The issue measured

@@ -163,6 +163,24 @@ TEST(Cli, PlannedSubcommandsSayNotAvailable) {
 #include "arflow/generate.h"
 #include "arflow/stream.h"
 
+TEST(Cli, BenchPrintsEveryTableAndWritesItsNumbers) {
+  TempDir dir;
+  auto r = run("--threads 1 bench --config tiny --quick --json " + (dir / "bench.json"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* line : {"ceilings: sgemm", "streaming, 1 session", "floor:", "16 sessions with push_batch",
+                           "offline sampling, batch 64 x 60", "training step, batch 32 x 60", "peer: not run (no --peer)"})
+    EXPECT_NE(r.output.find(line), std::string::npos) << line << "\n" << r.output;
+  auto j = nlohmann::json::parse(read_file_bytes(dir / "bench.json"));
+  for (const char* key : {"sgemm_gflops", "copy_gbs", "train_step_s"}) EXPECT_GT(j[key].get<double>(), 0) << key;
+  for (const char* guidance : {"none", "re-guid"}) {
+    EXPECT_GT(j["stream"][guidance]["p50_ms"].get<double>(), 0);
+    EXPECT_GE(j["stream"][guidance]["p99_ms"].get<double>(), j["stream"][guidance]["p50_ms"].get<double>());
+  }
+  EXPECT_GT(j["stream"]["naive"]["frame150_ms"].get<double>(), 0);
+  EXPECT_GT(j["offline"]["5"]["s"].get<double>(), j["offline"]["2"]["s"].get<double>() * 0.5);
+  EXPECT_EQ(j["parameters"].get<int64_t>(), 52160);  // the tiny preset, as train prints
+}
+
 TEST(Cli, StreamThroughAPipeEqualsSampleAndSkipsBadFrames) {
   TempDir dir;
   ASSERT_EQ(run("synth --out " + (dir / "d") + " --train 12 --test 4 --frames 30").code, 0);

@@ -72,6 +72,44 @@ torch::Tensor synthetic_actor(int64_t T) {
   return actor;
 }
 
+struct TrainTiming {
+  double step = 0, forward = 0, backward = 0, optimizer = 0;  // medians, seconds
+};
+// One ARFlow training step at batch 32 x 60 of random features, by phase (median of `reps` after a
+// warm-up step).
+TrainTiming time_training_step(const Config& config, int reps) {
+  torch::AutoGradMode grad(true);
+  torch::manual_seed(0);
+  auto method = make_arflow_method(config, Skeleton::default_adult());
+  auto net = method->make_network();
+  net->train();
+  torch::optim::AdamW opt(net->parameters(), torch::optim::AdamWOptions(1e-4));
+  Batch b;
+  b.x_0 = torch::randn({32, 60, kFeatureDim}) * 0.3;
+  b.x_1 = torch::randn({32, 60, kFeatureDim}) * 0.3;
+  b.mask = torch::ones({32, 60}, torch::kBool);
+  b.labels = torch::zeros({32}, torch::kLong);
+  const FeatureStats stats{torch::zeros({kFeatureDim}), torch::ones({kFeatureDim})};
+  std::vector<double> step, forward, backward, optimizer;
+  for (int i = 0; i <= reps; ++i) {
+    auto t0 = Clock::now();
+    auto loss = method->loss(*net, b, stats).total;
+    auto t1 = Clock::now();
+    opt.zero_grad();
+    loss.backward();
+    auto t2 = Clock::now();
+    opt.step();
+    auto t3 = Clock::now();
+    if (i == 0) continue;  // warm-up
+    auto s = [](Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); };
+    step.push_back(s(t0, t3));
+    forward.push_back(s(t0, t1));
+    backward.push_back(s(t1, t2));
+    optimizer.push_back(s(t2, t3));
+  }
+  return {quantile(step, 0.5), quantile(forward, 0.5), quantile(backward, 0.5), quantile(optimizer, 0.5)};
+}
+
 struct Machine {
   double sgemm_gflops = 0, copy_gbs = 0;
 };
@@ -112,7 +150,7 @@ void run_bench(const BenchFlags& f) {
   std::printf("arflow bench: %s, %d LibTorch thread(s)\n", f.model.empty() ? ("config " + f.config + ", random weights").c_str()
                                                                           : ("run " + f.model).c_str(),
               torch::get_num_threads());
-  const Machine m = ceilings(reps);
+  const Machine m = ceilings(3);
   std::printf("ceilings: sgemm 2048^3 %.1f GFLOP/s, copy 256 MB %.1f GB/s (read + write)\n\n", m.sgemm_gflops, m.copy_gbs);
   nlohmann::json out = {{"threads", torch::get_num_threads()}, {"sgemm_gflops", m.sgemm_gflops}, {"copy_gbs", m.copy_gbs}};
 
@@ -165,6 +203,31 @@ void run_bench(const BenchFlags& f) {
     out["stream"][guidance]["p50_ms"] = quantile(all, 0.5);
     out["stream"][guidance]["p99_ms"] = quantile(all, 0.99);
   }
+  {
+    // The floor of a streamed frame: every weight matrix read once per step by a matrix-vector
+    // product (what one token through G must do), and G's whole single-token pass.
+    std::vector<torch::Tensor> weights, inputs;
+    for (const auto& p : net.named_parameters())
+      if (p.value().dim() == 2 && p.key().find("label_embedding") == std::string::npos) {
+        weights.push_back(p.value());
+        inputs.push_back(torch::randn({p.value().size(1)}));
+      }
+    const double mv_ms = 1e3 * median_seconds([&] {
+      for (size_t i = 0; i < weights.size(); ++i) torch::mv(weights[i], inputs[i]);
+    }, 20);
+    std::vector<KVCache> caches;
+    net.prime(torch::zeros({1}), {}, caches);
+    auto token = torch::randn({1, 1, kFeatureDim});
+    for (int i = 0; i < 30; ++i) net.forward_streams(token, {&caches});  // 30 frames of history
+    const double g_ms = 1e3 * median_seconds([&] {
+      net.forward_streams(token, {&caches});
+      for (auto& c : caches) c.used -= 1;  // keep the history at 30 frames
+    }, 20);
+    std::printf("floor: %zu weight matrices by mv %.2f ms per step (x5 = %.1f ms per frame); G on one token %.2f ms per step\n",
+                weights.size(), mv_ms, 5 * mv_ms, g_ms);
+    out["stream"]["mv_floor_ms_per_step"] = mv_ms;
+    out["stream"]["g_one_token_ms_per_step"] = g_ms;
+  }
   SamplerOptions so;  // 5 steps, x1-prediction
   Predictor G = [&net](const torch::Tensor& x, const torch::Tensor& t) { return net.forward(x, t); };
   auto x = torch::randn({1, T, kFeatureDim});
@@ -215,32 +278,25 @@ void run_bench(const BenchFlags& f) {
     out["offline"][std::to_string(steps)] = {{"s", s}, {"gflops", gflops}};
   }
 
-  // One training step, batch 32 x 60 (L_fm + the config's L_inter, backward, AdamW).
+  // One training step, batch 32 x 60 (L_fm + the config's L_inter, backward, AdamW), by phase.
   {
-    torch::AutoGradMode grad(true);
-    torch::manual_seed(0);
-    auto method = make_arflow_method(run.config, Skeleton::default_adult());
-    auto train_net = method->make_network();
-    train_net->train();
-    torch::optim::AdamW opt(train_net->parameters(), torch::optim::AdamWOptions(1e-4));
-    Batch b;
-    b.x_0 = torch::randn({32, 60, kFeatureDim}) * 0.3;
-    b.x_1 = torch::randn({32, 60, kFeatureDim}) * 0.3;
-    b.mask = torch::ones({32, 60}, torch::kBool);
-    b.labels = torch::zeros({32}, torch::kLong);
-    const FeatureStats stats{torch::zeros({kFeatureDim}), torch::ones({kFeatureDim})};
-    const double s = median_seconds(
-        [&] {
-          auto loss = method->loss(*train_net, b, stats).total;
-          opt.zero_grad();
-          loss.backward();
-          opt.step();
-        },
-        reps);
-    const double gflops = 3 * forward_flops(net, 32, 60) / s / 1e9;  // forward + 2x for backward
-    std::printf("training step, batch 32 x 60, lambda_inter %g: %.3f s, %.1f GFLOP/s, %.0f%% of sgemm\n\n",
-                run.config.train.lambda_inter, s, gflops, 100 * gflops / m.sgemm_gflops);
-    out["train_step_s"] = s;
+    const TrainTiming all = time_training_step(run.config, reps);
+    const double gflops = 3 * forward_flops(net, 32, 60) / all.step / 1e9;  // forward + 2x for backward
+    std::printf("training step, batch 32 x 60, lambda_inter %g: %.3f s (forward + losses %.3f, backward %.3f, AdamW %.3f), "
+                "%.1f GFLOP/s, %.0f%% of sgemm\n",
+                run.config.train.lambda_inter, all.step, all.forward, all.backward, all.optimizer, gflops,
+                100 * gflops / m.sgemm_gflops);
+    out["train_step_s"] = all.step;
+    out["train_phases_s"] = {{"forward_losses", all.forward}, {"backward", all.backward}, {"optimizer", all.optimizer}};
+    if (run.config.train.lambda_inter > 0) {
+      Config without = run.config;
+      without.train.lambda_inter = 0;
+      const TrainTiming fm = time_training_step(without, reps);
+      std::printf("  without L_inter: %.3f s: the interaction loss (FK of both persons, forward and backward) is %.0f%% of a step\n",
+                  fm.step, 100 * std::max(0.0, all.step - fm.step) / all.step);
+      out["train_step_no_inter_s"] = fm.step;
+    }
+    std::printf("\n");
   }
 
   // The peer, in the same run.
