@@ -13,8 +13,11 @@ function(arflow_test name)
     target_compile_definitions(${name} PRIVATE ARFLOW_BINARY="$<TARGET_FILE:arflow_cli>")
   endif()
   # SKIP_REGULAR_EXPRESSION: a GTEST_SKIP (no chromium, no node) shows as "Skipped" in ctest, not "Passed".
+  # TIMEOUT: a hung Chromium, pipe or training run fails its test instead of hanging CI (the
+  # slowest test takes ~50 s on the 2-core machine).
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST
-                       PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1" SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+                       PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1" SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]"
+                                  TIMEOUT 300)
 endfunction()
 
 # Each program is built when the parts it tests are (with every option OFF: the core's tests).

@@ -1,4 +1,5 @@
 // End-to-end tests of the real `arflow` binary: help, version, bad input, fk and export.
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -414,6 +415,30 @@ TEST(Cli, TrainResumeSampleEndToEnd) {
   EXPECT_NE(bad.output.find("model.pt: not an arflow checkpoint"), std::string::npos) << bad.output;
   EXPECT_FALSE(std::filesystem::exists(dir / "b.npy"));
   EXPECT_EQ(run("sample --model " + (dir / "nothing") + " --actor " + (dir / "pair.npy") + " --out " + (dir / "c.npy")).code, 2);
+  // A hand-edited config.json asking for absurd sizes is refused before anything is allocated
+  // (10^6 layers once made sample allocate until the kernel killed it), and heads 0 is no crash.
+  auto config = nlohmann::json::parse(read_file_bytes(runp + "/config.json"));
+  std::filesystem::create_directories(dir / "huge");
+  write_file_atomic(dir / "huge/model.pt", read_file_bytes(runp + "/model.pt"));
+  const std::vector<std::pair<std::string, std::string>> edits = {
+      {"/model/layers:1000000", "model.layers must be in [1, 256], got 1000000"},
+      {"/model/d_model:16384", "the model would have"},
+      {"/model/heads:0", "model.heads must be in [1, "},
+      {"/model/ff:-5", "model.ff must be in"},
+      {"/train/clip_frames:100000000", "train.clip_frames must be in"}};
+  for (const auto& [edit, message] : edits) {
+    auto edited = config;
+    const auto colon = edit.find(':');
+    edited[nlohmann::json::json_pointer(edit.substr(0, colon))] = std::stoll(edit.substr(colon + 1));
+    if (edit.rfind("/model/d_model", 0) == 0) edited["model"]["layers"] = 256;
+    write_file_atomic(dir / "huge/config.json", edited.dump());
+    const auto t0 = std::chrono::steady_clock::now();
+    auto r = run("sample --model " + (dir / "huge") + " --actor " + (dir / "pair.npy") + " --out " + (dir / "h.npy"));
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_EQ(r.code, 2) << edit << "\n" << r.output;
+    EXPECT_NE(r.output.find(message), std::string::npos) << edit << "\n" << r.output;
+    EXPECT_LT(seconds, 10) << edit;
+  }
 }
 
 TEST(Cli, TrainSkipsCorruptSequencesOnlyWhenAsked) {
@@ -449,4 +474,10 @@ TEST(Cli, CtrlCDuringTrainingSavesACheckpointThatResumes) {
   int files = 0;
   for (auto& e : std::filesystem::directory_iterator(dir / "run")) files += e.path().string().find(".tmp-") != std::string::npos;
   EXPECT_EQ(files, 0);  // no temporary left behind
+  // ... and the run resumes from it: 5 more steps, starting where Ctrl-C stopped it.
+  const int64_t stopped = saved->step();
+  auto resumed = run("train --data " + (dir / "d/synth_train.h5") + " --out " + (dir / "run") + " --config tiny --steps " +
+                     std::to_string(stopped + 5) + " --resume");
+  ASSERT_EQ(resumed.code, 0) << resumed.output;
+  EXPECT_EQ(load_model(dir / "run")->step(), stopped + 5);
 }

@@ -113,15 +113,31 @@ TEST(FlowSampler, TrainedOnGaussianToGaussianMatchesTheTargetMoments) {
   };
   auto out = sample_forward(predictor, torch::randn({4000, 1, 1}), 20, PredictionType::X1);
   EXPECT_NEAR(out.mean().item<double>(), 3.0, 0.06);
-  EXPECT_NEAR(out.std().item<double>(), 0.5, 0.08);
   // The same sampler with the exact posterior mean E[x_1 | x_t] (closed form for Gaussians) as G.
   Predictor exact = [&](const torch::Tensor& x, const torch::Tensor& t) {
     auto T = expand_time(t, x), a = 1 - (1 - kSigma) * T;
     return Prediction{3 + (0.25 * T) / (0.25 * T * T + a * a) * (x - 3 * T), {}, {}};
   };
-  auto ideal = sample_forward(exact, torch::randn({20000, 1, 1}, torch::kFloat64), 20, PredictionType::X1);
-  EXPECT_NEAR(ideal.mean().item<double>(), 3.0, 0.02);
-  EXPECT_NEAR(ideal.std().item<double>(), 0.5, 0.05);  // 20 Euler steps: 0.465 (numpy recompute)
+  auto start = torch::randn({20000, 1, 1}, torch::kFloat64);
+  auto ideal = sample_forward(exact, start, 20, PredictionType::X1);
+  // With the exact posterior mean every step is affine in x, so the sampler maps x_0 to
+  // slope x_0 + intercept. Recompute slope and intercept with scalar float64 arithmetic: the posterior
+  // mean, Eq. 11 for x0_hat and Eq. 12 to the next time, step by step on the same grid.
+  double slope = 1, intercept = 0;  // x = slope x_0 + intercept
+  const auto grid = time_grid(20);
+  for (int n = 0; n < 20; ++n) {
+    const double t = grid[n], t2 = grid[n + 1], a = 1 - (1 - kSigma) * t, k = 0.25 * t / (0.25 * t * t + a * a);
+    const double x1_slope = k * slope, x1_icpt = 3 + k * (intercept - 3 * t);              // x1_hat
+    const double x0_slope = (slope - t * x1_slope) / a, x0_icpt = (intercept - t * x1_icpt) / a;  // Eq. 11
+    const double a2 = 1 - (1 - kSigma) * t2;
+    slope = t2 * x1_slope + a2 * x0_slope;  // Eq. 12
+    intercept = t2 * x1_icpt + a2 * x0_icpt;
+  }
+  EXPECT_LT(max_abs_diff(ideal, slope * start + intercept), 1e-12);
+  EXPECT_NEAR(slope, 0.465, 0.001);    // 20 Euler steps shrink the spread: 0.5 becomes 0.465
+  EXPECT_NEAR(intercept, 3.0, 0.001);  // and keep the mean
+  // The trained network matches the same sampler bias, within what 4000 training steps reach.
+  EXPECT_NEAR(out.std().item<double>() / 0.465, 1.0, 0.1);
 }
 
 TEST(FlowSampler, X0FromVelocityIsExactAtEveryTime) {

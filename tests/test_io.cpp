@@ -278,7 +278,7 @@ TEST(Bvh, ThreeJsBvhLoaderPlaysOurFileToOurForwardKinematics) {
         for (int k = 0; k < 3; ++k)
           worst = std::max(worst, std::abs(json["positions"][t][i][k].get<double>() - ours[t][j][k].item<double>()));
       }
-    EXPECT_LT(worst, 1e-4) << who << ": three.js and our FK disagree by " << worst << " m";
+    EXPECT_LT(worst, 5e-6) << who << ": three.js and our FK disagree by " << worst << " m";  // measured 5.8e-7 m
     std::printf("%s: three.js BVHLoader + AnimationMixer vs our FK, %lld frames: max |difference| %.2e m\n", who.c_str(),
                 (long long)pair.size(0), worst);
   }

@@ -1,4 +1,6 @@
 // src/data/synth*: the synthetic interaction benchmark: rig, causality, plausibility, diversity.
+#include <limits>
+
 #include "../src/data/synth_internal.h"
 #include "arflow/pair_layout.h"
 #include "arflow/rotation.h"
@@ -154,7 +156,9 @@ TEST(SynthDeterminism, SameSeedSameSequenceOtherSeedOtherSequence) {
 
 TEST(SynthPlausibility, FeetOnTheGroundJointLimitsNoSlidingNoArmThroughTorso) {
   int64_t frames = 0, floating = 0, planted_steps = 0, slides = 0;
-  double worst_floor = 0, worst_knee = 0, worst_elbow = 0, worst_torso = 1;
+  // Minima start at +infinity, so that what is printed and checked is what the data has.
+  const double inf = std::numeric_limits<double>::infinity();
+  double worst_floor = inf, worst_knee = inf, worst_elbow = inf, worst_torso = inf;
   for (int c = 0; c < 10; ++c)
     for (uint64_t seed = 0; seed < 12; ++seed) {
       auto g = make(c, 1000 + seed);
@@ -193,6 +197,7 @@ TEST(SynthPlausibility, FeetOnTheGroundJointLimitsNoSlidingNoArmThroughTorso) {
             << ", planted steps " << planted_steps << " sliding > 5 mm " << slides << ", knee min flexion "
             << worst_knee << ", elbow min flexion " << worst_elbow << ", wrist-torso min " << worst_torso << " m\n";
   EXPECT_GT(worst_floor, -0.03);                   // nothing sinks into the floor
+  EXPECT_LT(worst_floor, 0.05);                    // and the lowest toe does reach it (measured 0.02 m)
   EXPECT_LT(floating, frames / 100);               // somebody standing on nothing: < 1% of frames
   EXPECT_LT(slides, planted_steps / 50);           // planted feet do not slide
   EXPECT_GT(worst_knee, -0.1);                     // no knee bends backwards

@@ -1,5 +1,6 @@
 #include "arflow/config.h"
 
+#include <cmath>
 #include <fstream>
 
 #include "arflow/errors.h"
@@ -22,6 +23,39 @@ nlohmann::json to_json(const Config& c) {
                      {"lambda_inter", t.lambda_inter}, {"label_dropout", t.label_dropout},
                      {"log_every", t.log_every}, {"save_every", t.save_every}, {"steps", t.steps}, {"origin", t.origin}}}};
 }
+
+namespace {
+
+// Sizes a hand-edited config.json could make absurd: each in its range, and the network at most
+// 1e9 parameters (the paper's is 17.9M), before anything is allocated. UserError otherwise.
+void check_sizes(const Config& c, const std::string& where) {
+  auto num = [](double v) {  // whole numbers without an exponent
+    return v == std::floor(v) && std::fabs(v) < 1e15 ? std::to_string(std::llround(v)) : c10::str(v);
+  };
+  auto in = [&](const char* field, double v, double lo, double hi) {
+    if (!(v >= lo && v <= hi))  // false for NaN
+      fail(where, std::string(field) + " must be in [" + num(lo) + ", " + num(hi) + "], got " + num(v));
+  };
+  const ModelConfig& m = c.model;
+  in("model.layers", m.layers, 1, 256);
+  in("model.d_model", m.d_model, 1, 16384);
+  in("model.heads", m.heads, 1, m.d_model);
+  if (m.d_model % m.heads != 0) fail(where, "model.d_model must be divisible by model.heads");
+  in("model.ff", m.ff, 1, 131072);
+  in("model.max_frames", m.max_frames, 1, 100000);
+  in("model.num_classes", m.num_classes, 0, 100000);
+  in("model.dropout", m.dropout, 0, 0.99);
+  const double d = m.d_model, per_layer = 4 * d * d + 2 * d * m.ff;
+  const double parameters = m.layers * per_layer + 3.0 * 336 * d + 2 * d * d + (m.num_classes + 1.0) * d;
+  if (parameters > 1e9)
+    fail(where, "the model would have " + c10::str(std::llround(parameters / 1e6)) + "M parameters (" +
+                    c10::str(std::llround(parameters * 4 / 1e9)) + " GB of weights): at most 1000M");
+  in("train.batch", c.train.batch, 1, 1 << 20);
+  in("train.clip_frames", c.train.clip_frames, 1, m.max_frames);
+  in("train.steps", c.train.steps, 0, 1e12);
+}
+
+}  // namespace
 
 Config config_from_json(const nlohmann::json& j, const std::string& where) {
   // Start from the JSON of the paper preset and overlay what the file gives; unknown keys are errors.
@@ -50,8 +84,7 @@ Config config_from_json(const nlohmann::json& j, const std::string& where) {
     c.train = {t["lr"], t["warmup"], t["batch"], t["clip_frames"], t["grad_clip"], t["weight_decay"], t["ema"],
                t["lambda_inter"], t["label_dropout"], t["log_every"], t["save_every"], t["steps"], t["origin"]};
     if (c.train.origin != "actor" && c.train.origin != "either") fail(where, "train.origin must be actor or either");
-    if (c.model.d_model % c.model.heads != 0) fail(where, "model.d_model must be divisible by model.heads");
-    if (c.model.layers < 1 || c.model.d_model < 1 || c.model.ff < 1) fail(where, "model sizes must be positive");
+    check_sizes(c, where);
     if (c.method != "arflow" && c.method != "regennet") fail(where, "method must be arflow or regennet");
     if (!(c.sigma_min > 0 && c.sigma_min < 1)) fail(where, "sigma_min must be in (0, 1)");
     return c;
