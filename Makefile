@@ -1,9 +1,10 @@
-# arflow: make demo | make test | make build | make bench | make web   (see README.md)
+# arflow: make demo | make test | make build | make bench | make fuzz | make web   (see README.md)
 BUILD_DIR ?= build
 JOBS ?= 2
 CMAKE_FLAGS ?=
 
-.PHONY: deps configure build test demo bench web clean
+.PHONY: deps configure build test demo bench fuzz web clean
+FUZZ_SECONDS ?= 60
 
 deps:
 	@scripts/setup-deps.sh
@@ -22,6 +23,10 @@ demo: build
 
 bench: build
 	@scripts/bench.sh $(BUILD_DIR)
+
+# libFuzzer harnesses of every reader (clang, ASan + UBSan, build-fuzz/), FUZZ_SECONDS each.
+fuzz: deps
+	@scripts/fuzz.sh $(FUZZ_SECONDS)
 
 # Rebuild the viewer bundle (web/dist/viewer.bundle.js, checked in) after editing web/src/.
 web: deps

@@ -19,6 +19,7 @@ PACKAGES=(
   libeigen3-dev           # small fixed-size geometry in the synthetic benchmark generator
   python3-numpy           # tests check that numpy.load reads our .npy/.npz files
   chromium                # tests open the HTML viewer in headless Chromium and take screenshots
+  clang libfuzzer-14-dev  # make fuzz: libFuzzer harnesses with ASan + UBSan (fuzz/)
 )
 # node + npm for web/ (three.js: the viewer's bundle and the BVH test's reader). The machines
 # ship Node.js 20 and npm; Debian's packages only where they are missing.

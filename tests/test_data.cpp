@@ -389,3 +389,53 @@ TEST(Loader, StatsAreThoseOfTrainingClipsAndConstantFeaturesAreNotScaled) {
   EXPECT_EQ(stats.std[2 * 6].item<float>(), 1.0f);          // joint 2's rotation never changes
   EXPECT_NEAR(stats.mean[2 * 6].item<float>(), 1.0f, 1e-6);  // its first 6D entry is 1 (identity)
 }
+
+#include <nlohmann/json.hpp>
+
+#include "arflow/checkpoint.h"
+#include "arflow/config.h"
+#include "arflow/model.h"
+
+// Every input the fuzz harnesses (fuzz/) found to crash, hang or escape as a non-UserError, kept in
+// fuzz/regressions/<harness>/: through the normal build, each is read or refused with a UserError.
+TEST(FuzzRegressions, EveryFoundInputIsReadOrRefusedWithAUserError) {
+  namespace fs = std::filesystem;
+  const fs::path root = fs::path(ARFLOW_SOURCE_DIR) / "fuzz" / "regressions";
+  auto micro = config_from_json(nlohmann::json::parse(R"({"model": {"layers": 1, "d_model": 8, "heads": 1, "ff": 8,
+      "max_frames": 8}, "train": {"ema": 0, "clip_frames": 3, "batch": 2, "steps": 1}})"), "micro");
+  ARFlowNet net(micro.model);
+  int inputs = 0;
+  for (const auto& dir : fs::directory_iterator(root))
+    for (const auto& file : fs::directory_iterator(dir.path())) {
+      const std::string harness = dir.path().filename().string(), path = file.path().string();
+      const std::string bytes = read_file_bytes(path);
+      ++inputs;
+      try {
+        if (harness == "npy") parse_npy(bytes, path);
+        if (harness == "npz") {
+          NpzReader npz(path);
+          for (const auto& name : npz.names()) npz.read(name);
+        }
+        if (harness == "h5") read_dataset(path, Flavour::Auto, true);
+        if (harness == "config") config_from_json(nlohmann::json::parse(bytes), path);
+        if (harness == "checkpoint") load_checkpoint(path, micro, {{"model", net.ptr().get()}}, nullptr, false);
+      } catch (const UserError&) {
+      } catch (const std::exception& e) {
+        ADD_FAILURE() << path << ": not a UserError: " << e.what();
+      }
+    }
+  EXPECT_GE(inputs, 7);
+}
+
+TEST(Config, FieldsMustHaveTheirDefaultsType) {
+  for (const char* bad : {R"({"model": {"heads": 8.9e111}})", R"({"model": {"layers": "8"}})", R"({"model": {"layers": 2.5}})",
+                          R"({"model": {"causal": 1}})", R"({"train": {"lr": "fast"}})", R"({"train": {"origin": 3}})",
+                          R"({"model": {"layers": 4294967297}})"}) {
+    EXPECT_THROW(config_from_json(nlohmann::json::parse(bad), "c.json"), UserError) << bad;
+  }
+  // Whole numbers written as floats, and ints where floats are expected, are fine.
+  auto c = config_from_json(nlohmann::json::parse(R"({"model": {"layers": 2.0}, "train": {"ema": 0, "steps": 1e3}})"), "c.json");
+  EXPECT_EQ(c.model.layers, 2);
+  EXPECT_EQ(c.train.ema, 0.0);
+  EXPECT_EQ(c.train.steps, 1000);
+}

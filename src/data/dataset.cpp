@@ -114,6 +114,8 @@ const RawSequence& find_sequence(const RawDataset& data, const std::string& key)
 
 namespace {
 
+constexpr hsize_t kMaxSequenceFrames = 100000;
+
 struct QuietHdf5 {
   QuietHdf5() { H5::Exception::dontPrint(); }
 };
@@ -157,6 +159,9 @@ torch::Tensor read_sequence(H5::H5File& file, const std::string& key, const std:
   if (dims[1] != kNumRows || dims[2] != 6 || dims[0] == 0)
     fail(where, "shape [" + std::to_string(dims[0]) + "," + std::to_string(dims[1]) + "," +
                     std::to_string(dims[2]) + "], expected [T,56,6] with T >= 1");
+  if (dims[0] > kMaxSequenceFrames)  // the header's claim, before allocating it
+    fail(where, std::to_string(dims[0]) + " frames: more than " + std::to_string(kMaxSequenceFrames) +
+                    " (55 minutes at 30 fps); a corrupt header?");
   auto motion = torch::empty({static_cast<int64_t>(dims[0]), kNumRows, 6});
   ds.read(motion.data_ptr<float>(), H5::PredType::NATIVE_FLOAT);
   check_motion(motion, where);  // NaN/Inf
@@ -197,6 +202,7 @@ RawDataset read_dataset(const std::string& path, Flavour flavour, bool skip_bad)
         for (int a = 0; a < ds.getNumAttrs(); ++a) {
           H5::Attribute attr = ds.openAttribute(static_cast<unsigned>(a));
           if (attr.getTypeClass() != H5T_FLOAT && attr.getTypeClass() != H5T_INTEGER) continue;
+          if (attr.getSpace().getSimpleExtentNpoints() != 1) continue;  // read below into one double
           double value = 0;
           attr.read(H5::PredType::NATIVE_DOUBLE, &value);
           seq.attributes[attr.getName()] = value;

@@ -1,6 +1,7 @@
 #include "arflow/npy.h"
 
 #include <cstring>
+#include <limits>
 #include <regex>
 
 #include "arflow/errors.h"
@@ -98,8 +99,13 @@ torch::Tensor parse_npy(const std::string& bytes, const std::string& where) {
   if (kind == 'O') fail(where, "holds pickled Python objects (dtype 'O'), which cannot be read");
   if (dtype == nullptr || (order != '<' && order != '>' && order != '|' && order != '='))
     fail(where, "unsupported dtype '" + h.descr + "'");
-  int64_t count = 1;
-  for (int64_t d : h.shape) count *= d;
+  int64_t count = 1;  // elements, checked for overflow: a hostile shape must not wrap around
+  for (int64_t d : h.shape) {
+    if (d < 0) fail(where, "negative dimension in shape " + c10::str(h.shape));
+    if (d > 0 && count > std::numeric_limits<int64_t>::max() / 8 / d)
+      fail(where, "shape " + c10::str(h.shape) + " is too large");
+    count *= d;
+  }
   const size_t nbytes = static_cast<size_t>(count) * size;
   const size_t available = bytes.size() - h.data_offset;
   if (available < nbytes)
@@ -109,7 +115,7 @@ torch::Tensor parse_npy(const std::string& bytes, const std::string& where) {
   std::vector<int64_t> stored_shape = h.shape;
   if (h.fortran_order) std::reverse(stored_shape.begin(), stored_shape.end());
   auto tensor = torch::empty(stored_shape, torch::TensorOptions().dtype(dtype->type));
-  std::memcpy(tensor.data_ptr(), bytes.data() + h.data_offset, nbytes);
+  if (nbytes > 0) std::memcpy(tensor.data_ptr(), bytes.data() + h.data_offset, nbytes);  // an empty tensor has no data pointer
   if (order == '>' && size > 1) byteswap(static_cast<char*>(tensor.data_ptr()), count, size);
   if (h.fortran_order) {
     std::vector<int64_t> perm(h.shape.size());

@@ -1,5 +1,7 @@
 #include "arflow/npz.h"
 
+#include <filesystem>
+
 #include "arflow/errors.h"
 #include "arflow/files.h"
 #include "arflow/npy.h"
@@ -43,7 +45,9 @@ std::vector<std::string> NpzReader::names() const {
   std::vector<std::string> out;
   const zip_int64_t n = zip_get_num_entries(zip_->handle, 0);
   for (zip_int64_t i = 0; i < n; ++i) {
-    std::string name = zip_get_name(zip_->handle, i, 0);
+    const char* raw = zip_get_name(zip_->handle, i, 0);
+    if (raw == nullptr) fail(path_, "corrupt archive (an entry has no name)");
+    std::string name = raw;
     if (name.size() > 4 && name.compare(name.size() - 4, 4, ".npy") == 0) out.push_back(name.substr(0, name.size() - 4));
   }
   return out;
@@ -60,6 +64,12 @@ torch::Tensor NpzReader::read(const std::string& name) const {
   zip_stat_t stat;
   if (zip_stat_index(zip_->handle, index, 0, &stat) != 0 || !(stat.valid & ZIP_STAT_SIZE))
     fail(where, "cannot read the archive entry");
+  // The entry's sizes come from the archive's headers: bound the uncompressed size before
+  // allocating it. Deflate expands at most ~1032:1, and a stored entry not at all; the compressed
+  // size is at most the file's (found by fuzz_npz: a header claiming gigabytes).
+  const zip_uint64_t file_size = std::filesystem::file_size(path_);
+  if (!(stat.valid & ZIP_STAT_COMP_SIZE) || stat.comp_size > file_size || stat.size > 1032 * stat.comp_size + 1024)
+    fail(where, "corrupt archive entry (its sizes do not fit the file)");
   zip_file_t* file = zip_fopen_index(zip_->handle, index, 0);
   if (file == nullptr) fail(where, std::string("cannot open the archive entry: ") + zip_strerror(zip_->handle));
   std::string bytes(stat.size, '\0');
@@ -67,6 +77,29 @@ torch::Tensor NpzReader::read(const std::string& name) const {
   zip_fclose(file);
   if (got < 0 || static_cast<zip_uint64_t>(got) != stat.size) fail(where, "corrupt archive entry");
   return parse_npy(bytes, where);
+}
+
+std::string zip_integrity_error(const std::string& path) {
+  int code = 0;
+  zip_t* zip = zip_open(path.c_str(), ZIP_RDONLY | ZIP_CHECKCONS, &code);
+  if (zip == nullptr) return zip_error_text(code);
+  std::vector<char> buffer(1 << 20);
+  std::string error;
+  const zip_int64_t n = zip_get_num_entries(zip, 0);
+  for (zip_int64_t i = 0; i < n && error.empty(); ++i) {
+    zip_file_t* file = zip_fopen_index(zip, zip_uint64_t(i), 0);
+    if (file == nullptr) {
+      error = zip_strerror(zip);
+      break;
+    }
+    zip_int64_t got = 0;
+    while ((got = zip_fread(file, buffer.data(), buffer.size())) > 0) {
+    }
+    if (got < 0) error = zip_file_strerror(file);  // a CRC mismatch shows here, at the entry's end
+    zip_fclose(file);
+  }
+  zip_discard(zip);
+  return error;
 }
 
 void write_npz(const std::string& path, const NamedArrays& arrays, bool compress) {

@@ -2,6 +2,8 @@
 
 #include "arflow/errors.h"
 #include "arflow/files.h"
+#include "arflow/npz.h"
+#include "arflow/pair_layout.h"
 
 namespace arflow {
 
@@ -50,11 +52,17 @@ void save_checkpoint(const std::string& path, const Config& config, const std::v
 CheckpointInfo load_checkpoint(const std::string& path, const Config& config, const std::vector<NamedModule>& modules,
                                torch::optim::Optimizer* optimizer, bool restore_rng) {
   require_readable(path);
+#ifdef ARFLOW_WITH_NPZ
+  const std::string damage = zip_integrity_error(path);
+  if (!damage.empty()) fail(path, "not an arflow checkpoint (" + damage + ")");
+#endif
   torch::serialize::InputArchive archive;
   try {
     archive.load_from(path);
   } catch (const c10::Error& e) {
     fail(path, "not an arflow checkpoint (" + std::string(e.what_without_backtrace()).substr(0, 120) + ")");
+  } catch (const std::exception& e) {  // torch::jit::ErrorReport from a corrupt archive (found by fuzz_checkpoint)
+    fail(path, "not an arflow checkpoint (" + std::string(e.what()).substr(0, 120) + ")");
   }
   try {
     torch::Tensor arch;
@@ -88,11 +96,22 @@ CheckpointInfo load_checkpoint(const std::string& path, const Config& config, co
       generator.set_state(rng);
     }
     info.step = step.item<int64_t>();
+    auto statistic = [](const torch::Tensor& x) {  // [336] finite: normalise() relies on it
+      return x.defined() && x.dim() == 1 && x.size(0) == kFeatureDim && x.is_floating_point() &&
+             torch::isfinite(x).all().item<bool>();
+    };
+    if (!statistic(info.stats.mean) || !statistic(info.stats.std) || !(info.stats.std > 0).all().item<bool>() ||
+        info.step < 0)
+      fail(path, "corrupt checkpoint (feature statistics or step out of range)");
     return info;
+  } catch (const UserError&) {
+    throw;
   } catch (const c10::Error& e) {
     fail(path, "corrupt or incompatible checkpoint (" + std::string(e.what_without_backtrace()).substr(0, 160) + ")");
   } catch (const nlohmann::json::exception& e) {
     fail(path, "corrupt checkpoint (architecture record unreadable)");
+  } catch (const std::exception& e) {
+    fail(path, "corrupt checkpoint (" + std::string(e.what()).substr(0, 160) + ")");
   }
 }
 

@@ -55,6 +55,27 @@ void check_sizes(const Config& c, const std::string& where) {
   in("train.steps", c.train.steps, 0, 1e12);
 }
 
+// A field's new value, of the type of its default: whole numbers within int for int fields (a
+// float like 8.9e111 converted to int is undefined behaviour: found by fuzz_config), numbers for
+// floats, booleans, strings. UserError "<where>: <field> must be ..." otherwise.
+nlohmann::json checked_value(const nlohmann::json& base, const nlohmann::json& value, const std::string& key,
+                             const std::string& where) {
+  if (base.is_number_integer()) {
+    const bool whole = value.is_number_integer() ||
+                       (value.is_number_float() && std::isfinite(value.get<double>()) &&
+                        value.get<double>() == std::floor(value.get<double>()));
+    if (!whole) fail(where, key + " must be a whole number, got " + value.dump());
+    const double v = value.get<double>();
+    if (v < -2147483648.0 || v > 2147483647.0) fail(where, key + " is out of range: " + value.dump());
+    return static_cast<int64_t>(v);
+  }
+  if (base.is_number() && !value.is_number()) fail(where, key + " must be a number, got " + value.dump());
+  if (base.is_boolean() && !value.is_boolean()) fail(where, key + " must be true or false, got " + value.dump());
+  if (base.is_string() && !value.is_string()) fail(where, key + " must be a string, got " + value.dump());
+  if (value.is_number_float() && !std::isfinite(value.get<double>())) fail(where, key + " must be finite");
+  return value;
+}
+
 }  // namespace
 
 Config config_from_json(const nlohmann::json& j, const std::string& where) {
@@ -67,7 +88,7 @@ Config config_from_json(const nlohmann::json& j, const std::string& where) {
           const std::string key = path.empty() ? it.key() : path + "." + it.key();
           if (!base.contains(it.key())) fail(where, "unknown config field '" + key + "'");
           if (base[it.key()].is_object()) overlay(base[it.key()], it.value(), key);
-          else base[it.key()] = it.value();
+          else base[it.key()] = checked_value(base[it.key()], it.value(), key, where);
         }
       };
   overlay(merged, j, "");

@@ -1,0 +1,46 @@
+# libFuzzer harnesses of every reader (docs/reliability.md). A separate build with clang:
+#   cmake -S fuzz -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ && cmake --build build-fuzz -j 2
+# (`make fuzz` does it and runs each harness for FUZZ_SECONDS). The readers' sources are compiled
+# here with -fsanitize=fuzzer-no-link,address,undefined; LibTorch, HDF5 and libzip are Debian's.
+cmake_minimum_required(VERSION 3.18)
+project(arflow_fuzz CXX)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "the fuzz harnesses need clang (-DCMAKE_CXX_COMPILER=clang++)")
+endif()
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+set(ROOT ${CMAKE_CURRENT_SOURCE_DIR}/..)
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER
+      env CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime ${CCACHE_PROGRAM})
+endif()
+find_package(Torch REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS CXX)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
+
+set(SANITIZE -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+add_library(arflow_readers STATIC
+  ${ROOT}/src/common/errors.cpp ${ROOT}/src/common/files.cpp
+  ${ROOT}/src/motion/rotation.cpp ${ROOT}/src/motion/skeleton.cpp ${ROOT}/src/motion/pair_layout.cpp
+  ${ROOT}/src/data/npy.cpp ${ROOT}/src/data/npz.cpp ${ROOT}/src/data/dataset.cpp ${ROOT}/src/io/bvh.cpp
+  ${ROOT}/src/train/config.cpp ${ROOT}/src/train/checkpoint.cpp ${ROOT}/src/model/decoder.cpp
+  ${ROOT}/src/stream/frames.cpp fuzz_target.cpp)
+target_include_directories(arflow_readers PUBLIC ${ROOT}/include ${HDF5_INCLUDE_DIRS})
+target_compile_definitions(arflow_readers PUBLIC ARFLOW_WITH_HDF5=1 ARFLOW_WITH_NPZ=1)
+target_compile_options(arflow_readers PUBLIC ${SANITIZE} -fsanitize=fuzzer-no-link)
+target_link_libraries(arflow_readers PUBLIC ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json PkgConfig::LIBZIP
+                      ${HDF5_CXX_LIBRARIES} ${HDF5_LIBRARIES})
+target_precompile_headers(arflow_readers PRIVATE <torch/torch.h>)
+
+foreach(name npy npz bvh h5 config checkpoint stream_frame)
+  add_executable(fuzz_${name} fuzz_${name}.cpp)
+  target_link_libraries(fuzz_${name} PRIVATE arflow_readers)
+  target_link_options(fuzz_${name} PRIVATE ${SANITIZE} -fsanitize=fuzzer)
+  target_precompile_headers(fuzz_${name} REUSE_FROM arflow_readers)
+endforeach()

@@ -1,0 +1,17 @@
+// A ReGenNet-layout .h5 dataset: HDF5 parses the container; what is fuzzed is what our reader does
+// with what HDF5 returns (keys, shapes, dtypes, attributes), with and without --skip-bad.
+#include <H5Cpp.h>
+
+#include "arflow/dataset.h"
+#include "fuzz_target.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  static const bool quiet = [] {
+    H5::Exception::dontPrint();  // HDF5's own error stack would print for every bad input
+    return true;
+  }();
+  (void)quiet;
+  const auto path = arflow::fuzz::as_file(data, size, ".h5");
+  arflow::fuzz::guarded([&] { arflow::read_dataset(path, arflow::Flavour::Auto, false); });
+  return arflow::fuzz::guarded([&] { arflow::read_dataset(path, arflow::Flavour::Auto, true); });
+}
