@@ -264,6 +264,12 @@ TEST(Cli, StreamThroughAPipeEqualsSampleAndSkipsBadFrames) {
   EXPECT_NE(trad.output.find("arflow: error: --guidance: traditional guidance"), std::string::npos) << trad.output;
   EXPECT_EQ(run("stream --lambda-foot 0.5" + guided).code, 2);
   EXPECT_EQ(run("stream --context 100000" + flags).code, 2);
+  // A context longer than the training clips works, with one warning.
+  auto longer = arflow::testing::run_shell("(" + std::string(ARFLOW_BINARY) + " stream --context 80" + flags + " < " +
+                                           (dir / "in.jsonl") + " > /dev/null)");
+  EXPECT_EQ(longer.code, 0) << longer.output;
+  EXPECT_NE(longer.output.find("warning: --context 80 is longer than the clips the model was trained on (60 frames)"),
+            std::string::npos) << longer.output;
 }
 
 TEST(Cli, SynthWritesBothSplitsDeterministicallyAndDataReadsThem) {

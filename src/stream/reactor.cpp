@@ -96,12 +96,14 @@ torch::Tensor Reactor::push_batch(const std::vector<Reactor*>& sessions, const t
     fail("stream", "push_batch takes [S,56,3] for S = " + std::to_string(S) + " sessions, got " + c10::str(frames_in.sizes()));
   if (!torch::isfinite(frames_in).all().item<bool>()) fail("stream", "a frame has a NaN or infinite value");
   Reactor& first = *sessions[0];
-  const std::string how = describe(first.options_.generate.guidance);
-  for (auto* r : sessions)
-    if (r->engine_ != first.engine_ || r->sampler_.steps != first.sampler_.steps ||
-        r->sampler_.direction != first.sampler_.direction || r->sampler_.x0_from_head != first.sampler_.x0_from_head ||
-        describe(r->options_.generate.guidance) != how)
-      fail("stream", "push_batch needs sessions of one engine with the same steps, direction and guidance");
+  if (S > 1) {  // one session is always compatible with itself
+    const std::string how = describe(first.options_.generate.guidance);
+    for (auto* r : sessions)
+      if (r->engine_ != first.engine_ || r->sampler_.steps != first.sampler_.steps ||
+          r->sampler_.direction != first.sampler_.direction || r->sampler_.x0_from_head != first.sampler_.x0_from_head ||
+          describe(r->options_.generate.guidance) != how)
+        fail("stream", "push_batch needs sessions of one engine with the same steps, direction and guidance");
+  }
   torch::NoGradGuard no_grad;
   const ARFlowRun& run = first.engine_->run();
   auto frames = frames_in.to(run.device, torch::kFloat32).unsqueeze(1);  // [S,1,56,3]

@@ -85,6 +85,10 @@ void run_stream(const StreamFlags& f) {
   o.seed = f.seed;
   auto engine = StreamEngine::load(f.model, f.device);
   Reactor reactor(engine, o);
+  const int64_t trained = engine->run().config.train.clip_frames;
+  if (reactor.context() > trained)
+    std::cerr << "arflow: warning: --context " << reactor.context() << " is longer than the clips the model was trained on ("
+              << trained << " frames): frames past " << trained << " use positions it never saw in training\n";
   std::cerr << "arflow: streaming " << (f.reverse ? "actions to reaction" : "reactions to actor") << " frames ("
             << o.generate.steps << " Euler steps, " << describe(o.generate.guidance) << ", context " << reactor.context()
             << " frames, " << f.format << "); end the input to stop\n";
