@@ -55,6 +55,8 @@ add_library(arflow
   src/flow/sampler.cpp
   src/flow/generate.cpp
   src/model/decoder.cpp
+  src/model/baseline.cpp
+  src/flow/diffusion.cpp
   src/stream/reactor.cpp
   src/stream/frames.cpp
   src/train/config.cpp
@@ -63,6 +65,7 @@ add_library(arflow
   src/train/trainer.cpp
   src/eval/basic_metrics.cpp
   src/eval/evaluate.cpp
+  src/eval/recognizer.cpp
 )
 # The HTML viewer's script (three.js + web/src/viewer.js, built by `make web`, checked in) is
 # compiled into the library so that `arflow render --out X.html` needs no files at run time.
@@ -121,7 +124,8 @@ if(ARFLOW_BUILD_CLI)
   find_package(CLI11 REQUIRED)
   add_executable(arflow_cli tools/arflow/main.cpp tools/arflow/commands_motion.cpp
                             tools/arflow/commands_data.cpp tools/arflow/commands_model.cpp
-                            tools/arflow/commands_stream.cpp tools/arflow/commands_bench.cpp)
+                            tools/arflow/commands_stream.cpp tools/arflow/commands_bench.cpp
+                            tools/arflow/commands_eval.cpp)
   set_target_properties(arflow_cli PROPERTIES OUTPUT_NAME arflow
                         RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
   target_link_libraries(arflow_cli PRIVATE arflow CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -152,14 +152,6 @@ TEST(Cli, ExportNpzHoldsSmplxParameterArrays) {
   EXPECT_NE(bvh.output.find("give --out NAME.bvh"), std::string::npos) << bvh.output;
 }
 
-TEST(Cli, PlannedSubcommandsSayNotAvailable) {
-  for (const char* sub : {"recognizer"}) {
-    auto r = run(sub);
-    EXPECT_EQ(r.code, 2) << sub;
-    EXPECT_NE(r.output.find("not available yet"), std::string::npos) << r.output;
-  }
-}
-
 #include "arflow/dataset.h"
 #include "arflow/generate.h"
 #include "arflow/stream.h"
@@ -486,4 +478,104 @@ TEST(Cli, CtrlCDuringTrainingSavesACheckpointThatResumes) {
                      std::to_string(stopped + 5) + " --resume");
   ASSERT_EQ(resumed.code, 0) << resumed.output;
   EXPECT_EQ(load_model(dir / "run")->step(), stopped + 5);
+}
+
+TEST(Cli, RecognizerTrainsAndEvalPrintsThePaperTable) {
+  TempDir dir;
+  ASSERT_EQ(run("synth --out " + (dir / "d") + " --train 24 --test 8 --frames 30").code, 0);
+  const std::string train = dir / "d/synth_train.h5", test = dir / "d/synth_test.h5", rec = dir / "rec", model = dir / "run";
+  auto r = run("recognizer train --data " + train + " --test " + test + " --out " + rec + " --config tiny --steps 6");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("108362 parameters"), std::string::npos) << r.output;  // width 16, 10 classes
+  EXPECT_NE(r.output.find("held-out accuracy on " + test), std::string::npos) << r.output;
+  ASSERT_EQ(run("train --data " + train + " --out " + model + " --config tiny --steps 4").code, 0);
+  auto e = run("eval --model " + model + " --data " + test + " --recognizer " + rec + " --train-data " + train +
+               " --samples 12 --repeats 2 --json " + (dir / "e.json") + " --features " + (dir / "f"));
+  ASSERT_EQ(e.code, 0) << e.output;
+  for (const char* column : {"FID", "Acc", "Div", "MModality", "IF %", "IV cm3", "Skate cm", "Real"})
+    EXPECT_NE(e.output.find(column), std::string::npos) << column << "\n" << e.output;
+  auto j = nlohmann::json::parse(read_file_bytes(dir / "e.json"));
+  ASSERT_EQ(j["rows"].size(), 2u);
+  for (const char* metric : {"fid", "accuracy", "diversity", "multimodality", "if", "iv", "skate"})
+    for (const char* part : {"mean", "ci95", "regennet_pm"})
+      EXPECT_TRUE(j["rows"][1][metric][part].is_number()) << metric << " " << part;
+  EXPECT_EQ(j["repeats"], 2);
+  EXPECT_EQ(j["samples"], 12);
+  // The features written are the ones FID was computed from: recompute repeat 0's FID from them.
+  auto real = read_npy(dir / "f/real.npy"), generated = read_npy(dir / "f/generated.npy");
+  ASSERT_EQ(real.sizes(), (std::vector<int64_t>{2, 12, 16}));
+  ASSERT_EQ(read_npy(dir / "f/labels.npy").sizes(), (std::vector<int64_t>{2, 12}));
+  std::vector<double> fids;
+  for (int i = 0; i < 2; ++i) {
+    auto a = real[i].to(torch::kFloat64), b = generated[i].to(torch::kFloat64);
+    auto ca = torch::cov(a.t()), cb = torch::cov(b.t());  // unbiased, as np.cov
+    auto eig = torch::linalg::eigvals(torch::matmul(ca, cb));  // tr sqrt(ca cb) from the eigenvalues of ca cb
+    const double tr_root = torch::real(eig).clamp_min(0).sqrt().sum().item<double>();
+    fids.push_back(((a.mean(0) - b.mean(0)).pow(2).sum() + ca.trace() + cb.trace()).item<double>() - 2 * tr_root);
+  }
+  EXPECT_NEAR(j["rows"][1]["fid"]["mean"].get<double>(), (fids[0] + fids[1]) / 2,
+              1e-3 * std::max(1.0, std::abs(fids[0])));
+}
+
+TEST(Cli, EvalRefusesAMismatchedMissingOrForeignRecognizer) {
+  TempDir dir;
+  ASSERT_EQ(run("synth --out " + (dir / "d") + " --train 12 --test 4 --frames 30").code, 0);
+  const std::string train = dir / "d/synth_train.h5", test = dir / "d/synth_test.h5", model = dir / "run";
+  ASSERT_EQ(run("train --data " + train + " --out " + model + " --config tiny --steps 2").code, 0);
+  // A recognizer of 2 classes against a 10-class test set.
+  std::vector<RawSequence> two;
+  for (int i = 0; i < 6; ++i)
+    two.push_back({"N" + std::string(5, '0') + std::to_string(i) + "A00" + std::to_string(1 + i % 2),
+                   torch::randn({30, kNumRows, 6}) * 0.1, i % 2, {}});
+  write_dataset(dir / "two.h5", {"a", "b"}, two);
+  auto two_classes = run("recognizer train --data " + (dir / "two.h5") + " --out " + (dir / "rec2") + " --config tiny --steps 2");
+  ASSERT_EQ(two_classes.code, 0) << two_classes.output;
+  auto mismatch = run("eval --model " + model + " --data " + test + " --recognizer " + (dir / "rec2") + " --samples 4 --repeats 1");
+  EXPECT_EQ(mismatch.code, 2);
+  EXPECT_NE(mismatch.output.find("arflow: error: --recognizer: was trained on 2 classes"), std::string::npos) << mismatch.output;
+  auto missing = run("eval --model " + model + " --data " + test + " --recognizer " + (dir / "nothing") + " --samples 4");
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_NE(missing.output.find("arflow: error: "), std::string::npos) << missing.output;
+  auto foreign = run("eval --model " + model + " --data " + test + " --recognizer " + model + " --samples 4");
+  EXPECT_EQ(foreign.code, 2);
+  EXPECT_NE(foreign.output.find("not a recognizer"), std::string::npos) << foreign.output;
+  // A dataset whose keys carry no label.
+  write_dataset(dir / "nolabel.h5", {}, {{"walking", torch::zeros({30, kNumRows, 6}), 0, {}}});
+  auto unlabelled = run("recognizer train --data " + (dir / "nolabel.h5") + " --out " + (dir / "rec3") + " --config tiny");
+  EXPECT_EQ(unlabelled.code, 2);
+  EXPECT_EQ(unlabelled.output.rfind("arflow: error: ", 0), 0u) << unlabelled.output;
+  auto features = run("eval --model " + model + " --data " + test + " --train-data " + train + " --features " + (dir / "f"));
+  EXPECT_EQ(features.code, 2);
+  EXPECT_NE(features.output.find("--features: needs --recognizer"), std::string::npos) << features.output;
+}
+
+TEST(Cli, BaselineTrainsSamplesAndRefusesReverseAndGuidance) {
+  TempDir dir;
+  ASSERT_EQ(run("synth --out " + (dir / "d") + " --train 12 --test 4 --frames 30").code, 0);
+  const std::string data = dir / "d/synth_train.h5", runp = dir / "base";
+  auto t = run("train --method regennet --data " + data + " --out " + runp + " --config tiny --steps 4");
+  ASSERT_EQ(t.code, 0) << t.output;
+  EXPECT_NE(t.output.find("the regennet baseline tiny"), std::string::npos) << t.output;
+  ASSERT_EQ(run("data --data " + data + " --key N000001A002 --out " + (dir / "pair.npy")).code, 0);
+  auto s = run("sample --model " + runp + " --actor " + (dir / "pair.npy") + " --out " + (dir / "out.npy") +
+               " --guidance none --beta 0 --count 2 --seed 3");
+  ASSERT_EQ(s.code, 0) << s.output;
+  auto out = read_npy(dir / "out.npy");
+  EXPECT_EQ(out.sizes(), (std::vector<int64_t>{2, 30, 56, 6}));
+  EXPECT_TRUE(torch::isfinite(out).all().item<bool>());
+  EXPECT_GT((out[0] - out[1]).abs().max().item<float>(), 1e-4);  // ancestral sampling: two draws differ
+  ASSERT_EQ(run("sample --model " + runp + " --actor " + (dir / "pair.npy") + " --out " + (dir / "again.npy") +
+                " --guidance none --beta 0 --count 2 --seed 3").code, 0);
+  EXPECT_EQ(max_abs_diff(read_npy(dir / "again.npy"), out), 0.0);  // the seed fixes the noise
+  auto reverse = run("sample --model " + runp + " --actor " + (dir / "pair.npy") + " --out " + (dir / "r.npy") +
+                     " --guidance none --beta 0 --reverse");
+  EXPECT_EQ(reverse.code, 2);
+  EXPECT_NE(reverse.output.find("cannot generate the actor"), std::string::npos) << reverse.output;
+  auto guided = run("sample --model " + runp + " --actor " + (dir / "pair.npy") + " --out " + (dir / "g.npy"));
+  EXPECT_EQ(guided.code, 2);
+  EXPECT_NE(guided.output.find("--guidance none --beta 0"), std::string::npos) << guided.output;
+  auto steps = run("sample --model " + runp + " --actor " + (dir / "pair.npy") + " --out " + (dir / "g.npy") +
+                   " --guidance none --beta 0 --steps 999");
+  EXPECT_EQ(steps.code, 2);
+  EXPECT_NE(steps.output.find("respacing"), std::string::npos) << steps.output;
 }

@@ -1,4 +1,6 @@
-// src/eval: the Fréchet distance against Gaussians in closed form.
+// src/eval: the Fréchet distance against closed forms, the recognizer metrics, the ST-GCN recognizer.
+#include <set>
+
 #include "arflow/errors.h"
 #include "arflow/metrics.h"
 #include "test_helpers.h"
@@ -48,4 +50,178 @@ TEST(Diversity, ZeroForIdenticalRowsAndScalesWithTheSpread) {
   torch::manual_seed(3);
   EXPECT_NEAR(diversity(spread * 2), 2 * d, 1e-12);  // same pairs, twice the distances
   EXPECT_THROW(diversity(torch::ones({1, 5})), std::exception);
+}
+
+// ---------------------------------------------------------------- recognizer metrics
+
+TEST(Frechet, MatchesTheClosedFormOfATwoByTwoNonCommutingCase) {
+  // For 2x2 SPD A, B: tr sqrt(A^1/2 B A^1/2) = sqrt(tr(AB) + 2 sqrt(det(AB))) (the eigenvalues of
+  // A^1/2 B A^1/2 are those of AB). The covariances are recomputed here in float64 by hand.
+  torch::manual_seed(5);
+  auto a = torch::randn({400, 2}, torch::kFloat64), b = torch::randn({300, 2}, torch::kFloat64);
+  b = torch::matmul(b, torch::tensor({{2.0, 0.7}, {0.0, 0.5}}, torch::kFloat64)) + 0.3;  // correlated, not commuting
+  auto moments = [](const torch::Tensor& x, double mean[2], double cov[2][2]) {
+    auto acc = x.accessor<double, 2>();
+    const int64_t n = x.size(0);
+    mean[0] = mean[1] = 0;
+    for (int64_t i = 0; i < n; ++i) for (int j = 0; j < 2; ++j) mean[j] += acc[i][j] / n;
+    for (int j = 0; j < 2; ++j) for (int k = 0; k < 2; ++k) {
+      double s = 0;
+      for (int64_t i = 0; i < n; ++i) s += (acc[i][j] - mean[j]) * (acc[i][k] - mean[k]);
+      cov[j][k] = s / (n - 1);  // np.cov's unbiased estimate
+    }
+  };
+  double ma[2], mb[2], A[2][2], B[2][2];
+  moments(a, ma, A);
+  moments(b, mb, B);
+  const double AB[2][2] = {{A[0][0] * B[0][0] + A[0][1] * B[1][0], A[0][0] * B[0][1] + A[0][1] * B[1][1]},
+                           {A[1][0] * B[0][0] + A[1][1] * B[1][0], A[1][0] * B[0][1] + A[1][1] * B[1][1]}};
+  const double tr_root = std::sqrt(AB[0][0] + AB[1][1] + 2 * std::sqrt(AB[0][0] * AB[1][1] - AB[0][1] * AB[1][0]));
+  const double closed = (ma[0] - mb[0]) * (ma[0] - mb[0]) + (ma[1] - mb[1]) * (ma[1] - mb[1]) + A[0][0] + A[1][1] +
+                        B[0][0] + B[1][1] - 2 * tr_root;
+  EXPECT_NEAR(frechet_distance(a, b), closed, 1e-10);
+  EXPECT_NEAR(frechet_distance(b, a), closed, 1e-10);
+}
+
+TEST(Frechet, StaysFiniteForSingularCovariances) {
+  // Fewer samples than features (as 200 pairs of 256-d features): rank-deficient covariances.
+  torch::manual_seed(6);
+  auto a = torch::randn({20, 64}), b = torch::randn({20, 64}) + 0.1;
+  const double d = frechet_distance(a, b);
+  EXPECT_TRUE(std::isfinite(d));
+  EXPECT_GT(d, 0);
+  EXPECT_NEAR(frechet_distance(a, a), 0.0, 1e-7 * 2 * 64);  // float64 round-off of the rank-deficient root
+}
+
+TEST(Multimodality, MeasuresSpreadWithinClassesOnlyAndDividesByEveryClass) {
+  // Class 0: two distinct rows; class 1: one row; class 2 absent.
+  auto features = torch::tensor({{0.0, 0.0}, {3.0, 4.0}, {10.0, 10.0}}, torch::kFloat64);
+  auto labels = torch::tensor({0, 0, 1}, torch::kLong);
+  torch::manual_seed(1);
+  const double m = multimodality(features, labels, 3, 20);
+  // Each class-0 pair is at distance 0 or 5; class 1 contributes 0; the sum is over 20 pairs,
+  // divided by 20 x 3 classes: a multiple of 5/60, at most 20 x 5 / 60.
+  EXPECT_GT(m, 0);
+  EXPECT_LE(m, 100.0 / 60 + 1e-12);
+  EXPECT_NEAR(std::fmod(m * 60 / 5, 1.0), 0.0, 1e-9);
+  auto moved = features.clone();
+  moved[2] = torch::tensor({-50.0, 7.0}, torch::kFloat64);  // a class with one row: no spread
+  torch::manual_seed(1);
+  EXPECT_DOUBLE_EQ(multimodality(moved, labels, 3, 20), m);
+  torch::manual_seed(1);
+  EXPECT_NEAR(multimodality(features * 2, labels, 3, 20), 2 * m, 1e-12);
+  torch::manual_seed(1);
+  EXPECT_NEAR(multimodality(features, labels, 6, 20), m / 2, 1e-12);  // ReGenNet: all classes in the divisor
+  EXPECT_EQ(multimodality(torch::ones({4, 3}), torch::tensor({0, 0, 1, 1}), 2, 20), 0.0);
+}
+
+TEST(Diversity, DrawsPairsWithReplacement) {
+  // Two rows: a pair is the same row twice half the time, so the mean is about half the distance.
+  auto f = torch::tensor({{0.0}, {1.0}}, torch::kFloat64);
+  torch::manual_seed(0);
+  const double d = diversity(f, 4000);
+  EXPECT_NEAR(d, 0.5, 0.03);
+}
+
+TEST(Accuracy, CountsArgmaxHits) {
+  auto logits = torch::tensor({{0.1, 0.9}, {2.0, 1.0}, {0.0, 3.0}, {5.0, -1.0}});
+  EXPECT_DOUBLE_EQ(recognition_accuracy(logits, torch::tensor({1, 0, 0, 1})), 0.5);
+  EXPECT_DOUBLE_EQ(recognition_accuracy(logits, torch::tensor({1, 0, 1, 0})), 1.0);
+  EXPECT_THROW(recognition_accuracy(logits, torch::tensor({1, 0})), UserError);
+}
+
+TEST(Interval, IsTheNormalIntervalOfTheMeanAndReGenNetsVarianceBand) {
+  auto i = interval_of({1.0, 2.0, 3.0});
+  EXPECT_DOUBLE_EQ(i.mean, 2.0);
+  EXPECT_NEAR(i.ci95, 1.96 * 1.0 / std::sqrt(3.0), 1e-12);  // sample std 1
+  EXPECT_NEAR(i.regennet_pm, 1.96 * 2.0 / 3.0, 1e-12);      // 1.96 x np.var
+  auto one = interval_of({4.0});
+  EXPECT_EQ(one.mean, 4.0);
+  EXPECT_EQ(one.ci95, 0.0);
+}
+
+// ---------------------------------------------------------------- the ST-GCN recognizer
+
+#include "arflow/recognizer.h"
+#include "arflow/skeleton.h"
+
+TEST(Recognizer, PartitionGraphIsTheSpatialStrategyWithHopsCappedAtOne) {
+  auto A = stgcn_partition_graph();
+  ASSERT_EQ(A.sizes(), (std::vector<int64_t>{3, 56, 56}));
+  auto columns = A.sum(torch::IntArrayRef{0, 1});
+  EXPECT_LT((columns - 1).abs().max().item<float>(), 1e-6);  // every node averages its neighbourhood
+  // Degrees (self included): pelvis 5 (itself, both hips, spine1, translation), wrists 7, leaves 2.
+  EXPECT_NEAR(A[0][0][0].item<float>(), 1.0 / 5, 1e-7);
+  EXPECT_NEAR(A[0][20][20].item<float>(), 1.0 / 7, 1e-7);
+  EXPECT_NEAR(A[0][55][55].item<float>(), 1.0 / 2, 1e-7);
+  EXPECT_NEAR(A[1][0][55].item<float>() + A[2][0][55].item<float>(), 1.0 / 2, 1e-7);  // translation node: joined to the root
+  for (int v = 1; v < 55; ++v) EXPECT_EQ(A.select(1, v).select(1, 55).sum().item<float>(), 0.0f) << v;
+  // Subset 2 (neighbours nearer the root): only the root's and its children's edges, because two
+  // hops from the root is already "infinitely" far with max_hop = 1 (ReGenNet's Graph).
+  auto further = A[2].nonzero();
+  std::set<std::pair<int64_t, int64_t>> got;
+  for (int64_t i = 0; i < further.size(0); ++i) got.insert({further[i][0].item<int64_t>(), further[i][1].item<int64_t>()});
+  const std::set<std::pair<int64_t, int64_t>> expected = {{0, 1}, {0, 2}, {0, 3}, {0, 55}, {1, 4}, {2, 5}, {3, 6}};
+  EXPECT_EQ(got, expected);
+  EXPECT_EQ(A[1].nonzero().size(0), 103);
+  EXPECT_EQ(A[0].nonzero().size(0), 56);
+}
+
+TEST(Recognizer, ParameterCountIsFixedByWidthAndClasses) {
+  // Counted independently: per block gcn (in*3out + 3out), BN 2out, tcn (9 out^2 + out), BN 2out,
+  // residual projection (in*out + out + 2out); 10 edge importances 3x56x56; data_bn 2x672;
+  // classifier width*C + C.
+  auto count = [](int64_t width, int64_t classes) {
+    const int64_t q = width / 4, h = width / 2;
+    const int64_t spec[10][3] = {{6, q, 0}, {q, q, 0}, {q, q, 0}, {q, q, 0}, {q, h, 1},
+                                 {h, h, 0}, {h, h, 0}, {h, width, 1}, {width, width, 0}, {width, width, 0}};
+    int64_t n = 2 * 672 + 10 * 3 * 56 * 56 + width * classes + classes;
+    for (const auto& s : spec) {
+      const int64_t in = s[0], out = s[1];
+      n += in * 3 * out + 3 * out + 2 * out + 9 * out * out + out + 2 * out;
+      if (s[2]) n += in * out + out + 2 * out;
+    }
+    return n;
+  };
+  EXPECT_EQ(count(256, 26), 3167194);  // ReGenNet's evaluator on NTU120-AS (hand count of its stgcn.py)
+  for (auto [width, classes] : {std::pair<int64_t, int64_t>{256, 26}, {256, 8}, {64, 10}, {16, 2}})
+    EXPECT_EQ(STGCN(classes, width)->parameter_count(), count(width, classes)) << width << " " << classes;
+  EXPECT_THROW(STGCN(10, 30), UserError);
+}
+
+TEST(Recognizer, GraphConvolutionEqualsOneConvolutionThenTheContraction) {
+  // The block runs the 3 subsets one at a time; ReGenNet runs one conv to 3 x out channels and
+  // einsum('nkctv,kvw->nctw'). Same weights, same numbers.
+  torch::manual_seed(3);
+  STGCNBlock block(6, 8, 1, STGCNBlockImpl::Residual::None);
+  block->eval();
+  torch::NoGradGuard no_grad;
+  auto x = torch::randn({2, 6, 5, 56}), graph = stgcn_partition_graph() * (1 + torch::rand({3, 56, 56}));
+  auto h = block->gcn->forward(x).view({2, 3, 8, 5, 56});
+  h = torch::einsum("nkctv,kvw->nctw", {h, graph});
+  auto expected = torch::relu(block->bn2->forward(block->tcn->forward(torch::relu(block->bn1->forward(h)))));
+  EXPECT_LT((block->forward(x, graph) - expected).abs().max().item<float>(), 1e-5);
+}
+
+TEST(Recognizer, FeaturesDependOnBothPersonsAndNotOnTheBatch) {
+  torch::manual_seed(4);
+  STGCN net(5, 16);
+  net->eval();
+  torch::NoGradGuard no_grad;
+  auto x_0 = torch::randn({3, 12, 336}), x_1 = torch::randn({3, 12, 336});
+  auto out = net->forward(x_0, x_1);
+  ASSERT_EQ(out.features.sizes(), (std::vector<int64_t>{3, 16}));
+  ASSERT_EQ(out.logits.sizes(), (std::vector<int64_t>{3, 5}));
+  auto other = x_1.clone();
+  other[0] += 0.5;
+  auto changed = net->forward(x_0, other);
+  EXPECT_GT((changed.features[0] - out.features[0]).abs().max().item<float>(), 1e-4);  // the reactor counts
+  EXPECT_LT((changed.features[1] - out.features[1]).abs().max().item<float>(), 1e-6);  // rows are independent (eval BN)
+  auto moved = x_0.clone();
+  moved[1] += 0.5;
+  EXPECT_GT((net->forward(moved, x_1).features[1] - out.features[1]).abs().max().item<float>(), 1e-4);  // the actor too
+  auto alone = net->forward(x_0.narrow(0, 2, 1), x_1.narrow(0, 2, 1));
+  EXPECT_LT((alone.features[0] - out.features[2]).abs().max().item<float>(), 1e-5);
+  EXPECT_EQ(net->forward(torch::randn({1, 7, 336}), torch::randn({1, 7, 336})).features.size(1), 16);  // any length
+  EXPECT_THROW(net->forward(x_0, torch::randn({3, 12, 335})), UserError);
 }

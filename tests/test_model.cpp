@@ -422,3 +422,78 @@ TEST(Training, NonFiniteLossStopsNamingTheStepAndKeepsTheLastGoodCheckpoint) {
     for (const auto& p : net->parameters()) EXPECT_TRUE(torch::isfinite(p).all().item<bool>());
   }
 }
+
+// ---------------------------------------------------------------- the diffusion baseline
+
+#include "arflow/baseline.h"
+
+TEST(Baseline, PaperConfigCountsReGenNetsParameters) {
+  // ReGenNet's CMDM (d = 512, 8 decoder layers, ff 1024, concat fusion), measured with its code:
+  // 26,803,024 (DESIGN.md section 7). And the closed form for any size: two input projections,
+  // the fusion, the timestep MLP, per layer self- and cross-attention 2 (4d^2 + 4d), the FFN and
+  // three LayerNorms, the output projection.
+  EXPECT_EQ(RegenNet(config_preset("paper").model)->parameter_count(), 26803024);
+  for (const char* preset : {"tiny", "small", "paper"}) {
+    const auto m = config_preset(preset).model;
+    const int64_t d = m.d_model, F = 336;
+    const int64_t count = 2 * (F * d + d) + (2 * d * d + d) + 2 * (d * d + d) + (d * F + F) +
+                          m.layers * (2 * (4 * d * d + 4 * d) + (d * m.ff + m.ff) + (m.ff * d + d) + 6 * d);
+    EXPECT_EQ(RegenNet(m)->parameter_count(), count) << preset;
+  }
+}
+
+TEST(Baseline, OnlineNetworkSeesThePastTheActorAndTheTimestep) {
+  torch::manual_seed(1);
+  RegenNet net(config_preset("tiny").model);
+  net->eval();
+  torch::NoGradGuard no_grad;
+  auto x_t = torch::randn({2, 10, 336}), actor = torch::randn({2, 10, 336}), t = torch::tensor({10.0, 500.0});
+  auto out = net->forward(x_t, actor, t);
+  ASSERT_EQ(out.sizes(), x_t.sizes());
+  auto later = actor.clone();
+  later.narrow(1, 6, 4) += 1;
+  auto changed = net->forward(x_t, later, t);
+  EXPECT_LT((changed.narrow(1, 0, 6) - out.narrow(1, 0, 6)).abs().max().item<float>(), 1e-6);  // causal
+  EXPECT_GT((changed.narrow(1, 6, 4) - out.narrow(1, 6, 4)).abs().max().item<float>(), 1e-4);  // the actor counts
+  EXPECT_GT((net->forward(x_t, actor, torch::tensor({11.0, 500.0}))[0] - out[0]).abs().max().item<float>(), 1e-5);
+}
+
+TEST(Diffusion, CosineScheduleAndRespacingAreReGenNets) {
+  const auto full = cosine_schedule(1000);
+  auto alpha_bar = [](double s) { return std::pow(std::cos((s + 0.008) / 1.008 * M_PI / 2), 2); };
+  for (int i : {0, 1, 500, 998})
+    EXPECT_NEAR(full.betas[i].item<double>(), 1 - alpha_bar((i + 1) / 1000.0) / alpha_bar(i / 1000.0), 1e-15) << i;
+  EXPECT_NEAR(full.betas[0].item<double>(), 4.1284e-5, 1e-8);
+  EXPECT_DOUBLE_EQ(full.betas[999].item<double>(), 0.999);  // clipped
+  EXPECT_EQ(respaced_timesteps(1000, 5), (std::vector<int64_t>{0, 200, 400, 600, 800}));  // "ddim5"
+  EXPECT_EQ(respaced_timesteps(1000, 2), (std::vector<int64_t>{0, 500}));
+  EXPECT_EQ(respaced_timesteps(1000, 100).size(), 100u);
+  EXPECT_THROW(respaced_timesteps(1000, 999), UserError);
+  const auto five = respace(full, respaced_timesteps(1000, 5));
+  const double betas[] = {4.128e-5, 0.10220, 0.28045, 0.47471, 0.72553};  // guided-diffusion's SpacedDiffusion
+  for (int k = 0; k < 5; ++k) EXPECT_NEAR(five.betas[k].item<double>(), betas[k], 2e-5) << k;
+  EXPECT_NEAR(five.alphas_cumprod[4].item<double>(), full.alphas_cumprod[800].item<double>(), 1e-12);
+}
+
+TEST(Diffusion, AncestralStepIsTheGaussianPosteriorOfTheForwardProcess) {
+  // x_{k-1} = sqrt(ab_{k-1}) x0 + sqrt(1 - ab_{k-1}) e1, x_k = sqrt(a_k) x_{k-1} + sqrt(1 - a_k) e2:
+  // E[x_{k-1} | x_k, x0] and Var by Gaussian conditioning, in float64, against the step.
+  const auto s = respace(cosine_schedule(1000), respaced_timesteps(1000, 5));
+  auto x0 = torch::tensor({0.3, -1.2}, torch::kFloat64).unsqueeze(0), x_k = torch::tensor({0.8, 0.1}, torch::kFloat64).unsqueeze(0);
+  for (int k = 1; k < 5; ++k) {
+    const double ab = s.alphas_cumprod[k].item<double>(), ab_prev = s.alphas_cumprod[k - 1].item<double>();
+    const double a = ab / ab_prev;
+    const double mu_prev = std::sqrt(ab_prev), mu_k = std::sqrt(ab);  // times x0
+    const double cov = std::sqrt(a) * (1 - ab_prev), var_k = 1 - ab;
+    auto mean = mu_prev * x0 + cov / var_k * (x_k - mu_k * x0);
+    const double var = (1 - ab_prev) - cov * cov / var_k;
+    auto zero = torch::zeros_like(x0), one = torch::ones_like(x0);
+    EXPECT_LT((ancestral_step(s, k, x_k, x0, zero) - mean).abs().max().item<double>(), 1e-12) << k;
+    EXPECT_NEAR((ancestral_step(s, k, x_k, x0, one) - mean)[0][0].item<double>(), std::sqrt(var), 1e-12) << k;
+  }
+  EXPECT_LT((ancestral_step(s, 0, x_k, x0, torch::ones_like(x0)) - x0).abs().max().item<double>(), 1e-9);  // the last step lands on x0_hat
+  // The forward process at index k.
+  auto noise = torch::tensor({0.5, 0.5}, torch::kFloat64).unsqueeze(0);
+  const double ab = s.alphas_cumprod[3].item<double>();
+  EXPECT_LT((diffuse(s, x0, torch::tensor({3}), noise) - (std::sqrt(ab) * x0 + std::sqrt(1 - ab) * noise)).abs().max().item<double>(), 1e-12);
+}

@@ -1,7 +1,9 @@
 #pragma once
-// The evaluation protocol (interim, recognizer-free; the ST-GCN table comes with the evaluation
-// issue): generate the partner of each test sequence's known person, then compare with the truth
-// and with two trivial baselines. The CLI only prints the result or writes it as JSON.
+// The evaluation protocols. The paper's (section 4.1, App. H): the ST-GCN recognizer's FID,
+// accuracy, diversity and multimodality of generated pairs over repeated seeds, with IF / IV /
+// skate (evaluate_recognition). The recognizer-free one (evaluate_generation): joint errors to the
+// truth and a Fréchet distance of joint descriptors, against two trivial baselines. The CLI only
+// prints the results or writes them as JSON.
 #include <string>
 #include <vector>
 
@@ -9,7 +11,9 @@
 
 #include "arflow/dataset.h"
 #include "arflow/generate.h"
+#include "arflow/metrics.h"
 #include "arflow/physics.h"
+#include "arflow/recognizer.h"
 #include "arflow/skeleton.h"
 
 namespace arflow {
@@ -51,5 +55,48 @@ EvalResult evaluate_generation(const PartnerModel& model, const RawDataset& test
                                const Skeleton& skeleton, const EvalOptions& options);
 
 nlohmann::json to_json(const EvalResult& result);
+
+// ---------------------------------------------------------------- the paper's protocol
+
+struct RecognitionEvalOptions {
+  int64_t samples = 1000;  // generated pairs per repeat, from test sequences drawn without
+                           // replacement (a test set smaller than this is cycled through)
+  int repeats = 20;        // seeds seed, seed+1, ...
+  uint64_t seed = 0;
+  GenerateOptions generate;  // steps, direction, guidance
+  int64_t batch = 64;        // sequences generated at once
+  std::string features_dir;  // when set: real.npy, generated.npy [R,N,W] float32 and labels.npy [R,N] int64
+};
+
+// One row of the table: each metric over the repeats. fid is unset (has_fid false) for the Real
+// row when no training set was given.
+struct RecognitionRow {
+  std::string name;
+  bool has_fid = true;
+  Interval fid, accuracy, diversity, multimodality, if_percent, iv_cm3, skate_cm;
+};
+
+struct RecognitionEvalResult {
+  int64_t samples = 0, frames = 0, test_sequences = 0;
+  int repeats = 0, steps = 0;
+  bool reverse = false;
+  std::string model, guidance, recognizer;
+  int64_t model_step = 0, recognizer_step = 0;
+  double ms_per_frame = 0;  // generation wall time per generated frame (batched), mean over repeats
+  std::vector<RecognitionRow> rows;  // "Real", then the model
+};
+
+// The paper's protocol: per repeat r (seed + r), `samples` test clips (the first T frames, T the
+// recognizer's clip length) are drawn; the model generates the partner of each known person (the
+// actor; with reverse, the reactor), a generated pair being the known person with the generated
+// one. FID compares the recognizer's features of the real and the generated pairs; accuracy,
+// diversity and multimodality are those of the generated pairs (the Real row: of the real pairs,
+// its FID against as many training pairs when `train` is given). IF / IV / skate are
+// physical_metrics of the pairs (skate of the generated person). Progress bar; Ctrl-C stops it.
+// UserError when the recognizer was trained on another class count than the test set.
+RecognitionEvalResult evaluate_recognition(const PartnerModel& model, const Recognizer& recognizer,
+                                           const RawDataset& test, const RawDataset* train, const Skeleton& skeleton,
+                                           const RecognitionEvalOptions& options);
+nlohmann::json to_json(const RecognitionEvalResult& result);
 
 }  // namespace arflow

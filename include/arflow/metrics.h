@@ -1,6 +1,8 @@
 #pragma once
 // Simple, recognizer-free reaction metrics (the ST-GCN metrics come with the evaluation issue):
 // joint-position error to the ground truth and a Fréchet distance between feature distributions.
+#include <vector>
+
 #include <torch/torch.h>
 
 #include "arflow/skeleton.h"
@@ -18,9 +20,27 @@ double reactor_mpjpe(const torch::Tensor& a, const torch::Tensor& b);
 // frames x 3 -> [N,288]. joints: [N,2,T,55,3].
 torch::Tensor reaction_descriptor(const torch::Tensor& joints);
 
-// Diversity (as Guo et al. 2020, on any features [N,F]): the mean distance between the features of
-// N/2 random disjoint pairs of rows (torch's global generator). N >= 2.
-double diversity(const torch::Tensor& features);
+// Diversity (App. H, as ACTOR's / ReGenNet's evaluator): the mean distance between the features
+// [N,F] of `times` pairs of rows drawn independently with replacement (S_d = 200; torch's global
+// generator). N >= 2.
+double diversity(const torch::Tensor& features, int64_t times = 200);
+
+// Multimodality (App. H, as ReGenNet's evaluator): for every class present in labels [N] (int64,
+// 0..num_classes-1), `times` pairs (S_l = 20) of rows of that class drawn with replacement; the
+// sum of their feature distances divided by times x num_classes (ReGenNet divides by all the
+// classes, present or not). features: [N,F]. torch's global generator.
+double multimodality(const torch::Tensor& features, const torch::Tensor& labels, int64_t num_classes, int64_t times = 20);
+
+// Recognition accuracy: the share of rows whose largest logit is the label. logits [N,C], labels [N].
+double recognition_accuracy(const torch::Tensor& logits, const torch::Tensor& labels);
+
+// A metric over repeated evaluations (seeds): mean, the 95% interval half-width of the mean
+// (1.96 s / sqrt(n), s the sample standard deviation; 0 for one value), and the "±" ReGenNet's
+// tables print (eval/easy_table.py: 1.96 x the population variance).
+struct Interval {
+  double mean = 0, ci95 = 0, regennet_pm = 0;
+};
+Interval interval_of(const std::vector<double>& values);
 
 // Fréchet distance between Gaussians fitted to two feature sets [N,F] and [M,F] (as FID):
 // |mu_a - mu_b|^2 + tr(S_a + S_b - 2 (S_a^1/2 S_b S_a^1/2)^1/2), in float64.

@@ -53,19 +53,25 @@ torch::Tensor attention_mask(int64_t queries, int64_t keys, bool causal, const t
 struct SelfAttentionImpl : torch::nn::Module {
   SelfAttentionImpl(int64_t d, int64_t heads);
   torch::Tensor forward(const torch::Tensor& x, const torch::Tensor& mask, const CacheRefs& caches = {});
+  // Cross-attention with the same weights' layout (PyTorch's MultiheadAttention): queries from
+  // x: [B,L,d], keys and values from memory: [B,M,d] -> [B,L,d].
+  torch::Tensor cross(const torch::Tensor& x, const torch::Tensor& memory);
   torch::nn::Linear in_proj{nullptr}, out_proj{nullptr};
   int64_t heads, head_dim;
 };
 TORCH_MODULE(SelfAttention);
 
-// Post-norm Transformer layer (as PyTorch's TransformerEncoderLayer and ReGenNet): GELU FFN.
+// Post-norm Transformer layer (as PyTorch's TransformerEncoderLayer and ReGenNet): GELU FFN. With
+// cross_attention (PyTorch's TransformerDecoderLayer, the diffusion baseline's): self-attention,
+// then cross-attention to a memory, then the FFN, each followed by its residual and LayerNorm.
 struct TransformerLayerImpl : torch::nn::Module {
-  TransformerLayerImpl(int64_t d, int64_t heads, int64_t ff, double dropout);
-  // x: [B,L,d]; mask and caches as SelfAttention.
-  torch::Tensor forward(const torch::Tensor& x, const torch::Tensor& mask, const CacheRefs& caches = {});
-  SelfAttention attention{nullptr};
+  TransformerLayerImpl(int64_t d, int64_t heads, int64_t ff, double dropout, bool cross_attention = false);
+  // x: [B,L,d]; mask and caches as SelfAttention; memory: [B,M,d] (layers with cross-attention).
+  torch::Tensor forward(const torch::Tensor& x, const torch::Tensor& mask, const CacheRefs& caches = {},
+                        const torch::Tensor& memory = {});
+  SelfAttention attention{nullptr}, cross_attention{nullptr};
   torch::nn::Linear ff1{nullptr}, ff2{nullptr};
-  torch::nn::LayerNorm norm1{nullptr}, norm2{nullptr};
+  torch::nn::LayerNorm norm1{nullptr}, norm2{nullptr}, norm_cross{nullptr};
   torch::nn::Dropout drop{nullptr};
 };
 TORCH_MODULE(TransformerLayer);

@@ -55,6 +55,10 @@ class TrainingMethod {
   virtual LossTerms loss(torch::nn::Module& net, const Batch& batch, const FeatureStats& stats) const = 0;
 };
 std::unique_ptr<TrainingMethod> make_arflow_method(const Config& config, const Skeleton& skeleton);
+// The ReGenNet-style diffusion baseline (baseline.h): x0-prediction MSE + lambda_inter L_inter.
+std::unique_ptr<TrainingMethod> make_regennet_method(const Config& config, const Skeleton& skeleton);
+// The ST-GCN recognizer (recognizer.h): cross-entropy of the clip pair's class.
+std::unique_ptr<TrainingMethod> make_recognizer_method(const Config& config);
 
 struct TrainOptions {
   std::string data;          // training .h5
@@ -73,7 +77,7 @@ struct TrainOptions {
 // every log_every steps), RUN/loss.html (chart). Returns false when a resumed run was already at
 // its target (nothing done).
 bool train_with(const TrainingMethod& method, const TrainOptions& options);
-// Trains the method config.method names.
+// Trains the method config.method names (arflow, regennet, stgcn).
 bool train(const TrainOptions& options);
 
 }  // namespace arflow

@@ -34,12 +34,45 @@ torch::Tensor reaction_descriptor(const torch::Tensor& joints) {
   return joints.select(1, 1).index_select(1, frames).index_select(2, body).reshape({joints.size(0), -1});
 }
 
-double diversity(const torch::Tensor& features) {
-  const int64_t n = features.size(0) / 2;
-  if (n < 1) fail("diversity", "needs at least 2 rows");
-  auto order = torch::randperm(2 * n, torch::kLong);
+double diversity(const torch::Tensor& features, int64_t times) {
+  const int64_t n = features.size(0);
+  if (n < 2) fail("diversity", "needs at least 2 rows");
   auto f = features.to(torch::kFloat64);
-  return (f.index_select(0, order.narrow(0, 0, n)) - f.index_select(0, order.narrow(0, n, n))).norm(2, -1).mean().item<double>();
+  auto first = torch::randint(n, {times}, torch::kLong), second = torch::randint(n, {times}, torch::kLong);
+  return (f.index_select(0, first) - f.index_select(0, second)).norm(2, -1).mean().item<double>();
+}
+
+double multimodality(const torch::Tensor& features, const torch::Tensor& labels_in, int64_t num_classes, int64_t times) {
+  if (features.size(0) != labels_in.size(0) || num_classes < 1)
+    fail("multimodality", "needs one label per row and at least one class");
+  auto f = features.to(torch::kFloat64);
+  auto labels = labels_in.to(torch::kLong).contiguous();
+  double total = 0;
+  for (int64_t c = 0; c < num_classes; ++c) {
+    auto rows = (labels == c).nonzero().flatten();
+    if (rows.numel() == 0) continue;  // counted in the divisor all the same
+    auto pick = [&] { return rows.index_select(0, torch::randint(rows.numel(), {times}, torch::kLong)); };
+    auto a = pick(), b = pick();
+    total += (f.index_select(0, a) - f.index_select(0, b)).norm(2, -1).sum().item<double>();
+  }
+  return total / double(times * num_classes);
+}
+
+double recognition_accuracy(const torch::Tensor& logits, const torch::Tensor& labels) {
+  if (logits.size(0) != labels.size(0) || logits.size(0) == 0) fail("accuracy", "needs one label per row");
+  return (logits.argmax(1) == labels.to(torch::kLong)).to(torch::kFloat64).mean().item<double>();
+}
+
+Interval interval_of(const std::vector<double>& values) {
+  Interval r;
+  const double n = values.size();
+  if (values.empty()) return r;
+  for (double v : values) r.mean += v / n;
+  double squares = 0;
+  for (double v : values) squares += (v - r.mean) * (v - r.mean);
+  r.regennet_pm = 1.96 * squares / n;
+  r.ci95 = n > 1 ? 1.96 * std::sqrt(squares / (n - 1)) / std::sqrt(n) : 0;
+  return r;
 }
 
 namespace {

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 
 #include "arflow/errors.h"
 #include "arflow/metrics.h"
+#include "arflow/npy.h"
 #include "arflow/progress.h"
 #include "arflow/rotation.h"
 
@@ -99,6 +101,169 @@ nlohmann::json to_json(const EvalResult& r) {
           {"ms_per_step_per_sequence", 1e3 * r.generate_seconds / std::max(1, r.steps) / std::max<int64_t>(1, r.sequences)},
           {"direction", r.reverse ? "reverse" : "forward"}, {"model", r.model}, {"model_step", r.model_step},
           {"rows", rows}};
+}
+
+}  // namespace arflow
+
+// ---------------------------------------------------------------- the paper's protocol
+
+namespace arflow {
+
+namespace {
+
+// `count` indices into n: concatenated random permutations (each index at most once per n drawn).
+torch::Tensor draw_indices(int64_t n, int64_t count) {
+  std::vector<torch::Tensor> parts;
+  for (int64_t have = 0; have < count; have += n) parts.push_back(torch::randperm(n, torch::kLong));
+  return torch::cat(parts).narrow(0, 0, count);
+}
+
+torch::Tensor labels_of(const RawDataset& d) {
+  std::vector<int64_t> labels;
+  for (const auto& s : d.sequences) labels.push_back(s.label);
+  return torch::tensor(labels, torch::kLong);
+}
+
+// Swaps the persons of pairs [N,T,56,6] (the reactor's channels first).
+torch::Tensor swap_persons(const torch::Tensor& pairs) {
+  return torch::cat({pairs.narrow(-1, 3, 3), pairs.narrow(-1, 0, 3)}, -1);
+}
+
+struct RepeatMetrics {
+  double fid = 0, accuracy = 0, diversity = 0, multimodality = 0;
+  PhysicalMetrics physical;
+};
+
+RepeatMetrics recognition_metrics(const Recognition& r, const torch::Tensor& labels, int64_t classes) {
+  RepeatMetrics m;
+  m.accuracy = recognition_accuracy(r.logits, labels);
+  m.diversity = diversity(r.features);
+  m.multimodality = multimodality(r.features, labels, classes);
+  return m;
+}
+
+RecognitionRow summarise(const std::string& name, const std::vector<RepeatMetrics>& repeats, bool has_fid) {
+  auto over = [&](auto field) {
+    std::vector<double> values;
+    for (const auto& r : repeats) values.push_back(field(r));
+    return interval_of(values);
+  };
+  RecognitionRow row;
+  row.name = name;
+  row.has_fid = has_fid;
+  row.fid = over([](const RepeatMetrics& r) { return r.fid; });
+  row.accuracy = over([](const RepeatMetrics& r) { return r.accuracy; });
+  row.diversity = over([](const RepeatMetrics& r) { return r.diversity; });
+  row.multimodality = over([](const RepeatMetrics& r) { return r.multimodality; });
+  row.if_percent = over([](const RepeatMetrics& r) { return r.physical.if_percent; });
+  row.iv_cm3 = over([](const RepeatMetrics& r) { return r.physical.iv_cm3; });
+  row.skate_cm = over([](const RepeatMetrics& r) { return r.physical.skate_cm; });
+  return row;
+}
+
+}  // namespace
+
+RecognitionEvalResult evaluate_recognition(const PartnerModel& model, const Recognizer& recognizer,
+                                           const RawDataset& test, const RawDataset* train, const Skeleton& skeleton,
+                                           const RecognitionEvalOptions& o) {
+  const int64_t classes = recognizer.num_classes();
+  if (static_cast<int64_t>(test.classes.size()) != classes)
+    fail("--recognizer", "was trained on " + std::to_string(classes) + " classes, " + test.path + " has " +
+                             std::to_string(test.classes.size()));
+  if (test.sequences.size() < 2) fail(test.path, "needs at least 2 test sequences");
+  const int64_t T = recognizer.clip_frames();
+  if (T > model.config().model.max_frames)
+    fail("--recognizer", "its clips of " + std::to_string(T) + " frames are longer than the model's max_frames (" +
+                             std::to_string(model.config().model.max_frames) + ")");
+  const bool reverse = o.generate.reverse, conditioned = model.config().model.num_classes > 0;
+  const int64_t n = test.sequences.size(), N = o.samples;
+  auto pairs = first_pairs(test, n, T);  // [n,T,56,6] actor channels first
+  auto labels = labels_of(test);
+  auto real = recognizer.run(pairs);
+  Recognition train_real;
+  if (train) train_real = recognizer.run(first_pairs(*train, train->sequences.size(), T));
+  // The real pairs' physical metrics, seen from the known person (skate: of the other one).
+  const auto real_physical = physical_metrics(canonical_joints(skeleton, reverse ? swap_persons(pairs) : pairs));
+
+  std::vector<RepeatMetrics> real_rows, generated_rows;
+  std::vector<torch::Tensor> real_features, generated_features, drawn_labels;
+  double seconds = 0;
+  Progress progress("eval", o.repeats * N);
+  for (int r = 0; r < o.repeats; ++r) {
+    torch::manual_seed(o.seed + r);
+    auto index = draw_indices(n, N);
+    auto chosen = pairs.index_select(0, index), chosen_labels = labels.index_select(0, index);
+    std::vector<torch::Tensor> generated;
+    const auto started = std::chrono::steady_clock::now();
+    for (int64_t first = 0; first < N; first += o.batch) {
+      check_interrupted();
+      const int64_t b = std::min(o.batch, N - first);
+      auto known = chosen.narrow(0, first, b).narrow(-1, reverse ? 3 : 0, 3).contiguous();  // [b,T,56,3]
+      auto partner = generate_partners(model, known, o.generate,
+                                       conditioned ? chosen_labels.narrow(0, first, b) : torch::Tensor());
+      generated.push_back(reverse ? torch::cat({partner, known}, -1) : torch::cat({known, partner}, -1));
+      progress.update(r * N + first + b);
+    }
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    auto generated_pairs = torch::cat(generated);
+    auto recognised = recognizer.run(generated_pairs);
+    RepeatMetrics g = recognition_metrics(recognised, chosen_labels, classes);
+    const Recognition real_r{real.features.index_select(0, index), real.logits.index_select(0, index)};
+    g.fid = frechet_distance(real_r.features, recognised.features);
+    g.physical = physical_metrics(canonical_joints(skeleton, reverse ? swap_persons(generated_pairs) : generated_pairs));
+    generated_rows.push_back(g);
+    RepeatMetrics t = recognition_metrics(real_r, chosen_labels, classes);
+    if (train) {
+      auto drawn = draw_indices(train_real.features.size(0), N);
+      t.fid = frechet_distance(real_r.features, train_real.features.index_select(0, drawn));
+    }
+    t.physical = real_physical;
+    real_rows.push_back(t);
+    real_features.push_back(real_r.features);
+    generated_features.push_back(recognised.features);
+    drawn_labels.push_back(chosen_labels);
+  }
+  progress.finish();
+  if (!o.features_dir.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(o.features_dir, ec);
+    if (ec) fail(o.features_dir, "cannot create the folder (" + ec.message() + ")");
+    write_npy(o.features_dir + "/real.npy", torch::stack(real_features).contiguous());
+    write_npy(o.features_dir + "/generated.npy", torch::stack(generated_features).contiguous());
+    write_npy(o.features_dir + "/labels.npy", torch::stack(drawn_labels).contiguous());
+  }
+  RecognitionEvalResult result;
+  result.samples = N;
+  result.frames = T;
+  result.test_sequences = n;
+  result.repeats = o.repeats;
+  result.steps = o.generate.steps;
+  result.reverse = reverse;
+  result.model = model.describe();
+  result.model_step = model.step();
+  result.guidance = describe(o.generate.guidance);
+  result.recognizer = "stgcn " + recognizer.config().name + " (width " + std::to_string(recognizer.config().model.d_model) + ")";
+  result.recognizer_step = recognizer.step();
+  result.ms_per_frame = 1e3 * seconds / std::max(1, o.repeats) / double(N * T);
+  result.rows = {summarise("Real", real_rows, train != nullptr), summarise(model.describe(), generated_rows, true)};
+  return result;
+}
+
+nlohmann::json to_json(const RecognitionEvalResult& r) {
+  auto interval = [](const Interval& i) {
+    return nlohmann::json{{"mean", i.mean}, {"ci95", i.ci95}, {"regennet_pm", i.regennet_pm}};
+  };
+  nlohmann::json rows = nlohmann::json::array();
+  for (const auto& row : r.rows)
+    rows.push_back({{"name", row.name}, {"fid", row.has_fid ? interval(row.fid) : nlohmann::json()},
+                    {"accuracy", interval(row.accuracy)}, {"diversity", interval(row.diversity)},
+                    {"multimodality", interval(row.multimodality)}, {"if", interval(row.if_percent)},
+                    {"iv", interval(row.iv_cm3)}, {"skate", interval(row.skate_cm)}});
+  return {{"samples", r.samples}, {"repeats", r.repeats}, {"frames", r.frames}, {"test_sequences", r.test_sequences},
+          {"steps", r.steps}, {"direction", r.reverse ? "reverse" : "forward"}, {"guidance", r.guidance},
+          {"model", r.model}, {"model_step", r.model_step}, {"recognizer", r.recognizer},
+          {"recognizer_step", r.recognizer_step}, {"ms_per_frame", r.ms_per_frame},
+          {"units", {{"if", "% of frames"}, {"iv", "cm^3 per frame"}, {"skate", "cm"}}}, {"rows", rows}};
 }
 
 }  // namespace arflow

@@ -2,6 +2,7 @@
 
 #include <iostream>
 
+#include "arflow/baseline.h"
 #include "arflow/checkpoint.h"
 #include "arflow/errors.h"
 #include "arflow/model.h"
@@ -66,16 +67,31 @@ std::unique_ptr<PartnerModel> make_arflow_model(const Config& config, std::share
   return std::make_unique<ARFlowModel>(config, ARFlowNet(std::move(net)), stats, step, device);
 }
 
+namespace {
+// A run's weights into a fresh network of its config: the EMA weights when the run has them.
+template <class Net>
+std::pair<Net, CheckpointInfo> load_weights(const std::string& dir, const Config& config) {
+  Net net(config.model), ema(config.model);
+  auto info = load_checkpoint(dir + "/model.pt", config, {{"model", net.ptr().get()}, {"ema", ema.ptr().get(), false}},
+                              nullptr, false);
+  return {info.loaded.size() == 2 ? ema : net, info};
+}
+
+Config generator_config(const std::string& dir) {
+  Config config = read_run_config(dir);
+  if (config.method == "stgcn")
+    fail(dir + "/config.json", "is a recognizer run (arflow recognizer train), not a generator: give it as --recognizer");
+  return config;
+}
+}  // namespace
+
 ARFlowRun load_arflow_run(const std::string& dir, const std::string& device) {
   ARFlowRun run;
-  run.config = read_run_config(dir);
+  run.config = generator_config(dir);
   if (run.config.method != "arflow")
-    fail(dir + "/config.json", "method '" + run.config.method + "' cannot be loaded yet (planned: the baseline issue)");
-  ARFlowNet net(run.config.model), ema(run.config.model);
-  auto info = load_checkpoint(dir + "/model.pt", run.config,
-                              {{"model", net.ptr().get()}, {"ema", ema.ptr().get(), false}}, nullptr, false);
-  const bool has_ema = info.loaded.size() == 2;
-  run.net = has_ema ? ema.ptr() : net.ptr();
+    fail(dir + "/config.json", "is a '" + run.config.method + "' run: this needs an ARFlow run");
+  auto [net, info] = load_weights<ARFlowNet>(dir, run.config);
+  run.net = net.ptr();
   run.stats = info.stats;
   run.step = info.step;
   run.device = parse_device(device);
@@ -85,6 +101,11 @@ ARFlowRun load_arflow_run(const std::string& dir, const std::string& device) {
 }
 
 std::unique_ptr<PartnerModel> load_model(const std::string& dir, const std::string& device) {
+  const Config config = generator_config(dir);
+  if (config.method == "regennet") {
+    auto [net, info] = load_weights<RegenNet>(dir, config);
+    return make_regennet_model(config, net, info.stats, info.step, parse_device(device));
+  }
   auto run = load_arflow_run(dir, device);
   return make_arflow_model(run.config, run.net, run.stats, run.step, run.device);
 }

@@ -101,8 +101,21 @@ torch::Tensor SelfAttentionImpl::forward(const torch::Tensor& x, const torch::Te
   return project(out_proj, out.transpose(1, 2).reshape({B, L, heads * head_dim}));
 }
 
-TransformerLayerImpl::TransformerLayerImpl(int64_t d, int64_t heads, int64_t ff, double dropout) {
+torch::Tensor SelfAttentionImpl::cross(const torch::Tensor& x, const torch::Tensor& memory) {
+  const int64_t B = x.size(0), L = x.size(1), M = memory.size(1), d = heads * head_dim;
+  auto q = torch::nn::functional::linear(x, in_proj->weight.narrow(0, 0, d), in_proj->bias.narrow(0, 0, d));
+  auto kv = torch::nn::functional::linear(memory, in_proj->weight.narrow(0, d, 2 * d), in_proj->bias.narrow(0, d, 2 * d));
+  auto heads_of = [&](const torch::Tensor& t, int64_t n) { return t.reshape({B, n, heads, head_dim}).transpose(1, 2); };
+  auto out = attend(heads_of(q, L), heads_of(kv.narrow(-1, 0, d), M), heads_of(kv.narrow(-1, d, d), M), {});
+  return project(out_proj, out.transpose(1, 2).reshape({B, L, d}));
+}
+
+TransformerLayerImpl::TransformerLayerImpl(int64_t d, int64_t heads, int64_t ff, double dropout, bool with_cross) {
   attention = register_module("attention", SelfAttention(d, heads));
+  if (with_cross) {
+    cross_attention = register_module("cross_attention", SelfAttention(d, heads));
+    norm_cross = register_module("norm_cross", torch::nn::LayerNorm(torch::nn::LayerNormOptions({d})));
+  }
   ff1 = register_module("ff1", torch::nn::Linear(d, ff));
   ff2 = register_module("ff2", torch::nn::Linear(ff, d));
   norm1 = register_module("norm1", torch::nn::LayerNorm(torch::nn::LayerNormOptions({d})));
@@ -110,8 +123,13 @@ TransformerLayerImpl::TransformerLayerImpl(int64_t d, int64_t heads, int64_t ff,
   drop = register_module("drop", torch::nn::Dropout(dropout));
 }
 
-torch::Tensor TransformerLayerImpl::forward(const torch::Tensor& x, const torch::Tensor& mask, const CacheRefs& caches) {
+torch::Tensor TransformerLayerImpl::forward(const torch::Tensor& x, const torch::Tensor& mask, const CacheRefs& caches,
+                                            const torch::Tensor& memory) {
   auto h = norm1(x + drop(attention(x, mask, caches)));
+  if (cross_attention) {
+    if (!memory.defined()) fail("model", "a layer with cross-attention needs its memory");
+    h = norm_cross(h + drop(cross_attention->cross(h, memory)));
+  }
   return norm2(h + drop(project(ff2, drop(F::gelu(project(ff1, h))))));
 }
 

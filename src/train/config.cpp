@@ -106,7 +106,8 @@ Config config_from_json(const nlohmann::json& j, const std::string& where) {
                t["lambda_inter"], t["label_dropout"], t["log_every"], t["save_every"], t["steps"], t["origin"]};
     if (c.train.origin != "actor" && c.train.origin != "either") fail(where, "train.origin must be actor or either");
     check_sizes(c, where);
-    if (c.method != "arflow" && c.method != "regennet") fail(where, "method must be arflow or regennet");
+    if (c.method != "arflow" && c.method != "regennet" && c.method != "stgcn")
+      fail(where, "method must be arflow, regennet or stgcn");
     if (!(c.sigma_min > 0 && c.sigma_min < 1)) fail(where, "sigma_min must be in (0, 1)");
     return c;
   } catch (const nlohmann::json::exception& e) {

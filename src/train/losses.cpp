@@ -3,6 +3,8 @@
 #include "arflow/model.h"
 #include "arflow/pair_layout.h"
 #include "arflow/train.h"
+#include "arflow/baseline.h"
+#include "arflow/errors.h"
 
 namespace arflow {
 
@@ -74,6 +76,17 @@ InteractionTerms interaction_loss(const Skeleton& skeleton, const torch::Tensor&
 
 namespace {
 
+// out.total += lambda_inter L_inter (Eq. 6) of the predicted reactor x1_hat: [B,T,336] raw
+// features, with its terms logged; nothing when lambda_inter is 0.
+void add_interaction_loss(LossTerms& out, const Skeleton& skeleton, double lambda_inter, const Batch& b,
+                          const torch::Tensor& x1_hat) {
+  if (lambda_inter <= 0) return;
+  auto inter = interaction_loss(skeleton, b.x_0, b.x_1, x1_hat, b.mask);
+  out.total = out.total + lambda_inter * inter.total();
+  out.parts.insert(out.parts.end(), {{"l_inter", inter.total()}, {"l_inter_body", inter.body},
+                                     {"l_inter_orient", inter.orient}, {"l_inter_transl", inter.transl}});
+}
+
 class ARFlowMethod : public TrainingMethod {
  public:
   ARFlowMethod(Config config, Skeleton skeleton) : config_(std::move(config)), skeleton_(std::move(skeleton)) {}
@@ -103,12 +116,7 @@ class ARFlowMethod : public TrainingMethod {
       x1_hat = p.x1_hat;
     }
     LossTerms out{fm, {{"l_fm", fm}}};
-    if (config_.train.lambda_inter > 0) {
-      auto inter = interaction_loss(skeleton_, b.x_0, b.x_1, denormalise(x1_hat, stats), b.mask);
-      out.total = fm + config_.train.lambda_inter * inter.total();
-      out.parts.insert(out.parts.end(), {{"l_inter", inter.total()}, {"l_inter_body", inter.body},
-                                         {"l_inter_orient", inter.orient}, {"l_inter_transl", inter.transl}});
-    }
+    add_interaction_loss(out, skeleton_, config_.train.lambda_inter, b, denormalise(x1_hat, stats));
     return out;
   }
 
@@ -117,7 +125,40 @@ class ARFlowMethod : public TrainingMethod {
   Skeleton skeleton_;
 };
 
+// The diffusion baseline (baseline.h): x0-prediction of the noised reactor given the clean actor,
+// masked MSE on the clean reactor plus lambda_inter L_inter, as ReGenNet's training_losses.
+class RegenNetMethod : public TrainingMethod {
+ public:
+  RegenNetMethod(Config config, Skeleton skeleton)
+      : config_(std::move(config)), skeleton_(std::move(skeleton)), schedule_(cosine_schedule()) {}
+
+  std::shared_ptr<torch::nn::Module> make_network() const override { return RegenNet(config_.model).ptr(); }
+
+  LossTerms loss(torch::nn::Module& module, const Batch& b, const FeatureStats& stats) const override {
+    auto& net = static_cast<RegenNetImpl&>(module);
+    auto x_0 = normalise(b.x_0, stats), x_1 = normalise(b.x_1, stats);
+    const int64_t B = x_0.size(0);
+    auto k = torch::randint(int64_t(schedule_.timesteps.size()), {B}, torch::kLong);  // uniform timesteps
+    auto x_t = diffuse(schedule_, x_1, k, torch::randn(x_1.sizes(), x_1.options()));
+    auto x1_hat = net.forward(x_t, x_0, k, b.mask);
+    auto reconstruction = flow_matching_loss(x1_hat, x_1, b.mask);  // the same masked MSE as Eq. 5
+    LossTerms out{reconstruction, {{"l_x0", reconstruction}}};
+    add_interaction_loss(out, skeleton_, config_.train.lambda_inter, b, denormalise(x1_hat, stats));
+    return out;
+  }
+
+ private:
+  Config config_;
+  Skeleton skeleton_;
+  DiffusionSchedule schedule_;
+};
+
 }  // namespace
+
+std::unique_ptr<TrainingMethod> make_regennet_method(const Config& config, const Skeleton& skeleton) {
+  if (config.model.num_classes > 0) fail("--condition", "the regennet baseline is unconstrained (as ReGenNet's --unconstrained runs)");
+  return std::make_unique<RegenNetMethod>(config, skeleton);
+}
 
 std::unique_ptr<TrainingMethod> make_arflow_method(const Config& config, const Skeleton& skeleton) {
   return std::make_unique<ARFlowMethod>(config, skeleton);

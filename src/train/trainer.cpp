@@ -58,10 +58,18 @@ void write_loss_chart(const std::string& log_path, const std::string& out_path) 
 }
 
 
+// Buffers (BatchNorm's running statistics) are copied as they are: they are not averaged.
+void copy_buffers(torch::nn::Module& from, torch::nn::Module& to) {
+  torch::NoGradGuard no_grad;
+  auto src = from.buffers(), dst = to.buffers();
+  for (size_t i = 0; i < src.size(); ++i) dst[i].copy_(src[i]);
+}
+
 void copy_parameters(torch::nn::Module& from, torch::nn::Module& to) {
   torch::NoGradGuard no_grad;
   auto src = from.parameters(), dst = to.parameters();
   for (size_t i = 0; i < src.size(); ++i) dst[i].copy_(src[i]);
+  copy_buffers(from, to);
 }
 
 // EMA of the weights (App. G): decay warms up as (1 + step) / (10 + step) towards `ema`.
@@ -70,6 +78,7 @@ void update_ema(torch::nn::Module& net, torch::nn::Module& ema, double decay_max
   const double decay = std::min(decay_max, (1.0 + step) / (10.0 + step));
   auto src = net.parameters(), dst = ema.parameters();
   for (size_t i = 0; i < src.size(); ++i) dst[i].mul_(decay).add_(src[i], 1 - decay);
+  copy_buffers(net, ema);
 }
 
 // The run folder: refuses to start over an existing run, or to resume with another architecture.
@@ -197,8 +206,8 @@ bool train_with(const TrainingMethod& method, const TrainOptions& o) {
 }
 
 bool train(const TrainOptions& o) {
-  if (o.config.method != "arflow")
-    fail("--method", "'" + o.config.method + "' is not available yet (planned: the baseline issue)");
+  if (o.config.method == "stgcn") return train_with(*make_recognizer_method(o.config), o);
+  if (o.config.method == "regennet") return train_with(*make_regennet_method(o.config, load_skeleton(o.smplx)), o);
   return train_with(*make_arflow_method(o.config, load_skeleton(o.smplx)), o);
 }
 

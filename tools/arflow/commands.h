@@ -19,6 +19,6 @@ void register_data_commands(CLI::App& app, Commands& commands);     // synth, da
 void register_model_commands(CLI::App& app, Commands& commands);    // train, sample
 void register_stream_commands(CLI::App& app, Commands& commands);  // stream
 void register_bench_commands(CLI::App& app, Commands& commands);   // bench
-void register_planned_commands(CLI::App& app, Commands& commands);  // not yet available
+void register_eval_commands(CLI::App& app, Commands& commands);     // recognizer, eval
 
 }  // namespace arflow::cli

@@ -1,9 +1,9 @@
 // Subcommands that train and use models: train, sample.
 #include <iostream>
 
+#include "arflow/baseline.h"
 #include "arflow/dataset.h"
 #include "arflow/errors.h"
-#include "arflow/evaluate.h"
 #include "arflow/files.h"
 #include "arflow/generate.h"
 #include "arflow/model.h"
@@ -65,9 +65,12 @@ void run_train(const TrainFlags& f) {
   o.skip_nonfinite = f.skip_nonfinite;
   o.skip_bad = f.skip_bad;
   o.smplx = f.smplx;
-  const ARFlowNet probe(o.config.model);
-  std::cerr << "arflow: training " << o.config.name << " (" << probe->parameter_count() << " parameters, "
-            << (o.config.model.causal ? "online" : "offline") << ", " << f.prediction << "-prediction) on "
+  const bool baseline = f.method == "regennet";
+  if (baseline && f.prediction != "x1") fail("--prediction", "the regennet baseline predicts the clean reactor (x0 of its diffusion)");
+  const int64_t parameters = baseline ? RegenNet(o.config.model)->parameter_count() : ARFlowNet(o.config.model)->parameter_count();
+  std::cerr << "arflow: training " << (baseline ? "the regennet baseline " : "") << o.config.name << " (" << parameters
+            << " parameters, " << (o.config.model.causal ? "online" : "offline") << ", "
+            << (baseline ? "diffusion, x0" : f.prediction) << "-prediction) on "
             << f.data << " for " << o.config.train.steps << " steps -> " << f.out << "\n";
   if (train(o)) std::cerr << "arflow: wrote " << f.out << "/model.pt, log.jsonl, loss.html\n";
 }
@@ -115,66 +118,19 @@ void run_sample(const SampleFlags& f) {
   auto pairs = f.reverse ? torch::cat({partner, known}, -1) : torch::cat({known, partner}, -1);
   write_npy(f.out, (f.count == 1 ? pairs[0] : pairs).contiguous());
   std::cerr << "arflow: wrote " << f.out << " " << c10::str((f.count == 1 ? pairs[0] : pairs).sizes()) << " ("
-            << (f.reverse ? "generated actor" : "generated reactor") << ", " << options.steps << " Euler steps)\n";
-}
-
-struct EvalFlags {
-  std::string model, data, train_data, json, device = "cpu", smplx;
-  SamplingFlags sampling;
-  int samples = 200;
-  bool reverse = false;
-  uint64_t seed = 0;
-  bool skip_bad = false;
-};
-
-void run_eval(const EvalFlags& f) {
-  auto g = generate_options(f.sampling, f.reverse);
-  const auto skeleton = load_skeleton(f.smplx);
-  g.skeleton = skeleton;
-  torch::manual_seed(f.seed);
-  auto model = load_model(f.model, f.device);
-  EvalOptions o;
-  o.samples = f.samples;
-  o.generate = g;
-  auto r = evaluate_generation(*model, read_dataset(f.data, Flavour::Auto, f.skip_bad),
-                               read_dataset(f.train_data, Flavour::Auto, f.skip_bad), skeleton, o);
-  std::printf("%d test %s, %d Euler steps, %s, model %s (step %lld)\nsampling: %s, %.3f ms per step per sequence\n",
-              int(r.sequences), f.reverse ? "reactors" : "actors", r.steps,
-              f.reverse ? "reverse: generated actors" : "forward: generated reactors", f.model.c_str(),
-              (long long)r.model_step, r.guidance.c_str(), 1e3 * r.generate_seconds / r.steps / r.sequences);
-  std::printf("%-44s %9s %10s %9s %8s %10s %9s\n", "", "MPJPE m", "Frechet", "Div.", "IF %", "IV cm3", "Skate cm");
-  for (const auto& row : r.rows)
-    std::printf("%-44s %9.4f %10.4f %9.4f %8.2f %10.2f %9.3f\n", row.name.c_str(), row.mpjpe_m, row.frechet, row.diversity,
-                row.physical.if_percent, row.physical.iv_cm3, row.physical.skate_cm);
-  if (!f.json.empty()) write_file_atomic(f.json, to_json(r).dump(1) + "\n");
+            << (f.reverse ? "generated actor" : "generated reactor") << ", " << options.steps << " steps of " << model->describe() << ")\n";
 }
 
 }  // namespace
 
 void register_model_commands(CLI::App& app, Commands& commands) {
   {
-    auto f = std::make_shared<EvalFlags>();
-    auto* sub = app.add_subcommand("eval", "Evaluate a model: the generated person's joint error and a Frechet distance on joint features, against two trivial baselines (the ST-GCN table: planned)");
-    sub->add_option("--model", f->model, "run folder")->required();
-    sub->add_option("--data", f->data, "test dataset .h5")->required();
-    sub->add_option("--train-data", f->train_data, "training dataset .h5 (reference distribution and baselines)")->required();
-    sub->add_option("--samples", f->samples, "test sequences (the first N)")->check(CLI::Range(2, 100000));
-    sub->add_flag("--reverse", f->reverse, "evaluate reverse generation: each test reactor (placed at its own start; the actor is never read) -> a generated actor");
-    add_sampling_flags(sub, f->sampling);
-    sub->add_option("--json", f->json, "also write the table as JSON");
-    add_device_flag(sub, f->device);
-    add_seed_flag(sub, f->seed);
-    add_skip_bad_flag(sub, f->skip_bad, "--data and --train-data");
-    add_smplx_flag(sub, f->smplx, "for the FK of guidance and of the metrics");
-    commands.push_back({sub, [f] { run_eval(*f); }});
-  }
-  {
     auto f = std::make_shared<TrainFlags>();
     auto* sub = app.add_subcommand("train", "Train an ARFlow model on a ReGenNet-format dataset (.h5)");
     sub->add_option("--data", f->data, "training dataset .h5 (NTU120-AS, Chi3D-AS or arflow synth)")->required();
     sub->add_option("--out", f->out, "run folder: config.json, model.pt (latest, atomically replaced), log.jsonl, loss.html")->required();
     sub->add_option("--config", f->config, "tiny (tests), small (make demo), paper (8 layers, d=512: App. G), or a JSON file");
-    sub->add_option("--method", f->method, "arflow, or regennet (the diffusion baseline: planned)")->check(CLI::IsMember({"arflow", "regennet"}));
+    sub->add_option("--method", f->method, "arflow, or regennet: the ReGenNet-style conditional diffusion baseline (same trainer, data and budget; the recognizer trains with arflow recognizer train)")->check(CLI::IsMember({"arflow", "regennet"}));
     sub->add_option("--setting", f->setting, "online: causal mask, a frame sees only the past; offline: full attention")->check(CLI::IsMember({"online", "offline"}));
     sub->add_option("--prediction", f->prediction, "x1: G predicts the clean reaction (and x0); v: the velocity")->check(CLI::IsMember({"x1", "v"}));
     sub->add_option("--condition", f->condition, "none (unconstrained), or label: the action label joins the token z")->check(CLI::IsMember({"none", "label"}));

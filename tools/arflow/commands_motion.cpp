@@ -240,23 +240,4 @@ void register_motion_commands(CLI::App& app, Commands& commands) {
   }
 }
 
-void register_planned_commands(CLI::App& app, Commands& commands) {
-  struct Planned {
-    const char* name;
-    const char* description;
-    const char* issue;
-  };
-  const Planned planned[] = {
-      {"recognizer", "Train the ST-GCN action recognizer used by eval", "the evaluation issue"},
-  };
-  for (const auto& p : planned) {
-    auto* sub = app.add_subcommand(p.name, std::string(p.description) + " [not available yet]");
-    sub->allow_extras();
-    std::string name = p.name, issue = p.issue;
-    commands.push_back({sub, [name, issue] {
-                          fail("", "'arflow " + name + "' is not available yet in this version (planned: " + issue + ")");
-                        }});
-  }
-}
-
 }  // namespace arflow::cli

@@ -29,7 +29,7 @@ int main(int argc, char** argv) {
   arflow::cli::register_model_commands(app, commands);
   arflow::cli::register_stream_commands(app, commands);
   arflow::cli::register_bench_commands(app, commands);
-  arflow::cli::register_planned_commands(app, commands);
+  arflow::cli::register_eval_commands(app, commands);
 
   try {
     app.parse(argc, argv);

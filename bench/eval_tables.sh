@@ -1,0 +1,48 @@
+#!/bin/sh
+# The paper's tables on our benchmark (docs/results.md, "Tab. 1"): trains the recognizer and the
+# diffusion baseline if their folders are missing, then evaluates Real, the baseline, ARFlow
+# without guidance and ARFlow with RE-GUID (forward), and ARFlow reverse, with the ST-GCN
+# recognizer. Writes OUT/*.json and OUT/tables.md.
+#   bench/eval_tables.sh BUILD ARFLOW_RUN DATA_DIR OUT [SAMPLES] [REPEATS] [STEPS]
+# ARFLOW_RUN: a trained ARFlow run; the baseline is trained with the same config name and STEPS
+# (default: the ARFlow run's) into OUT/baseline; the recognizer (small) into OUT/recognizer.
+set -eu
+BUILD=$1 RUN=$2 DATA=$3 OUT=$4 SAMPLES=${5:-200} REPEATS=${6:-5}
+A="$BUILD/arflow --threads 1"
+CONFIG=$(/usr/bin/python3 -c "import json,sys;print(json.load(open(sys.argv[1]))['name'])" "$RUN/config.json")
+RUN_STEPS=$(/usr/bin/python3 -c "import json,sys;print(json.load(open(sys.argv[1]))['train']['steps'])" "$RUN/config.json")
+STEPS=${7:-$RUN_STEPS}
+mkdir -p "$OUT"
+[ -f "$OUT/recognizer/model.pt" ] || $A recognizer train --data "$DATA/synth_train.h5" --test "$DATA/synth_test.h5" \
+    --out "$OUT/recognizer" --config small --seed 0 2>&1 | tee "$OUT/recognizer.log"
+[ -f "$OUT/baseline/model.pt" ] || $A train --method regennet --data "$DATA/synth_train.h5" --out "$OUT/baseline" \
+    --config "$CONFIG" --steps "$STEPS" --seed 1 2>&1 | tee "$OUT/baseline.log"
+EVAL="$A eval --data $DATA/synth_test.h5 --train-data $DATA/synth_train.h5 --recognizer $OUT/recognizer --samples $SAMPLES --repeats $REPEATS"
+$EVAL --model "$OUT/baseline" --guidance none --beta 0 --json "$OUT/baseline.json"
+$EVAL --model "$RUN" --guidance none --beta 0 --json "$OUT/arflow_none.json"
+$EVAL --model "$RUN" --json "$OUT/arflow_reguid.json"
+$EVAL --model "$RUN" --reverse --guidance none --beta 0 --json "$OUT/arflow_reverse.json"
+/usr/bin/python3 - "$OUT" <<'PY'
+import json, sys, os
+out = sys.argv[1]
+def cell(m, d=3):
+    return "-" if m is None else f"{m['mean']:.{d}f} ± {m['ci95']:.{d}f}"
+rows = []
+for name in ["baseline", "arflow_none", "arflow_reguid", "arflow_reverse"]:
+    r = json.load(open(os.path.join(out, name + ".json")))
+    if not rows:
+        rows.append(("Real (test)", r["rows"][0], r))
+    rows.append((f"{r['model']} — {r['guidance']}{' (reverse)' if r['direction'] == 'reverse' else ''}", r["rows"][1], r))
+lines = ["| method | FID | Acc | Div | MModality | IF % | IV cm³ | Skate cm | ms/frame |", "|---|---|---|---|---|---|---|---|---|"]
+for label, row, r in rows:
+    ms = "" if label.startswith("Real") else f"{r['ms_per_frame']:.3f}"
+    lines.append(f"| {label} | {cell(row['fid'])} | {cell(row['accuracy'])} | {cell(row['diversity'])} | {cell(row['multimodality'])} | "
+                 f"{cell(row['if'], 2)} | {cell(row['iv'], 1)} | {cell(row['skate'], 3)} | {ms} |")
+first = json.load(open(os.path.join(out, "baseline.json")))
+lines.append("")
+lines.append(f"{first['samples']} pairs x {first['repeats']} repeats from {first['test_sequences']} test sequences, "
+             f"{first['frames']} frames, {first['steps']} steps; recognizer {first['recognizer']} (step {first['recognizer_step']}); "
+             "± = 95% interval of the mean over the repeats.")
+open(os.path.join(out, "tables.md"), "w").write("\n".join(lines) + "\n")
+print("\n".join(lines))
+PY

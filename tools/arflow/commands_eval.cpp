@@ -1,0 +1,186 @@
+// Subcommands of the evaluation: recognizer train, eval.
+#include <iostream>
+
+#include "arflow/dataset.h"
+#include "arflow/errors.h"
+#include "arflow/evaluate.h"
+#include "arflow/files.h"
+#include "arflow/generate.h"
+#include "arflow/metrics.h"
+#include "arflow/motion_file.h"
+#include "arflow/recognizer.h"
+#include "arflow/train.h"
+#include "commands.h"
+#include "flags.h"
+
+namespace arflow::cli {
+
+namespace {
+
+struct RecognizerFlags {
+  std::string data, test, out, config = "paper", device = "cpu";
+  int64_t steps = 0, batch = 0, save_every = 0;
+  double lr = 0;
+  uint64_t seed = 0;
+  bool resume = false, skip_bad = false;
+};
+
+void run_recognizer_train(const RecognizerFlags& f) {
+  TrainOptions o;
+  o.config = recognizer_preset(f.config);
+  o.config.model.num_classes = static_cast<int>(read_dataset(f.data, Flavour::Auto, f.skip_bad).classes.size());
+  if (f.steps > 0) o.config.train.steps = static_cast<int>(f.steps);
+  if (f.batch > 0) o.config.train.batch = static_cast<int>(f.batch);
+  if (f.save_every > 0) o.config.train.save_every = static_cast<int>(f.save_every);
+  if (f.lr > 0) o.config.train.lr = f.lr;
+  o.data = f.data;
+  o.out = f.out;
+  o.resume = f.resume;
+  o.device = f.device;
+  o.seed = f.seed;
+  o.skip_bad = f.skip_bad;
+  if (!f.test.empty()) require_readable(f.test);  // before training, not after
+  const STGCN probe(o.config.model.num_classes, o.config.model.d_model);
+  std::cerr << "arflow: training the ST-GCN recognizer " << o.config.name << " (" << probe->parameter_count()
+            << " parameters, width " << o.config.model.d_model << ", " << o.config.model.num_classes << " classes, "
+            << o.config.train.clip_frames << "-frame clips) on " << f.data << " for " << o.config.train.steps
+            << " steps -> " << f.out << "\n";
+  if (train(o)) std::cerr << "arflow: wrote " << f.out << "/model.pt, log.jsonl, loss.html\n";
+  const auto recognizer = Recognizer::load(f.out, f.device);
+  const std::string split = f.test.empty() ? f.data : f.test;
+  const auto data = read_dataset(split, Flavour::Auto, f.skip_bad);
+  if (static_cast<int>(data.classes.size()) != recognizer.num_classes())
+    fail(split, "has " + std::to_string(data.classes.size()) + " classes, the recognizer " +
+                    std::to_string(recognizer.num_classes()));
+  std::vector<int64_t> labels;
+  for (const auto& s : data.sequences) labels.push_back(s.label);
+  auto out = recognizer.run(first_pairs(data, data.sequences.size(), recognizer.clip_frames()));
+  std::printf("%s accuracy on %s (%zu sequences, the first %d frames): %.4f\n",
+              f.test.empty() ? "training-set" : "held-out", split.c_str(), data.sequences.size(),
+              recognizer.clip_frames(), recognition_accuracy(out.logits, torch::tensor(labels, torch::kLong)));
+  if (f.test.empty()) std::printf("(give --test TEST.h5 for the held-out accuracy)\n");
+}
+
+struct EvalFlags {
+  std::string model, data, train_data, recognizer, json, features, device = "cpu", smplx;
+  SamplingFlags sampling;
+  int samples = 0, repeats = 20;
+  bool reverse = false;
+  uint64_t seed = 0;
+  bool skip_bad = false;
+};
+
+std::string cell(const Interval& i, int decimals) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.*f ±%.*f", decimals, i.mean, decimals, i.ci95);
+  return text;
+}
+
+// The paper's table (Tab. 1 layout): Real first, then the model.
+void print_recognition(const RecognitionEvalResult& r, const std::string& model_dir) {
+  std::printf("%lld pairs x %d repeats from %lld test sequences, %lld frames, %d Euler steps, %s, model %s (step %lld)\n"
+              "sampling: %s; recognizer: %s (step %lld); generation %.3f ms per frame (batched)\n"
+              "± is the 95%% interval of the mean over the repeats\n",
+              (long long)r.samples, r.repeats, (long long)r.test_sequences, (long long)r.frames, r.steps,
+              r.reverse ? "reverse: generated actors" : "forward: generated reactors", model_dir.c_str(),
+              (long long)r.model_step, r.guidance.c_str(), r.recognizer.c_str(), (long long)r.recognizer_step,
+              r.ms_per_frame);
+  std::printf("%-40s %18s %16s %16s %16s %14s %16s %14s\n", "", "FID", "Acc", "Div", "MModality", "IF %", "IV cm3",
+              "Skate cm");
+  for (const auto& row : r.rows)
+    std::printf("%-40s %18s %16s %16s %16s %14s %16s %14s\n", row.name.c_str(),
+                row.has_fid ? cell(row.fid, 3).c_str() : "-", cell(row.accuracy, 3).c_str(),
+                cell(row.diversity, 3).c_str(), cell(row.multimodality, 3).c_str(), cell(row.if_percent, 2).c_str(),
+                cell(row.iv_cm3, 1).c_str(), cell(row.skate_cm, 3).c_str());
+}
+
+void run_recognizer_free(const EvalFlags& f, const PartnerModel& model, const GenerateOptions& g, const Skeleton& skeleton) {
+  if (f.train_data.empty()) fail("--train-data", "is required without --recognizer (the reference distribution and the baselines)");
+  EvalOptions o;
+  o.samples = f.samples > 0 ? f.samples : 200;
+  o.generate = g;
+  auto r = evaluate_generation(model, read_dataset(f.data, Flavour::Auto, f.skip_bad),
+                               read_dataset(f.train_data, Flavour::Auto, f.skip_bad), skeleton, o);
+  std::printf("%d test %s, %d Euler steps, %s, model %s (step %lld)\nsampling: %s, %.3f ms per step per sequence\n",
+              int(r.sequences), f.reverse ? "reactors" : "actors", r.steps,
+              f.reverse ? "reverse: generated actors" : "forward: generated reactors", f.model.c_str(),
+              (long long)r.model_step, r.guidance.c_str(), 1e3 * r.generate_seconds / r.steps / r.sequences);
+  std::printf("%-44s %9s %10s %9s %8s %10s %9s\n", "", "MPJPE m", "Frechet", "Div.", "IF %", "IV cm3", "Skate cm");
+  for (const auto& row : r.rows)
+    std::printf("%-44s %9.4f %10.4f %9.4f %8.2f %10.2f %9.3f\n", row.name.c_str(), row.mpjpe_m, row.frechet, row.diversity,
+                row.physical.if_percent, row.physical.iv_cm3, row.physical.skate_cm);
+  if (!f.json.empty()) write_file_atomic(f.json, to_json(r).dump(1) + "\n");
+}
+
+void run_eval(const EvalFlags& f) {
+  auto g = generate_options(f.sampling, f.reverse);
+  const auto skeleton = load_skeleton(f.smplx);
+  g.skeleton = skeleton;
+  torch::manual_seed(f.seed);
+  auto model = load_model(f.model, f.device);
+  if (f.recognizer.empty()) {
+    if (!f.features.empty()) fail("--features", "needs --recognizer (the features are the recognizer's)");
+    return run_recognizer_free(f, *model, g, skeleton);
+  }
+  const auto recognizer = Recognizer::load(f.recognizer, f.device);
+  RecognitionEvalOptions o;
+  o.samples = f.samples > 0 ? f.samples : 1000;
+  o.repeats = f.repeats;
+  o.seed = f.seed;
+  o.generate = g;
+  o.features_dir = f.features;
+  const auto test = read_dataset(f.data, Flavour::Auto, f.skip_bad);
+  std::unique_ptr<RawDataset> train;
+  if (!f.train_data.empty()) train = std::make_unique<RawDataset>(read_dataset(f.train_data, Flavour::Auto, f.skip_bad));
+  auto r = evaluate_recognition(*model, recognizer, test, train.get(), skeleton, o);
+  print_recognition(r, f.model);
+  if (!f.json.empty()) write_file_atomic(f.json, to_json(r).dump(1) + "\n");
+  if (!f.features.empty())
+    std::cerr << "arflow: wrote " << f.features << "/real.npy, generated.npy [repeats,pairs,"
+              << recognizer.config().model.d_model << "] and labels.npy\n";
+}
+
+}  // namespace
+
+void register_eval_commands(CLI::App& app, Commands& commands) {
+  {
+    auto* group = app.add_subcommand("recognizer", "The ST-GCN action recognizer of the paper's evaluation (ReGenNet's evaluator)");
+    group->require_subcommand(1);
+    auto f = std::make_shared<RecognizerFlags>();
+    auto* sub = group->add_subcommand("train", "Train the recognizer on labelled pairs (actor and reactor) with the shared training loop");
+    sub->add_option("--data", f->data, "training dataset .h5 (labels from its keys)")->required();
+    sub->add_option("--out", f->out, "run folder: config.json, model.pt, log.jsonl, loss.html")->required();
+    sub->add_option("--test", f->test, "test dataset .h5: its accuracy is printed at the end (held out)");
+    sub->add_option("--config", f->config, "tiny (tests), small (width 64, CPU budgets), paper (ReGenNet's: width 256, AdamW lr 1e-4, batch 64), or a JSON file");
+    sub->add_option("--steps", f->steps, "training steps (0 = the config's)")->check(CLI::NonNegativeNumber);
+    sub->add_option("--batch", f->batch, "batch size (0 = the config's)")->check(CLI::NonNegativeNumber);
+    sub->add_option("--lr", f->lr, "learning rate, AdamW (0 = the config's)")->check(CLI::NonNegativeNumber);
+    sub->add_option("--save-every", f->save_every, "checkpoint every N steps (0 = the config's)")->check(CLI::NonNegativeNumber);
+    add_device_flag(sub, f->device);
+    add_seed_flag(sub, f->seed, "fixes initialisation and data order");
+    sub->add_flag("--resume", f->resume, "continue OUT/model.pt exactly where it stopped (same config)");
+    add_skip_bad_flag(sub, f->skip_bad, "--data and --test");
+    commands.push_back({sub, [f] { run_recognizer_train(*f); }});
+  }
+  {
+    auto f = std::make_shared<EvalFlags>();
+    auto* sub = app.add_subcommand("eval", "Evaluate a model as the paper does: with --recognizer, FID / Acc / Div / MModality (±95% interval over --repeats seeds), IF / IV / Skate and latency; without, joint errors and a Frechet distance on joint descriptors against two trivial baselines");
+    sub->add_option("--model", f->model, "run folder")->required();
+    sub->add_option("--data", f->data, "test dataset .h5 (labelled)")->required();
+    sub->add_option("--recognizer", f->recognizer, "recognizer run folder (arflow recognizer train), trained on the same classes");
+    sub->add_option("--train-data", f->train_data, "training dataset .h5: with --recognizer, the Real row's FID (test vs training pairs); without, the reference distribution and the baselines (required)");
+    sub->add_option("--samples", f->samples, "pairs generated per repeat (default 1000 with --recognizer; without: test sequences, the first N, default 200)")->check(CLI::Range(0, 1000000));
+    sub->add_option("--repeats", f->repeats, "with --recognizer: evaluations with seeds seed, seed+1, ... (the paper: 20)")->check(CLI::Range(1, 1000));
+    sub->add_flag("--reverse", f->reverse, "evaluate reverse generation: each test reactor (placed at its own start; the actor is never read) -> a generated actor");
+    add_sampling_flags(sub, f->sampling);
+    sub->add_option("--json", f->json, "also write the table as JSON (each metric: mean, ci95, regennet_pm)");
+    sub->add_option("--features", f->features, "with --recognizer: a folder for real.npy and generated.npy (the recognizer's features, [repeats,pairs,width]) and labels.npy, to recompute FID elsewhere");
+    add_device_flag(sub, f->device);
+    add_seed_flag(sub, f->seed);
+    add_skip_bad_flag(sub, f->skip_bad, "--data and --train-data");
+    add_smplx_flag(sub, f->smplx, "for the FK of guidance and of the metrics");
+    commands.push_back({sub, [f] { run_eval(*f); }});
+  }
+}
+
+}  // namespace arflow::cli
