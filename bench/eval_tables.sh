@@ -21,14 +21,22 @@ EVAL="$A eval --data $DATA/synth_test.h5 --train-data $DATA/synth_train.h5 --rec
 $EVAL --model "$OUT/baseline" --guidance none --beta 0 --json "$OUT/baseline.json"
 $EVAL --model "$RUN" --guidance none --beta 0 --json "$OUT/arflow_none.json"
 $EVAL --model "$RUN" --json "$OUT/arflow_reguid.json"
+$EVAL --model "$RUN" --guidance traditional --beta 0 --json "$OUT/arflow_traditional.json"
 $EVAL --model "$RUN" --reverse --guidance none --beta 0 --json "$OUT/arflow_reverse.json"
+# Tab. 3 / Tab. 5 (steps): latency per generated frame and FID at 2, 5, 10, 100 steps, no guidance,
+# 64 pairs, one repeat (the Real row's training-set FID is skipped).
+QUICK="$A eval --data $DATA/synth_test.h5 --recognizer $OUT/recognizer --samples 64 --repeats 1 --guidance none --beta 0"
+for K in 2 5 10 100; do
+  $QUICK --model "$OUT/baseline" --steps $K --json "$OUT/steps_baseline_$K.json"
+  $QUICK --model "$RUN" --steps $K --json "$OUT/steps_arflow_$K.json"
+done
 /usr/bin/python3 - "$OUT" <<'PY'
 import json, sys, os
 out = sys.argv[1]
 def cell(m, d=3):
     return "-" if m is None else f"{m['mean']:.{d}f} ± {m['ci95']:.{d}f}"
 rows = []
-for name in ["baseline", "arflow_none", "arflow_reguid", "arflow_reverse"]:
+for name in ["baseline", "arflow_none", "arflow_reguid", "arflow_traditional", "arflow_reverse"]:
     r = json.load(open(os.path.join(out, name + ".json")))
     if not rows:
         rows.append(("Real (test)", r["rows"][0], r))
@@ -43,6 +51,13 @@ lines.append("")
 lines.append(f"{first['samples']} pairs x {first['repeats']} repeats from {first['test_sequences']} test sequences, "
              f"{first['frames']} frames, {first['steps']} steps; recognizer {first['recognizer']} (step {first['recognizer_step']}); "
              "± = 95% interval of the mean over the repeats.")
+lines += ["", "| steps | baseline ms/frame | baseline FID | ARFlow ms/frame | ARFlow FID |", "|---|---|---|---|---|"]
+for K in [2, 5, 10, 100]:
+    b = json.load(open(os.path.join(out, f"steps_baseline_{K}.json")))
+    a = json.load(open(os.path.join(out, f"steps_arflow_{K}.json")))
+    lines.append(f"| {K} | {b['ms_per_frame']:.3f} | {b['rows'][1]['fid']['mean']:.3f} | {a['ms_per_frame']:.3f} | {a['rows'][1]['fid']['mean']:.3f} |")
+lines.append("")
+lines.append("Steps table: 64 pairs, one repeat, no guidance; ms/frame = generation wall time per generated frame, batch 64, 1 thread.")
 open(os.path.join(out, "tables.md"), "w").write("\n".join(lines) + "\n")
 print("\n".join(lines))
 PY

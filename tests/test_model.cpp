@@ -406,7 +406,11 @@ TEST(Training, NonFiniteLossStopsNamingTheStepAndKeepsTheLastGoodCheckpoint) {
   SynthOptions so;
   so.frames = 20;
   write_synth_dataset(dir.path().string(), 8, 2, so);
+  // Two good steps leave a checkpoint; resumed with lr 1e30 the run must stop and keep it.
+  auto good = tiny_run(dir / "synth_train.h5", dir / "run", 2);
+  ASSERT_TRUE(train(good));
   auto o = tiny_run(dir / "synth_train.h5", dir / "run", 40);
+  o.resume = true;
   o.config.train.lr = 1e30;
   o.config.train.warmup = 1;
   o.config.train.grad_clip = 1e30;
@@ -417,10 +421,10 @@ TEST(Training, NonFiniteLossStopsNamingTheStepAndKeepsTheLastGoodCheckpoint) {
   } catch (const UserError& e) {
     EXPECT_NE(std::string(e.what()).find("non-finite loss or gradient at step"), std::string::npos) << e.what();
   }
-  if (std::filesystem::exists(dir / "run/model.pt")) {
-    auto [net, step] = run_weights(dir / "run");
-    for (const auto& p : net->parameters()) EXPECT_TRUE(torch::isfinite(p).all().item<bool>());
-  }
+  ASSERT_TRUE(std::filesystem::exists(dir / "run/model.pt"));
+  auto [net, step] = run_weights(dir / "run");
+  EXPECT_GE(step, 2);
+  for (const auto& p : net->parameters()) EXPECT_TRUE(torch::isfinite(p).all().item<bool>());
 }
 
 // ---------------------------------------------------------------- the diffusion baseline
