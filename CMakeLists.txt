@@ -15,6 +15,7 @@ option(ARFLOW_WITH_NPZ "Read/write .npz files and SMPL-X model files (libzip)" O
 option(ARFLOW_WITH_SYNTH "The synthetic interaction benchmark generator (Eigen3)" ON)
 option(ARFLOW_WITH_PNG "PNG pictures (libpng)" ON)
 option(ARFLOW_WITH_GIF "Animated GIFs (giflib)" ON)
+option(ARFLOW_WITH_DISTRIBUTED "Data-parallel training on LibTorch's c10d (Gloo; NCCL with a CUDA LibTorch): needs the gloo headers" ON)
 option(ARFLOW_BUILD_CLI "Build the arflow command line (needs CLI11)" ON)
 option(ARFLOW_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ARFLOW_BUILD_BENCH "Build the Google Benchmark programs" ON)
@@ -63,6 +64,7 @@ add_library(arflow
   src/train/checkpoint.cpp
   src/train/losses.cpp
   src/train/trainer.cpp
+  src/train/distributed.cpp
   src/eval/basic_metrics.cpp
   src/eval/evaluate.cpp
   src/eval/recognizer.cpp
@@ -111,6 +113,20 @@ if(ARFLOW_WITH_HDF5)
   target_include_directories(arflow PRIVATE ${HDF5_INCLUDE_DIRS})
   target_link_libraries(arflow PRIVATE ${HDF5_CXX_LIBRARIES} ${HDF5_LIBRARIES})
   target_compile_definitions(arflow PUBLIC ARFLOW_WITH_HDF5=1)
+endif()
+
+if(ARFLOW_WITH_DISTRIBUTED)
+  # c10d is compiled into libtorch_cpu; its Gloo process group's header includes gloo's headers,
+  # which Debian ships apart (libgloo-dev). A CUDA LibTorch adds the NCCL process group.
+  find_path(GLOO_INCLUDE_DIR gloo/algorithm.h HINTS ${TORCH_INCLUDE_DIRS})
+  if(NOT GLOO_INCLUDE_DIR)
+    message(FATAL_ERROR "ARFLOW_WITH_DISTRIBUTED: gloo/algorithm.h not found (apt install libgloo-dev, or -DARFLOW_WITH_DISTRIBUTED=OFF)")
+  endif()
+  target_include_directories(arflow PRIVATE ${GLOO_INCLUDE_DIR})
+  target_compile_definitions(arflow PUBLIC ARFLOW_WITH_DISTRIBUTED=1)
+  if(TORCH_CUDA_LIBRARIES)
+    set_source_files_properties(src/train/distributed.cpp PROPERTIES COMPILE_DEFINITIONS ARFLOW_WITH_NCCL=1)
+  endif()
 endif()
 
 if(ARFLOW_WITH_SYNTH)

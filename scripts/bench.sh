@@ -23,3 +23,7 @@ for program in "$build"/bench/bench_*; do
   echo "== $name"
   "$program" --benchmark_out="$build/bench/results/$name.json" --benchmark_out_format=json
 done
+# Data-parallel training: 1 vs 2 processes, allreduce per step (docs/training.md).
+echo
+echo "== bench/data_parallel.sh"
+"$(dirname "$0")/../bench/data_parallel.sh" "$build"

@@ -20,6 +20,7 @@ PACKAGES=(
   python3-numpy           # tests check that numpy.load reads our .npy/.npz files
   chromium                # tests open the HTML viewer in headless Chromium and take screenshots
   clang libfuzzer-14-dev  # make fuzz: libFuzzer harnesses with ASan + UBSan (fuzz/)
+  libgloo-dev             # the headers of c10d's Gloo process group (arflow train --nproc; the code is in libtorch)
 )
 # node + npm for web/ (three.js: the viewer's bundle and the BVH test's reader). The machines
 # ship Node.js 20 and npm; Debian's packages only where they are missing.

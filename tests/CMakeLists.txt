@@ -40,6 +40,11 @@ if(ARFLOW_BUILD_CLI AND ARFLOW_WITH_HDF5 AND ARFLOW_WITH_SYNTH AND ARFLOW_WITH_N
   arflow_test(test_cli)
   add_dependencies(test_cli arflow_cli)
 endif()
+if(ARFLOW_WITH_DISTRIBUTED AND ARFLOW_BUILD_CLI AND ARFLOW_WITH_HDF5 AND ARFLOW_WITH_SYNTH)
+  # c10d in one process (two ranks on threads), then --nproc / torchrun launches of the binary
+  arflow_test(test_distributed)
+  add_dependencies(test_distributed arflow_cli)
+endif()
 if(ARFLOW_WITH_GIF AND ARFLOW_WITH_PNG AND ARFLOW_BUILD_CLI AND ARFLOW_WITH_SYNTH AND ARFLOW_WITH_HDF5 AND ARFLOW_WITH_NPZ)
   # src/io (BVH, GIF, viewer; node and headless Chromium checks) and src/physics/body
   arflow_test(test_io)

@@ -501,3 +501,84 @@ TEST(Diffusion, AncestralStepIsTheGaussianPosteriorOfTheForwardProcess) {
   const double ab = s.alphas_cumprod[3].item<double>();
   EXPECT_LT((diffuse(s, x0, torch::tensor({3}), noise) - (std::sqrt(ab) * x0 + std::sqrt(1 - ab) * noise)).abs().max().item<double>(), 1e-12);
 }
+
+// ---------------------------------------------------------------- data parallel: shards and shares
+
+namespace {
+// Sequences of 30..65 frames (clips of 48 are padded differently), 2 classes.
+MotionDataset uneven_dataset() {
+  torch::manual_seed(3);
+  RawDataset raw{"mem", Flavour::Synth, {"a", "b"}, {}};
+  for (int i = 0; i < 12; ++i)
+    raw.sequences.push_back({"s" + std::to_string(i), torch::randn({30 + 3 * i, kNumRows, 6}) * 0.3, i % 2, {}});
+  return MotionDataset(raw);
+}
+Batch shard_of(const MotionDataset& data, int shard, int shards, int64_t b) {
+  LoaderOptions lo;
+  lo.batch_size = 8;
+  lo.clip_frames = 48;
+  lo.seed = 5;
+  lo.prefetch = 0;
+  lo.shard = shard;
+  lo.shards = shards;
+  return BatchLoader(data, lo, b).next();
+}
+}  // namespace
+
+TEST(DataParallelLoader, ShardsAreSlicesOfTheGlobalBatchWithTheirShares) {
+  const auto data = uneven_dataset();
+  for (int64_t b : {0, 1, 4}) {  // 4: across an epoch boundary (12 items per epoch)
+    const Batch whole = shard_of(data, 0, 1, b), first = shard_of(data, 0, 2, b), second = shard_of(data, 1, 2, b);
+    EXPECT_EQ(whole.frame_share, 1.0);
+    for (auto* part : {&first, &second}) EXPECT_EQ(part->sample_share, 0.5);
+    EXPECT_TRUE(torch::equal(torch::cat({first.x_1, second.x_1}), whole.x_1));
+    EXPECT_TRUE(torch::equal(torch::cat({first.sample_seeds, second.sample_seeds}), whole.sample_seeds));
+    EXPECT_TRUE(torch::equal(torch::cat({first.mask, second.mask}), whole.mask));
+    const double frames = whole.mask.sum().item<double>();
+    EXPECT_DOUBLE_EQ(first.frame_share, first.mask.sum().item<double>() / frames);
+    EXPECT_DOUBLE_EQ(first.frame_share + second.frame_share, 1.0);
+  }
+  EXPECT_NE(shard_of(data, 0, 2, 0).frame_share, 0.5);  // the lengths differ: the shares do too
+  LoaderOptions odd;
+  odd.batch_size = 7;
+  odd.shards = 2;
+  EXPECT_THROW(BatchLoader(data, odd), UserError);
+}
+
+TEST(DataParallelLoader, PerSampleDrawsDoNotDependOnTheBatch) {
+  auto seeds = torch::tensor({11, 22, 33}, torch::kLong);
+  auto all = per_sample_random(seeds, 1, {4}, Draw::Normal, torch::kCPU);
+  auto last = per_sample_random(seeds.narrow(0, 2, 1), 1, {4}, Draw::Normal, torch::kCPU);
+  EXPECT_TRUE(torch::equal(all[2], last[0]));
+  EXPECT_FALSE(torch::equal(all[0], all[1]));  // seeds differ
+  EXPECT_FALSE(torch::equal(all, per_sample_random(seeds, 2, {4}, Draw::Normal, torch::kCPU)));  // streams differ
+  auto u = per_sample_random(torch::arange(2000, torch::kLong), 1, {}, Draw::Uniform, torch::kCPU);
+  EXPECT_GE(u.min().item<double>(), 0.0);
+  EXPECT_LT(u.max().item<double>(), 1.0);
+  EXPECT_NEAR(u.mean().item<double>(), 0.5, 0.03);  // 4.8 standard errors of a uniform mean
+}
+
+TEST(DataParallelLoader, ShareWeightedShardLossesSumToTheGlobalLoss) {
+  // Eq. 5 + 6 for ARFlow and the baseline's loss: the masked means of two shards weighted by their
+  // frame shares are the mean over the whole batch, with the same per-sample t and noise.
+  const auto data = uneven_dataset();
+  Config config = config_preset("tiny");
+  config.model.dropout = 0;
+  config.train.lambda_inter = 1;
+  const FeatureStats stats{torch::zeros({kFeatureDim}), torch::ones({kFeatureDim})};
+  for (const std::string method : {"arflow", "regennet"}) {
+    SCOPED_TRACE(method);
+    config.method = method;
+    auto m = method == "arflow" ? make_arflow_method(config, Skeleton::default_adult())
+                                : make_regennet_method(config, Skeleton::default_adult());
+    torch::manual_seed(0);
+    auto net = m->make_network();
+    const Batch whole = shard_of(data, 0, 1, 2), first = shard_of(data, 0, 2, 2), second = shard_of(data, 1, 2, 2);
+    const double global = m->loss(*net, whole, stats).total.item<double>();
+    const double summed = m->loss(*net, first, stats).total.item<double>() * first.frame_share +
+                          m->loss(*net, second, stats).total.item<double>() * second.frame_share;
+    EXPECT_NEAR(summed, global, 1e-5 * global);
+    const double unweighted = 0.5 * (m->loss(*net, first, stats).total.item<double>() + m->loss(*net, second, stats).total.item<double>());
+    EXPECT_GT(std::abs(unweighted - global), 1e-4 * global);  // the plain mean of the shards is not it
+  }
+}

@@ -66,6 +66,13 @@ struct Batch {
   torch::Tensor lengths;  // [B] int64, real frames before padding
   torch::Tensor mask;     // [B,T] bool, true on real frames
   torch::Tensor origin;   // [B,3] the actor's first-frame root translation
+  // [B] int64: each sample's own random seed, from (loader seed, its position in the stream): the
+  // per-sample draws of a loss (t, noise) do not depend on the batch or the rank it is trained in.
+  torch::Tensor sample_seeds;
+  // This batch's share of its global batch (1 unless the loader is one shard of it, as a rank of
+  // data-parallel training): of the samples, and of the real frames. Scaling a rank's mean loss by
+  // its share makes the sum over ranks the mean over the global batch.
+  double sample_share = 1, frame_share = 1;
 };
 
 struct LoaderOptions {
@@ -79,6 +86,9 @@ struct LoaderOptions {
   // true = either person's, chosen per clip (seeded by the item's index).
   bool origin_either = false;
   int prefetch = 2;          // batches prepared ahead by a background thread (0 = none)
+  // Data parallel: this loader makes shard `shard` of `shards` of every global batch of batch_size
+  // (samples [shard*B/shards, (shard+1)*B/shards)); batch_size must be a multiple of shards.
+  int shard = 0, shards = 1;
 };
 
 // Per-sequence features, computed once: actor and reactor [T,336] and origin.
@@ -112,6 +122,9 @@ class MotionDataset {
 // multiplied by 1/std; the padded translation channels get mean 0, std 1.
 constexpr double kConstantStd = 0.01;
 FeatureStats training_clip_stats(const MotionDataset& data, LoaderOptions options);
+
+// A well-mixed 64-bit function of two integers (seeds derived from a seed and an index).
+uint64_t mix_seeds(uint64_t a, uint64_t b);
 
 // Deterministic batches: batch b is a pure function of (seed, b) (epoch permutations and clip
 // starts are seeded by their indices), so resuming at batch b reproduces the same stream.

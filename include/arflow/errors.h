@@ -17,6 +17,17 @@ class Interrupted : public std::runtime_error {
   Interrupted() : std::runtime_error("interrupted") {}
 };
 
+// Ends the process with `code`, printing "arflow: error: <message>" unless the message is empty: a
+// data-parallel worker whose failure is reported once, by rank 0 or by the launcher, not by all.
+class ExitWith : public std::runtime_error {
+ public:
+  ExitWith(int code, const std::string& message) : std::runtime_error(message), code_(code) {}
+  int code() const { return code_; }
+
+ private:
+  int code_;
+};
+
 // "<where>: <what>", the shape of every user-error message that concerns a file.
 [[noreturn]] void fail(const std::string& where, const std::string& what);
 

@@ -12,6 +12,7 @@
 
 #include "arflow/config.h"
 #include "arflow/dataset.h"
+#include "arflow/distributed.h"
 #include "arflow/skeleton.h"
 
 namespace arflow {
@@ -39,6 +40,15 @@ InteractionTerms interaction_loss(const Skeleton& skeleton, const torch::Tensor&
 // |v| over the last dim with a finite gradient at v = 0 (sqrt(|v|^2 + eps^2) - eps; error < eps).
 torch::Tensor safe_norm(const torch::Tensor& v, double eps = 1e-8);
 
+// Random numbers that belong to a sample, not to its batch or to the rank that trains it: row i is
+// drawn from its own generator seeded by (seeds[i], stream), so that 1 process x batch 16 and
+// 2 processes x batch 8 draw the same numbers for the same sample. seeds: [B] int64 (Batch's
+// sample_seeds); stream: one per kind of draw in a loss. Returns [B, tail...] float32 on `device`,
+// uniform in [0,1) or standard normal.
+enum class Draw { Uniform, Normal };
+torch::Tensor per_sample_random(const torch::Tensor& seeds, uint64_t stream, at::IntArrayRef tail, Draw draw,
+                                const torch::Device& device);
+
 // What one training step of a method gives the loop.
 struct LossTerms {
   torch::Tensor total;                                        // 0-dim, differentiable
@@ -53,6 +63,9 @@ class TrainingMethod {
   // batch: raw features on the training device (x_0, x_1: [B,T,336], mask [B,T], labels [B]);
   // stats: the run's feature statistics (the method normalises what its network sees).
   virtual LossTerms loss(torch::nn::Module& net, const Batch& batch, const FeatureStats& stats) const = 0;
+  // What the loss is a mean over: real frames (masked means: Eq. 5, 6) or samples (the recognizer's
+  // cross-entropy). Data-parallel training weights each rank's loss by its share of it.
+  virtual bool loss_is_frame_mean() const { return true; }
 };
 std::unique_ptr<TrainingMethod> make_arflow_method(const Config& config, const Skeleton& skeleton);
 // The ReGenNet-style diffusion baseline (baseline.h): x0-prediction MSE + lambda_inter L_inter.
@@ -70,6 +83,9 @@ struct TrainOptions {
   bool skip_nonfinite = false;
   bool skip_bad = false;     // skip corrupt sequences of the dataset with a warning
   std::string smplx;         // optional SMPLX_NEUTRAL.npz for the FK of L_inter
+  // Data parallel (distributed.h): this process is rank r of world_size; config.train.batch is the
+  // global batch (each rank trains batch / world_size of it). Only rank 0 writes the run folder.
+  DistributedOptions distributed;
 };
 
 // The training loop, for any method: to config.train.steps. RUN/config.json, RUN/model.pt

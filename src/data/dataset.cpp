@@ -266,13 +266,14 @@ std::pair<torch::Tensor, torch::Tensor> world_features(const torch::Tensor& pair
   return {person_to_features(pair.narrow(-1, 0, 3), zero), person_to_features(pair.narrow(-1, 3, 3), zero)};
 }
 
-uint64_t mix(uint64_t a, uint64_t b) {
+}  // namespace
+
+uint64_t mix_seeds(uint64_t a, uint64_t b) {
   uint64_t x = a * 0x9E3779B97F4A7C15ULL ^ (b + 0x632BE59BD9B4E019ULL + (a << 6) + (a >> 2));
   x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
   x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
   return x ^ (x >> 31);
 }
-}  // namespace
 
 MotionDataset::MotionDataset(const RawDataset& raw) : classes_(raw.classes) {
   for (const auto& seq : raw.sequences) {
@@ -334,6 +335,11 @@ BatchLoader::BatchLoader(const MotionDataset& data, LoaderOptions options, int64
     : data_(data), options_(options), next_batch_(first_batch) {
   if (data_.size() == 0) fail("loader", "empty dataset");
   if (options_.batch_size < 1) fail("loader", "batch size must be >= 1");
+  if (options_.shards < 1 || options_.shard < 0 || options_.shard >= options_.shards)
+    fail("loader", "shard " + std::to_string(options_.shard) + " of " + std::to_string(options_.shards));
+  if (options_.batch_size % options_.shards != 0)
+    fail("--batch", "the batch of " + std::to_string(options_.batch_size) + " cannot be split evenly over " +
+                        std::to_string(options_.shards) + " processes (give a multiple of the process count)");
   if (options_.prefetch > 0) worker_ = std::thread([this] { produce(); });
 }
 
@@ -349,10 +355,14 @@ int64_t BatchLoader::batches_per_epoch() const {
 
 Batch BatchLoader::make(int64_t b) const {
   const int64_t n = data_.size(), B = options_.batch_size, F = options_.clip_frames;
-  std::vector<torch::Tensor> x0(B), x1(B), origins(B);
-  auto labels = torch::empty({B}, torch::kLong), lengths = torch::empty({B}, torch::kLong);
-  auto mask = torch::zeros({B, F}, torch::kBool);
-  // Sample i of batch b is item (b*B + i) of the endless stream of epoch permutations.
+  const int64_t local = B / options_.shards, first = options_.shard * local;
+  std::vector<torch::Tensor> x0(local), x1(local), origins(local);
+  auto labels = torch::empty({local}, torch::kLong), lengths = torch::empty({local}, torch::kLong);
+  auto seeds = torch::empty({local}, torch::kLong);
+  auto mask = torch::zeros({local, F}, torch::kBool);
+  int64_t global_frames = 0, local_frames = 0;
+  // Sample i of batch b is item (b*B + i) of the endless stream of epoch permutations. Every shard
+  // walks the whole global batch (cheap: indices and lengths) and builds its own samples.
   std::vector<int64_t> perm;
   int64_t perm_epoch = -1;
   for (int64_t i = 0; i < B; ++i) {
@@ -361,7 +371,7 @@ Batch BatchLoader::make(int64_t b) const {
       perm.resize(n);
       std::iota(perm.begin(), perm.end(), 0);
       if (options_.shuffle) {
-        std::mt19937_64 rng(mix(options_.seed, static_cast<uint64_t>(epoch)));
+        std::mt19937_64 rng(mix_seeds(options_.seed, static_cast<uint64_t>(epoch)));
         for (int64_t k = n - 1; k > 0; --k) std::swap(perm[k], perm[rng() % (k + 1)]);
       }
       perm_epoch = epoch;
@@ -369,17 +379,26 @@ Batch BatchLoader::make(int64_t b) const {
     const int64_t index = perm[item % n];
     const int64_t T = data_.frames_of(index);
     int64_t start = 0;
-    if (options_.random_start && T > F) start = mix(options_.seed ^ 0xC11F, static_cast<uint64_t>(item)) % (T - F + 1);
-    const bool origin_from_x1 = options_.origin_either && (mix(options_.seed ^ 0x0419, static_cast<uint64_t>(item)) & 1);
+    if (options_.random_start && T > F) start = mix_seeds(options_.seed ^ 0xC11F, static_cast<uint64_t>(item)) % (T - F + 1);
+    const int64_t length = std::min(F, T - start);  // as MotionDataset::clip
+    global_frames += length;
+    const int64_t s = i - first;
+    if (s < 0 || s >= local) continue;
+    const bool origin_from_x1 = options_.origin_either && (mix_seeds(options_.seed ^ 0x0419, static_cast<uint64_t>(item)) & 1);
     auto c = data_.clip(index, start, F, options_.swap_roles, origin_from_x1);
-    x0[i] = c.x_0;
-    x1[i] = c.x_1;
-    origins[i] = c.origin;
-    labels[i] = data_.label(index);
-    lengths[i] = c.length;
-    mask[i].narrow(0, 0, c.length).fill_(true);
+    x0[s] = c.x_0;
+    x1[s] = c.x_1;
+    origins[s] = c.origin;
+    labels[s] = data_.label(index);
+    lengths[s] = c.length;
+    seeds[s] = static_cast<int64_t>(mix_seeds(options_.seed ^ 0x5EED, static_cast<uint64_t>(item)));
+    mask[s].narrow(0, 0, c.length).fill_(true);
+    local_frames += c.length;
   }
-  return {torch::stack(x0), torch::stack(x1), labels, lengths, mask, torch::stack(origins)};
+  Batch batch{torch::stack(x0), torch::stack(x1), labels, lengths, mask, torch::stack(origins), seeds};
+  batch.sample_share = double(local) / double(B);
+  batch.frame_share = double(local_frames) / double(std::max<int64_t>(global_frames, 1));
+  return batch;
 }
 
 void BatchLoader::produce() {

@@ -210,6 +210,7 @@ class RecognizerMethod : public TrainingMethod {
     auto accuracy = (out.logits.argmax(1) == b.labels).to(torch::kFloat32).mean();
     return {ce, {{"cross_entropy", ce}, {"batch_accuracy", accuracy}}};
   }
+  bool loss_is_frame_mean() const override { return false; }  // a mean over clip pairs
 
  private:
   Config config_;

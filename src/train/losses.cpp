@@ -5,6 +5,7 @@
 #include "arflow/train.h"
 #include "arflow/baseline.h"
 #include "arflow/errors.h"
+#include <ATen/CPUGeneratorImpl.h>
 
 namespace arflow {
 
@@ -12,6 +13,21 @@ torch::Tensor flow_matching_loss(const torch::Tensor& prediction, const torch::T
   auto m = mask.to(prediction.dtype()).unsqueeze(-1);                // [B,T,1]
   auto squared = (target - prediction).pow(2) * m;                   // Eq. 5
   return squared.sum() / (m.sum() * prediction.size(-1)).clamp_min(1);
+}
+
+torch::Tensor per_sample_random(const torch::Tensor& seeds, uint64_t stream, at::IntArrayRef tail, Draw draw,
+                                const torch::Device& device) {
+  const auto cpu_seeds = seeds.to(torch::kCPU).contiguous();
+  const int64_t B = cpu_seeds.size(0);
+  std::vector<torch::Tensor> rows;
+  rows.reserve(B);
+  for (int64_t i = 0; i < B; ++i) {
+    auto generator = at::make_generator<at::CPUGeneratorImpl>(
+        mix_seeds(static_cast<uint64_t>(cpu_seeds[i].item<int64_t>()), stream));
+    rows.push_back(draw == Draw::Uniform ? torch::rand(tail, generator, torch::kFloat32)
+                                         : torch::randn(tail, generator, torch::kFloat32));
+  }
+  return torch::stack(rows).to(device);  // the CPU generator: the same numbers on any device
 }
 
 torch::Tensor safe_norm(const torch::Tensor& v, double eps) {
@@ -76,6 +92,9 @@ InteractionTerms interaction_loss(const Skeleton& skeleton, const torch::Tensor&
 
 namespace {
 
+// The streams of per_sample_random a loss draws from.
+constexpr uint64_t kTimeStream = 1, kLabelDropStream = 2, kNoiseStream = 3;
+
 // out.total += lambda_inter L_inter (Eq. 6) of the predicted reactor x1_hat: [B,T,336] raw
 // features, with its terms logged; nothing when lambda_inter is 0.
 void add_interaction_loss(LossTerms& out, const Skeleton& skeleton, double lambda_inter, const Batch& b,
@@ -97,13 +116,13 @@ class ARFlowMethod : public TrainingMethod {
     auto& net = static_cast<ARFlowNetImpl&>(module);
     const double s = config_.sigma_min;
     auto x_0 = normalise(b.x_0, stats), x_1 = normalise(b.x_1, stats);
-    const int64_t B = x_0.size(0);
-    auto t = torch::rand({B}, x_0.options());
+    auto t = per_sample_random(b.sample_seeds, kTimeStream, {}, Draw::Uniform, x_0.device());
     auto x_t = interpolate(x_0, x_1, t, s);  // Eq. 4
     torch::Tensor labels;
     if (config_.model.num_classes > 0) {
       labels = b.labels.clone();
-      labels.masked_fill_((torch::rand({B}) < config_.train.label_dropout).to(labels.device()), -1);
+      labels.masked_fill_(per_sample_random(b.sample_seeds, kLabelDropStream, {}, Draw::Uniform, labels.device()) <
+                              config_.train.label_dropout, -1);
     }
     auto p = net.forward(x_t, t, labels, b.mask);  // padding frames are hidden from every token
     torch::Tensor fm, x1_hat;
@@ -137,9 +156,10 @@ class RegenNetMethod : public TrainingMethod {
   LossTerms loss(torch::nn::Module& module, const Batch& b, const FeatureStats& stats) const override {
     auto& net = static_cast<RegenNetImpl&>(module);
     auto x_0 = normalise(b.x_0, stats), x_1 = normalise(b.x_1, stats);
-    const int64_t B = x_0.size(0);
-    auto k = torch::randint(int64_t(schedule_.timesteps.size()), {B}, torch::kLong);  // uniform timesteps
-    auto x_t = diffuse(schedule_, x_1, k, torch::randn(x_1.sizes(), x_1.options()));
+    const int64_t K = schedule_.timesteps.size();  // uniform timesteps
+    auto k = (per_sample_random(b.sample_seeds, kTimeStream, {}, Draw::Uniform, torch::kCPU) * K).to(torch::kLong).clamp_max(K - 1);
+    auto noise = per_sample_random(b.sample_seeds, kNoiseStream, {x_1.size(1), x_1.size(2)}, Draw::Normal, x_1.device());
+    auto x_t = diffuse(schedule_, x_1, k, noise);
     auto x1_hat = net.forward(x_t, x_0, k, b.mask);
     auto reconstruction = flow_matching_loss(x1_hat, x_1, b.mask);  // the same masked MSE as Eq. 5
     LossTerms out{reconstruction, {{"l_x0", reconstruction}}};

@@ -3,10 +3,13 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <unistd.h>
 #include <iostream>
 #include <sstream>
 
 #include "arflow/checkpoint.h"
+#include "arflow/distributed.h"
 #include "arflow/errors.h"
 #include "arflow/files.h"
 #include "arflow/memory.h"
@@ -97,13 +100,35 @@ void prepare_run_folder(const TrainOptions& o) {
   write_file_atomic(o.out + "/config.json", to_json(o.config).dump(2) + "\n");
 }
 
+// Data parallel: runs `prepare` on rank 0 alone and tells every rank whether it worked (a refused
+// run stops every rank, with rank 0's message alone).
+void on_root_for_all(Communicator* comm, const std::function<void()>& prepare) {
+  if (!comm) return prepare();
+  auto failed = torch::zeros({1}, torch::kFloat64);
+  std::exception_ptr error;
+  if (comm->rank() == 0) {
+    try {
+      prepare();
+    } catch (...) {
+      error = std::current_exception();
+      failed.fill_(1);
+    }
+  }
+  comm->broadcast(failed);
+  if (error) std::rethrow_exception(error);
+  if (failed.item<double>() > 0) throw ExitWith(2, "");
+}
+
 }  // namespace
 
 bool train_with(const TrainingMethod& method, const TrainOptions& o) {
   const Config& config = o.config;
   const torch::Device device = parse_device(o.device);
   use_steady_allocator();  // a resumed run must not be slower than a fresh one
-  prepare_run_folder(o);
+  std::unique_ptr<Communicator> comm;
+  if (o.distributed.active()) comm = std::make_unique<Communicator>(o.distributed, device);
+  const bool root = !comm || comm->rank() == 0;
+  on_root_for_all(comm.get(), [&] { prepare_run_folder(o); });
   const std::string model_path = o.out + "/model.pt", log_path = o.out + "/log.jsonl";
 
   torch::manual_seed(o.seed);
@@ -121,51 +146,102 @@ bool train_with(const TrainingMethod& method, const TrainOptions& o) {
   lo.origin_either = config.train.origin == "either";
   std::vector<NamedModule> modules = {{"model", net.get()}};
   if (use_ema) modules.push_back({"ema", ema.get()});
-  FeatureStats stats;
+  FeatureStats stats{torch::zeros({kFeatureDim}), torch::ones({kFeatureDim})};
   int64_t step = 0;
   if (o.resume) {
-    auto info = load_checkpoint(model_path, config, modules, &optimizer, true);
+    // Every rank starts from rank 0's checkpoint (a copy for ranks that may not see its run folder).
+    std::string from = model_path;
+    if (comm && !root) from = (fs::temp_directory_path() / ("arflow-resume-" + std::to_string(getpid()) + ".pt")).string();
+    if (comm) broadcast_file(*comm, model_path, from);
+    auto info = load_checkpoint(from, config, modules, &optimizer, true);
+    if (from != model_path) fs::remove(from);
     step = info.step;
     stats = info.stats;
   } else {
-    stats = config.normalise ? training_clip_stats(data, lo)
-                             : FeatureStats{torch::zeros({kFeatureDim}), torch::ones({kFeatureDim})};
+    if (config.normalise && root) stats = training_clip_stats(data, lo);
+    if (comm) {
+      comm->broadcast(stats.mean);
+      comm->broadcast(stats.std);
+      broadcast_module(*comm, *net);  // identical initial weights on every rank
+    }
     copy_parameters(*net, *ema);
   }
+  // Dropout: each rank its own stream (rank 0 keeps the one a single process would have).
+  if (comm && !root) torch::manual_seed(mix_seeds(o.seed ^ static_cast<uint64_t>(step), static_cast<uint64_t>(comm->rank())));
   const int64_t total = config.train.steps;
   if (step >= total) {
-    std::cerr << "arflow: " << model_path << " is already at step " << step << " of " << total
-              << ": nothing to do (raise --steps to train further)\n";
+    if (root)
+      std::cerr << "arflow: " << model_path << " is already at step " << step << " of " << total
+                << ": nothing to do (raise --steps to train further)\n";
     return false;
+  }
+  if (comm) {
+    lo.shard = comm->rank();
+    lo.shards = comm->world_size();
   }
   net->to(device);
   ema->to(device);
   net->train();
   const FeatureStats device_stats{stats.mean.to(device), stats.std.to(device)};
-  BatchLoader loader(data, lo, step);
-  std::ofstream log(log_path, o.resume ? std::ios::app : std::ios::trunc);
-  Progress progress("train", total - step, config.train.log_every * 10);
+  BatchLoader loader(data, lo, step);  // refuses a batch that does not split over the ranks
+  std::unique_ptr<GradientSum> gradient_sum;
+  if (comm) {
+    gradient_sum = std::make_unique<GradientSum>(net->parameters());
+    if (root)
+      std::cerr << "arflow: data parallel over " << comm->world_size() << " processes (" << comm->backend()
+                << "): global batch " << lo.batch_size << " = " << comm->world_size() << " x " << lo.batch_size / comm->world_size()
+                << ", gradients summed in " << gradient_sum->buckets() << " bucket(s)\n";
+  }
+  std::vector<torch::Tensor> buffers = net->buffers();  // BatchNorm statistics: rank 0's, as DDP's
+  std::ofstream log;
+  if (root) log.open(log_path, o.resume ? std::ios::app : std::ios::trunc);
+  std::unique_ptr<Progress> progress;
+  if (root) progress = std::make_unique<Progress>("train", total - step, config.train.log_every * 10);
   const auto start = std::chrono::steady_clock::now();
   const int64_t first = step;
-  double last_loss = 0;
-  auto save = [&] { save_checkpoint(model_path, config, modules, &optimizer, stats, step); };
+  double last_loss = 0, wait_seconds = 0, reduce_seconds = 0;  // in the collectives since the last log record
+  int64_t reduce_steps = 0;
+  auto save = [&] {
+    if (root) save_checkpoint(model_path, config, modules, &optimizer, stats, step);
+  };
+  auto stop_interrupted = [&] {  // Ctrl-C: keep the work done so far, then stop
+    save();
+    if (root) std::cerr << "\narflow: interrupted at step " << step << "; saved " << model_path << " (continue with --resume)\n";
+    throw Interrupted();
+  };
   while (step < total) {
-    if (interrupted()) {  // Ctrl-C: keep the work done so far, then stop
-      save();
-      std::cerr << "\narflow: interrupted at step " << step << "; saved " << model_path << " (continue with --resume)\n";
-      throw Interrupted();
-    }
+    if (!comm && interrupted()) stop_interrupted();
     Batch b = loader.next();
     for (auto* x : {&b.x_0, &b.x_1, &b.mask, &b.labels}) *x = x->to(device);
     LossTerms terms = method.loss(*net, b, device_stats);
     const double lr = config.train.lr * std::min(1.0, double(step + 1) / std::max(1, config.train.warmup));
     for (auto& group : optimizer.param_groups()) static_cast<torch::optim::AdamWOptions&>(group.options()).lr(lr);
     optimizer.zero_grad();
-    const double loss_value = terms.total.item<double>();
-    bool finite = std::isfinite(loss_value);
+    double loss_value = terms.total.item<double>();
+    std::vector<double> parts;
+    for (const auto& part : terms.parts) parts.push_back(part.second.item<double>());
+    bool finite = std::isfinite(loss_value), stop = false;
+    // A rank's share of the global batch: the sum of the ranks' scaled means is the global mean.
+    const double share = method.loss_is_frame_mean() ? b.frame_share : b.sample_share;
+    if (finite) (comm ? terms.total * share : terms.total).backward();
+    if (comm) {  // one collective step: gradients, the logged values and the stop flags together
+      const int64_t n = static_cast<int64_t>(parts.size());
+      auto extras = torch::zeros({n + 3}, torch::kFloat64);
+      extras[0] = finite ? loss_value * share : 0.0;
+      for (int64_t i = 0; i < n; ++i) extras[1 + i] = std::isfinite(parts[i]) ? parts[i] * share : 0.0;
+      extras[n + 1] = finite ? 0 : 1;
+      extras[n + 2] = interrupted() ? 1 : 0;
+      gradient_sum->run(*comm, extras);
+      wait_seconds += gradient_sum->last_wait_seconds();
+      reduce_seconds += gradient_sum->last_transfer_seconds();
+      ++reduce_steps;
+      if (extras[n + 1].item<double>() == 0) loss_value = extras[0].item<double>();
+      for (int64_t i = 0; i < n; ++i) parts[i] = extras[1 + i].item<double>();
+      finite = extras[n + 1].item<double>() == 0;
+      stop = extras[n + 2].item<double>() > 0;
+    }
     double grad_norm = 0;
     if (finite) {
-      terms.total.backward();
       grad_norm = torch::nn::utils::clip_grad_norm_(net->parameters(), config.train.grad_clip);
       finite = std::isfinite(grad_norm);
     }
@@ -174,41 +250,61 @@ bool train_with(const TrainingMethod& method, const TrainOptions& o) {
         fail(o.out, "non-finite loss or gradient at step " + std::to_string(step + 1) +
                         " (loss " + std::to_string(loss_value) + "); the last checkpoint is kept. "
                         "Lower --lr or pass --skip-nonfinite");
-      std::cerr << "arflow: warning: skipping step " << step + 1 << " (non-finite loss or gradient)\n";
+      if (root) std::cerr << "arflow: warning: skipping step " << step + 1 << " (non-finite loss or gradient)\n";
       optimizer.zero_grad();
       ++step;
+      if (stop) stop_interrupted();
       continue;
     }
     optimizer.step();
     ++step;
+    if (comm && !buffers.empty())
+      for (auto& buffer : buffers) comm->broadcast(buffer);
     if (use_ema) update_ema(*net, *ema, config.train.ema, step);
     last_loss = loss_value;
-    if (step % config.train.log_every == 0 || step == total) {
+    if (root && (step % config.train.log_every == 0 || step == total)) {
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       nlohmann::json record{{"step", step}, {"loss", loss_value}};
-      for (const auto& [name, value] : terms.parts) record[name] = value.item<double>();
+      for (size_t i = 0; i < parts.size(); ++i) record[terms.parts[i].first] = parts[i];
       record["lr"] = lr;
       record["grad_norm"] = grad_norm;
       record["steps_per_s"] = (step - first) / std::max(seconds, 1e-9);
+      if (comm) {
+        record["processes"] = comm->world_size();
+        record["allreduce_s"] = reduce_seconds / std::max<int64_t>(reduce_steps, 1);  // per step: the gradient buckets
+        record["sync_wait_s"] = wait_seconds / std::max<int64_t>(reduce_steps, 1);  // per step: waiting for the slowest rank
+      }
+      wait_seconds = reduce_seconds = 0;
+      reduce_steps = 0;
       log << record.dump() << "\n" << std::flush;
     }
     char status[96];
     std::snprintf(status, sizeof status, "loss %.4f", loss_value);
-    progress.update(step - first, status);
+    if (progress) progress->update(step - first, status);
     if (step % config.train.save_every == 0 || step == total) save();
+    if (stop) stop_interrupted();
   }
+  if (!root) return true;
   char status[96];
   std::snprintf(status, sizeof status, "loss %.4f", last_loss);
-  progress.finish(status);
+  progress->finish(status);
   log.close();
   write_loss_chart(log_path, o.out + "/loss.html");
   return true;
 }
 
 bool train(const TrainOptions& o) {
-  if (o.config.method == "stgcn") return train_with(*make_recognizer_method(o.config), o);
-  if (o.config.method == "regennet") return train_with(*make_regennet_method(o.config, load_skeleton(o.smplx)), o);
-  return train_with(*make_arflow_method(o.config, load_skeleton(o.smplx)), o);
+  try {
+    if (o.config.method == "stgcn") return train_with(*make_recognizer_method(o.config), o);
+    if (o.config.method == "regennet") return train_with(*make_regennet_method(o.config, load_skeleton(o.smplx)), o);
+    return train_with(*make_arflow_method(o.config, load_skeleton(o.smplx)), o);
+  } catch (const UserError&) {  // a launched worker's error is rank 0's (the same files) and the launcher's to report
+    if (o.distributed.launched && o.distributed.rank != 0) throw ExitWith(2, "");
+    throw;
+  } catch (const Interrupted&) {
+    if (o.distributed.launched && o.distributed.rank != 0) throw ExitWith(130, "");
+    throw;
+  }
 }
 
 }  // namespace arflow

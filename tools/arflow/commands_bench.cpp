@@ -89,6 +89,7 @@ TrainTiming time_training_step(const Config& config, int reps) {
   b.x_1 = torch::randn({32, 60, kFeatureDim}) * 0.3;
   b.mask = torch::ones({32, 60}, torch::kBool);
   b.labels = torch::zeros({32}, torch::kLong);
+  b.sample_seeds = torch::arange(32, torch::kLong);
   const FeatureStats stats{torch::zeros({kFeatureDim}), torch::ones({kFeatureDim})};
   std::vector<double> step, forward, backward, optimizer;
   for (int i = 0; i <= reps; ++i) {

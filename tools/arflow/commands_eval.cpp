@@ -23,10 +23,12 @@ struct RecognizerFlags {
   double lr = 0;
   uint64_t seed = 0;
   bool resume = false, skip_bad = false;
+  DistributedFlags distributed;
 };
 
 void run_recognizer_train(const RecognizerFlags& f) {
   TrainOptions o;
+  o.distributed = distributed_or_launch(f.distributed);
   o.config = recognizer_preset(f.config);
   o.config.model.num_classes = static_cast<int>(read_dataset(f.data, Flavour::Auto, f.skip_bad).classes.size());
   if (f.steps > 0) o.config.train.steps = static_cast<int>(f.steps);
@@ -41,11 +43,13 @@ void run_recognizer_train(const RecognizerFlags& f) {
   o.skip_bad = f.skip_bad;
   if (!f.test.empty()) require_readable(f.test);  // before training, not after
   const STGCN probe(o.config.model.num_classes, o.config.model.d_model);
-  std::cerr << "arflow: training the ST-GCN recognizer " << o.config.name << " (" << probe->parameter_count()
+  if (o.distributed.rank == 0) std::cerr << "arflow: training the ST-GCN recognizer " << o.config.name << " (" << probe->parameter_count()
             << " parameters, width " << o.config.model.d_model << ", " << o.config.model.num_classes << " classes, "
             << o.config.train.clip_frames << "-frame clips) on " << f.data << " for " << o.config.train.steps
             << " steps -> " << f.out << "\n";
-  if (train(o)) std::cerr << "arflow: wrote " << f.out << "/model.pt, log.jsonl, loss.html\n";
+  const bool trained = train(o);
+  if (o.distributed.rank != 0) return;  // rank 0 reports the held-out accuracy
+  if (trained) std::cerr << "arflow: wrote " << f.out << "/model.pt, log.jsonl, loss.html\n";
   const auto recognizer = Recognizer::load(f.out, f.device);
   const std::string split = f.test.empty() ? f.data : f.test;
   const auto data = read_dataset(split, Flavour::Auto, f.skip_bad);
@@ -160,6 +164,7 @@ void register_eval_commands(CLI::App& app, Commands& commands) {
     add_seed_flag(sub, f->seed, "fixes initialisation and data order");
     sub->add_flag("--resume", f->resume, "continue OUT/model.pt exactly where it stopped (same config)");
     add_skip_bad_flag(sub, f->skip_bad, "--data and --test");
+    add_distributed_flags(sub, f->distributed);
     commands.push_back({sub, [f] { run_recognizer_train(*f); }});
   }
   {

@@ -40,10 +40,13 @@ struct TrainFlags {
   double lr = 0;
   uint64_t seed = 0;
   bool resume = false, skip_nonfinite = false, skip_bad = false, no_x0_head = false;
+  DistributedFlags distributed;
 };
 
 void run_train(const TrainFlags& f) {
   TrainOptions o;
+  o.distributed = distributed_or_launch(f.distributed);
+  const bool root = o.distributed.rank == 0;
   o.config = config_preset(f.config);
   o.config.method = f.method;
   o.config.model.causal = f.setting == "online";
@@ -68,11 +71,11 @@ void run_train(const TrainFlags& f) {
   const bool baseline = f.method == "regennet";
   if (baseline && f.prediction != "x1") fail("--prediction", "the regennet baseline predicts the clean reactor (x0 of its diffusion)");
   const int64_t parameters = baseline ? RegenNet(o.config.model)->parameter_count() : ARFlowNet(o.config.model)->parameter_count();
-  std::cerr << "arflow: training " << (baseline ? "the regennet baseline " : "") << o.config.name << " (" << parameters
+  if (root) std::cerr << "arflow: training " << (baseline ? "the regennet baseline " : "") << o.config.name << " (" << parameters
             << " parameters, " << (o.config.model.causal ? "online" : "offline") << ", "
             << (baseline ? "diffusion, x0" : f.prediction) << "-prediction) on "
             << f.data << " for " << o.config.train.steps << " steps -> " << f.out << "\n";
-  if (train(o)) std::cerr << "arflow: wrote " << f.out << "/model.pt, log.jsonl, loss.html\n";
+  if (train(o) && root) std::cerr << "arflow: wrote " << f.out << "/model.pt, log.jsonl, loss.html\n";
 }
 
 struct SampleFlags {
@@ -135,7 +138,7 @@ void register_model_commands(CLI::App& app, Commands& commands) {
     sub->add_option("--prediction", f->prediction, "x1: G predicts the clean reaction (and x0); v: the velocity")->check(CLI::IsMember({"x1", "v"}));
     sub->add_option("--condition", f->condition, "none (unconstrained), or label: the action label joins the token z")->check(CLI::IsMember({"none", "label"}));
     sub->add_option("--steps", f->steps, "training steps (0 = the config's)")->check(CLI::NonNegativeNumber);
-    sub->add_option("--batch", f->batch, "batch size (0 = the config's)")->check(CLI::NonNegativeNumber);
+    sub->add_option("--batch", f->batch, "batch size (0 = the config's); with several processes the global batch, split evenly")->check(CLI::NonNegativeNumber);
     sub->add_option("--lr", f->lr, "peak learning rate, AdamW with linear warm-up (0 = the config's)")->check(CLI::NonNegativeNumber);
     sub->add_option("--save-every", f->save_every, "checkpoint every N steps (0 = the config's)")->check(CLI::NonNegativeNumber);
     sub->add_option("--origin", f->origin, "clip origin: actor (its first-frame translation, as ReGenNet; the paper preset) or either (the actor's or the reactor's at random per clip, so that --reverse from a lone reactor is in distribution; the small preset). Default: the config's")
@@ -147,6 +150,7 @@ void register_model_commands(CLI::App& app, Commands& commands) {
     sub->add_flag("--skip-nonfinite", f->skip_nonfinite, "skip a step whose loss or gradient is NaN/Inf instead of stopping");
     add_skip_bad_flag(sub, f->skip_bad, "--data");
     add_smplx_flag(sub, f->smplx, "for the FK of the interaction loss");
+    add_distributed_flags(sub, f->distributed);
     commands.push_back({sub, [f] { run_train(*f); }});
   }
   {

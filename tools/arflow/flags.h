@@ -1,9 +1,12 @@
 #pragma once
 // Flag groups that several subcommands share, declared once.
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
+#include "arflow/distributed.h"
+#include "arflow/errors.h"
 #include "arflow/generate.h"
 
 namespace arflow::cli {
@@ -20,6 +23,43 @@ inline void add_seed_flag(CLI::App* sub, uint64_t& seed, const std::string& fixe
 }
 inline void add_skip_bad_flag(CLI::App* sub, bool& skip_bad, const std::string& what = "the dataset") {
   sub->add_flag("--skip-bad", skip_bad, "skip corrupt sequences of " + what + " with a warning instead of failing");
+}
+
+// This process's argv, for the --nproc launcher (main sets it).
+inline std::vector<std::string>& command_line() {
+  static std::vector<std::string> argv;
+  return argv;
+}
+
+// Data-parallel training (docs/training.md): --nproc on one machine, or the torchrun environment
+// (RANK, WORLD_SIZE, LOCAL_RANK, MASTER_ADDR, MASTER_PORT) / these flags from any launcher.
+struct DistributedFlags {
+  int nproc = 0, rank = -1, world_size = -1;
+  std::string master;
+  double timeout_s = 300;
+};
+inline void add_distributed_flags(CLI::App* sub, DistributedFlags& f) {
+  sub->add_option("--nproc", f.nproc, "data parallel on this machine: start N worker processes (Gloo on CPU, NCCL on CUDA), each training batch/N of every batch; 0 = one process, or the workers the environment describes")->check(CLI::Range(0, 1024));
+  sub->add_option("--rank", f.rank, "this worker's rank, 0..world size - 1 (-1 = RANK from the environment)")->check(CLI::Range(-1, 1 << 20));
+  sub->add_option("--world-size", f.world_size, "number of workers in the job (-1 = WORLD_SIZE from the environment, else 1)")->check(CLI::Range(-1, 1 << 20));
+  sub->add_option("--master", f.master, "HOST:PORT of rank 0's rendezvous store (default: MASTER_ADDR:MASTER_PORT, else 127.0.0.1:29500)");
+  sub->add_option("--dist-timeout", f.timeout_s, "seconds every worker may take to arrive, and any collective to complete, before the job stops with an error");
+}
+// The worker's place in the job; with --nproc, runs the workers instead and ends with their exit code.
+inline DistributedOptions distributed_or_launch(const DistributedFlags& f) {
+  auto options = distributed_options(f.rank, f.world_size, f.master, f.timeout_s);
+  if (f.nproc == 0) return options;
+  std::vector<std::string> argv;
+  const auto& all = command_line();
+  for (size_t i = 0; i < all.size(); ++i) {
+    if (all[i] == "--nproc") {
+      ++i;
+      continue;
+    }
+    if (all[i].rfind("--nproc=", 0) == 0) continue;
+    argv.push_back(all[i]);
+  }
+  throw ExitWith(launch_workers(f.nproc, argv, options), "");
 }
 
 // How a trained model generates: sample, eval (and stream, later). Defaults are the paper's

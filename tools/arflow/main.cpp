@@ -8,6 +8,7 @@
 #include "arflow/memory.h"
 #include "arflow/version.h"
 #include "commands.h"
+#include "flags.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"arflow: human action->reaction motion synthesis with flow matching (ARFlow).\n"
@@ -23,6 +24,7 @@ int main(int argc, char** argv) {
                  "intra-op threads for LibTorch (0 = LibTorch's default, the number of cores)")
       ->check(CLI::NonNegativeNumber);
 
+  arflow::cli::command_line().assign(argv, argv + argc);
   arflow::cli::Commands commands;
   arflow::cli::register_motion_commands(app, commands);
   arflow::cli::register_data_commands(app, commands);
@@ -54,6 +56,9 @@ int main(int argc, char** argv) {
   } catch (const arflow::UserError& e) {
     std::cerr << "arflow: error: " << e.what() << "\n";
     return 2;
+  } catch (const arflow::ExitWith& e) {
+    if (*e.what()) std::cerr << "arflow: error: " << e.what() << "\n";
+    return e.code();
   } catch (const arflow::Interrupted&) {
     std::cerr << "arflow: interrupted (no partial output file was left)\n";
     return 130;
