@@ -340,12 +340,20 @@ TEST(Loader, BatchesAreDeterministicResumableAndPrefetchDoesNotChangeThem) {
     EXPECT_TRUE(torch::equal(b.x_0, first[i].x_0)) << i;
     EXPECT_TRUE(torch::equal(b.labels, first[i].labels)) << i;
   }
-  // Each epoch visits every sequence once.
+  // Each epoch visits every sequence once: each row of a one-epoch batch is the clip of exactly one
+  // sequence, and every sequence has exactly one row (clips from frame 0, so they can be matched).
   o.prefetch = 2;
   o.batch_size = 23;
+  o.random_start = false;
   BatchLoader epoch(data, o);
-  auto labels = epoch.next().labels;
-  EXPECT_EQ(std::get<0>(torch::_unique(labels)).numel(), 10);
+  auto batch = epoch.next();
+  std::vector<int> rows_of(23, 0);
+  for (int64_t row = 0; row < 23; ++row)
+    for (int64_t index = 0; index < 23; ++index)
+      if (torch::equal(batch.x_1[row], data.clip(index, 0, 40).x_1)) ++rows_of[index];
+  EXPECT_EQ(rows_of, std::vector<int>(23, 1));
+  EXPECT_EQ(std::get<0>(torch::_unique(batch.labels)).numel(), 10);
+  o.random_start = true;
   o.seed = 4;
   BatchLoader other(data, o);
   EXPECT_FALSE(torch::equal(other.next().x_0, BatchLoader(data, LoaderOptions{23, 40, 3}).next().x_0));

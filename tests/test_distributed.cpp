@@ -1,6 +1,6 @@
-// Data-parallel training (distributed.h): the collectives in one process (two ranks on threads),
-// then the real binary: 2 processes equal 1 with the whole batch, resume across process counts,
-// a killed worker, Ctrl-C, bad launches.
+// Training processes: data-parallel training (distributed.h), its collectives on two ranks, then
+// the real binary: 2 processes equal 1 with the whole batch, resume across process counts, a killed
+// worker, Ctrl-C, bad launches; and a single training process killed at random moments.
 #include <netinet/in.h>
 #include <signal.h>
 #include <sys/socket.h>
@@ -9,6 +9,7 @@
 
 #include <chrono>
 #include <fstream>
+#include <random>
 #include <regex>
 #include <thread>
 
@@ -25,7 +26,10 @@ using arflow::testing::max_abs_diff;
 using arflow::testing::Result;
 using arflow::testing::run;
 using arflow::testing::run_shell;
+using arflow::testing::count_of;
+using arflow::testing::spawn;
 using arflow::testing::TempDir;
+using arflow::testing::wait_for_file;
 
 namespace {
 
@@ -203,11 +207,6 @@ class DataParallel : public ::testing::Test {
 };
 TempDir* DataParallel::dir_ = nullptr;
 
-int count_of(const std::string& text, const std::string& what) {
-  int n = 0;
-  for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
-  return n;
-}
 
 }  // namespace
 
@@ -264,14 +263,6 @@ namespace {
 // A run in the background: its output in LOG, its exit code in RC when it ends.
 void start_in_background(const std::string& args, const std::string& log, const std::string& rc) {
   std::system(("(" + std::string(ARFLOW_BINARY) + " " + args + " > " + log + " 2>&1 < /dev/null; echo $? > " + rc + ") &").c_str());
-}
-bool wait_for_file(const std::string& path, double seconds) {
-  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-  while (std::chrono::steady_clock::now() < end) {
-    if (std::filesystem::exists(path) && std::filesystem::file_size(path) > 0) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  }
-  return false;
 }
 // The workers' pids from the launcher's first line ("rank 0 pid A, rank 1 pid B").
 std::vector<pid_t> worker_pids(const std::string& log) {
@@ -376,4 +367,48 @@ TEST_F(DataParallel, TheRecognizerTrainsOnTwoProcesses) {
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_EQ(count_of(r.output, "accuracy on"), 1) << "rank 0 alone evaluates: " << r.output;
   EXPECT_NE(r.output.find("data parallel over 2 processes"), std::string::npos) << r.output;
+}
+
+TEST_F(DataParallel, ARunKilledAtRandomMomentsResumesToTheUninterruptedWeights) {
+  // One process, dropout on (the tiny preset): kill -9 at several moments, each time --resume from
+  // whatever checkpoint is there (or start again if none is yet), then finish.
+  const std::string common = "train --data " + path("d/synth_train.h5") + " --config tiny --steps 40 --save-every 5 --out ";
+  ASSERT_EQ(run(common + path("uninterrupted")).code, 0);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> moment(0.3, 1.8);  // seconds after the start
+  int killed = 0;
+  for (int attempt = 0; attempt < 4; ++attempt) {
+    const bool resume = std::filesystem::exists(path("killed9/model.pt"));
+    const pid_t pid = spawn(common + path("killed9") + (resume ? " --resume" : ""), path("killed9.log"));
+    std::this_thread::sleep_for(std::chrono::duration<double>(moment(rng)));
+    kill(pid, SIGKILL);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    if (WIFSIGNALED(status)) ++killed;
+    else EXPECT_EQ(WEXITSTATUS(status), 0) << read_file_bytes(path("killed9.log"));
+  }
+  EXPECT_GE(killed, 2) << "the runs ended before the kills: nothing was tested";
+  auto last = run(common + path("killed9") + (std::filesystem::exists(path("killed9/model.pt")) ? " --resume" : ""));
+  ASSERT_EQ(last.code, 0) << last.output;
+  EXPECT_EQ(weights_diff(path("uninterrupted"), path("killed9")), 0.0);
+  for (const auto& entry : std::filesystem::directory_iterator(path("killed9")))
+    EXPECT_EQ(entry.path().filename().string().find(".tmp-"), std::string::npos) << "left behind: " << entry.path();
+  std::ifstream log(path("killed9") + "/log.jsonl");  // every step logged once, in order
+  std::vector<int> steps;
+  for (std::string line; std::getline(log, line);) steps.push_back(nlohmann::json::parse(line)["step"].get<int>());
+  EXPECT_EQ(steps, (std::vector<int>{5, 10, 15, 20, 25, 30, 35, 40}));
+}
+
+TEST(KilledWriters, TheirTemporariesAreRemovedAndLiveWritersAreLeftAlone) {
+  TempDir dir;
+  const pid_t dead = fork();  // a pid that ran and is gone
+  if (dead == 0) _exit(0);
+  waitpid(dead, nullptr, 0);
+  const std::string dead_temp = dir / ("model.pt.tmp-" + std::to_string(dead));
+  const std::string live_temp = dir / ("model.pt.tmp-" + std::to_string(getppid()));  // the shell that runs us
+  const std::string own_temp = dir / ("log.jsonl.tmp-" + std::to_string(getpid()));
+  for (const auto& p : {dead_temp, live_temp, own_temp, dir / "model.pt", dir / "notes.tmp-x1"}) write_file_atomic(p, "bytes");
+  EXPECT_EQ(remove_stale_temporaries(dir.path().string()), 1);
+  EXPECT_FALSE(std::filesystem::exists(dead_temp));
+  for (const auto& p : {live_temp, own_temp, dir / "model.pt", dir / "notes.tmp-x1"}) EXPECT_TRUE(std::filesystem::exists(p)) << p;
 }

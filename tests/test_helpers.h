@@ -1,6 +1,10 @@
 #pragma once
 // Small helpers shared by the test programs.
 #include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <thread>
 
 #include <cmath>
 #include <cstdio>
@@ -70,6 +74,36 @@ inline Result run_shell(const std::string& command) {
 #ifdef ARFLOW_BINARY
 // Runs the real `arflow` binary with these arguments.
 inline Result run(const std::string& args) { return run_shell(std::string(ARFLOW_BINARY) + " " + args); }
+
+// Starts the real binary with these arguments in the background, stdout and stderr to `log`; its
+// pid (the binary's own: the shell execs it).
+inline pid_t spawn(const std::string& args, const std::string& log) {
+  const std::string line = "exec " + std::string(ARFLOW_BINARY) + " " + args + " > " + log + " 2>&1 < /dev/null";
+  const pid_t pid = fork();
+  if (pid == 0) {
+    execl("/bin/sh", "sh", "-c", line.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  return pid;
+}
 #endif
+
+// Whether `path` exists and is not empty within `seconds`.
+inline bool wait_for_file(const std::string& path, double seconds) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (std::chrono::steady_clock::now() < end) {
+    std::error_code ec;
+    if (std::filesystem::exists(path, ec) && std::filesystem::file_size(path, ec) > 0) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  return false;
+}
+
+// How often `what` occurs in `text`.
+inline int count_of(const std::string& text, const std::string& what) {
+  int n = 0;
+  for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
 
 }  // namespace arflow::testing

@@ -1,5 +1,7 @@
 // src/model and src/train: the network G, the losses (Eq. 5, 6), training, checkpoints and resume.
 #include <filesystem>
+#include <fstream>
+#include <functional>
 
 #include "arflow/errors.h"
 #include "arflow/checkpoint.h"
@@ -425,6 +427,110 @@ TEST(Training, NonFiniteLossStopsNamingTheStepAndKeepsTheLastGoodCheckpoint) {
   auto [net, step] = run_weights(dir / "run");
   EXPECT_GE(step, 2);
   for (const auto& p : net->parameters()) EXPECT_TRUE(torch::isfinite(p).all().item<bool>());
+}
+
+TEST(Training, SkipNonFiniteSkipsTheBadStepsAndFinishes) {
+  TempDir dir;
+  SynthOptions so;
+  so.frames = 20;
+  write_synth_dataset(dir.path().string(), 8, 2, so);
+  ASSERT_TRUE(train(tiny_run(dir / "synth_train.h5", dir / "run", 2)));
+  auto o = tiny_run(dir / "synth_train.h5", dir / "run", 12);  // as above, with --skip-nonfinite
+  o.resume = true;
+  o.config.train.lr = 1e30;
+  o.config.train.warmup = 1;
+  o.config.train.grad_clip = 1e30;
+  o.skip_nonfinite = true;
+  EXPECT_TRUE(train(o));
+  auto [net, step] = run_weights(dir / "run");
+  EXPECT_EQ(step, 12);
+  for (const auto& p : net->parameters()) EXPECT_TRUE(torch::isfinite(p).all().item<bool>());
+}
+
+// ---------------------------------------------------------------- one test per feature of the loop
+
+namespace {
+// One run of the tiny config from seed 7, 1e-3 peak lr; `edit` changes its config.
+std::string feature_run(const TempDir& dir, const std::string& name, int steps, const std::function<void(TrainConfig&)>& edit) {
+  if (!std::filesystem::exists(dir / "synth_train.h5")) {
+    SynthOptions so;
+    so.frames = 20;
+    write_synth_dataset(dir.path().string(), 8, 2, so);
+  }
+  auto o = tiny_run(dir / "synth_train.h5", dir / name, steps);
+  o.config.model.dropout = 0;
+  o.config.train.lr = 1e-3;
+  o.config.train.log_every = 1;
+  edit(o.config.train);
+  EXPECT_TRUE(train(o));
+  return dir / name;
+}
+std::vector<torch::Tensor> module_of(const std::string& run, const std::string& name) {
+  const Config c = read_run_config(run);
+  ARFlowNet net(c.model);
+  load_checkpoint(run + "/model.pt", c, {{name, net.ptr().get()}}, nullptr, false);
+  return net->parameters();
+}
+// The weights the loop starts from: the first network made after the seed (train_with's order).
+std::vector<torch::Tensor> initial_weights(const std::string& run) {
+  torch::manual_seed(7);
+  return ARFlowNet(read_run_config(run).model)->parameters();
+}
+std::vector<double> logged(const std::string& run, const std::string& key) {
+  std::vector<double> out;
+  std::ifstream log(run + "/log.jsonl");
+  for (std::string line; std::getline(log, line);) out.push_back(nlohmann::json::parse(line)[key].get<double>());
+  return out;
+}
+double largest_move(const std::vector<torch::Tensor>& a, const std::vector<torch::Tensor>& b) {
+  double d = 0;
+  for (size_t i = 0; i < a.size(); ++i) d = std::max(d, max_abs_diff(a[i], b[i]));
+  return d;
+}
+}  // namespace
+
+TEST(TrainingFeatures, WarmUpRaisesTheLearningRateLinearly) {
+  TempDir dir;
+  const auto run = feature_run(dir, "warm", 6, [](TrainConfig& t) { t.warmup = 4; });
+  const auto lr = logged(run, "lr");
+  const std::vector<double> expected = {0.25e-3, 0.5e-3, 0.75e-3, 1e-3, 1e-3, 1e-3};
+  ASSERT_EQ(lr.size(), expected.size());
+  for (size_t k = 0; k < lr.size(); ++k) EXPECT_NEAR(lr[k], expected[k], 1e-15) << "step " << k + 1;
+}
+
+TEST(TrainingFeatures, WeightDecayAndEmaAfterOneStepAreTheirClosedForms) {
+  // AdamW (decoupled): w1 = w0 (1 - lr wd) - lr u, with u the same Adam step in both runs (same
+  // gradient at w0), so w1(wd) - w1(0) = -lr wd w0 exactly. EMA: decay (1 + 1) / (10 + 1) after
+  // step 1, ema = d w0 + (1 - d) w1.
+  TempDir dir;
+  const double lr = 1e-3 / 5;  // step 1 of a 5-step warm-up
+  const auto plain = feature_run(dir, "wd0", 1, [](TrainConfig& t) { t.weight_decay = 0; t.warmup = 5; });
+  const auto decayed = feature_run(dir, "wd", 1, [](TrainConfig& t) { t.weight_decay = 0.5; t.warmup = 5; });
+  const auto w0 = initial_weights(plain), a = module_of(plain, "model"), b = module_of(decayed, "model");
+  const auto ema = module_of(plain, "ema");
+  const double d = 2.0 / 11.0;
+  double decay_error = 0, ema_error = 0, moved = 0;
+  for (size_t i = 0; i < w0.size(); ++i) {
+    decay_error = std::max(decay_error, max_abs_diff(b[i] - a[i], -lr * 0.5 * w0[i]));
+    ema_error = std::max(ema_error, max_abs_diff(ema[i], d * w0[i] + (1 - d) * a[i]));
+    moved = std::max(moved, max_abs_diff(a[i], w0[i]));
+  }
+  EXPECT_LT(decay_error, 1e-6);  // float32 rounding; the decay term itself is lr wd |w0| ~ 3e-5
+  EXPECT_LT(ema_error, 1e-6);
+  EXPECT_GT(moved, 1e-4);  // the step did move the weights: the two checks are not about nothing
+}
+
+TEST(TrainingFeatures, ClippingBoundsTheGradientAdamSees) {
+  // Adam divides by the gradient's scale, except below its eps (1e-8): clipped to a norm of 1e-12,
+  // the first steps move the weights ~1e4 times less. The logged grad_norm is the one before clipping.
+  TempDir dir;
+  const auto free = feature_run(dir, "free", 2, [](TrainConfig& t) { t.grad_clip = 1e9; });
+  const auto clipped = feature_run(dir, "clipped", 2, [](TrainConfig& t) { t.grad_clip = 1e-12; });
+  const auto w0 = initial_weights(free);
+  const double free_move = largest_move(module_of(free, "model"), w0), clipped_move = largest_move(module_of(clipped, "model"), w0);
+  EXPECT_GT(free_move, 1e-4);
+  EXPECT_LT(clipped_move, 1e-2 * free_move);
+  EXPECT_EQ(logged(free, "grad_norm")[0], logged(clipped, "grad_norm")[0]);
 }
 
 // ---------------------------------------------------------------- the diffusion baseline

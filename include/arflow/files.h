@@ -32,6 +32,10 @@ class AtomicOutput {
   bool committed_ = false;
 };
 
+// Removes the temporaries AtomicOutput left in `folder` when its process was killed (kill -9, power
+// loss): "<name>.tmp-<pid>" whose pid no longer runs. Returns how many were removed.
+int remove_stale_temporaries(const std::string& folder);
+
 // write_file_atomic(path, bytes): AtomicOutput + one write.
 void write_file_atomic(const std::string& path, const std::string& bytes);
 

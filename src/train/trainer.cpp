@@ -84,12 +84,35 @@ void update_ema(torch::nn::Module& net, torch::nn::Module& ema, double decay_max
   copy_buffers(net, ema);
 }
 
+// log.jsonl without the records past `step`: those of steps a killed run made after its last
+// checkpoint, which the resumed run makes again.
+void drop_log_records_after(const std::string& log_path, int64_t step) {
+  std::ifstream in(log_path);
+  std::string line, kept;
+  bool dropped = false;
+  while (std::getline(in, line)) {
+    try {
+      if (nlohmann::json::parse(line).at("step").get<int64_t>() > step) {
+        dropped = true;
+        continue;
+      }
+    } catch (const nlohmann::json::exception&) {  // a line cut by the kill
+      dropped = true;
+      continue;
+    }
+    kept += line + "\n";
+  }
+  if (dropped) write_file_atomic(log_path, kept);
+}
+
 // The run folder: refuses to start over an existing run, or to resume with another architecture.
 void prepare_run_folder(const TrainOptions& o) {
   std::error_code ec;
   fs::create_directories(o.out, ec);
   if (ec) fail(o.out, "cannot create the run folder (" + ec.message() + ")");
   const std::string model_path = o.out + "/model.pt";
+  if (const int stale = remove_stale_temporaries(o.out))  // a killed run's half-written checkpoint
+    std::cerr << "arflow: removed " << stale << " temporary file" << (stale > 1 ? "s" : "") << " a killed run left in " << o.out << "\n";
   if (o.resume) {
     if (!fs::exists(model_path)) fail(model_path, "--resume: no checkpoint to resume from");
     if (architecture_of(read_run_config(o.out)) != architecture_of(o.config))
@@ -194,6 +217,7 @@ bool train_with(const TrainingMethod& method, const TrainOptions& o) {
   }
   std::vector<torch::Tensor> buffers = net->buffers();  // BatchNorm statistics: rank 0's, as DDP's
   std::ofstream log;
+  if (root && o.resume) drop_log_records_after(log_path, step);  // redone after a kill: logged once
   if (root) log.open(log_path, o.resume ? std::ios::app : std::ios::trunc);
   std::unique_ptr<Progress> progress;
   if (root) progress = std::make_unique<Progress>("train", total - step, config.train.log_every * 10);
@@ -253,16 +277,15 @@ bool train_with(const TrainingMethod& method, const TrainOptions& o) {
       if (root) std::cerr << "arflow: warning: skipping step " << step + 1 << " (non-finite loss or gradient)\n";
       optimizer.zero_grad();
       ++step;
-      if (stop) stop_interrupted();
-      continue;
+    } else {
+      optimizer.step();
+      ++step;
+      if (comm && !buffers.empty())
+        for (auto& buffer : buffers) comm->broadcast(buffer);
+      if (use_ema) update_ema(*net, *ema, config.train.ema, step);
+      last_loss = loss_value;
     }
-    optimizer.step();
-    ++step;
-    if (comm && !buffers.empty())
-      for (auto& buffer : buffers) comm->broadcast(buffer);
-    if (use_ema) update_ema(*net, *ema, config.train.ema, step);
-    last_loss = loss_value;
-    if (root && (step % config.train.log_every == 0 || step == total)) {
+    if (finite && root && (step % config.train.log_every == 0 || step == total)) {
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       nlohmann::json record{{"step", step}, {"loss", loss_value}};
       for (size_t i = 0; i < parts.size(); ++i) record[terms.parts[i].first] = parts[i];
@@ -279,8 +302,9 @@ bool train_with(const TrainingMethod& method, const TrainOptions& o) {
       log << record.dump() << "\n" << std::flush;
     }
     char status[96];
-    std::snprintf(status, sizeof status, "loss %.4f", loss_value);
+    std::snprintf(status, sizeof status, finite ? "loss %.4f" : "skipped", loss_value);
     if (progress) progress->update(step - first, status);
+    // Skipped steps count: the checkpoint is written on schedule and at the end either way.
     if (step % config.train.save_every == 0 || step == total) save();
     if (stop) stop_interrupted();
   }
