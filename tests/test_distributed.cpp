@@ -29,6 +29,7 @@ using arflow::testing::run_shell;
 using arflow::testing::count_of;
 using arflow::testing::spawn;
 using arflow::testing::TempDir;
+using arflow::testing::wait_for_exit;
 using arflow::testing::wait_for_file;
 
 namespace {
@@ -260,10 +261,6 @@ TEST_F(DataParallel, ResumesWithAnotherProcessCount) {
 
 namespace {
 
-// A run in the background: its output in LOG, its exit code in RC when it ends.
-void start_in_background(const std::string& args, const std::string& log, const std::string& rc) {
-  std::system(("(" + std::string(ARFLOW_BINARY) + " " + args + " > " + log + " 2>&1 < /dev/null; echo $? > " + rc + ") &").c_str());
-}
 // The workers' pids from the launcher's first line ("rank 0 pid A, rank 1 pid B").
 std::vector<pid_t> worker_pids(const std::string& log) {
   std::vector<pid_t> pids;
@@ -273,33 +270,23 @@ std::vector<pid_t> worker_pids(const std::string& log) {
     pids.push_back(std::stoi((*it)[2]));
   return pids;
 }
-pid_t parent_of(pid_t pid) {
-  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
-  std::string line;
-  std::getline(stat, line);
-  std::istringstream rest(line.substr(line.rfind(')') + 2));
-  std::string state;
-  pid_t parent = -1;
-  rest >> state >> parent;
-  return parent;
-}
-
 }  // namespace
 
 TEST_F(DataParallel, AKilledWorkerStopsTheOthersAndTheCheckpointSurvives) {
-  const std::string log = path("killed.log"), rc = path("killed.rc");
-  start_in_background("train --data " + path("d/synth_train.h5") + " --config " + path("tiny0.json") + " --out " + path("killed") +
-                          " --steps 1000000 --save-every 5 --nproc 2 --dist-timeout 20",
-                      log, rc);
+  const std::string log = path("killed.log");
+  const pid_t launcher = spawn("train --data " + path("d/synth_train.h5") + " --config " + path("tiny0.json") + " --out " +
+                                   path("killed") + " --steps 1000000 --save-every 5 --nproc 2 --dist-timeout 20",
+                               log);
   ASSERT_TRUE(wait_for_file(path("killed/model.pt"), 120)) << read_file_bytes(log);
   const auto pids = worker_pids(log);
   ASSERT_EQ(pids.size(), 2u) << read_file_bytes(log);
   const auto killed = std::chrono::steady_clock::now();
   ASSERT_EQ(kill(pids[1], SIGKILL), 0);
-  ASSERT_TRUE(wait_for_file(rc, 60)) << "the job hangs: " << read_file_bytes(log);
+  const int code = wait_for_exit(launcher, 60);
+  ASSERT_NE(code, -1) << "the job hangs: " << read_file_bytes(log);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - killed).count();
   EXPECT_LT(seconds, 25);  // within the grace period and the store timeout, not a hang
-  EXPECT_NE(std::stoi(read_file_bytes(rc)), 0);
+  EXPECT_NE(code, 0);
   const std::string output = read_file_bytes(log);
   EXPECT_EQ(count_of(output, "error:"), 1) << output;
   EXPECT_NE(output.find("worker rank 1 (pid " + std::to_string(pids[1]) + ") was killed by SIGKILL"), std::string::npos) << output;
@@ -311,16 +298,15 @@ TEST_F(DataParallel, AKilledWorkerStopsTheOthersAndTheCheckpointSurvives) {
 }
 
 TEST_F(DataParallel, CtrlCSavesAndTheRunResumes) {
-  const std::string log = path("ctrlc.log"), rc = path("ctrlc.rc");
-  start_in_background("train --data " + path("d/synth_train.h5") + " --config " + path("tiny0.json") + " --out " + path("ctrlc") +
-                          " --steps 1000000 --save-every 100000 --nproc 2",
-                      log, rc);
+  const std::string log = path("ctrlc.log");
+  const pid_t launcher = spawn("train --data " + path("d/synth_train.h5") + " --config " + path("tiny0.json") + " --out " +
+                                   path("ctrlc") + " --steps 1000000 --save-every 100000 --nproc 2",
+                               log);
   ASSERT_TRUE(wait_for_file(path("ctrlc/log.jsonl"), 120)) << read_file_bytes(log);  // training has begun
   const auto pids = worker_pids(log);
   ASSERT_EQ(pids.size(), 2u) << read_file_bytes(log);
-  ASSERT_EQ(kill(parent_of(pids[0]), SIGINT), 0);  // the launcher, as Ctrl-C in its terminal
-  ASSERT_TRUE(wait_for_file(rc, 60)) << read_file_bytes(log);
-  EXPECT_EQ(std::stoi(read_file_bytes(rc)), 130) << read_file_bytes(log);
+  ASSERT_EQ(kill(launcher, SIGINT), 0);  // as Ctrl-C in its terminal
+  EXPECT_EQ(wait_for_exit(launcher, 60), 130) << read_file_bytes(log);
   const std::string output = read_file_bytes(log);
   EXPECT_EQ(count_of(output, "arflow: interrupted at step"), 1) << output;
   EXPECT_EQ(count_of(output, "error:"), 0) << output;
@@ -382,10 +368,9 @@ TEST_F(DataParallel, ARunKilledAtRandomMomentsResumesToTheUninterruptedWeights) 
     const pid_t pid = spawn(common + path("killed9") + (resume ? " --resume" : ""), path("killed9.log"));
     std::this_thread::sleep_for(std::chrono::duration<double>(moment(rng)));
     kill(pid, SIGKILL);
-    int status = 0;
-    waitpid(pid, &status, 0);
-    if (WIFSIGNALED(status)) ++killed;
-    else EXPECT_EQ(WEXITSTATUS(status), 0) << read_file_bytes(path("killed9.log"));
+    const int code = wait_for_exit(pid, 60);
+    if (code == 128 + SIGKILL) ++killed;
+    else EXPECT_EQ(code, 0) << read_file_bytes(path("killed9.log"));
   }
   EXPECT_GE(killed, 2) << "the runs ended before the kills: nothing was tested";
   auto last = run(common + path("killed9") + (std::filesystem::exists(path("killed9/model.pt")) ? " --resume" : ""));

@@ -1,5 +1,6 @@
 #pragma once
 // Small helpers shared by the test programs.
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -87,6 +88,22 @@ inline pid_t spawn(const std::string& args, const std::string& log) {
   return pid;
 }
 #endif
+
+// The exit code of a spawned process within `seconds` (128 + the signal that killed it); -1 when it
+// has not ended by then, and then it is killed.
+inline int wait_for_exit(pid_t pid, double seconds) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  int status = 0;
+  while (waitpid(pid, &status, WNOHANG) == 0) {
+    if (std::chrono::steady_clock::now() >= end) {
+      kill(pid, SIGKILL);
+      waitpid(pid, &status, 0);
+      return -1;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
 
 // Whether `path` exists and is not empty within `seconds`.
 inline bool wait_for_file(const std::string& path, double seconds) {

@@ -1,7 +1,6 @@
 // Data-parallel training on c10d (distributed.h): options from the torchrun environment, the
 // process group, bucketed gradient sums, broadcasts, and the --nproc launcher.
 #include <dlfcn.h>
-#include <fcntl.h>
 #include <signal.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
