@@ -1,9 +1,9 @@
-# arflow: make demo | make test | make build | make bench | make fuzz | make web   (see README.md)
+# arflow: make demo | make test | make build | make bench | make fuzz | make test-asan | make web   (see README.md)
 BUILD_DIR ?= build
 JOBS ?= 2
 CMAKE_FLAGS ?=
 
-.PHONY: deps configure build test demo bench fuzz web clean
+.PHONY: deps configure build test test-asan demo bench fuzz web clean
 FUZZ_SECONDS ?= 60
 
 deps:
@@ -27,6 +27,23 @@ bench: build
 # libFuzzer harnesses of every reader (clang, ASan + UBSan, build-fuzz/), FUZZ_SECONDS each.
 fuzz: deps
 	@scripts/fuzz.sh $(FUZZ_SECONDS)
+
+# The whole test suite with AddressSanitizer + UndefinedBehaviorSanitizer (gcc), in its own build
+# folder; the arflow binary the tests run is instrumented too. docs/reliability.md has the time.
+# Leak suppressions: fuzz/lsan.supp (shared with make fuzz), each with its reason; UBSan needs none.
+# allocator_may_return_null: HDF5 mallocs what a corrupt header says and handles the null
+# (FuzzRegressions replays such a file); an absurd allocation of ours would fail as a bad_alloc or
+# c10::Error, as it does without ASan, and the tests would see it.
+ASAN_DIR ?= build-asan
+SANITIZE = -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
+test-asan: deps
+	@cmake -S . -B $(ASAN_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DARFLOW_BUILD_BENCH=OFF \
+	  -DCMAKE_CXX_FLAGS="$(SANITIZE)" -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE)" > /dev/null
+	@cmake --build $(ASAN_DIR) -j $(JOBS)
+	cd $(ASAN_DIR) && ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1:allocator_may_return_null=1 \
+	  LSAN_OPTIONS=suppressions=$(CURDIR)/fuzz/lsan.supp:print_suppressions=0 \
+	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  ctest --output-on-failure --no-tests=error -j $(JOBS)
 
 # Rebuild the viewer bundle (web/dist/viewer.bundle.js, checked in) after editing web/src/.
 web: deps

@@ -1,6 +1,8 @@
 // Benchmarks of the ARFlow network: offline sampling, naive streaming (recompute the prefix each
-// frame) and a training step, for the configs `small` and `paper`; the peer to compare with is
-// ../shared/peers/arflow_ref.py (DESIGN.md §7). Second argument = LibTorch intra-op threads.
+// frame) and the training loop, for the configs `small` and `paper`; the peer to compare with is
+// ../shared/peers/arflow_ref.py (DESIGN.md §7). Measured as the peer measures itself: one untimed
+// warm-up pass, then the median of several single passes (3 offline, 7 streaming), so the cold
+// first pass is in neither side's figure. Argument = LibTorch intra-op threads.
 #include <benchmark/benchmark.h>
 #include <torch/torch.h>
 
@@ -32,24 +34,30 @@ torch::Tensor sample_forward(ARFlowNet net, const torch::Tensor& x0) {
 }
 }  // namespace
 
-// Offline: a batch of 64 actors x 60 frames, 5 Euler steps (peer: 6.37 s, 1 thread).
+// Offline: a batch of 64 actors x 60 frames, 5 Euler steps. Peer, 1 thread: 5.92 s in the same
+// session as ours (docs/benchmarks.md, 2026-12-13); DESIGN.md §7's earlier measurement 6.37 s.
 static void BM_SampleOfflinePaper(benchmark::State& state) {
   torch::set_num_threads(static_cast<int>(state.range(0)));
   auto net = make_net("paper");
   auto x0 = torch::randn({64, 60, kFeatureDim});
+  benchmark::DoNotOptimize(sample_forward(net, x0));  // warm-up, untimed (the peer's bench() does it too)
   for (auto _ : state) benchmark::DoNotOptimize(sample_forward(net, x0));
 }
-BENCHMARK(BM_SampleOfflinePaper)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(2);
+BENCHMARK(BM_SampleOfflinePaper)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1)
+    ->Repetitions(3)->ReportAggregatesOnly(true);
 
-// Naive streaming: when frame h arrives, rerun the 5 steps on frames 1..h (peer: 67 / 121 / 219 ms
-// at h = 10 / 60 / 150). The KV-cached engine (src/stream/) is timed by `arflow bench`.
+// Naive streaming: when frame h arrives, rerun the 5 steps on frames 1..h. Peer, 1 thread: 66.2 /
+// 123 / 222 ms at h = 10 / 60 / 150 (docs/benchmarks.md, 2026-12-13; DESIGN.md §7: 67 / 121 / 219).
+// The KV-cached engine (src/stream/) is timed by `arflow bench`.
 static void BM_StreamNaivePaper(benchmark::State& state) {
   torch::set_num_threads(1);
   auto net = make_net("paper");
   auto x0 = torch::randn({1, state.range(0), kFeatureDim});
+  benchmark::DoNotOptimize(sample_forward(net, x0));  // warm-up, untimed
   for (auto _ : state) benchmark::DoNotOptimize(sample_forward(net, x0));
 }
-BENCHMARK(BM_StreamNaivePaper)->Arg(10)->Arg(60)->Arg(150)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_StreamNaivePaper)->Arg(10)->Arg(60)->Arg(150)->Unit(benchmark::kMillisecond)->UseRealTime()
+    ->Iterations(1)->Repetitions(7)->ReportAggregatesOnly(true);
 
 // One training step (forward, losses, backward, AdamW, by phase, warm-up and median, the peer in
 // the same run): `arflow bench` (tools/arflow/commands_bench.cpp).
@@ -86,8 +94,11 @@ static void BM_TrainLoop(benchmark::State& state, bool resumed) {
   state.counters["steps_per_s"] = benchmark::Counter(300.0 * state.iterations(), benchmark::Counter::kIsRate);
   std::filesystem::remove_all(dir);
 }
-BENCHMARK_CAPTURE(BM_TrainLoop, fresh, false)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
-BENCHMARK_CAPTURE(BM_TrainLoop, resumed, true)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
+// A repetition is one whole run (loader, 300 steps, checkpoints); the median of 3 is reported.
+BENCHMARK_CAPTURE(BM_TrainLoop, fresh, false)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1)
+    ->Repetitions(3)->ReportAggregatesOnly(true);
+BENCHMARK_CAPTURE(BM_TrainLoop, resumed, true)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1)
+    ->Repetitions(3)->ReportAggregatesOnly(true);
 
 // One sampling step with and without guidance (paper Tab. 5's time per step), batch 16 x 60 frames
 // of real synthetic pairs (every class: half of them touch), 2 threads. G is the config's network
@@ -115,6 +126,7 @@ static void BM_GuidedStep(benchmark::State& state, const std::string& preset, Gu
   auto parts = make_guidance(g, Skeleton::default_adult(), stats, o, x0);
   o.hook = parts.hook;
   if (parts.wrap_predictor) G = parts.wrap_predictor(G);
+  benchmark::DoNotOptimize(sample(G, x0, o));  // warm-up, untimed
   for (auto _ : state) benchmark::DoNotOptimize(sample(G, x0, o));
 }
 BENCHMARK_CAPTURE(BM_GuidedStep, small_none, std::string("small"), GuidanceKind::None)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2);

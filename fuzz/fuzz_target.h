@@ -26,7 +26,7 @@ int guarded(F f) {
 }
 
 // The input as a file under /tmp (readers that take a path: HDF5, checkpoints, npz), one per
-// process, rewritten per input.
+// process, rewritten per input, removed when the process exits normally.
 std::string as_file(const uint8_t* data, size_t size, const char* suffix);
 
 }  // namespace arflow::fuzz

@@ -6,7 +6,8 @@ build=${1:-build}
 mkdir -p "$build/bench/results"
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(free -g | awk '/Mem:/{print $2}') GiB"
 echo "date: $(date -u +%Y-%m-%dT%H:%MZ)   OPENBLAS_CORETYPE=${OPENBLAS_CORETYPE:-unset}"
-# arflow bench: streaming (KV cache vs recompute), 16 sessions, offline sampling, a training step,
+# arflow bench: streaming (KV cache vs recompute), 16 sessions, offline sampling, generation by steps
+# for ARFlow and the diffusion baseline (Tab. 3), a training step,
 # with the PyTorch peer in the same run where python3-torch is installed (DESIGN.md §7); 1 and 2
 # LibTorch threads.
 peer="$(dirname "$0")/../../shared/peers/arflow_ref.py"

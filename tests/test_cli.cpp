@@ -1,9 +1,15 @@
 // End-to-end tests of the real `arflow` binary: help, version, bad input, fk and export.
+#include <sys/mount.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <random>
 
 #include <nlohmann/json.hpp>
 
@@ -18,6 +24,7 @@
 using namespace arflow;
 using arflow::testing::max_abs_diff;
 using arflow::testing::TempDir;
+using arflow::testing::count_of;
 using arflow::testing::run;
 
 namespace {
@@ -152,6 +159,8 @@ TEST(Cli, ExportNpzHoldsSmplxParameterArrays) {
   EXPECT_NE(bvh.output.find("give --out NAME.bvh"), std::string::npos) << bvh.output;
 }
 
+#include "arflow/baseline.h"
+#include "arflow/config.h"
 #include "arflow/dataset.h"
 #include "arflow/generate.h"
 #include "arflow/stream.h"
@@ -161,7 +170,8 @@ TEST(Cli, BenchPrintsEveryTableAndWritesItsNumbers) {
   auto r = run("--threads 1 bench --config tiny --quick --json " + (dir / "bench.json"));
   ASSERT_EQ(r.code, 0) << r.output;
   for (const char* line : {"ceilings: sgemm", "streaming, 1 session", "floor:", "16 sessions with push_batch",
-                           "offline sampling, batch 64 x 60", "training step, batch 32 x 60", "peer: not run (no --peer)"})
+                           "offline sampling, batch 64 x 60", "generation by steps (Tab. 3)", "training step, batch 32 x 60",
+                           "peer: not run (no --peer)"})
     EXPECT_NE(r.output.find(line), std::string::npos) << line << "\n" << r.output;
   auto j = nlohmann::json::parse(read_file_bytes(dir / "bench.json"));
   for (const char* key : {"sgemm_gflops", "copy_gbs", "train_step_s"}) EXPECT_GT(j[key].get<double>(), 0) << key;
@@ -172,6 +182,13 @@ TEST(Cli, BenchPrintsEveryTableAndWritesItsNumbers) {
   EXPECT_GT(j["stream"]["naive"]["frame150_ms"].get<double>(), 0);
   EXPECT_GT(j["offline"]["5"]["s"].get<double>(), j["offline"]["2"]["s"].get<double>() * 0.5);
   EXPECT_EQ(j["parameters"].get<int64_t>(), 52160);  // the tiny preset, as train prints
+  // Tab. 3: both methods at the preset, parameter counts as their trainings print them.
+  const auto& by_steps = j["by_steps"];
+  ASSERT_EQ(by_steps.size(), 2u) << by_steps.dump();
+  EXPECT_EQ(by_steps["arflow tiny (x1, online)"]["parameters"].get<int64_t>(), 52160);
+  EXPECT_EQ(by_steps["regennet tiny (diffusion, online)"]["parameters"].get<int64_t>(), RegenNet(config_preset("tiny").model)->parameter_count());
+  for (const auto& [name, m] : by_steps.items())
+    for (const char* steps : {"2", "5", "10"}) EXPECT_GT(m["ms_per_frame"][steps].get<double>(), 0) << name << " " << steps;
 }
 
 TEST(Cli, StreamThroughAPipeEqualsSampleAndSkipsBadFrames) {
@@ -262,6 +279,124 @@ TEST(Cli, StreamThroughAPipeEqualsSampleAndSkipsBadFrames) {
   EXPECT_EQ(longer.code, 0) << longer.output;
   EXPECT_NE(longer.output.find("warning: --context 80 is longer than the clips the model was trained on (60 frames)"),
             std::string::npos) << longer.output;
+}
+
+namespace {
+// The generated frames of an `arflow stream` output file, either format -> [N,56,3].
+torch::Tensor stream_output(const std::string& path, bool f32) {
+  if (f32) {
+    auto bytes = read_file_bytes(path);
+    const int64_t n = static_cast<int64_t>(bytes.size() / (kNumRows * 3 * 4));
+    return torch::from_blob(bytes.data(), {n, kNumRows, 3}, torch::kFloat32).clone();
+  }
+  std::ifstream in(path);
+  std::vector<torch::Tensor> frames;
+  for (std::string line; std::getline(in, line);) frames.push_back(parse_json_frame(line));
+  return frames.empty() ? torch::zeros({0, kNumRows, 3}) : torch::stack(frames);
+}
+// Writes the actor frames [N,56,3] as a stream's input, with garbage among them: about one frame
+// in 50 is preceded by a bad one of several kinds (seeded by `seed`), then the real frame follows.
+// Returns how many bad frames were written.
+int write_stream_input(const std::string& path, const torch::Tensor& actor, bool f32, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::ofstream out(path, std::ios::binary);
+  const auto frames = actor.contiguous();
+  const float* values = frames.data_ptr<float>();
+  const size_t per_frame = kNumRows * 3;
+  int bad = 0;
+  for (int64_t i = 0; i < frames.size(0); ++i) {
+    if (rng() % 50 == 0) {
+      ++bad;
+      if (f32) {  // 168 random words with a NaN or an Inf among them
+        std::vector<float> junk(per_frame);
+        for (auto& v : junk) v = static_cast<float>(static_cast<int64_t>(rng() % 2000) - 1000) / 7.0f;
+        junk[rng() % per_frame] = rng() % 2 ? std::nanf("") : INFINITY;
+        out.write(reinterpret_cast<const char*>(junk.data()), static_cast<std::streamsize>(junk.size() * 4));
+      } else {
+        std::string line;
+        switch (rng() % 6) {
+          case 0: line = "not json"; break;
+          case 1: line = "[[0,0,0]]"; break;                          // too few rows
+          case 2: line = "[" + std::string(20000, '9') + "]"; break;   // one huge number, a long line
+          case 3: line = "{\"frame\": 1}"; break;
+          case 4:                                                      // 168 numbers, one beyond float32
+            line = "[1e39";
+            for (int k = 1; k < 168; ++k) line += ",0";
+            line += "]";
+            break;
+          default:                                                     // binary bytes, no newline among them
+            for (int k = 0; k < 300; ++k) {
+              const char c = static_cast<char>(1 + rng() % 255);
+              line += c == '\n' ? 'x' : c;
+            }
+        }
+        out << line << "\n";
+      }
+    }
+    if (f32) out.write(reinterpret_cast<const char*>(values + i * per_frame), static_cast<std::streamsize>(per_frame * 4));
+    else out << json_frame(frames[i]) << "\n";
+  }
+  return bad;
+}
+}  // namespace
+
+TEST(Cli, SixteenConcurrentStreamsWithGarbageFramesStayOnTheirCleanResult) {
+  // 16 `arflow stream` processes at once, 1,000 frames each (32 context slides; ARFLOW_STRESS_FRAMES
+  // sets another count: the 10,000 of docs/reliability.md take ~12 min here), half jsonl and
+  // half f32, each with its own garbage frames mixed in. Every one must skip exactly its bad
+  // frames, go on, and produce the same reactions as one clean stream of the valid frames (same
+  // thread count, so bit for bit). Up to the first slide the clean stream is offline sampling
+  // (the unguided, deterministic case; after it, it is not by design: docs/streaming.md).
+  TempDir dir;
+  ASSERT_EQ(run("synth --out " + (dir / "d") + " --train 12 --test 2 --frames 30").code, 0);
+  const std::string runp = dir / "run";
+  ASSERT_EQ(run("train --data " + (dir / "d/synth_train.h5") + " --out " + runp + " --config tiny --steps 10").code, 0);
+  std::vector<torch::Tensor> clips;
+  for (const auto& s : read_dataset(dir / "d/synth_train.h5").sequences) clips.push_back(s.motion.narrow(-1, 0, 3));
+  const int64_t frames = std::getenv("ARFLOW_STRESS_FRAMES") ? std::atoll(std::getenv("ARFLOW_STRESS_FRAMES")) : 1000;
+  ASSERT_GE(frames, 60) << "ARFLOW_STRESS_FRAMES";
+  auto actor = torch::cat(clips).repeat({frames / (12 * 30) + 1, 1, 1}).narrow(0, 0, frames).contiguous();  // [frames,56,3]
+  const std::string stream = std::string(ARFLOW_BINARY) + " --threads 1 stream --model " + runp + " --guidance none --beta 0";
+  {
+    std::ofstream clean(dir / "clean.f32", std::ios::binary);
+    clean.write(reinterpret_cast<const char*>(actor.data_ptr<float>()), static_cast<std::streamsize>(actor.numel() * 4));
+  }
+  // (In parentheses: run_shell appends its own "< /dev/null".)
+  auto reference = arflow::testing::run_shell("(" + stream + " --format f32 < " + (dir / "clean.f32") + " > " + (dir / "clean.out") + ")");
+  ASSERT_EQ(reference.code, 0) << reference.output;
+  const auto clean = stream_output(dir / "clean.out", true);
+  ASSERT_EQ(clean.size(0), frames);
+  // Offline on the first 60 frames (the default context: no slide yet).
+  auto pair = torch::zeros({60, kNumRows, 6});
+  pair.narrow(-1, 0, 3).copy_(actor.narrow(0, 0, 60));
+  write_npy(dir / "first.npy", pair);
+  ASSERT_EQ(run("--threads 1 sample --model " + runp + " --guidance none --beta 0 --actor " + (dir / "first.npy") + " --out " +
+                (dir / "first_out.npy")).code, 0);
+  EXPECT_LT(arflow::testing::motion_diff(clean.narrow(0, 0, 60), read_npy(dir / "first_out.npy").narrow(-1, 3, 3)), 1e-4);
+  // The 16 streams, all at once.
+  std::vector<int> bad(16);
+  std::string all;
+  for (int k = 0; k < 16; ++k) {
+    const bool f32 = k % 2;
+    const std::string in = dir / ("in" + std::to_string(k)), out = dir / ("out" + std::to_string(k));
+    bad[k] = write_stream_input(in, actor, f32, 100 + k);
+    all += "(" + stream + (f32 ? " --format f32" : "") + " < " + in + " > " + out + " 2> " + out + ".err; echo $? > " + out +
+           ".code) & ";
+  }
+  auto ran = arflow::testing::run_shell("(" + all + "wait)");
+  ASSERT_EQ(ran.code, 0) << ran.output;
+  for (int k = 0; k < 16; ++k) {
+    const std::string out = dir / ("out" + std::to_string(k));
+    const std::string err = read_file_bytes(out + ".err");
+    EXPECT_EQ(std::atoi(read_file_bytes(out + ".code").c_str()), 0) << "stream " << k << ": " << err.substr(0, 2000);
+    EXPECT_GT(bad[k], frames / 100) << "stream " << k;
+    EXPECT_EQ(count_of(err, "arflow: error: frame "), bad[k]) << "stream " << k;
+    EXPECT_NE(err.find(std::to_string(frames + bad[k]) + " frames in, " + std::to_string(frames) + " reactions out, " +
+                       std::to_string(bad[k]) + " skipped"), std::string::npos) << "stream " << k << ": " << err.substr(err.size() > 400 ? err.size() - 400 : 0);
+    const auto got = stream_output(out, k % 2);
+    ASSERT_EQ(got.size(0), frames) << "stream " << k;
+    EXPECT_EQ(max_abs_diff(got, clean), 0) << "stream " << k << " drifted from the clean stream";
+  }
 }
 
 TEST(Cli, SynthWritesBothSplitsDeterministicallyAndDataReadsThem) {
@@ -480,6 +615,82 @@ TEST(Cli, CtrlCDuringTrainingSavesACheckpointThatResumes) {
   EXPECT_EQ(load_model(dir / "run")->step(), stopped + 5);
 }
 
+namespace {
+// A 4 MB tmpfs mounted on `folder` for the life of the object (root only); mounted() says whether.
+class SmallDisk {
+ public:
+  explicit SmallDisk(const std::string& folder) : folder_(folder) {
+    std::filesystem::create_directories(folder);
+    if (::geteuid() != 0) { why_ = "not root"; return; }
+    if (::mount("tmpfs", folder.c_str(), "tmpfs", 0, "size=4m") != 0) { why_ = std::strerror(errno); return; }
+    mounted_ = true;
+  }
+  ~SmallDisk() { if (mounted_) ::umount2(folder_.c_str(), MNT_DETACH); }
+  bool mounted() const { return mounted_; }
+  const std::string& why() const { return why_; }
+  // Writes `name` until no more than `leave` bytes are free (0: until the disk is full); its size.
+  size_t fill(const std::string& name, size_t leave = 0) const {
+    FILE* f = std::fopen((folder_ + "/" + name).c_str(), "ab");
+    std::vector<char> block(4096, 'x');
+    size_t written = 0;
+    while (std::filesystem::space(folder_).available > leave && std::fwrite(block.data(), 1, block.size(), f) == block.size() &&
+           std::fflush(f) == 0)
+      written += block.size();
+    std::fclose(f);
+    return written;
+  }
+
+ private:
+  std::string folder_, why_;
+  bool mounted_ = false;
+};
+int temporaries_in(const std::string& folder) {
+  int n = 0;
+  for (auto& e : std::filesystem::directory_iterator(folder)) n += e.path().filename().string().find(".tmp-") != std::string::npos;
+  return n;
+}
+}  // namespace
+
+TEST(Cli, AFullDiskIsOneClearErrorAndTheLastCheckpointSurvives) {
+  TempDir dir;
+  SmallDisk disk(dir / "disk");
+  if (!disk.mounted()) GTEST_SKIP() << "full-disk test needs to mount a tmpfs (" << disk.why() << ")";
+  ASSERT_EQ(run("synth --out " + (dir / "d") + " --train 8 --test 2 --frames 20").code, 0);
+  const std::string run_dir = dir / "disk/run";
+  const std::string train = "train --data " + (dir / "d/synth_train.h5") + " --out " + run_dir + " --config tiny --save-every 10";
+  ASSERT_EQ(run(train + " --steps 10").code, 0);
+  const std::string checkpoint = read_file_bytes(run_dir + "/model.pt");
+  ASSERT_EQ(run("data --data " + (dir / "d/synth_train.h5") + " --key N000001A002 --out " + (dir / "pair.npy")).code, 0);
+  // Room for the log and config.json, not for the next checkpoint (1 MB), then no room at all.
+  ASSERT_GT(disk.fill("filler", 512 * 1024), 0u);
+  for (const std::string file : {"model.pt", "config.json"}) {
+    auto full = run(train + " --steps 20 --resume");
+    EXPECT_EQ(full.code, 2) << full.output;
+    EXPECT_NE(full.output.find("arflow: error: " + run_dir + "/" + file + ": cannot write (No space left on device)"),
+              std::string::npos) << full.output;
+    EXPECT_EQ(count_of(full.output, "arflow: error"), 1) << full.output;
+    EXPECT_EQ(read_file_bytes(run_dir + "/model.pt"), checkpoint) << "the previous checkpoint changed";
+    EXPECT_NE(read_file_bytes(run_dir + "/config.json").find("\"tiny\""), std::string::npos);
+    EXPECT_EQ(temporaries_in(run_dir), 0);
+    disk.fill("filler");
+  }
+  // An output that does not fit: one error, no file, no temporary.
+  auto sampled = run("sample --model " + run_dir + " --actor " + (dir / "pair.npy") + " --out " + (dir / "disk/out.npy"));
+  EXPECT_NE(sampled.code, 0) << sampled.output;
+  EXPECT_NE(sampled.output.find("No space left on device"), std::string::npos) << sampled.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "disk/out.npy"));
+  EXPECT_EQ(temporaries_in(dir / "disk"), 0);
+  // Space again: the run resumes from the surviving checkpoint and finishes, every step logged once.
+  std::filesystem::remove(dir / "disk/filler");
+  auto resumed = run(train + " --steps 20 --resume");
+  ASSERT_EQ(resumed.code, 0) << resumed.output;
+  EXPECT_EQ(load_model(run_dir)->step(), 20);
+  std::ifstream log(run_dir + "/log.jsonl");
+  std::vector<int> steps;
+  for (std::string line; std::getline(log, line);) steps.push_back(nlohmann::json::parse(line)["step"].get<int>());
+  EXPECT_EQ(steps, (std::vector<int>{5, 10, 15, 20}));
+}
+
 TEST(Cli, RecognizerTrainsAndEvalPrintsThePaperTable) {
   TempDir dir;
   ASSERT_EQ(run("synth --out " + (dir / "d") + " --train 24 --test 8 --frames 30").code, 0);
@@ -578,4 +789,12 @@ TEST(Cli, BaselineTrainsSamplesAndRefusesReverseAndGuidance) {
                    " --guidance none --beta 0 --steps 999");
   EXPECT_EQ(steps.code, 2);
   EXPECT_NE(steps.output.find("respacing"), std::string::npos) << steps.output;
+  // arflow bench accepts the baseline run: the generation-by-steps table alone.
+  auto bench = run("--threads 1 bench --quick --model " + runp + " --json " + (dir / "bench.json"));
+  ASSERT_EQ(bench.code, 0) << bench.output;
+  EXPECT_NE(bench.output.find("generation by steps only"), std::string::npos) << bench.output;
+  EXPECT_EQ(bench.output.find("streaming, 1 session"), std::string::npos) << bench.output;
+  auto j = nlohmann::json::parse(read_file_bytes(dir / "bench.json"));
+  ASSERT_EQ(j["by_steps"].size(), 1u) << j.dump();
+  EXPECT_GT(j["by_steps"].begin().value()["ms_per_frame"]["5"].get<double>(), 0) << j.dump();
 }

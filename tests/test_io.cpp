@@ -591,11 +591,12 @@ TEST(Viewer, PageCarriesEverySampleAsOurJointsAndTheBundle) {
   // decode the base64 float32 joints and compare with our FK
   const std::string b64 = data["samples"][1]["reactor"];
   std::string bytes;
-  int bits = 0, value = 0;
+  int bits = 0;
+  unsigned value = 0;  // the undecoded bits (at most 14): masked, so the shift never overflows
   for (char c : b64) {
     if (c == '=') break;
-    const int d = std::isupper(c) ? c - 'A' : std::islower(c) ? c - 'a' + 26 : std::isdigit(c) ? c - '0' + 52 : c == '+' ? 62 : 63;
-    value = (value << 6) | d, bits += 6;
+    const unsigned d = std::isupper(c) ? c - 'A' : std::islower(c) ? c - 'a' + 26 : std::isdigit(c) ? c - '0' + 52 : c == '+' ? 62 : 63;
+    value = ((value << 6) | d) & 0xFFFFu, bits += 6;
     if (bits >= 8) bytes += char((value >> (bits - 8)) & 255), bits -= 8;
   }
   ASSERT_EQ(bytes.size(), size_t(12 * kNumJoints * 3 * 4));

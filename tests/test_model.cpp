@@ -1,10 +1,12 @@
 // src/model and src/train: the network G, the losses (Eq. 5, 6), training, checkpoints and resume.
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 
 #include "arflow/errors.h"
 #include "arflow/checkpoint.h"
+#include "arflow/dataset.h"
 #include "arflow/files.h"
 #include "arflow/generate.h"
 #include "arflow/model.h"
@@ -69,8 +71,11 @@ TEST(Model, KvCachedDecodingEqualsTheFullForward) {
   EXPECT_LT(max_abs_diff(torch::cat({a.x0_hat, b.x0_hat}, 1), full.x0_hat), 1e-5);
   c.causal = false;
   ARFlowNet offline(c);
-  std::vector<KVCache> none;
+  std::vector<KVCache> none, other;  // every incremental path refuses an offline model
   EXPECT_THROW(offline->forward_cached(x, t, labels, none), UserError);
+  EXPECT_THROW(offline->prime(t, labels, none), UserError);
+  EXPECT_THROW(offline->start_streams(t, labels, x, {&none, &other}), UserError);
+  EXPECT_THROW(offline->forward_streams(x.narrow(1, 0, 1), {&caches, &chunked}), UserError);  // primed by the online net
 }
 
 TEST(Model, StreamsOfDifferentLengthsBatchedEqualEachStreamAlone) {
@@ -450,18 +455,25 @@ TEST(Training, SkipNonFiniteSkipsTheBadStepsAndFinishes) {
 // ---------------------------------------------------------------- one test per feature of the loop
 
 namespace {
-// One run of the tiny config from seed 7, 1e-3 peak lr; `edit` changes its config.
-std::string feature_run(const TempDir& dir, const std::string& name, int steps, const std::function<void(TrainConfig&)>& edit) {
-  if (!std::filesystem::exists(dir / "synth_train.h5")) {
+// The 8-sequence dataset of the feature tests, written once per folder.
+std::string feature_data(const TempDir& dir) {
+  const auto path = dir / "synth_train.h5";
+  if (!std::filesystem::exists(path)) {
     SynthOptions so;
     so.frames = 20;
     write_synth_dataset(dir.path().string(), 8, 2, so);
   }
-  auto o = tiny_run(dir / "synth_train.h5", dir / name, steps);
+  return path;
+}
+// One run of the tiny config from seed 7, 1e-3 peak lr, on `data` (default: feature_data);
+// `edit` changes its config.
+std::string feature_run(const TempDir& dir, const std::string& name, int steps, const std::function<void(Config&)>& edit,
+                        const std::string& data = "") {
+  auto o = tiny_run(data.empty() ? feature_data(dir) : data, dir / name, steps);
   o.config.model.dropout = 0;
   o.config.train.lr = 1e-3;
   o.config.train.log_every = 1;
-  edit(o.config.train);
+  edit(o.config);
   EXPECT_TRUE(train(o));
   return dir / name;
 }
@@ -491,7 +503,7 @@ double largest_move(const std::vector<torch::Tensor>& a, const std::vector<torch
 
 TEST(TrainingFeatures, WarmUpRaisesTheLearningRateLinearly) {
   TempDir dir;
-  const auto run = feature_run(dir, "warm", 6, [](TrainConfig& t) { t.warmup = 4; });
+  const auto run = feature_run(dir, "warm", 6, [](Config& c) { c.train.warmup = 4; });
   const auto lr = logged(run, "lr");
   const std::vector<double> expected = {0.25e-3, 0.5e-3, 0.75e-3, 1e-3, 1e-3, 1e-3};
   ASSERT_EQ(lr.size(), expected.size());
@@ -504,8 +516,8 @@ TEST(TrainingFeatures, WeightDecayAndEmaAfterOneStepAreTheirClosedForms) {
   // step 1, ema = d w0 + (1 - d) w1.
   TempDir dir;
   const double lr = 1e-3 / 5;  // step 1 of a 5-step warm-up
-  const auto plain = feature_run(dir, "wd0", 1, [](TrainConfig& t) { t.weight_decay = 0; t.warmup = 5; });
-  const auto decayed = feature_run(dir, "wd", 1, [](TrainConfig& t) { t.weight_decay = 0.5; t.warmup = 5; });
+  const auto plain = feature_run(dir, "wd0", 1, [](Config& c) { c.train.weight_decay = 0; c.train.warmup = 5; });
+  const auto decayed = feature_run(dir, "wd", 1, [](Config& c) { c.train.weight_decay = 0.5; c.train.warmup = 5; });
   const auto w0 = initial_weights(plain), a = module_of(plain, "model"), b = module_of(decayed, "model");
   const auto ema = module_of(plain, "ema");
   const double d = 2.0 / 11.0;
@@ -524,13 +536,80 @@ TEST(TrainingFeatures, ClippingBoundsTheGradientAdamSees) {
   // Adam divides by the gradient's scale, except below its eps (1e-8): clipped to a norm of 1e-12,
   // the first steps move the weights ~1e4 times less. The logged grad_norm is the one before clipping.
   TempDir dir;
-  const auto free = feature_run(dir, "free", 2, [](TrainConfig& t) { t.grad_clip = 1e9; });
-  const auto clipped = feature_run(dir, "clipped", 2, [](TrainConfig& t) { t.grad_clip = 1e-12; });
+  const auto free = feature_run(dir, "free", 2, [](Config& c) { c.train.grad_clip = 1e9; });
+  const auto clipped = feature_run(dir, "clipped", 2, [](Config& c) { c.train.grad_clip = 1e-12; });
   const auto w0 = initial_weights(free);
   const double free_move = largest_move(module_of(free, "model"), w0), clipped_move = largest_move(module_of(clipped, "model"), w0);
   EXPECT_GT(free_move, 1e-4);
   EXPECT_LT(clipped_move, 1e-2 * free_move);
   EXPECT_EQ(logged(free, "grad_norm")[0], logged(clipped, "grad_norm")[0]);
+}
+
+namespace {
+// The label embedding [num_classes + 1, d] of a run's trained network, and of the network it
+// started from (row num_classes = "no label").
+torch::Tensor trained_label_embedding(const std::string& run) {
+  const Config c = read_run_config(run);
+  ARFlowNet net(c.model);
+  load_checkpoint(run + "/model.pt", c, {{"model", net.ptr().get()}}, nullptr, false);
+  return net->label_embedding->weight.detach().clone();
+}
+torch::Tensor initial_label_embedding(const std::string& run) {
+  torch::manual_seed(7);
+  return ARFlowNet(read_run_config(run).model)->label_embedding->weight.detach().clone();
+}
+// Per row of the label embedding: did training move it?
+std::vector<bool> moved_rows(const std::string& run) {
+  const auto change = (trained_label_embedding(run) - initial_label_embedding(run)).abs().amax(1);
+  std::vector<bool> out;
+  for (int64_t r = 0; r < change.size(0); ++r) out.push_back(change[r].item<double>() > 1e-6);
+  return out;
+}
+}  // namespace
+
+TEST(TrainingFeatures, LabelConditioningTrainsTheSeenLabelsAndDropoutTheNullLabel) {
+  // --condition label: the batch's labels reach the token z, so their embedding rows get a
+  // gradient; the "no label" row only from label dropout. Without weight decay, a row without a
+  // gradient stays where it started.
+  TempDir dir;
+  const int classes = static_cast<int>(read_dataset(feature_data(dir)).classes.size());
+  auto labelled = [&](double dropout) {
+    return [=](Config& c) {
+      c.model.num_classes = classes;
+      c.train.label_dropout = dropout;
+      c.train.weight_decay = 0;
+    };
+  };
+  const auto kept = moved_rows(feature_run(dir, "labels", 2, labelled(0)));
+  const auto dropped = moved_rows(feature_run(dir, "dropped", 2, labelled(1)));
+  ASSERT_EQ(kept.size(), static_cast<size_t>(classes + 1));
+  const auto seen = std::count(kept.begin(), kept.end() - 1, true);
+  EXPECT_GE(seen, 1) << "no class row moved: the labels did not reach the network";
+  EXPECT_FALSE(kept.back()) << "the no-label row moved without label dropout";
+  EXPECT_EQ(std::count(dropped.begin(), dropped.end() - 1, true), 0) << "a class row moved with every label dropped";
+  EXPECT_TRUE(dropped.back()) << "the no-label row did not move with every label dropped";
+}
+
+TEST(TrainingFeatures, NormalisationMakesTheLossIndependentOfTheFeatureScale) {
+  // The same data with every root translation (node 55, both persons) in decimetres instead of
+  // metres: normalised, the flow-matching loss sees the same numbers (the translation features are
+  // linear in the translation, and mean and std scale with it); unnormalised it does not.
+  TempDir dir;
+  auto data = read_dataset(feature_data(dir));
+  for (auto& s : data.sequences) s.motion.select(1, 55).mul_(10);
+  const std::string scaled = dir / "scaled.h5";
+  write_dataset(scaled, data.classes, data.sequences);
+  auto first_loss = [&](const std::string& name, bool normalise, const std::string& on) {
+    const auto run = feature_run(dir, name, 1, [=](Config& c) {
+      c.normalise = normalise;
+      c.train.lambda_inter = 0;
+    }, on);
+    return logged(run, "l_fm").at(0);
+  };
+  const double metres = first_loss("m", true, ""), decimetres = first_loss("dm", true, scaled);
+  EXPECT_NEAR(decimetres, metres, 1e-4 * metres);
+  const double raw_metres = first_loss("raw_m", false, ""), raw_decimetres = first_loss("raw_dm", false, scaled);
+  EXPECT_GT(std::abs(raw_decimetres - raw_metres), 0.1 * raw_metres) << "the scale should matter without normalisation";
 }
 
 // ---------------------------------------------------------------- the diffusion baseline

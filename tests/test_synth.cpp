@@ -1,4 +1,5 @@
 // src/data/synth*: the synthetic interaction benchmark: rig, causality, plausibility, diversity.
+#include <iomanip>
 #include <limits>
 
 #include "../src/data/synth_internal.h"
@@ -225,6 +226,14 @@ TEST(SynthInteraction, ContactClassesTouchAndDistantOnesDoNot) {
     }
     EXPECT_GE(apart, 18) << synth_class_names()[c];
   }
+  // The per-class means docs/benchmark.md quotes, printed from the same 20 sequences per class.
+  std::cout << "mean minimum hand-to-partner distance (m):";
+  for (int c = 0; c < 10; ++c) {
+    double sum = 0;
+    for (uint64_t seed = 0; seed < 20; ++seed) sum += hands_to_body(make(c, 500 + seed).joints);
+    std::cout << " " << synth_class_names()[c] << " " << std::fixed << std::setprecision(2) << sum / 20;
+  }
+  std::cout << "\n";
 }
 
 TEST(SynthClasses, DistinguishableByANearestCentroidClassifier) {

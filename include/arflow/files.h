@@ -13,8 +13,10 @@ void require_readable(const std::string& path);
 // Whether `text` ends with `suffix` (file extensions: ends_with(path, ".bvh")).
 bool ends_with(const std::string& text, const std::string& suffix);
 
-// An output file under construction. Write to temp_path(); commit() renames it onto the final path
-// (atomic on POSIX). If the object dies uncommitted (exception, interrupt), the temporary is removed.
+// An output file under construction. Either append() the bytes, or let a library write the file
+// temp_path() itself (and check its own close); commit() renames it onto the final path (atomic on
+// POSIX). If the object dies uncommitted (exception, interrupt), the temporary is removed, so a
+// failed write (a full disk) leaves the previous file as it was.
 class AtomicOutput {
  public:
   explicit AtomicOutput(std::string final_path);
@@ -24,11 +26,19 @@ class AtomicOutput {
 
   const std::string& temp_path() const { return temp_path_; }
   const std::string& final_path() const { return final_path_; }
-  void commit();  // fsyncs the temporary, then renames it
+  // Appends to the temporary (created at the first call). Never throws, so that it can serve as a
+  // library's write callback: the first error (ENOSPC, EIO) is kept and reported by commit(), and
+  // later appends do nothing.
+  void append(const void* data, size_t size) noexcept;
+  // fsyncs and closes the temporary, then renames it. UserError "<final path>: cannot write (<why>)"
+  // when an append, the fsync or the close failed.
+  void commit();
 
  private:
   std::string final_path_;
   std::string temp_path_;
+  int fd_ = -1;
+  int error_ = 0;  // errno of the first failed append
   bool committed_ = false;
 };
 

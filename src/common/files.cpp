@@ -38,20 +38,45 @@ AtomicOutput::AtomicOutput(std::string final_path)
       temp_path_(final_path_ + ".tmp-" + std::to_string(::getpid())) {}
 
 AtomicOutput::~AtomicOutput() {
+  if (fd_ >= 0) ::close(fd_);
   if (!committed_) std::remove(temp_path_.c_str());
 }
 
+void AtomicOutput::append(const void* data, size_t size) noexcept {
+  if (error_ != 0) return;
+  if (fd_ < 0) fd_ = ::open(temp_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd_ < 0) {
+    error_ = errno;
+    return;
+  }
+  const char* p = static_cast<const char*>(data);
+  while (size > 0) {
+    const ssize_t n = ::write(fd_, p, size);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      error_ = n < 0 ? errno : EIO;
+      return;
+    }
+    p += n;
+    size -= static_cast<size_t>(n);
+  }
+}
+
 void AtomicOutput::commit() {
-  int fd = ::open(temp_path_.c_str(), O_RDONLY);
+  auto cannot_write = [this](int error) { fail(final_path_, std::string("cannot write (") + std::strerror(error) + ")"); };
+  if (error_ != 0) cannot_write(error_);
+  // Appended: our descriptor. Written by a library: reopened, so fsync reports its write-back errors.
+  int fd = fd_ >= 0 ? fd_ : ::open(temp_path_.c_str(), O_RDONLY | O_CLOEXEC);
+  fd_ = -1;
   if (fd < 0) fail(final_path_, "output was not written");
   // The usual permissions of a new file, whatever wrote the temp (giflib creates it 0600).
   const mode_t mask = ::umask(0);
   ::umask(mask);
   ::fchmod(fd, 0666 & ~mask);
-  ::fsync(fd);
-  ::close(fd);
-  if (std::rename(temp_path_.c_str(), final_path_.c_str()) != 0)
-    fail(final_path_, std::string("cannot write (") + std::strerror(errno) + ")");
+  int error = ::fsync(fd) != 0 && errno != EINVAL && errno != EROFS ? errno : 0;  // EINVAL: a file system without fsync
+  if (::close(fd) != 0 && error == 0) error = errno;
+  if (error != 0) cannot_write(error);
+  if (std::rename(temp_path_.c_str(), final_path_.c_str()) != 0) cannot_write(errno);
   committed_ = true;
 }
 
@@ -73,12 +98,7 @@ int remove_stale_temporaries(const std::string& folder) {
 
 void write_file_atomic(const std::string& path, const std::string& bytes) {
   AtomicOutput out(path);
-  {
-    std::ofstream file(out.temp_path(), std::ios::binary | std::ios::trunc);
-    if (!file) fail(path, std::string("cannot create (") + std::strerror(errno) + ")");
-    file.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    if (!file) fail(path, "write failed (disk full?)");
-  }
+  out.append(bytes.data(), bytes.size());
   out.commit();
 }
 

@@ -240,6 +240,7 @@ void write_dataset(const std::string& path, const std::vector<std::string>& clas
       for (const auto& [name, value] : seq.attributes)
         ds.createAttribute(name, H5::PredType::IEEE_F64LE, H5::DataSpace(H5S_SCALAR)).write(H5::PredType::NATIVE_DOUBLE, &value);
     }
+    file.close();  // flushes; the destructor would swallow a full disk's error
   } catch (const H5::Exception& e) {
     fail(path, "cannot write HDF5 (" + e.getDetailMsg() + ")");
   }

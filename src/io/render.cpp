@@ -1,8 +1,10 @@
 #include "arflow/render.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 
 #include "arflow/body.h"
 #include "arflow/errors.h"
@@ -73,7 +75,7 @@ void Canvas::write_png(const std::string& path) const {
     png_write_row(png, const_cast<png_bytep>(&pixels_[static_cast<size_t>(y) * width_ * 3]));
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
-  std::fclose(file);
+  if (std::fclose(file) != 0) fail(path, std::string("cannot write (") + std::strerror(errno) + ")");  // buffered bytes
   out.commit();
 #else
   fail(path, "this arflow was built without PNG support (libpng)");

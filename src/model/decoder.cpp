@@ -204,8 +204,12 @@ Prediction ARFlowNetImpl::forward(const torch::Tensor& x_t, const torch::Tensor&
 }
 
 namespace {
-// Layer i's reference to each stream's layer-i cache: streams[s][i] -> per_layer[i][s].
-std::vector<CacheRefs> per_layer_refs(const std::vector<std::vector<KVCache>*>& streams, size_t layers) {
+// Layer i's reference to each stream's layer-i cache: streams[s][i] -> per_layer[i][s]. Every
+// incremental path (prime, start_streams, forward_cached, forward_streams) comes through here, so
+// the one check that the model is causal lives here too.
+std::vector<CacheRefs> per_layer_refs(const ModelConfig& config, const std::vector<std::vector<KVCache>*>& streams,
+                                      size_t layers) {
+  if (!config.causal) fail("model", "incremental decoding needs an online (causal) model");
   std::vector<CacheRefs> refs(layers);
   for (auto* stream : streams) {
     if (stream->size() != layers) stream->resize(layers);
@@ -216,34 +220,30 @@ std::vector<CacheRefs> per_layer_refs(const std::vector<std::vector<KVCache>*>& 
 }  // namespace
 
 void ARFlowNetImpl::prime(const torch::Tensor& t, const torch::Tensor& labels, std::vector<KVCache>& caches) {
-  if (!config.causal) fail("model", "incremental decoding needs an online (causal) model");
   for (auto& c : caches) c.clear();
-  run_layers(embed_z(t, labels), {}, per_layer_refs({&caches}, layers->size()));
+  run_layers(embed_z(t, labels), {}, per_layer_refs(config, {&caches}, layers->size()));
 }
 
 void ARFlowNetImpl::start_streams(const torch::Tensor& t, const torch::Tensor& labels, const torch::Tensor& x,
                                   const std::vector<std::vector<KVCache>*>& streams) {
-  if (!config.causal) fail("model", "incremental decoding needs an online (causal) model");
   if (x.size(0) != int64_t(streams.size()) || t.size(0) != x.size(0)) fail("model", "start_streams: one row per stream");
   for (auto* stream : streams)
     for (auto& c : *stream) c.clear();
   auto h = torch::cat({embed_z(t, labels), embed_frames(x, {0})}, 1);  // [S,1+L,d]
-  run_layers(h, {}, per_layer_refs(streams, layers->size()));  // one cache per row: causal within each
+  run_layers(h, {}, per_layer_refs(config, streams, layers->size()));  // one cache per row: causal within each
 }
 
 Prediction ARFlowNetImpl::forward_cached(const torch::Tensor& x_new, const torch::Tensor& t, const torch::Tensor& labels,
                                          std::vector<KVCache>& caches) {
-  if (!config.causal) fail("model", "incremental decoding needs an online (causal) model");
   if (caches.empty() || caches[0].length() == 0) prime(t, labels, caches);
   const int64_t past = caches[0].length();  // tokens seen: z + earlier frames
   auto h = embed_frames(x_new, {past - 1});
   const int64_t T = h.size(1);
   auto mask = attention_mask(T, past + T, true, {}, h.options());
-  return heads(run_layers(h, mask, per_layer_refs({&caches}, layers->size())));
+  return heads(run_layers(h, mask, per_layer_refs(config, {&caches}, layers->size())));
 }
 
 Prediction ARFlowNetImpl::forward_streams(const torch::Tensor& x_new, const std::vector<std::vector<KVCache>*>& streams) {
-  if (!config.causal) fail("model", "incremental decoding needs an online (causal) model");
   if (x_new.size(0) != int64_t(streams.size()) || x_new.size(1) != 1)
     fail("model", "forward_streams takes one frame per stream: [S,1,336]");
   std::vector<int64_t> first;
@@ -252,7 +252,7 @@ Prediction ARFlowNetImpl::forward_streams(const torch::Tensor& x_new, const std:
     first.push_back((*stream)[0].length() - 1);
   }
   auto h = embed_frames(x_new, first);
-  return heads(run_layers(h, {}, per_layer_refs(streams, layers->size())));
+  return heads(run_layers(h, {}, per_layer_refs(config, streams, layers->size())));
 }
 
 int64_t ARFlowNetImpl::parameter_count() const {

@@ -45,7 +45,13 @@ void save_checkpoint(const std::string& path, const Config& config, const std::v
   archive.write("std", stats.std);
   archive.write("architecture", string_tensor(architecture_of(config).dump()));
   AtomicOutput out(path);
-  archive.save_to(out.temp_path());
+  // Through our checked writes: LibTorch's own file writer throws from its destructor on a full
+  // disk (std::terminate). Reporting every byte as written keeps its zip writer going; commit()
+  // then reports the first failed write and the previous checkpoint stays.
+  archive.save_to([&out](const void* data, size_t size) {
+    out.append(data, size);
+    return size;
+  });
   out.commit();
 }
 

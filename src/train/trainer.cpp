@@ -1,6 +1,8 @@
 // The one training loop (train.h): every method runs it.
+#include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -299,7 +301,9 @@ bool train_with(const TrainingMethod& method, const TrainOptions& o) {
       }
       wait_seconds = reduce_seconds = 0;
       reduce_steps = 0;
+      errno = 0;
       log << record.dump() << "\n" << std::flush;
+      if (!log) fail(log_path, std::string("cannot write (") + std::strerror(errno ? errno : EIO) + ")");  // a full disk
     }
     char status[96];
     std::snprintf(status, sizeof status, finite ? "loss %.4f" : "skipped", loss_value);

@@ -10,8 +10,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "arflow/baseline.h"
+#include "arflow/checkpoint.h"
 #include "arflow/errors.h"
 #include "arflow/files.h"
+#include "arflow/generate.h"
 #include "arflow/model.h"
 #include "arflow/pair_layout.h"
 #include "arflow/sampler.h"
@@ -145,6 +148,66 @@ nlohmann::json run_peer(const std::string& path, bool quick) {
   return j.is_discarded() ? nlohmann::json(nullptr) : j;
 }
 
+// The paper's Tab. 3 for any generation method: ms per generated frame of PartnerModel::generate
+// (unguided, deterministic) on a batch of 16 actors x 60 frames, at 2, 5, 10 (and with --full 100)
+// steps, and the parameter counts. models: (name, model, parameters).
+struct TimedModel {
+  std::string name;
+  std::unique_ptr<PartnerModel> model;
+  int64_t parameters;
+};
+void bench_generation_by_steps(const std::vector<TimedModel>& models, const BenchFlags& f, int reps, nlohmann::json& out) {
+  const int64_t B = 16, T = 60;
+  std::printf("generation by steps (Tab. 3), batch %lld x %lld frames, unguided, ms per generated frame\n%-34s %12s",
+              (long long)B, (long long)T, "method", "parameters");
+  std::vector<int> step_counts = {2, 5, 10};
+  if (f.full) step_counts.push_back(100);
+  for (int steps : step_counts) std::printf(" %5d steps", steps);
+  std::printf("\n");
+  auto actors = synthetic_actor(T).unsqueeze(0).expand({B, T, kNumRows, 3}).contiguous();
+  for (const auto& m : models) {
+    std::printf("%-34s %12lld", m.name.c_str(), (long long)m.parameters);
+    out["by_steps"][m.name]["parameters"] = m.parameters;
+    for (int steps : step_counts) {
+      GenerateOptions o;
+      o.steps = steps;
+      const double s = median_seconds([&] { generate_partners(*m.model, actors, o); }, steps >= 10 ? 1 : reps);
+      const double ms = 1e3 * s / double(B * T);
+      std::printf(" %8.3f ms", ms);  // 11 wide, as the header
+      out["by_steps"][m.name]["ms_per_frame"][std::to_string(steps)] = ms;
+    }
+    std::printf("\n");
+  }
+  std::printf("\n");
+}
+
+// The models of the Tab. 3 section: the trained run (any method), or both methods at the preset
+// with random weights.
+std::vector<TimedModel> models_by_steps(const BenchFlags& f, const ARFlowRun* arflow) {
+  std::vector<TimedModel> models;
+  if (!f.model.empty()) {
+    auto m = load_model(f.model, "cpu");
+    const std::string name = m->describe();
+    const int64_t parameters = arflow ? arflow->net->parameter_count() : RegenNet(m->config().model)->parameter_count();
+    models.push_back({name, std::move(m), parameters});
+    return models;
+  }
+  Config config = config_preset(f.config);
+  config.model.max_frames = std::max(config.model.max_frames, 160);
+  const FeatureStats stats{torch::zeros({kFeatureDim}), torch::full({kFeatureDim}, 0.3f)};
+  models.push_back({"arflow " + f.config + " (x1, online)", make_arflow_model(config, arflow->net, stats, 0, torch::kCPU),
+                    arflow->net->parameter_count()});
+  torch::manual_seed(0);
+  Config baseline = config;
+  baseline.method = "regennet";
+  RegenNet net(baseline.model);
+  net->eval();
+  const int64_t parameters = net->parameter_count();
+  models.push_back({"regennet " + f.config + " (diffusion, online)", make_regennet_model(baseline, net, stats, 0, torch::kCPU),
+                    parameters});
+  return models;
+}
+
 void run_bench(const BenchFlags& f) {
   torch::NoGradGuard no_grad;
   const int reps = f.quick ? 1 : 3;
@@ -156,6 +219,14 @@ void run_bench(const BenchFlags& f) {
   nlohmann::json out = {{"threads", torch::get_num_threads()}, {"sgemm_gflops", m.sgemm_gflops}, {"copy_gbs", m.copy_gbs}};
 
   ARFlowRun run;
+  if (!f.model.empty() && read_run_config(f.model).method != "arflow") {
+    // A baseline run: the streaming engine and the ARFlow training step do not apply to it.
+    std::printf("a %s run: the streaming, sessions and training sections are ARFlow's; generation by steps only\n\n",
+                read_run_config(f.model).method.c_str());
+    bench_generation_by_steps(models_by_steps(f, nullptr), f, reps, out);
+    if (!f.json.empty()) write_file_atomic(f.json, out.dump(1) + "\n");
+    return;
+  }
   if (!f.model.empty()) {
     run = load_arflow_run(f.model, "cpu");
   } else {
@@ -279,6 +350,8 @@ void run_bench(const BenchFlags& f) {
     out["offline"][std::to_string(steps)] = {{"s", s}, {"gflops", gflops}};
   }
 
+  bench_generation_by_steps(models_by_steps(f, &run), f, reps, out);
+
   // One training step, batch 32 x 60 (L_fm + the config's L_inter, backward, AdamW), by phase.
   {
     const TrainTiming all = time_training_step(run.config, reps);
@@ -322,7 +395,7 @@ void run_bench(const BenchFlags& f) {
     std::printf("  training step 32x60: %.3f s vs %.3f s = %.2f\n", tr, p_tr, ratio(tr, p_tr));
   }
   if (!f.json.empty()) {
-    std::ofstream(f.json) << out.dump(1) << "\n";
+    write_file_atomic(f.json, out.dump(1) + "\n");
     std::cerr << "arflow: wrote " << f.json << "\n";
   }
 }
@@ -331,14 +404,14 @@ void run_bench(const BenchFlags& f) {
 
 void register_bench_commands(CLI::App& app, Commands& commands) {
   auto f = std::make_shared<BenchFlags>();
-  auto* sub = app.add_subcommand("bench", "Latency and throughput: streaming, many sessions, offline sampling, a training step, and the PyTorch peer");
+  auto* sub = app.add_subcommand("bench", "Latency and throughput: streaming, many sessions, offline sampling, generation by steps for ARFlow and the diffusion baseline (Tab. 3), a training step, and the PyTorch peer");
   sub->footer("Use the global --threads to fix LibTorch's intra-op threads (DESIGN.md §7 measures with 1). Record results in docs/benchmarks.md.");
   sub->add_option("--config", f->config, "network preset with random weights (tiny, small, paper)")->check(CLI::IsMember({"tiny", "small", "paper"}));
-  sub->add_option("--model", f->model, "time a trained run instead (its config and weights)");
+  sub->add_option("--model", f->model, "time a trained run instead (its config and weights); a diffusion-baseline run gets the generation-by-steps table only");
   sub->add_option("--peer", f->peer, "the PyTorch peer script (../shared/peers/arflow_ref.py), run when python3-torch is installed");
   sub->add_option("--json", f->json, "also write every number to this JSON file");
   sub->add_flag("--quick", f->quick, "one timed repetition instead of three, fewer frames (a smoke run)");
-  sub->add_flag("--full", f->full, "also time 100-step offline sampling (minutes with the paper config)");
+  sub->add_flag("--full", f->full, "also time 100-step sampling, offline and by steps (minutes with the paper config)");
   commands.push_back({sub, [f] { run_bench(*f); }});
 }
 
