@@ -181,30 +181,30 @@ void bench_generation_by_steps(const std::vector<TimedModel>& models, const Benc
   std::printf("\n");
 }
 
-// The models of the Tab. 3 section: the trained run (any method), or both methods at the preset
-// with random weights.
+// The models of the Tab. 3 section: the ARFlow run being benchmarked (a trained one, or random
+// weights at the preset, and then the baseline at the same preset and statistics too), or, with
+// arflow null, the trained baseline run of --model.
 std::vector<TimedModel> models_by_steps(const BenchFlags& f, const ARFlowRun* arflow) {
   std::vector<TimedModel> models;
-  if (!f.model.empty()) {
+  if (!arflow) {
     auto m = load_model(f.model, "cpu");
     const std::string name = m->describe();
-    const int64_t parameters = arflow ? arflow->net->parameter_count() : RegenNet(m->config().model)->parameter_count();
+    const int64_t parameters = RegenNet(m->config().model)->parameter_count();
     models.push_back({name, std::move(m), parameters});
     return models;
   }
-  Config config = config_preset(f.config);
-  config.model.max_frames = std::max(config.model.max_frames, 160);
-  const FeatureStats stats{torch::zeros({kFeatureDim}), torch::full({kFeatureDim}, 0.3f)};
-  models.push_back({"arflow " + f.config + " (x1, online)", make_arflow_model(config, arflow->net, stats, 0, torch::kCPU),
-                    arflow->net->parameter_count()});
+  auto model = make_arflow_model(arflow->config, arflow->net, arflow->stats, arflow->step, torch::kCPU);
+  const std::string name = f.model.empty() ? "arflow " + f.config + " (x1, online)" : model->describe();
+  models.push_back({name, std::move(model), arflow->net->parameter_count()});
+  if (!f.model.empty()) return models;
   torch::manual_seed(0);
-  Config baseline = config;
+  Config baseline = arflow->config;
   baseline.method = "regennet";
   RegenNet net(baseline.model);
   net->eval();
   const int64_t parameters = net->parameter_count();
-  models.push_back({"regennet " + f.config + " (diffusion, online)", make_regennet_model(baseline, net, stats, 0, torch::kCPU),
-                    parameters});
+  models.push_back({"regennet " + f.config + " (diffusion, online)",
+                    make_regennet_model(baseline, net, arflow->stats, 0, torch::kCPU), parameters});
   return models;
 }
 
@@ -219,10 +219,11 @@ void run_bench(const BenchFlags& f) {
   nlohmann::json out = {{"threads", torch::get_num_threads()}, {"sgemm_gflops", m.sgemm_gflops}, {"copy_gbs", m.copy_gbs}};
 
   ARFlowRun run;
-  if (!f.model.empty() && read_run_config(f.model).method != "arflow") {
+  const std::string method = f.model.empty() ? "arflow" : read_run_config(f.model).method;
+  if (method != "arflow") {
     // A baseline run: the streaming engine and the ARFlow training step do not apply to it.
     std::printf("a %s run: the streaming, sessions and training sections are ARFlow's; generation by steps only\n\n",
-                read_run_config(f.model).method.c_str());
+                method.c_str());
     bench_generation_by_steps(models_by_steps(f, nullptr), f, reps, out);
     if (!f.json.empty()) write_file_atomic(f.json, out.dump(1) + "\n");
     return;
