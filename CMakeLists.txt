@@ -58,6 +58,7 @@ add_library(arflow
   src/model/decoder.cpp
   src/model/baseline.cpp
   src/flow/diffusion.cpp
+  src/flow/roles.cpp
   src/stream/reactor.cpp
   src/stream/frames.cpp
   src/train/config.cpp
@@ -131,7 +132,7 @@ endif()
 
 if(ARFLOW_WITH_SYNTH)
   find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-  target_sources(arflow PRIVATE src/data/synth_rig.cpp src/data/synth.cpp)
+  target_sources(arflow PRIVATE src/data/synth_rig.cpp src/data/synth.cpp src/data/synth_roles.cpp)
   target_link_libraries(arflow PRIVATE Eigen3::Eigen)
   target_compile_definitions(arflow PUBLIC ARFLOW_WITH_SYNTH=1)
 endif()

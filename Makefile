@@ -30,7 +30,8 @@ fuzz: deps
 
 # The whole test suite with AddressSanitizer + UndefinedBehaviorSanitizer (gcc), in its own build
 # folder; the arflow binary the tests run is instrumented too. docs/reliability.md has the time.
-# Leak suppressions: fuzz/lsan.supp (shared with make fuzz), each with its reason; UBSan needs none.
+# Suppressions: fuzz/lsan.supp and fuzz/asan.supp (shared with make fuzz; only inside libhdf5), each
+# with its reason; UBSan needs none.
 # allocator_may_return_null: HDF5 mallocs what a corrupt header says and handles the null
 # (FuzzRegressions replays such a file); an absurd allocation of ours would fail as a bad_alloc or
 # c10::Error, as it does without ASan, and the tests would see it.
@@ -40,7 +41,7 @@ test-asan: deps
 	@cmake -S . -B $(ASAN_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DARFLOW_BUILD_BENCH=OFF \
 	  -DCMAKE_CXX_FLAGS="$(SANITIZE)" -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE)" > /dev/null
 	@cmake --build $(ASAN_DIR) -j $(JOBS)
-	cd $(ASAN_DIR) && ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1:allocator_may_return_null=1 \
+	cd $(ASAN_DIR) && ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1:allocator_may_return_null=1:suppressions=$(CURDIR)/fuzz/asan.supp \
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/fuzz/lsan.supp:print_suppressions=0 \
 	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  ctest --output-on-failure --no-tests=error -j $(JOBS)

@@ -23,13 +23,13 @@ for h in "${harnesses[@]}"; do
   [ -f "$root/fuzz/$h.dict" ] && dict=(-dict="$root/fuzz/$h.dict")
   # HDF5 itself mallocs what a corrupt header says and handles the failure (it returns an error,
   # which we report): for h5 only, absurd allocations return null instead of stopping the run, and
-  # the 2 GB RSS limit still catches ours.
+  # the 2 GB RSS limit still catches ours. fuzz/asan.supp and fuzz/lsan.supp hold HDF5's own bugs.
   limits=(-malloc_limit_mb=1024)
   null=0
   if [ "$h" = h5 ]; then limits=(-malloc_limit_mb=1000000000); null=1; fi
   log="$build/$h.log"
   set +e
-  (cd "$build/findings" && ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=$null LSAN_OPTIONS=suppressions="$root/fuzz/lsan.supp" \
+  (cd "$build/findings" && ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=$null:suppressions="$root/fuzz/asan.supp" LSAN_OPTIONS=suppressions="$root/fuzz/lsan.supp" \
      "$build/fuzz_$h" "${dict[@]}" -max_total_time="$seconds" -timeout=1 -rss_limit_mb=2048 "${limits[@]}" \
      -seed="${FUZZ_SEED:-0}" -print_final_stats=1 -artifact_prefix="$build/findings/$h-" "$work" "$root/fuzz/corpus/$h" > "$log" 2>&1)
   rc=$?

@@ -798,3 +798,75 @@ TEST(Cli, BaselineTrainsSamplesAndRefusesReverseAndGuidance) {
   ASSERT_EQ(j["by_steps"].size(), 1u) << j.dump();
   EXPECT_GT(j["by_steps"].begin().value()["ms_per_frame"]["5"].get<double>(), 0) << j.dump();
 }
+
+#include "arflow/roles.h"
+
+// Steps of the role classifier in the test below (small config, one thread): measured to reach
+// >= 90% per-frame accuracy on the test sequences with room to spare.
+constexpr int kRoleClassifierSteps = 200;
+
+// Role switching end to end (issue #15, docs/roles.md): the data, the role classifier, sample
+// --roles auto following the annotation, eval --roles (Tab. B.6's columns), and the refusals.
+TEST(Cli, RoleSwitchingDataClassifierSampleAndEval) {
+  TempDir dir;
+  ASSERT_EQ(run("synth --role-switching --out " + (dir / "r") + " --train 60 --test 3 --frames 30").code, 0);
+  const std::string roles_train = dir / "r/roles_train.h5", roles_test = dir / "r/roles_test.h5", rc = dir / "rc";
+  const auto test = read_dataset(roles_test);
+  ASSERT_EQ(test.sequences.size(), 3u);
+  for (const auto& seq : test.sequences) {
+    EXPECT_GE(seq.motion.size(0), 90);  // 3 or 4 segments of 30: two switches at least
+    EXPECT_EQ(seq.attributes.at("segment_frames"), 30);
+    EXPECT_GT(seq.attributes.at("switch_2"), seq.attributes.at("switch_1"));
+  }
+  auto trained = run("recognizer train --roles --data " + roles_train + " --test " + roles_test + " --out " + rc +
+                     " --config small --steps " + std::to_string(kRoleClassifierSteps) + " --window 12 --hold 2 --seed 1");
+  ASSERT_EQ(trained.code, 0) << trained.output;
+  EXPECT_NE(trained.output.find("held-out per-frame role accuracy"), std::string::npos) << trained.output;
+  EXPECT_TRUE(std::filesystem::exists(rc + "/roles.json"));
+  // A model to generate with: unconstrained, reverse-capable (tiny preset on the plain benchmark).
+  ASSERT_EQ(run("synth --out " + (dir / "d") + " --train 12 --test 2 --frames 30").code, 0);
+  const std::string model = dir / "run";
+  ASSERT_EQ(run("train --data " + (dir / "d/synth_train.h5") + " --out " + model + " --config tiny --steps 2").code, 0);
+  // sample --roles auto on a clean test sequence: the chosen direction is the annotation's
+  // (forward where A acts) on at least 90% of the frames.
+  const auto& seq = test.sequences[0];
+  auto sampled = run("sample --model " + model + " --actor " + roles_test + " --key " + seq.key + " --roles auto --role-classifier " +
+                     rc + " --out " + (dir / "p.npy") + " --roles-out " + (dir / "dir.npy") + " --guidance none");
+  ASSERT_EQ(sampled.code, 0) << sampled.output;
+  const auto pair = read_npy(dir / "p.npy"), chosen = read_npy(dir / "dir.npy");
+  ASSERT_EQ(pair.sizes(), seq.motion.sizes());
+  EXPECT_EQ(max_abs_diff(pair.narrow(-1, 0, 3), seq.motion.narrow(-1, 0, 3)), 0);  // the given person, untouched
+  const auto truth = acting_person(seq, "seq");  // 1 where B acts, i.e. A reacts: reverse
+  const double agree = (chosen == truth).to(torch::kFloat64).mean().item<double>();
+  std::cout << "sample --roles auto follows the annotation on " << 100 * agree << "% of " << truth.numel() << " frames\n";
+  EXPECT_GE(agree, 0.9);
+  EXPECT_GT(chosen.sum().item<int64_t>(), 0);  // both directions were used
+  EXPECT_LT(chosen.sum().item<int64_t>(), truth.numel());
+  // eval --roles: Tab. B.6's columns, Real first, and the classifier's accuracy
+  auto rec = dir / "rec";
+  ASSERT_EQ(run("recognizer train --data " + (dir / "d/synth_train.h5") + " --out " + rec + " --config tiny --steps 2").code, 0);
+  auto e = run("eval --roles auto --role-classifier " + rc + " --model " + model + " --data " + roles_test + " --recognizer " +
+               rec + " --train-data " + roles_train + " --guidance none --json " + (dir / "e.json"));
+  ASSERT_EQ(e.code, 0) << e.output;
+  for (const char* column : {"FID", "Div", "MModality", "IF %", "IV cm3", "jump m/frm", "Real", "ARFlow, role switching",
+                             "role classifier per-frame accuracy"})
+    EXPECT_NE(e.output.find(column), std::string::npos) << column << "\n" << e.output;
+  auto j = nlohmann::json::parse(read_file_bytes(dir / "e.json"));
+  ASSERT_EQ(j["rows"].size(), 2u);
+  EXPECT_TRUE(j["rows"][1]["fid"].is_number());
+  EXPECT_TRUE(j["role_accuracy"]["held"].is_number());
+  // Refusals: one line, exit 2.
+  for (const std::string& bad : {
+           "sample --model " + model + " --actor " + roles_test + " --key " + seq.key + " --roles sideways --out " + (dir / "x.npy"),
+           "sample --model " + model + " --actor " + roles_test + " --key " + seq.key + " --roles auto --out " + (dir / "x.npy"),
+           "sample --model " + model + " --actor " + roles_test + " --key " + seq.key + " --roles forward --reverse --out " + (dir / "x.npy"),
+           "sample --model " + model + " --actor " + roles_test + " --key " + seq.key + " --roles auto --role-classifier " + rec +
+               " --out " + (dir / "x.npy"),  // a recognizer that is not a role classifier
+           "recognizer train --roles --data " + (dir / "d/synth_train.h5") + " --out " + (dir / "rc2") + " --config tiny",  // no annotation
+           "eval --roles auto --model " + model + " --data " + roles_test + " --recognizer " + rec}) {
+    auto r = run(bad);
+    EXPECT_EQ(r.code, 2) << bad << "\n" << r.output;
+    EXPECT_NE(r.output.find("arflow: error:"), std::string::npos) << bad << "\n" << r.output;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "x.npy"));
+}

@@ -100,6 +100,18 @@ TEST(Npy, BadFilesGiveUserErrorsNamingTheFile) {
   EXPECT_NE(expect_user_error([&] { read_npy(dir / "header_cut.npy"); }).find("truncated"), std::string::npos);
   EXPECT_NE(expect_user_error([&] { read_npy(dir / "object.npy"); }).find("pickled"), std::string::npos);
   EXPECT_NE(expect_user_error([&] { read_npy(dir / "complex.npy"); }).find("unsupported dtype '<c8'"), std::string::npos);
+  // The shape tuple: a dimension past int64 (found by fuzz_npy: std::stoll threw out_of_range), and
+  // text in the tuple, are refused; Python 2 numpy's "2L" is read.
+  auto with_shape = [](const std::string& shape) {  // the header keeps its length: padding absorbs the change
+    std::string bytes = serialize_npy(torch::zeros({2}));
+    const size_t at = bytes.find("(2,)"), newline = bytes.find('\n', at);
+    bytes.erase(newline - (shape.size() - 4), shape.size() - 4);  // shapes here are longer than "(2,)"
+    bytes.replace(at, 4, shape);
+    return bytes;
+  };
+  EXPECT_NE(expect_user_error([&] { parse_npy(with_shape("(99999999999999999999999,)"), "big.npy"); }).find("too large"), std::string::npos);
+  EXPECT_NE(expect_user_error([&] { parse_npy(with_shape("(2,'x')"), "text.npy"); }).find("not a tuple of whole numbers"), std::string::npos);
+  EXPECT_EQ(parse_npy(with_shape("(2L, )"), "py2.npy").sizes(), (std::vector<int64_t>{2}));
 }
 
 TEST(Npz, ReadsNumpySavezStoredAndCompressed) {

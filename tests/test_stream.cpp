@@ -1,11 +1,13 @@
 // The streaming reaction engine (stream.h): exact against offline sampling, batched sessions,
-// bounded context, seeded beta, refusals, and the frame formats of `arflow stream`.
+// bounded context, seeded beta, refusals, the frame formats of `arflow stream`, and role switching
+// (roles.h: the classifier's windows and debounce, generation that changes direction).
 #include <gtest/gtest.h>
 
 #include "arflow/errors.h"
 #include "arflow/generate.h"
 #include "arflow/model.h"
 #include "arflow/pair_layout.h"
+#include "arflow/roles.h"
 #include "arflow/stream.h"
 #include "test_helpers.h"
 
@@ -232,4 +234,84 @@ TEST(StreamFrames, JsonNestedAndFlatAndRoundTrip) {
   EXPECT_EQ(f32_frame(raw.data())[55][2].item<float>(), 0.5f);
   raw[100] = INFINITY;
   EXPECT_THROW(f32_frame(raw.data()), UserError);
+}
+
+// ---------------------------------------------------------------- role switching (roles.h)
+
+TEST(Roles, HoldSwitchesOnlyAfterHoldFramesOfTheOtherState) {
+  auto raw = torch::tensor({0, 0, 1, 0, 1, 1, 1, 0, 1, 1}, torch::kLong);
+  // hold 2: the lone 1 at frame 2 is ignored; 1s from frame 4 switch at frame 5; the lone 0 at 7 is ignored
+  EXPECT_TRUE(torch::equal(hold_roles(raw, 2), torch::tensor({0, 0, 0, 0, 0, 1, 1, 1, 1, 1}, torch::kLong)));
+  EXPECT_TRUE(torch::equal(hold_roles(raw, 1), raw));
+  EXPECT_TRUE(torch::equal(hold_roles(raw, 4), torch::zeros({10}, torch::kLong)));
+}
+
+TEST(Roles, AnnotationChangesAtEachSwitchAndIsReadFromTheAttributes) {
+  EXPECT_TRUE(torch::equal(acting_person(1, {3, 6}, 8), torch::tensor({1, 1, 1, 0, 0, 0, 1, 1}, torch::kLong)));
+  EXPECT_TRUE(torch::equal(acting_person(0, {}, 3), torch::zeros({3}, torch::kLong)));
+  RawSequence seq{"N000000A001", torch::zeros({5, kNumRows, 6}), 0,
+                  {{"first_actor", 0}, {"segments", 3}, {"switch_1", 2}, {"switch_2", 4}}};
+  EXPECT_TRUE(torch::equal(acting_person(seq, "s"), torch::tensor({0, 0, 1, 1, 0}, torch::kLong)));
+  for (auto [name, bad] : std::vector<std::pair<std::string, double>>{{"first_actor", 2}, {"switch_2", 1}, {"switch_1", -1}, {"segments", 0.5}}) {
+    auto broken = seq;
+    broken.attributes[name] = bad;
+    EXPECT_THROW(acting_person(broken, "s"), UserError) << name;
+  }
+  seq.attributes.erase("first_actor");
+  EXPECT_THROW(acting_person(seq, "s"), UserError);
+}
+
+TEST(Roles, WindowsAreTheCausalPastOfOnePersonAndLabelledByItsRole) {
+  const int64_t T = 7, W = 3;
+  auto person = moving_person(T, 9);
+  auto windows = person_windows(person, W);  // [T,W,56,6]
+  ASSERT_EQ(windows.sizes(), (std::vector<int64_t>{T, W, kNumRows, 6}));
+  for (int64_t h = 0; h < T; ++h)
+    for (int64_t i = 0; i < W; ++i) {
+      const int64_t frame = std::max<int64_t>(0, h - W + 1 + i);  // never a frame after h
+      EXPECT_TRUE(torch::equal(windows[h][i].narrow(-1, 0, 3), person[frame])) << h << " " << i;
+      EXPECT_TRUE(torch::equal(windows[h][i].narrow(-1, 3, 3), person[frame]));
+    }
+  RawDataset data{"d.h5", Flavour::Synth, {"x"}, {}};
+  data.sequences.push_back({"N000000A001", torch::cat({person, moving_person(T, 10)}, -1), 0,
+                            {{"first_actor", 1}, {"segments", 2}, {"switch_1", 4}}});
+  auto w = role_windows(data, W, 2);  // frames 0, 2, 4, 6 of persons A then B
+  ASSERT_EQ(w.size(), 8u);
+  const int expected[8] = {1, 1, 0, 0, 0, 0, 1, 1};  // A reacts in frames 0..3, acts in 4..6; B the opposite
+  for (size_t k = 0; k < w.size(); ++k) {
+    EXPECT_EQ(w[k].label, expected[k]) << k;
+    EXPECT_EQ(role_class_names()[w[k].label], expected[k] == 0 ? "acting" : "reacting");
+  }
+  EXPECT_TRUE(torch::equal(w[5].motion, person_windows(data.sequences[0].motion.narrow(-1, 3, 3), W)[2]));
+}
+
+TEST(Roles, GenerationFollowsEachDirectionAndCrossfadesAtTheSwitch) {
+  auto engine = std::make_shared<StreamEngine>(tiny_run(6));
+  const int64_t T = 24, s = 10, blend = 6;
+  auto person = moving_person(T, 7);
+  GenerateOptions g;
+  StreamOptions o = with(g);
+  auto reverse = torch::zeros({T}, torch::kLong);
+  reverse.narrow(0, s, T - s).fill_(1);
+  auto out = generate_with_roles(engine, person, reverse, o, blend, false);
+  Reactor forward(engine, with(g, 0, 0));
+  GenerateOptions gr;
+  gr.reverse = true;
+  Reactor backward(engine, with(gr, 0, 1));
+  auto f = streamed(forward, person), b = streamed(backward, person);
+  // before the switch the forward session's partner, from s + blend - 1 on the reverse one's, exactly
+  EXPECT_LT(max_abs_diff(out.narrow(0, 0, s), f.narrow(0, 0, s)), 1e-6);
+  EXPECT_LT(max_abs_diff(out.narrow(0, s + blend - 1, T - s - blend + 1), b.narrow(0, s + blend - 1, T - s - blend + 1)), 1e-6);
+  // in between, the translation moves from one to the other: at weight w it is (1-w) f + w b
+  for (int64_t h = s; h < s + blend - 1; ++h) {
+    const double u = double(h - s + 1) / blend, w = u * u * (3 - 2 * u);
+    auto expected = (1 - w) * f[h][kTranslationRow] + w * b[h][kTranslationRow];
+    EXPECT_LT(max_abs_diff(out[h][kTranslationRow], expected), 1e-5) << h;
+  }
+  // the two directions really differ (else the crossfade would be untested)
+  EXPECT_GT(max_abs_diff(f.narrow(0, s, T - s), b.narrow(0, s, T - s)), 1e-2);
+  // one direction only = that session alone
+  EXPECT_LT(max_abs_diff(generate_with_roles(engine, person, torch::zeros({T}, torch::kLong), o, blend, false), f), 1e-6);
+  EXPECT_THROW(generate_with_roles(engine, person, torch::zeros({T - 1}, torch::kLong), o, blend, false), UserError);
+  EXPECT_THROW(generate_with_roles(engine, person, torch::full({T}, 2, torch::kLong), o, blend, false), UserError);
 }

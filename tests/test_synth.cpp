@@ -275,3 +275,55 @@ TEST(SynthStyles, ResponsesWithinAClassDifferByStyle) {
   }
   EXPECT_GE(classes_with_distinct_styles, 7);
 }
+
+// ---------------------------------------------------------------- role switching (synth_roles.cpp)
+
+namespace {
+// Mean joint move of each person from frame h-1 to h: pair [T,56,6] -> [T-1,2] metres.
+torch::Tensor pair_steps(const torch::Tensor& pair) {
+  auto joints = pair_joints(Skeleton::default_adult(), pair);  // [T,2,55,3]
+  const int64_t T = joints.size(0);
+  return (joints.narrow(0, 1, T - 1) - joints.narrow(0, 0, T - 1)).norm(2, -1).mean(-1);
+}
+}  // namespace
+
+TEST(SynthRoles, SegmentsAlternateAndJoinWithoutAJump) {
+  SynthOptions options;
+  const auto seq = synth_role_switching_sequence(5, 4, options);
+  ASSERT_EQ(seq.motion.sizes(), (std::vector<int64_t>{240, kNumRows, 6}));
+  ASSERT_EQ(seq.classes.size(), 4u);
+  EXPECT_EQ(seq.segment_frames, 60);
+  auto steps = pair_steps(seq.motion);  // [239,2]
+  double seam = 0, blend = 0;
+  std::vector<float> other;
+  for (int64_t h = 1; h < 240; ++h) {
+    const auto step = steps[h - 1].max().item<float>();
+    if (h % 60 == 0) seam = std::max<double>(seam, step);
+    if (h % 60 < 15 && h >= 60) blend = std::max<double>(blend, step);
+    if (h % 60 >= 15) other.push_back(step);
+  }
+  std::sort(other.begin(), other.end());
+  const double p95 = other[other.size() * 95 / 100];
+  std::cout << "role switching seams: largest joint move " << seam << " m/frame at a seam, " << blend
+            << " within a blend (15 frames), elsewhere 95th percentile " << p95 << ", largest " << other.back() << "\n";
+  EXPECT_LT(seam, 0.05);  // 1.5 m/s mean joint speed: a step, not a jump
+  EXPECT_LT(seam, 2 * p95);
+  EXPECT_LT(blend, 1.25 * other.back());  // the join moves no faster than the interactions themselves
+  // the roles change once per segment, when its actor starts (onset 0.05-0.3 s: frames 1..9)
+  ASSERT_EQ(seq.switches.size(), 3u);
+  for (int s = 1; s < 4; ++s) {
+    EXPECT_GE(seq.switches[s - 1], 60 * s);
+    EXPECT_LE(seq.switches[s - 1], 60 * s + 9);
+  }
+  for (int c : seq.classes) EXPECT_TRUE(c == 0 || c == 1 || c == 5 || c == 9) << c;  // push, punch, kick, point
+}
+
+TEST(SynthRoles, ASegmentNeverChangesWhatCameBefore) {
+  SynthOptions options;
+  options.frames = 40;
+  const auto three = synth_role_switching_sequence(11, 3, options), four = synth_role_switching_sequence(11, 4, options);
+  EXPECT_EQ(max_abs_diff(four.motion.narrow(0, 0, 120), three.motion), 0);
+  EXPECT_EQ(three.first_actor, four.first_actor);
+  // the other seed, another sequence
+  EXPECT_GT(max_abs_diff(synth_role_switching_sequence(12, 3, options).motion, three.motion), 0.1);
+}

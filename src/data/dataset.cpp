@@ -116,9 +116,13 @@ namespace {
 
 constexpr hsize_t kMaxSequenceFrames = 100000;
 
+// Once per process, before our first HDF5 call: HDF5's error stack is not printed (we report its
+// failures as one line).
 struct QuietHdf5 {
   QuietHdf5() { H5::Exception::dontPrint(); }
 };
+
+void prepare_hdf5() { static const QuietHdf5 once; }
 
 std::string read_string_attribute(const H5::Attribute& attr) {
   std::string value;
@@ -151,6 +155,12 @@ torch::Tensor read_sequence(H5::H5File& file, const std::string& key, const std:
   H5::DataSet ds = file.openDataSet(key);
   if (ds.getTypeClass() != H5T_FLOAT)
     fail(where, "dtype is not floating point (expected float32 [T,56,6])");
+  // HDF5 converts through a buffer of the file type's size per element: a corrupt header's
+  // 4-GB "float" would be allocated before any value is read.
+  const size_t element_bytes = ds.getFloatType().getSize();
+  if (element_bytes != 2 && element_bytes != 4 && element_bytes != 8)
+    fail(where, "floating-point dtype of " + std::to_string(element_bytes) +
+                    " bytes (expected float32 [T,56,6]; float16 and float64 are converted)");
   H5::DataSpace space = ds.getSpace();
   const int rank = space.getSimpleExtentNdims();
   if (rank != 3) fail(where, "rank " + std::to_string(rank) + ", expected [T,56,6]");
@@ -171,7 +181,7 @@ torch::Tensor read_sequence(H5::H5File& file, const std::string& key, const std:
 }  // namespace
 
 RawDataset read_dataset(const std::string& path, Flavour flavour, bool skip_bad) {
-  static QuietHdf5 quiet;
+  prepare_hdf5();
   require_readable(path);
   if (!H5::H5File::isHdf5(path)) fail(path, "not an HDF5 file");
   RawDataset out{path, flavour, {}, {}};
@@ -222,7 +232,7 @@ RawDataset read_dataset(const std::string& path, Flavour flavour, bool skip_bad)
 
 void write_dataset(const std::string& path, const std::vector<std::string>& classes,
                    const std::vector<RawSequence>& sequences) {
-  static QuietHdf5 quiet;
+  prepare_hdf5();
   AtomicOutput out(path);
   try {
     H5::H5File file(out.temp_path(), H5F_ACC_TRUNC);

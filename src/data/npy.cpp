@@ -77,9 +77,16 @@ Header parse_header(const std::string& bytes, const std::string& where) {
   if (!std::regex_search(text, m, std::regex(R"('shape'\s*:\s*\(([^)]*)\))")))
     fail(where, "malformed .npy header (no shape)");
   const std::string dims = m[1];
+  // numpy writes "()", "(5,)" or "(5, 56, 6)" (Python 2 numpy "(5L, 6L)"): whole numbers and commas.
+  static const std::regex tuple(R"(\s*(\d+L?\s*,\s*)*(\d+L?\s*,?\s*)?)");
+  if (!std::regex_match(dims, tuple)) fail(where, "malformed .npy header (shape is not a tuple of whole numbers): (" + dims + ")");
   static const std::regex number(R"(\d+)");
   std::sregex_iterator it(dims.begin(), dims.end(), number), end;
-  for (; it != end; ++it) h.shape.push_back(std::stoll(it->str()));
+  for (; it != end; ++it) {
+    const std::string digits = it->str();
+    if (digits.size() > 18) fail(where, "shape dimension " + digits.substr(0, 24) + (digits.size() > 24 ? "..." : "") + " is too large");
+    h.shape.push_back(std::stoll(digits));  // < 10^18: fits int64
+  }
   return h;
 }
 

@@ -65,10 +65,16 @@ void register_data_commands(CLI::App& app, Commands& commands) {
     sub->add_option("--frames", options->frames, "frames per sequence (60 as NTU120-AS, 150 as Chi3D-AS)")->check(CLI::Range(2, 100000));
     sub->add_option("--fps", options->fps, "frame rate")->check(CLI::PositiveNumber);
     sub->add_option("--seed", options->seed, "random seed: the same seed writes the same files");
+    auto roles = std::make_shared<bool>(false);
+    sub->add_flag("--role-switching", *roles, "write DIR/roles_train.h5 and DIR/roles_test.h5 instead: 3 or 4 segments of --frames frames each in which the acting person alternates, with the per-frame role annotation (attributes first_actor, segment_frames; docs/benchmark.md)");
     commands.push_back({sub, [=] {
-                          write_synth_dataset(*out, *train, *test, *options);
-                          std::cerr << "arflow: wrote " << *out << "/synth_train.h5 (" << *train << ") and "
-                                    << *out << "/synth_test.h5 (" << *test << ")\n";
+                          const std::string name = *roles ? "roles" : "synth";
+                          if (*roles)
+                            write_role_switching_dataset(*out, *train, *test, *options);
+                          else
+                            write_synth_dataset(*out, *train, *test, *options);
+                          std::cerr << "arflow: wrote " << *out << "/" << name << "_train.h5 (" << *train << ") and "
+                                    << *out << "/" << name << "_test.h5 (" << *test << ")\n";
                         }});
   }
   {

@@ -1,4 +1,5 @@
 // Subcommands of the evaluation: recognizer train, eval.
+#include <filesystem>
 #include <iostream>
 
 #include "arflow/dataset.h"
@@ -9,6 +10,7 @@
 #include "arflow/metrics.h"
 #include "arflow/motion_file.h"
 #include "arflow/recognizer.h"
+#include "arflow/roles.h"
 #include "arflow/train.h"
 #include "commands.h"
 #include "flags.h"
@@ -19,23 +21,68 @@ namespace {
 
 struct RecognizerFlags {
   std::string data, test, out, config = "paper", device = "cpu";
-  int64_t steps = 0, batch = 0, save_every = 0;
+  int64_t steps = 0, batch = 0, save_every = 0, window = 20, hold = 5;
   double lr = 0;
   uint64_t seed = 0;
-  bool resume = false, skip_bad = false;
+  bool resume = false, skip_bad = false, roles = false;
   DistributedFlags distributed;
 };
+
+// --roles: the role classifier trains on OUT/role_windows.h5, the causal windows of --data's
+// role-switching sequences (role_windows), written once (a resume reuses them).
+std::string write_role_windows(const RecognizerFlags& f, Config& config) {
+  const std::string path = f.out + "/role_windows.h5";
+  if (!(f.resume && std::filesystem::exists(path))) {
+    std::error_code ec;
+    std::filesystem::create_directories(f.out, ec);
+    if (ec) fail(f.out, "cannot create the folder (" + ec.message() + ")");
+    const auto windows = role_windows(read_dataset(f.data, Flavour::Auto, f.skip_bad), f.window, std::max<int64_t>(1, f.window / 2));
+    write_dataset(path, role_class_names(), windows);
+    std::cerr << "arflow: wrote " << path << " (" << windows.size() << " windows of " << f.window << " frames, every "
+              << std::max<int64_t>(1, f.window / 2) << "th frame of both persons)\n";
+  }
+  config.model.num_classes = 2;
+  config.train.clip_frames = static_cast<int>(f.window);
+  return path;
+}
+
+// The role classifier's per-frame accuracy on a role-switching split, both persons given in turn.
+void print_role_accuracy(const RecognizerFlags& f) {
+  const auto classifier = RoleClassifier::load(f.out, f.device);
+  const std::string split = f.test.empty() ? f.data : f.test;
+  const auto data = read_dataset(split, Flavour::Auto, f.skip_bad);
+  int64_t frames = 0, raw = 0, held = 0;
+  for (const auto& seq : data.sequences) {
+    const auto acting = acting_person(seq, split + "[" + seq.key + "]");
+    for (int p = 0; p < 2; ++p) {
+      const auto truth = (acting != p).to(torch::kLong);  // 0: p acts
+      const auto person = seq.motion.narrow(-1, 3 * p, 3).contiguous();
+      const auto r = classifier.raw_roles(person);
+      frames += truth.numel();
+      raw += (r == truth).sum().item<int64_t>();
+      held += (hold_roles(r, classifier.hold()) == truth).sum().item<int64_t>();
+    }
+  }
+  std::printf("%s per-frame role accuracy on %s (%zu sequences x 2 persons, %lld-frame causal windows): %.4f raw, "
+              "%.4f held for %lld frames\n",
+              f.test.empty() ? "training-set" : "held-out", split.c_str(), data.sequences.size(), (long long)f.window,
+              double(raw) / double(frames), double(held) / double(frames), (long long)classifier.hold());
+}
 
 void run_recognizer_train(const RecognizerFlags& f) {
   TrainOptions o;
   o.distributed = distributed_or_launch(f.distributed);
+  if (f.roles && o.distributed.world_size > 1) fail("--roles", "trains in one process (no --nproc)");
   o.config = recognizer_preset(f.config);
-  o.config.model.num_classes = static_cast<int>(read_dataset(f.data, Flavour::Auto, f.skip_bad).classes.size());
+  o.data = f.data;
+  if (f.roles)
+    o.data = write_role_windows(f, o.config);
+  else
+    o.config.model.num_classes = static_cast<int>(read_dataset(f.data, Flavour::Auto, f.skip_bad).classes.size());
   if (f.steps > 0) o.config.train.steps = static_cast<int>(f.steps);
   if (f.batch > 0) o.config.train.batch = static_cast<int>(f.batch);
   if (f.save_every > 0) o.config.train.save_every = static_cast<int>(f.save_every);
   if (f.lr > 0) o.config.train.lr = f.lr;
-  o.data = f.data;
   o.out = f.out;
   o.resume = f.resume;
   o.device = f.device;
@@ -46,10 +93,14 @@ void run_recognizer_train(const RecognizerFlags& f) {
   if (o.distributed.rank == 0) std::cerr << "arflow: training the ST-GCN recognizer " << o.config.name << " (" << probe->parameter_count()
             << " parameters, width " << o.config.model.d_model << ", " << o.config.model.num_classes << " classes, "
             << o.config.train.clip_frames << "-frame clips) on " << f.data << " for " << o.config.train.steps
-            << " steps -> " << f.out << "\n";
+            << " steps -> " << f.out << (f.roles ? " (role classifier)" : "") << "\n";
   const bool trained = train(o);
   if (o.distributed.rank != 0) return;  // rank 0 reports the held-out accuracy
   if (trained) std::cerr << "arflow: wrote " << f.out << "/model.pt, log.jsonl, loss.html\n";
+  if (f.roles) {
+    write_role_classifier_marker(f.out, f.window, f.hold);
+    return print_role_accuracy(f);
+  }
   const auto recognizer = Recognizer::load(f.out, f.device);
   const std::string split = f.test.empty() ? f.data : f.test;
   const auto data = read_dataset(split, Flavour::Auto, f.skip_bad);
@@ -66,7 +117,7 @@ void run_recognizer_train(const RecognizerFlags& f) {
 }
 
 struct EvalFlags {
-  std::string model, data, train_data, recognizer, json, features, device = "cpu", smplx;
+  std::string model, data, train_data, recognizer, json, features, device = "cpu", smplx, roles, role_classifier;
   SamplingFlags sampling;
   int samples = 0, repeats = 20;
   bool reverse = false;
@@ -116,11 +167,48 @@ void run_recognizer_free(const EvalFlags& f, const PartnerModel& model, const Ge
   if (!f.json.empty()) write_file_atomic(f.json, to_json(r).dump(1) + "\n");
 }
 
+// Tab. B.6 (--roles): Real, then the model, on role-switching sequences.
+void run_role_eval(const EvalFlags& f, const GenerateOptions& g, const Skeleton& skeleton) {
+  if (f.recognizer.empty()) fail("--roles", "needs --recognizer (FID of the segment windows)");
+  if (f.reverse) fail("--reverse", "does not go with --roles (the direction follows the roles)");
+  if (f.roles != "auto" && !f.role_classifier.empty()) fail("--role-classifier", "is used only with --roles auto");
+  const auto recognizer = Recognizer::load(f.recognizer, f.device);
+  std::unique_ptr<RoleClassifier> classifier;
+  if (!f.role_classifier.empty()) classifier = std::make_unique<RoleClassifier>(RoleClassifier::load(f.role_classifier, f.device));
+  RoleEvalOptions o;
+  o.roles = f.roles;
+  o.samples = f.samples;
+  o.generate = g;
+  o.stream.generate = g;
+  o.stream.seed = f.seed;
+  const auto test = read_dataset(f.data, Flavour::Auto, f.skip_bad);
+  std::unique_ptr<RawDataset> train;
+  if (!f.train_data.empty()) train = std::make_unique<RawDataset>(read_dataset(f.train_data, Flavour::Auto, f.skip_bad));
+  const auto r = evaluate_role_switching(f.model, recognizer, classifier.get(), test, train.get(), skeleton, o, f.device);
+  std::printf("role switching: %lld test sequences, person A given, %lld segment windows of %lld frames; model %s (%s); "
+              "roles %s\n", (long long)r.sequences, (long long)r.windows, (long long)r.segment_frames, f.model.c_str(),
+              r.model.c_str(), r.roles.c_str());
+  if (r.role_accuracy >= 0)
+    std::printf("role classifier per-frame accuracy (person A): %.4f raw, %.4f held\n", r.raw_role_accuracy, r.role_accuracy);
+  std::printf("%-34s %10s %7s %8s %10s %7s %8s %9s %12s %12s\n", "", "FID", "Acc", "Div", "MModality", "IF %", "IV cm3",
+              "Skate cm", "jump m/frm", "other m/frm");
+  for (const auto& row : r.rows) {
+    char fid[32] = "-";
+    if (row.has_fid) std::snprintf(fid, sizeof fid, "%.3f", row.fid);
+    std::printf("%-34s %10s %7.3f %8.3f %10.3f %7.2f %8.1f %9.3f %12.4f %12.4f\n", row.name.c_str(), fid, row.accuracy,
+                row.diversity, row.multimodality, row.physical.if_percent, row.physical.iv_cm3, row.physical.skate_cm,
+                row.boundary_step_m, row.other_step_m);
+  }
+  if (!f.json.empty()) write_file_atomic(f.json, to_json(r).dump(1) + "\n");
+}
+
 void run_eval(const EvalFlags& f) {
   auto g = generate_options(f.sampling, f.reverse);
   const auto skeleton = load_skeleton(f.smplx);
   g.skeleton = skeleton;
   torch::manual_seed(f.seed);
+  if (!f.roles.empty()) return run_role_eval(f, g, skeleton);
+  if (!f.role_classifier.empty()) fail("--role-classifier", "needs --roles auto");
   auto model = load_model(f.model, f.device);
   if (f.recognizer.empty()) {
     if (!f.features.empty()) fail("--features", "needs --recognizer (the features are the recognizer's)");
@@ -164,6 +252,9 @@ void register_eval_commands(CLI::App& app, Commands& commands) {
     add_seed_flag(sub, f->seed, "fixes initialisation and data order");
     sub->add_flag("--resume", f->resume, "continue OUT/model.pt exactly where it stopped (same config)");
     add_skip_bad_flag(sub, f->skip_bad, "--data and --test");
+    sub->add_flag("--roles", f->roles, "train the role classifier instead (paper App. B.5): --data is role-switching sequences (arflow synth --role-switching); it learns from causal windows of one person whether that person acts or reacts (written to OUT/role_windows.h5); prints the per-frame accuracy on --test");
+    sub->add_option("--window", f->window, "with --roles: frames of a window (the person's recent past, frame h included)")->check(CLI::Range(1, 1000));
+    sub->add_option("--hold", f->hold, "with --roles: frames the other state must last before the classifier's state switches (a causal debounce; 1 = none)")->check(CLI::Range(1, 1000));
     add_distributed_flags(sub, f->distributed);
     commands.push_back({sub, [f] { run_recognizer_train(*f); }});
   }
@@ -184,6 +275,9 @@ void register_eval_commands(CLI::App& app, Commands& commands) {
     add_seed_flag(sub, f->seed);
     add_skip_bad_flag(sub, f->skip_bad, "--data and --train-data");
     add_smplx_flag(sub, f->smplx, "for the FK of guidance and of the metrics");
+    sub->add_option("--roles", f->roles, "Tab. B.6 on role-switching sequences (--data roles_test.h5): person A given, its partner generated with the direction of the role classifier's state (auto), or forward / reverse only (the baseline: forward only); --samples = test sequences (default all)")
+        ->check(CLI::IsMember({"auto", "forward", "reverse"}));
+    sub->add_option("--role-classifier", f->role_classifier, "role classifier run folder (arflow recognizer train --roles), for --roles auto");
     commands.push_back({sub, [f] { run_eval(*f); }});
   }
 }

@@ -10,6 +10,7 @@
 #include "arflow/motion_file.h"
 #include "arflow/npy.h"
 #include "arflow/pair_layout.h"
+#include "arflow/roles.h"
 #include "arflow/train.h"
 #include "commands.h"
 #include "flags.h"
@@ -79,7 +80,7 @@ void run_train(const TrainFlags& f) {
 }
 
 struct SampleFlags {
-  std::string model, actor, key, out, device = "cpu", smplx;
+  std::string model, actor, key, out, device = "cpu", smplx, roles, role_classifier, roles_out;
   SamplingFlags sampling;
   int count = 1, label = -1;
   bool reverse = false;
@@ -107,10 +108,41 @@ torch::Tensor read_known_person(const SampleFlags& f) {
   return motion.narrow(-1, f.reverse ? 3 : 0, 3).contiguous();
 }
 
+// --roles: person A of --actor is given and its role may change; the partner is generated forward
+// where A acts and in reverse where it reacts (generate_with_roles), with one ARFlow model.
+void run_sample_with_roles(const SampleFlags& f, const GenerateOptions& options) {
+  if (f.reverse) fail("--reverse", "does not go with --roles (the direction follows the roles)");
+  if (f.count != 1) fail("--count", "--roles generates one partner");
+  if (f.roles == "auto" && f.role_classifier.empty()) fail("--role-classifier", "is needed with --roles auto");
+  if (f.roles != "auto" && !f.role_classifier.empty()) fail("--role-classifier", "is used only with --roles auto");
+  const auto model = load_model(f.model, f.device);
+  if (model->config().method != "arflow")
+    fail("--roles", "the " + model->config().method + " baseline is conditional: it generates only forward and cannot switch roles");
+  if (model->config().model.num_classes > 0) fail("--roles", "needs an unconstrained model (no --condition label)");
+  const auto engine = StreamEngine::load(f.model, f.device);
+  const auto person = read_known_person(f);  // [T,56,3]
+  const int64_t T = person.size(0);
+  torch::Tensor reverse = torch::full({T}, f.roles == "reverse" ? 1 : 0, torch::kLong);
+  if (f.roles == "auto") reverse = RoleClassifier::load(f.role_classifier, f.device).roles(person);
+  StreamOptions stream;
+  stream.generate = options;
+  stream.seed = f.seed;
+  const auto partner = generate_with_roles(engine, person, reverse, stream);
+  write_npy(f.out, torch::cat({person, partner}, -1).contiguous());
+  if (!f.roles_out.empty()) write_npy(f.roles_out, reverse);
+  const int64_t reversed = reverse.sum().item<int64_t>(),
+                switches = T > 1 ? (reverse.narrow(0, 1, T - 1) != reverse.narrow(0, 0, T - 1)).sum().item<int64_t>() : 0;
+  std::cerr << "arflow: wrote " << f.out << " [" << T << ", 56, 6] (the given person in channels 0:3, the partner in 3:6; "
+            << T - reversed << " frames forward, " << reversed << " reverse, " << switches << " switches; "
+            << options.steps << " steps of " << model->describe() << ")\n";
+}
+
 void run_sample(const SampleFlags& f) {
   auto options = generate_options(f.sampling, f.reverse);
   options.skeleton = load_skeleton(f.smplx);
   torch::manual_seed(f.seed);
+  if (!f.roles.empty()) return run_sample_with_roles(f, options);
+  if (!f.role_classifier.empty() || !f.roles_out.empty()) fail("--role-classifier", "and --roles-out need --roles");
   auto model = load_model(f.model, f.device);
   const int classes = model->config().model.num_classes;
   if (classes > 0 && (f.label < 0 || f.label >= classes))
@@ -167,6 +199,10 @@ void register_model_commands(CLI::App& app, Commands& commands) {
     add_device_flag(sub, f->device);
     add_seed_flag(sub, f->seed, "fixes the random numbers of --beta: same seed, same output");
     add_smplx_flag(sub, f->smplx, "for the FK of guidance");
+    sub->add_option("--roles", f->roles, "role switching (paper App. B.5): the given person (the pair's channels 0:3) may act or react; auto: a role classifier's state picks, per frame, forward (it acts: generate the reaction) or reverse (it reacts: generate the action), joined without a jump; forward / reverse: one direction; streamed, so any length")
+        ->check(CLI::IsMember({"auto", "forward", "reverse"}));
+    sub->add_option("--role-classifier", f->role_classifier, "role classifier run folder (arflow recognizer train --roles), for --roles auto");
+    sub->add_option("--roles-out", f->roles_out, "with --roles: also write the direction of each frame, .npy [T] int64 (0 forward, 1 reverse)");
     commands.push_back({sub, [f] { run_sample(*f); }});
   }
 }
