@@ -112,6 +112,10 @@ TEST(Npy, BadFilesGiveUserErrorsNamingTheFile) {
   EXPECT_NE(expect_user_error([&] { parse_npy(with_shape("(99999999999999999999999,)"), "big.npy"); }).find("too large"), std::string::npos);
   EXPECT_NE(expect_user_error([&] { parse_npy(with_shape("(2,'x')"), "text.npy"); }).find("not a tuple of whole numbers"), std::string::npos);
   EXPECT_EQ(parse_npy(with_shape("(2L, )"), "py2.npy").sizes(), (std::vector<int64_t>{2}));
+  // A 0 makes the count 0, but the other dimensions still make the strides (fuzz_npy: a c10::Error).
+  EXPECT_NE(expect_user_error([&] { parse_npy(with_shape("(68, 0, 8100000000800, 56, 6, 56, 6)"), "zero.npy"); }).find("too large"),
+            std::string::npos);
+  EXPECT_EQ(parse_npy(with_shape("(0, 56, 6)"), "empty.npy").sizes(), (std::vector<int64_t>{0, 56, 6}));
 }
 
 TEST(Npz, ReadsNumpySavezStoredAndCompressed) {

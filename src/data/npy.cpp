@@ -106,12 +106,16 @@ torch::Tensor parse_npy(const std::string& bytes, const std::string& where) {
   if (kind == 'O') fail(where, "holds pickled Python objects (dtype 'O'), which cannot be read");
   if (dtype == nullptr || (order != '<' && order != '>' && order != '|' && order != '='))
     fail(where, "unsupported dtype '" + h.descr + "'");
-  int64_t count = 1;  // elements, checked for overflow: a hostile shape must not wrap around
+  // Elements, checked for overflow: a hostile shape must not wrap around. The product of the
+  // nonzero dimensions is checked too, since strides are made of it even when a 0 makes the count 0
+  // (found by fuzz_npy: (68, 0, 56, 6, 8100000000800, 56, 6) overflowed LibTorch's strides).
+  int64_t count = 1, strides = 1;
   for (int64_t d : h.shape) {
     if (d < 0) fail(where, "negative dimension in shape " + c10::str(h.shape));
-    if (d > 0 && count > std::numeric_limits<int64_t>::max() / 8 / d)
+    if (d > 0 && strides > std::numeric_limits<int64_t>::max() / 8 / d)
       fail(where, "shape " + c10::str(h.shape) + " is too large");
     count *= d;
+    strides *= std::max<int64_t>(d, 1);
   }
   const size_t nbytes = static_cast<size_t>(count) * size;
   const size_t available = bytes.size() - h.data_offset;
