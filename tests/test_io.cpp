@@ -677,11 +677,20 @@ TEST(Viewer, HeadlessChromiumShowsBothFiguresMovingAndPlaying) {
   // The frame counter, read back from the DOM: paused at 45, and playing from 0 advances.
   auto paused = chromium(page + "#play=0&frame=45", dir / "profile", "--dump-dom");
   EXPECT_NE(paused.output.find("frame 46 / 60"), std::string::npos) << paused.output.substr(0, 400);
-  auto playing = chromium(page + "#play=1&frame=0", dir / "profile", "--dump-dom", 1000);
-  const size_t at = playing.output.find("id=\"counter\"");
-  ASSERT_NE(at, std::string::npos) << playing.output.substr(0, 400);
-  const std::string counter = playing.output.substr(at, 60);
-  const size_t number = counter.find(">frame ");
-  ASSERT_NE(number, std::string::npos) << counter;
-  EXPECT_GT(std::atoi(counter.c_str() + number + 7), 1) << "playback did not advance: " << counter;
+  // Playing from 0 at a quarter speed (the 2 s clip lasts 8 s, so no budget below wraps it) must leave
+  // frame 1. Chromium's virtual time runs on while a loaded machine is still starting the page
+  // (CI once saw frame 1 after 1000 ms beside another test), so a second, longer look is allowed.
+  std::string counter;
+  int shown = 0;
+  for (int budget_ms : {1500, 5000}) {
+    auto playing = chromium(page + "#play=1&speed=0.25&frame=0", dir / "profile", "--dump-dom", budget_ms);
+    const size_t at = playing.output.find("id=\"counter\"");
+    ASSERT_NE(at, std::string::npos) << playing.output.substr(0, 400);
+    counter = playing.output.substr(at, 60);
+    const size_t number = counter.find(">frame ");
+    ASSERT_NE(number, std::string::npos) << counter;
+    shown = std::atoi(counter.c_str() + number + 7);
+    if (shown > 1) break;
+  }
+  EXPECT_GT(shown, 1) << "playback did not advance: " << counter;
 }
