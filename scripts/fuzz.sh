@@ -3,7 +3,8 @@
 # runs each for FUZZ_SECONDS (default 60) from the committed seed corpus, then prints a table of
 # executions, coverage and findings. A crash, a leak, a timeout > 1 s, an allocation > 1 GB or an
 # escaped non-UserError exception fails the run; the input is kept in build-fuzz/findings/.
-# Usage: scripts/fuzz.sh [SECONDS] [HARNESS ...]; FUZZ_SEED=N fixes libFuzzer's seed (CI: 1), 0 = random.
+# Usage: scripts/fuzz.sh [SECONDS] [HARNESS ...]; FUZZ_SEED=N fixes libFuzzer's seed (CI: 1), 0 = random;
+# FUZZ_RUNS=N stops a harness after N executions if that comes before SECONDS (the 1M-run target).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 seconds=${1:-${FUZZ_SECONDS:-60}}
@@ -14,7 +15,7 @@ build="$root/build-fuzz"
 cmake -S "$root/fuzz" -B "$build" -DCMAKE_CXX_COMPILER=clang++ > /dev/null
 cmake --build "$build" -j 2 > "$build/build.log" 2>&1 || { tail -40 "$build/build.log"; exit 1; }
 mkdir -p "$build/findings"
-printf '%-14s %12s %10s %8s %8s  %s\n' harness executions "exec/s" cov ft result
+printf '%-14s %8s %12s %10s %8s %8s  %s\n' harness seconds executions "exec/s" cov ft result
 status=0
 for h in "${harnesses[@]}"; do
   work="$build/corpus/$h"
@@ -23,19 +24,25 @@ for h in "${harnesses[@]}"; do
   [ -f "$root/fuzz/$h.dict" ] && dict=(-dict="$root/fuzz/$h.dict")
   # HDF5 itself mallocs what a corrupt header says and handles the failure (it returns an error,
   # which we report): for h5 only, absurd allocations return null instead of stopping the run, and
-  # the 2 GB RSS limit still catches ours. fuzz/asan.supp and fuzz/lsan.supp hold HDF5's own bugs.
+  # the 2 GB RSS limit still catches ours. A C malloc over 1 GB returns null at once (HDF5 asks
+  # 1.4 GB for a corrupt object header, and ASan spends 7 s mapping it, where glibc's lazy mmap takes
+  # nothing); our C++ new over 1 GB still stops the run. fuzz/asan.supp and fuzz/lsan.supp hold
+  # HDF5's own bugs.
   limits=(-malloc_limit_mb=1024)
   null=0
-  if [ "$h" = h5 ]; then limits=(-malloc_limit_mb=1000000000); null=1; fi
+  asan_h5=""
+  if [ "$h" = h5 ]; then limits=(-malloc_limit_mb=1000000000); null=1; asan_h5=":max_allocation_size_mb=1024"; fi
   log="$build/$h.log"
+  started=$(date +%s)
   set +e
-  (cd "$build/findings" && ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=$null:suppressions="$root/fuzz/asan.supp" LSAN_OPTIONS=suppressions="$root/fuzz/lsan.supp" \
+  (cd "$build/findings" && ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=$null:suppressions="$root/fuzz/asan.supp$asan_h5" LSAN_OPTIONS=suppressions="$root/fuzz/lsan.supp" \
      "$build/fuzz_$h" "${dict[@]}" -max_total_time="$seconds" -timeout=1 -rss_limit_mb=2048 "${limits[@]}" \
-     -seed="${FUZZ_SEED:-0}" -print_final_stats=1 -artifact_prefix="$build/findings/$h-" "$work" "$root/fuzz/corpus/$h" > "$log" 2>&1)
+     -seed="${FUZZ_SEED:-0}" -runs="${FUZZ_RUNS:--1}" -print_final_stats=1 -artifact_prefix="$build/findings/$h-" "$work" "$root/fuzz/corpus/$h" > "$log" 2>&1)
   rc=$?
   set -e
+  elapsed=$(( $(date +%s) - started ))
   runs=$(grep -o 'stat::number_of_executed_units: [0-9]*' "$log" | awk '{print $2}' | tail -1)
-  speed=$(( ${runs:-0} / seconds ))
+  speed=$(( ${runs:-0} / (elapsed > 0 ? elapsed : 1) ))
   cov=$(grep -o 'cov: [0-9]*' "$log" | tail -1 | awk '{print $2}')
   ft=$(grep -o 'ft: [0-9]*' "$log" | tail -1 | awk '{print $2}')
   result=ok
@@ -43,7 +50,7 @@ for h in "${harnesses[@]}"; do
     result="FOUND (exit $rc): $(grep -m1 -E 'ERROR|fuzz: not a UserError|SUMMARY' "$log" | cut -c1-100)"
     status=1
   fi
-  printf '%-14s %12s %10s %8s %8s  %s\n' "$h" "${runs:-?}" "${speed:-?}" "${cov:-?}" "${ft:-?}" "$result"
+  printf '%-14s %8s %12s %10s %8s %8s  %s\n' "$h" "$elapsed" "${runs:-?}" "${speed:-?}" "${cov:-?}" "${ft:-?}" "$result"
 done
 echo "logs: $build/<harness>.log; crashing inputs: $build/findings/"
 exit $status

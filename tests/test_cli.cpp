@@ -863,7 +863,9 @@ TEST(Cli, RoleSwitchingDataClassifierSampleAndEval) {
            "sample --model " + model + " --actor " + roles_test + " --key " + seq.key + " --roles auto --role-classifier " + rec +
                " --out " + (dir / "x.npy"),  // a recognizer that is not a role classifier
            "recognizer train --roles --data " + (dir / "d/synth_train.h5") + " --out " + (dir / "rc2") + " --config tiny",  // no annotation
-           "eval --roles auto --model " + model + " --data " + roles_test + " --recognizer " + rec}) {
+           "eval --roles auto --model " + model + " --data " + roles_test + " --recognizer " + rec,
+           "eval --roles forward --reverse --model " + model + " --data " + roles_test + " --recognizer " + rec,
+           "recognizer train --data " + roles_train + " --out " + (dir / "rc3") + " --config tiny --window 12"}) {  // no --roles
     auto r = run(bad);
     EXPECT_EQ(r.code, 2) << bad << "\n" << r.output;
     EXPECT_NE(r.output.find("arflow: error:"), std::string::npos) << bad << "\n" << r.output;

@@ -283,6 +283,70 @@ TEST(Roles, WindowsAreTheCausalPastOfOnePersonAndLabelledByItsRole) {
     EXPECT_EQ(role_class_names()[w[k].label], expected[k] == 0 ? "acting" : "reacting");
   }
   EXPECT_TRUE(torch::equal(w[5].motion, person_windows(data.sequences[0].motion.narrow(-1, 3, 3), W)[2]));
+  // a stride keeps the windows of frames 0, stride, ... only: T = 7, stride 3 -> frames 0, 3, 6
+  auto strided = person_windows(person, W, 3);
+  ASSERT_EQ(strided.size(0), 3);
+  for (int64_t k = 0; k < 3; ++k) EXPECT_TRUE(torch::equal(strided[k], windows[3 * k])) << k;
+}
+
+TEST(Roles, AgreementCountsRawAndHeldFramesThatMatchTheAnnotation) {
+  const auto raw = torch::tensor({0, 0, 1, 0, 1, 1, 1, 0, 1, 1}, torch::kLong);
+  const auto truth = torch::tensor({0, 0, 0, 0, 1, 1, 1, 1, 1, 1}, torch::kLong);
+  RoleAgreement a;
+  a.add(raw, truth, 2);  // raw wrong at frames 2 and 7; held (0,0,0,0,0,1,1,1,1,1) wrong at frame 4
+  EXPECT_EQ(a.frames, 10);
+  EXPECT_EQ(a.raw, 8);
+  EXPECT_EQ(a.held, 9);
+  a.add(raw, 1 - truth, 2);  // the opposite annotation: right exactly where it was wrong
+  EXPECT_EQ(a.frames, 20);
+  EXPECT_DOUBLE_EQ(a.raw_rate(), 10.0 / 20);
+  EXPECT_DOUBLE_EQ(a.held_rate(), 10.0 / 20);
+  EXPECT_EQ(RoleAgreement{}.held_rate(), -1);
+  EXPECT_THROW(a.add(raw, truth.narrow(0, 0, 9), 2), UserError);
+}
+
+TEST(Roles, SegmentStepsSeeAJumpOnlyWhereItHappens) {
+  const auto skeleton = Skeleton::default_adult();
+  const int64_t T = 30, L = 10;
+  // Rest pose; the root jumps 0.3 m in x at frame `jump`, then walks 0.01 m a frame from 25 on:
+  // every joint moves as the root does.
+  auto person_with_jump_at = [&](int64_t jump) {
+    auto person = torch::zeros({T, kNumRows, 3});
+    for (int64_t h = 0; h < T; ++h)
+      person[h][kTranslationRow][0] = (h >= jump ? 0.3 : 0.0) + (h >= 25 ? 0.01 * double(h - 25) : 0.0);
+    return person;
+  };
+  SegmentSteps at_boundary;
+  at_boundary.add(skeleton, person_with_jump_at(10), L);  // boundaries at frames 10 and 20
+  EXPECT_EQ(at_boundary.boundaries, 2);
+  EXPECT_EQ(at_boundary.others, 27);
+  EXPECT_NEAR(at_boundary.boundary_m(), 0.3 / 2, 1e-5);
+  EXPECT_NEAR(at_boundary.other_m(), 4 * 0.01 / 27, 1e-5);
+  SegmentSteps inside;
+  inside.add(skeleton, person_with_jump_at(15), L);
+  EXPECT_NEAR(inside.boundary_m(), 0.0, 1e-5);
+  EXPECT_NEAR(inside.other_m(), (0.3 + 4 * 0.01) / 27, 1e-5);
+  inside.add(skeleton, person_with_jump_at(10), L);  // sums over persons
+  EXPECT_NEAR(inside.boundary_m(), 0.3 / 4, 1e-5);
+}
+
+TEST(Roles, RequestsAreCheckedAgainstTheRun) {
+  Config arflow;
+  arflow.method = "arflow";
+  EXPECT_NO_THROW(check_role_request("forward", false, false, arflow, false));
+  EXPECT_NO_THROW(check_role_request("auto", true, false, arflow, false));
+  EXPECT_THROW(check_role_request("sideways", false, false, arflow, false), UserError);
+  EXPECT_THROW(check_role_request("auto", false, false, arflow, false), UserError);    // no classifier
+  EXPECT_THROW(check_role_request("reverse", true, false, arflow, false), UserError);  // a classifier without auto
+  EXPECT_THROW(check_role_request("forward", false, true, arflow, false), UserError);  // --reverse
+  Config labelled = arflow;
+  labelled.model.num_classes = 4;
+  EXPECT_THROW(check_role_request("forward", false, false, labelled, false), UserError);
+  Config baseline;
+  baseline.method = "regennet";
+  EXPECT_NO_THROW(check_role_request("forward", false, false, baseline, true));  // eval's forward-only row
+  EXPECT_THROW(check_role_request("forward", false, false, baseline, false), UserError);
+  EXPECT_THROW(check_role_request("auto", true, false, baseline, true), UserError);
 }
 
 TEST(Roles, GenerationFollowsEachDirectionAndCrossfadesAtTheSwitch) {

@@ -36,8 +36,9 @@ const std::vector<std::string>& role_class_names();
 // (the sequence's role annotation, acting_person in synth.h), 1 when it reacts. UserError for a
 // sequence without annotation.
 std::vector<RawSequence> role_windows(const RawDataset& data, int64_t window, int64_t stride);
-// The window of each frame h of one person: person [T,56,3] -> [T,W,56,6] (as role_windows).
-torch::Tensor person_windows(const torch::Tensor& person, int64_t window);
+// The window of frames h = 0, stride, 2·stride, ... of one person: person [T,56,3] ->
+// [ceil(T / stride),W,56,6] (as role_windows; stride 1: every frame).
+torch::Tensor person_windows(const torch::Tensor& person, int64_t window, int64_t stride = 1);
 
 // A trained role classifier: an ST-GCN recognizer (arflow recognizer train --roles) on windows of
 // its training window length, with REC/roles.json saying so.
@@ -61,6 +62,16 @@ class RoleClassifier {
 // Writes RUN/roles.json (what makes a recognizer run a role classifier).
 void write_role_classifier_marker(const std::string& dir, int64_t window, int64_t hold);
 
+// How often a role classifier's state agrees with the annotation, summed over the persons added:
+// raw [T] int64 (RoleClassifier::raw_roles), truth [T] int64 (0 acting, 1 reacting), the held
+// state as hold_roles(raw, hold).
+struct RoleAgreement {
+  int64_t frames = 0, raw = 0, held = 0;  // frames seen, and those the raw / held state gets right
+  void add(const torch::Tensor& raw_roles, const torch::Tensor& truth, int64_t hold);
+  double raw_rate() const { return frames > 0 ? double(raw) / double(frames) : -1; }
+  double held_rate() const { return frames > 0 ? double(held) / double(frames) : -1; }
+};
+
 // A causal debounce: the state changes to the other value only after `hold` consecutive frames of
 // it. raw: [T] int64 -> [T] int64. hold <= 1 returns raw.
 torch::Tensor hold_roles(const torch::Tensor& raw, int64_t hold);
@@ -76,7 +87,34 @@ torch::Tensor generate_with_roles(const std::shared_ptr<const StreamEngine>& eng
                                   const torch::Tensor& reverse, const StreamOptions& options, int64_t blend = 10,
                                   bool progress = true);
 
+// The role flags of sample and eval checked against a run's config before anything is loaded:
+// roles is auto, forward or reverse; a role classifier with auto and only then; no --reverse (the
+// direction follows the roles); an ARFlow run without label conditioning, or, where
+// `baseline_forward`, the conditional baseline with forward. UserError "--flag: ..." otherwise.
+void check_role_request(const std::string& roles, bool has_classifier, bool reverse, const Config& run,
+                        bool baseline_forward);
+
+// A run for role switching, read once: the PartnerModel (describe, the baseline's generation)
+// and, for an ARFlow run, the streaming engine on the same weights (null for the baseline).
+struct RoleRun {
+  std::unique_ptr<PartnerModel> model;
+  std::shared_ptr<StreamEngine> engine;
+};
+RoleRun load_role_run(const std::string& dir, const std::string& device = "cpu");
+
 // ---------------------------------------------------------------- Tab. B.6
+
+// The partner's mean joint move per frame (Tab. B.6's jump column), split between the segment
+// boundaries and the other frames, summed over the persons added: person [T,56,3]; frame h >= 1
+// moves |joints(h) - joints(h-1)| averaged over the 55 joints; h is a boundary when it is a
+// multiple of segment_frames.
+struct SegmentSteps {
+  double boundary_sum = 0, other_sum = 0;
+  int64_t boundaries = 0, others = 0;
+  void add(const Skeleton& skeleton, const torch::Tensor& person, int64_t segment_frames);
+  double boundary_m() const { return boundaries > 0 ? boundary_sum / double(boundaries) : 0; }
+  double other_m() const { return others > 0 ? other_sum / double(others) : 0; }
+};
 
 struct RoleEvalOptions {
   std::string roles = "auto";  // auto (needs the classifier), forward, reverse
@@ -107,7 +145,7 @@ struct RoleEvalResult {
 // recognizer's features of the real and generated windows (the Real row: the test windows vs the
 // training windows when `train` is given); accuracy, diversity, multimodality, IF / IV / skate of
 // the windows; the boundary jump of the partner. UserError for a baseline with auto or reverse,
-// auto without a classifier, a recognizer of another class count.
+// auto without a classifier (check_role_request), a recognizer of another class count.
 RoleEvalResult evaluate_role_switching(const std::string& model_dir, const Recognizer& recognizer,
                                        const RoleClassifier* classifier, const RawDataset& test, const RawDataset* train,
                                        const Skeleton& skeleton, const RoleEvalOptions& options,

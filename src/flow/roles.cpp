@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "arflow/checkpoint.h"
 #include "arflow/errors.h"
 #include "arflow/files.h"
 #include "arflow/pair_layout.h"
@@ -49,12 +50,11 @@ torch::Tensor acting_person(const RawSequence& sequence, const std::string& wher
   return acting_person(static_cast<int>(first), switches, sequence.motion.size(0));
 }
 
-torch::Tensor person_windows(const torch::Tensor& person, int64_t window) {
-  const int64_t T = person.size(0);
+torch::Tensor person_windows(const torch::Tensor& person, int64_t window, int64_t stride) {
+  const auto ends = torch::arange(0, person.size(0), stride, torch::kLong);  // the windows' frames h
   // frame index of window h's slot i: h - W + 1 + i, clamped at 0
-  auto index = (torch::arange(T, torch::kLong).unsqueeze(1) + torch::arange(window, torch::kLong).unsqueeze(0) - (window - 1))
-                   .clamp_min(0);
-  auto frames = person.index_select(0, index.flatten()).view({T, window, kNumRows, 3});
+  auto index = (ends.unsqueeze(1) + torch::arange(window, torch::kLong).unsqueeze(0) - (window - 1)).clamp_min(0);
+  auto frames = person.index_select(0, index.flatten()).view({ends.size(0), window, kNumRows, 3});
   return torch::cat({frames, frames}, -1);  // the person in both channel halves
 }
 
@@ -65,12 +65,12 @@ std::vector<RawSequence> role_windows(const RawDataset& data, int64_t window, in
     const auto acting = acting_person(seq, data.path + "[" + seq.key + "]");
     if (out.size() + 2 * size_t(seq.motion.size(0)) > 999999) fail(data.path, "more than 999,999 role windows: use a larger --window or fewer sequences");
     for (int p = 0; p < 2; ++p) {
-      const auto windows = person_windows(seq.motion.narrow(-1, 3 * p, 3), window);
+      const auto windows = person_windows(seq.motion.narrow(-1, 3 * p, 3), window, stride);
       for (int64_t h = 0; h < seq.motion.size(0); h += stride) {
         const int label = acting[h].item<int64_t>() == p ? 0 : 1;
         char key[64];
         std::snprintf(key, sizeof key, "N%06zuA%03d", out.size(), label + 1);
-        out.push_back({key, windows[h].contiguous(), label,
+        out.push_back({key, windows[h / stride].contiguous(), label,
                        {{"person", double(p)}, {"frame", double(h)}}});
       }
     }
@@ -91,6 +91,13 @@ torch::Tensor hold_roles(const torch::Tensor& raw, int64_t hold) {
     o[h] = state;
   }
   return out;
+}
+
+void RoleAgreement::add(const torch::Tensor& raw_roles, const torch::Tensor& truth, int64_t hold) {
+  if (raw_roles.numel() != truth.numel()) fail("roles", "one annotated role per frame is needed");
+  frames += truth.numel();
+  raw += (raw_roles == truth).sum().item<int64_t>();
+  held += (hold_roles(raw_roles, hold) == truth).sum().item<int64_t>();
 }
 
 void write_role_classifier_marker(const std::string& dir, int64_t window, int64_t hold) {
@@ -120,6 +127,27 @@ torch::Tensor RoleClassifier::raw_roles(const torch::Tensor& person) const {
 }
 
 torch::Tensor RoleClassifier::roles(const torch::Tensor& person) const { return hold_roles(raw_roles(person), hold_); }
+
+void check_role_request(const std::string& roles, bool has_classifier, bool reverse, const Config& run,
+                        bool baseline_forward) {
+  if (roles != "auto" && roles != "forward" && roles != "reverse")
+    fail("--roles", "must be auto, forward or reverse, not '" + roles + "'");
+  if (reverse) fail("--reverse", "does not go with --roles (the direction follows the roles)");
+  if (roles == "auto" && !has_classifier) fail("--role-classifier", "is needed with --roles auto");
+  if (roles != "auto" && has_classifier) fail("--role-classifier", "is used only with --roles auto");
+  if (run.method != "arflow" && !(baseline_forward && roles == "forward"))
+    fail("--roles", "the " + run.method + " baseline is conditional: it generates only forward and cannot switch roles" +
+                        (baseline_forward ? " (--roles forward)" : ""));
+  if (run.method == "arflow" && run.model.num_classes > 0)
+    fail("--roles", "needs an unconstrained model (no --condition label)");
+}
+
+RoleRun load_role_run(const std::string& dir, const std::string& device) {
+  if (read_run_config(dir).method != "arflow") return {load_model(dir, device), nullptr};
+  auto run = load_arflow_run(dir, device);
+  auto model = make_arflow_model(run.config, run.net, run.stats, run.step, run.device);
+  return {std::move(model), std::make_shared<StreamEngine>(std::move(run))};
+}
 
 torch::Tensor generate_with_roles(const std::shared_ptr<const StreamEngine>& engine, const torch::Tensor& person,
                                   const torch::Tensor& reverse, const StreamOptions& options, int64_t blend,
@@ -211,33 +239,19 @@ torch::Tensor segment_windows(const torch::Tensor& pair, const Segmented& s, boo
   return torch::stack(windows);
 }
 
-// The partner's mean joint move per frame: person [T,56,3] -> [T-1] metres (frame h-1 -> h).
-torch::Tensor joint_steps(const Skeleton& skeleton, const torch::Tensor& person) {
-  auto joints = person_joints(skeleton, person);  // [T,55,3]
-  return (joints.narrow(0, 1, joints.size(0) - 1) - joints.narrow(0, 0, joints.size(0) - 1)).norm(2, -1).mean(-1);
-}
-
 struct Windows {
   std::vector<torch::Tensor> pairs;  // [S,L,56,6] per sequence, by role
   std::vector<torch::Tensor> given_first;  // the same, A (the given person) in channels 0:3
   std::vector<int64_t> labels;
-  std::vector<double> boundary, other;  // partner's steps
+  SegmentSteps steps;  // the partner's
   void add(const Skeleton& skeleton, const torch::Tensor& pair, const Segmented& s) {
     auto w = segment_windows(pair, s, true);
     pairs.push_back(w);
     given_first.push_back(segment_windows(pair, s, false));
     labels.insert(labels.end(), s.classes.begin(), s.classes.begin() + w.size(0));
-    auto steps = joint_steps(skeleton, pair.narrow(-1, 3, 3).contiguous());
-    auto a = steps.accessor<float, 1>();
-    for (int64_t h = 1; h < pair.size(0); ++h) (h % s.length == 0 ? boundary : other).push_back(a[h - 1]);
+    steps.add(skeleton, pair.narrow(-1, 3, 3).contiguous(), s.length);
   }
 };
-
-double mean_of(const std::vector<double>& v) {
-  double sum = 0;
-  for (double x : v) sum += x;
-  return v.empty() ? 0 : sum / double(v.size());
-}
 
 RoleEvalRow score(const std::string& name, const Windows& w, const Recognizer& recognizer, const torch::Tensor& reference,
                   const Skeleton& skeleton) {
@@ -251,8 +265,8 @@ RoleEvalRow score(const std::string& name, const Windows& w, const Recognizer& r
   row.accuracy = recognition_accuracy(out.logits, labels);
   row.diversity = diversity(out.features);
   row.multimodality = multimodality(out.features, labels, recognizer.num_classes());
-  row.boundary_step_m = mean_of(w.boundary);
-  row.other_step_m = mean_of(w.other);
+  row.boundary_step_m = w.steps.boundary_m();
+  row.other_step_m = w.steps.other_m();
   // the physics with person 0 the given person A (the floor and the skate's person are B's)
   row.physical = physical_metrics(pair_joints(skeleton, torch::cat(w.given_first)).transpose(1, 2));
   return row;
@@ -260,27 +274,35 @@ RoleEvalRow score(const std::string& name, const Windows& w, const Recognizer& r
 
 }  // namespace
 
+void SegmentSteps::add(const Skeleton& skeleton, const torch::Tensor& person, int64_t segment_frames) {
+  if (segment_frames < 1) fail("roles", "segments are at least 1 frame long");
+  const auto joints = person_joints(skeleton, person).to(torch::kDouble);  // [T,55,3]
+  const int64_t T = joints.size(0);
+  if (T < 2) return;
+  const auto moves = (joints.narrow(0, 1, T - 1) - joints.narrow(0, 0, T - 1)).norm(2, -1).mean(-1);  // [T-1]: h-1 -> h
+  const auto a = moves.accessor<double, 1>();
+  for (int64_t h = 1; h < T; ++h) {
+    const bool boundary = h % segment_frames == 0;
+    (boundary ? boundary_sum : other_sum) += a[h - 1];
+    ++(boundary ? boundaries : others);
+  }
+}
+
 RoleEvalResult evaluate_role_switching(const std::string& model_dir, const Recognizer& recognizer,
                                        const RoleClassifier* classifier, const RawDataset& test, const RawDataset* train,
                                        const Skeleton& skeleton, const RoleEvalOptions& options, const std::string& device) {
-  if (options.roles != "auto" && options.roles != "forward" && options.roles != "reverse")
-    fail("--roles", "must be auto, forward or reverse, not '" + options.roles + "'");
-  if (options.roles == "auto" && !classifier) fail("--role-classifier", "is needed with --roles auto");
+  check_role_request(options.roles, classifier != nullptr, false, read_run_config(model_dir), true);
   if (static_cast<int>(test.classes.size()) != recognizer.num_classes())
     fail(test.path, "has " + std::to_string(test.classes.size()) + " classes, the recognizer " + std::to_string(recognizer.num_classes()));
-  const auto model = load_model(model_dir, device);
-  const bool arflow = model->config().method == "arflow";
-  if (!arflow && options.roles != "forward")
-    fail("--roles", "the " + model->config().method + " baseline is conditional: it can only generate forward (--roles forward)");
-  std::shared_ptr<StreamEngine> engine;
-  if (arflow) engine = StreamEngine::load(model_dir, device);
+  const auto [model, engine] = load_role_run(model_dir, device);
+  const bool arflow = engine != nullptr;
   const int64_t n = options.samples > 0 ? std::min<int64_t>(options.samples, test.sequences.size()) : test.sequences.size();
   RoleEvalResult result;
   result.sequences = n;
   result.roles = options.roles;
   result.model = model->describe();
   Windows real, generated;
-  int64_t role_frames = 0, raw_right = 0, held_right = 0;
+  RoleAgreement agreement;
   Progress progress("eval roles", n);
   for (int64_t i = 0; i < n; ++i) {
     check_interrupted();
@@ -294,9 +316,7 @@ RoleEvalResult evaluate_role_switching(const std::string& model_dir, const Recog
       if (options.roles == "auto") {
         const auto raw = classifier->raw_roles(given);
         reverse = hold_roles(raw, classifier->hold());  // A reacting -> generate the actor
-        role_frames += given.size(0);
-        raw_right += (raw == s.acting).sum().item<int64_t>();
-        held_right += (reverse == s.acting).sum().item<int64_t>();
+        agreement.add(raw, s.acting, classifier->hold());  // A reacts where B acts
       }
       partner = generate_with_roles(engine, given, reverse, options.stream, options.blend, false);
     } else {  // each segment forward, on its own
@@ -313,10 +333,8 @@ RoleEvalResult evaluate_role_switching(const std::string& model_dir, const Recog
     progress.update(i + 1);
   }
   progress.finish();
-  if (role_frames > 0) {
-    result.raw_role_accuracy = double(raw_right) / double(role_frames);
-    result.role_accuracy = double(held_right) / double(role_frames);
-  }
+  result.raw_role_accuracy = agreement.raw_rate();
+  result.role_accuracy = agreement.held_rate();
   torch::Tensor reference;
   if (train) {
     Windows train_windows;

@@ -2,6 +2,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "arflow/checkpoint.h"
 #include "arflow/dataset.h"
 #include "arflow/errors.h"
 #include "arflow/evaluate.h"
@@ -51,22 +52,18 @@ void print_role_accuracy(const RecognizerFlags& f) {
   const auto classifier = RoleClassifier::load(f.out, f.device);
   const std::string split = f.test.empty() ? f.data : f.test;
   const auto data = read_dataset(split, Flavour::Auto, f.skip_bad);
-  int64_t frames = 0, raw = 0, held = 0;
+  RoleAgreement agreement;
   for (const auto& seq : data.sequences) {
     const auto acting = acting_person(seq, split + "[" + seq.key + "]");
     for (int p = 0; p < 2; ++p) {
       const auto truth = (acting != p).to(torch::kLong);  // 0: p acts
-      const auto person = seq.motion.narrow(-1, 3 * p, 3).contiguous();
-      const auto r = classifier.raw_roles(person);
-      frames += truth.numel();
-      raw += (r == truth).sum().item<int64_t>();
-      held += (hold_roles(r, classifier.hold()) == truth).sum().item<int64_t>();
+      agreement.add(classifier.raw_roles(seq.motion.narrow(-1, 3 * p, 3).contiguous()), truth, classifier.hold());
     }
   }
   std::printf("%s per-frame role accuracy on %s (%zu sequences x 2 persons, %lld-frame causal windows): %.4f raw, "
               "%.4f held for %lld frames\n",
               f.test.empty() ? "training-set" : "held-out", split.c_str(), data.sequences.size(), (long long)f.window,
-              double(raw) / double(frames), double(held) / double(frames), (long long)classifier.hold());
+              agreement.raw_rate(), agreement.held_rate(), (long long)classifier.hold());
 }
 
 void run_recognizer_train(const RecognizerFlags& f) {
@@ -169,9 +166,8 @@ void run_recognizer_free(const EvalFlags& f, const PartnerModel& model, const Ge
 
 // Tab. B.6 (--roles): Real, then the model, on role-switching sequences.
 void run_role_eval(const EvalFlags& f, const GenerateOptions& g, const Skeleton& skeleton) {
+  check_role_request(f.roles, !f.role_classifier.empty(), f.reverse, read_run_config(f.model), true);
   if (f.recognizer.empty()) fail("--roles", "needs --recognizer (FID of the segment windows)");
-  if (f.reverse) fail("--reverse", "does not go with --roles (the direction follows the roles)");
-  if (f.roles != "auto" && !f.role_classifier.empty()) fail("--role-classifier", "is used only with --roles auto");
   const auto recognizer = Recognizer::load(f.recognizer, f.device);
   std::unique_ptr<RoleClassifier> classifier;
   if (!f.role_classifier.empty()) classifier = std::make_unique<RoleClassifier>(RoleClassifier::load(f.role_classifier, f.device));
@@ -252,9 +248,9 @@ void register_eval_commands(CLI::App& app, Commands& commands) {
     add_seed_flag(sub, f->seed, "fixes initialisation and data order");
     sub->add_flag("--resume", f->resume, "continue OUT/model.pt exactly where it stopped (same config)");
     add_skip_bad_flag(sub, f->skip_bad, "--data and --test");
-    sub->add_flag("--roles", f->roles, "train the role classifier instead (paper App. B.5): --data is role-switching sequences (arflow synth --role-switching); it learns from causal windows of one person whether that person acts or reacts (written to OUT/role_windows.h5); prints the per-frame accuracy on --test");
-    sub->add_option("--window", f->window, "with --roles: frames of a window (the person's recent past, frame h included)")->check(CLI::Range(1, 1000));
-    sub->add_option("--hold", f->hold, "with --roles: frames the other state must last before the classifier's state switches (a causal debounce; 1 = none)")->check(CLI::Range(1, 1000));
+    auto* roles = sub->add_flag("--roles", f->roles, "train the role classifier instead (paper App. B.5): --data is role-switching sequences (arflow synth --role-switching); it learns from causal windows of one person whether that person acts or reacts (written to OUT/role_windows.h5); prints the per-frame accuracy on --test");
+    sub->add_option("--window", f->window, "with --roles: frames of a window (the person's recent past, frame h included)")->check(CLI::Range(1, 1000))->needs(roles);
+    sub->add_option("--hold", f->hold, "with --roles: frames the other state must last before the classifier's state switches (a causal debounce; 1 = none)")->check(CLI::Range(1, 1000))->needs(roles);
     add_distributed_flags(sub, f->distributed);
     commands.push_back({sub, [f] { run_recognizer_train(*f); }});
   }

@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "arflow/baseline.h"
+#include "arflow/checkpoint.h"
 #include "arflow/dataset.h"
 #include "arflow/errors.h"
 #include "arflow/files.h"
@@ -111,15 +112,9 @@ torch::Tensor read_known_person(const SampleFlags& f) {
 // --roles: person A of --actor is given and its role may change; the partner is generated forward
 // where A acts and in reverse where it reacts (generate_with_roles), with one ARFlow model.
 void run_sample_with_roles(const SampleFlags& f, const GenerateOptions& options) {
-  if (f.reverse) fail("--reverse", "does not go with --roles (the direction follows the roles)");
+  check_role_request(f.roles, !f.role_classifier.empty(), f.reverse, read_run_config(f.model), false);
   if (f.count != 1) fail("--count", "--roles generates one partner");
-  if (f.roles == "auto" && f.role_classifier.empty()) fail("--role-classifier", "is needed with --roles auto");
-  if (f.roles != "auto" && !f.role_classifier.empty()) fail("--role-classifier", "is used only with --roles auto");
-  const auto model = load_model(f.model, f.device);
-  if (model->config().method != "arflow")
-    fail("--roles", "the " + model->config().method + " baseline is conditional: it generates only forward and cannot switch roles");
-  if (model->config().model.num_classes > 0) fail("--roles", "needs an unconstrained model (no --condition label)");
-  const auto engine = StreamEngine::load(f.model, f.device);
+  const auto [model, engine] = load_role_run(f.model, f.device);
   const auto person = read_known_person(f);  // [T,56,3]
   const int64_t T = person.size(0);
   torch::Tensor reverse = torch::full({T}, f.roles == "reverse" ? 1 : 0, torch::kLong);
