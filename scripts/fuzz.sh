@@ -24,14 +24,16 @@ for h in "${harnesses[@]}"; do
   [ -f "$root/fuzz/$h.dict" ] && dict=(-dict="$root/fuzz/$h.dict")
   # HDF5 itself mallocs what a corrupt header says and handles the failure (it returns an error,
   # which we report): for h5 only, absurd allocations return null instead of stopping the run, and
-  # the 2 GB RSS limit still catches ours. A C malloc over 1 GB returns null at once (HDF5 asks
-  # 1.4 GB for a corrupt object header, and ASan spends 7 s mapping it, where glibc's lazy mmap takes
-  # nothing); our C++ new over 1 GB still stops the run. fuzz/asan.supp and fuzz/lsan.supp hold
+  # the 2 GB RSS limit still catches ours. Under ASan any allocation over 64 MB fails at once
+  # (a C malloc returns null, a C++ new stops the run): HDF5 asks 654 MB or 1.4 GB for a corrupt
+  # object header and ASan spends 3 to 7 s mapping and unmapping it, a false timeout (glibc's lazy
+  # mmap costs nothing: same time and RSS as a valid file). A 6 KB input that makes our reader ask
+  # 64 MB is a finding worth reading anyway. fuzz/asan.supp and fuzz/lsan.supp hold
   # HDF5's own bugs.
   limits=(-malloc_limit_mb=1024)
   null=0
   asan_h5=""
-  if [ "$h" = h5 ]; then limits=(-malloc_limit_mb=1000000000); null=1; asan_h5=":max_allocation_size_mb=1024"; fi
+  if [ "$h" = h5 ]; then limits=(-malloc_limit_mb=1000000000); null=1; asan_h5=":max_allocation_size_mb=64"; fi
   log="$build/$h.log"
   started=$(date +%s)
   set +e
