@@ -290,6 +290,11 @@ TEST(Dataset, BadFilesNameTheFileAndKey) {
   write_raw_h5(dir / "nan.h5", {{"S001A050", nan}, {"S001A051", small_motion(4)}});
   write_raw_h5(dir / "label.h5", {{"S001A050", small_motion(4)}, {"S001A200", small_motion(4)}});
   { H5::H5File empty(dir / "empty.h5", H5F_ACC_TRUNC); }
+  {  // a dataset created and never written: its contiguous storage is not allocated
+    H5::H5File unwritten(dir / "unwritten.h5", H5F_ACC_TRUNC);
+    const hsize_t dims[3] = {4, kNumRows, 6};
+    unwritten.createDataSet("S001A050", H5::PredType::NATIVE_FLOAT, H5::DataSpace(3, dims));
+  }
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"missing.h5", "missing.h5: cannot open"},
       {"text.h5", "text.h5: not an HDF5 file"},
@@ -299,6 +304,7 @@ TEST(Dataset, BadFilesNameTheFileAndKey) {
       {"nan.h5", "nan.h5[S001A050]: motion contains NaN or Inf (first at index [2,3,1])"},
       {"label.h5", "label.h5[S001A200]: NTU action A200"},
       {"empty.h5", "empty.h5: holds no sequences"},
+      {"unwritten.h5", "unwritten.h5[S001A050]: stores 0 bytes of the 5376 its shape needs"},
   };
   for (const auto& [file, message] : cases) {
     auto what = expect_user_error([&] { read_dataset(dir / file); });

@@ -172,6 +172,14 @@ torch::Tensor read_sequence(H5::H5File& file, const std::string& key, const std:
   if (dims[0] > kMaxSequenceFrames)  // the header's claim, before allocating it
     fail(where, std::to_string(dims[0]) + " frames: more than " + std::to_string(kMaxSequenceFrames) +
                     " (55 minutes at 30 fps); a corrupt header?");
+  // A compact or contiguous dataset must store every byte of its shape. HDF5 1.10.8 reads a compact
+  // dataset whose data is shorter than its dataspace from a null buffer: a SEGV (found by fuzz_h5,
+  // input kept in fuzz/regressions/h5/). Chunked data may be compressed, so it is not checked here.
+  const H5D_layout_t layout = ds.getCreatePlist().getLayout();
+  const hsize_t needed = dims[0] * dims[1] * dims[2] * element_bytes, stored = ds.getStorageSize();
+  if ((layout == H5D_COMPACT || layout == H5D_CONTIGUOUS) && stored < needed)
+    fail(where, "stores " + std::to_string(stored) + " bytes of the " + std::to_string(needed) +
+                    " its shape needs (nothing written, or a truncated or corrupt file)");
   auto motion = torch::empty({static_cast<int64_t>(dims[0]), kNumRows, 6});
   ds.read(motion.data_ptr<float>(), H5::PredType::NATIVE_FLOAT);
   check_motion(motion, where);  // NaN/Inf
