@@ -49,7 +49,7 @@ for h in "${harnesses[@]}"; do
   ft=$(grep -o 'ft: [0-9]*' "$log" | tail -1 | awk '{print $2}')
   result=ok
   if [ $rc -ne 0 ]; then
-    result="FOUND (exit $rc): $(grep -m1 -E 'ERROR|fuzz: not a UserError|SUMMARY' "$log" | cut -c1-100)"
+    result="FOUND (exit $rc): $( (grep -m1 -E 'ERROR|CHECK failed|fuzz: not a UserError|SUMMARY' "$log" || echo 'see the log') | cut -c1-100)"
     status=1
   fi
   printf '%-14s %8s %12s %10s %8s %8s  %s\n' "$h" "$elapsed" "${runs:-?}" "${speed:-?}" "${cov:-?}" "${ft:-?}" "$result"

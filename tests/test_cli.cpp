@@ -175,7 +175,7 @@ TEST(Cli, BenchPrintsEveryTableAndWritesItsNumbers) {
     EXPECT_NE(r.output.find(line), std::string::npos) << line << "\n" << r.output;
   auto j = nlohmann::json::parse(read_file_bytes(dir / "bench.json"));
   for (const char* key : {"sgemm_gflops", "copy_gbs", "train_step_s"}) EXPECT_GT(j[key].get<double>(), 0) << key;
-  for (const char* guidance : {"none", "re-guid"}) {
+  for (const char* guidance : {"none", "re-guid", "none_fade0"}) {
     EXPECT_GT(j["stream"][guidance]["p50_ms"].get<double>(), 0);
     EXPECT_GE(j["stream"][guidance]["p99_ms"].get<double>(), j["stream"][guidance]["p50_ms"].get<double>());
   }
@@ -345,8 +345,8 @@ TEST(Cli, SixteenConcurrentStreamsWithGarbageFramesStayOnTheirCleanResult) {
   // sets another count: the 10,000 of docs/reliability.md take ~12 min here), half jsonl and
   // half f32, each with its own garbage frames mixed in. Every one must skip exactly its bad
   // frames, go on, and produce the same reactions as one clean stream of the valid frames (same
-  // thread count, so bit for bit). Up to the first slide the clean stream is offline sampling
-  // (the unguided, deterministic case; after it, it is not by design: docs/streaming.md).
+  // thread count, so bit for bit). Up to the first slide's crossfade the clean stream is offline
+  // sampling (the unguided, deterministic case; after it, it is not by design: docs/streaming.md).
   TempDir dir;
   ASSERT_EQ(run("synth --out " + (dir / "d") + " --train 12 --test 2 --frames 30").code, 0);
   const std::string runp = dir / "run";
@@ -366,13 +366,13 @@ TEST(Cli, SixteenConcurrentStreamsWithGarbageFramesStayOnTheirCleanResult) {
   ASSERT_EQ(reference.code, 0) << reference.output;
   const auto clean = stream_output(dir / "clean.out", true);
   ASSERT_EQ(clean.size(0), frames);
-  // Offline on the first 60 frames (the default context: no slide yet).
+  // Offline on the first 50 frames (the default context 60 and fade 10: the first crossfade starts at 50).
   auto pair = torch::zeros({60, kNumRows, 6});
   pair.narrow(-1, 0, 3).copy_(actor.narrow(0, 0, 60));
   write_npy(dir / "first.npy", pair);
   ASSERT_EQ(run("--threads 1 sample --model " + runp + " --guidance none --beta 0 --actor " + (dir / "first.npy") + " --out " +
                 (dir / "first_out.npy")).code, 0);
-  EXPECT_LT(arflow::testing::motion_diff(clean.narrow(0, 0, 60), read_npy(dir / "first_out.npy").narrow(-1, 3, 3)), 1e-4);
+  EXPECT_LT(arflow::testing::motion_diff(clean.narrow(0, 0, 50), read_npy(dir / "first_out.npy").narrow(-1, 3, 3).narrow(0, 0, 50)), 1e-4);
   // The 16 streams, all at once.
   std::vector<int> bad(16);
   std::string all;

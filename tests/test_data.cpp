@@ -295,6 +295,20 @@ TEST(Dataset, BadFilesNameTheFileAndKey) {
     const hsize_t dims[3] = {4, kNumRows, 6};
     unwritten.createDataSet("S001A050", H5::PredType::NATIVE_FLOAT, H5::DataSpace(3, dims));
   }
+  {  // 'classes' as three variable-length strings: H5Aread would write three pointers into one
+    write_raw_h5(dir / "classes_array.h5", {{"N000000A001", small_motion(4)}});
+    H5::H5File file(dir / "classes_array.h5", H5F_ACC_RDWR);
+    const hsize_t three = 3;
+    const char* names[3] = {"[\"a\",", "\"b\",", "\"c\"]"};
+    H5::StrType vl(H5::PredType::C_S1, H5T_VARIABLE);
+    file.createAttribute("classes", vl, H5::DataSpace(1, &three)).write(vl, names);
+  }
+  {  // 'classes' as a number
+    write_raw_h5(dir / "classes_number.h5", {{"N000000A001", small_motion(4)}});
+    H5::H5File file(dir / "classes_number.h5", H5F_ACC_RDWR);
+    const double one = 1;
+    file.createAttribute("classes", H5::PredType::NATIVE_DOUBLE, H5::DataSpace(H5S_SCALAR)).write(H5::PredType::NATIVE_DOUBLE, &one);
+  }
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"missing.h5", "missing.h5: cannot open"},
       {"text.h5", "text.h5: not an HDF5 file"},
@@ -305,6 +319,8 @@ TEST(Dataset, BadFilesNameTheFileAndKey) {
       {"label.h5", "label.h5[S001A200]: NTU action A200"},
       {"empty.h5", "empty.h5: holds no sequences"},
       {"unwritten.h5", "unwritten.h5[S001A050]: stores 0 bytes of the 5376 its shape needs"},
+      {"classes_array.h5", "classes_array.h5: root attribute 'classes': must be one string, it holds 3 elements"},
+      {"classes_number.h5", "classes_number.h5: root attribute 'classes': must be one string, it is not a string"},
   };
   for (const auto& [file, message] : cases) {
     auto what = expect_user_error([&] { read_dataset(dir / file); });

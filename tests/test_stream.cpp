@@ -149,7 +149,9 @@ TEST(Stream, ContextIsBoundedAndFramesPastMaxFramesWork) {
   auto engine = std::make_shared<StreamEngine>(tiny_run(1, 16));  // the model takes 16 positions
   auto actor = moving_person(40, 10);
   GenerateOptions g;
-  Reactor r(engine, with(g, 8));
+  auto hard = with(g, 8);
+  hard.fade = 0;  // the context changes in one frame (the crossfade: the next test)
+  Reactor r(engine, hard);
   std::vector<torch::Tensor> out;
   for (int64_t h = 0; h < 40; ++h) {
     out.push_back(r.push(actor[h]));
@@ -163,6 +165,34 @@ TEST(Stream, ContextIsBoundedAndFramesPastMaxFramesWork) {
   EXPECT_LT(motion_diff(s.narrow(0, 0, 8), reference.narrow(0, 0, 8)), 1e-4);
   EXPECT_GT(motion_diff(s.narrow(0, 8, 8), reference.narrow(0, 8, 8)), 1e-6);
   EXPECT_THROW(Reactor(engine, with(g, 17)), UserError);  // longer than max_frames
+}
+
+TEST(Stream, ASlideCrossfadesIntoTheNextContext) {
+  EXPECT_NEAR(crossfade_weight(1, 4), 0.15625, 1e-12);  // smoothstep(1/4) = 3/16 - 2/64
+  EXPECT_NEAR(crossfade_weight(2, 4), 0.5, 1e-12);
+  EXPECT_NEAR(crossfade_weight(4, 4), 1.0, 1e-12);
+  auto engine = std::make_shared<StreamEngine>(tiny_run(1, 40));
+  auto actor = moving_person(64, 13);
+  GenerateOptions g;
+  auto hard_options = with(g, 20), soft_options = with(g, 20);
+  hard_options.fade = 0;
+  soft_options.fade = 8;  // context 20: slides at 20, 30, 40, ...; the fade starts 8 frames before
+  Reactor hard(engine, hard_options), soft(engine, soft_options);
+  std::vector<torch::Tensor> out_hard, out_soft;
+  for (int64_t h = 0; h < 64; ++h) {
+    out_hard.push_back(hard.push(actor[h]));
+    out_soft.push_back(soft.push(actor[h]));
+    EXPECT_LE(soft.context_frames(), 20);
+    EXPECT_EQ(soft.context_frames(), hard.context_frames()) << h;  // the same frames slide out
+  }
+  auto sh = torch::stack(out_hard), ss = torch::stack(out_soft);
+  // Up to the first fade both are the offline result; the fade's first frame already differs.
+  EXPECT_LT(motion_diff(ss.narrow(0, 0, 12), sh.narrow(0, 0, 12)), 1e-4);
+  EXPECT_GT(motion_diff(ss.narrow(0, 12, 1), sh.narrow(0, 12, 1)), 1e-6);
+  // (Whether the crossfade removes the jump needs a trained model: docs/streaming.md has the measurement.)
+  // After the fade, the output is the next context's: it stays away from the hard slide's.
+  EXPECT_GT(motion_diff(ss.narrow(0, 20, 10), sh.narrow(0, 20, 10)), 1e-6);
+  EXPECT_THROW(Reactor(engine, [&] { auto o = soft_options; o.fade = -1; return o; }()), UserError);
 }
 
 TEST(Stream, BetaIsSeededPerSession) {

@@ -81,7 +81,7 @@ torch::Tensor hold_roles(const torch::Tensor& raw, int64_t hold);
 // [T,56,3] the partner. Two streaming sessions (stream.h) see every frame, forward and reverse
 // (only those a direction of `reverse` needs); after a switch at frame s the output crossfades
 // from the old direction's partner to the new one's over `blend` frames (6D rotations and
-// translations mixed linearly, weight smoothstep((h - s + 1) / blend)), so it does not jump.
+// translations mixed linearly, weight crossfade_weight(h - s + 1, blend)), so it does not jump.
 // options.generate.reverse is ignored. A progress bar when `progress`.
 torch::Tensor generate_with_roles(const std::shared_ptr<const StreamEngine>& engine, const torch::Tensor& person,
                                   const torch::Tensor& reverse, const StreamOptions& options, int64_t blend = 10,

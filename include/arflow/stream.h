@@ -17,12 +17,18 @@
 // the whole clip (that one sees all earlier frames, at positions past training). The re-encoding
 // frame costs more (docs/benchmarks.md).
 //
+// No jump at a slide: with `fade` = F > 0 the next context is re-encoded F frames before the
+// slide and runs beside the current one, and the output crossfades from the current context's to
+// the next one's (normalised features mixed with crossfade_weight(k, F + 1), k = 1..F), so those F
+// frames cost two passes. With F = 0 the context changes in one frame, and the partner can jump.
+//
 // Threads: a StreamEngine (weights, read-only) may serve sessions on several threads at once; a
 // Reactor session is used by one thread at a time (push_batch: by the calling thread only).
 #include <cstdint>
 #include <deque>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <torch/torch.h>
@@ -41,7 +47,12 @@ struct StreamOptions {
   int64_t context = 0;  // frames a session keeps (>= 1); 0 = the run's training clip length
   int label = -1;       // action label for label-conditioned models
   uint64_t seed = 0;    // the session's own generator for beta
+  int64_t fade = 10;    // frames of crossfade into the next context before a slide (0: none; at most context/2 - 1)
 };
+
+// The crossfade weight of frame k of n - 1 mixed frames: smoothstep(k / n), from 0 to 1 with zero
+// slope at both ends (the slide's crossfade here, the role switch's in roles.h).
+double crossfade_weight(int64_t k, int64_t n);
 
 // One loaded model, shared by sessions.
 class StreamEngine {
@@ -75,16 +86,27 @@ class Reactor {
 
  private:
   void start(const torch::Tensor& origin);  // origin: [3]
+  void before_frame(const torch::Tensor& frame);  // frame [1,56,3]: start, slide, begin the fade
   void slide();
-  void encode();
+  void begin_fade();
+  double fade_weight() const;  // the next context's share of this frame's output (0 outside a fade)
+  int64_t drop() const;        // frames a slide drops: context/2
+  // Every step's caches from z and the held frames' states from token `first` on.
+  void encode(std::vector<std::vector<KVCache>>& caches, int64_t first);
+  // The N Euler steps of one frame for `sessions` over their current (or, with incoming, their
+  // next) contexts' caches: x_start [S,1,336] -> the final x [S,1,336] and the state at each step
+  // [S,N,336]; each step's token joins those caches.
+  static std::pair<torch::Tensor, torch::Tensor> run_steps(const std::vector<Reactor*>& sessions,
+                                                           const torch::Tensor& x_start, bool incoming);
   torch::Tensor labels() const;  // [1] or undefined
 
   std::shared_ptr<const StreamEngine> engine_;
   StreamOptions options_;
   SamplerOptions sampler_;
-  int64_t context_ = 0, pushed_ = 0;
+  int64_t context_ = 0, pushed_ = 0, fade_ = 0;
   torch::Tensor origin_;                       // [3] the clip origin: the first frame's translation
   std::vector<std::vector<KVCache>> caches_;   // [step][layer]
+  std::vector<std::vector<KVCache>> incoming_; // [step][layer] the next context during a fade, else empty
   std::deque<torch::Tensor> tokens_;           // per held frame: its state at every step [N,336]
   at::Generator generator_;
 };

@@ -124,7 +124,12 @@ struct QuietHdf5 {
 
 void prepare_hdf5() { static const QuietHdf5 once; }
 
-std::string read_string_attribute(const H5::Attribute& attr) {
+// One string (fixed or variable length). HDF5's C++ API reads a variable-length string attribute
+// into a single char*, so one of N > 1 elements would have N pointers written over it: refused.
+std::string read_string_attribute(const H5::Attribute& attr, const std::string& what) {
+  if (attr.getTypeClass() != H5T_STRING) fail(what, "must be one string, it is not a string");
+  const hssize_t elements = attr.getSpace().getSimpleExtentNpoints();
+  if (elements != 1) fail(what, "must be one string, it holds " + std::to_string(elements) + " elements");
   std::string value;
   attr.read(attr.getStrType(), value);
   return value;
@@ -203,7 +208,8 @@ RawDataset read_dataset(const std::string& path, Flavour flavour, bool skip_bad)
     const bool has_classes = file.attrExists("classes");
     if (has_classes) {
       try {
-        out.classes = nlohmann::json::parse(read_string_attribute(file.openAttribute("classes"))).get<std::vector<std::string>>();
+        out.classes = nlohmann::json::parse(read_string_attribute(file.openAttribute("classes"), path + ": root attribute 'classes'"))
+                          .get<std::vector<std::string>>();
       } catch (const nlohmann::json::exception& e) {
         fail(path, std::string("root attribute 'classes' is not a JSON list of names: ") + e.what());
       }

@@ -63,7 +63,8 @@ std::vector<RawSequence> role_windows(const RawDataset& data, int64_t window, in
   std::vector<RawSequence> out;
   for (const auto& seq : data.sequences) {
     const auto acting = acting_person(seq, data.path + "[" + seq.key + "]");
-    if (out.size() + 2 * size_t(seq.motion.size(0)) > 999999) fail(data.path, "more than 999,999 role windows: use a larger --window or fewer sequences");
+    const size_t kept = 2 * size_t((seq.motion.size(0) + stride - 1) / stride);  // both persons' windows
+    if (out.size() + kept > 999999) fail(data.path, "more than 999,999 role windows: use a larger --window or fewer sequences");
     for (int p = 0; p < 2; ++p) {
       const auto windows = person_windows(seq.motion.narrow(-1, 3 * p, 3), window, stride);
       for (int64_t h = 0; h < seq.motion.size(0); h += stride) {
@@ -180,7 +181,7 @@ torch::Tensor generate_with_roles(const std::shared_ptr<const StreamEngine>& eng
     if (h > 0 && now != dir[h - 1]) switched_at = h;
     torch::Tensor frame = partner[now];
     if (switched_at >= 0 && h - switched_at + 1 < blend) {
-      const double u = double(h - switched_at + 1) / double(blend), w = u * u * (3 - 2 * u);
+      const double w = crossfade_weight(h - switched_at + 1, blend);
       // Both partners as features at one origin (the given person's translation now), mixed.
       const auto origin = person[h][kTranslationRow];
       const auto old_features = person_to_features(partner[1 - now].unsqueeze(0), origin);

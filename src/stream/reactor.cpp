@@ -38,6 +38,8 @@ Reactor::Reactor(std::shared_ptr<const StreamEngine> engine, const StreamOptions
   sampler_.direction = g.reverse ? Direction::Reverse : Direction::Forward;
   sampler_.sigma_min = c.sigma_min;
   sampler_.x0_from_head = g.x0_from_head;
+  if (options_.fade < 0) fail("--fade", "must be 0 (a hard slide) or more frames, got " + std::to_string(options_.fade));
+  fade_ = std::min<int64_t>(options_.fade, drop() - 1);  // the next context must have a frame of its own
   reset();
 }
 
@@ -45,6 +47,7 @@ void Reactor::reset() {
   pushed_ = 0;
   tokens_.clear();
   caches_.assign(sampler_.steps, {});
+  incoming_.clear();
   origin_ = torch::Tensor();
   generator_ = at::make_generator<at::CPUGeneratorImpl>(options_.seed);
 }
@@ -54,33 +57,60 @@ torch::Tensor Reactor::labels() const {
   return torch::full({1}, options_.label, torch::TensorOptions().dtype(torch::kLong).device(engine_->run().device));
 }
 
-// Every step's caches from z and the held frames' states at that step, all steps in one pass.
-void Reactor::encode() {
+double crossfade_weight(int64_t k, int64_t n) {
+  const double u = double(k) / double(n);
+  return u * u * (3 - 2 * u);  // smoothstep: 0 and 1 with zero slope at both ends
+}
+
+int64_t Reactor::drop() const { return std::max<int64_t>(context_ / 2, 1); }
+
+// Every step's caches from z and the states at that step of the held frames from `first` on, all
+// steps in one pass.
+void Reactor::encode(std::vector<std::vector<KVCache>>& caches, int64_t first) {
+  caches.assign(sampler_.steps, {});
   const auto dev = engine_->run().device;
   const int N = sampler_.steps;
   std::vector<double> times;
   std::vector<std::vector<KVCache>*> streams;
   for (int n = 0; n < N; ++n) {
     times.push_back(step_times(n, sampler_).first);
-    streams.push_back(&caches_[n]);
+    streams.push_back(&caches[n]);
   }
   auto t = torch::tensor(times, torch::TensorOptions().dtype(torch::kFloat32)).to(dev);
   auto l = labels();
   if (l.defined()) l = l.expand({N});
   torch::Tensor x = torch::empty({N, 0, kFeatureDim}, t.options());
-  if (!tokens_.empty()) x = torch::stack(std::vector<torch::Tensor>(tokens_.begin(), tokens_.end()), 1);  // [N,held,336]
+  if (first < int64_t(tokens_.size()))
+    x = torch::stack(std::vector<torch::Tensor>(tokens_.begin() + first, tokens_.end()), 1);  // [N,held-first,336]
   engine_->net().start_streams(t, l, x, streams);
 }
 
 void Reactor::start(const torch::Tensor& origin) {
   origin_ = origin;
-  encode();
+  encode(caches_, 0);
 }
 
 void Reactor::slide() {
-  const int64_t drop = std::max<int64_t>(context_ / 2, 1);
-  for (int64_t i = 0; i < drop; ++i) tokens_.pop_front();
-  encode();
+  if (fade_ > 0) {  // the next context was started fade_ frames ago (begin_fade)
+    caches_ = std::move(incoming_);
+    incoming_.clear();
+  } else {
+    encode(caches_, drop());
+  }
+  for (int64_t i = 0; i < drop(); ++i) tokens_.pop_front();
+}
+
+void Reactor::begin_fade() { encode(incoming_, drop()); }
+
+void Reactor::before_frame(const torch::Tensor& frame) {
+  if (pushed_ == 0) return start(origin_of(frame));
+  if (context_frames() == context_) slide();
+  if (fade_ > 0 && context_frames() == context_ - fade_) begin_fade();
+}
+
+double Reactor::fade_weight() const {
+  if (incoming_.empty()) return 0;
+  return crossfade_weight(context_frames() - (context_ - fade_) + 1, fade_ + 1);
 }
 
 torch::Tensor Reactor::push(const torch::Tensor& frame) {
@@ -109,15 +139,41 @@ torch::Tensor Reactor::push_batch(const std::vector<Reactor*>& sessions, const t
   auto frames = frames_in.to(run.device, torch::kFloat32).unsqueeze(1);  // [S,1,56,3]
 
   std::vector<torch::Tensor> origins;
+  std::vector<int64_t> fading;  // the sessions whose next context runs beside the current one
   for (int64_t s = 0; s < S; ++s) {
     Reactor& r = *sessions[s];
-    if (r.pushed_ == 0) r.start(origin_of(frames[s]));
-    else if (r.context_frames() == r.context_) r.slide();
+    r.before_frame(frames[s]);
     origins.push_back(r.origin_);
+    if (!r.incoming_.empty()) fading.push_back(s);
   }
   auto origin = torch::stack(origins);                                                          // [S,3]
   auto x_start = normalise(person_to_features(frames, origin).reshape({S, 1, kFeatureDim}), run.stats);  // [S,1,336]
+  auto [x, held] = run_steps(sessions, x_start, false);  // [S,1,336], [S,N,336]
+  if (!fading.empty()) {  // the crossfade from the current context's output to the next one's
+    const auto rows = torch::tensor(fading, torch::kLong).to(x.device());
+    std::vector<Reactor*> subset;
+    std::vector<double> weights;
+    for (auto s : fading) {
+      subset.push_back(sessions[s]);
+      weights.push_back(sessions[s]->fade_weight());
+    }
+    auto [x_next, held_next] = run_steps(subset, x_start.index_select(0, rows), true);
+    const auto w = torch::tensor(weights, x.options()).view({-1, 1, 1});
+    x.index_copy_(0, rows, (1 - w) * x.index_select(0, rows) + w * x_next);
+    held.index_copy_(0, rows, held_next);  // the states the next context's caches hold
+  }
+  for (int64_t s = 0; s < S; ++s) {
+    sessions[s]->tokens_.push_back(held[s].clone());
+    ++sessions[s]->pushed_;
+  }
+  auto partner = features_to_person(denormalise(x, run.stats).reshape({S, 1, kNumRows, 6}), origin);  // [S,1,56,3]
+  return partner.squeeze(1).cpu();
+}
 
+std::pair<torch::Tensor, torch::Tensor> Reactor::run_steps(const std::vector<Reactor*>& sessions,
+                                                           const torch::Tensor& x_start, bool incoming) {
+  Reactor& first = *sessions[0];
+  const ARFlowRun& run = first.engine_->run();
   SamplerOptions o = first.sampler_;
   GuidanceOptions guidance = first.options_.generate.guidance;
   guidance.noise = [&sessions](const torch::Tensor& like) {  // each session draws its own rows
@@ -129,11 +185,12 @@ torch::Tensor Reactor::push_batch(const std::vector<Reactor*>& sessions, const t
   };
   if (guidance.active()) o.hook = make_guidance(guidance, first.options_.generate.skeleton, run.stats, o, x_start).hook;
 
-  std::vector<std::vector<KVCache>*> streams(S);
+  std::vector<std::vector<KVCache>*> streams(sessions.size());
   std::vector<torch::Tensor> states;  // x at each step [S,1,336]
   auto x = x_start;
   for (int n = 0; n < o.steps; ++n) {
-    for (int64_t s = 0; s < S; ++s) streams[s] = &sessions[s]->caches_[n];
+    for (size_t s = 0; s < sessions.size(); ++s)
+      streams[s] = &(incoming ? sessions[s]->incoming_ : sessions[s]->caches_)[n];
     StepState st;
     st.step = n;
     std::tie(st.t, st.t_next) = step_times(n, o);
@@ -142,13 +199,7 @@ torch::Tensor Reactor::push_batch(const std::vector<Reactor*>& sessions, const t
     states.push_back(x);
     x = advance(first.engine_->net().forward_streams(x, streams), st, o);
   }
-  auto held = torch::stack(states, 1).squeeze(2);  // [S,N,336]
-  for (int64_t s = 0; s < S; ++s) {
-    sessions[s]->tokens_.push_back(held[s].clone());
-    ++sessions[s]->pushed_;
-  }
-  auto partner = features_to_person(denormalise(x, run.stats).reshape({S, 1, kNumRows, 6}), origin);  // [S,1,56,3]
-  return partner.squeeze(1).cpu();
+  return {x, torch::stack(states, 1).squeeze(2)};
 }
 
 }  // namespace arflow

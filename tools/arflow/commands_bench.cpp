@@ -247,12 +247,15 @@ void run_bench(const BenchFlags& f) {
   const int64_t T = 150;
   const std::vector<int64_t> marks = {10, 60, 150};
   auto actor = synthetic_actor(T);
-  std::printf("streaming, 1 session, %d steps, context %lld frames (frames past it slide: the oldest half out)\n",
-              5, (long long)run.config.train.clip_frames);
-  std::printf("%-10s %10s %10s %10s %10s %10s\n", "guidance", "frame 10", "frame 60", "frame 150", "p50", "p99");
-  for (const std::string guidance : {"none", "re-guid"}) {
+  std::printf("streaming, 1 session, %d steps, context %lld frames (frames past it slide: the oldest half out; fade: frames "
+              "of crossfade before a slide, two passes each)\n", 5, (long long)run.config.train.clip_frames);
+  std::printf("%-16s %10s %10s %10s %10s %10s\n", "guidance, fade", "frame 10", "frame 60", "frame 150", "p50", "p99");
+  const int64_t fade = StreamOptions{}.fade;
+  for (const auto& [guidance, fade_frames] : std::vector<std::pair<std::string, int64_t>>{{"none", fade}, {"re-guid", fade}, {"none", 0}}) {
     StreamOptions o;
     o.generate.guidance.kind = parse_guidance(guidance);
+    o.fade = fade_frames;
+    const std::string row = guidance + (fade_frames == fade ? "" : "_fade" + std::to_string(fade_frames));
     std::vector<std::vector<double>> at(T);
     std::vector<double> all;
     for (int r = 0; r < (f.quick ? 2 : 5); ++r) {
@@ -267,14 +270,14 @@ void run_bench(const BenchFlags& f) {
         }
       }
     }
-    std::printf("%-10s", guidance.c_str());
+    std::printf("%-16s", (guidance + ", " + std::to_string(fade_frames)).c_str());
     for (int64_t h : marks) {
       std::printf(" %7.2f ms", quantile(at[h - 1], 0.5));
-      out["stream"][guidance]["frame" + std::to_string(h) + "_ms"] = quantile(at[h - 1], 0.5);
+      out["stream"][row]["frame" + std::to_string(h) + "_ms"] = quantile(at[h - 1], 0.5);
     }
     std::printf(" %7.2f ms %7.2f ms\n", quantile(all, 0.5), quantile(all, 0.99));
-    out["stream"][guidance]["p50_ms"] = quantile(all, 0.5);
-    out["stream"][guidance]["p99_ms"] = quantile(all, 0.99);
+    out["stream"][row]["p50_ms"] = quantile(all, 0.5);
+    out["stream"][row]["p99_ms"] = quantile(all, 0.99);
   }
   {
     // The floor of a streamed frame: every weight matrix read once per step by a matrix-vector

@@ -37,10 +37,11 @@ std::string write_role_windows(const RecognizerFlags& f, Config& config) {
     std::error_code ec;
     std::filesystem::create_directories(f.out, ec);
     if (ec) fail(f.out, "cannot create the folder (" + ec.message() + ")");
-    const auto windows = role_windows(read_dataset(f.data, Flavour::Auto, f.skip_bad), f.window, std::max<int64_t>(1, f.window / 2));
+    const int64_t stride = std::max<int64_t>(1, f.window / 2);  // half-overlapping windows
+    const auto windows = role_windows(read_dataset(f.data, Flavour::Auto, f.skip_bad), f.window, stride);
     write_dataset(path, role_class_names(), windows);
     std::cerr << "arflow: wrote " << path << " (" << windows.size() << " windows of " << f.window << " frames, every "
-              << std::max<int64_t>(1, f.window / 2) << "th frame of both persons)\n";
+              << stride << "th frame of both persons)\n";
   }
   config.model.num_classes = 2;
   config.train.clip_frames = static_cast<int>(f.window);

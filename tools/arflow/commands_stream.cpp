@@ -18,7 +18,7 @@ namespace {
 struct StreamFlags {
   std::string model, format = "jsonl", device = "cpu", smplx;
   SamplingFlags sampling;
-  int64_t context = 0;
+  int64_t context = 0, fade = StreamOptions{}.fade;
   int label = -1;
   bool reverse = false;
   uint64_t seed = 0;
@@ -81,6 +81,7 @@ void run_stream(const StreamFlags& f) {
   o.generate = generate_options(f.sampling, f.reverse);
   o.generate.skeleton = load_skeleton(f.smplx);
   o.context = f.context;
+  o.fade = f.fade;
   o.label = f.label;
   o.seed = f.seed;
   auto engine = StreamEngine::load(f.model, f.device);
@@ -137,6 +138,11 @@ void register_stream_commands(CLI::App& app, Commands& commands) {
   sub->add_option("--context", f->context,
                   "frames of history the engine keeps (0 = the training clip length); when full, the oldest half slides out")
       ->check(CLI::NonNegativeNumber);
+  sub->add_option("--fade", f->fade,
+                  "frames before each slide over which the output crossfades from the old context to the next one, so the "
+                  "partner does not jump (those frames cost two passes; at most context/2 - 1; 0 = a hard slide)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   sub->add_option("--label", f->label, "action label (0-based) for label-conditioned models");
   sub->add_flag("--reverse", f->reverse, "the input is the reactor: generate the actor's frames");
   add_device_flag(sub, f->device);
