@@ -192,6 +192,8 @@ TEST(Stream, ASlideCrossfadesIntoTheNextContext) {
   // (Whether the crossfade removes the jump needs a trained model: docs/streaming.md has the measurement.)
   // After the fade, the output is the next context's: it stays away from the hard slide's.
   EXPECT_GT(motion_diff(ss.narrow(0, 20, 10), sh.narrow(0, 20, 10)), 1e-6);
+  EXPECT_EQ(soft.fade(), 8);
+  EXPECT_EQ(Reactor(engine, [&] { auto o = soft_options; o.fade = 50; return o; }()).fade(), 9);  // context/2 - 1
   EXPECT_THROW(Reactor(engine, [&] { auto o = soft_options; o.fade = -1; return o; }()), UserError);
 }
 

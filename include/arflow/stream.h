@@ -82,6 +82,7 @@ class Reactor {
   int64_t frames() const { return pushed_; }                          // pushed since the start / reset
   int64_t context_frames() const { return int64_t(tokens_.size()); }  // held in the caches now
   int64_t context() const { return context_; }
+  int64_t fade() const { return fade_; }  // options().fade, at most context/2 - 1
   const StreamOptions& options() const { return options_; }
 
  private:

@@ -92,7 +92,7 @@ void run_stream(const StreamFlags& f) {
               << trained << " frames): frames past " << trained << " use positions it never saw in training\n";
   std::cerr << "arflow: streaming " << (f.reverse ? "actions to reaction" : "reactions to actor") << " frames ("
             << o.generate.steps << " Euler steps, " << describe(o.generate.guidance) << ", context " << reactor.context()
-            << " frames, " << f.format << "); end the input to stop\n";
+            << " frames, crossfade " << reactor.fade() << " frames before each slide, " << f.format << "); end the input to stop\n";
   const bool f32 = f.format == "f32";
   FrameReader reader(f32);
   std::vector<double> latency_ms;
