@@ -45,10 +45,10 @@ def main():
         for path in a.pairs:
             person = np.load(path).astype(np.float32)[:, :, 0:3]
             steps = root_steps(a.arflow, a.model, person, fade)  # steps[h-1]: into frame h
-            slides = set(range(context, len(person), context // 2))
+            slides = set(range(context, len(person), max(context // 2, 1)))
             for h in range(1, len(person)):
                 (at if h in slides else other).append(steps[h - 1])
-            largest += [steps[s - 20:s].max() for s in sorted(slides)]
+            largest += [steps[max(s - 20, 0):s].max() for s in sorted(slides)]
         print(f"{fade:>5} {np.mean(at):>14.4f} m {np.max(at):>6.4f} m {np.mean(other):>17.4f} m {np.median(other):>6.4f} m "
               f"{np.mean(largest):>26.4f} m")
 

@@ -303,6 +303,13 @@ TEST(Dataset, BadFilesNameTheFileAndKey) {
     H5::StrType vl(H5::PredType::C_S1, H5T_VARIABLE);
     file.createAttribute("classes", vl, H5::DataSpace(1, &three)).write(vl, names);
   }
+  {  // 'classes' as a null variable-length string (HDF5's C++ string read crashed on it)
+    write_raw_h5(dir / "classes_null.h5", {{"N000000A001", small_motion(4)}});
+    H5::H5File file(dir / "classes_null.h5", H5F_ACC_RDWR);
+    const char* null = nullptr;
+    H5::StrType vl(H5::PredType::C_S1, H5T_VARIABLE);
+    file.createAttribute("classes", vl, H5::DataSpace(H5S_SCALAR)).write(vl, &null);
+  }
   {  // 'classes' as a number
     write_raw_h5(dir / "classes_number.h5", {{"N000000A001", small_motion(4)}});
     H5::H5File file(dir / "classes_number.h5", H5F_ACC_RDWR);
@@ -320,12 +327,21 @@ TEST(Dataset, BadFilesNameTheFileAndKey) {
       {"empty.h5", "empty.h5: holds no sequences"},
       {"unwritten.h5", "unwritten.h5[S001A050]: stores 0 bytes of the 5376 its shape needs"},
       {"classes_array.h5", "classes_array.h5: root attribute 'classes': must be one string, it holds 3 elements"},
+      {"classes_null.h5", "classes_null.h5: root attribute 'classes': must be one string, it is a null variable-length string"},
       {"classes_number.h5", "classes_number.h5: root attribute 'classes': must be one string, it is not a string"},
   };
   for (const auto& [file, message] : cases) {
     auto what = expect_user_error([&] { read_dataset(dir / file); });
     EXPECT_NE(what.find(message), std::string::npos) << what;
   }
+  {  // a variable-length 'classes' string (as h5py writes a Python str) is read like our fixed-length one
+    write_raw_h5(dir / "classes_vl.h5", {{"N000000A001", small_motion(4)}});
+    H5::H5File file(dir / "classes_vl.h5", H5F_ACC_RDWR);
+    const char* names = "[\"wave\"]";
+    H5::StrType vl(H5::PredType::C_S1, H5T_VARIABLE);
+    file.createAttribute("classes", vl, H5::DataSpace(H5S_SCALAR)).write(vl, &names);
+  }
+  EXPECT_EQ(read_dataset(dir / "classes_vl.h5").classes, std::vector<std::string>{"wave"});
   // --skip-bad: the corrupt sequence is dropped, the good one kept.
   auto kept = read_dataset(dir / "nan.h5", Flavour::Auto, /*skip_bad=*/true);
   ASSERT_EQ(kept.sequences.size(), 1u);

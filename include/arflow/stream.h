@@ -13,7 +13,8 @@
 // default). When a frame arrives and the context is full, the oldest half slides out and the
 // newest half is re-encoded at positions 0.. from the states it had (one batched pass per step):
 // positions stay within those the model was trained on, frames keep between context/2 and context
-// frames of history, and from the first slide on the output is no longer the offline result on
+// frames of history, and from the first slide (with a fade, below: from its first crossfade
+// frame) on the output is no longer the offline result on
 // the whole clip (that one sees all earlier frames, at positions past training). The re-encoding
 // frame costs more (docs/benchmarks.md).
 //
@@ -96,9 +97,14 @@ class Reactor {
   void encode(std::vector<std::vector<KVCache>>& caches, int64_t first);
   // The N Euler steps of one frame for `sessions` over their current (or, with incoming, their
   // next) contexts' caches: x_start [S,1,336] -> the final x [S,1,336] and the state at each step
-  // [S,N,336]; each step's token joins those caches.
+  // [S,N,336]; each step's token joins those caches. beta's noise: without `rows`, each session
+  // draws its own rows and every draw [S,...] is appended to `drawn`; with rows [S'] (int64, CPU:
+  // these sessions' rows in that first pass) the draws are replayed, so both passes of a
+  // crossfade see the same noise and the generators advance as without one.
   static std::pair<torch::Tensor, torch::Tensor> run_steps(const std::vector<Reactor*>& sessions,
-                                                           const torch::Tensor& x_start, bool incoming);
+                                                           const torch::Tensor& x_start, bool incoming,
+                                                           std::vector<torch::Tensor>& drawn,
+                                                           const torch::Tensor& rows = {});
   torch::Tensor labels() const;  // [1] or undefined
 
   std::shared_ptr<const StreamEngine> engine_;

@@ -124,15 +124,28 @@ struct QuietHdf5 {
 
 void prepare_hdf5() { static const QuietHdf5 once; }
 
-// One string (fixed or variable length). HDF5's C++ API reads a variable-length string attribute
-// into a single char*, so one of N > 1 elements would have N pointers written over it: refused.
+// One string, fixed or variable length, read with our own buffer (not HDF5's C++ string overload:
+// it reads a variable-length string array into a single char*, so N > 1 elements would write N
+// pointers over our stack, and a null variable-length string crashes it in strlen).
 std::string read_string_attribute(const H5::Attribute& attr, const std::string& what) {
+  constexpr size_t kMaxStringBytes = 1 << 20;  // class names as JSON: a few hundred bytes
   if (attr.getTypeClass() != H5T_STRING) fail(what, "must be one string, it is not a string");
   const hssize_t elements = attr.getSpace().getSimpleExtentNpoints();
   if (elements != 1) fail(what, "must be one string, it holds " + std::to_string(elements) + " elements");
-  std::string value;
-  attr.read(attr.getStrType(), value);
-  return value;
+  const H5::StrType type = attr.getStrType();
+  if (type.isVariableStr()) {
+    char* text = nullptr;
+    attr.read(type, static_cast<void*>(&text));  // one element: one pointer, HDF5's allocation
+    if (text == nullptr) fail(what, "must be one string, it is a null variable-length string");
+    std::string value(text);
+    H5free_memory(text);
+    return value;
+  }
+  const size_t bytes = type.getSize();
+  if (bytes > kMaxStringBytes) fail(what, "must be one string of at most 1 MB, it is " + std::to_string(bytes) + " bytes");
+  std::string value(bytes, '\0');
+  attr.read(type, static_cast<void*>(value.data()));  // one element of `bytes` bytes
+  return value.substr(0, value.find('\0'));
 }
 
 // Chi3D when some key ends in _<integer 0..7> or _<Chi3D class name> and no key carries an NTU
@@ -227,6 +240,7 @@ RawDataset read_dataset(const std::string& path, Flavour flavour, bool skip_bad)
           H5::Attribute attr = ds.openAttribute(static_cast<unsigned>(a));
           if (attr.getTypeClass() != H5T_FLOAT && attr.getTypeClass() != H5T_INTEGER) continue;
           if (attr.getSpace().getSimpleExtentNpoints() != 1) continue;  // read below into one double
+          if (attr.getDataType().getSize() > 8) continue;  // no number of ours is wider (HDF5 would convert it in a buffer of that size)
           double value = 0;
           attr.read(H5::PredType::NATIVE_DOUBLE, &value);
           seq.attributes[attr.getName()] = value;

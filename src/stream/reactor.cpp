@@ -148,19 +148,33 @@ torch::Tensor Reactor::push_batch(const std::vector<Reactor*>& sessions, const t
   }
   auto origin = torch::stack(origins);                                                          // [S,3]
   auto x_start = normalise(person_to_features(frames, origin).reshape({S, 1, kFeatureDim}), run.stats);  // [S,1,336]
-  auto [x, held] = run_steps(sessions, x_start, false);  // [S,1,336], [S,N,336]
-  if (!fading.empty()) {  // the crossfade from the current context's output to the next one's
-    const auto rows = torch::tensor(fading, torch::kLong).to(x.device());
-    std::vector<Reactor*> subset;
-    std::vector<double> weights;
-    for (auto s : fading) {
-      subset.push_back(sessions[s]);
-      weights.push_back(sessions[s]->fade_weight());
+  // A failed pass leaves no token of this frame in any cache (the frame is not held either).
+  std::vector<std::pair<KVCache*, int64_t>> used;
+  for (auto* r : sessions)
+    for (auto* contexts : {&r->caches_, &r->incoming_})
+      for (auto& layers : *contexts)
+        for (auto& c : layers) used.emplace_back(&c, c.used);
+  torch::Tensor x, held;
+  try {
+    std::vector<torch::Tensor> drawn;  // beta's noise of this frame, drawn once for both passes
+    std::tie(x, held) = run_steps(sessions, x_start, false, drawn);  // [S,1,336], [S,N,336]
+    if (!fading.empty()) {  // the crossfade from the current context's output to the next one's
+      const auto rows = torch::tensor(fading, torch::kLong);
+      std::vector<Reactor*> subset;
+      std::vector<double> weights;
+      for (auto s : fading) {
+        subset.push_back(sessions[s]);
+        weights.push_back(sessions[s]->fade_weight());
+      }
+      const auto on_device = rows.to(x.device());
+      auto [x_next, held_next] = run_steps(subset, x_start.index_select(0, on_device), true, drawn, rows);
+      const auto w = torch::tensor(weights, x.options()).view({-1, 1, 1});
+      x.index_copy_(0, on_device, (1 - w) * x.index_select(0, on_device) + w * x_next);
+      held.index_copy_(0, on_device, held_next);  // the states the next context's caches hold
     }
-    auto [x_next, held_next] = run_steps(subset, x_start.index_select(0, rows), true);
-    const auto w = torch::tensor(weights, x.options()).view({-1, 1, 1});
-    x.index_copy_(0, rows, (1 - w) * x.index_select(0, rows) + w * x_next);
-    held.index_copy_(0, rows, held_next);  // the states the next context's caches hold
+  } catch (...) {
+    for (auto& [cache, n] : used) cache->used = n;
+    throw;
   }
   for (int64_t s = 0; s < S; ++s) {
     sessions[s]->tokens_.push_back(held[s].clone());
@@ -171,17 +185,24 @@ torch::Tensor Reactor::push_batch(const std::vector<Reactor*>& sessions, const t
 }
 
 std::pair<torch::Tensor, torch::Tensor> Reactor::run_steps(const std::vector<Reactor*>& sessions,
-                                                           const torch::Tensor& x_start, bool incoming) {
+                                                           const torch::Tensor& x_start, bool incoming,
+                                                           std::vector<torch::Tensor>& drawn, const torch::Tensor& rows) {
   Reactor& first = *sessions[0];
   const ARFlowRun& run = first.engine_->run();
   SamplerOptions o = first.sampler_;
   GuidanceOptions guidance = first.options_.generate.guidance;
-  guidance.noise = [&sessions](const torch::Tensor& like) {  // each session draws its own rows
-    std::vector<torch::Tensor> rows;
+  size_t replayed = 0;
+  guidance.noise = [&](const torch::Tensor& like) {
+    if (rows.defined()) {  // the second pass: the first pass's draws, its rows of these sessions
+      if (replayed >= drawn.size()) fail("stream", "internal error: the crossfade's pass drew more noise than the first");
+      return drawn[replayed++].index_select(0, rows);
+    }
+    std::vector<torch::Tensor> per_session;  // each session draws its own rows
     auto row_sizes = like.sizes().vec();
     row_sizes[0] = 1;
-    for (auto* r : sessions) rows.push_back(torch::randn(row_sizes, r->generator_, torch::kFloat32));
-    return torch::cat(rows);
+    for (auto* r : sessions) per_session.push_back(torch::randn(row_sizes, r->generator_, torch::kFloat32));
+    drawn.push_back(torch::cat(per_session));
+    return drawn.back();
   };
   if (guidance.active()) o.hook = make_guidance(guidance, first.options_.generate.skeleton, run.stats, o, x_start).hook;
 
