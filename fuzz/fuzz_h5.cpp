@@ -1,5 +1,6 @@
 // A ReGenNet-layout .h5 dataset: HDF5 parses the container; what is fuzzed is what our reader does
-// with what HDF5 returns (keys, shapes, dtypes, attributes), with and without --skip-bad.
+// with what HDF5 returns (keys, shapes, dtypes, attributes), with and without --skip-bad, in-process
+// (read_dataset's forked probe off, so a crash of HDF5 itself is still seen).
 #include <H5Cpp.h>
 
 #include "arflow/dataset.h"
@@ -8,6 +9,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   static const bool quiet = [] {
     H5::Exception::dontPrint();  // HDF5's own error stack would print for every bad input
+    arflow::set_hdf5_probe(false);  // HDF5's crashes are findings here, and a fork per input is slow
     return true;
   }();
   (void)quiet;

@@ -51,8 +51,13 @@ const std::vector<std::string>& chi3d_class_names();  // Grab ... Push (8)
 const RawSequence& find_sequence(const RawDataset& data, const std::string& key);
 
 // Reads every sequence. Bad sequences (wrong rank/shape/dtype, NaN, no label) are a UserError
-// naming file and key, or, with skip_bad, skipped with a warning on stderr.
+// naming file and key, or, with skip_bad, skipped with a warning on stderr. The file's structure is
+// first walked in a forked child: a file that crashes HDF5 itself (Debian's 1.10.8 does on some
+// corrupt files, inside H5Fopen) is a UserError, not a crash of the caller.
 RawDataset read_dataset(const std::string& path, Flavour flavour = Flavour::Auto, bool skip_bad = false);
+// That probe is on by default. fuzz_h5 turns it off: it looks for what HDF5 and our reader do
+// in-process, and a fork per input (~50 ms) would cut its speed about tenfold.
+void set_hdf5_probe(bool enabled);
 // Writes sequences (atomic). `classes` goes to the root attribute when non-empty.
 void write_dataset(const std::string& path, const std::vector<std::string>& classes,
                    const std::vector<RawSequence>& sequences);

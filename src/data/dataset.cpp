@@ -1,7 +1,11 @@
 #include "arflow/dataset.h"
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <iostream>
 #include <numeric>
 #include <random>
@@ -168,8 +172,9 @@ Flavour detect_flavour(const std::vector<std::string>& keys, bool has_classes) {
   return chi3d ? Flavour::Chi3d : Flavour::Ntu;
 }
 
-// One sequence: shape/dtype/finiteness checks; UserError naming file[key].
-torch::Tensor read_sequence(H5::H5File& file, const std::string& key, const std::string& where) {
+// One sequence: shape/dtype/finiteness checks; UserError naming file[key]. Without `with_motion`
+// only the checks of the header run and the result is undefined.
+torch::Tensor read_sequence(H5::H5File& file, const std::string& key, const std::string& where, bool with_motion) {
   H5::DataSet ds = file.openDataSet(key);
   if (ds.getTypeClass() != H5T_FLOAT)
     fail(where, "dtype is not floating point (expected float32 [T,56,6])");
@@ -198,18 +203,15 @@ torch::Tensor read_sequence(H5::H5File& file, const std::string& key, const std:
   if ((layout == H5D_COMPACT || layout == H5D_CONTIGUOUS) && stored < needed)
     fail(where, "stores " + std::to_string(stored) + " bytes of the " + std::to_string(needed) +
                     " its shape needs (nothing written, or a truncated or corrupt file)");
+  if (!with_motion) return {};
   auto motion = torch::empty({static_cast<int64_t>(dims[0]), kNumRows, 6});
   ds.read(motion.data_ptr<float>(), H5::PredType::NATIVE_FLOAT);
   check_motion(motion, where);  // NaN/Inf
   return motion;
 }
 
-}  // namespace
-
-RawDataset read_dataset(const std::string& path, Flavour flavour, bool skip_bad) {
-  prepare_hdf5();
-  require_readable(path);
-  if (!H5::H5File::isHdf5(path)) fail(path, "not an HDF5 file");
+// The file's sequences, or without `with_motion` only their headers and attributes (the metadata).
+RawDataset read_hdf5(const std::string& path, Flavour flavour, bool skip_bad, bool with_motion) {
   RawDataset out{path, flavour, {}, {}};
   try {
     H5::H5File file(path, H5F_ACC_RDONLY);
@@ -234,7 +236,7 @@ RawDataset read_dataset(const std::string& path, Flavour flavour, bool skip_bad)
     for (const auto& key : keys) {
       const std::string where = path + "[" + key + "]";
       try {
-        RawSequence seq{key, read_sequence(file, key, where), label_from_key(key, out.flavour, out.classes, path), {}};
+        RawSequence seq{key, read_sequence(file, key, where, with_motion), label_from_key(key, out.flavour, out.classes, path), {}};
         H5::DataSet ds = file.openDataSet(key);
         for (int a = 0; a < ds.getNumAttrs(); ++a) {
           H5::Attribute attr = ds.openAttribute(static_cast<unsigned>(a));
@@ -256,6 +258,49 @@ RawDataset read_dataset(const std::string& path, Flavour flavour, bool skip_bad)
   }
   if (out.sequences.empty()) fail(path, "no readable sequences");
   return out;
+}
+
+// Debian's HDF5 1.10.8 crashes on some corrupt files inside H5Fopen, before any check of ours can
+// run (fuzz/hdf5-crashes/). So the metadata is first walked in a forked child, which ends with 0
+// whatever it finds (its errors are found again below, in-process); a child that dies of a signal
+// (or of a sanitizer's report, exit != 0) makes the file a UserError. Without fork, nothing is probed.
+bool hdf5_probe = true;
+
+void probe_in_child(const std::string& path, Flavour flavour) {
+  if (!hdf5_probe) return;
+  std::cout.flush();
+  std::cerr.flush();
+  const pid_t pid = fork();
+  if (pid < 0) return;
+  if (pid == 0) {
+    std::cerr.rdbuf(nullptr);  // no --skip-bad warnings from the child
+    try {
+      read_hdf5(path, flavour, true, false);
+    } catch (...) {
+    }
+    _exit(0);
+  }
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) return;
+  if (WIFSIGNALED(status))
+    fail(path, "HDF5 crashed reading the file's structure (signal " + std::to_string(WTERMSIG(status)) +
+                   "): it is corrupt in a way HDF5 " + std::to_string(H5_VERS_MAJOR) + "." + std::to_string(H5_VERS_MINOR) + "." +
+                   std::to_string(H5_VERS_RELEASE) + " does not survive (docs/reliability.md)");
+  if (WIFEXITED(status) && WEXITSTATUS(status) != 0)
+    fail(path, "HDF5 failed reading the file's structure (exit " + std::to_string(WEXITSTATUS(status)) + "): a corrupt file");
+}
+
+}  // namespace
+
+void set_hdf5_probe(bool enabled) { hdf5_probe = enabled; }
+
+RawDataset read_dataset(const std::string& path, Flavour flavour, bool skip_bad) {
+  prepare_hdf5();
+  require_readable(path);
+  if (!H5::H5File::isHdf5(path)) fail(path, "not an HDF5 file");
+  probe_in_child(path, flavour);
+  return read_hdf5(path, flavour, skip_bad, true);
 }
 
 void write_dataset(const std::string& path, const std::vector<std::string>& classes,
@@ -290,6 +335,7 @@ void write_dataset(const std::string& path, const std::vector<std::string>& clas
 RawDataset read_dataset(const std::string& path, Flavour, bool) {
   fail(path, "this arflow was built without HDF5 support (ARFLOW_WITH_HDF5=OFF)");
 }
+void set_hdf5_probe(bool) {}
 void write_dataset(const std::string& path, const std::vector<std::string>&, const std::vector<RawSequence>&) {
   fail(path, "this arflow was built without HDF5 support (ARFLOW_WITH_HDF5=OFF)");
 }
