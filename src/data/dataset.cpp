@@ -261,9 +261,10 @@ RawDataset read_hdf5(const std::string& path, Flavour flavour, bool skip_bad, bo
 }
 
 // Debian's HDF5 1.10.8 crashes on some corrupt files inside H5Fopen, before any check of ours can
-// run (fuzz/hdf5-crashes/). So the metadata is first walked in a forked child, which ends with 0
-// whatever it finds (its errors are found again below, in-process); a child that dies of a signal
-// (or of a sanitizer's report, exit != 0) makes the file a UserError. Without fork, nothing is probed.
+// run (fuzz/regressions/h5/h5-accum-null-*). So the metadata is first walked in a forked child,
+// which ends with 0 whatever it finds (its errors are found again below, in-process); a child that
+// dies of a signal (or of a sanitizer's report, exit != 0) makes the file a UserError. Without
+// fork, nothing is probed.
 bool hdf5_probe = true;
 
 void probe_in_child(const std::string& path, Flavour flavour) {
