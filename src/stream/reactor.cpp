@@ -39,7 +39,7 @@ Reactor::Reactor(std::shared_ptr<const StreamEngine> engine, const StreamOptions
   sampler_.sigma_min = c.sigma_min;
   sampler_.x0_from_head = g.x0_from_head;
   if (options_.fade < 0) fail("--fade", "must be 0 (a hard slide) or more frames, got " + std::to_string(options_.fade));
-  fade_ = std::min<int64_t>(options_.fade, drop() - 1);  // the next context must have a frame of its own
+  fade_ = std::min<int64_t>(options_.fade, drop() - 1);  // so that after a slide the next fade starts on a later frame
   reset();
 }
 
