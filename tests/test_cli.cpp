@@ -726,6 +726,15 @@ TEST(Cli, RecognizerTrainsAndEvalPrintsThePaperTable) {
   }
   EXPECT_NEAR(j["rows"][1]["fid"]["mean"].get<double>(), (fids[0] + fids[1]) / 2,
               1e-3 * std::max(1.0, std::abs(fids[0])));
+  // The Real row depends on the seed alone: a stochastic generation (beta draws noise from the
+  // same generator as diversity's pairs) leaves it as it was, and changes the generated row.
+  auto stochastic = run("eval --model " + model + " --data " + test + " --recognizer " + rec + " --train-data " + train +
+                        " --samples 12 --repeats 2 --beta 0.5 --json " + (dir / "e2.json"));
+  ASSERT_EQ(stochastic.code, 0) << stochastic.output;
+  auto j2 = nlohmann::json::parse(read_file_bytes(dir / "e2.json"));
+  for (const char* metric : {"fid", "accuracy", "diversity", "multimodality"})
+    EXPECT_EQ(j2["rows"][0][metric]["mean"].get<double>(), j["rows"][0][metric]["mean"].get<double>()) << metric;
+  EXPECT_NE(j2["rows"][1]["diversity"]["mean"].get<double>(), j["rows"][1]["diversity"]["mean"].get<double>());
 }
 
 TEST(Cli, EvalRefusesAMismatchedMissingOrForeignRecognizer) {
@@ -855,6 +864,16 @@ TEST(Cli, RoleSwitchingDataClassifierSampleAndEval) {
   ASSERT_EQ(j["rows"].size(), 2u);
   EXPECT_TRUE(j["rows"][1]["fid"].is_number());
   EXPECT_TRUE(j["role_accuracy"]["held"].is_number());
+  // The Real row depends on the seed alone, not on the generation: the diffusion baseline draws
+  // its noise from the generator that diversity's pairs come from, and leaves the row as it was.
+  const std::string baseline = dir / "base";
+  ASSERT_EQ(run("train --method regennet --data " + (dir / "d/synth_train.h5") + " --out " + baseline + " --config tiny --steps 2").code, 0);
+  auto eb = run("eval --roles forward --model " + baseline + " --data " + roles_test + " --recognizer " + rec +
+                " --train-data " + roles_train + " --guidance none --json " + (dir / "eb.json"));
+  ASSERT_EQ(eb.code, 0) << eb.output;
+  auto jb = nlohmann::json::parse(read_file_bytes(dir / "eb.json"));
+  for (const char* metric : {"fid", "accuracy", "diversity", "multimodality", "iv"})
+    EXPECT_EQ(jb["rows"][0][metric].get<double>(), j["rows"][0][metric].get<double>()) << metric;
   // Refusals: one line, exit 2.
   for (const std::string& bad : {
            "sample --model " + model + " --actor " + roles_test + " --key " + seq.key + " --roles sideways --out " + (dir / "x.npy"),

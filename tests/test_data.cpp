@@ -259,6 +259,17 @@ TEST(Dataset, WriteReadRoundTripAndFlavourDetection) {
   EXPECT_TRUE(torch::equal(back.sequences[1].motion, seqs[1].motion));
   EXPECT_EQ(back.sequences[1].label, 1);
   EXPECT_EQ(back.sequences[0].attributes.at("style"), 1.0);
+  // The structure alone: the same keys, labels, classes and attributes, no motion read.
+  auto structure = read_dataset_structure(dir / "s.h5");
+  EXPECT_EQ(structure.flavour, Flavour::Synth);
+  EXPECT_EQ(structure.classes, back.classes);
+  ASSERT_EQ(structure.sequences.size(), 2u);
+  for (size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(structure.sequences[i].key, back.sequences[i].key);
+    EXPECT_EQ(structure.sequences[i].label, back.sequences[i].label);
+    EXPECT_EQ(structure.sequences[i].attributes, back.sequences[i].attributes);
+    EXPECT_FALSE(structure.sequences[i].motion.defined());
+  }
   // Labels and flavour detected from the keys: NTU's numbers and Chi3D's names, then files with
   // exactly ReGenNet's keys: NTU120-AS (A001..A026) and Chi3D-AS (_<0..7>).
   auto labels_of = [&](const std::string& name, std::vector<std::string> keys, Flavour flavour, std::vector<int> labels) {

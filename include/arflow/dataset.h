@@ -55,6 +55,11 @@ const RawSequence& find_sequence(const RawDataset& data, const std::string& key)
 // first walked in a forked child: a file that crashes HDF5 itself (Debian's 1.10.8 does on some
 // corrupt files, inside H5Fopen) is a UserError, not a crash of the caller.
 RawDataset read_dataset(const std::string& path, Flavour flavour = Flavour::Auto, bool skip_bad = false);
+// The same without the motion: flavour, classes, and per sequence the key, label and attributes,
+// its motion undefined. The header checks (rank, shape, dtype, size, label) are read_dataset's;
+// the values are not read, so a sequence with NaN is not refused here. For what a command needs
+// before the data (the class count), without reading every frame twice.
+RawDataset read_dataset_structure(const std::string& path, Flavour flavour = Flavour::Auto, bool skip_bad = false);
 // That probe is on by default. fuzz_h5 turns it off: it looks for what HDF5 and our reader do
 // in-process, and a fork per input (~50 ms) would cut its speed about tenfold.
 void set_hdf5_probe(bool enabled);

@@ -172,10 +172,9 @@ Flavour detect_flavour(const std::vector<std::string>& keys, bool has_classes) {
   return chi3d ? Flavour::Chi3d : Flavour::Ntu;
 }
 
-// One sequence: shape/dtype/finiteness checks; UserError naming file[key]. Without `with_motion`
-// only the checks of the header run and the result is undefined.
-torch::Tensor read_sequence(H5::H5File& file, const std::string& key, const std::string& where, bool with_motion) {
-  H5::DataSet ds = file.openDataSet(key);
+// One sequence's motion [T,56,6] float32: shape/dtype/finiteness checks; UserError naming `where`
+// (file[key]). Without `with_motion` only the checks of the header run and the result is undefined.
+torch::Tensor read_sequence(const H5::DataSet& ds, const std::string& where, bool with_motion) {
   if (ds.getTypeClass() != H5T_FLOAT)
     fail(where, "dtype is not floating point (expected float32 [T,56,6])");
   // HDF5 converts through a buffer of the file type's size per element: a corrupt header's
@@ -210,6 +209,22 @@ torch::Tensor read_sequence(H5::H5File& file, const std::string& key, const std:
   return motion;
 }
 
+// A sequence's attributes that are one number (the role annotation: segment_frames, switch_k, ...),
+// as doubles by name; the others (strings, arrays, numbers wider than 8 bytes) are skipped.
+std::map<std::string, double> read_number_attributes(const H5::DataSet& ds) {
+  std::map<std::string, double> numbers;
+  for (int a = 0; a < ds.getNumAttrs(); ++a) {
+    H5::Attribute attr = ds.openAttribute(static_cast<unsigned>(a));
+    if (attr.getTypeClass() != H5T_FLOAT && attr.getTypeClass() != H5T_INTEGER) continue;
+    if (attr.getSpace().getSimpleExtentNpoints() != 1) continue;  // read below into one double
+    if (attr.getDataType().getSize() > 8) continue;  // no number of ours is wider (HDF5 would convert it in a buffer of that size)
+    double value = 0;
+    attr.read(H5::PredType::NATIVE_DOUBLE, &value);
+    numbers[attr.getName()] = value;
+  }
+  return numbers;
+}
+
 // The file's sequences, or without `with_motion` only their headers and attributes (the metadata).
 RawDataset read_hdf5(const std::string& path, Flavour flavour, bool skip_bad, bool with_motion) {
   RawDataset out{path, flavour, {}, {}};
@@ -236,17 +251,9 @@ RawDataset read_hdf5(const std::string& path, Flavour flavour, bool skip_bad, bo
     for (const auto& key : keys) {
       const std::string where = path + "[" + key + "]";
       try {
-        RawSequence seq{key, read_sequence(file, key, where, with_motion), label_from_key(key, out.flavour, out.classes, path), {}};
-        H5::DataSet ds = file.openDataSet(key);
-        for (int a = 0; a < ds.getNumAttrs(); ++a) {
-          H5::Attribute attr = ds.openAttribute(static_cast<unsigned>(a));
-          if (attr.getTypeClass() != H5T_FLOAT && attr.getTypeClass() != H5T_INTEGER) continue;
-          if (attr.getSpace().getSimpleExtentNpoints() != 1) continue;  // read below into one double
-          if (attr.getDataType().getSize() > 8) continue;  // no number of ours is wider (HDF5 would convert it in a buffer of that size)
-          double value = 0;
-          attr.read(H5::PredType::NATIVE_DOUBLE, &value);
-          seq.attributes[attr.getName()] = value;
-        }
+        const H5::DataSet ds = file.openDataSet(key);  // opened once: the motion, then the attributes
+        RawSequence seq{key, read_sequence(ds, where, with_motion), label_from_key(key, out.flavour, out.classes, path), {}};
+        seq.attributes = read_number_attributes(ds);
         out.sequences.push_back(std::move(seq));
       } catch (const UserError& e) {
         if (!skip_bad) throw;
@@ -296,12 +303,24 @@ void probe_in_child(const std::string& path, Flavour flavour) {
 
 void set_hdf5_probe(bool enabled) { hdf5_probe = enabled; }
 
-RawDataset read_dataset(const std::string& path, Flavour flavour, bool skip_bad) {
+namespace {
+
+RawDataset read_checked_hdf5(const std::string& path, Flavour flavour, bool skip_bad, bool with_motion) {
   prepare_hdf5();
   require_readable(path);
   if (!H5::H5File::isHdf5(path)) fail(path, "not an HDF5 file");
   probe_in_child(path, flavour);
-  return read_hdf5(path, flavour, skip_bad, true);
+  return read_hdf5(path, flavour, skip_bad, with_motion);
+}
+
+}  // namespace
+
+RawDataset read_dataset(const std::string& path, Flavour flavour, bool skip_bad) {
+  return read_checked_hdf5(path, flavour, skip_bad, true);
+}
+
+RawDataset read_dataset_structure(const std::string& path, Flavour flavour, bool skip_bad) {
+  return read_checked_hdf5(path, flavour, skip_bad, false);
 }
 
 void write_dataset(const std::string& path, const std::vector<std::string>& classes,
@@ -335,6 +354,9 @@ void write_dataset(const std::string& path, const std::vector<std::string>& clas
 
 RawDataset read_dataset(const std::string& path, Flavour, bool) {
   fail(path, "this arflow was built without HDF5 support (ARFLOW_WITH_HDF5=OFF)");
+}
+RawDataset read_dataset_structure(const std::string& path, Flavour flavour, bool skip_bad) {
+  return read_dataset(path, flavour, skip_bad);
 }
 void set_hdf5_probe(bool) {}
 void write_dataset(const std::string& path, const std::vector<std::string>&, const std::vector<RawSequence>&) {

@@ -193,6 +193,16 @@ RecognitionEvalResult evaluate_recognition(const PartnerModel& model, const Reco
     torch::manual_seed(o.seed + r);
     auto index = draw_indices(n, N);
     auto chosen = pairs.index_select(0, index), chosen_labels = labels.index_select(0, index);
+    // The Real row first: its random draws (diversity's pairs, the train set's FID sample) then
+    // depend on the seed alone, not on how many numbers the generation below drew.
+    const Recognition real_r{real.features.index_select(0, index), real.logits.index_select(0, index)};
+    RepeatMetrics t = recognition_metrics(real_r, chosen_labels, classes);
+    if (train) {
+      auto drawn = draw_indices(train_real.features.size(0), N);
+      t.fid = frechet_distance(real_r.features, train_real.features.index_select(0, drawn));
+    }
+    t.physical = real_physical;
+    real_rows.push_back(t);
     std::vector<torch::Tensor> generated;
     const auto started = std::chrono::steady_clock::now();
     for (int64_t first = 0; first < N; first += o.batch) {
@@ -208,17 +218,9 @@ RecognitionEvalResult evaluate_recognition(const PartnerModel& model, const Reco
     auto generated_pairs = torch::cat(generated);
     auto recognised = recognizer.run(generated_pairs);
     RepeatMetrics g = recognition_metrics(recognised, chosen_labels, classes);
-    const Recognition real_r{real.features.index_select(0, index), real.logits.index_select(0, index)};
     g.fid = frechet_distance(real_r.features, recognised.features);
     g.physical = physical_metrics(canonical_joints(skeleton, reverse ? swap_persons(generated_pairs) : generated_pairs));
     generated_rows.push_back(g);
-    RepeatMetrics t = recognition_metrics(real_r, chosen_labels, classes);
-    if (train) {
-      auto drawn = draw_indices(train_real.features.size(0), N);
-      t.fid = frechet_distance(real_r.features, train_real.features.index_select(0, drawn));
-    }
-    t.physical = real_physical;
-    real_rows.push_back(t);
     real_features.push_back(real_r.features);
     generated_features.push_back(recognised.features);
     drawn_labels.push_back(chosen_labels);

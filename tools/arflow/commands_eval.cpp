@@ -76,7 +76,7 @@ void run_recognizer_train(const RecognizerFlags& f) {
   if (f.roles)
     o.data = write_role_windows(f, o.config);
   else
-    o.config.model.num_classes = static_cast<int>(read_dataset(f.data, Flavour::Auto, f.skip_bad).classes.size());
+    o.config.model.num_classes = static_cast<int>(read_dataset_structure(f.data, Flavour::Auto, f.skip_bad).classes.size());
   if (f.steps > 0) o.config.train.steps = static_cast<int>(f.steps);
   if (f.batch > 0) o.config.train.batch = static_cast<int>(f.batch);
   if (f.save_every > 0) o.config.train.save_every = static_cast<int>(f.save_every);

@@ -60,7 +60,7 @@ void run_train(const TrainFlags& f) {
   if (!f.origin.empty()) o.config.train.origin = f.origin;
   if (f.no_x0_head) o.config.model.x0_head = false;
   if (f.condition == "label") {
-    o.config.model.num_classes = read_dataset(f.data).classes.size();
+    o.config.model.num_classes = read_dataset_structure(f.data, Flavour::Auto, f.skip_bad).classes.size();  // train() reads the motion
   }
   o.data = f.data;
   o.out = f.out;
