@@ -15,7 +15,9 @@ function(arflow_test name)
   # SKIP_REGULAR_EXPRESSION: a GTEST_SKIP (no chromium, no node) shows as "Skipped" in ctest, not "Passed".
   # TIMEOUT: a hung Chromium, pipe or training run fails its test instead of hanging CI (the
   # slowest test takes ~50 s on the 2-core machine).
-  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST
+  # DISCOVERY_TIMEOUT: listing the tests of an ASan build (make test-asan) beside a build on the
+  # other core took over CMake's default 5 s (LibTorch's start under ASan), failing the whole run.
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 120
                        PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1" SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]"
                                   TIMEOUT 300)
 endfunction()

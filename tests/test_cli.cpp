@@ -870,7 +870,7 @@ TEST(Cli, RoleSwitchingDataClassifierSampleAndEval) {
   const std::string baseline = dir / "base";
   ASSERT_EQ(run("train --method regennet --data " + (dir / "d/synth_train.h5") + " --out " + baseline + " --config tiny --steps 2").code, 0);
   auto eb = run("eval --roles forward --model " + baseline + " --data " + roles_test + " --recognizer " + rec +
-                " --train-data " + roles_train + " --guidance none --json " + (dir / "eb.json"));
+                " --train-data " + roles_train + " --guidance none --beta 0 --json " + (dir / "eb.json"));
   ASSERT_EQ(eb.code, 0) << eb.output;
   auto jb = nlohmann::json::parse(read_file_bytes(dir / "eb.json"));
   for (const char* metric : {"fid", "accuracy", "diversity", "multimodality", "iv"})
