@@ -1,5 +1,8 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+# Per test. make test-asan raises it: the sanitized end-to-end tests (training, eval, roles) run
+# 2-3x slower, and the role-switching one takes about 3 min in Release.
+set(ARFLOW_TEST_TIMEOUT 300 CACHE STRING "seconds a test may run before it fails")
 
 # One test program per concern, plus the end-to-end CLI tests.
 function(arflow_test name)
@@ -14,12 +17,12 @@ function(arflow_test name)
   endif()
   # SKIP_REGULAR_EXPRESSION: a GTEST_SKIP (no chromium, no node) shows as "Skipped" in ctest, not "Passed".
   # TIMEOUT: a hung Chromium, pipe or training run fails its test instead of hanging CI (the
-  # slowest test takes ~50 s on the 2-core machine).
+  # slowest, Cli.RoleSwitchingDataClassifierSampleAndEval, takes about 3 min on the 2-core machine).
   # DISCOVERY_TIMEOUT: listing the tests of an ASan build (make test-asan) beside a build on the
   # other core took over CMake's default 5 s (LibTorch's start under ASan), failing the whole run.
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 120
                        PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1" SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]"
-                                  TIMEOUT 300)
+                                  TIMEOUT ${ARFLOW_TEST_TIMEOUT})
 endfunction()
 
 # Each program is built when the parts it tests are (with every option OFF: the core's tests).
