@@ -587,6 +587,14 @@ TEST(Cli, TrainSkipsCorruptSequencesOnlyWhenAsked) {
   auto skipped = run("train --data " + (dir / "bad.h5") + " --out " + (dir / "r2") + " --config tiny --steps 2 --skip-bad");
   EXPECT_EQ(skipped.code, 0) << skipped.output;
   EXPECT_NE(skipped.output.find("warning: skipping"), std::string::npos) << skipped.output;
+  // Label conditioning reads the file's structure (the class count) before the data: the skipped
+  // sequence is still named once.
+  auto labelled = run("train --data " + (dir / "bad.h5") + " --out " + (dir / "r3") +
+                      " --config tiny --steps 2 --skip-bad --condition label");
+  EXPECT_EQ(labelled.code, 0) << labelled.output;
+  const auto first = labelled.output.find("warning: skipping");
+  ASSERT_NE(first, std::string::npos) << labelled.output;
+  EXPECT_EQ(labelled.output.find("warning: skipping", first + 1), std::string::npos) << labelled.output;
 }
 
 TEST(Cli, CtrlCDuringTrainingSavesACheckpointThatResumes) {
@@ -811,9 +819,19 @@ TEST(Cli, BaselineTrainsSamplesAndRefusesReverseAndGuidance) {
 
 #include "arflow/roles.h"
 
-// Steps of the role classifier in the test below (small config, one thread): measured to reach
-// >= 90% per-frame accuracy on the test sequences with room to spare.
-constexpr int kRoleClassifierSteps = 200;
+// The role classifier of the test below (one thread). Release: the small config for 200 steps,
+// measured to reach >= 90% per-frame accuracy on the test sequences with room to spare. Under
+// AddressSanitizer (make test-asan) every LibTorch tensor over 128 KB is a fresh mmap of ASan's
+// allocator, page-faulted in and unmapped again: the small config's step takes 7 s there (0.5 s in
+// Release), the tiny one's 1 s (docs/reliability.md). So the sanitized build trains the tiny config
+// briefly and checks the same paths for memory errors, not the classifier's accuracy.
+#ifdef __SANITIZE_ADDRESS__
+constexpr bool kSanitized = true;
+constexpr const char* kRoleClassifier = " --config tiny --steps 40";
+#else
+constexpr bool kSanitized = false;
+constexpr const char* kRoleClassifier = " --config small --steps 200";
+#endif
 
 // Role switching end to end (issue #15, docs/roles.md): the data, the role classifier, sample
 // --roles auto following the annotation, eval --roles (Tab. B.6's columns), and the refusals.
@@ -829,7 +847,7 @@ TEST(Cli, RoleSwitchingDataClassifierSampleAndEval) {
     EXPECT_GT(seq.attributes.at("switch_2"), seq.attributes.at("switch_1"));
   }
   auto trained = run("recognizer train --roles --data " + roles_train + " --test " + roles_test + " --out " + rc +
-                     " --config small --steps " + std::to_string(kRoleClassifierSteps) + " --window 12 --hold 2 --seed 1");
+                     kRoleClassifier + " --window 12 --hold 2 --seed 1");
   ASSERT_EQ(trained.code, 0) << trained.output;
   EXPECT_NE(trained.output.find("held-out per-frame role accuracy"), std::string::npos) << trained.output;
   EXPECT_TRUE(std::filesystem::exists(rc + "/roles.json"));
@@ -849,9 +867,11 @@ TEST(Cli, RoleSwitchingDataClassifierSampleAndEval) {
   const auto truth = acting_person(seq, "seq");  // 1 where B acts, i.e. A reacts: reverse
   const double agree = (chosen == truth).to(torch::kFloat64).mean().item<double>();
   std::cout << "sample --roles auto follows the annotation on " << 100 * agree << "% of " << truth.numel() << " frames\n";
-  EXPECT_GE(agree, 0.9);
-  EXPECT_GT(chosen.sum().item<int64_t>(), 0);  // both directions were used
-  EXPECT_LT(chosen.sum().item<int64_t>(), truth.numel());
+  if (!kSanitized) {  // the classifier's quality: Release only (see kRoleClassifier)
+    EXPECT_GE(agree, 0.9);
+    EXPECT_GT(chosen.sum().item<int64_t>(), 0);  // both directions were used
+    EXPECT_LT(chosen.sum().item<int64_t>(), truth.numel());
+  }
   // eval --roles: Tab. B.6's columns, Real first, and the classifier's accuracy
   auto rec = dir / "rec";
   ASSERT_EQ(run("recognizer train --data " + (dir / "d/synth_train.h5") + " --out " + rec + " --config tiny --steps 2").code, 0);

@@ -7,9 +7,11 @@
 #include <cctype>
 #include <cerrno>
 #include <iostream>
+#include <mutex>
 #include <numeric>
 #include <random>
 #include <regex>
+#include <set>
 
 #include <nlohmann/json.hpp>
 
@@ -225,6 +227,15 @@ std::map<std::string, double> read_number_attributes(const H5::DataSet& ds) {
   return numbers;
 }
 
+// A --skip-bad warning, once per process: a command that reads the structure first (the class
+// count) and then the data would otherwise print each skipped sequence twice.
+void warn_skipping_once(const std::string& what) {
+  static std::mutex mutex;
+  static std::set<std::string> warned;
+  std::lock_guard<std::mutex> lock(mutex);
+  if (warned.insert(what).second) std::cerr << "arflow: warning: skipping " << what << "\n";
+}
+
 // The file's sequences, or without `with_motion` only their headers and attributes (the metadata).
 RawDataset read_hdf5(const std::string& path, Flavour flavour, bool skip_bad, bool with_motion) {
   RawDataset out{path, flavour, {}, {}};
@@ -257,7 +268,7 @@ RawDataset read_hdf5(const std::string& path, Flavour flavour, bool skip_bad, bo
         out.sequences.push_back(std::move(seq));
       } catch (const UserError& e) {
         if (!skip_bad) throw;
-        std::cerr << "arflow: warning: skipping " << e.what() << "\n";
+        warn_skipping_once(e.what());
       }
     }
   } catch (const H5::Exception& e) {
