@@ -513,7 +513,7 @@ TEST(Cli, TrainResumeSampleEndToEnd) {
   auto j = nlohmann::json::parse(read_file_bytes(dir / "rev.json"));
   EXPECT_EQ(j["direction"], "reverse");
   EXPECT_EQ(j["rows"].size(), 4u);
-  for (const char* column : {"if_percent", "iv_cm3", "skate_cm", "diversity"}) EXPECT_TRUE(j["rows"][1].contains(column)) << column;
+  for (const char* column : {"if_percent", "iv_cm3", "skate_cm", "diversity", "contact_share"}) EXPECT_TRUE(j["rows"][1].contains(column)) << column;
   EXPECT_NE(j["guidance"].get<std::string>().find("re-guid lambda_pene=2"), std::string::npos);
   EXPECT_NE(evr.output.find("IF %"), std::string::npos) << evr.output;
   // Guidance through the binary: RE-GUID (the default) with beta 0.05 gives K different reactions
@@ -800,9 +800,27 @@ TEST(Cli, BaselineTrainsSamplesAndRefusesReverseAndGuidance) {
                      " --guidance none --beta 0 --reverse");
   EXPECT_EQ(reverse.code, 2);
   EXPECT_NE(reverse.output.find("cannot generate the actor"), std::string::npos) << reverse.output;
-  auto guided = run("sample --model " + runp + " --actor " + (dir / "pair.npy") + " --out " + (dir / "g.npy"));
+  // The defaults (RE-GUID, beta) become what the baseline supports, said in one line; a guidance
+  // flag given on purpose is still refused.
+  auto defaults = run("sample --model " + runp + " --actor " + (dir / "pair.npy") + " --out " + (dir / "d.npy") + " --seed 3");
+  ASSERT_EQ(defaults.code, 0) << defaults.output;
+  EXPECT_NE(defaults.output.find("using --guidance none --beta 0"), std::string::npos) << defaults.output;
+  ASSERT_EQ(run("sample --model " + runp + " --actor " + (dir / "pair.npy") + " --out " + (dir / "e.npy") +
+                " --guidance none --beta 0 --seed 3").code, 0);
+  EXPECT_EQ(max_abs_diff(read_npy(dir / "d.npy"), read_npy(dir / "e.npy")), 0.0);  // as if they were given
+  auto guided = run("sample --model " + runp + " --actor " + (dir / "pair.npy") + " --out " + (dir / "g.npy") +
+                    " --guidance re-guid");
   EXPECT_EQ(guided.code, 2);
   EXPECT_NE(guided.output.find("--guidance none --beta 0"), std::string::npos) << guided.output;
+  auto ev = run("eval --model " + runp + " --data " + (dir / "d/synth_test.h5") + " --train-data " + data + " --samples 4");
+  ASSERT_EQ(ev.code, 0) << ev.output;
+  EXPECT_NE(ev.output.find("using --guidance none --beta 0"), std::string::npos) << ev.output;
+  // arflow pack: the sampling weights alone, a run of its own that samples the same.
+  ASSERT_EQ(run("pack --model " + runp + " --out " + (dir / "packed")).code, 0);
+  EXPECT_LT(std::filesystem::file_size(dir / "packed/model.pt"), std::filesystem::file_size(runp + "/model.pt"));
+  ASSERT_EQ(run("sample --model " + (dir / "packed") + " --actor " + (dir / "pair.npy") + " --out " + (dir / "p.npy") + " --seed 3").code, 0);
+  EXPECT_EQ(max_abs_diff(read_npy(dir / "p.npy"), read_npy(dir / "d.npy")), 0.0);
+  EXPECT_EQ(run("pack --model " + runp + " --out " + runp).code, 2);
   auto steps = run("sample --model " + runp + " --actor " + (dir / "pair.npy") + " --out " + (dir / "g.npy") +
                    " --guidance none --beta 0 --steps 999");
   EXPECT_EQ(steps.code, 2);

@@ -11,6 +11,7 @@
 
 using namespace arflow;
 using arflow::testing::max_abs_diff;
+using arflow::testing::turn_scene;
 using arflow::testing::TempDir;
 
 namespace {
@@ -363,12 +364,14 @@ TEST(Dataset, BadFilesNameTheFileAndKey) {
 TEST(Loader, ClipsOffsetByTheActorsFirstFramePadAndMask) {
   RawDataset raw{"mem", Flavour::Synth, {"a"}, {}};
   auto m = small_motion(5);
+  m.select(1, 0).zero_();                                       // both face +z: the frame only shifts
   for (int64_t k = 0; k < 5; ++k) m[k][55][2] = 2.0 + 0.1 * k;  // the actor walks along z
   raw.sequences.push_back({"N000000A001", m, 0, {}});
   MotionDataset data(raw);
   auto c = data.clip(0, 1, 8);
   EXPECT_EQ(c.length, 4);
-  EXPECT_NEAR(c.origin[2].item<float>(), 2.1, 1e-6);
+  EXPECT_NEAR(c.frame[2].item<float>(), 2.1, 1e-6);
+  EXPECT_EQ(c.frame[3].item<float>(), 0.0f);                    // heading of the identity
   auto x0 = c.x_0.reshape({8, 56, 6}), x1 = c.x_1.reshape({8, 56, 6});
   EXPECT_LT(x0[0][55].abs().max().item<float>(), 1e-6);            // the actor starts at the origin
   EXPECT_NEAR(x0[3][55][2].item<float>(), 0.3, 1e-5);
@@ -378,7 +381,26 @@ TEST(Loader, ClipsOffsetByTheActorsFirstFramePadAndMask) {
   auto r = axis_angle_to_rotation_6d(torch::full({3}, 0.1));
   EXPECT_LT(max_abs_diff(x0[2][10], r), 1e-6);                      // 6D rotations
   auto swapped = data.clip(0, 0, 5, /*swap_roles=*/true);
-  EXPECT_NEAR(swapped.origin[0].item<float>(), 1.5, 1e-6);          // the reactor is now x_0
+  EXPECT_NEAR(swapped.frame[0].item<float>(), 1.5, 1e-6);           // the reactor is now x_0
+}
+
+// A sequence turned about the vertical and shifted gives the same training clips (and so the same
+// loss): the clip frame turns with the scene, for either person defining it.
+TEST(Loader, ATurnedSceneGivesTheSameClips) {
+  torch::manual_seed(5);
+  auto m = (0.5 * torch::randn({12, 56, 6})).to(torch::kFloat32);
+  m.select(1, 55).copy_(torch::randn({12, 6}));
+  RawDataset raw{"mem", Flavour::Synth, {"a"}, {}};
+  raw.sequences.push_back({"N000000A001", m, 0, {}});
+  raw.sequences.push_back({"N000001A001", turn_scene(m, 2.2, torch::tensor({3.0, 0.1, -4.0})), 0, {}});
+  MotionDataset data(raw);
+  for (bool from_x1 : {false, true})
+    for (bool swap : {false, true}) {
+      auto a = data.clip(0, 2, 8, swap, from_x1), b = data.clip(1, 2, 8, swap, from_x1);
+      EXPECT_LT(max_abs_diff(a.x_0, b.x_0), 2e-5) << from_x1 << swap;
+      EXPECT_LT(max_abs_diff(a.x_1, b.x_1), 2e-5) << from_x1 << swap;
+      EXPECT_GT(std::abs(b.frame[3].item<float>() - a.frame[3].item<float>()), 0.1);
+    }
 }
 
 TEST(Loader, BatchesAreDeterministicResumableAndPrefetchDoesNotChangeThem) {

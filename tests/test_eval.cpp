@@ -123,6 +123,27 @@ TEST(Diversity, DrawsPairsWithReplacement) {
   EXPECT_NEAR(d, 0.5, 0.03);
 }
 
+// A hand within 6 cm of the other person's joints in one frame is contact; 7 cm is not; a hand of
+// either person counts, and so does any joint of the other; a foot does not count as a hand.
+TEST(HandContact, IsAHandWithinReachOfTheOtherPersonInSomeFrame) {
+  auto joints = torch::zeros({4, 2, 3, kNumJoints, 3}, torch::kFloat64);
+  joints.select(1, 1).select(-1, 0).fill_(5.0);  // the second person stands 5 m away
+  joints[0][0][1][21] = torch::tensor({4.95, 0.0, 0.0}, torch::kFloat64);   // actor's right wrist, 5 cm
+  joints[1][0][2][40] = torch::tensor({4.93, 0.0, 0.0}, torch::kFloat64);   // actor's finger, 7 cm
+  joints[2][1][0][30] = torch::tensor({0.04, 0.0, 0.0}, torch::kFloat64);   // the other's finger, 4 cm
+  joints[3][0][1][10] = torch::tensor({4.99, 0.0, 0.0}, torch::kFloat64);   // a foot, 1 cm from the other's
+  joints[3][1].narrow(1, 20, 2).select(-1, 0).fill_(8.0);                    // body: not a hand (the other's
+  joints[3][1].narrow(1, 25, 30).select(-1, 0).fill_(8.0);                   // hands are 3 m away)
+  auto contact = hand_contact(joints);
+  ASSERT_EQ(contact.sizes(), (std::vector<int64_t>{4}));
+  EXPECT_TRUE(contact[0].item<bool>());
+  EXPECT_FALSE(contact[1].item<bool>());
+  EXPECT_TRUE(contact[2].item<bool>());
+  EXPECT_FALSE(contact[3].item<bool>());
+  EXPECT_TRUE(hand_contact(joints, 0.08)[1].item<bool>());
+  EXPECT_EQ(contact_classes({"push", "wave", "hug", "bow"}), (std::vector<bool>{true, false, true, false}));
+}
+
 TEST(Accuracy, CountsArgmaxHits) {
   auto logits = torch::tensor({{0.1, 0.9}, {2.0, 1.0}, {0.0, 3.0}, {5.0, -1.0}});
   EXPECT_DOUBLE_EQ(recognition_accuracy(logits, torch::tensor({1, 0, 0, 1})), 0.5);

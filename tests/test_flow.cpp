@@ -198,7 +198,7 @@ namespace {
 // reactor (what G predicts) standing 0.15 m in front, the bodies deep in each other.
 struct Scene {
   FeatureStats stats;
-  torch::Tensor origin;     // [B,3]
+  torch::Tensor frame;      // [B,4] the clip frame
   torch::Tensor x0, x1;     // [B,T,336] normalised: actor, penetrating reactor
 };
 Scene penetrating_scene(int64_t B, int64_t T, torch::ScalarType dtype = torch::kFloat32) {
@@ -212,9 +212,9 @@ Scene penetrating_scene(int64_t B, int64_t T, torch::ScalarType dtype = torch::k
   };
   auto actor = person(0), reactor = person(0.15);
   Scene s;
-  s.origin = origin_of(actor);
-  auto f0 = person_to_features(actor, s.origin).reshape({B, T, kFeatureDim});
-  auto f1 = person_to_features(reactor, s.origin).reshape({B, T, kFeatureDim});
+  s.frame = clip_frame_of(actor);
+  auto f0 = person_to_features(actor, s.frame).reshape({B, T, kFeatureDim});
+  auto f1 = person_to_features(reactor, s.frame).reshape({B, T, kFeatureDim});
   auto both = torch::cat({f0, f1}).reshape({-1, kFeatureDim});
   s.stats = {both.mean(0), both.std(0).clamp_min(0.05)};
   s.x0 = normalise(f0, s.stats);
@@ -236,7 +236,7 @@ PhysicalMetrics scene_metrics(const Scene& s, const torch::Tensor& known, const 
   const auto skeleton = Skeleton::default_adult();
   auto joints = [&](const torch::Tensor& x) {
     auto raw = denormalise(x, s.stats).reshape({x.size(0), x.size(1), kNumRows, 6});
-    return person_joints(skeleton, features_to_person(raw, s.origin));
+    return person_joints(skeleton, features_to_person(raw, s.frame));
   };
   return physical_metrics(torch::stack({joints(known), joints(generated)}, 1));
 }

@@ -33,6 +33,22 @@ inline double motion_diff(const torch::Tensor& a, const torch::Tensor& b) {
   return std::max(max_abs_diff(rot(a), rot(b)), max_abs_diff(a.select(-2, kNumRows - 1), b.select(-2, kNumRows - 1)));
 }
 
+// The same scene turned by `angle` about the vertical through the world origin and shifted by
+// `shift` [3]: every root rotation R -> R_y(angle) R, every translation t -> R_y(angle) t + shift.
+// On a skeleton whose rest pelvis lies on the y axis (the default adult) this moves every joint
+// rigidly, q -> R_y(angle) q + shift. motion: axis-angle [...,T,56,3k] (persons side by side).
+inline torch::Tensor turn_scene(const torch::Tensor& motion, double angle, const torch::Tensor& shift) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  auto turn = torch::tensor({c, 0.0, s, 0.0, 1.0, 0.0, -s, 0.0, c}, torch::kFloat64).reshape({3, 3});
+  auto out = motion.to(torch::kFloat64).clone();
+  for (int64_t p = 0; p < motion.size(-1); p += 3) {
+    auto root = out.select(-2, 0).narrow(-1, p, 3), t = out.select(-2, kNumRows - 1).narrow(-1, p, 3);
+    root.copy_(matrix_to_axis_angle(torch::matmul(turn, axis_angle_to_matrix(root.clone()))));
+    t.copy_(torch::matmul(t.clone(), turn.t()) + shift.to(torch::kFloat64));
+  }
+  return out.to(motion.dtype());
+}
+
 // A fresh, empty folder under the system temp dir, removed when the object dies.
 class TempDir {
  public:

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iostream>
 
 #include "arflow/errors.h"
 #include "arflow/checkpoint.h"
@@ -182,7 +183,7 @@ torch::Tensor random_person(int64_t T, double x, double z) {
   p.select(1, kTranslationRow).zero_();
   p.select(1, kTranslationRow).select(1, 0).fill_(x);
   p.select(1, kTranslationRow).select(1, 2).fill_(z);
-  return person_to_features(p, torch::zeros({3}, torch::kFloat64)).reshape({1, T, kFeatureDim});
+  return person_to_features(p, torch::zeros({kClipFrameDim}, torch::kFloat64)).reshape({1, T, kFeatureDim});
 }
 // Both persons moved by one rigid motion: rotation by `yaw` about the vertical axis through the
 // world origin, then a shift. features [1,T,336] -> same.
@@ -237,7 +238,7 @@ TEST(Losses, InteractionLossByHandOnAToyPose) {
     auto p = torch::zeros({1, kNumRows, 3}, torch::kFloat64);
     p[0][0][1] = yaw;
     p[0][kTranslationRow][2] = z;
-    return person_to_features(p, torch::zeros({3}, torch::kFloat64)).reshape({1, 1, kFeatureDim});
+    return person_to_features(p, torch::zeros({kClipFrameDim}, torch::kFloat64)).reshape({1, 1, kFeatureDim});
   };
   auto x0 = person(0, 0), x1 = person(1, M_PI), x1_hat = person(2, M_PI - a);
   auto mask = torch::ones({1, 1}, torch::kBool);
@@ -254,6 +255,30 @@ TEST(Losses, InteractionLossByHandOnAToyPose) {
   auto d_true = 2 * std::sin(M_PI / 2) * rho, d_pred = 2 * std::sin((M_PI - a) / 2) * rho;
   EXPECT_NEAR(terms.body.item<double>(), (d_true - d_pred).pow(2).mean().item<double>(), 1e-7);
   EXPECT_GT(terms.body.item<double>(), 1e-5);
+}
+
+// L_place: the mean squared distance of the FK joints, against a per-joint float64 recompute; a
+// reactor in the wrong place costs its squared offset, the actor does not enter.
+TEST(Losses, PlacementLossIsTheMeanSquaredJointDistance) {
+  torch::manual_seed(8);
+  const int64_t T = 4;
+  const auto skeleton = Skeleton::default_adult();
+  auto x1 = random_person(T, 0.2, 0.8), x1_hat = random_person(T, -0.1, 1.1);
+  auto mask = torch::tensor({true, true, true, false}).reshape({1, T});
+  auto joints = [&](const torch::Tensor& x) {
+    return person_joints(skeleton, features_to_person(x.reshape({T, kNumRows, 6}), torch::zeros({kClipFrameDim}, torch::kFloat64)));
+  };
+  auto d2 = (joints(x1) - joints(x1_hat)).pow(2).sum(-1).narrow(0, 0, 3);  // [3 real frames,55]
+  EXPECT_NEAR(placement_loss(skeleton, x1, x1_hat, mask).item<double>(), d2.mean().item<double>(), 1e-9);
+  EXPECT_LT(placement_loss(skeleton, x1, x1, mask).item<double>(), 1e-20);
+  // The same pose 0.5 m off: exactly 0.25 m^2; the padded frame does not count.
+  auto off = x1.clone().reshape({1, T, kNumRows, 6});
+  off.select(2, kTranslationRow).select(-1, 0).add_(0.5);
+  EXPECT_NEAR(placement_loss(skeleton, x1, off.reshape({1, T, kFeatureDim}), mask).item<double>(), 0.25, 1e-9);
+  auto last = x1_hat.clone().reshape({1, T, kNumRows, 6});
+  last[0][3].add_(0.3);
+  EXPECT_EQ(placement_loss(skeleton, x1, last.reshape({1, T, kFeatureDim}), mask).item<double>(),
+            placement_loss(skeleton, x1, x1_hat, mask).item<double>());
 }
 
 TEST(Losses, InteractionLossGradientMatchesFiniteDifferencesAndIsFiniteAtZeroAndPi) {
@@ -766,4 +791,52 @@ TEST(DataParallelLoader, ShareWeightedShardLossesSumToTheGlobalLoss) {
     const double unweighted = 0.5 * (m->loss(*net, first, stats).total.item<double>() + m->loss(*net, second, stats).total.item<double>());
     EXPECT_GT(std::abs(unweighted - global), 1e-4 * global);  // the plain mean of the shards is not it
   }
+}
+
+// ---------------------------------------------------------------- quality
+
+#include "arflow/evaluate.h"
+
+// A short run must put its reactors where reactors stand. Before the clip frame turned with the
+// actor, a model had to learn to turn the reactor's offset by the actor's heading; under uniform
+// headings the average offset is zero, so a short run put the reactor on the actor (docs/model.md).
+// Measured on the test actors: the mean horizontal pelvis distance within 25 % of the real pairs'
+// and the intersection frequency under twice theirs.
+TEST(Quality, AShortRunKeepsTheReactorWhereReactorsStand) {
+  TempDir dir;
+  write_synth_dataset(dir.path().string(), 320, 48, SynthOptions{});
+  TrainOptions o;
+  o.data = dir / "synth_train.h5";
+  o.out = dir / "run";
+  o.config = config_preset("small");
+  o.config.model.layers = 2;
+  o.config.model.d_model = 64;
+  o.config.model.ff = 128;
+  o.config.train.steps = 300;
+  o.config.train.batch = 16;
+  o.config.train.lr = 1e-3;
+  o.config.train.warmup = 20;
+  o.config.train.save_every = 300;
+  o.config.train.log_every = 100;
+  o.seed = 3;
+  ASSERT_TRUE(train(o));
+  auto model = load_model(o.out);
+  const auto test = read_dataset(dir / "synth_test.h5");
+  auto pairs = first_pairs(test, 48, 60);
+  torch::manual_seed(0);
+  const auto actors = pairs.narrow(-1, 0, 3).contiguous();
+  auto generated = torch::cat({actors, generate_partners(*model, actors, GenerateOptions{})}, -1);
+  const auto skeleton = Skeleton::default_adult();
+  auto distance = [&](const torch::Tensor& p) {  // mean horizontal pelvis distance, m
+    auto j = canonical_joints(skeleton, p);      // [N,2,T,55,3]
+    auto d = j.select(1, 0).select(2, 0) - j.select(1, 1).select(2, 0);
+    return d.select(-1, 0).hypot(d.select(-1, 2)).mean().item<double>();
+  };
+  const double real = distance(pairs), made = distance(generated);
+  const double real_if = physical_metrics(canonical_joints(skeleton, pairs)).if_percent;
+  const double made_if = physical_metrics(canonical_joints(skeleton, generated)).if_percent;
+  std::cout << "pelvis distance real " << real << " m, generated " << made << " m; IF real " << real_if
+            << " %, generated " << made_if << " %\n";
+  EXPECT_LT(std::abs(made - real), 0.25 * real);
+  EXPECT_LT(made_if, 2 * real_if);
 }

@@ -12,6 +12,7 @@
 using namespace arflow;
 using arflow::testing::max_abs_diff;
 using arflow::testing::random_axis_angle;
+using arflow::testing::turn_scene;
 using torch::indexing::Slice;
 
 namespace {
@@ -373,7 +374,7 @@ TEST(ForwardKinematics, RejectsMismatchedShapes) {
 
 // ---------------------------------------------------------------- pair layout
 
-TEST(PairLayout, FeaturesRoundTripAndOffsetTheActorOrigin) {
+TEST(PairLayout, FeaturesAreInTheActorsClipFrameAndRoundTrip) {
   const int64_t T = 7;
   auto pair = torch::zeros({T, kNumRows, 6}, torch::kFloat64);
   pair.index_put_({Slice(), Slice(0, kNumJoints), Slice(0, 3)},
@@ -383,21 +384,64 @@ TEST(PairLayout, FeaturesRoundTripAndOffsetTheActorOrigin) {
   pair.index_put_({Slice(), kTranslationRow}, torch::randn({T, 6}, torch::kFloat64));
   auto f = pair_to_features(pair);
   ASSERT_EQ(f.actor.sizes(), (std::vector<int64_t>{T, 56, 6}));
-  EXPECT_LT(max_abs_diff(f.origin, pair[0][kTranslationRow].narrow(0, 0, 3)), 0.0 + 1e-15);
-  // The actor starts at the origin; both persons are shifted by the same vector; padding is zero.
-  EXPECT_LT(max_abs_diff(f.actor[0][kTranslationRow].narrow(0, 0, 3), torch::zeros({3}, torch::kFloat64)), 1e-15);
-  EXPECT_LT(max_abs_diff(f.reactor.select(1, kTranslationRow).narrow(1, 0, 3),
-                         pair.select(1, kTranslationRow).narrow(1, 3, 3) - f.origin), 1e-15);
-  EXPECT_EQ(f.reactor.select(1, kTranslationRow).narrow(1, 3, 3).abs().max().item<double>(), 0.0);
-  // 6D rows are the first two rows of each joint's matrix.
+  ASSERT_EQ(f.frame.sizes(), (std::vector<int64_t>{4}));
+  // The frame: the actor's first translation, and the heading of R e_z of its first root rotation.
+  const auto R0 = axis_angle_to_matrix(pair[0][0].narrow(0, 0, 3));
+  const double yaw = std::atan2(R0[0][2].item<double>(), R0[2][2].item<double>());
+  EXPECT_LT(max_abs_diff(f.frame.narrow(0, 0, 3), pair[0][kTranslationRow].narrow(0, 0, 3)), 1e-15);
+  EXPECT_NEAR(f.frame[3].item<double>(), yaw, 1e-12);
+  // The actor starts at translation 0 and faces +z: its turned root's e_z has no x component.
+  EXPECT_LT(max_abs_diff(f.actor[0][kTranslationRow].narrow(0, 0, 3), torch::zeros({3}, torch::kFloat64)), 1e-12);
+  const auto actor_root = rotation_6d_to_matrix(f.actor[0][0]);
+  EXPECT_NEAR(actor_root[0][2].item<double>(), 0.0, 1e-12);
+  EXPECT_GT(actor_root[2][2].item<double>(), 0.0);
+  // Both persons turn by R_y(-yaw) about the actor's start, written out by hand.
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  for (int64_t k = 0; k < T; ++k) {
+    auto d = (pair[k][kTranslationRow].narrow(0, 3, 3) - pair[0][kTranslationRow].narrow(0, 0, 3));
+    const double dx = d[0].item<double>(), dz = d[2].item<double>();
+    auto got = f.reactor[k][kTranslationRow];
+    EXPECT_NEAR(got[0].item<double>(), c * dx - s * dz, 1e-12) << k;
+    EXPECT_NEAR(got[1].item<double>(), d[1].item<double>(), 1e-12) << k;
+    EXPECT_NEAR(got[2].item<double>(), s * dx + c * dz, 1e-12) << k;
+    EXPECT_EQ(got.narrow(0, 3, 3).abs().max().item<double>(), 0.0);  // padding is zero
+  }
+  auto turn = torch::tensor({c, 0.0, -s, 0.0, 1.0, 0.0, s, 0.0, c}, torch::kFloat64).reshape({3, 3});
+  auto reactor_root = torch::matmul(turn, axis_angle_to_matrix(pair[4][0].narrow(0, 3, 3)));
+  EXPECT_LT(max_abs_diff(f.reactor[4][0], reactor_root.narrow(0, 0, 2).reshape({6})), 1e-12);
+  // Other joints' 6D rows are the first two rows of their own matrix, untouched by the frame.
   auto R = axis_angle_to_matrix(pair[3][10].narrow(0, 3, 3));
   EXPECT_LT(max_abs_diff(f.reactor[3][10], R.narrow(0, 0, 2).reshape({6})), 1e-15);
   EXPECT_LT(max_abs_diff(features_to_pair(f), pair), 1e-9);
   // Batched: [K,T,56,6]
   auto batch = torch::stack({pair, pair * 0.5});
   auto fb = pair_to_features(batch);
-  ASSERT_EQ(fb.origin.sizes(), (std::vector<int64_t>{2, 3}));
+  ASSERT_EQ(fb.frame.sizes(), (std::vector<int64_t>{2, 4}));
   EXPECT_LT(max_abs_diff(features_to_pair(fb), batch), 1e-9);
+  // The frame read from the world features is the same frame.
+  EXPECT_LT(max_abs_diff(clip_frame_of_features(features_from_clip_frame(f.actor, f.frame)), f.frame), 1e-12);
+}
+
+// A scene turned about the vertical and shifted has the same features: the clip frame turns with it.
+TEST(PairLayout, ATurnedAndShiftedSceneHasTheSameFeatures) {
+  const int64_t T = 9;
+  auto pair = torch::zeros({T, kNumRows, 6}, torch::kFloat64);
+  pair.index_put_({Slice(), Slice(0, kNumJoints)}, 0.4 * torch::randn({T, kNumJoints, 6}, torch::kFloat64));
+  pair.index_put_({Slice(), kTranslationRow}, torch::randn({T, 6}, torch::kFloat64));
+  const auto skeleton = Skeleton::default_adult();
+  for (double angle : {0.3, -2.0, 3.1}) {
+    const auto shift = torch::tensor({0.7, 0.0, -1.3}, torch::kFloat64);
+    auto turned = turn_scene(pair, angle, shift);
+    // turn_scene moves every joint rigidly (FK, independent of the clip frame's code).
+    const double c = std::cos(angle), s = std::sin(angle);
+    auto turn = torch::tensor({c, 0.0, s, 0.0, 1.0, 0.0, -s, 0.0, c}, torch::kFloat64).reshape({3, 3});
+    EXPECT_LT(max_abs_diff(pair_joints(skeleton, turned), torch::matmul(pair_joints(skeleton, pair), turn.t()) + shift),
+              1e-9);
+    auto a = pair_to_features(pair), b = pair_to_features(turned);
+    EXPECT_LT(max_abs_diff(a.actor, b.actor), 1e-9) << angle;
+    EXPECT_LT(max_abs_diff(a.reactor, b.reactor), 1e-9) << angle;
+    EXPECT_NEAR(std::remainder(b.frame[3].item<double>() - a.frame[3].item<double>() - angle, 2 * kPi), 0.0, 1e-9);
+  }
 }
 
 TEST(PairLayout, CheckMotionAcceptsTheThreeShapesAndRejectsTheRest) {

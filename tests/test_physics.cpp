@@ -190,6 +190,55 @@ TEST(PenetrationLoss, EqualsADenseFloat64RecomputeAndDependsOnTheOtherPerson) {
   EXPECT_GT(penetration_loss(b, a, 2.0).item<double>(), penetration_loss(b, a, 0.0).item<double>());
 }
 
+// zeta_touch recomputed densely: each point's nearest capsule of the other decides, with the
+// point's own capsule, which safe distance applies.
+double dense_touch_loss(const torch::Tensor& joints, const torch::Tensor& other, double zeta, double zeta_touch) {
+  auto j = joints.to(torch::kFloat64).reshape({-1, kNumJoints, 3}), o = other.to(torch::kFloat64).reshape({-1, kNumJoints, 3});
+  auto mine = collision_capsules(j), theirs = collision_capsules(o);
+  auto pts = axis_points(mine, kPointsPerCapsule);                                 // [F,P,3]
+  auto d = point_segment_distance(pts.points.unsqueeze(2), theirs.start.unsqueeze(1), theirs.end.unsqueeze(1)) -
+           theirs.radius - pts.radius.unsqueeze(-1);                               // [F,P,C]
+  auto [clearance, nearest] = d.min(-1);
+  auto touch = touch_capsules();
+  auto own = touch.repeat_interleave(kPointsPerCapsule).unsqueeze(0).expand_as(nearest);
+  auto z = torch::where(own | touch.index_select(0, nearest.flatten()).view_as(nearest), torch::full_like(clearance, zeta_touch),
+                        torch::full_like(clearance, zeta));
+  return torch::relu(z - clearance / kPenetrationUnit).sum().item<double>() / (pts.points.size(1) * kGuidanceFrames);
+}
+
+TEST(PenetrationLoss, ZetaTouchAppliesWhereAForearmOrHandIsInvolved) {
+  auto a = standing(6, vec(0, 0, 0), 0.3, 7);
+  for (double dx : {0.05, 0.3, 0.6}) {
+    auto b = standing(6, vec(dx, 0, 0.1), 0.3, 8);
+    for (double touch : {0.0, 0.2, 1.0}) {
+      const double sparse = penetration_loss(b.to(torch::kFloat32), a.to(torch::kFloat32), 0.5, touch).item<double>();
+      EXPECT_NEAR(sparse, dense_touch_loss(b, a, 0.5, touch), 1e-5 * std::max(1.0, sparse)) << dx << " " << touch;
+    }
+    // -1 is the paper's one safe distance.
+    EXPECT_EQ(penetration_loss(b, a, 0.5, -1).item<double>(), penetration_loss(b, a, 0.5).item<double>());
+  }
+  EXPECT_EQ(touch_capsules().sum().item<int64_t>(), 4);
+  // A hand that rests 1-4 cm from the other's chest (the rest of its person far away): pushed with
+  // the paper's zeta, not with zeta_touch 0.
+  auto chest = a[0][joint_index("spine3")];
+  bool found = false;
+  for (double z = 0.05; z < 0.6 && !found; z += 0.005) {
+    auto hand = torch::full_like(a, 10.0);
+    hand.select(1, joint_index("right_elbow")).copy_(chest + vec(0, 0, z + 0.33));
+    hand.select(1, joint_index("right_wrist")).copy_(chest + vec(0, 0, z + 0.09));
+    hand.select(1, joint_index("right_middle1")).copy_(chest + vec(0, 0, z));
+    auto mine = collision_capsules(hand), theirs = collision_capsules(a);
+    auto pts = axis_points(mine, 64);  // the closest surfaces, sampled densely
+    const double clearance = (point_segment_distance(pts.points.unsqueeze(2), theirs.start.unsqueeze(1), theirs.end.unsqueeze(1)) -
+                              theirs.radius - pts.radius.unsqueeze(-1)).min().item<double>();
+    if (clearance < 0.01 || clearance > 0.04) continue;
+    found = true;
+    EXPECT_GT(penetration_loss(hand, a, 0.5, -1).item<double>(), 0.0) << clearance;
+    EXPECT_EQ(penetration_loss(hand, a, 0.5, 0.0).item<double>(), 0.0) << clearance;
+  }
+  EXPECT_TRUE(found);
+}
+
 TEST(PenetrationLoss, GradientMatchesFiniteDifferencesAndPushesThePersonsApart) {
   auto a = standing(3, vec(0, 0, 0), 0.2, 9);
   auto t = torch::tensor({0.25, 0.0, 0.05}, torch::kFloat64).requires_grad_(true);  // the other's root translation

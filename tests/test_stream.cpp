@@ -15,10 +15,14 @@ using namespace arflow;
 using arflow::testing::max_abs_diff;
 using arflow::testing::motion_diff;
 using arflow::testing::random_axis_angle;
+using arflow::testing::turn_scene;
 
 namespace {
 
-// A randomly initialised tiny online model with statistics of the scale of real features.
+// A randomly initialised tiny online model with statistics of the scale of real features: 6D rows
+// centred on the identity's [1,0,0,0,1,0] as real rotations are (centred on 0, the network's
+// random 6D outputs sit near the decode's singularity, where a 1e-7 rounding difference between
+// batched and one-frame passes becomes 1e-4 in a rotation entry).
 ARFlowRun tiny_run(uint64_t seed = 1, int max_frames = 300) {
   torch::manual_seed(seed);
   ARFlowRun run;
@@ -26,7 +30,10 @@ ARFlowRun tiny_run(uint64_t seed = 1, int max_frames = 300) {
   run.config.model.max_frames = max_frames;
   run.net = std::make_shared<ARFlowNetImpl>(run.config.model);
   run.net->eval();
-  run.stats = {torch::zeros({kFeatureDim}), torch::full({kFeatureDim}, 0.5f)};
+  auto mean = torch::zeros({kNumRows, 6});
+  mean.narrow(0, 0, kNumJoints).select(1, 0).fill_(1);
+  mean.narrow(0, 0, kNumJoints).select(1, 4).fill_(1);
+  run.stats = {mean.reshape({kFeatureDim}), torch::full({kFeatureDim}, 0.5f)};
   return run;
 }
 
@@ -143,6 +150,30 @@ TEST(Stream, ResetStartsANewClipAtItsOwnOrigin) {
   auto second = streamed(r, shifted);
   second.select(1, kNumRows - 1).sub_(torch::tensor({3.0f, 0.0f, -1.0f}));
   EXPECT_LT(motion_diff(first, second), 1e-4);  // relative to its own first frame, as offline
+}
+
+// The clip frame turns with the scene: for any heading and shift of the given person, the partner
+// is the same heading and shift of the partner, offline (RE-GUID and beta), streamed and in reverse.
+TEST(Stream, ATurnedAndShiftedInputGivesTheTurnedAndShiftedPartner) {
+  auto engine = std::make_shared<StreamEngine>(tiny_run(3));
+  auto person = moving_person(12, 11);
+  auto guided = re_guid();
+  guided.guidance.beta = 0.01;
+  GenerateOptions reverse;
+  reverse.reverse = true;
+  for (double angle : {0.9, -2.5}) {
+    const auto shift = torch::tensor({-2.0, 0.0, 1.5});
+    auto turned = turn_scene(person, angle, shift);
+    for (const auto& g : {GenerateOptions{}, guided, reverse}) {
+      torch::manual_seed(7);
+      auto plain = offline(engine->run(), person, g);
+      torch::manual_seed(7);
+      auto moved = offline(engine->run(), turned, g);
+      EXPECT_LT(motion_diff(turn_scene(plain, angle, shift), moved), 1e-4) << angle << " reverse " << g.reverse;
+    }
+    Reactor a(engine, with(guided, 0, 3)), b(engine, with(guided, 0, 3));
+    EXPECT_LT(motion_diff(turn_scene(streamed(a, person), angle, shift), streamed(b, turned)), 1e-4) << angle;
+  }
 }
 
 TEST(Stream, ContextIsBoundedAndFramesPastMaxFramesWork) {

@@ -39,6 +39,7 @@ struct TrainConfig {
   // "either" (the actor's or the reactor's, chosen at random per clip, so that reverse generation
   // from a lone reactor, placed at its own start, is in distribution).
   std::string origin = "actor";
+  double lambda_place = 0.0;   // weight of our placement term (train.h placement_loss; not the paper's)
 };
 
 struct Config {

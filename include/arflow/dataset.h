@@ -70,12 +70,12 @@ void write_dataset(const std::string& path, const std::vector<std::string>& clas
 // ---------------------------------------------------------------- training examples
 
 struct Batch {
-  torch::Tensor x_0;      // [B,T,336] actor features (6D rotations, translation offset by origin)
+  torch::Tensor x_0;      // [B,T,336] actor features (6D rotations), in the clip frame
   torch::Tensor x_1;      // [B,T,336] reactor features
   torch::Tensor labels;   // [B] int64, 0-based
   torch::Tensor lengths;  // [B] int64, real frames before padding
   torch::Tensor mask;     // [B,T] bool, true on real frames
-  torch::Tensor origin;   // [B,3] the actor's first-frame root translation
+  torch::Tensor frame;    // [B,4] the clip frame (pair_layout.h): x_0's person's first frame (or x_1's)
   // [B] int64: each sample's own random seed, from (loader seed, its position in the stream): the
   // per-sample draws of a loss (t, noise) do not depend on the batch or the rank it is trained in.
   torch::Tensor sample_seeds;
@@ -101,7 +101,7 @@ struct LoaderOptions {
   int shard = 0, shards = 1;
 };
 
-// Per-sequence features, computed once: actor and reactor [T,336] and origin.
+// Per-sequence world features, computed once: actor and reactor [T,56,6].
 class MotionDataset {
  public:
   explicit MotionDataset(const RawDataset& raw);
@@ -110,11 +110,12 @@ class MotionDataset {
   const std::vector<std::string>& classes() const { return classes_; }
   struct Clip {
     torch::Tensor x_0, x_1;  // [frames,336]
-    torch::Tensor origin;    // [3] the root translation at the clip's first frame of x_0's person (or of x_1's)
+    torch::Tensor frame;     // [4] the clip frame (pair_layout.h) of x_0's person's first frame (or of x_1's)
     int64_t length;          // real frames (the rest repeat the last frame)
   };
   // One clip of `frames` frames from `start` (padded with the last frame past the end).
-  // Translation rows are re-offset so that x_0's person (origin_from_x1: x_1's) starts at the origin.
+  // Both persons are expressed in the clip frame of x_0's person (origin_from_x1: x_1's): it starts
+  // at translation 0 facing +z.
   Clip clip(int64_t index, int64_t start, int64_t frames, bool swap_roles = false, bool origin_from_x1 = false) const;
   int64_t frames_of(int64_t index) const { return actor_[index].size(0); }
   int label(int64_t index) const { return labels_[index]; }

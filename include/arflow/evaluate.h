@@ -31,6 +31,9 @@ struct EvalRow {
   double frechet;   // Fréchet distance of reaction descriptors to the training set's
   double diversity; // mean distance between the descriptors of random pairs of sequences (Guo et al. 2020's Div, on our descriptor)
   PhysicalMetrics physical;  // IV / IF of the pair, skate of the generated (or real) person
+  // The share of the contact classes' pairs with hand contact (metrics.h hand_contact); NaN when
+  // the test set has no contact class.
+  double contact_share = std::nan("");
 };
 
 struct EvalResult {

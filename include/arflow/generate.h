@@ -33,9 +33,9 @@ class PartnerModel {
   virtual ~PartnerModel() = default;
   virtual const Config& config() const = 0;
   virtual int64_t step() const = 0;  // training steps it has had
-  // known: [B,T,336] features of the given person, translation relative to the clip origin (the
-  // given person's first-frame root translation), not normalised; labels: [B] int64 or undefined.
-  // -> [B,T,336] features of the generated partner, same origin.
+  // known: [B,T,336] features of the given person in its clip frame (pair_layout.h: its first frame
+  // at translation 0 facing +z), not normalised; labels: [B] int64 or undefined.
+  // -> [B,T,336] features of the generated partner, in the same frame.
   virtual torch::Tensor generate(const torch::Tensor& known, const torch::Tensor& labels,
                                  const GenerateOptions& options) const = 0;
   // "arflow small (x1-prediction, online)"
@@ -46,17 +46,22 @@ class PartnerModel {
 // config names. UserError "<dir>/...: ..." for a missing/corrupt run or an unknown method.
 std::unique_ptr<PartnerModel> load_model(const std::string& dir, const std::string& device = "cpu");
 
+// Writes the sampling weights of run `dir` to `out` as a run folder of its own: config.json and
+// model.pt holding the EMA weights (or the weights, for a run without EMA) as its only module, with
+// the statistics and step, and no optimizer state: what sample, eval, stream and render need, in a
+// quarter of a training checkpoint (models/ ships such folders). UserError for a bad run or folder.
+void pack_run(const std::string& dir, const std::string& out);
+
 // The partner of a known person: person: [T,56,3] axis-angle (the actor; with reverse, the
-// reactor). The clip origin is the known person's first-frame translation, so nothing of the
-// unknown person is read. label: for label-conditioned models. Returns [K,T,56,3] axis-angle of
+// reactor). The clip frame is the known person's first frame (translation and heading), so nothing
+// of the unknown person is read; the partner is mapped back into the input's world frame. label: for label-conditioned models. Returns [K,T,56,3] axis-angle of
 // the K = count generated partners, batched. Warns once on stderr when T is longer than the clips
 // the model was trained on (those positions were never trained), and when a model trained with
 // the actor's origin (train.origin = "actor") is run in reverse.
 torch::Tensor generate_partner(const PartnerModel& model, const torch::Tensor& person, int count,
                                const GenerateOptions& options, int label = -1);
 
-// The partners of B known persons at once, each clip at its own origin (its first-frame
-// translation): persons: [B,T,56,3] axis-angle, labels: [B] or undefined -> [B,T,56,3]. No checks
+// The partners of B known persons at once, each clip in its own clip frame (its first frame): persons: [B,T,56,3] axis-angle, labels: [B] or undefined -> [B,T,56,3]. No checks
 // or warnings (generate_partner adds them).
 torch::Tensor generate_partners(const PartnerModel& model, const torch::Tensor& persons, const GenerateOptions& options,
                                 const torch::Tensor& labels = {});

@@ -25,6 +25,9 @@ struct GuidanceOptions {
   GuidanceKind kind = GuidanceKind::None;
   double lambda_pene = 2;  // guidance strength (Eq. 13; Alg. 1 line 9)
   double zeta = 0.5;       // safe distance of L_pene, in units of kPenetrationUnit = 0.1 m (Eq. 10)
+  // Ours: the safe distance where a forearm or hand of either person is involved (physics.h
+  // penetration_loss), so that a hug's hands stay on the back; -1 = zeta, the paper's.
+  double zeta_touch = 0;
   double w = 0.7;          // RE-GUID's weight of the predicted start x0_hat against the true x_0 (Eq. 14)
   double lambda_foot = 0;  // weight of the foot-slide loss in L_ref-guid = L_pene + lambda_foot L_foot (App. D.4)
   double beta = 0;         // stochastic sampling (Eq. 16-17) with any kind; 0 = deterministic
@@ -47,7 +50,8 @@ void check_guidance(const GuidanceOptions& options);
 class GuidanceLoss {
  public:
   // known_raw: [B,T,336] raw features of the known person (same clip origin as the generated one).
-  GuidanceLoss(const Skeleton& skeleton, const torch::Tensor& known_raw, double zeta, double lambda_foot);
+  GuidanceLoss(const Skeleton& skeleton, const torch::Tensor& known_raw, double zeta, double lambda_foot,
+               double zeta_touch = -1);
   // generated_raw: [B,T,336] -> scalar, differentiable through FK.
   torch::Tensor operator()(const torch::Tensor& generated_raw) const;
   // Its gradient d L / d generated_raw [B,T,336], computed (FK backward included) only on the
@@ -61,7 +65,7 @@ class GuidanceLoss {
   Skeleton skeleton_;
   torch::Tensor known_joints_;  // [B,T,55,3]
   torch::Tensor floor_;         // [B,T,4] the known person's causal foot floor
-  double zeta_, lambda_foot_;
+  double zeta_, lambda_foot_, zeta_touch_;
 };
 
 // Eq. 13 (RE-GUID's guidance at the predicted endpoint), on normalised features x_hat [B,T,336]:

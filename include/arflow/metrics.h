@@ -20,6 +20,14 @@ double reactor_mpjpe(const torch::Tensor& a, const torch::Tensor& b);
 // frames x 3 -> [N,288]. joints: [N,2,T,55,3].
 torch::Tensor reaction_descriptor(const torch::Tensor& joints);
 
+// Contact: whether, in some frame, a hand joint (wrist or finger) of either person comes within
+// `reach` metres of any joint of the other: joints [N,2,T,55,3] -> [N] bool. Pushing bodies apart
+// (RE-GUID) must not cost the touch that a hug or a handshake needs; eval reports the share.
+torch::Tensor hand_contact(const torch::Tensor& joints, double reach = 0.06);
+// The classes where the persons touch, by the synthetic benchmark's names (push, handshake, hug,
+// high_five, hand_over): class index -> true. classes: a dataset's class names.
+std::vector<bool> contact_classes(const std::vector<std::string>& classes);
+
 // Diversity (App. H, as ACTOR's / ReGenNet's evaluator): the mean distance between the features
 // [N,F] of `times` pairs of rows drawn independently with replacement (S_d = 200; torch's global
 // generator). N >= 2.

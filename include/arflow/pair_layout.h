@@ -5,8 +5,8 @@
 // row 55 root translation (metres); channels 0:3 actor, 3:6 reactor. One person: [...,T,56,3].
 //
 // Model features of one person, 6D: [...,T,56,6]; rows 0..54 the 6D rotation (first two rows of
-// the matrix), row 55 [tx,ty,tz,0,0,0] with the translation offset by the actor's first-frame root
-// translation (the "origin"). Flattened per frame this is kFeatureDim = 336 numbers.
+// the matrix), row 55 [tx,ty,tz,0,0,0]. Flattened per frame this is kFeatureDim = 336 numbers.
+// Features are expressed in a clip frame (below); the "world features" are those in the zero frame.
 #include <torch/torch.h>
 
 #include "arflow/skeleton.h"
@@ -15,24 +15,40 @@ namespace arflow {
 
 constexpr int kFeatureDim = kNumRows * 6;  // 336
 
+// The clip frame (InterGen's canonical frame): [...,4] = (o_x, o_y, o_z, yaw), the known person's
+// first-frame root translation o and heading yaw (the angle about +y from +z to the horizontal
+// direction its root faces, atan2(R02, R22) of the root rotation R). Expressed in it, that person's
+// first frame stands at translation 0 facing +z; both persons of a clip share it, so the map is one
+// rigid motion of the scene, turned about the vertical only:
+//   root rotation R -> R_y(-yaw) R,   translation t -> R_y(-yaw) (t - o).
+constexpr int kClipFrameDim = 4;
+// person axis-angle [...,T,56,3] (or a pair [...,T,56,6], whose actor is read) -> [...,4]
+torch::Tensor clip_frame_of(const torch::Tensor& person);
+// world features [...,T,56,6] -> [...,4] (the same frame as clip_frame_of on the axis-angle motion)
+torch::Tensor clip_frame_of_features(const torch::Tensor& features);
+// A frame that only moves the origin: translation [...,3] -> [...,4] with yaw 0.
+torch::Tensor translation_frame(const torch::Tensor& translation);
+// The yaw rotation about +y: yaw [...] -> R_y(yaw) [...,3,3], R_y e_z = (sin yaw, 0, cos yaw).
+torch::Tensor yaw_rotation(const torch::Tensor& yaw);
+
+// World features [...,T,56,6] -> the same motion in `frame` [...,4] (rows 1..54 are unchanged).
+torch::Tensor features_to_clip_frame(const torch::Tensor& world, const torch::Tensor& frame);
+// Inverse: features in `frame` [...,4] -> world features [...,T,56,6]. The root's 6D is decoded to a
+// rotation (Gram-Schmidt) before it is turned back, so a predicted 6D off the manifold is fine.
+torch::Tensor features_from_clip_frame(const torch::Tensor& features, const torch::Tensor& frame);
+
 struct PairFeatures {
   torch::Tensor actor;    // [...,T,56,6]
   torch::Tensor reactor;  // [...,T,56,6]
-  torch::Tensor origin;   // [...,3] actor's first-frame root translation (subtracted from both)
+  torch::Tensor frame;    // [...,4] the actor's clip frame (both persons are expressed in it)
 };
 
-// One person, axis-angle [...,T,56,3] -> features [...,T,56,6]; origin: [...,3] is subtracted
-// from the translation row.
-torch::Tensor person_to_features(const torch::Tensor& person, const torch::Tensor& origin);
-// Inverse: features [...,T,56,6] -> axis-angle [...,T,56,3], origin [...,3] added back.
-torch::Tensor features_to_person(const torch::Tensor& features, const torch::Tensor& origin);
+// One person, axis-angle [...,T,56,3] -> features [...,T,56,6] in the clip frame `frame` [...,4].
+torch::Tensor person_to_features(const torch::Tensor& person, const torch::Tensor& frame);
+// Inverse: features [...,T,56,6] in `frame` [...,4] -> world axis-angle [...,T,56,3].
+torch::Tensor features_to_person(const torch::Tensor& features, const torch::Tensor& frame);
 
-// The clip origin: the first-frame root translation of a person, [...,T,56,C] (axis-angle C = 3,
-// features C = 6, or a pair C = 6 whose first three channels are the actor) -> [...,3]. The one
-// place that says "origin = first-frame translation" (ReGenNet offsets both persons by it).
-torch::Tensor origin_of(const torch::Tensor& person);
-
-// pair: [...,T,56,6] axis-angle -> features of both persons, origin = actor's frame-0 translation.
+// pair: [...,T,56,6] axis-angle -> features of both persons in the actor's clip frame.
 PairFeatures pair_to_features(const torch::Tensor& pair);
 // Inverse of pair_to_features: -> [...,T,56,6] axis-angle.
 torch::Tensor features_to_pair(const PairFeatures& features);

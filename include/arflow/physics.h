@@ -67,8 +67,14 @@ constexpr int kCollisionPoints = 26 * kPointsPerCapsule;  // P = 104
 // capsule radius (surface-to-surface clearance, negative = penetration), P = 104 points. Equals the
 // paper's sum of -min(SDF, zeta) up to a constant and a scale. Differentiable in `joints` (only the
 // capsule pairs within reach of zeta are evaluated with gradients).
+// zeta_touch (ours, not the paper's; docs/physics.md): the safe distance where a forearm or hand of
+// either person is involved (touch_capsules), so that hands may rest on the other body without
+// being pushed off it; < 0 means zeta (the paper's one safe distance).
 // joints, other: [...,T,55,3] -> scalar
-torch::Tensor penetration_loss(const torch::Tensor& joints, const torch::Tensor& other, double zeta);
+torch::Tensor penetration_loss(const torch::Tensor& joints, const torch::Tensor& other, double zeta,
+                               double zeta_touch = -1);
+// The collision capsules that may touch the other person (forearms and hands): [26] bool.
+torch::Tensor touch_capsules();
 
 // Which frames can have a nonzero L_pene (some capsule pairs within reach of zeta): the others
 // give it no gradient. joints, other: [...,T,55,3] -> [...,T] bool.

@@ -78,7 +78,7 @@ class Reactor {
   // One frame for each session at once (linear layers on all of them together): frames [S,56,3]
   // -> [S,56,3]. The sessions share one engine and the same steps, direction and guidance.
   static torch::Tensor push_batch(const std::vector<Reactor*>& sessions, const torch::Tensor& frames);
-  // Forgets every frame (the next push starts a new clip, with a new origin) and reseeds.
+  // Forgets every frame (the next push starts a new clip, in a new clip frame) and reseeds.
   void reset();
   int64_t frames() const { return pushed_; }                          // pushed since the start / reset
   int64_t context_frames() const { return int64_t(tokens_.size()); }  // held in the caches now
@@ -87,7 +87,7 @@ class Reactor {
   const StreamOptions& options() const { return options_; }
 
  private:
-  void start(const torch::Tensor& origin);  // origin: [3]
+  void start(const torch::Tensor& frame);  // frame: [4], the clip frame (pair_layout.h)
   void before_frame(const torch::Tensor& frame);  // frame [1,56,3]: start, slide, begin the fade
   void slide();
   void begin_fade();
@@ -111,7 +111,7 @@ class Reactor {
   StreamOptions options_;
   SamplerOptions sampler_;
   int64_t context_ = 0, pushed_ = 0, fade_ = 0;
-  torch::Tensor origin_;                       // [3] the clip origin: the first frame's translation
+  torch::Tensor frame_;                        // [4] the clip frame of the first frame pushed
   std::vector<std::vector<KVCache>> caches_;   // [step][layer]
   std::vector<std::vector<KVCache>> incoming_; // [step][layer] the next context during a fade, else empty
   std::deque<torch::Tensor> tokens_;           // per held frame: its state at every step [N,336]

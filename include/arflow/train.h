@@ -37,6 +37,13 @@ struct InteractionTerms {
 InteractionTerms interaction_loss(const Skeleton& skeleton, const torch::Tensor& x_0, const torch::Tensor& x_1,
                                   const torch::Tensor& x1_hat, const torch::Tensor& mask);
 
+// Our placement term (not in the paper; docs/model.md): the mean squared distance, m^2, between the
+// FK joints of the predicted and the true reactor in the clip frame, over the real frames, so that
+// a reactor in the wrong place costs what it costs a viewer (L_fm weighs the ~9 features that say
+// where the reactor stands like each of the 336). x_1, x1_hat: raw features [B,T,336]; mask [B,T].
+torch::Tensor placement_loss(const Skeleton& skeleton, const torch::Tensor& x_1, const torch::Tensor& x1_hat,
+                             const torch::Tensor& mask);
+
 // |v| over the last dim with a finite gradient at v = 0 (sqrt(|v|^2 + eps^2) - eps; error < eps).
 torch::Tensor safe_norm(const torch::Tensor& v, double eps = 1e-8);
 

@@ -379,9 +379,9 @@ void write_dataset(const std::string& path, const std::vector<std::string>&, con
 // ---------------------------------------------------------------- training examples
 
 namespace {
-// Both persons' 6D features with world translation (origin zero): [T,56,6] each.
+// Both persons' world features (the zero clip frame): [T,56,6] each.
 std::pair<torch::Tensor, torch::Tensor> world_features(const torch::Tensor& pair) {
-  auto zero = torch::zeros({3});
+  auto zero = torch::zeros({kClipFrameDim});
   return {person_to_features(pair.narrow(-1, 0, 3), zero), person_to_features(pair.narrow(-1, 3, 3), zero)};
 }
 
@@ -416,9 +416,10 @@ MotionDataset::Clip MotionDataset::clip(int64_t index, int64_t start, int64_t fr
     return part.clone();
   };
   auto x_0 = take(first), x_1 = take(second);
-  auto origin = origin_of(origin_from_x1 ? x_1 : x_0).clone();
-  for (auto* x : {&x_0, &x_1}) x->select(1, kTranslationRow).narrow(1, 0, 3).sub_(origin);
-  return {x_0.reshape({frames, kFeatureDim}), x_1.reshape({frames, kFeatureDim}), origin, length};
+  auto frame = clip_frame_of_features(origin_from_x1 ? x_1 : x_0);  // [4]
+  x_0 = features_to_clip_frame(x_0, frame);
+  x_1 = features_to_clip_frame(x_1, frame);
+  return {x_0.reshape({frames, kFeatureDim}), x_1.reshape({frames, kFeatureDim}), frame, length};
 }
 
 FeatureStats training_clip_stats(const MotionDataset& data, LoaderOptions options) {
@@ -475,7 +476,7 @@ int64_t BatchLoader::batches_per_epoch() const {
 Batch BatchLoader::make(int64_t b) const {
   const int64_t n = data_.size(), B = options_.batch_size, F = options_.clip_frames;
   const int64_t local = B / options_.shards, first = options_.shard * local;
-  std::vector<torch::Tensor> x0(local), x1(local), origins(local);
+  std::vector<torch::Tensor> x0(local), x1(local), frames(local);
   auto labels = torch::empty({local}, torch::kLong), lengths = torch::empty({local}, torch::kLong);
   auto seeds = torch::empty({local}, torch::kLong);
   auto mask = torch::zeros({local, F}, torch::kBool);
@@ -507,14 +508,14 @@ Batch BatchLoader::make(int64_t b) const {
     auto c = data_.clip(index, start, F, options_.swap_roles, origin_from_x1);
     x0[s] = c.x_0;
     x1[s] = c.x_1;
-    origins[s] = c.origin;
+    frames[s] = c.frame;
     labels[s] = data_.label(index);
     lengths[s] = c.length;
     seeds[s] = static_cast<int64_t>(mix_seeds(options_.seed ^ 0x5EED, static_cast<uint64_t>(item)));
     mask[s].narrow(0, 0, c.length).fill_(true);
     local_frames += c.length;
   }
-  Batch batch{torch::stack(x0), torch::stack(x1), labels, lengths, mask, torch::stack(origins), seeds};
+  Batch batch{torch::stack(x0), torch::stack(x1), labels, lengths, mask, torch::stack(frames), seeds};
   batch.sample_share = double(local) / double(B);
   batch.frame_share = double(local_frames) / double(std::max<int64_t>(global_frames, 1));
   return batch;

@@ -1,5 +1,6 @@
 #include "arflow/metrics.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "arflow/errors.h"
@@ -13,14 +14,36 @@ torch::Tensor canonical_joints(const Skeleton& skeleton, const torch::Tensor& pa
   if (pairs.dim() != 4 || pairs.size(2) != kNumRows || pairs.size(3) != 6)
     fail("canonical_joints", "pairs must be [N,T,56,6], got " + c10::str(pairs.sizes()));
   auto joints = pair_joints(skeleton, pairs).transpose(1, 2);                              // [N,2,T,55,3]
-  auto R0 = axis_angle_to_matrix(pairs.select(1, 0).select(1, 0).narrow(-1, 0, 3));         // [N,3,3]
-  auto yaw = torch::atan2(R0.select(-1, 2).select(-1, 0), R0.select(-1, 2).select(-1, 2));  // forward = R0 e_z
-  auto c = torch::cos(yaw), s = torch::sin(yaw), z = torch::zeros_like(yaw), o = torch::ones_like(yaw);
-  auto undo = torch::stack({c, z, -s, z, o, z, s, z, c}, -1).reshape({-1, 3, 3});           // R_y(-yaw)
+  auto undo = yaw_rotation(-clip_frame_of(pairs).select(-1, 3));                            // [N,3,3] R_y(-yaw)
   auto origin = joints.select(1, 0).select(1, 0).select(1, 0).clone();                       // actor pelvis, frame 0
   origin.select(-1, 1).zero_();
   auto centred = joints - origin.reshape({-1, 1, 1, 1, 3});
   return torch::matmul(centred, undo.transpose(-1, -2).reshape({-1, 1, 1, 3, 3}));
+}
+
+torch::Tensor hand_contact(const torch::Tensor& joints, double reach) {
+  if (joints.dim() != 5 || joints.size(1) != 2 || joints.size(3) != kNumJoints || joints.size(4) != 3)
+    fail("hand_contact", "joints must be [N,2,T,55,3], got " + c10::str(joints.sizes()));
+  std::vector<int64_t> hand = {20, 21};  // wrists, then every finger joint (25..54)
+  for (int64_t j = 25; j < kNumJoints; ++j) hand.push_back(j);
+  const auto hands = torch::tensor(hand, torch::kLong);
+  auto near = [&](const torch::Tensor& mine, const torch::Tensor& theirs) {  // [n,T,55,3] each -> [n]
+    auto d = torch::cdist(mine.index_select(2, hands).to(torch::kFloat64), theirs.to(torch::kFloat64));  // [n,T,32,55]
+    return d.amin({1, 2, 3}) < reach;
+  };
+  std::vector<torch::Tensor> out;
+  for (int64_t first = 0; first < joints.size(0); first += 32) {  // 32 pairs at a time bound the memory
+    auto j = joints.narrow(0, first, std::min<int64_t>(32, joints.size(0) - first));
+    out.push_back(near(j.select(1, 0), j.select(1, 1)) | near(j.select(1, 1), j.select(1, 0)));
+  }
+  return out.empty() ? torch::zeros({0}, torch::kBool) : torch::cat(out);
+}
+
+std::vector<bool> contact_classes(const std::vector<std::string>& classes) {
+  static const std::vector<std::string> touching = {"push", "handshake", "hug", "high_five", "hand_over"};
+  std::vector<bool> out;
+  for (const auto& c : classes) out.push_back(std::find(touching.begin(), touching.end(), c) != touching.end());
+  return out;
 }
 
 double reactor_mpjpe(const torch::Tensor& a, const torch::Tensor& b) {

@@ -70,6 +70,14 @@ EvalResult evaluate_generation(const PartnerModel& model, const RawDataset& test
   auto mean = truth.clone();
   mean.select(1, 1).copy_(train_joints.select(1, 1).mean(0).unsqueeze(0).expand_as(mean.select(1, 1)));
   auto ref = reaction_descriptor(train_joints);
+  // The rows of the test pairs whose class touches (hand contact is scored on them).
+  std::vector<int64_t> touching;
+  const auto contact = contact_classes(test.classes);
+  for (int64_t i = 0; i < N; ++i) {
+    const int label = test.sequences[i].label;
+    if (label >= 0 && label < int(contact.size()) && contact[label]) touching.push_back(i);
+  }
+  const auto touching_rows = torch::tensor(touching, torch::kLong);
   EvalResult r;
   r.sequences = N;
   r.frames = T;
@@ -80,8 +88,11 @@ EvalResult evaluate_generation(const PartnerModel& model, const RawDataset& test
   const std::string who = reverse ? "actions" : "reactions";
   auto row = [&](const std::string& name, const torch::Tensor& joints) {
     auto descriptor = reaction_descriptor(joints);
-    return EvalRow{name, reactor_mpjpe(joints, truth), frechet_distance(descriptor, ref), diversity(descriptor),
-                   physical_metrics(joints)};
+    EvalRow out{name, reactor_mpjpe(joints, truth), frechet_distance(descriptor, ref), diversity(descriptor),
+                physical_metrics(joints)};
+    if (!touching.empty())
+      out.contact_share = hand_contact(joints.index_select(0, touching_rows)).to(torch::kFloat64).mean().item<double>();
+    return out;
   };
   r.generate_seconds = seconds;
   r.guidance = describe(o.generate.guidance);
@@ -95,7 +106,8 @@ nlohmann::json to_json(const EvalResult& r) {
   for (const auto& row : r.rows)
     rows.push_back({{"name", row.name}, {"mpjpe_m", row.mpjpe_m}, {"frechet", row.frechet}, {"diversity", row.diversity},
                     {"if_percent", row.physical.if_percent}, {"iv_cm3", row.physical.iv_cm3},
-                    {"skate_cm", row.physical.skate_cm}});
+                    {"skate_cm", row.physical.skate_cm},
+                    {"contact_share", std::isnan(row.contact_share) ? nlohmann::json() : nlohmann::json(row.contact_share)}});
   return {{"sequences", r.sequences}, {"frames", r.frames}, {"steps", r.steps}, {"guidance", r.guidance},
           {"generate_seconds", r.generate_seconds},
           {"ms_per_step_per_sequence", 1e3 * r.generate_seconds / std::max(1, r.steps) / std::max<int64_t>(1, r.sequences)},

@@ -1,10 +1,12 @@
 #include "arflow/generate.h"
 
+#include <filesystem>
 #include <iostream>
 
 #include "arflow/baseline.h"
 #include "arflow/checkpoint.h"
 #include "arflow/errors.h"
+#include "arflow/files.h"
 #include "arflow/model.h"
 
 namespace arflow {
@@ -77,6 +79,13 @@ std::pair<Net, CheckpointInfo> load_weights(const std::string& dir, const Config
   return {info.loaded.size() == 2 ? ema : net, info};
 }
 
+// The sampling weights of a run as a run folder of its own (pack_run).
+template <class Net>
+void pack_weights(const std::string& dir, const std::string& out, const Config& config) {
+  auto [net, info] = load_weights<Net>(dir, config);
+  save_checkpoint(out + "/model.pt", config, {{"model", net.ptr().get()}}, nullptr, info.stats, info.step);
+}
+
 Config generator_config(const std::string& dir) {
   Config config = read_run_config(dir);
   if (config.method == "stgcn")
@@ -98,6 +107,18 @@ ARFlowRun load_arflow_run(const std::string& dir, const std::string& device) {
   run.net->to(run.device);
   run.net->eval();
   return run;
+}
+
+void pack_run(const std::string& dir, const std::string& out) {
+  const Config config = generator_config(dir);
+  if (std::filesystem::absolute(dir).lexically_normal() == std::filesystem::absolute(out).lexically_normal())
+    fail(out, "the packed run must go to another folder than the run");
+  std::error_code ec;
+  std::filesystem::create_directories(out, ec);
+  if (ec) fail(out, "cannot create the folder: " + ec.message());
+  if (config.method == "regennet") pack_weights<RegenNet>(dir, out, config);
+  else pack_weights<ARFlowNet>(dir, out, config);
+  write_file_atomic(out + "/config.json", to_json(config).dump(2) + "\n");
 }
 
 std::unique_ptr<PartnerModel> load_model(const std::string& dir, const std::string& device) {
@@ -140,10 +161,10 @@ torch::Tensor generate_partner(const PartnerModel& model, const torch::Tensor& p
 torch::Tensor generate_partners(const PartnerModel& model, const torch::Tensor& persons, const GenerateOptions& options,
                                 const torch::Tensor& labels) {
   const int64_t B = persons.size(0), T = persons.size(1);
-  auto origin = origin_of(persons);                                                        // [B,3]
-  auto known = person_to_features(persons, origin).reshape({B, T, kFeatureDim});
+  auto frame = clip_frame_of(persons);                                                     // [B,4]
+  auto known = person_to_features(persons, frame).reshape({B, T, kFeatureDim});
   auto generated = model.generate(known, labels, options).reshape({B, T, kNumRows, 6});
-  return features_to_person(generated, origin);
+  return features_to_person(generated, frame);
 }
 
 }  // namespace arflow

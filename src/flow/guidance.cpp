@@ -24,7 +24,7 @@ std::string describe(const GuidanceOptions& o) {
   std::string kind = o.kind == GuidanceKind::ReGuid ? "re-guid" : o.kind == GuidanceKind::Traditional ? "traditional" : "none";
   std::string out = kind;
   if (o.kind != GuidanceKind::None) {
-    out += " lambda_pene=" + num(o.lambda_pene) + " zeta=" + num(o.zeta);
+    out += " lambda_pene=" + num(o.lambda_pene) + " zeta=" + num(o.zeta) + " zeta_touch=" + num(o.zeta_touch < 0 ? o.zeta : o.zeta_touch);
     if (o.kind == GuidanceKind::ReGuid) out += " w=" + num(o.w);
     out += " lambda_foot=" + num(o.lambda_foot);
   }
@@ -36,12 +36,15 @@ void check_guidance(const GuidanceOptions& o) {
   if (!in(o.lambda_pene, 0, 1e9)) fail("--lambda-pene", "must be 0 or more, got " + std::to_string(o.lambda_pene));
   if (!in(o.lambda_foot, 0, 1e9)) fail("--lambda-foot", "must be 0 or more, got " + std::to_string(o.lambda_foot));
   if (!in(o.zeta, 0, 1e9)) fail("--zeta", "must be 0 or more, got " + std::to_string(o.zeta));
+  if (!in(o.zeta_touch, -1, 1e9) || (o.zeta_touch < 0 && o.zeta_touch != -1))
+    fail("--zeta-touch", "must be 0 or more (or -1 for --zeta's value), got " + std::to_string(o.zeta_touch));
   if (!in(o.w, 0, 1)) fail("--w", "must be in [0, 1], got " + std::to_string(o.w));
   if (!in(o.beta, 0, 1)) fail("--beta", "must be in [0, 1], got " + std::to_string(o.beta));
 }
 
-GuidanceLoss::GuidanceLoss(const Skeleton& skeleton, const torch::Tensor& known_raw, double zeta, double lambda_foot)
-    : skeleton_(skeleton), zeta_(zeta), lambda_foot_(lambda_foot) {
+GuidanceLoss::GuidanceLoss(const Skeleton& skeleton, const torch::Tensor& known_raw, double zeta, double lambda_foot,
+                           double zeta_touch)
+    : skeleton_(skeleton), zeta_(zeta), lambda_foot_(lambda_foot), zeta_touch_(zeta_touch < 0 ? zeta : zeta_touch) {
   torch::NoGradGuard no_grad;
   skeleton_.rest_joints = skeleton.rest_joints.to(known_raw.device());
   known_joints_ = joints(known_raw);
@@ -55,7 +58,7 @@ torch::Tensor GuidanceLoss::joints(const torch::Tensor& raw) const {
 
 torch::Tensor GuidanceLoss::operator()(const torch::Tensor& generated_raw) const {
   auto j = joints(generated_raw);
-  auto loss = penetration_loss(j, known_joints_, zeta_);
+  auto loss = penetration_loss(j, known_joints_, zeta_, zeta_touch_);
   if (lambda_foot_ > 0) loss = loss + lambda_foot_ * foot_slide_loss(j, floor_);
   return loss;
 }
@@ -71,12 +74,15 @@ torch::Tensor GuidanceLoss::gradient(const torch::Tensor& generated_raw) const {
   torch::Tensor frames;
   {
     torch::NoGradGuard no_grad;
-    frames = penetration_frames(joints(generated_raw.detach()), known_joints_, zeta_).flatten().nonzero().squeeze(-1);
+    frames = penetration_frames(joints(generated_raw.detach()), known_joints_, std::max(zeta_, zeta_touch_))
+                 .flatten()
+                 .nonzero()
+                 .squeeze(-1);
   }
   if (frames.size(0) == 0) return grad.view_as(generated_raw);
   auto near = flat.index_select(0, frames).requires_grad_(true);                                 // [F',1,336]
   auto other = known_joints_.reshape({B * T, 1, kNumJoints, 3}).index_select(0, frames);         // [F',1,55,3]
-  auto g = torch::autograd::grad({penetration_loss(joints(near), other, zeta_)}, {near})[0];
+  auto g = torch::autograd::grad({penetration_loss(joints(near), other, zeta_, zeta_touch_)}, {near})[0];
   return grad.index_copy_(0, frames, g).view_as(generated_raw);
 }
 
@@ -124,7 +130,7 @@ GuidanceParts make_guidance(const GuidanceOptions& o, const Skeleton& skeleton, 
   if (!o.active()) return parts;
   const bool pushes = o.kind != GuidanceKind::None && o.lambda_pene > 0;
   std::shared_ptr<GuidanceLoss> loss;
-  if (pushes) loss = std::make_shared<GuidanceLoss>(skeleton, denormalise(x_start, stats), o.zeta, o.lambda_foot);
+  if (pushes) loss = std::make_shared<GuidanceLoss>(skeleton, denormalise(x_start, stats), o.zeta, o.lambda_foot, o.zeta_touch);
   const Direction direction = sampler.direction;
   const double sigma_min = sampler.sigma_min;
   auto through_g = std::make_shared<torch::Tensor>();  // traditional: grad_{x_t} L of this step

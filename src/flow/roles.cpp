@@ -182,11 +182,11 @@ torch::Tensor generate_with_roles(const std::shared_ptr<const StreamEngine>& eng
     torch::Tensor frame = partner[now];
     if (switched_at >= 0 && h - switched_at + 1 < blend) {
       const double w = crossfade_weight(h - switched_at + 1, blend);
-      // Both partners as features at one origin (the given person's translation now), mixed.
-      const auto origin = person[h][kTranslationRow];
-      const auto old_features = person_to_features(partner[1 - now].unsqueeze(0), origin);
-      const auto new_features = person_to_features(partner[now].unsqueeze(0), origin);
-      frame = features_to_person((1 - w) * old_features + w * new_features, origin)[0];
+      // Both partners as features in one frame (at the given person's translation now), mixed.
+      const auto at = translation_frame(person[h][kTranslationRow]);
+      const auto old_features = person_to_features(partner[1 - now].unsqueeze(0), at);
+      const auto new_features = person_to_features(partner[now].unsqueeze(0), at);
+      frame = features_to_person((1 - w) * old_features + w * new_features, at)[0];
     }
     out[h] = frame;
     if (bar) bar->update(h + 1);

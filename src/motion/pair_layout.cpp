@@ -18,36 +18,119 @@ void check_rows(const torch::Tensor& x, int64_t channels, const char* what) {
     fail(what, "expected [...,T,56," + std::to_string(channels) + "], got " + c10::str(x.sizes()));
 }
 
-// origin [...,3] -> [...,1,3], broadcastable against a translation row [...,T,3]
-torch::Tensor per_frame(const torch::Tensor& origin) { return origin.unsqueeze(-2); }
+// A turn about +y by an angle a, as its cosine and sine [...] (one per clip), applied elementwise:
+// the same numbers at any batch size, which the streaming engine's equality with offline sampling
+// needs (a batched 3x3 matmul rounds differently for different batch shapes).
+struct Turn {
+  torch::Tensor c, s;  // [...]
+  // v [...,T,3] -> R_y(a) v = (c x + s z, y, -s x + c z)
+  torch::Tensor vectors(const torch::Tensor& v) const {
+    auto cc = c.unsqueeze(-1), ss = s.unsqueeze(-1);  // [...,1] against [...,T]
+    auto x = v.select(-1, 0), z = v.select(-1, 2);
+    return torch::stack({cc * x + ss * z, v.select(-1, 1), cc * z - ss * x}, -1);
+  }
+  // M [...,T,3,3] -> R_y(a) M: row 0 -> c row0 + s row2, row 2 -> c row2 - s row0
+  torch::Tensor rows(const torch::Tensor& M) const {
+    auto cc = c.unsqueeze(-1).unsqueeze(-1), ss = s.unsqueeze(-1).unsqueeze(-1);  // [...,1,1] against [...,T,3]
+    auto r0 = M.select(-2, 0), r2 = M.select(-2, 2);
+    return torch::stack({cc * r0 + ss * r2, M.select(-2, 1), cc * r2 - ss * r0}, -2);
+  }
+};
+Turn turn_by(const torch::Tensor& angle) { return {torch::cos(angle), torch::sin(angle)}; }
 
-}  // namespace
+void check_frame(const torch::Tensor& frame) {
+  if (frame.dim() < 1 || frame.size(-1) != kClipFrameDim)
+    fail("clip frame", "expected [...,4], got " + c10::str(frame.sizes()));
+}
 
-torch::Tensor person_to_features(const torch::Tensor& person, const torch::Tensor& origin) {
-  check_rows(person, 3, "person_to_features");
-  auto rotations = axis_angle_to_rotation_6d(person.narrow(-2, 0, kNumJoints));  // [...,T,55,6]
-  auto translation = person.select(-2, kTranslationRow) - per_frame(origin);     // [...,T,3]
-  auto padded = torch::cat({translation, torch::zeros_like(translation)}, -1);   // [...,T,6]
+// R [...,3,3] -> yaw [...]: the heading of the direction R e_z (its third column).
+torch::Tensor heading_of(const torch::Tensor& R) {
+  return torch::atan2(R.select(-1, 2).select(-1, 0), R.select(-1, 2).select(-1, 2));
+}
+
+// Person features with the root rotation turned by `turn` and the translation row replaced by
+// `translation` [...,T,3]. features: [...,T,56,6].
+torch::Tensor with_root(const torch::Tensor& features, const Turn& turn, const torch::Tensor& translation) {
+  auto root = matrix_to_rotation_6d(turn.rows(rotation_6d_to_matrix(features.select(-2, 0))));  // [...,T,6]
+  auto padded = torch::cat({translation, torch::zeros_like(translation)}, -1);                // [...,T,6]
+  return torch::cat({root.unsqueeze(-2), features.narrow(-2, 1, kNumJoints - 1), padded.unsqueeze(-2)}, -2);
+}
+
+// One person, axis-angle [...,T,56,3] -> world features [...,T,56,6].
+torch::Tensor world_features_of(const torch::Tensor& person) {
+  auto rotations = axis_angle_to_rotation_6d(person.narrow(-2, 0, kNumJoints));          // [...,T,55,6]
+  auto translation = person.select(-2, kTranslationRow);                                 // [...,T,3]
+  auto padded = torch::cat({translation, torch::zeros_like(translation)}, -1);          // [...,T,6]
   return torch::cat({rotations, padded.unsqueeze(-2)}, -2);
 }
 
-torch::Tensor features_to_person(const torch::Tensor& features, const torch::Tensor& origin) {
+}  // namespace
+
+torch::Tensor yaw_rotation(const torch::Tensor& yaw) {
+  auto c = torch::cos(yaw), s = torch::sin(yaw), zero = torch::zeros_like(yaw), one = torch::ones_like(yaw);
+  auto shape = yaw.sizes().vec();
+  shape.insert(shape.end(), {3, 3});
+  return torch::stack({c, zero, s, zero, one, zero, -s, zero, c}, -1).reshape(shape);
+}
+
+torch::Tensor clip_frame_of(const torch::Tensor& person) {
+  if (person.dim() < 3 || person.size(-2) != kNumRows || person.size(-1) % 3 != 0)
+    fail("clip_frame_of", "expected [...,T,56,3] or [...,T,56,6] axis-angle, got " + c10::str(person.sizes()));
+  auto first = person.select(-3, 0).narrow(-1, 0, 3);  // [...,56,3]
+  auto yaw = heading_of(axis_angle_to_matrix(first.select(-2, 0)));
+  return torch::cat({first.select(-2, kTranslationRow), yaw.unsqueeze(-1)}, -1);
+}
+
+torch::Tensor clip_frame_of_features(const torch::Tensor& features) {
+  check_rows(features, 6, "clip_frame_of_features");
+  auto first = features.select(-3, 0);  // [...,56,6]
+  auto yaw = heading_of(rotation_6d_to_matrix(first.select(-2, 0)));
+  return torch::cat({first.select(-2, kTranslationRow).narrow(-1, 0, 3), yaw.unsqueeze(-1)}, -1);
+}
+
+torch::Tensor translation_frame(const torch::Tensor& translation) {
+  return torch::cat({translation, torch::zeros_like(translation.narrow(-1, 0, 1))}, -1);
+}
+
+torch::Tensor features_to_clip_frame(const torch::Tensor& world, const torch::Tensor& frame) {
+  check_rows(world, 6, "features_to_clip_frame");
+  check_frame(frame);
+  const auto f = frame.to(world.dtype());
+  const auto turn = turn_by(-f.select(-1, 3));  // world -> clip: R_y(-yaw)
+  auto shifted = world.select(-2, kTranslationRow).narrow(-1, 0, 3) - f.narrow(-1, 0, 3).unsqueeze(-2);
+  return with_root(world, turn, turn.vectors(shifted));
+}
+
+torch::Tensor features_from_clip_frame(const torch::Tensor& features, const torch::Tensor& frame) {
+  check_rows(features, 6, "features_from_clip_frame");
+  check_frame(frame);
+  const auto f = frame.to(features.dtype());
+  const auto turn = turn_by(f.select(-1, 3));  // clip -> world: R_y(yaw)
+  auto back = turn.vectors(features.select(-2, kTranslationRow).narrow(-1, 0, 3)) + f.narrow(-1, 0, 3).unsqueeze(-2);
+  return with_root(features, turn, back);
+}
+
+torch::Tensor person_to_features(const torch::Tensor& person, const torch::Tensor& frame) {
+  check_rows(person, 3, "person_to_features");
+  return features_to_clip_frame(world_features_of(person), frame);
+}
+
+torch::Tensor features_to_person(const torch::Tensor& features, const torch::Tensor& frame) {
   check_rows(features, 6, "features_to_person");
-  auto rotations = rotation_6d_to_axis_angle(features.narrow(-2, 0, kNumJoints));
-  auto translation = features.select(-2, kTranslationRow).narrow(-1, 0, 3) + per_frame(origin);
-  return torch::cat({rotations, translation.unsqueeze(-2)}, -2);
+  auto world = features_from_clip_frame(features, frame);
+  auto rotations = rotation_6d_to_axis_angle(world.narrow(-2, 0, kNumJoints));
+  return torch::cat({rotations, world.select(-2, kTranslationRow).narrow(-1, 0, 3).unsqueeze(-2)}, -2);
 }
 
 PairFeatures pair_to_features(const torch::Tensor& pair) {
   check_rows(pair, 6, "pair_to_features");
   auto actor = pair.narrow(-1, 0, 3), reactor = pair.narrow(-1, 3, 3);
-  auto origin = origin_of(actor);  // [...,3]
-  return {person_to_features(actor, origin), person_to_features(reactor, origin), origin};
+  auto frame = clip_frame_of(actor);  // [...,4]
+  return {person_to_features(actor, frame), person_to_features(reactor, frame), frame};
 }
 
 torch::Tensor features_to_pair(const PairFeatures& f) {
-  return torch::cat({features_to_person(f.actor, f.origin), features_to_person(f.reactor, f.origin)},
-                    -1);
+  return torch::cat({features_to_person(f.actor, f.frame), features_to_person(f.reactor, f.frame)}, -1);
 }
 
 RotationsAndTranslation features_to_rotations(const torch::Tensor& features) {
@@ -100,10 +183,6 @@ CheckedMotion check_motion(const torch::Tensor& motion, const std::string& where
     fail(where, "motion contains NaN or Inf (first at index [" + at + "])");
   }
   return {data.contiguous(), kind};
-}
-
-torch::Tensor origin_of(const torch::Tensor& person) {
-  return person.select(-3, 0).select(-2, kTranslationRow).narrow(-1, 0, 3);
 }
 
 torch::Tensor normalise(const torch::Tensor& x, const FeatureStats& s) {

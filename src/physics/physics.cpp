@@ -295,8 +295,18 @@ torch::Tensor penetration_frames(const torch::Tensor& joints, const torch::Tenso
   return frames.reshape(sizes);
 }
 
-torch::Tensor penetration_loss(const torch::Tensor& joints, const torch::Tensor& other, double zeta) {
+torch::Tensor touch_capsules() {
+  // collision_capsules: capsule c < 24 is the bone ending at joint c + 1; 24, 25 are the hands.
+  auto touch = torch::zeros({26}, torch::kBool);
+  for (int c : {joint_index("left_wrist") - 1, joint_index("right_wrist") - 1, 24, 25}) touch[c] = true;
+  return touch;
+}
+
+torch::Tensor penetration_loss(const torch::Tensor& joints, const torch::Tensor& other, double zeta_body,
+                               double zeta_touch) {
   check_pair_joints(joints, other, "penetration_loss");
+  if (zeta_touch < 0) zeta_touch = zeta_body;
+  const double zeta = std::max(zeta_body, zeta_touch);  // the reach of the candidate pairs
   const auto me = collision_capsules(joints.reshape({-1, kNumJoints, 3}));
   const auto them = collision_capsules(other.detach().reshape({-1, kNumJoints, 3}));
   const auto points = axis_points(me, kPointsPerCapsule);  // [F,P,3]
@@ -321,7 +331,10 @@ torch::Tensor penetration_loss(const torch::Tensor& joints, const torch::Tensor&
     auto best = dense.argmin(1);                                        // [groups,k]
     nearest = best.index_select(0, rank) == j.unsqueeze(-1);           // [K,k]
   }
-  auto hinge = torch::relu(zeta - clearance / kPenetrationUnit) * nearest;
+  const auto touch = touch_capsules().to(i.device());
+  auto pair_zeta = torch::where(touch.index_select(0, i) | touch.index_select(0, j), torch::full_like(clearance.select(-1, 0), zeta_touch),
+                                torch::full_like(clearance.select(-1, 0), zeta_body));  // [K]
+  auto hinge = torch::relu(pair_zeta.unsqueeze(-1) - clearance / kPenetrationUnit) * nearest;
   return hinge.sum() / (double(P) * kGuidanceFrames);
 }
 

@@ -48,7 +48,7 @@ void Reactor::reset() {
   tokens_.clear();
   caches_.assign(sampler_.steps, {});
   incoming_.clear();
-  origin_ = torch::Tensor();
+  frame_ = torch::Tensor();
   generator_ = at::make_generator<at::CPUGeneratorImpl>(options_.seed);
 }
 
@@ -85,8 +85,8 @@ void Reactor::encode(std::vector<std::vector<KVCache>>& caches, int64_t first) {
   engine_->net().start_streams(t, l, x, streams);
 }
 
-void Reactor::start(const torch::Tensor& origin) {
-  origin_ = origin;
+void Reactor::start(const torch::Tensor& frame) {
+  frame_ = frame;
   encode(caches_, 0);
 }
 
@@ -103,7 +103,7 @@ void Reactor::slide() {
 void Reactor::begin_fade() { encode(incoming_, drop()); }
 
 void Reactor::before_frame(const torch::Tensor& frame) {
-  if (pushed_ == 0) return start(origin_of(frame));
+  if (pushed_ == 0) return start(clip_frame_of(frame));
   if (context_frames() == context_) slide();
   if (fade_ > 0 && context_frames() == context_ - fade_) begin_fade();
 }
@@ -138,16 +138,16 @@ torch::Tensor Reactor::push_batch(const std::vector<Reactor*>& sessions, const t
   const ARFlowRun& run = first.engine_->run();
   auto frames = frames_in.to(run.device, torch::kFloat32).unsqueeze(1);  // [S,1,56,3]
 
-  std::vector<torch::Tensor> origins;
+  std::vector<torch::Tensor> clip_frames;
   std::vector<int64_t> fading;  // the sessions whose next context runs beside the current one
   for (int64_t s = 0; s < S; ++s) {
     Reactor& r = *sessions[s];
     r.before_frame(frames[s]);
-    origins.push_back(r.origin_);
+    clip_frames.push_back(r.frame_);
     if (!r.incoming_.empty()) fading.push_back(s);
   }
-  auto origin = torch::stack(origins);                                                          // [S,3]
-  auto x_start = normalise(person_to_features(frames, origin).reshape({S, 1, kFeatureDim}), run.stats);  // [S,1,336]
+  auto clip_frame = torch::stack(clip_frames);                                                  // [S,4]
+  auto x_start = normalise(person_to_features(frames, clip_frame).reshape({S, 1, kFeatureDim}), run.stats);  // [S,1,336]
   // A failed pass leaves no token of this frame in any cache (the frame is not held either).
   std::vector<std::pair<KVCache*, int64_t>> used;
   for (auto* r : sessions)
@@ -180,7 +180,7 @@ torch::Tensor Reactor::push_batch(const std::vector<Reactor*>& sessions, const t
     sessions[s]->tokens_.push_back(held[s].clone());
     ++sessions[s]->pushed_;
   }
-  auto partner = features_to_person(denormalise(x, run.stats).reshape({S, 1, kNumRows, 6}), origin);  // [S,1,56,3]
+  auto partner = features_to_person(denormalise(x, run.stats).reshape({S, 1, kNumRows, 6}), clip_frame);  // [S,1,56,3]
   return partner.squeeze(1).cpu();
 }
 

@@ -21,7 +21,8 @@ nlohmann::json to_json(const Config& c) {
           {"train", {{"lr", t.lr}, {"warmup", t.warmup}, {"batch", t.batch}, {"clip_frames", t.clip_frames},
                      {"grad_clip", t.grad_clip}, {"weight_decay", t.weight_decay}, {"ema", t.ema},
                      {"lambda_inter", t.lambda_inter}, {"label_dropout", t.label_dropout},
-                     {"log_every", t.log_every}, {"save_every", t.save_every}, {"steps", t.steps}, {"origin", t.origin}}}};
+                     {"log_every", t.log_every}, {"save_every", t.save_every}, {"steps", t.steps}, {"origin", t.origin},
+                     {"lambda_place", t.lambda_place}}}};
 }
 
 namespace {
@@ -103,7 +104,7 @@ Config config_from_json(const nlohmann::json& j, const std::string& where) {
                m["causal"], m["predict_v"], m["x0_head"], m["num_classes"]};
     auto& t = merged["train"];
     c.train = {t["lr"], t["warmup"], t["batch"], t["clip_frames"], t["grad_clip"], t["weight_decay"], t["ema"],
-               t["lambda_inter"], t["label_dropout"], t["log_every"], t["save_every"], t["steps"], t["origin"]};
+               t["lambda_inter"], t["label_dropout"], t["log_every"], t["save_every"], t["steps"], t["origin"], t["lambda_place"]};
     if (c.train.origin != "actor" && c.train.origin != "either") fail(where, "train.origin must be actor or either");
     check_sizes(c, where);
     if (c.method != "arflow" && c.method != "regennet" && c.method != "stgcn")
@@ -116,14 +117,14 @@ Config config_from_json(const nlohmann::json& j, const std::string& where) {
 }
 
 // Presets as overlays on the paper config (App. G: 8 layers, d = 512, 4 heads, ff 1024). `small`
-// trains without L_inter: at CPU budgets it pulls the near-constant 6D features off the rotation
-// manifold and forward sampling diverges (docs/model.md, "L_inter and the constant features").
+// trains with our placement term (lambda_place 1) and without L_inter: at CPU budgets L_inter makes
+// reactors worse, with or without the placement term (docs/model.md, "The canonical frame").
 const nlohmann::json& presets() {
   static const nlohmann::json p = nlohmann::json::parse(R"({
     "paper": {},
     "small": {"model": {"layers": 4, "d_model": 192, "heads": 4, "ff": 384},
-              "train": {"lr": 4e-4, "warmup": 100, "save_every": 200, "steps": 1500, "origin": "either",
-                        "lambda_inter": 0}},
+              "train": {"lr": 4e-4, "warmup": 100, "save_every": 200, "steps": 1500, "origin": "actor",
+                        "lambda_inter": 0, "lambda_place": 1}},
     "tiny":  {"model": {"layers": 2, "d_model": 32, "heads": 2, "ff": 64, "max_frames": 300},
               "train": {"lr": 1e-3, "warmup": 5, "batch": 4, "log_every": 5, "save_every": 10, "steps": 20}}
   })");

@@ -90,15 +90,30 @@ InteractionTerms interaction_loss(const Skeleton& skeleton, const torch::Tensor&
           masked_mse(truth.translation_distance, pred.translation_distance, mask)};  // Eq. 6, translation
 }
 
+torch::Tensor placement_loss(const Skeleton& skeleton, const torch::Tensor& x_1, const torch::Tensor& x1_hat,
+                             const torch::Tensor& mask) {
+  auto joints = [&](const torch::Tensor& x) {  // [B,T,336] -> [B,T,55,3] in the clip frame
+    auto rt = features_to_rotations(x.reshape({x.size(0), x.size(1), kNumRows, 6}));
+    return forward_kinematics(skeleton, rt.rotations, rt.translation).joints;
+  };
+  return 3 * masked_mse(joints(x_1), joints(x1_hat), mask);  // masked_mse averages the 3 coordinates too
+}
+
 namespace {
 
 // The streams of per_sample_random a loss draws from.
 constexpr uint64_t kTimeStream = 1, kLabelDropStream = 2, kNoiseStream = 3;
 
-// out.total += lambda_inter L_inter (Eq. 6) of the predicted reactor x1_hat: [B,T,336] raw
-// features, with its terms logged; nothing when lambda_inter is 0.
-void add_interaction_loss(LossTerms& out, const Skeleton& skeleton, double lambda_inter, const Batch& b,
+// out.total += lambda_place L_place + lambda_inter L_inter (Eq. 6) of the predicted reactor x1_hat:
+// [B,T,336] raw features, with their terms logged; nothing for a weight of 0.
+void add_interaction_loss(LossTerms& out, const Skeleton& skeleton, const TrainConfig& c, const Batch& b,
                           const torch::Tensor& x1_hat) {
+  if (c.lambda_place > 0) {
+    auto place = placement_loss(skeleton, b.x_1, x1_hat, b.mask);
+    out.total = out.total + c.lambda_place * place;
+    out.parts.push_back({"l_place", place});
+  }
+  const double lambda_inter = c.lambda_inter;
   if (lambda_inter <= 0) return;
   auto inter = interaction_loss(skeleton, b.x_0, b.x_1, x1_hat, b.mask);
   out.total = out.total + lambda_inter * inter.total();
@@ -135,7 +150,7 @@ class ARFlowMethod : public TrainingMethod {
       x1_hat = p.x1_hat;
     }
     LossTerms out{fm, {{"l_fm", fm}}};
-    add_interaction_loss(out, skeleton_, config_.train.lambda_inter, b, denormalise(x1_hat, stats));
+    add_interaction_loss(out, skeleton_, config_.train, b, denormalise(x1_hat, stats));
     return out;
   }
 
@@ -163,7 +178,7 @@ class RegenNetMethod : public TrainingMethod {
     auto x1_hat = net.forward(x_t, x_0, k, b.mask);
     auto reconstruction = flow_matching_loss(x1_hat, x_1, b.mask);  // the same masked MSE as Eq. 5
     LossTerms out{reconstruction, {{"l_x0", reconstruction}}};
-    add_interaction_loss(out, skeleton_, config_.train.lambda_inter, b, denormalise(x1_hat, stats));
+    add_interaction_loss(out, skeleton_, config_.train, b, denormalise(x1_hat, stats));
     return out;
   }
 

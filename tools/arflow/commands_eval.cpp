@@ -1,4 +1,5 @@
 // Subcommands of the evaluation: recognizer train, eval.
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 
@@ -158,16 +159,24 @@ void run_recognizer_free(const EvalFlags& f, const PartnerModel& model, const Ge
               int(r.sequences), f.reverse ? "reactors" : "actors", r.steps,
               f.reverse ? "reverse: generated actors" : "forward: generated reactors", f.model.c_str(),
               (long long)r.model_step, r.guidance.c_str(), 1e3 * r.generate_seconds / r.steps / r.sequences);
-  std::printf("%-44s %9s %10s %9s %8s %10s %9s\n", "", "MPJPE m", "Frechet", "Div.", "IF %", "IV cm3", "Skate cm");
-  for (const auto& row : r.rows)
-    std::printf("%-44s %9.4f %10.4f %9.4f %8.2f %10.2f %9.3f\n", row.name.c_str(), row.mpjpe_m, row.frechet, row.diversity,
-                row.physical.if_percent, row.physical.iv_cm3, row.physical.skate_cm);
+  std::printf("%-44s %9s %10s %9s %8s %10s %9s %8s\n", "", "MPJPE m", "Frechet", "Div.", "IF %", "IV cm3", "Skate cm",
+              "Contact");
+  for (const auto& row : r.rows) {
+    char contact[16] = "-";
+    if (!std::isnan(row.contact_share)) std::snprintf(contact, sizeof contact, "%.3f", row.contact_share);
+    std::printf("%-44s %9.4f %10.4f %9.4f %8.2f %10.2f %9.3f %8s\n", row.name.c_str(), row.mpjpe_m, row.frechet,
+                row.diversity, row.physical.if_percent, row.physical.iv_cm3, row.physical.skate_cm, contact);
+  }
+  std::printf("Contact: the share of the contact classes' pairs (push, handshake, hug, high five, hand over) where a hand "
+              "comes within 6 cm of the other person's joints\n");
   if (!f.json.empty()) write_file_atomic(f.json, to_json(r).dump(1) + "\n");
 }
 
 // Tab. B.6 (--roles): Real, then the model, on role-switching sequences.
-void run_role_eval(const EvalFlags& f, const GenerateOptions& g, const Skeleton& skeleton) {
-  check_role_request(f.roles, !f.role_classifier.empty(), f.reverse, read_run_config(f.model), true);
+void run_role_eval(const EvalFlags& f, GenerateOptions g, const Skeleton& skeleton) {
+  const Config run_config = read_run_config(f.model);
+  fit_sampling_to_model(g, f.sampling, run_config);
+  check_role_request(f.roles, !f.role_classifier.empty(), f.reverse, run_config, true);
   if (f.recognizer.empty()) fail("--roles", "needs --recognizer (FID of the segment windows)");
   const auto recognizer = Recognizer::load(f.recognizer, f.device);
   std::unique_ptr<RoleClassifier> classifier;
@@ -207,6 +216,7 @@ void run_eval(const EvalFlags& f) {
   if (!f.roles.empty()) return run_role_eval(f, g, skeleton);
   if (!f.role_classifier.empty()) fail("--role-classifier", "needs --roles auto");
   auto model = load_model(f.model, f.device);
+  fit_sampling_to_model(g, f.sampling, model->config());
   if (f.recognizer.empty()) {
     if (!f.features.empty()) fail("--features", "needs --recognizer (the features are the recognizer's)");
     return run_recognizer_free(f, *model, g, skeleton);

@@ -1,4 +1,5 @@
 // Subcommands that train and use models: train, sample.
+#include <filesystem>
 #include <iostream>
 
 #include "arflow/baseline.h"
@@ -26,11 +27,19 @@ GenerateOptions generate_options(const SamplingFlags& f, bool reverse) {
   g.guidance.kind = parse_guidance(f.guidance);
   g.guidance.lambda_pene = f.lambda_pene;
   g.guidance.zeta = f.zeta;
+  g.guidance.zeta_touch = f.zeta_touch;
   g.guidance.w = f.w;
   g.guidance.lambda_foot = f.lambda_foot;
   g.guidance.beta = f.beta;
   check_guidance(g.guidance);
   return g;
+}
+
+void fit_sampling_to_model(GenerateOptions& g, const SamplingFlags& f, const Config& model) {
+  if (model.method != "regennet" || !g.guidance.active() || f.guidance_or_beta_given()) return;
+  g.guidance.kind = GuidanceKind::None;
+  g.guidance.beta = 0;
+  std::cerr << "arflow: the regennet baseline samples without guidance or beta: using --guidance none --beta 0\n";
 }
 
 namespace {
@@ -39,7 +48,7 @@ struct TrainFlags {
   std::string data, out, config = "small", method = "arflow", setting = "online", prediction = "x1",
               condition = "none", device = "cpu", smplx, origin;
   int64_t steps = 0, batch = 0, save_every = 0;
-  double lr = 0;
+  double lr = 0, lambda_inter = -1, lambda_place = -1;
   uint64_t seed = 0;
   bool resume = false, skip_nonfinite = false, skip_bad = false, no_x0_head = false;
   DistributedFlags distributed;
@@ -58,6 +67,8 @@ void run_train(const TrainFlags& f) {
   if (f.save_every > 0) o.config.train.save_every = static_cast<int>(f.save_every);
   if (f.lr > 0) o.config.train.lr = f.lr;
   if (!f.origin.empty()) o.config.train.origin = f.origin;
+  if (f.lambda_inter >= 0) o.config.train.lambda_inter = f.lambda_inter;
+  if (f.lambda_place >= 0) o.config.train.lambda_place = f.lambda_place;
   if (f.no_x0_head) o.config.model.x0_head = false;
   if (f.condition == "label") {
     o.config.model.num_classes = read_dataset_structure(f.data, Flavour::Auto, f.skip_bad).classes.size();  // train() reads the motion
@@ -139,6 +150,7 @@ void run_sample(const SampleFlags& f) {
   if (!f.roles.empty()) return run_sample_with_roles(f, options);
   if (!f.role_classifier.empty() || !f.roles_out.empty()) fail("--role-classifier", "and --roles-out need --roles");
   auto model = load_model(f.model, f.device);
+  fit_sampling_to_model(options, f.sampling, model->config());
   const int classes = model->config().model.num_classes;
   if (classes > 0 && (f.label < 0 || f.label >= classes))
     fail("--label", "this model is label-conditioned: give --label 0.." + std::to_string(classes - 1));
@@ -167,8 +179,10 @@ void register_model_commands(CLI::App& app, Commands& commands) {
     sub->add_option("--steps", f->steps, "training steps (0 = the config's)")->check(CLI::NonNegativeNumber);
     sub->add_option("--batch", f->batch, "batch size (0 = the config's); with several processes the global batch, split evenly")->check(CLI::NonNegativeNumber);
     sub->add_option("--lr", f->lr, "peak learning rate, AdamW with linear warm-up (0 = the config's)")->check(CLI::NonNegativeNumber);
+    sub->add_option("--lambda-inter", f->lambda_inter, "weight of the interaction loss L_inter (Eq. 6; the paper's 1). Default: the config's")->check(CLI::NonNegativeNumber);
+    sub->add_option("--lambda-place", f->lambda_place, "weight of our placement loss, the mean squared FK joint distance in m^2 between the predicted and the true reactor in the clip frame (docs/model.md; 0 = off). Default: the config's")->check(CLI::NonNegativeNumber);
     sub->add_option("--save-every", f->save_every, "checkpoint every N steps (0 = the config's)")->check(CLI::NonNegativeNumber);
-    sub->add_option("--origin", f->origin, "clip origin: actor (its first-frame translation, as ReGenNet; the paper preset) or either (the actor's or the reactor's at random per clip, so that --reverse from a lone reactor is in distribution; the small preset). Default: the config's")
+    sub->add_option("--origin", f->origin, "whose first frame defines each training clip's frame (both persons at that person's first-frame root, turned so that it faces +z): actor (sampling uses the actor's frame; the presets) or either (the actor's or the reactor's at random per clip, so that --reverse, which uses the given reactor's frame, is in distribution). Default: the config's")
         ->check(CLI::IsMember({"actor", "either"}));
     sub->add_flag("--no-x0-head", f->no_x0_head, "train x1_hat alone, as the paper (no x0_hat head: no reverse generation for x1-prediction)");
     add_device_flag(sub, f->device);
@@ -199,6 +213,20 @@ void register_model_commands(CLI::App& app, Commands& commands) {
     sub->add_option("--role-classifier", f->role_classifier, "role classifier run folder (arflow recognizer train --roles), for --roles auto");
     sub->add_option("--roles-out", f->roles_out, "with --roles: also write the direction of each frame, .npy [T] int64 (0 forward, 1 reverse)");
     commands.push_back({sub, [f] { run_sample(*f); }});
+  }
+  {
+    struct PackFlags {
+      std::string model, out;
+    };
+    auto f = std::make_shared<PackFlags>();
+    auto* sub = app.add_subcommand("pack", "Write a trained run's sampling weights (EMA) as a small run folder of its own, without the optimizer state (how models/ is made)");
+    sub->add_option("--model", f->model, "run folder written by arflow train")->required();
+    sub->add_option("--out", f->out, "the new run folder: config.json and model.pt (created; must differ from --model)")->required();
+    commands.push_back({sub, [f] {
+      pack_run(f->model, f->out);
+      std::cerr << "arflow: wrote " << f->out << "/config.json and model.pt (" << std::filesystem::file_size(f->out + "/model.pt")
+                << " bytes)\n";
+    }});
   }
 }
 

@@ -67,21 +67,28 @@ inline DistributedOptions distributed_or_launch(const DistributedFlags& f) {
 struct SamplingFlags {
   int steps = 5;
   std::string guidance = "re-guid", x0_from = "eq11";
-  double lambda_pene = 2, zeta = 0.5, w = 0.7, lambda_foot = 0, beta = 0.001;
+  double lambda_pene = 2, zeta = 0.5, zeta_touch = 0, w = 0.7, lambda_foot = 0, beta = 0.001;
+  CLI::Option *guidance_flag = nullptr, *beta_flag = nullptr;  // to tell a default from a given value
+  bool guidance_or_beta_given() const { return guidance_flag->count() > 0 || beta_flag->count() > 0; }
 };
 inline void add_sampling_flags(CLI::App* sub, SamplingFlags& f) {
   sub->add_option("--steps", f.steps, "Euler steps = network evaluations (the paper uses 5)")->check(CLI::Range(1, 1000));
-  sub->add_option("--guidance", f.guidance, "re-guid: push the predicted partner out of the known person's body, then reproject toward the true start (Alg. 2, the paper's); traditional: the gradient through the network added after each Euler step (Alg. 1, slower); none")
+  f.guidance_flag = sub->add_option("--guidance", f.guidance, "re-guid: push the predicted partner out of the known person's body, then reproject toward the true start (Alg. 2, the paper's); traditional: the gradient through the network added after each Euler step (Alg. 1, slower); none")
       ->check(CLI::IsMember({"none", "re-guid", "traditional"}));
   sub->add_option("--lambda-pene", f.lambda_pene, "guidance strength lambda_pene (Eq. 13), 0 or more");
   sub->add_option("--zeta", f.zeta, "safe distance of the penetration loss, in units of 0.1 m: body surfaces closer than zeta x 0.1 m are pushed apart (Eq. 10), 0 or more");
+  sub->add_option("--zeta-touch", f.zeta_touch, "ours, not the paper's: the safe distance where a forearm or hand of either person is involved, same units as --zeta; 0 lets hands rest on the other body (a hug, a handshake) and still pushes them out of it; -1 = --zeta's value (the paper's one safe distance)");
   sub->add_option("--w", f.w, "re-guid: weight of the predicted start against the true one (Eq. 14), in [0,1]; 1 = no correction");
   sub->add_option("--lambda-foot", f.lambda_foot, "weight of the foot-slide term in the guidance loss (App. D.4; the paper uses 0.5), 0 or more");
-  sub->add_option("--beta", f.beta, "stochastic sampling: share of each step's direction that is random (Eq. 16-17), in [0,1]; 0 = deterministic. Works with any --guidance");
+  f.beta_flag = sub->add_option("--beta", f.beta, "stochastic sampling: share of each step's direction that is random (Eq. 16-17), in [0,1]; 0 = deterministic. Works with any --guidance");
   sub->add_option("--x0-from", f.x0_from, "forward x1-prediction: x0_hat by Eq. 11 (eq11, the paper's) or from the model's x0 head (head)")
       ->check(CLI::IsMember({"eq11", "head"}));
 }
 // The options for generate_partner; UserError "--flag: ..." for a value out of range.
 GenerateOptions generate_options(const SamplingFlags& f, bool reverse);
+// A diffusion-baseline run samples without guidance or beta: when neither --guidance nor --beta was
+// given, the defaults become none and 0, said in one line on stderr. Given flags are kept (and the
+// model refuses them with its own message).
+void fit_sampling_to_model(GenerateOptions& g, const SamplingFlags& f, const Config& model);
 
 }  // namespace arflow::cli

@@ -1,0 +1,41 @@
+#!/usr/bin/env python3
+"""Draws bench/long_run.sh's table: Fréchet distance, reactor MPJPE and IF against training steps,
+ARFlow and the diffusion baseline in one picture, with the trivial baselines and the real data as
+lines. Usage: plot_long_run.py LONG_RUN.tsv OUT.png. Needs Debian's python3-matplotlib (installed
+here when missing: it is only for this picture, not for the build or the tests)."""
+import csv
+import subprocess
+import sys
+
+try:
+    import matplotlib
+except ImportError:
+    subprocess.run(["apt-get", "install", "-y", "-q", "--no-install-recommends", "python3-matplotlib"], check=True)
+    import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+rows = list(csv.DictReader(open(sys.argv[1]), delimiter="\t"))
+names = {"arflow": "ARFlow (RE-GUID)", "regennet": "diffusion baseline"}
+fig, axes = plt.subplots(1, 3, figsize=(13, 4))
+panels = [("frechet", "Fréchet distance (joint descriptors)", True), ("mpjpe_m", "reactor MPJPE (m)", False),
+          ("if_percent", "intersection frequency IF (%)", False)]
+for ax, (key, title, log) in zip(axes, panels):
+    for method, label in names.items():
+        got = sorted((int(r["step"]), float(r[key])) for r in rows if r["method"] == method)
+        if got:
+            ax.plot([s for s, _ in got], [v for _, v in got], marker="o", label=label)
+    if rows and key == "frechet":
+        ax.axhline(float(rows[0]["mirrored_frechet"]), ls="--", c="grey", label="mirrored known person")
+        ax.axhline(float(rows[0]["mean_frechet"]), ls=":", c="grey", label="mean partner")
+    if rows and key == "if_percent":
+        ax.axhline(float(rows[0]["real_if"]), ls="--", c="black", label="real pairs")
+    if log:
+        ax.set_yscale("log")
+    ax.set_title(title)
+    ax.set_xlabel("training steps")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+fig.suptitle("small config, make demo's data (2000 training pairs), 200 test actors", fontsize=10)
+fig.tight_layout()
+fig.savefig(sys.argv[2], dpi=100)
