@@ -12,6 +12,8 @@
 #include <filesystem>
 
 #include "arflow/bvh.h"
+#include "arflow/pair_layout.h"
+#include "arflow/physics.h"
 #include "arflow/render.h"
 #include "arflow/rotation.h"
 #include "arflow/skeleton.h"
@@ -75,6 +77,31 @@ static void BM_AxisAngleTo6D(benchmark::State& state) {
   state.counters["poses/s"] = benchmark::Counter(double(state.range(0)), benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_AxisAngleTo6D)->Arg(3840)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The physical metrics of 200 x 60 frames (one core): 200 synthetic pairs (20 per class), with
+// the reactor where it is (real), or replaced by the actor itself moved `shift` cm along x: 0 is
+// two bodies in one place (every capsule inside its twin), the deepest overlap there is.
+static void BM_PhysicalMetrics(benchmark::State& state) {
+  torch::set_num_threads(1);
+  SynthOptions options;
+  options.frames = 60;
+  std::vector<torch::Tensor> pairs;
+  for (int k = 0; k < 200; ++k) pairs.push_back(synth_sequence(k % 10, 1000 + uint64_t(k), options).motion);
+  auto motion = torch::stack(pairs).to(torch::kFloat64);  // [200,60,56,6]
+  if (state.range(0) >= 0) {
+    auto moved = motion.narrow(-1, 0, 3).clone();
+    moved.select(-2, kTranslationRow).select(-1, 0).add_(double(state.range(0)) / 100);
+    motion = torch::cat({motion.narrow(-1, 0, 3), moved}, -1);
+  }
+  auto skeleton = Skeleton::default_adult();
+  auto joints = torch::stack({person_joints(skeleton, motion.narrow(-1, 0, 3)), person_joints(skeleton, motion.narrow(-1, 3, 3))}, 1);
+  PhysicalMetrics m;
+  for (auto _ : state) m = physical_metrics(joints);
+  state.counters["frames"] = double(m.frames);
+  state.counters["IF %"] = m.if_percent;
+  state.counters["IV cm3"] = m.iv_cm3;
+}
+BENCHMARK(BM_PhysicalMetrics)->ArgName("shift_cm")->Arg(-1)->Arg(0)->Arg(10)->Arg(30)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
 
 // Outputs of render/export for one 60-frame pair (a synthetic hug): the GIF (480x360), the HTML
 // viewer page, the BVH text of one person. frames/s = motion frames per second.

@@ -54,5 +54,5 @@ train_and_evaluate regennet &
 regennet_pid=$!
 wait $arflow_pid
 wait $regennet_pid
-python3 "$(dirname "$0")/../scripts/plot_long_run.py" "$tsv" "$out/long_run.png"
+/usr/bin/python3 "$(dirname "$0")/../scripts/plot_long_run.py" "$tsv" "$out/long_run.png"
 echo "long_run: $tsv and $out/long_run.png"

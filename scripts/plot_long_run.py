@@ -1,7 +1,7 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Draws bench/long_run.sh's table: Fréchet distance, reactor MPJPE and IF against training steps,
 ARFlow and the diffusion baseline in one picture, with the trivial baselines and the real data as
-lines. Usage: plot_long_run.py LONG_RUN.tsv OUT.png. Needs Debian's python3-matplotlib (installed
+lines. Usage: plot_long_run.py LONG_RUN.tsv OUT.png. Runs on Debian's /usr/bin/python3 with python3-matplotlib (installed
 here when missing: it is only for this picture, not for the build or the tests)."""
 import csv
 import subprocess

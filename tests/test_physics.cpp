@@ -111,6 +111,54 @@ TEST(Intersection, ACapsuleInsideAnotherGivesItsOwnVolumeCountedOnce) {
   EXPECT_NEAR(intersection_volume(three, small)[0].item<double>() / volume, 1.0, 0.02);
 }
 
+// The column count against the definition, point by point: every lattice centre of a box around
+// both bodies tested against every capsule (capsule_sdf < 0 in both), float64. Two standing bodies
+// 0.1 m apart and in one place, and single capsules with level, vertical and zero-length axes.
+TEST(Intersection, TheColumnCountEqualsEveryLatticeCentreTestedOneByOne) {
+  double h = 0.03;
+  auto brute = [&](const Capsules& a, const Capsules& b) {  // one frame: [1,C,3] -> cells inside both
+    auto box = [&](const Capsules& c) {  // lattice index range around the capsules, [3] each
+      auto ends = torch::cat({c.start[0], c.end[0]});
+      return std::make_pair(torch::floor(std::get<0>(ends.min(0)) / h - 10), torch::ceil(std::get<0>(ends.max(0)) / h + 10));
+    };
+    auto [lo_a, hi_a] = box(a);
+    auto [lo_b, hi_b] = box(b);
+    auto lo = torch::maximum(lo_a, lo_b), hi = torch::minimum(hi_a, hi_b);
+    std::vector<torch::Tensor> axis;
+    for (int d = 0; d < 3; ++d)
+      axis.push_back((torch::arange(lo[d].item<double>(), hi[d].item<double>(), torch::kFloat64) + 0.5) * h);
+    auto grid = torch::stack(torch::meshgrid(axis, "ij"), -1).reshape({-1, 3});  // [M,3]
+    Capsules a1{a.start[0], a.end[0], a.radius}, b1{b.start[0], b.end[0], b.radius};
+    int64_t inside = 0;
+    for (auto part : grid.split(100'000))
+      inside += ((capsule_sdf(part, a1) < 0) & (capsule_sdf(part, b1) < 0)).sum().item<int64_t>();
+    return inside;
+  };
+  auto cells = [&](const Capsules& a, const Capsules& b) {
+    return int64_t(std::llround(intersection_volume(a, b, h)[0].item<double>() / (h * h * h)));
+  };
+  for (double apart : {0.0, 0.1}) {
+    auto a = body_capsules(standing(1, vec(0.013, 0.9, -0.021), 0.4, 5));
+    auto b = body_capsules(standing(1, vec(0.013 + apart, 0.9, 0.004), 0.4, 6));
+    const auto expected = brute(a, b);
+    EXPECT_GT(expected, 300) << apart;
+    EXPECT_EQ(cells(a, b), expected) << apart;
+  }
+  h = 0.02;
+  // Off the lattice's exact ties (a centre at exactly a radius away counts as outside in one and
+  // inside in the other: measure zero, but not in a test whose ends sit on the lattice).
+  auto level = one(vec(-0.3031, 1.0017, 0.0113), vec(0.2977, 1.0017, 0.0113), 0.1207);
+  auto upright = one(vec(0.0517, 0.7009, 0.0329), vec(0.0517, 1.3021, 0.0329), 0.1013);
+  auto slanted = one(vec(-0.2, 0.8, -0.2), vec(0.25, 1.2, 0.15), 0.09);
+  auto ball = one(vec(0.1011, 1.0203, 0.0027), vec(0.1011, 1.0203, 0.0027), 0.1493);
+  for (auto [p, q] : {std::pair{level, upright}, {level, slanted}, {upright, slanted}, {ball, slanted}, {ball, level}}) {
+    const auto expected = brute(p, q);
+    EXPECT_GT(expected, 20);
+    EXPECT_EQ(cells(p, q), expected);
+    EXPECT_EQ(cells(q, p), expected);
+  }
+}
+
 TEST(Intersection, BodiesInChunksAndBatchesGiveTheSameFrames) {
   auto a = standing(300, vec(0, 0, 0), 0.3, 2);
   auto shift = torch::linspace(0.25, 1.2, 300, torch::kFloat64).view({300, 1, 1}) * vec(0, 0, 1);

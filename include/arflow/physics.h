@@ -20,10 +20,12 @@ constexpr int kFootJoints[4] = {7, 8, 10, 11};    // left/right ankle, left/righ
 torch::Tensor capsules_intersect(const Capsules& a, const Capsules& b);
 
 // Volume of the intersection of two unions of capsules per frame, m³: the number of lattice cells
-// (centres at (i + 1/2) h on a world grid of spacing h = resolution) inside both, times h³. Only
-// the boxes where two overlapping capsules meet are visited, so frames apart cost one distance
-// test per capsule pair (they are found by body boxes, then bounding spheres, then the exact
-// distance), and the cells are visited coarse to fine. a, b: Capsules [N,C,3] -> [N], float64.
+// (centres at (i + 1/2) h on a world grid of spacing h = resolution) inside both, times h³.
+// Frames apart cost one distance test per capsule pair (body boxes, then bounding spheres, then
+// the exact segment distance find the overlapping pairs); in the others the cells are counted per
+// vertical lattice column, from the closed-form spans of height each capsule covers there, so the
+// cost grows with the floor area of the overlap, not its volume (200 x 60 frames of two bodies in
+// one place: docs/benchmarks.md). a, b: Capsules [N,C,3] -> [N], float64.
 torch::Tensor intersection_volume(const Capsules& a, const Capsules& b, double resolution = kIntersectionResolution);
 
 // Both at once (one search for the overlapping capsule pairs): volume [N] m³ and intersects [N]

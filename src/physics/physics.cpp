@@ -1,6 +1,8 @@
 #include "arflow/physics.h"
 
 #include <algorithm>
+#include <array>
+#include <cstdint>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -12,7 +14,6 @@ namespace arflow {
 namespace {
 
 constexpr int64_t kChunkFrames = 256;      // frames at a time: pair tables [256,54,54] stay small
-constexpr int64_t kCellBudget = 250'000;  // blocks of 8 cells at once: [blocks,8,3] float32 is 24 MB, below the mmap threshold (memory.h)
 
 Capsules narrow_frames(const Capsules& c, int64_t first, int64_t n) {
   return {c.start.narrow(0, first, n), c.end.narrow(0, first, n), c.radius};
@@ -46,119 +47,158 @@ torch::Tensor overlapping_pairs(const Capsules& a_in, const Capsules& b_in) {
   return pairs;
 }
 
-// The box [lo, hi] (each [K,3]) around the part of capsule p -> q (radius r: [K,1]) that can be
-// within `reach` ([K,1]) of segment s -> e: the axis is sampled at 9 points; a point farther than
-// reach + spacing/2 from s -> e has no qualifying axis point within spacing/2 (distances are
-// 1-Lipschitz), so the kept samples widened by spacing/2 bound the part that matters.
-std::pair<torch::Tensor, torch::Tensor> reach_box(const torch::Tensor& p, const torch::Tensor& q, const torch::Tensor& r,
-                                                  const torch::Tensor& s, const torch::Tensor& e, const torch::Tensor& reach) {
-  constexpr int kSamples = 9;
-  auto u = torch::linspace(0, 1, kSamples, p.options()).view({1, kSamples, 1});                 // [1,9,1]
-  auto axis = p.unsqueeze(1) + u * (q - p).unsqueeze(1);                                          // [K,9,3]
-  auto d = point_segment_distance(axis, s.unsqueeze(1), e.unsqueeze(1));                          // [K,9]
-  auto half = (q - p).norm(2, -1, true) / (2 * (kSamples - 1));                                   // [K,1]
-  auto kept = d < reach + half;                                                                   // [K,9]
-  auto us = u.view({1, kSamples}).expand_as(d);
-  const double step = 0.5 / (kSamples - 1);
-  auto lo_u = (torch::where(kept, us, torch::full_like(us, 2)).amin(1, true) - step).clamp(0, 1);  // [K,1]
-  auto hi_u = (torch::where(kept, us, torch::full_like(us, -1)).amax(1, true) + step).clamp(0, 1);
-  auto from = p + lo_u * (q - p), to = p + hi_u * (q - p);
-  return {torch::minimum(from, to) - r, torch::maximum(from, to) + r};
-}
-
 void check_capsules(const Capsules& a, const Capsules& b, const char* who) {
   if (a.start.dim() != 3 || b.start.dim() != 3 || a.start.size(0) != b.start.size(0) || a.start.size(-1) != 3)
     fail(who, "capsules must be [N,C,3] with the same N, got " + c10::str(a.start.sizes()) + " and " +
                   c10::str(b.start.sizes()));
 }
 
-// The integer cells of boxes: first, count: [K,3] -> the box of each cell [M] and the cell [M,3].
-std::pair<torch::Tensor, torch::Tensor> box_cells(const torch::Tensor& first, const torch::Tensor& count) {
-  auto cells = count.prod(-1);                                                      // [K]
-  auto owner = torch::repeat_interleave(cells);                                    // [M]
-  auto local = torch::arange(owner.size(0), torch::kLong) - (cells.cumsum(0) - cells).index_select(0, owner);
-  auto n = count.index_select(0, owner);
-  auto nyz = n.select(1, 1) * n.select(1, 2);
-  auto ix = torch::div(local, nyz, "floor"), rest = local - ix * nyz;
-  auto iy = torch::div(rest, n.select(1, 2), "floor"), iz = rest - iy * n.select(1, 2);
-  return {owner, first.index_select(0, owner) + torch::stack({ix, iy, iz}, 1)};
-}
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+constexpr int64_t kMaxColumns = 50'000'000;  // lattice columns of one frame: 500 m² of floor at 1 cm
 
-// Consecutive ranges [s, e) of items whose sizes add up to at most `budget` (one item at least).
-std::vector<std::pair<int64_t, int64_t>> budget_groups(const torch::Tensor& sizes, int64_t budget) {
-  std::vector<std::pair<int64_t, int64_t>> groups;
-  auto size = sizes.accessor<int64_t, 1>();
-  for (int64_t s = 0, K = sizes.size(0); s < K;) {
-    int64_t e = s, total = 0;
-    while (e < K && (e == s || total + size[e] <= budget)) total += size[e++];
-    groups.push_back({s, e});
-    s = e;
-  }
-  return groups;
-}
-
-// The capsules of overlapping pairs, one row per pair: [K,3] ends, [K,1] radii.
-struct PairCapsules {
-  torch::Tensor sa, ea, ra, sb, eb, rb;
-  PairCapsules select(const torch::Tensor& rows) const {
-    return {sa.index_select(0, rows), ea.index_select(0, rows), ra.index_select(0, rows),
-            sb.index_select(0, rows), eb.index_select(0, rows), rb.index_select(0, rows)};
-  }
-  // Whether points p [m,k,3] (k points per row) are inside both capsules of their row, allowing
-  // `margin` -> [m,k] bool.
-  torch::Tensor inside_both(const torch::Tensor& p, double margin) const {
-    return (point_segment_distance(p, sa.unsqueeze(1), ea.unsqueeze(1)) < ra + margin) &
-           (point_segment_distance(p, sb.unsqueeze(1), eb.unsqueeze(1)) < rb + margin);
-  }
+struct Span {  // heights lo <= y <= hi
+  double lo, hi;
 };
 
-// Lattice keys of the cells inside both capsules of each overlapping pair: [M] int64
-// frame * 2^48 + (cell - anchor + 2^15) packed in 16 bits per axis. The anchor (a lattice cell of
-// the frame's first capsule of a) keeps the packed cells in range; it is an integer shift, so the
-// lattice stays the world's and equal cells of one frame get equal keys. Coarse to fine: blocks
-// of 2x2x2 cells around where the two capsules can meet are kept when their centre is within
-// the block's half-diagonal of both capsules (distances are 1-Lipschitz, so a block farther away
-// has no cell inside), and only their 8 cells are tested (in float32: cells are >= 5 mm).
-torch::Tensor cells_inside_both(const Capsules& a, const Capsules& b, const torch::Tensor& pairs, double h) {
-  constexpr int64_t kBlock = 2;
-  auto f = pairs.select(1, 0), i = pairs.select(1, 1), j = pairs.select(1, 2);
-  const PairCapsules c{a.start.index({f, i}), a.end.index({f, i}), a.radius.index_select(0, i).unsqueeze(-1),
-                       b.start.index({f, j}), b.end.index({f, j}), b.radius.index_select(0, j).unsqueeze(-1)};
-  auto [lo_a, hi_a] = reach_box(c.sa, c.ea, c.ra, c.sb, c.eb, c.ra + c.rb);  // the parts of each capsule that can meet the other
-  auto [lo_b, hi_b] = reach_box(c.sb, c.eb, c.rb, c.sa, c.ea, c.ra + c.rb);
-  auto lo = torch::maximum(lo_a, lo_b), hi = torch::minimum(hi_a, hi_b);
-  auto first = torch::ceil(lo / h - 0.5).to(torch::kLong), last = torch::floor(hi / h - 0.5).to(torch::kLong);
-  auto empty = (last < first).any(-1, true);
-  auto block_first = torch::div(first, kBlock, "floor"), block_last = torch::div(last, kBlock, "floor");
-  auto block_count = torch::where(empty, torch::zeros_like(first), block_last - block_first + 1);  // [K,3]
-  auto anchor = torch::floor(a.start.select(1, 0) / h).to(torch::kLong).index_select(0, f);        // [K,3]
-  auto offsets = torch::stack(torch::meshgrid({torch::arange(kBlock), torch::arange(kBlock), torch::arange(kBlock)}, "ij"), -1)
-                     .reshape({1, -1, 3});  // [1,8,3]
-  const double half_diagonal = std::sqrt(3.0) * kBlock * h / 2;
-  std::vector<torch::Tensor> keys;
-  for (auto [s, e] : budget_groups(block_count.prod(-1), kCellBudget)) {
-    auto [owner, block] = box_cells(block_first.slice(0, s, e), block_count.slice(0, s, e));
-    owner = owner + s;
-    auto centre = ((block.to(torch::kFloat64) * kBlock + kBlock / 2.0) * h).unsqueeze(1);  // [m,1,3]
-    auto near = c.select(owner).inside_both(centre, half_diagonal).squeeze(1).nonzero().squeeze(-1);
-    owner = owner.index_select(0, near);
-    block = block.index_select(0, near);
-    auto cell = block.unsqueeze(1) * kBlock + offsets;  // [m,8,3]
-    auto rows = c.select(owner);
-    auto to32 = [](const torch::Tensor& x) { return x.to(torch::kFloat32); };
-    const PairCapsules c32{to32(rows.sa), to32(rows.ea), to32(rows.ra), to32(rows.sb), to32(rows.eb), to32(rows.rb)};
-    auto in = c32.inside_both((cell.to(torch::kFloat32) + 0.5f) * float(h), 0);  // [m,8]
-    auto where = in.nonzero();                                                     // [M,2] (block, cell)
-    auto kept = cell.index({where.select(1, 0), where.select(1, 1)});              // [M,3]
-    auto o = owner.index_select(0, where.select(1, 0));
-    auto rel = kept - anchor.index_select(0, o) + (1 << 15);
-    if ((rel < 0).any().item<bool>() || (rel >= (1 << 16)).any().item<bool>())
-      fail("intersection_volume", "bodies more than 300 m across at this resolution");
-    auto frame = f.index_select(0, o);
-    keys.push_back(((frame * (int64_t(1) << 16) + rel.select(1, 0)) * (int64_t(1) << 16) + rel.select(1, 1)) *
-                       (int64_t(1) << 16) + rel.select(1, 2));
+// The heights where the vertical line through (x, z) is inside the capsule s -> e (radius r): one
+// span, since a capsule is convex, and the union of the parts inside its two end spheres and its
+// finite cylinder, each in closed form. s, e: 3 doubles each. Empty (lo > hi) when the line misses.
+Span vertical_span(double x, double z, const double* s, const double* e, double r) {
+  Span span{kInfinity, -kInfinity};
+  auto add = [&](double lo, double hi) {
+    span.lo = std::min(span.lo, lo);
+    span.hi = std::max(span.hi, hi);
+  };
+  for (const double* c : {s, e}) {  // end spheres
+    const double q = r * r - (x - c[0]) * (x - c[0]) - (z - c[2]) * (z - c[2]);
+    if (q >= 0) add(c[1] - std::sqrt(q), c[1] + std::sqrt(q));
   }
-  return keys.empty() ? torch::zeros({0}, torch::kLong) : torch::cat(keys);
+  const double d[3] = {e[0] - s[0], e[1] - s[1], e[2] - s[2]};
+  const double dd = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+  if (dd < 1e-18) return span;  // a sphere
+  // The point p(y) = (x, y, z): w = p - s = w0 + y e_y; its axis parameter u = (a0 + y d_y) / dd must
+  // be in [0, 1], and its squared distance to the axis, A y² + B y + C0, at most r².
+  const double w0[3] = {x - s[0], -s[1], z - s[2]};
+  const double a0 = w0[0] * d[0] + w0[1] * d[1] + w0[2] * d[2];
+  double lo = -kInfinity, hi = kInfinity;
+  if (d[1] != 0) {
+    const double u0 = -a0 / d[1], u1 = (dd - a0) / d[1];
+    lo = std::min(u0, u1);
+    hi = std::max(u0, u1);
+  } else if (a0 < 0 || a0 > dd) {
+    return span;  // a level axis: the line passes beside the cylinder's ends
+  }
+  const double A = 1 - d[1] * d[1] / dd, B = 2 * (w0[1] - a0 * d[1] / dd);
+  const double C0 = w0[0] * w0[0] + w0[1] * w0[1] + w0[2] * w0[2] - a0 * a0 / dd - r * r;
+  if (A > 1e-12) {
+    const double disc = B * B - 4 * A * C0;
+    if (disc < 0) return span;
+    lo = std::max(lo, (-B - std::sqrt(disc)) / (2 * A));
+    hi = std::min(hi, (-B + std::sqrt(disc)) / (2 * A));
+  } else if (C0 > 0) {
+    return span;  // a vertical axis: the distance to it does not change with y
+  }
+  if (lo <= hi) add(lo, hi);
+  return span;
+}
+
+// The lattice indices k whose cell centres (k + 1/2) h lie in [lo, hi]: first and last (last < first
+// when none).
+std::pair<int64_t, int64_t> lattice_range(double lo, double hi, double h) {
+  return {int64_t(std::ceil(lo / h - 0.5)), int64_t(std::floor(hi / h - 0.5))};
+}
+
+// Sorts spans and merges the overlapping ones: in place, returns the merged count.
+size_t merge_spans(std::vector<Span>& spans) {
+  std::sort(spans.begin(), spans.end(), [](const Span& p, const Span& q) { return p.lo < q.lo; });
+  size_t n = 0;
+  for (const auto& sp : spans) {
+    if (n > 0 && sp.lo <= spans[n - 1].hi) spans[n - 1].hi = std::max(spans[n - 1].hi, sp.hi);
+    else spans[n++] = sp;
+  }
+  spans.resize(n);
+  return n;
+}
+
+// The capsules of one body in one frame that take part: pointers to their ends, radius, and their
+// lattice column ranges in x and z.
+struct FrameCapsule {
+  const double *s, *e;
+  double r;
+  int64_t x0, x1, z0, z1;
+};
+
+std::vector<FrameCapsule> frame_capsules(const Capsules& c, int64_t frame, const std::vector<bool>& used, double h) {
+  const int64_t C = c.start.size(1);
+  const double* start = c.start.data_ptr<double>() + frame * C * 3;
+  const double* end = c.end.data_ptr<double>() + frame * C * 3;
+  const double* radius = c.radius.data_ptr<double>();
+  std::vector<FrameCapsule> out;
+  for (int64_t k = 0; k < C; ++k) {
+    if (!used[k]) continue;
+    const double *s = start + 3 * k, *e = end + 3 * k, r = radius[k];
+    auto [x0, x1] = lattice_range(std::min(s[0], e[0]) - r, std::max(s[0], e[0]) + r, h);
+    auto [z0, z1] = lattice_range(std::min(s[2], e[2]) - r, std::max(s[2], e[2]) + r, h);
+    out.push_back({s, e, r, x0, x1, z0, z1});
+  }
+  return out;
+}
+
+// The vertical spans of a body's capsules in each lattice column of the box [x0, x1] x [z0, z1]
+// (column (ix, iz) at index (ix - x0) * nz + iz - z0), merged per column.
+void column_spans(const std::vector<FrameCapsule>& body, int64_t x0, int64_t x1, int64_t z0, int64_t z1, double h,
+                  std::vector<std::vector<Span>>& columns) {
+  const int64_t nz = z1 - z0 + 1;
+  for (auto& column : columns) column.clear();
+  for (const auto& c : body) {
+    for (int64_t ix = std::max(x0, c.x0); ix <= std::min(x1, c.x1); ++ix)
+      for (int64_t iz = std::max(z0, c.z0); iz <= std::min(z1, c.z1); ++iz) {
+        auto span = vertical_span((double(ix) + 0.5) * h, (double(iz) + 0.5) * h, c.s, c.e, c.r);
+        if (span.lo <= span.hi) columns[(ix - x0) * nz + iz - z0].push_back(span);
+      }
+  }
+  for (auto& column : columns)
+    if (column.size() > 1) merge_spans(column);
+}
+
+// The lattice cells (centres at (i + 1/2) h on the world grid) inside both bodies in one frame,
+// counted column by column: in each vertical lattice column, each body's capsules cover merged
+// spans of heights in closed form, and the cells inside both are the centres in the overlap of
+// the two. Only the capsules in `used_a` / `used_b` (those of overlapping pairs: a point inside
+// both bodies is inside a capsule of a and a capsule of b that overlap) and the columns inside
+// both of their boxes are visited, so the cost grows with the footprint, not the volume.
+int64_t cells_inside_both(const Capsules& a, const Capsules& b, int64_t frame, const std::vector<bool>& used_a,
+                          const std::vector<bool>& used_b, double h, std::vector<std::vector<Span>> (&columns)[2]) {
+  const auto ca = frame_capsules(a, frame, used_a, h), cb = frame_capsules(b, frame, used_b, h);
+  auto box = [](const std::vector<FrameCapsule>& body) {
+    std::array<int64_t, 4> out{INT64_MAX, INT64_MIN, INT64_MAX, INT64_MIN};
+    for (const auto& c : body) {
+      out[0] = std::min(out[0], c.x0), out[1] = std::max(out[1], c.x1);
+      out[2] = std::min(out[2], c.z0), out[3] = std::max(out[3], c.z1);
+    }
+    return out;
+  };
+  const auto ba = box(ca), bb = box(cb);
+  const int64_t x0 = std::max(ba[0], bb[0]), x1 = std::min(ba[1], bb[1]);
+  const int64_t z0 = std::max(ba[2], bb[2]), z1 = std::min(ba[3], bb[3]);
+  if (x1 < x0 || z1 < z0) return 0;
+  if ((x1 - x0 + 1) > kMaxColumns / (z1 - z0 + 1))
+    fail("intersection_volume", "bodies over 500 m² of floor at this resolution");
+  const int64_t n = (x1 - x0 + 1) * (z1 - z0 + 1);
+  for (auto& c : columns) c.resize(size_t(n));
+  column_spans(ca, x0, x1, z0, z1, h, columns[0]);
+  column_spans(cb, x0, x1, z0, z1, h, columns[1]);
+  int64_t cells = 0;
+  for (int64_t k = 0; k < n; ++k) {
+    const auto &p = columns[0][size_t(k)], &q = columns[1][size_t(k)];
+    for (size_t i = 0, j = 0; i < p.size() && j < q.size();) {  // the overlaps of two sorted, disjoint span lists
+      auto [first, last] = lattice_range(std::max(p[i].lo, q[j].lo), std::min(p[i].hi, q[j].hi), h);
+      cells += std::max<int64_t>(0, last - first + 1);
+      if (p[i].hi < q[j].hi) ++i;
+      else ++j;
+    }
+  }
+  return cells;
 }
 
 }  // namespace
@@ -174,16 +214,24 @@ Intersection intersect(const Capsules& a_in, const Capsules& b_in, double h) {
   const auto a_all = to64(a_in), b_all = to64(b_in);
   const int64_t N = a_all.start.size(0);
   Intersection out{torch::zeros({N}, torch::kFloat64), torch::zeros({N}, torch::kBool)};
+  auto a_data = Capsules{a_all.start.contiguous(), a_all.end.contiguous(), a_all.radius.contiguous()};
+  auto b_data = Capsules{b_all.start.contiguous(), b_all.end.contiguous(), b_all.radius.contiguous()};
+  auto volume = out.volume.accessor<double, 1>();
+  const int64_t Ca = a_all.start.size(1), Cb = b_all.start.size(1);
+  std::vector<std::vector<Span>> columns[2];
   for (int64_t first = 0; first < N; first += kChunkFrames) {
     const int64_t n = std::min(kChunkFrames, N - first);
-    auto a = narrow_frames(a_all, first, n), b = narrow_frames(b_all, first, n);
-    auto pairs = overlapping_pairs(a, b);
+    auto pairs = overlapping_pairs(narrow_frames(a_all, first, n), narrow_frames(b_all, first, n));  // sorted by frame
     if (pairs.size(0) == 0) continue;
     out.intersects.narrow(0, first, n).index_fill_(0, pairs.select(1, 0), true);
     if (h == std::numeric_limits<double>::infinity()) continue;
-    auto keys = std::get<0>(torch::unique_consecutive(std::get<0>(cells_inside_both(a, b, pairs, h).sort())));
-    auto frame = torch::div(keys, int64_t(1) << 48, "floor");
-    out.volume.narrow(0, first, n).copy_(torch::bincount(frame, {}, n).to(torch::kFloat64) * (h * h * h));
+    auto rows = pairs.accessor<int64_t, 2>();
+    for (int64_t k = 0; k < rows.size(0);) {  // one frame's pairs at a time
+      const int64_t frame = rows[k][0];
+      std::vector<bool> used_a(size_t(Ca), false), used_b(size_t(Cb), false);
+      for (; k < rows.size(0) && rows[k][0] == frame; ++k) used_a[size_t(rows[k][1])] = used_b[size_t(rows[k][2])] = true;
+      volume[first + frame] = double(cells_inside_both(a_data, b_data, first + frame, used_a, used_b, h, columns)) * h * h * h;
+    }
   }
   return out;
 }
