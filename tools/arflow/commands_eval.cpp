@@ -132,7 +132,7 @@ std::string cell(const Interval& i, int decimals) {
 
 // The paper's table (Tab. 1 layout): Real first, then the model.
 void print_recognition(const RecognitionEvalResult& r, const std::string& model_dir) {
-  std::printf("%lld pairs x %d repeats from %lld test sequences, %lld frames, %d Euler steps, %s, model %s (step %lld)\n"
+  std::printf("%lld pairs x %d repeats from %lld test sequences, %lld frames, %d sampling steps, %s, model %s (step %lld)\n"
               "sampling: %s; recognizer: %s (step %lld); generation %.3f ms per frame (batched)\n"
               "± is the 95%% interval of the mean over the repeats\n",
               (long long)r.samples, r.repeats, (long long)r.test_sequences, (long long)r.frames, r.steps,
@@ -155,7 +155,7 @@ void run_recognizer_free(const EvalFlags& f, const PartnerModel& model, const Ge
   o.generate = g;
   auto r = evaluate_generation(model, read_dataset(f.data, Flavour::Auto, f.skip_bad),
                                read_dataset(f.train_data, Flavour::Auto, f.skip_bad), skeleton, o);
-  std::printf("%d test %s, %d Euler steps, %s, model %s (step %lld)\nsampling: %s, %.3f ms per step per sequence\n",
+  std::printf("%d test %s, %d sampling steps (ARFlow: Euler; the diffusion baseline: its schedule respaced), %s, model %s (step %lld)\nsampling: %s, %.3f ms per step per sequence\n",
               int(r.sequences), f.reverse ? "reactors" : "actors", r.steps,
               f.reverse ? "reverse: generated actors" : "forward: generated reactors", f.model.c_str(),
               (long long)r.model_step, r.guidance.c_str(), 1e3 * r.generate_seconds / r.steps / r.sequences);

@@ -179,8 +179,8 @@ void register_model_commands(CLI::App& app, Commands& commands) {
     sub->add_option("--steps", f->steps, "training steps (0 = the config's)")->check(CLI::NonNegativeNumber);
     sub->add_option("--batch", f->batch, "batch size (0 = the config's); with several processes the global batch, split evenly")->check(CLI::NonNegativeNumber);
     sub->add_option("--lr", f->lr, "peak learning rate, AdamW with linear warm-up (0 = the config's)")->check(CLI::NonNegativeNumber);
-    sub->add_option("--lambda-inter", f->lambda_inter, "weight of the interaction loss L_inter (Eq. 6; the paper's 1). Default: the config's")->check(CLI::NonNegativeNumber);
-    sub->add_option("--lambda-place", f->lambda_place, "weight of our placement loss, the mean squared FK joint distance in m^2 between the predicted and the true reactor in the clip frame (docs/model.md; 0 = off). Default: the config's")->check(CLI::NonNegativeNumber);
+    sub->add_option("--lambda-inter", f->lambda_inter, "weight of the interaction loss L_inter (Eq. 6; the paper's 1). Not given (shown as -1): the config's (small 0, paper 1)")->check(CLI::NonNegativeNumber);
+    sub->add_option("--lambda-place", f->lambda_place, "weight of our placement loss, the mean squared FK joint distance in m^2 between the predicted and the true reactor in the clip frame (docs/model.md; 0 = off). Not given (shown as -1): the config's (small 1, paper 0)")->check(CLI::NonNegativeNumber);
     sub->add_option("--save-every", f->save_every, "checkpoint every N steps (0 = the config's)")->check(CLI::NonNegativeNumber);
     sub->add_option("--origin", f->origin, "whose first frame defines each training clip's frame (both persons at that person's first-frame root, turned so that it faces +z): actor (sampling uses the actor's frame; the presets) or either (the actor's or the reactor's at random per clip, so that --reverse, which uses the given reactor's frame, is in distribution). Default: the config's")
         ->check(CLI::IsMember({"actor", "either"}));
