@@ -48,20 +48,27 @@ torch::Tensor heading_of(const torch::Tensor& R) {
   return torch::atan2(R.select(-1, 2).select(-1, 0), R.select(-1, 2).select(-1, 2));
 }
 
+// The translation row of the features: translation [...,T,3] padded with zeros -> [...,T,1,6].
+torch::Tensor translation_row(const torch::Tensor& translation) {
+  return torch::cat({translation, torch::zeros_like(translation)}, -1).unsqueeze(-2);
+}
+
 // Person features with the root rotation turned by `turn` and the translation row replaced by
 // `translation` [...,T,3]. features: [...,T,56,6].
 torch::Tensor with_root(const torch::Tensor& features, const Turn& turn, const torch::Tensor& translation) {
   auto root = matrix_to_rotation_6d(turn.rows(rotation_6d_to_matrix(features.select(-2, 0))));  // [...,T,6]
-  auto padded = torch::cat({translation, torch::zeros_like(translation)}, -1);                // [...,T,6]
-  return torch::cat({root.unsqueeze(-2), features.narrow(-2, 1, kNumJoints - 1), padded.unsqueeze(-2)}, -2);
+  return torch::cat({root.unsqueeze(-2), features.narrow(-2, 1, kNumJoints - 1), translation_row(translation)}, -2);
 }
 
 // One person, axis-angle [...,T,56,3] -> world features [...,T,56,6].
 torch::Tensor world_features_of(const torch::Tensor& person) {
-  auto rotations = axis_angle_to_rotation_6d(person.narrow(-2, 0, kNumJoints));          // [...,T,55,6]
-  auto translation = person.select(-2, kTranslationRow);                                 // [...,T,3]
-  auto padded = torch::cat({translation, torch::zeros_like(translation)}, -1);          // [...,T,6]
-  return torch::cat({rotations, padded.unsqueeze(-2)}, -2);
+  auto rotations = axis_angle_to_rotation_6d(person.narrow(-2, 0, kNumJoints));  // [...,T,55,6]
+  return torch::cat({rotations, translation_row(person.select(-2, kTranslationRow))}, -2);
+}
+
+// The clip frame of a first frame's root rotation R [...,3,3] and translation t [...,3] -> [...,4].
+torch::Tensor frame_of_root(const torch::Tensor& R, const torch::Tensor& t) {
+  return torch::cat({t, heading_of(R).unsqueeze(-1)}, -1);
 }
 
 }  // namespace
@@ -77,15 +84,13 @@ torch::Tensor clip_frame_of(const torch::Tensor& person) {
   if (person.dim() < 3 || person.size(-2) != kNumRows || person.size(-1) % 3 != 0)
     fail("clip_frame_of", "expected [...,T,56,3] or [...,T,56,6] axis-angle, got " + c10::str(person.sizes()));
   auto first = person.select(-3, 0).narrow(-1, 0, 3);  // [...,56,3]
-  auto yaw = heading_of(axis_angle_to_matrix(first.select(-2, 0)));
-  return torch::cat({first.select(-2, kTranslationRow), yaw.unsqueeze(-1)}, -1);
+  return frame_of_root(axis_angle_to_matrix(first.select(-2, 0)), first.select(-2, kTranslationRow));
 }
 
 torch::Tensor clip_frame_of_features(const torch::Tensor& features) {
   check_rows(features, 6, "clip_frame_of_features");
   auto first = features.select(-3, 0);  // [...,56,6]
-  auto yaw = heading_of(rotation_6d_to_matrix(first.select(-2, 0)));
-  return torch::cat({first.select(-2, kTranslationRow).narrow(-1, 0, 3), yaw.unsqueeze(-1)}, -1);
+  return frame_of_root(rotation_6d_to_matrix(first.select(-2, 0)), first.select(-2, kTranslationRow).narrow(-1, 0, 3));
 }
 
 torch::Tensor translation_frame(const torch::Tensor& translation) {

@@ -36,6 +36,16 @@ torch::Tensor safe_norm(const torch::Tensor& v, double eps) {
 
 namespace {
 
+// FK joints of one person in the clip frame: features [B,T,336] -> [B,T,55,3]; also its rotations.
+struct PersonJoints {
+  torch::Tensor joints;
+  RotationsAndTranslation rt;
+};
+PersonJoints person_joints_of(const Skeleton& skeleton, const torch::Tensor& features) {
+  auto rt = features_to_rotations(features.reshape({features.size(0), features.size(1), kNumRows, 6}));
+  return {forward_kinematics(skeleton, rt.rotations, rt.translation).joints, rt};
+}
+
 // What L_inter reads of one person: features [B,T,336] ->
 struct InteractionState {
   torch::Tensor joints;       // [B,T,55,3] FK joints relative to the person's own pelvis
@@ -43,9 +53,8 @@ struct InteractionState {
   torch::Tensor translation;  // [B,T,3] root translation
 };
 InteractionState interaction_state(const Skeleton& skeleton, const torch::Tensor& features) {
-  auto rt = features_to_rotations(features.reshape({features.size(0), features.size(1), kNumRows, 6}));
-  auto joints = forward_kinematics(skeleton, rt.rotations, rt.translation).joints;
-  return {joints - joints.narrow(-2, 0, 1), rt.rotations.select(-3, 0), rt.translation};
+  const auto p = person_joints_of(skeleton, features);
+  return {p.joints - p.joints.narrow(-2, 0, 1), p.rt.rotations.select(-3, 0), p.rt.translation};
 }
 
 // Rotation angle of R: [...,3,3] -> [...] in [0, pi], as atan2(|w|, tr R - 1) with w the axis
@@ -92,11 +101,8 @@ InteractionTerms interaction_loss(const Skeleton& skeleton, const torch::Tensor&
 
 torch::Tensor placement_loss(const Skeleton& skeleton, const torch::Tensor& x_1, const torch::Tensor& x1_hat,
                              const torch::Tensor& mask) {
-  auto joints = [&](const torch::Tensor& x) {  // [B,T,336] -> [B,T,55,3] in the clip frame
-    auto rt = features_to_rotations(x.reshape({x.size(0), x.size(1), kNumRows, 6}));
-    return forward_kinematics(skeleton, rt.rotations, rt.translation).joints;
-  };
-  return 3 * masked_mse(joints(x_1), joints(x1_hat), mask);  // masked_mse averages the 3 coordinates too
+  // masked_mse averages the 3 coordinates too
+  return 3 * masked_mse(person_joints_of(skeleton, x_1).joints, person_joints_of(skeleton, x1_hat).joints, mask);
 }
 
 namespace {
