@@ -714,7 +714,9 @@ TEST(Cli, RecognizerTrainsAndEvalPrintsThePaperTable) {
   for (const char* column : {"FID", "Acc", "Div", "MModality", "IF %", "IV cm3", "Skate cm", "Real"})
     EXPECT_NE(e.output.find(column), std::string::npos) << column << "\n" << e.output;
   auto j = nlohmann::json::parse(read_file_bytes(dir / "e.json"));
-  ASSERT_EQ(j["rows"].size(), 2u);
+  ASSERT_EQ(j["rows"].size(), 4u);  // Real, the model, the two trivial baselines (a training set is given)
+  EXPECT_EQ(j["rows"][2]["name"], "baseline: mirrored known person");
+  EXPECT_EQ(j["rows"][3]["name"], "baseline: mean partner");
   for (const char* metric : {"fid", "accuracy", "diversity", "multimodality", "if", "iv", "skate"})
     for (const char* part : {"mean", "ci95", "regennet_pm"})
       EXPECT_TRUE(j["rows"][1][metric][part].is_number()) << metric << " " << part;
@@ -929,4 +931,19 @@ TEST(Cli, RoleSwitchingDataClassifierSampleAndEval) {
     EXPECT_NE(r.output.find("arflow: error:"), std::string::npos) << bad << "\n" << r.output;
   }
   EXPECT_FALSE(std::filesystem::exists(dir / "x.npy"));
+}
+
+TEST(Cli, TheShippedModelAndRecognizerGiveTheReadmesOneLineEvaluation) {
+  // models/synth-small with models/synth-recognizer (README): both load, and the table has its rows.
+  TempDir dir;
+  ASSERT_EQ(run("synth --out " + (dir / "d") + " --train 20 --test 10 --seed 11").code, 0);
+  const std::string models = std::string(ARFLOW_SOURCE_DIR) + "/models";
+  auto e = run("eval --model " + models + "/synth-small --recognizer " + models + "/synth-recognizer --data " +
+               (dir / "d/synth_test.h5") + " --train-data " + (dir / "d/synth_train.h5") +
+               " --samples 10 --repeats 1 --json " + (dir / "e.json"));
+  ASSERT_EQ(e.code, 0) << e.output;
+  auto j = nlohmann::json::parse(read_file_bytes(dir / "e.json"));
+  ASSERT_EQ(j["rows"].size(), 4u);
+  EXPECT_NE(j["recognizer"].get<std::string>().find("small"), std::string::npos);
+  EXPECT_GE(j["rows"][0]["accuracy"]["mean"].get<double>(), 0.8);  // the shipped recognizer knows the real pairs
 }

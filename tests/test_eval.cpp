@@ -2,8 +2,15 @@
 #include <set>
 
 #include "arflow/errors.h"
+#include "arflow/evaluate.h"
 #include "arflow/metrics.h"
+#include "arflow/recognizer.h"
+#include "arflow/skeleton.h"
 #include "test_helpers.h"
+#if defined(ARFLOW_WITH_SYNTH) && defined(ARFLOW_WITH_HDF5)
+#include "arflow/synth.h"
+#include "arflow/train.h"
+#endif
 
 using namespace arflow;
 
@@ -163,9 +170,6 @@ TEST(Interval, IsTheNormalIntervalOfTheMeanAndReGenNetsVarianceBand) {
 
 // ---------------------------------------------------------------- the ST-GCN recognizer
 
-#include "arflow/recognizer.h"
-#include "arflow/skeleton.h"
-
 TEST(Recognizer, PartitionGraphIsTheSpatialStrategyWithHopsCappedAtOne) {
   auto A = stgcn_partition_graph();
   ASSERT_EQ(A.sizes(), (std::vector<int64_t>{3, 56, 56}));
@@ -245,4 +249,184 @@ TEST(Recognizer, FeaturesDependOnBothPersonsAndNotOnTheBatch) {
   EXPECT_LT((alone.features[0] - out.features[2]).abs().max().item<float>(), 1e-5);
   EXPECT_EQ(net->forward(torch::randn({1, 7, 336}), torch::randn({1, 7, 336})).features.size(1), 16);  // any length
   EXPECT_THROW(net->forward(x_0, torch::randn({3, 12, 335})), UserError);
+}
+
+TEST(Recognizer, TheInputVarianceFloorBoundsWhatAChannelThatNeverMovesCanDo) {
+  EXPECT_EQ(recognizer_preset("small").model.input_variance_floor, 0.01);
+  auto old = to_json(recognizer_preset("tiny"));
+  old["model"].erase("input_variance_floor");  // a recognizer trained before the field: ReGenNet's
+  EXPECT_EQ(config_from_json(old, "old run").model.input_variance_floor, 1e-5);
+  // Two nets with the same weights whose input statistics say no channel ever moved (variance 1e-8):
+  // a 1e-3 deviation moves the features far more under ReGenNet's floor than under ours.
+  torch::manual_seed(8);
+  STGCN regennet(3, 16, 1e-5), ours(3, 16, 0.01);
+  torch::NoGradGuard no_grad;
+  auto a = regennet->named_parameters(), b = ours->named_parameters();
+  for (const auto& p : a) b[p.key()].copy_(p.value());
+  for (auto* net : {&regennet, &ours}) {
+    (*net)->data_bn->running_var.fill_(1e-8);
+    (*net)->eval();
+  }
+  EXPECT_EQ(ours->data_bn->options.eps(), 0.01);
+  auto x = torch::zeros({1, 8, 336}), nudged = x + 1e-3;
+  auto change = [&](STGCN& net) {
+    return (net->forward(x, nudged).features - net->forward(x, x).features).abs().max().item<double>();
+  };
+  EXPECT_GT(change(regennet), 10 * change(ours));
+}
+
+// ---------------------------------------------------------------- sanity of the evaluator
+// Does the trained recognizer rank pairs the way a viewer would? A near-perfect generator (the
+// real reactor with millimetre jitter) must score like the real data, a reactor of another class
+// worse, and more jitter worse still (issue #27; docs/evaluation.md, "Sanity of the evaluator").
+
+#if defined(ARFLOW_WITH_SYNTH) && defined(ARFLOW_WITH_HDF5)
+namespace {
+// Real pairs [N,T,56,6] with the reactor jittered in every frame: each joint rotation turned by
+// `radians` about a random axis, the translation moved `metres` in a random direction.
+torch::Tensor jitter_reactors(const torch::Tensor& pairs, double metres, double radians, uint64_t seed) {
+  torch::manual_seed(seed);
+  auto out = pairs.clone();
+  auto reactor = out.narrow(-1, 3, 3);  // [N,T,56,3]
+  auto unit = [](torch::Tensor v) { return v / v.norm(2, -1, true); };
+  auto rotations = reactor.narrow(-2, 0, kNumRows - 1);
+  auto turn = axis_angle_to_matrix(unit(torch::randn(rotations.sizes())) * radians);
+  rotations.copy_(matrix_to_axis_angle(torch::matmul(axis_angle_to_matrix(rotations.clone()), turn)));
+  auto translation = reactor.select(-2, kNumRows - 1);
+  translation.add_(unit(torch::randn(translation.sizes())) * metres);
+  return out;
+}
+
+// Each test pair's reactor replaced by the next pair's of another class: [N,T,56,6].
+torch::Tensor reactors_of_another_class(const torch::Tensor& pairs, const torch::Tensor& labels) {
+  const int64_t n = pairs.size(0);
+  auto out = pairs.clone();
+  for (int64_t i = 0; i < n; ++i) {
+    int64_t j = (i + 1) % n;
+    while (labels[j].item<int64_t>() == labels[i].item<int64_t>()) j = (j + 1) % n;
+    out[i].narrow(-1, 3, 3).copy_(pairs[j].narrow(-1, 3, 3));
+  }
+  return out;
+}
+
+// One recognizer for the suite, trained as `arflow recognizer train --config tiny --steps 450 --lr
+// 3e-3` on a small synthetic benchmark (400 training pairs); its Real row (test against train).
+class EvaluatorSanity : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new arflow::testing::TempDir();
+    SynthOptions synth;
+    synth.seed = 3;
+    write_synth_dataset(dir_->path().string(), 400, 100, synth);
+    TrainOptions o;
+    o.data = *dir_ / "synth_train.h5";
+    o.out = *dir_ / "rec";
+    o.config = recognizer_preset("tiny");
+    o.config.model.num_classes = static_cast<int>(synth_class_names().size());
+    o.config.train.steps = 450;
+    o.config.train.lr = 3e-3;
+    // ARFLOW_TEST_VARIANCE_FLOOR=1e-5 trains ReGenNet's input normalisation: the first test fails.
+    if (const char* floor = std::getenv("ARFLOW_TEST_VARIANCE_FLOOR")) o.config.model.input_variance_floor = std::atof(floor);
+    o.config.train.log_every = 1000;
+    o.seed = 1;
+    train(o);
+    recognizer_ = new Recognizer(Recognizer::load(o.out));
+    const int64_t T = recognizer_->clip_frames();
+    const auto test = read_dataset(*dir_ / "synth_test.h5"), train_set = read_dataset(o.data);
+    test_pairs_ = new torch::Tensor(first_pairs(test, test.sequences.size(), T));
+    std::vector<int64_t> labels;
+    for (const auto& s : test.sequences) labels.push_back(s.label);
+    labels_ = new torch::Tensor(torch::tensor(labels, torch::kLong));
+    real_ = new Recognition(recognizer_->run(*test_pairs_));
+    auto train_features = recognizer_->run(first_pairs(train_set, test.sequences.size(), T)).features;
+    real_fid_ = frechet_distance(real_->features, train_features);
+  }
+  static void TearDownTestSuite() {
+    delete real_;
+    delete labels_;
+    delete test_pairs_;
+    delete recognizer_;
+    delete dir_;
+  }
+  struct Score { double fid, accuracy; };
+  // FID of generated pairs [N,T,56,6] against the real test pairs, and their accuracy.
+  static Score score(const torch::Tensor& generated) {
+    auto g = recognizer_->run(generated);
+    return {frechet_distance(real_->features, g.features), recognition_accuracy(g.logits, *labels_)};
+  }
+  static inline arflow::testing::TempDir* dir_ = nullptr;
+  static inline Recognizer* recognizer_ = nullptr;
+  static inline torch::Tensor *test_pairs_ = nullptr, *labels_ = nullptr;
+  static inline Recognition* real_ = nullptr;
+  static inline double real_fid_ = 0;
+};
+}  // namespace
+
+TEST_F(EvaluatorSanity, RealPairsWithMillimetreJitterScoreLikeTheRealData) {
+  const double real_accuracy = recognition_accuracy(real_->logits, *labels_);
+  const auto jittered = score(jitter_reactors(*test_pairs_, 0.005, 0.005, 1));
+  std::printf("real: FID %.4g Acc %.3f; jittered 5 mm / 0.005 rad: FID %.4g Acc %.3f\n", real_fid_, real_accuracy,
+              jittered.fid, jittered.accuracy);
+  EXPECT_GE(real_accuracy, 0.9);
+  EXPECT_LE(jittered.fid, 2 * real_fid_);
+  EXPECT_GE(jittered.accuracy, 0.9);
+}
+
+TEST_F(EvaluatorSanity, AReactorOfAnotherClassScoresWorseThanItsOwn) {
+  const auto own = score(*test_pairs_), swapped = score(reactors_of_another_class(*test_pairs_, *labels_));
+  std::printf("own reactor: FID %.4g Acc %.3f; another class's: FID %.4g Acc %.3f\n", own.fid, own.accuracy, swapped.fid,
+              swapped.accuracy);
+  EXPECT_GT(swapped.fid, real_fid_);
+  EXPECT_LT(swapped.accuracy, own.accuracy - 0.3);
+}
+
+TEST_F(EvaluatorSanity, FidGrowsWithTheJitter) {
+  std::vector<double> fid;
+  for (double scale : {1.0, 4.0, 16.0}) {
+    fid.push_back(score(jitter_reactors(*test_pairs_, 0.005 * scale, 0.005 * scale, 2)).fid);
+    std::printf("jitter %.0f mm / %.3f rad: FID %.4g\n", 5 * scale, 0.005 * scale, fid.back());
+  }
+  EXPECT_LT(fid[0], fid[1]);
+  EXPECT_LT(fid[1], fid[2]);
+}
+#endif
+
+// ---------------------------------------------------------------- the trivial baselines
+
+TEST(Baselines, TheMirroredPartnerIsTheKnownPersonTurnedAndPutWherePartnersStart) {
+  torch::manual_seed(5);
+  const int64_t T = 4;
+  auto train_pairs = torch::randn({3, T, kNumRows, 6}) * 0.3;  // partners start at these root rows
+  auto known = torch::randn({2, T, kNumRows, 3}) * 0.3;
+  auto mirror = mirrored_partner(config_preset("tiny"), train_pairs);
+  auto partner = generate_partners(*mirror, known, GenerateOptions{});
+  // In the known person's clip frame the partner's first root faces -z and stands at the mean start.
+  auto frame = clip_frame_of(known);
+  auto seen = person_to_features(partner, frame), known_seen = person_to_features(known, frame);
+  auto start = pair_to_features(train_pairs).reactor.select(1, 0).select(1, kNumRows - 1).mean(0);
+  EXPECT_NEAR(seen[0][0][kNumRows - 1][0].item<float>(), start[0].item<float>(), 1e-4);
+  EXPECT_NEAR(seen[1][0][kNumRows - 1][2].item<float>(), start[2].item<float>(), 1e-4);
+  EXPECT_NEAR(seen[0][0][kNumRows - 1][1].item<float>(), known_seen[0][0][kNumRows - 1][1].item<float>(), 1e-5);  // own height
+  auto facing = rotation_6d_to_matrix(seen.select(2, 0).select(1, 0));  // [2,3,3] first-frame root
+  EXPECT_NEAR(facing[0][2][2].item<float>(), -std::hypot(facing[0][0][2].item<float>(), facing[0][2][2].item<float>()), 1e-4);
+  // Every other joint moves as the known person's does.
+  EXPECT_LT(arflow::testing::max_abs_diff(seen.narrow(2, 1, kNumRows - 2), known_seen.narrow(2, 1, kNumRows - 2)), 1e-4);
+}
+
+TEST(Baselines, TheMeanPartnerIgnoresTheKnownPersonButFollowsTheTrainingPartners) {
+  torch::manual_seed(6);
+  const int64_t T = 5;
+  auto train_pairs = torch::randn({4, T, kNumRows, 6}) * 0.3;
+  auto a = torch::randn({1, T, kNumRows, 3}) * 0.3, b = torch::randn({1, T, kNumRows, 3}) * 0.3;
+  auto mean = mean_partner(config_preset("tiny"), train_pairs);
+  // The same motion in each known person's clip frame, whoever that person is.
+  auto seen = [&](const torch::Tensor& known) {
+    return person_to_features(generate_partners(*mean, known, GenerateOptions{}), clip_frame_of(known));
+  };
+  EXPECT_LT(arflow::testing::max_abs_diff(seen(a).select(-2, kNumRows - 1), seen(b).select(-2, kNumRows - 1)), 1e-4);
+  auto other = train_pairs.clone();
+  other.narrow(-1, 3, 3).select(-2, kNumRows - 1).add_(0.5);  // partners half a metre away
+  auto moved = person_to_features(generate_partners(*mean_partner(config_preset("tiny"), other), a, GenerateOptions{}),
+                                  clip_frame_of(a));
+  EXPECT_GT(arflow::testing::max_abs_diff(moved.select(-2, kNumRows - 1), seen(a).select(-2, kNumRows - 1)), 0.1);
 }

@@ -51,6 +51,16 @@ struct EvalResult {
 // swap = the reactor's channels first.
 torch::Tensor first_pairs(const RawDataset& data, int64_t n, int64_t T, bool swap = false);
 
+// The two trivial baselines as partner models, built from the training pairs [N,T,56,6] (actor
+// channels first; swapped for reverse) in the known person's clip frame:
+//  - "mirrored known person": the known person's own motion turned by pi about the vertical and put
+//    where partners start on average (the mean partner root translation at frame 0, y from itself);
+//  - "mean partner": the training partners' mean features, frame by frame (the 6D decoded by
+//    Gram-Schmidt), the same motion for every known person.
+// Their generate ignores the sampling options. A model that loses to them has learnt nothing.
+std::unique_ptr<PartnerModel> mirrored_partner(const Config& config, const torch::Tensor& train_pairs);
+std::unique_ptr<PartnerModel> mean_partner(const Config& config, const torch::Tensor& train_pairs);
+
 // Runs the protocol. Every pair is seen from the known person (forward: the actor; reverse: the
 // reactor): canonical_joints puts it at the origin facing +z, and the errors are the generated
 // person's. Shows a progress bar; Ctrl-C stops it (Interrupted).
@@ -86,7 +96,7 @@ struct RecognitionEvalResult {
   std::string model, guidance, recognizer;
   int64_t model_step = 0, recognizer_step = 0;
   double ms_per_frame = 0;  // generation wall time per generated frame (batched), mean over repeats
-  std::vector<RecognitionRow> rows;  // "Real", then the model
+  std::vector<RecognitionRow> rows;  // "Real", the model, then (with a training set) the two baselines
 };
 
 // The paper's protocol: per repeat r (seed + r), `samples` test clips (the first T frames, T the
@@ -95,7 +105,9 @@ struct RecognitionEvalResult {
 // one. FID compares the recognizer's features of the real and the generated pairs; accuracy,
 // diversity and multimodality are those of the generated pairs (the Real row: of the real pairs,
 // its FID against as many training pairs when `train` is given). IF / IV / skate are
-// physical_metrics of the pairs (skate of the generated person). Progress bar; Ctrl-C stops it.
+// physical_metrics of the pairs (skate of the generated person). With `train`, the trivial baselines
+// (mirrored_partner, mean_partner of its pairs) get rows of their own, drawn on the same test clips:
+// the floor under every model. Progress bar; Ctrl-C stops it.
 // UserError when the recognizer was trained on another class count than the test set.
 RecognitionEvalResult evaluate_recognition(const PartnerModel& model, const Recognizer& recognizer,
                                            const RawDataset& test, const RawDataset* train, const Skeleton& skeleton,

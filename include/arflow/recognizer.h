@@ -42,12 +42,13 @@ struct Recognition {
   torch::Tensor logits;    // [N,classes]
 };
 
-// ReGenNet's evaluator: input BatchNorm over (person, node, channel) = 672 channels; 10 blocks of
+// ReGenNet's evaluator: input BatchNorm over (person, node, channel) = 672 channels, dividing by
+// sqrt(variance + input_variance_floor) (ReGenNet's: 1e-5; see config.h); 10 blocks of
 // width/4 x 4, width/2 x 3 (the first stride 2), width x 3 (the first stride 2), the first without
 // residual; a learnable edge importance [3,56,56] per block; average pooling over time and nodes,
 // the mean over the 2 persons, a 1x1 classifier. ReGenNet's width is 256 (config paper).
 struct STGCNImpl : torch::nn::Module {
-  STGCNImpl(int64_t num_classes, int64_t width);
+  STGCNImpl(int64_t num_classes, int64_t width, double input_variance_floor = 1e-5);
   // x_0, x_1: [N,T,336] features of the actor and the reactor (6D rotations, translation row
   // [t - origin, 0,0,0] with the origin the actor's first-frame root translation), any T >= 1.
   Recognition forward(const torch::Tensor& x_0, const torch::Tensor& x_1);
@@ -61,8 +62,11 @@ struct STGCNImpl : torch::nn::Module {
 TORCH_MODULE(STGCN);
 
 // The recognizer's config presets (method "stgcn"): "tiny" (tests: width 16, 20 steps), "small"
-// (width 64, batch 32, lr 1e-3, 600 steps: CPU budgets, docs/evaluation.md), "paper" (ReGenNet's: width 256, AdamW lr 1e-4, batch 64), or a
-// JSON file. model.d_model is the width, model.num_classes the classes (set from the data).
+// (width 64, batch 32, lr 1e-3, 600 steps: CPU budgets, docs/evaluation.md), "paper" (ReGenNet's:
+// width 256, AdamW lr 1e-4, batch 64), or a JSON file. model.d_model is the width,
+// model.num_classes the classes (set from the data). Every preset floors the input variance at
+// 0.01 (model.input_variance_floor; ReGenNet's 1e-5 lets a millimetre of jitter in a channel that
+// never moves dominate the features: docs/evaluation.md); a JSON file may set 1e-5 for ReGenNet's.
 Config recognizer_preset(const std::string& name_or_file);
 
 // A trained recognizer, read-only, in eval mode.

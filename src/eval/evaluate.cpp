@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 
 #include "arflow/errors.h"
 #include "arflow/metrics.h"
@@ -23,6 +24,54 @@ torch::Tensor first_pairs(const RawDataset& d, int64_t n, int64_t T, bool swap) 
     out.push_back(m);
   }
   return torch::stack(out);
+}
+
+namespace {
+
+// A partner model that reads nothing but the known person: the trivial baselines. rule: known
+// features [B,T,56,6] in their clip frame -> the partner's [B,T,56,6], in the same frame.
+class TrivialPartner : public PartnerModel {
+ public:
+  using Rule = std::function<torch::Tensor(const torch::Tensor&)>;
+  TrivialPartner(const Config& config, std::string name, Rule rule)
+      : config_(config), name_(std::move(name)), rule_(std::move(rule)) {
+    config_.model.num_classes = 0;
+  }
+  const Config& config() const override { return config_; }
+  int64_t step() const override { return 0; }
+  torch::Tensor generate(const torch::Tensor& known, const torch::Tensor&, const GenerateOptions&) const override {
+    const int64_t B = known.size(0), T = known.size(1);
+    return rule_(known.reshape({B, T, kNumRows, 6})).reshape({B, T, kFeatureDim});
+  }
+  std::string describe() const override { return name_; }
+
+ private:
+  Config config_;
+  std::string name_;
+  Rule rule_;
+};
+
+// The partners of training pairs [N,T,56,6], in their known person's clip frame: [N,T,56,6].
+torch::Tensor partner_features(const torch::Tensor& train_pairs) { return pair_to_features(train_pairs).reactor; }
+
+}  // namespace
+
+std::unique_ptr<PartnerModel> mirrored_partner(const Config& config, const torch::Tensor& train_pairs) {
+  auto start = partner_features(train_pairs).select(1, 0).select(1, kNumRows - 1).mean(0);  // [6] mean root row, frame 0
+  // The frame (o_x, 0, o_z, pi): the known person turned by pi about the vertical, then moved there.
+  auto turn = torch::stack({start[0], torch::zeros({}), start[2], torch::full({}, M_PI)}).to(torch::kFloat32);
+  return std::make_unique<TrivialPartner>(config, "baseline: mirrored known person", [turn](const torch::Tensor& known) {
+    return features_from_clip_frame(known, turn.to(known.dtype()).expand({known.size(0), kClipFrameDim}));
+  });
+}
+
+std::unique_ptr<PartnerModel> mean_partner(const Config& config, const torch::Tensor& train_pairs) {
+  auto mean = partner_features(train_pairs).mean(0);  // [T,56,6]
+  return std::make_unique<TrivialPartner>(config, "baseline: mean partner", [mean](const torch::Tensor& known) {
+    const int64_t B = known.size(0), T = known.size(1), have = mean.size(0);
+    auto m = T <= have ? mean.narrow(0, 0, T) : torch::cat({mean, mean.narrow(0, have - 1, 1).expand({T - have, kNumRows, 6})});
+    return m.to(known.dtype()).unsqueeze(0).expand({B, T, kNumRows, 6});
+  });
 }
 
 namespace {
@@ -60,15 +109,13 @@ EvalResult evaluate_generation(const PartnerModel& model, const RawDataset& test
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   auto generated = canonical_joints(skeleton, generated_pairs);
   auto train_joints = canonical_joints(skeleton, train_pairs);
-  // Baseline 1: the known person's own motion turned around and put where partners stand on average.
-  auto mirror = truth.clone();
-  auto turn = axis_angle_to_matrix(torch::tensor({0.0, M_PI, 0.0}, torch::kFloat64));
-  auto where = train_joints.select(1, 1).select(1, 0).select(1, 0).mean(0);  // mean partner pelvis at frame 0
-  where[1] = 0;
-  mirror.select(1, 1).copy_(torch::matmul(truth.select(1, 0), turn.t()) + where);
-  // Baseline 2: the training set's mean partner motion, frame by frame.
-  auto mean = truth.clone();
-  mean.select(1, 1).copy_(train_joints.select(1, 1).mean(0).unsqueeze(0).expand_as(mean.select(1, 1)));
+  // The trivial baselines (mirrored_partner, mean_partner), seen as the model is.
+  auto baseline_joints = [&](const PartnerModel& baseline) {
+    auto known = test_pairs.narrow(-1, 0, 3).contiguous();
+    return canonical_joints(skeleton, torch::cat({known, generate_partners(baseline, known, o.generate)}, -1));
+  };
+  auto mirror = baseline_joints(*mirrored_partner(model.config(), train_pairs));
+  auto mean = baseline_joints(*mean_partner(model.config(), train_pairs));
   auto ref = reaction_descriptor(train_joints);
   // The rows of the test pairs whose class touches (hand contact is scored on them).
   std::vector<int64_t> touching;
@@ -197,7 +244,18 @@ RecognitionEvalResult evaluate_recognition(const PartnerModel& model, const Reco
   // The real pairs' physical metrics, seen from the known person (skate: of the other one).
   const auto real_physical = physical_metrics(canonical_joints(skeleton, reverse ? swap_persons(pairs) : pairs));
 
-  std::vector<RepeatMetrics> real_rows, generated_rows;
+  // The model, then (with a training set) the two baselines, each on the same drawn clips.
+  std::vector<std::unique_ptr<PartnerModel>> baselines;
+  if (train) {
+    auto train_pairs = first_pairs(*train, train->sequences.size(), T, reverse);  // known person first
+    baselines.push_back(mirrored_partner(model.config(), train_pairs));
+    baselines.push_back(mean_partner(model.config(), train_pairs));
+  }
+  std::vector<const PartnerModel*> generators{&model};
+  for (const auto& b : baselines) generators.push_back(b.get());
+
+  std::vector<RepeatMetrics> real_rows;
+  std::vector<std::vector<RepeatMetrics>> generated_rows(generators.size());
   std::vector<torch::Tensor> real_features, generated_features, drawn_labels;
   double seconds = 0;
   Progress progress("eval", o.repeats * N);
@@ -215,26 +273,28 @@ RecognitionEvalResult evaluate_recognition(const PartnerModel& model, const Reco
     }
     t.physical = real_physical;
     real_rows.push_back(t);
-    std::vector<torch::Tensor> generated;
-    const auto started = std::chrono::steady_clock::now();
-    for (int64_t first = 0; first < N; first += o.batch) {
-      check_interrupted();
-      const int64_t b = std::min(o.batch, N - first);
-      auto known = chosen.narrow(0, first, b).narrow(-1, reverse ? 3 : 0, 3).contiguous();  // [b,T,56,3]
-      auto partner = generate_partners(model, known, o.generate,
-                                       conditioned ? chosen_labels.narrow(0, first, b) : torch::Tensor());
-      generated.push_back(reverse ? torch::cat({partner, known}, -1) : torch::cat({known, partner}, -1));
-      progress.update(r * N + first + b);
+    for (size_t m = 0; m < generators.size(); ++m) {
+      std::vector<torch::Tensor> generated;
+      const auto started = std::chrono::steady_clock::now();
+      for (int64_t first = 0; first < N; first += o.batch) {
+        check_interrupted();
+        const int64_t b = std::min(o.batch, N - first);
+        auto known = chosen.narrow(0, first, b).narrow(-1, reverse ? 3 : 0, 3).contiguous();  // [b,T,56,3]
+        auto partner = generate_partners(*generators[m], known, o.generate,
+                                         conditioned && m == 0 ? chosen_labels.narrow(0, first, b) : torch::Tensor());
+        generated.push_back(reverse ? torch::cat({partner, known}, -1) : torch::cat({known, partner}, -1));
+        if (m == 0) progress.update(r * N + first + b);
+      }
+      if (m == 0) seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      auto generated_pairs = torch::cat(generated);
+      auto recognised = recognizer.run(generated_pairs);
+      RepeatMetrics g = recognition_metrics(recognised, chosen_labels, classes);
+      g.fid = frechet_distance(real_r.features, recognised.features);
+      g.physical = physical_metrics(canonical_joints(skeleton, reverse ? swap_persons(generated_pairs) : generated_pairs));
+      generated_rows[m].push_back(g);
+      if (m == 0) generated_features.push_back(recognised.features);
     }
-    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-    auto generated_pairs = torch::cat(generated);
-    auto recognised = recognizer.run(generated_pairs);
-    RepeatMetrics g = recognition_metrics(recognised, chosen_labels, classes);
-    g.fid = frechet_distance(real_r.features, recognised.features);
-    g.physical = physical_metrics(canonical_joints(skeleton, reverse ? swap_persons(generated_pairs) : generated_pairs));
-    generated_rows.push_back(g);
     real_features.push_back(real_r.features);
-    generated_features.push_back(recognised.features);
     drawn_labels.push_back(chosen_labels);
   }
   progress.finish();
@@ -259,7 +319,8 @@ RecognitionEvalResult evaluate_recognition(const PartnerModel& model, const Reco
   result.recognizer = "stgcn " + recognizer.config().name + " (width " + std::to_string(recognizer.config().model.d_model) + ")";
   result.recognizer_step = recognizer.step();
   result.ms_per_frame = 1e3 * seconds / std::max(1, o.repeats) / double(N * T);
-  result.rows = {summarise("Real", real_rows, train != nullptr), summarise(model.describe(), generated_rows, true)};
+  result.rows = {summarise("Real", real_rows, train != nullptr)};
+  for (size_t m = 0; m < generators.size(); ++m) result.rows.push_back(summarise(generators[m]->describe(), generated_rows[m], true));
   return result;
 }
 

@@ -79,11 +79,12 @@ torch::Tensor STGCNBlockImpl::forward(const torch::Tensor& x, const torch::Tenso
   return torch::relu(h);
 }
 
-STGCNImpl::STGCNImpl(int64_t num_classes, int64_t width) {
+STGCNImpl::STGCNImpl(int64_t num_classes, int64_t width, double input_variance_floor) {
   if (num_classes < 1 || width < 4 || width % 4 != 0)
     fail("stgcn", "needs at least 1 class and a width divisible by 4, got " + std::to_string(num_classes) + " classes, width " +
                       std::to_string(width));
-  data_bn = register_module("data_bn", torch::nn::BatchNorm1d(kPersons * kNumRows * kChannels));
+  data_bn = register_module(
+      "data_bn", torch::nn::BatchNorm1d(torch::nn::BatchNormOptions(kPersons * kNumRows * kChannels).eps(input_variance_floor)));
   blocks = register_module("blocks", torch::nn::ModuleList());
   using R = STGCNBlockImpl::Residual;
   struct Spec { int64_t in, out, stride; R residual; };
@@ -133,10 +134,12 @@ nlohmann::json recognizer_overlay(const std::string& name) {
               "train": {"lr": 1e-3, "batch": 8, "steps": 20, "save_every": 10, "log_every": 5}}
   })");
   // ReGenNet's recognizer training: AdamW lr 1e-4 (weight decay 0.01), batch 64, no schedule, no
-  // clipping (a bound no gradient reaches), no EMA, raw features (its data_bn normalises).
+  // clipping (a bound no gradient reaches), no EMA, raw features (its data_bn normalises). Ours
+  // differs in one number: data_bn's variance floor (eps), 0.01 instead of 1e-5.
   nlohmann::json base = nlohmann::json::parse(R"({
     "method": "stgcn", "normalise": false,
-    "model": {"layers": 10, "heads": 1, "ff": 1, "dropout": 0, "causal": false, "predict_v": false, "x0_head": false},
+    "model": {"layers": 10, "heads": 1, "ff": 1, "dropout": 0, "causal": false, "predict_v": false, "x0_head": false,
+              "input_variance_floor": 0.01},
     "train": {"lr": 1e-4, "warmup": 1, "batch": 64, "grad_clip": 1e9, "weight_decay": 0.01, "ema": 0,
               "lambda_inter": 0, "label_dropout": 0}
   })");
@@ -173,7 +176,7 @@ Recognizer Recognizer::load(const std::string& dir, const std::string& device) {
   if (r.config_.method != "stgcn")
     fail(dir + "/config.json", "is a '" + r.config_.method + "' run, not a recognizer (train one with arflow recognizer train)");
   r.device_ = parse_device(device);
-  r.net_ = STGCN(r.config_.model.num_classes, r.config_.model.d_model).ptr();
+  r.net_ = STGCN(r.config_.model.num_classes, r.config_.model.d_model, r.config_.model.input_variance_floor).ptr();
   auto info = load_checkpoint(dir + "/model.pt", r.config_, {{"model", r.net_.get()}}, nullptr, false);
   r.step_ = info.step;
   r.net_->to(r.device_);
@@ -201,7 +204,8 @@ class RecognizerMethod : public TrainingMethod {
  public:
   explicit RecognizerMethod(Config config) : config_(std::move(config)) {}
   std::shared_ptr<torch::nn::Module> make_network() const override {
-    return STGCN(config_.model.num_classes, config_.model.d_model).ptr();
+    const auto& m = config_.model;
+    return STGCN(m.num_classes, m.d_model, m.input_variance_floor).ptr();
   }
   // Cross-entropy of the class of each clip pair (x_0 the actor, x_1 the reactor, raw features).
   LossTerms loss(torch::nn::Module& module, const Batch& b, const FeatureStats&) const override {

@@ -17,7 +17,8 @@ nlohmann::json to_json(const Config& c) {
           {"normalise", c.normalise},
           {"model", {{"layers", m.layers}, {"d_model", m.d_model}, {"heads", m.heads}, {"ff", m.ff},
                      {"dropout", m.dropout}, {"max_frames", m.max_frames}, {"causal", m.causal},
-                     {"predict_v", m.predict_v}, {"x0_head", m.x0_head}, {"num_classes", m.num_classes}}},
+                     {"predict_v", m.predict_v}, {"x0_head", m.x0_head}, {"num_classes", m.num_classes},
+                     {"input_variance_floor", m.input_variance_floor}}},
           {"train", {{"lr", t.lr}, {"warmup", t.warmup}, {"batch", t.batch}, {"clip_frames", t.clip_frames},
                      {"grad_clip", t.grad_clip}, {"weight_decay", t.weight_decay}, {"ema", t.ema},
                      {"lambda_inter", t.lambda_inter}, {"label_dropout", t.label_dropout},
@@ -46,6 +47,7 @@ void check_sizes(const Config& c, const std::string& where) {
   in("model.max_frames", m.max_frames, 1, 100000);
   in("model.num_classes", m.num_classes, 0, 100000);
   in("model.dropout", m.dropout, 0, 0.99);
+  in("model.input_variance_floor", m.input_variance_floor, 1e-12, 1e6);
   const double d = m.d_model, per_layer = 4 * d * d + 2 * d * m.ff;
   const double parameters = m.layers * per_layer + 3.0 * 336 * d + 2 * d * d + (m.num_classes + 1.0) * d;
   if (parameters > 1e9)
@@ -101,7 +103,7 @@ Config config_from_json(const nlohmann::json& j, const std::string& where) {
     c.normalise = merged["normalise"];
     auto& m = merged["model"];
     c.model = {m["layers"], m["d_model"], m["heads"], m["ff"], m["dropout"], m["max_frames"],
-               m["causal"], m["predict_v"], m["x0_head"], m["num_classes"]};
+               m["causal"], m["predict_v"], m["x0_head"], m["num_classes"], m["input_variance_floor"]};
     auto& t = merged["train"];
     c.train = {t["lr"], t["warmup"], t["batch"], t["clip_frames"], t["grad_clip"], t["weight_decay"], t["ema"],
                t["lambda_inter"], t["label_dropout"], t["log_every"], t["save_every"], t["steps"], t["origin"], t["lambda_place"]};
@@ -155,6 +157,7 @@ Config read_config_file(const std::string& path) {
 nlohmann::json architecture_of(const Config& c) {
   auto j = to_json(c)["model"];
   j.erase("dropout");
+  j.erase("input_variance_floor");  // read from config.json at load; no weight depends on it
   j["method"] = c.method;
   j["normalise"] = c.normalise;
   return j;

@@ -271,7 +271,7 @@ void register_eval_commands(CLI::App& app, Commands& commands) {
     sub->add_option("--model", f->model, "run folder")->required();
     sub->add_option("--data", f->data, "test dataset .h5 (labelled)")->required();
     sub->add_option("--recognizer", f->recognizer, "recognizer run folder (arflow recognizer train), trained on the same classes");
-    sub->add_option("--train-data", f->train_data, "training dataset .h5: with --recognizer, the Real row's FID (test vs training pairs); without, the reference distribution and the baselines (required)");
+    sub->add_option("--train-data", f->train_data, "training dataset .h5: with --recognizer, the Real row's FID (test vs training pairs) and the rows of the two trivial baselines (mirrored known person, mean partner); without, the reference distribution and the baselines (required)");
     sub->add_option("--samples", f->samples, "pairs generated per repeat (default 1000 with --recognizer; without: test sequences, the first N, default 200)")->check(CLI::Range(0, 1000000));
     sub->add_option("--repeats", f->repeats, "with --recognizer: evaluations with seeds seed, seed+1, ... (the paper: 20)")->check(CLI::Range(1, 1000));
     sub->add_flag("--reverse", f->reverse, "evaluate reverse generation: each test reactor (placed at its own start; the actor is never read) -> a generated actor");
