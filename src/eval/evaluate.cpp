@@ -10,7 +10,6 @@
 #include "arflow/metrics.h"
 #include "arflow/npy.h"
 #include "arflow/progress.h"
-#include "arflow/rotation.h"
 
 namespace arflow {
 
