@@ -15,7 +15,12 @@ configure: deps
 build: configure
 	@cmake --build $(BUILD_DIR) -j $(JOBS)
 
+# tests/ctest_cost_data.txt: each test's time in a full run, so that a fresh build folder starts the
+# longest tests first (ctest's own cost file, kept from then on) and no core waits on a long test
+# started last. Refresh it by copying $(BUILD_DIR)/Testing/Temporary/CTestCostData.txt.
 test: build
+	@mkdir -p $(BUILD_DIR)/Testing/Temporary
+	@[ -f $(BUILD_DIR)/Testing/Temporary/CTestCostData.txt ] || cp tests/ctest_cost_data.txt $(BUILD_DIR)/Testing/Temporary/CTestCostData.txt
 	cd $(BUILD_DIR) && ctest --output-on-failure --no-tests=error -j $(JOBS)
 
 demo: build

@@ -3,15 +3,20 @@
 # `arflow eval` for each setting and writes OUT/<setting>.json and OUT/tables.md.
 #   bench/guidance_tables.sh BUILD_DIR MODEL_RUN DATA_DIR OUT_DIR [SAMPLES]
 # DATA_DIR holds synth_test.h5 and synth_train.h5 (arflow synth). Every run uses --seed 0.
+# RECOGNIZER=DIR (environment; e.g. models/synth-recognizer): each setting is also scored by the
+# recognizer (SAMPLES pairs, one repeat), which adds the FID and Acc columns.
 set -euo pipefail
 build=$1 model=$2 data=$3 out=$4 samples=${5:-100}
+recognizer=${RECOGNIZER:-}
 mkdir -p "$out"
 run() {  # name, then sampling flags
   local name=$1; shift
-  [ -s "$out/$name.json" ] && return 0
   echo "== $name: $*" >&2
-  "$build/arflow" eval --model "$model" --data "$data/synth_test.h5" --train-data "$data/synth_train.h5" \
+  [ -s "$out/$name.json" ] || "$build/arflow" eval --model "$model" --data "$data/synth_test.h5" --train-data "$data/synth_train.h5" \
     --samples "$samples" --seed 0 --json "$out/$name.json" "$@" > "$out/$name.txt" 2>&1
+  [ -z "$recognizer" ] || [ -s "$out/$name.recognizer.json" ] || "$build/arflow" eval --model "$model" \
+    --data "$data/synth_test.h5" --recognizer "$recognizer" --samples "$samples" --repeats 1 --seed 0 \
+    --json "$out/$name.recognizer.json" "$@" > "$out/$name.recognizer.txt" 2>&1
 }
 run none --guidance none --beta 0
 run reguid_l2_w0.7 --guidance re-guid --lambda-pene 2 --w 0.7 --beta 0
@@ -26,17 +31,24 @@ import json, os, sys
 out = sys.argv[1]
 def load(name):
     with open(os.path.join(out, name + ".json")) as f:
-        return json.load(f)
+        j = json.load(f)
+    j["_name"] = name
+    return j
 def row(j, i=1):
     r = j["rows"][i]
     return r
+scored = os.path.exists(os.path.join(out, "none.recognizer.json"))
 def line(label, j, i=1, time=True):
     r = row(j, i)
     cells = [label, "%.2f" % r["if_percent"], "%.1f" % r["iv_cm3"], "%.2f" % r["frechet"], "%.3f" % r["mpjpe_m"],
              "%.3f" % r["diversity"], "%.3f" % r["skate_cm"]]
+    if scored:  # the recognizer's FID and Acc of the same setting (its json: name.recognizer.json)
+        g = load(j["_name"] + ".recognizer")["rows"][i]
+        cells += ["-" if g["fid"] is None else "%.2f" % g["fid"]["mean"], "%.3f" % g["accuracy"]["mean"]]
     cells.append("%.3f" % j["ms_per_step_per_sequence"] if time and i == 1 else "")
     return "| " + " | ".join(cells) + " |"
-head = "| setting | IF % | IV cm³ | Fréchet | MPJPE m | Div. | Skate cm | ms/step/seq |\n|---|---|---|---|---|---|---|---|"
+head = ("| setting | IF % | IV cm³ | Fréchet | MPJPE m | Div. | Skate cm | " + ("FID | Acc | " if scored else "") +
+        "ms/step/seq |\n|---|---|---|---|---|---|---|---|" + ("---|---|" if scored else ""))
 none = load("none")
 lines = ["# Guidance tables", "", "model: %s (step %d), %d test sequences x %d frames, %d Euler steps, seed 0" %
          (none["model"], none["model_step"], none["sequences"], none["frames"], none["steps"]), ""]

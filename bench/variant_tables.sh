@@ -31,7 +31,8 @@ for S in $SEEDS; do
 done
 S=$(echo "$SEEDS" | cut -d' ' -f1)
 one "baseline_online_s$S" "$S" --method regennet
-one "baseline_offline_s$S" "$S" --method regennet --setting offline
+# BASELINE_OFFLINE=0 (environment) leaves out the offline baseline (its row stays empty).
+[ "${BASELINE_OFFLINE:-1}" = 0 ] || one "baseline_offline_s$S" "$S" --method regennet --setting offline
 /usr/bin/python3 - "$OUT" "$STEPS" "$SEEDS" <<'PY'
 import json, sys, os, statistics
 out, steps, seeds = sys.argv[1], sys.argv[2], sys.argv[3].split()

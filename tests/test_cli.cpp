@@ -507,6 +507,25 @@ TEST(Cli, TrainResumeSampleEndToEnd) {
     return nlohmann::json::parse(read_file_bytes(dir / (std::string(source) + ".json")))["rows"][1]["mpjpe_m"].get<double>();
   };
   EXPECT_NE(model_row("eq11"), model_row("head"));
+  // --per-actor K: the spread of K reactions to each actor is about zero when sampling is
+  // deterministic (beta 0) and grows with beta (Eq. 16-17); 1, or with --recognizer, is refused.
+  auto spread = [&](const std::string& beta) {
+    auto e = run("eval --model " + runp + " --data " + (dir / "d/synth_test.h5") + " --train-data " + data +
+                 " --samples 3 --per-actor 3 --beta " + beta + " --json " + (dir / "spread.json"));
+    EXPECT_EQ(e.code, 0) << e.output;
+    EXPECT_NE(e.output.find("per-actor diversity (3 reactions"), std::string::npos) << e.output;
+    auto j = nlohmann::json::parse(read_file_bytes(dir / "spread.json"));
+    EXPECT_EQ(j["per_actor"], 3);
+    return j["per_actor_diversity"].get<double>();
+  };
+  const double fixed = spread("0"), random = spread("0.3");
+  EXPECT_LT(fixed, 1e-3);
+  EXPECT_GT(random, 100 * std::max(fixed, 1e-4));
+  for (const std::string& bad : std::vector<std::string>{" --per-actor 1", " --per-actor 3 --recognizer " + runp}) {
+    auto e = run("eval --model " + runp + " --data " + (dir / "d/synth_test.h5") + " --train-data " + data + bad);
+    EXPECT_EQ(e.code, 2) << bad << "\n" << e.output;
+    EXPECT_NE(e.output.find("--per-actor"), std::string::npos) << e.output;
+  }
   auto evr = run("eval --model " + runp + " --data " + (dir / "d/synth_test.h5") + " --train-data " + data +
                  " --samples 4 --reverse --json " + (dir / "rev.json"));
   EXPECT_EQ(evr.code, 0) << evr.output;
@@ -946,4 +965,42 @@ TEST(Cli, TheShippedModelAndRecognizerGiveTheReadmesOneLineEvaluation) {
   ASSERT_EQ(j["rows"].size(), 4u);
   EXPECT_NE(j["recognizer"].get<std::string>().find("small"), std::string::npos);
   EXPECT_GE(j["rows"][0]["accuracy"]["mean"].get<double>(), 0.8);  // the shipped recognizer knows the real pairs
+}
+
+TEST(Cli, AModelFoldersSamplingJsonSetsTheDefaultsAndAGivenFlagWins) {
+  // The weights of models/synth-small in two folders, one with a sampling.json {"beta": 0.05}:
+  // sample without --beta must equal the plain folder with --beta 0.05, differ from the plain
+  // folder's default (0.001), and --beta 0.001 given to it must win; pack carries the file along;
+  // a bad file is one clear error.
+  TempDir dir;
+  const std::string shipped = std::string(ARFLOW_SOURCE_DIR) + "/models/synth-small";
+  const std::string own = dir / "own", plain = dir / "plain";
+  for (const std::string& folder : {own, plain}) {
+    std::filesystem::create_directories(folder);
+    for (const char* name : {"config.json", "model.pt"}) std::filesystem::copy_file(shipped + "/" + name, folder + "/" + name);
+  }
+  write_file_atomic(own + "/sampling.json", "{\"beta\": 0.05, \"comment\": \"measured in models/README.md\"}\n");
+  write_npy(dir / "pair.npy", small_pair(12));
+  auto sample = [&](const std::string& model, const std::string& flags, const std::string& out) {
+    auto r = run("sample --model " + model + " --actor " + (dir / "pair.npy") + " --seed 3 --steps 2 --out " + (dir / out) + flags);
+    EXPECT_EQ(r.code, 0) << r.output;
+    return std::make_pair(read_npy(dir / out), r.output);
+  };
+  auto [by_file, said] = sample(own, "", "file.npy");
+  EXPECT_NE(said.find("sampling.json says: --beta 0.05"), std::string::npos) << said;
+  auto [by_flag, unused1] = sample(plain, " --beta 0.05", "flag.npy");
+  auto [by_default, unused2] = sample(plain, "", "default.npy");
+  auto [overridden, unused3] = sample(own, " --beta 0.001", "overridden.npy");
+  EXPECT_EQ(max_abs_diff(by_file, by_flag), 0.0);
+  EXPECT_GT(max_abs_diff(by_file, by_default), 1e-4);
+  EXPECT_EQ(max_abs_diff(overridden, by_default), 0.0);
+  ASSERT_EQ(run("pack --model " + own + " --out " + (dir / "packed")).code, 0);
+  EXPECT_EQ(read_file_bytes(dir / "packed/sampling.json"), read_file_bytes(own + "/sampling.json"));
+  for (const std::string bad : {"{\"beta\": 2}", "{\"bta\": 0.05}", "{\"guidance\": \"sideways\"}", "[0.05]", "{"}) {
+    write_file_atomic(own + "/sampling.json", bad);
+    auto r = run("sample --model " + own + " --actor " + (dir / "pair.npy") + " --steps 2 --out " + (dir / "bad.npy"));
+    EXPECT_EQ(r.code, 2) << bad << "\n" << r.output;
+    EXPECT_NE(r.output.find("sampling.json"), std::string::npos) << bad << "\n" << r.output;
+    EXPECT_EQ(count_lines(r.output), 1) << bad << "\n" << r.output;
+  }
 }

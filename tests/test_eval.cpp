@@ -59,6 +59,26 @@ TEST(Diversity, ZeroForIdenticalRowsAndScalesWithTheSpread) {
   EXPECT_THROW(diversity(torch::ones({1, 5})), std::exception);
 }
 
+TEST(Diversity, PerActorIsTheMeanPairDistanceWithinEachPersonsReactions) {
+  // Closed form: person 0's two reactions are 3 apart, person 1's three lie on a line at 0, 1, 3
+  // (pair distances 1, 3, 2: mean 2); the mean over persons is (3 + 2) / 2. The K = 3 person is
+  // given K = 3 rows; person 0 is padded to K = 3 by a repeat, so it is checked on its own.
+  auto two = torch::tensor({{{0.0, 0.0}, {3.0, 0.0}}}, torch::kFloat64);  // [1,2,2]
+  EXPECT_NEAR(per_actor_diversity(two), 3.0, 1e-12);
+  auto three = torch::tensor({{{0.0, 0.0}, {0.0, 1.0}, {0.0, 3.0}}}, torch::kFloat64);  // [1,3,2]
+  EXPECT_NEAR(per_actor_diversity(three), 2.0, 1e-12);
+  auto both = torch::cat({torch::tensor({{{0.0, 0.0}, {3.0, 0.0}, {3.0, 0.0}}}, torch::kFloat64), three});  // [2,3,2]
+  EXPECT_NEAR(per_actor_diversity(both), (2.0 + 2.0) / 2, 1e-12);  // person 0: pairs 3, 3, 0
+  // What it depends on: the spread within a person, not the distance between persons.
+  auto moved = both.clone();
+  moved[1] += 100.0;
+  EXPECT_NEAR(per_actor_diversity(moved), per_actor_diversity(both), 1e-9);
+  EXPECT_NEAR(per_actor_diversity(both * 2), 2 * per_actor_diversity(both), 1e-12);
+  EXPECT_EQ(per_actor_diversity(torch::ones({4, 5, 3})), 0.0);  // one reaction, however often asked
+  EXPECT_THROW(per_actor_diversity(torch::ones({4, 1, 3})), UserError);
+  EXPECT_THROW(per_actor_diversity(torch::ones({4, 3})), UserError);
+}
+
 // ---------------------------------------------------------------- recognizer metrics
 
 TEST(Frechet, MatchesTheClosedFormOfATwoByTwoNonCommutingCase) {
@@ -362,32 +382,37 @@ class EvaluatorSanity : public ::testing::Test {
 };
 }  // namespace
 
-TEST_F(EvaluatorSanity, RealPairsWithMillimetreJitterScoreLikeTheRealData) {
-  const double real_accuracy = recognition_accuracy(real_->logits, *labels_);
-  const auto jittered = score(jitter_reactors(*test_pairs_, 0.005, 0.005, 1));
-  std::printf("real: FID %.4g Acc %.3f; jittered 5 mm / 0.005 rad: FID %.4g Acc %.3f\n", real_fid_, real_accuracy,
-              jittered.fid, jittered.accuracy);
-  EXPECT_GE(real_accuracy, 0.9);
-  EXPECT_LE(jittered.fid, 2 * real_fid_);
-  EXPECT_GE(jittered.accuracy, 0.9);
-}
-
-TEST_F(EvaluatorSanity, AReactorOfAnotherClassScoresWorseThanItsOwn) {
-  const auto own = score(*test_pairs_), swapped = score(reactors_of_another_class(*test_pairs_, *labels_));
-  std::printf("own reactor: FID %.4g Acc %.3f; another class's: FID %.4g Acc %.3f\n", own.fid, own.accuracy, swapped.fid,
-              swapped.accuracy);
-  EXPECT_GT(swapped.fid, real_fid_);
-  EXPECT_LT(swapped.accuracy, own.accuracy - 0.3);
-}
-
-TEST_F(EvaluatorSanity, FidGrowsWithTheJitter) {
-  std::vector<double> fid;
-  for (double scale : {1.0, 4.0, 16.0}) {
-    fid.push_back(score(jitter_reactors(*test_pairs_, 0.005 * scale, 0.005 * scale, 2)).fid);
-    std::printf("jitter %.0f mm / %.3f rad: FID %.4g\n", 5 * scale, 0.005 * scale, fid.back());
+// The three checks share the one trained recognizer, which is most of their time; ctest runs each
+// TEST in a process of its own, so they are one TEST with a trace per check, to train it once.
+TEST_F(EvaluatorSanity, JitterScoresLikeRealAnotherClassWorseMoreJitterWorse) {
+  {
+    SCOPED_TRACE("real pairs with millimetre jitter score like the real data");
+    const double real_accuracy = recognition_accuracy(real_->logits, *labels_);
+    const auto jittered = score(jitter_reactors(*test_pairs_, 0.005, 0.005, 1));
+    std::printf("real: FID %.4g Acc %.3f; jittered 5 mm / 0.005 rad: FID %.4g Acc %.3f\n", real_fid_, real_accuracy,
+                jittered.fid, jittered.accuracy);
+    EXPECT_GE(real_accuracy, 0.9);
+    EXPECT_LE(jittered.fid, 2 * real_fid_);
+    EXPECT_GE(jittered.accuracy, 0.9);
   }
-  EXPECT_LT(fid[0], fid[1]);
-  EXPECT_LT(fid[1], fid[2]);
+  {
+    SCOPED_TRACE("a reactor of another class scores worse than its own");
+    const auto own = score(*test_pairs_), swapped = score(reactors_of_another_class(*test_pairs_, *labels_));
+    std::printf("own reactor: FID %.4g Acc %.3f; another class's: FID %.4g Acc %.3f\n", own.fid, own.accuracy, swapped.fid,
+                swapped.accuracy);
+    EXPECT_GT(swapped.fid, real_fid_);
+    EXPECT_LT(swapped.accuracy, own.accuracy - 0.3);
+  }
+  {
+    SCOPED_TRACE("FID grows with the jitter");
+    std::vector<double> fid;
+    for (double scale : {1.0, 4.0, 16.0}) {
+      fid.push_back(score(jitter_reactors(*test_pairs_, 0.005 * scale, 0.005 * scale, 2)).fid);
+      std::printf("jitter %.0f mm / %.3f rad: FID %.4g\n", 5 * scale, 0.005 * scale, fid.back());
+    }
+    EXPECT_LT(fid[0], fid[1]);
+    EXPECT_LT(fid[1], fid[2]);
+  }
 }
 #endif
 

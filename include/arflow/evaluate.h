@@ -4,6 +4,7 @@
 // skate (evaluate_recognition). The recognizer-free one (evaluate_generation): joint errors to the
 // truth and a Fréchet distance of joint descriptors, against two trivial baselines. The CLI only
 // prints the results or writes them as JSON.
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,7 @@ struct EvalOptions {
   int64_t reference = 1000;  // training sequences for the reference distribution and the baselines
   GenerateOptions generate;  // steps, direction (reverse: the known person is the reactor), x0 source, hook
   int64_t batch = 64;      // sequences generated at once
+  int per_actor = 0;       // >= 2: also generate this many partners of every known person, for their spread
 };
 
 struct EvalRow {
@@ -45,6 +47,10 @@ struct EvalResult {
   double generate_seconds = 0;  // wall time of generating the N partners (batched)
   std::string guidance;  // "none", "re-guid ...", "traditional ..." with its parameters
   std::vector<EvalRow> rows;  // real, the model, mirrored-actor baseline, mean-reaction baseline
+  int per_actor = 0;  // EvalOptions::per_actor
+  // The model's per_actor_diversity (metrics.h) of per_actor partners of each known person, on the
+  // reaction descriptors; NaN unless per_actor >= 2.
+  double per_actor_diversity = std::nan("");
 };
 
 // Clips of T frames of the first n sequences, padded with the last frame: [N,T,56,6] pairs;

@@ -33,6 +33,12 @@ std::vector<bool> contact_classes(const std::vector<std::string>& classes);
 // generator). N >= 2.
 double diversity(const torch::Tensor& features, int64_t times = 200);
 
+// Per-actor diversity (the spread that the paper's stochastic sampling, Eq. 16-17 and Tab. C.1,
+// is for): features [N,K,F] of K >= 2 generated partners of each of N known persons -> the mean
+// over the N persons of the mean distance between their K features, over all K(K-1)/2 pairs.
+// 0 when every person gets one reaction however often asked; deterministic (no random pairs).
+double per_actor_diversity(const torch::Tensor& features);
+
 // Multimodality (App. H, as ReGenNet's evaluator): for every class present in labels [N] (int64,
 // 0..num_classes-1), `times` pairs (S_l = 20) of rows of that class drawn with replacement; the
 // sum of their feature distances divided by times x num_classes (ReGenNet divides by all the

@@ -65,6 +65,15 @@ double diversity(const torch::Tensor& features, int64_t times) {
   return (f.index_select(0, first) - f.index_select(0, second)).norm(2, -1).mean().item<double>();
 }
 
+double per_actor_diversity(const torch::Tensor& features) {
+  if (features.dim() != 3 || features.size(0) < 1 || features.size(1) < 2)
+    fail("per-actor diversity", "needs features [N,K,F] with K >= 2 reactions per known person");
+  auto f = features.to(torch::kFloat64);
+  const int64_t K = f.size(1);
+  auto distances = torch::cdist(f, f);  // [N,K,K], zero on the diagonal
+  return (distances.sum({1, 2}) / double(K * (K - 1))).mean().item<double>();
+}
+
 double multimodality(const torch::Tensor& features, const torch::Tensor& labels_in, int64_t num_classes, int64_t times) {
   if (features.size(0) != labels_in.size(0) || num_classes < 1)
     fail("multimodality", "needs one label per row and at least one class");

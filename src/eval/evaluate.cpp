@@ -144,6 +144,13 @@ EvalResult evaluate_generation(const PartnerModel& model, const RawDataset& test
   r.guidance = describe(o.generate.guidance);
   r.rows = {row("real (test " + who + ")", truth), row(model.describe(), generated),
             row("baseline: mirrored known person", mirror), row("baseline: mean partner", mean)};
+  if (o.per_actor >= 2) {  // per_actor partners of every known person, side by side
+    const int64_t K = o.per_actor;
+    auto asked = generate_all(model, test_pairs.repeat_interleave(K, 0), o);  // [N*K,T,56,6]
+    auto descriptors = reaction_descriptor(canonical_joints(skeleton, asked));  // [N*K,288]
+    r.per_actor = o.per_actor;
+    r.per_actor_diversity = per_actor_diversity(descriptors.reshape({N, K, descriptors.size(1)}));
+  }
   return r;
 }
 
@@ -158,6 +165,8 @@ nlohmann::json to_json(const EvalResult& r) {
           {"generate_seconds", r.generate_seconds},
           {"ms_per_step_per_sequence", 1e3 * r.generate_seconds / std::max(1, r.steps) / std::max<int64_t>(1, r.sequences)},
           {"direction", r.reverse ? "reverse" : "forward"}, {"model", r.model}, {"model_step", r.model_step},
+          {"per_actor", r.per_actor},
+          {"per_actor_diversity", std::isnan(r.per_actor_diversity) ? nlohmann::json() : nlohmann::json(r.per_actor_diversity)},
           {"rows", rows}};
 }
 

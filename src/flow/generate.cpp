@@ -119,6 +119,9 @@ void pack_run(const std::string& dir, const std::string& out) {
   if (config.method == "regennet") pack_weights<RegenNet>(dir, out, config);
   else pack_weights<ARFlowNet>(dir, out, config);
   write_file_atomic(out + "/config.json", to_json(config).dump(2) + "\n");
+  // The sampling defaults of a model folder (the CLI reads them) travel with its weights.
+  if (std::filesystem::is_regular_file(dir + "/sampling.json"))
+    write_file_atomic(out + "/sampling.json", read_file_bytes(dir + "/sampling.json"));
 }
 
 std::unique_ptr<PartnerModel> load_model(const std::string& dir, const std::string& device) {

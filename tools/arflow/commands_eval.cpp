@@ -118,7 +118,7 @@ void run_recognizer_train(const RecognizerFlags& f) {
 struct EvalFlags {
   std::string model, data, train_data, recognizer, json, features, device = "cpu", smplx, roles, role_classifier;
   SamplingFlags sampling;
-  int samples = 0, repeats = 20;
+  int samples = 0, repeats = 20, per_actor = 0;
   bool reverse = false;
   uint64_t seed = 0;
   bool skip_bad = false;
@@ -153,6 +153,7 @@ void run_recognizer_free(const EvalFlags& f, const PartnerModel& model, const Ge
   EvalOptions o;
   o.samples = f.samples > 0 ? f.samples : 200;
   o.generate = g;
+  o.per_actor = f.per_actor;
   auto r = evaluate_generation(model, read_dataset(f.data, Flavour::Auto, f.skip_bad),
                                read_dataset(f.train_data, Flavour::Auto, f.skip_bad), skeleton, o);
   std::printf("%d test %s, %d sampling steps (ARFlow: Euler; the diffusion baseline: its schedule respaced), %s, model %s (step %lld)\nsampling: %s, %.3f ms per step per sequence\n",
@@ -169,13 +170,16 @@ void run_recognizer_free(const EvalFlags& f, const PartnerModel& model, const Ge
   }
   std::printf("Contact: the share of the contact classes' pairs (push, handshake, hug, high five, hand over) where a hand "
               "comes within 6 cm of the other person's joints\n");
+  if (r.per_actor >= 2)
+    std::printf("per-actor diversity (%d %s of each of the %lld known persons, mean descriptor distance within each): %.4f\n",
+                r.per_actor, f.reverse ? "actions" : "reactions", (long long)r.sequences, r.per_actor_diversity);
   if (!f.json.empty()) write_file_atomic(f.json, to_json(r).dump(1) + "\n");
 }
 
 // Tab. B.6 (--roles): Real, then the model, on role-switching sequences.
 void run_role_eval(const EvalFlags& f, GenerateOptions g, const Skeleton& skeleton) {
   const Config run_config = read_run_config(f.model);
-  fit_sampling_to_model(g, f.sampling, run_config);
+  fit_sampling_to_model(g, f.sampling, run_config, f.model);
   check_role_request(f.roles, !f.role_classifier.empty(), f.reverse, run_config, true);
   if (f.recognizer.empty()) fail("--roles", "needs --recognizer (FID of the segment windows)");
   const auto recognizer = Recognizer::load(f.recognizer, f.device);
@@ -213,10 +217,13 @@ void run_eval(const EvalFlags& f) {
   const auto skeleton = load_skeleton(f.smplx);
   g.skeleton = skeleton;
   torch::manual_seed(f.seed);
+  if (f.per_actor == 1) fail("--per-actor", "needs 2 or more partners of each person to measure their spread (0: off)");
+  if (f.per_actor > 0 && (!f.recognizer.empty() || !f.roles.empty()))
+    fail("--per-actor", "is measured on the joint descriptors: use it without --recognizer and --roles");
   if (!f.roles.empty()) return run_role_eval(f, g, skeleton);
   if (!f.role_classifier.empty()) fail("--role-classifier", "needs --roles auto");
   auto model = load_model(f.model, f.device);
-  fit_sampling_to_model(g, f.sampling, model->config());
+  fit_sampling_to_model(g, f.sampling, model->config(), f.model);
   if (f.recognizer.empty()) {
     if (!f.features.empty()) fail("--features", "needs --recognizer (the features are the recognizer's)");
     return run_recognizer_free(f, *model, g, skeleton);
@@ -273,6 +280,8 @@ void register_eval_commands(CLI::App& app, Commands& commands) {
     sub->add_option("--recognizer", f->recognizer, "recognizer run folder (arflow recognizer train), trained on the same classes");
     sub->add_option("--train-data", f->train_data, "training dataset .h5: with --recognizer, the Real row's FID (test vs training pairs) and the rows of the two trivial baselines (mirrored known person, mean partner); without, the reference distribution and the baselines (required)");
     sub->add_option("--samples", f->samples, "pairs generated per repeat (default 1000 with --recognizer; without: test sequences, the first N, default 200)")->check(CLI::Range(0, 1000000));
+    sub->add_option("--per-actor", f->per_actor, "without --recognizer: also generate K partners of every known person and print their spread, the per-actor diversity (what --beta is for; 0 = off, else 2 or more)")
+        ->check(CLI::Range(0, 1000));
     sub->add_option("--repeats", f->repeats, "with --recognizer: evaluations with seeds seed, seed+1, ... (the paper: 20)")->check(CLI::Range(1, 1000));
     sub->add_flag("--reverse", f->reverse, "evaluate reverse generation: each test reactor (placed at its own start; the actor is never read) -> a generated actor");
     add_sampling_flags(sub, f->sampling);

@@ -1,6 +1,10 @@
 // Subcommands that train and use models: train, sample.
 #include <filesystem>
 #include <iostream>
+#include <optional>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
 
 #include "arflow/baseline.h"
 #include "arflow/checkpoint.h"
@@ -35,7 +39,50 @@ GenerateOptions generate_options(const SamplingFlags& f, bool reverse) {
   return g;
 }
 
-void fit_sampling_to_model(GenerateOptions& g, const SamplingFlags& f, const Config& model) {
+ModelSamplingDefaults read_model_sampling_defaults(const std::string& model_dir) {
+  const std::string path = model_dir + "/sampling.json";
+  ModelSamplingDefaults d;
+  if (!std::filesystem::is_regular_file(path)) return d;
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(read_file_bytes(path));
+  } catch (const nlohmann::json::exception& e) {
+    fail(path, std::string("is not valid JSON: ") + e.what());
+  }
+  if (!j.is_object()) fail(path, "must be a JSON object, e.g. {\"beta\": 0.05}");
+  for (const auto& [key, value] : j.items()) {
+    if (key == "beta" && value.is_number()) d.beta = value.get<double>();
+    else if (key == "guidance" && value.is_string()) d.guidance = value.get<std::string>();
+    else if (key == "beta" || key == "guidance") fail(path, "'" + key + "' has the wrong type (beta: a number, guidance: a string)");
+    else if (key != "comment") fail(path, "unknown key '" + key + "' (known: beta, guidance, comment)");
+  }
+  if (d.guidance && *d.guidance != "none" && *d.guidance != "re-guid" && *d.guidance != "traditional")
+    fail(path, "guidance '" + *d.guidance + "' is not one of none, re-guid, traditional");
+  return d;
+}
+
+void fit_sampling_to_model(GenerateOptions& g, const SamplingFlags& f, const Config& model, const std::string& model_dir) {
+  const auto own = read_model_sampling_defaults(model_dir);
+  std::string used;
+  if (own.guidance && f.guidance_flag->count() == 0) {
+    g.guidance.kind = parse_guidance(*own.guidance);  // read_model_sampling_defaults checked the name
+    used += " --guidance " + *own.guidance;
+  }
+  if (own.beta && f.beta_flag->count() == 0) {
+    g.guidance.beta = *own.beta;
+    std::ostringstream b;
+    b << *own.beta;
+    used += " --beta " + b.str();
+  }
+  if (!used.empty()) {
+    try {
+      check_guidance(g.guidance);
+    } catch (const UserError& e) {
+      fail(model_dir + "/sampling.json", e.what());
+    }
+    std::cerr << "arflow: sampling as " << model_dir << "/sampling.json says:" << used << " (a flag given overrides it)\n";
+    return;
+  }
   if (model.method != "regennet" || !g.guidance.active() || f.guidance_or_beta_given()) return;
   g.guidance.kind = GuidanceKind::None;
   g.guidance.beta = 0;
@@ -150,7 +197,7 @@ void run_sample(const SampleFlags& f) {
   if (!f.roles.empty()) return run_sample_with_roles(f, options);
   if (!f.role_classifier.empty() || !f.roles_out.empty()) fail("--role-classifier", "and --roles-out need --roles");
   auto model = load_model(f.model, f.device);
-  fit_sampling_to_model(options, f.sampling, model->config());
+  fit_sampling_to_model(options, f.sampling, model->config(), f.model);
   const int classes = model->config().model.num_classes;
   if (classes > 0 && (f.label < 0 || f.label >= classes))
     fail("--label", "this model is label-conditioned: give --label 0.." + std::to_string(classes - 1));

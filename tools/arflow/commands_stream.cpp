@@ -85,6 +85,7 @@ void run_stream(const StreamFlags& f) {
   o.label = f.label;
   o.seed = f.seed;
   auto engine = StreamEngine::load(f.model, f.device);
+  fit_sampling_to_model(o.generate, f.sampling, engine->run().config, f.model);
   Reactor reactor(engine, o);
   const int64_t trained = engine->run().config.train.clip_frames;
   if (reactor.context() > trained)

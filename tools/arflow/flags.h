@@ -1,5 +1,6 @@
 #pragma once
 // Flag groups that several subcommands share, declared once.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -86,9 +87,18 @@ inline void add_sampling_flags(CLI::App* sub, SamplingFlags& f) {
 }
 // The options for generate_partner; UserError "--flag: ..." for a value out of range.
 GenerateOptions generate_options(const SamplingFlags& f, bool reverse);
-// A diffusion-baseline run samples without guidance or beta: when neither --guidance nor --beta was
-// given, the defaults become none and 0, said in one line on stderr. Given flags are kept (and the
-// model refuses them with its own message).
-void fit_sampling_to_model(GenerateOptions& g, const SamplingFlags& f, const Config& model);
+// A model folder's own sampling defaults, MODEL/sampling.json, e.g. {"beta": 0.05, "comment": "..."}:
+// the values its card was measured with (models/README.md). Keys: beta, guidance, comment; empty
+// when the file is absent; UserError naming the file for a bad one.
+struct ModelSamplingDefaults {
+  std::optional<double> beta;
+  std::optional<std::string> guidance;
+};
+ModelSamplingDefaults read_model_sampling_defaults(const std::string& model_dir);
+// The defaults a model asks for, where --guidance / --beta were not given: MODEL_DIR/sampling.json's
+// values if it has one; else a diffusion-baseline run samples without guidance or beta (none and 0).
+// Either is said in one line on stderr. Given flags are kept (and the model refuses what it cannot do
+// with its own message).
+void fit_sampling_to_model(GenerateOptions& g, const SamplingFlags& f, const Config& model, const std::string& model_dir);
 
 }  // namespace arflow::cli
