@@ -56,8 +56,13 @@ ModelSamplingDefaults read_model_sampling_defaults(const std::string& model_dir)
     else if (key == "beta" || key == "guidance") fail(path, "'" + key + "' has the wrong type (beta: a number, guidance: a string)");
     else if (key != "comment") fail(path, "unknown key '" + key + "' (known: beta, guidance, comment)");
   }
-  if (d.guidance && *d.guidance != "none" && *d.guidance != "re-guid" && *d.guidance != "traditional")
-    fail(path, "guidance '" + *d.guidance + "' is not one of none, re-guid, traditional");
+  if (d.guidance) {
+    try {
+      parse_guidance(*d.guidance);  // the names --guidance takes
+    } catch (const UserError& e) {
+      fail(path, e.what());
+    }
+  }
   return d;
 }
 
