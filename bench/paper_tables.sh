@@ -39,7 +39,7 @@ mkdir -p "$OUT/variants"
 BASELINE_OFFLINE=${BASELINE_OFFLINE:-1} "$B/variant_tables.sh" "$BUILD" "$DATA" "$REC" "$OUT/variants" 1000 200 1 &
 # A reverse-capable model (origin either: a clip starts at the actor's or the reactor's first
 # root), the same recipe otherwise, for the reverse rows and Tab. B.6.
-[ -f "$OUT/either/model.pt" ] || $A train --data "$DATA/synth_train.h5" --out "$OUT/either" --config small --origin either \
+[ -f "$OUT/either/model.pt" ] || $A train --data "$DATA/synth_train.h5" --out "$OUT/either" --config small --origin either --x0-joint-terms on \
     --steps 1000 --seed 1 > "$OUT/either.log" 2>&1
 wait
 # Tab. 1 at step 4000 (200 pairs, one repeat; the long run has the two-repeat rows) with the

@@ -5,7 +5,8 @@
 # or reverse), ARFlow forward only, and the conditional diffusion baseline forward only.
 # One LibTorch thread, one process at a time, so the other core stays free.
 #   bench/role_table.sh BUILD ARFLOW_RUN BASELINE_RUN RECOGNIZER OUT [TRAIN] [TEST] [CLASSIFIER_STEPS]
-# ARFLOW_RUN needs reverse generation (an x1 run with the x0 head, trained with `--origin either`; the
+# ARFLOW_RUN needs reverse generation (an x1 run with the x0 head, trained with `--origin either
+# --x0-joint-terms on`; the
 # small preset uses origin actor). RECOGNIZER is the plain benchmark's (bench/eval_tables.sh): the segments are 60 frames,
 # its clip length. Defaults: 200 training and 30 test sequences, 600 classifier steps.
 set -eu

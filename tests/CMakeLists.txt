@@ -1,8 +1,9 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 # Per test. make test-asan raises it: the sanitized end-to-end tests (training, eval, roles) run
-# 2-3x slower, and the role-switching one takes about 3 min in Release.
-set(ARFLOW_TEST_TIMEOUT 300 CACHE STRING "seconds a test may run before it fails")
+# 2-3x slower, and the role-switching one takes 2-4 min in Release (241 s alone on the 2-core
+# project machine, 2026-12-19; it timed out at 300 s beside two other processes).
+set(ARFLOW_TEST_TIMEOUT 420 CACHE STRING "seconds a test may run before it fails")
 
 # One test program per concern, plus the end-to-end CLI tests.
 function(arflow_test name)

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <functional>
 #include <iostream>
+#include <set>
 
 #include "arflow/errors.h"
 #include "arflow/checkpoint.h"
@@ -279,6 +280,37 @@ TEST(Losses, PlacementLossIsTheMeanSquaredJointDistance) {
   last[0][3].add_(0.3);
   EXPECT_EQ(placement_loss(skeleton, x1, last.reshape({1, T, kFeatureDim}), mask).item<double>(),
             placement_loss(skeleton, x1, x1_hat, mask).item<double>());
+}
+
+// L_vel: 0 for a prediction off by a constant shift (L_place is not); for one whose root translation
+// alternates by +-d from frame to frame, (2d)^2 per move, 3 moves over 4 real frames: 3 d^2; the
+// moves into and out of a padded frame do not count.
+TEST(Losses, VelocityLossSeesJitterAndNotAConstantOffset) {
+  torch::manual_seed(9);
+  const int64_t T = 5;
+  const auto skeleton = Skeleton::default_adult();
+  auto x1 = random_person(T, 0.2, 0.8);
+  auto mask = torch::tensor({true, true, true, true, false}).reshape({1, T});
+  auto with_offset = [&](const torch::Tensor& offsets) {  // [T] metres along x added to the root translation
+    auto y = x1.clone().reshape({1, T, kNumRows, 6});
+    y.select(2, kTranslationRow).select(-1, 0).add_(offsets.to(y.dtype()));
+    return y.reshape({1, T, kFeatureDim});
+  };
+  auto shifted = with_offset(torch::full({T}, 0.5));
+  EXPECT_LT(velocity_loss(skeleton, x1, shifted, mask).item<double>(), 1e-18);
+  EXPECT_GT(placement_loss(skeleton, x1, shifted, mask).item<double>(), 0.2);
+  const double d = 0.01;
+  auto shaking = with_offset(torch::tensor({d, -d, d, -d, 3.0}));  // the padded last frame far off
+  EXPECT_NEAR(velocity_loss(skeleton, x1, shaking, mask).item<double>(), 3 * d * d, 1e-9);
+  EXPECT_LT(velocity_loss(skeleton, x1, x1, mask).item<double>(), 1e-20);
+  // Moves are whatever FK gives: a float64 recompute from the joints of a random prediction.
+  auto x1_hat = random_person(T, -0.1, 1.1);
+  auto joints = [&](const torch::Tensor& x) {
+    return person_joints(skeleton, features_to_person(x.reshape({T, kNumRows, 6}), torch::zeros({kClipFrameDim}, torch::kFloat64)));
+  };
+  auto moves = [](const torch::Tensor& j) { return j.narrow(0, 1, T - 1) - j.narrow(0, 0, T - 1); };
+  auto d2 = (moves(joints(x1)) - moves(joints(x1_hat))).pow(2).sum(-1).narrow(0, 0, 3);  // the 3 moves between real frames
+  EXPECT_NEAR(velocity_loss(skeleton, x1, x1_hat, mask).item<double>(), d2.sum().item<double>() / (4 * kNumJoints), 1e-9);
 }
 
 TEST(Losses, InteractionLossGradientMatchesFiniteDifferencesAndIsFiniteAtZeroAndPi) {
@@ -769,25 +801,40 @@ TEST(DataParallelLoader, PerSampleDrawsDoNotDependOnTheBatch) {
 }
 
 TEST(DataParallelLoader, ShareWeightedShardLossesSumToTheGlobalLoss) {
-  // Eq. 5 + 6 for ARFlow and the baseline's loss: the masked means of two shards weighted by their
-  // frame shares are the mean over the whole batch, with the same per-sample t and noise.
+  // Eq. 5 + 6 for ARFlow and the baseline's loss, and ARFlow's joint terms (placement and velocity
+  // of both heads): the masked means of two shards weighted by their frame shares are the mean
+  // over the whole batch, with the same per-sample t and noise.
   const auto data = uneven_dataset();
-  Config config = config_preset("tiny");
-  config.model.dropout = 0;
-  config.train.lambda_inter = 1;
-  const FeatureStats stats{torch::zeros({kFeatureDim}), torch::ones({kFeatureDim})};
-  for (const std::string method : {"arflow", "regennet"}) {
-    SCOPED_TRACE(method);
-    config.method = method;
-    auto m = method == "arflow" ? make_arflow_method(config, Skeleton::default_adult())
-                                : make_regennet_method(config, Skeleton::default_adult());
+  struct Case {
+    std::string method;
+    bool joint_terms;
+  };
+  for (const Case& c : {Case{"arflow", false}, Case{"regennet", false}, Case{"arflow", true}}) {
+    SCOPED_TRACE(c.method + (c.joint_terms ? " with the joint terms" : ""));
+    Config config = config_preset("tiny");
+    config.model.dropout = 0;
+    config.method = c.method;
+    config.train.lambda_inter = c.joint_terms ? 0 : 1;
+    config.train.lambda_place = c.joint_terms ? 1 : 0;
+    config.train.lambda_vel = c.joint_terms ? 100 : 0;
+    config.train.x0_joint_terms = c.joint_terms;
+    const FeatureStats stats{torch::zeros({kFeatureDim}), torch::ones({kFeatureDim})};
+    auto m = c.method == "arflow" ? make_arflow_method(config, Skeleton::default_adult())
+                                  : make_regennet_method(config, Skeleton::default_adult());
     torch::manual_seed(0);
     auto net = m->make_network();
     const Batch whole = shard_of(data, 0, 1, 2), first = shard_of(data, 0, 2, 2), second = shard_of(data, 1, 2, 2);
-    const double global = m->loss(*net, whole, stats).total.item<double>();
+    const auto terms = m->loss(*net, whole, stats);
+    const double global = terms.total.item<double>();
     const double summed = m->loss(*net, first, stats).total.item<double>() * first.frame_share +
                           m->loss(*net, second, stats).total.item<double>() * second.frame_share;
     EXPECT_NEAR(summed, global, 1e-5 * global);
+    if (c.joint_terms) {  // all four are there: the x0 head's are what reverse generation reads
+      std::set<std::string> names;
+      for (const auto& part : terms.parts) names.insert(part.first);
+      for (const char* name : {"l_place", "l_vel", "l_place_x0", "l_vel_x0"}) EXPECT_EQ(names.count(name), 1u) << name;
+      continue;
+    }
     const double unweighted = 0.5 * (m->loss(*net, first, stats).total.item<double>() + m->loss(*net, second, stats).total.item<double>());
     EXPECT_GT(std::abs(unweighted - global), 1e-4 * global);  // the plain mean of the shards is not it
   }

@@ -203,6 +203,22 @@ TEST(PhysicalMetrics, IfAndIvOfPairsAndTheSkateOfASlidingFoot) {
   EXPECT_THROW(physical_metrics(a), std::exception);
 }
 
+// Jitter: 0 at rest and in uniform motion; an offset of +-d alternating from frame to frame gives
+// second differences of length 4d; only the generated person (person 1) counts.
+TEST(PhysicalMetrics, JitterIsZeroForUniformMotionAndFourTimesAnAlternatingOffset) {
+  const int64_t T = 7;
+  auto a = standing(T, vec(0, 0, 0), 0.0), far = standing(T, vec(3, 0, 0), 0.0);
+  auto glide = far + torch::arange(T, torch::kFloat64).view({T, 1, 1}) * vec(0.01, 0, 0);
+  EXPECT_EQ(physical_metrics(torch::stack({a, far}).unsqueeze(0)).jitter_mm, 0.0);
+  EXPECT_NEAR(physical_metrics(torch::stack({a, glide}).unsqueeze(0)).jitter_mm, 0.0, 1e-9);
+  const double d = 0.002;  // m
+  auto sign = torch::tensor({1.0, -1.0, 1.0, -1.0, 1.0, -1.0, 1.0}, torch::kFloat64).view({T, 1, 1});
+  auto shaking = glide + sign * vec(0, 0, d);
+  EXPECT_NEAR(physical_metrics(torch::stack({a, shaking}).unsqueeze(0)).jitter_mm, 4 * d * 1000, 1e-9);
+  EXPECT_EQ(physical_metrics(torch::stack({a + sign * vec(0, 0, d), glide}).unsqueeze(0)).jitter_mm,
+            physical_metrics(torch::stack({a, glide}).unsqueeze(0)).jitter_mm);
+}
+
 // ---------------------------------------------------------------- guidance losses
 
 namespace {

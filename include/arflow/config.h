@@ -43,6 +43,10 @@ struct TrainConfig {
   // from a lone reactor, placed at its own start, is in distribution).
   std::string origin = "actor";
   double lambda_place = 0.0;   // weight of our placement term (train.h placement_loss; not the paper's)
+  double lambda_vel = 0.0;     // weight of our joint velocity term (train.h velocity_loss; not the paper's)
+  // The placement and velocity terms on the x0 head's predicted actor too (reverse generation reads
+  // that head), against the true actor; only where the model has the head.
+  bool x0_joint_terms = false;
 };
 
 struct Config {

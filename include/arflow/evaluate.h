@@ -92,7 +92,7 @@ struct RecognitionEvalOptions {
 struct RecognitionRow {
   std::string name;
   bool has_fid = true;
-  Interval fid, accuracy, diversity, multimodality, if_percent, iv_cm3, skate_cm;
+  Interval fid, accuracy, diversity, multimodality, if_percent, iv_cm3, skate_cm, jitter_mm;
 };
 
 struct RecognitionEvalResult {

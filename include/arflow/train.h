@@ -44,6 +44,14 @@ InteractionTerms interaction_loss(const Skeleton& skeleton, const torch::Tensor&
 torch::Tensor placement_loss(const Skeleton& skeleton, const torch::Tensor& x_1, const torch::Tensor& x1_hat,
                              const torch::Tensor& mask);
 
+// Our velocity term (not in the paper; docs/model.md): the squared difference, (m/frame)^2, between
+// the frame-to-frame moves of the FK joints of the predicted and the true person, summed over the
+// moves between adjacent real frames and divided by the real frames (as a mean per frame), so that
+// a prediction whose frames jitter about the right places costs what a viewer sees (L_fm and
+// L_place score each frame on its own). x, x_hat: raw features [B,T,336]; mask [B,T]. 0 for T < 2.
+torch::Tensor velocity_loss(const Skeleton& skeleton, const torch::Tensor& x, const torch::Tensor& x_hat,
+                            const torch::Tensor& mask);
+
 // |v| over the last dim with a finite gradient at v = 0 (sqrt(|v|^2 + eps^2) - eps; error < eps).
 torch::Tensor safe_norm(const torch::Tensor& v, double eps = 1e-8);
 

@@ -159,7 +159,7 @@ nlohmann::json to_json(const EvalResult& r) {
   for (const auto& row : r.rows)
     rows.push_back({{"name", row.name}, {"mpjpe_m", row.mpjpe_m}, {"frechet", row.frechet}, {"diversity", row.diversity},
                     {"if_percent", row.physical.if_percent}, {"iv_cm3", row.physical.iv_cm3},
-                    {"skate_cm", row.physical.skate_cm},
+                    {"skate_cm", row.physical.skate_cm}, {"jitter_mm", row.physical.jitter_mm},
                     {"contact_share", std::isnan(row.contact_share) ? nlohmann::json() : nlohmann::json(row.contact_share)}});
   return {{"sequences", r.sequences}, {"frames", r.frames}, {"steps", r.steps}, {"guidance", r.guidance},
           {"generate_seconds", r.generate_seconds},
@@ -225,6 +225,7 @@ RecognitionRow summarise(const std::string& name, const std::vector<RepeatMetric
   row.if_percent = over([](const RepeatMetrics& r) { return r.physical.if_percent; });
   row.iv_cm3 = over([](const RepeatMetrics& r) { return r.physical.iv_cm3; });
   row.skate_cm = over([](const RepeatMetrics& r) { return r.physical.skate_cm; });
+  row.jitter_mm = over([](const RepeatMetrics& r) { return r.physical.jitter_mm; });
   return row;
 }
 
@@ -341,12 +342,13 @@ nlohmann::json to_json(const RecognitionEvalResult& r) {
     rows.push_back({{"name", row.name}, {"fid", row.has_fid ? interval(row.fid) : nlohmann::json()},
                     {"accuracy", interval(row.accuracy)}, {"diversity", interval(row.diversity)},
                     {"multimodality", interval(row.multimodality)}, {"if", interval(row.if_percent)},
-                    {"iv", interval(row.iv_cm3)}, {"skate", interval(row.skate_cm)}});
+                    {"iv", interval(row.iv_cm3)}, {"skate", interval(row.skate_cm)},
+                    {"jitter", interval(row.jitter_mm)}});
   return {{"samples", r.samples}, {"repeats", r.repeats}, {"frames", r.frames}, {"test_sequences", r.test_sequences},
           {"steps", r.steps}, {"direction", r.reverse ? "reverse" : "forward"}, {"guidance", r.guidance},
           {"model", r.model}, {"model_step", r.model_step}, {"recognizer", r.recognizer},
           {"recognizer_step", r.recognizer_step}, {"ms_per_frame", r.ms_per_frame},
-          {"units", {{"if", "% of frames"}, {"iv", "cm^3 per frame"}, {"skate", "cm"}}}, {"rows", rows}};
+          {"units", {{"if", "% of frames"}, {"iv", "cm^3 per frame"}, {"skate", "cm"}, {"jitter", "mm/frame^2"}}}, {"rows", rows}};
 }
 
 }  // namespace arflow

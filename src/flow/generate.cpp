@@ -142,7 +142,7 @@ torch::Tensor generate_partner(const PartnerModel& model, const torch::Tensor& p
   if (T > c.model.max_frames)
     fail("sample", "the motion has " + std::to_string(T) + " frames, the model takes at most " +
                        std::to_string(c.model.max_frames));
-  static bool warned_length = false, warned_origin = false;
+  static bool warned_length = false, warned_origin = false, warned_head = false;
   if (T > c.train.clip_frames && !warned_length) {
     warned_length = true;
     std::cerr << "arflow: warning: the motion has " << T << " frames; the model was trained on clips of "
@@ -154,6 +154,13 @@ torch::Tensor generate_partner(const PartnerModel& model, const torch::Tensor& p
     std::cerr << "arflow: warning: this model was trained with clips placed at the actor's start (train.origin "
                  "\"actor\"); reverse generation places the clip at the given reactor's start, which it never saw: "
                  "train with --origin either for reverse generation\n";
+  }
+  const bool joint_terms = c.train.lambda_place > 0 || c.train.lambda_vel > 0;
+  if (options.reverse && !c.model.predict_v && joint_terms && !c.train.x0_joint_terms && !warned_head) {
+    warned_head = true;
+    std::cerr << "arflow: warning: reverse generation reads this model's x0 head, which was trained without the "
+                 "placement term (train.x0_joint_terms false): its actors stand worse than its reactors; train with "
+                 "--x0-joint-terms on for reverse generation (docs/model.md)\n";
   }
   torch::Tensor labels;
   if (c.model.num_classes > 0) labels = torch::full({count}, label, torch::kLong);

@@ -278,6 +278,12 @@ FootSteps foot_steps(const torch::Tensor& joints, const torch::Tensor& floor) {
   return {move, both};
 }
 
+// Second differences of joint positions along time: [...,T,55,3] -> [...,T-2,55,3].
+torch::Tensor joint_acceleration(const torch::Tensor& joints) {
+  const int64_t T = joints.size(-3);
+  return joints.narrow(-3, 2, T - 2) - 2 * joints.narrow(-3, 1, T - 2) + joints.narrow(-3, 0, T - 2);
+}
+
 }  // namespace
 
 PhysicalMetrics physical_metrics(const torch::Tensor& joints_in) {
@@ -299,6 +305,7 @@ PhysicalMetrics physical_metrics(const torch::Tensor& joints_in) {
     if (contacts > 0)
       m.skate_cm = (steps.move.norm(2, -1) * steps.both).sum().item<double>() / double(contacts) * 100;
   }
+  if (joints.size(2) > 2) m.jitter_mm = joint_acceleration(other).norm(2, -1).mean().item<double>() * 1000;
   return m;
 }
 

@@ -23,7 +23,8 @@ nlohmann::json to_json(const Config& c) {
                      {"grad_clip", t.grad_clip}, {"weight_decay", t.weight_decay}, {"ema", t.ema},
                      {"lambda_inter", t.lambda_inter}, {"label_dropout", t.label_dropout},
                      {"log_every", t.log_every}, {"save_every", t.save_every}, {"steps", t.steps}, {"origin", t.origin},
-                     {"lambda_place", t.lambda_place}}}};
+                     {"lambda_place", t.lambda_place}, {"lambda_vel", t.lambda_vel},
+                     {"x0_joint_terms", t.x0_joint_terms}}}};
 }
 
 namespace {
@@ -56,6 +57,8 @@ void check_sizes(const Config& c, const std::string& where) {
   in("train.batch", c.train.batch, 1, 1 << 20);
   in("train.clip_frames", c.train.clip_frames, 1, m.max_frames);
   in("train.steps", c.train.steps, 0, 1e12);
+  in("train.lambda_place", c.train.lambda_place, 0, 1e6);
+  in("train.lambda_vel", c.train.lambda_vel, 0, 1e9);
 }
 
 // A field's new value, of the type of its default: whole numbers within int for int fields (a
@@ -106,7 +109,8 @@ Config config_from_json(const nlohmann::json& j, const std::string& where) {
                m["causal"], m["predict_v"], m["x0_head"], m["num_classes"], m["input_variance_floor"]};
     auto& t = merged["train"];
     c.train = {t["lr"], t["warmup"], t["batch"], t["clip_frames"], t["grad_clip"], t["weight_decay"], t["ema"],
-               t["lambda_inter"], t["label_dropout"], t["log_every"], t["save_every"], t["steps"], t["origin"], t["lambda_place"]};
+               t["lambda_inter"], t["label_dropout"], t["log_every"], t["save_every"], t["steps"], t["origin"], t["lambda_place"],
+               t["lambda_vel"], t["x0_joint_terms"]};
     if (c.train.origin != "actor" && c.train.origin != "either") fail(where, "train.origin must be actor or either");
     check_sizes(c, where);
     if (c.method != "arflow" && c.method != "regennet" && c.method != "stgcn")

@@ -99,10 +99,38 @@ InteractionTerms interaction_loss(const Skeleton& skeleton, const torch::Tensor&
           masked_mse(truth.translation_distance, pred.translation_distance, mask)};  // Eq. 6, translation
 }
 
+namespace {
+
+// The two joint terms of a predicted person against the true one: FK joints [B,T,55,3], mask [B,T].
+// masked_mse averages the 3 coordinates too, hence the 3.
+torch::Tensor joint_placement(const torch::Tensor& truth, const torch::Tensor& predicted, const torch::Tensor& mask) {
+  return 3 * masked_mse(truth, predicted, mask);
+}
+
+// The move into frame i is frame i's (frame 0 has none), and only a move between two real frames
+// counts; the mean is per real frame, as every other term's, so that shards weighted by their frame
+// shares sum to the whole batch's loss (data-parallel training).
+torch::Tensor joint_velocity(const torch::Tensor& truth, const torch::Tensor& predicted, const torch::Tensor& mask) {
+  const int64_t T = truth.size(1);
+  if (T < 2) return (predicted * 0).sum();
+  auto step = [T](const torch::Tensor& j) { return j.narrow(1, 1, T - 1) - j.narrow(1, 0, T - 1); };
+  auto real = mask.to(torch::kBool);
+  auto both = real.narrow(1, 1, T - 1) & real.narrow(1, 0, T - 1);  // [B,T-1]
+  auto error = (step(predicted) - step(truth)) * both.to(predicted.dtype()).unsqueeze(-1).unsqueeze(-1);
+  auto per_frame = torch::cat({torch::zeros_like(error.narrow(1, 0, 1)), error}, 1);  // [B,T,55,3]
+  return 3 * masked_mse(per_frame, torch::zeros_like(per_frame), mask);
+}
+
+}  // namespace
+
 torch::Tensor placement_loss(const Skeleton& skeleton, const torch::Tensor& x_1, const torch::Tensor& x1_hat,
                              const torch::Tensor& mask) {
-  // masked_mse averages the 3 coordinates too
-  return 3 * masked_mse(person_joints_of(skeleton, x_1).joints, person_joints_of(skeleton, x1_hat).joints, mask);
+  return joint_placement(person_joints_of(skeleton, x_1).joints, person_joints_of(skeleton, x1_hat).joints, mask);
+}
+
+torch::Tensor velocity_loss(const Skeleton& skeleton, const torch::Tensor& x, const torch::Tensor& x_hat,
+                            const torch::Tensor& mask) {
+  return joint_velocity(person_joints_of(skeleton, x).joints, person_joints_of(skeleton, x_hat).joints, mask);
 }
 
 namespace {
@@ -110,15 +138,27 @@ namespace {
 // The streams of per_sample_random a loss draws from.
 constexpr uint64_t kTimeStream = 1, kLabelDropStream = 2, kNoiseStream = 3;
 
-// out.total += lambda_place L_place + lambda_inter L_inter (Eq. 6) of the predicted reactor x1_hat:
-// [B,T,336] raw features, with their terms logged; nothing for a weight of 0.
+// out.total += lambda_place L_place + lambda_vel L_vel of a predicted person against the true one
+// (raw features [B,T,336]), logged as l_place<suffix>, l_vel<suffix>; nothing for weights of 0.
+void add_joint_terms(LossTerms& out, const Skeleton& skeleton, const TrainConfig& c, const torch::Tensor& truth,
+                     const torch::Tensor& predicted, const torch::Tensor& mask, const std::string& suffix) {
+  if (c.lambda_place <= 0 && c.lambda_vel <= 0) return;
+  const auto joints = person_joints_of(skeleton, truth).joints, joints_hat = person_joints_of(skeleton, predicted).joints;
+  auto add = [&](double weight, const char* name, const torch::Tensor& term) {
+    out.total = out.total + weight * term;
+    out.parts.push_back({name + suffix, term});
+  };
+  if (c.lambda_place > 0) add(c.lambda_place, "l_place", joint_placement(joints, joints_hat, mask));
+  if (c.lambda_vel > 0) add(c.lambda_vel, "l_vel", joint_velocity(joints, joints_hat, mask));
+}
+
+// out.total += the joint terms of the predicted reactor x1_hat (and of the predicted actor x0_hat,
+// where the model has the x0 head: reverse generation reads it) + lambda_inter L_inter (Eq. 6) of
+// x1_hat: raw features [B,T,336] (x0_hat undefined without the head), with their terms logged.
 void add_interaction_loss(LossTerms& out, const Skeleton& skeleton, const TrainConfig& c, const Batch& b,
-                          const torch::Tensor& x1_hat) {
-  if (c.lambda_place > 0) {
-    auto place = placement_loss(skeleton, b.x_1, x1_hat, b.mask);
-    out.total = out.total + c.lambda_place * place;
-    out.parts.push_back({"l_place", place});
-  }
+                          const torch::Tensor& x1_hat, const torch::Tensor& x0_hat = {}) {
+  add_joint_terms(out, skeleton, c, b.x_1, x1_hat, b.mask, "");
+  if (x0_hat.defined() && c.x0_joint_terms) add_joint_terms(out, skeleton, c, b.x_0, x0_hat, b.mask, "_x0");
   const double lambda_inter = c.lambda_inter;
   if (lambda_inter <= 0) return;
   auto inter = interaction_loss(skeleton, b.x_0, b.x_1, x1_hat, b.mask);
@@ -146,7 +186,7 @@ class ARFlowMethod : public TrainingMethod {
                               config_.train.label_dropout, -1);
     }
     auto p = net.forward(x_t, t, labels, b.mask);  // padding frames are hidden from every token
-    torch::Tensor fm, x1_hat;
+    torch::Tensor fm, x1_hat, x0_hat;
     if (config_.model.predict_v) {
       fm = flow_matching_loss(p.v, target_velocity(x_0, x_1, s), b.mask);
       x1_hat = x1_from_velocity(p.v, x_t, t, s);  // Eq. 23
@@ -154,9 +194,10 @@ class ARFlowMethod : public TrainingMethod {
       fm = flow_matching_loss(p.x1_hat, x_1, b.mask);  // Eq. 5
       if (p.x0_hat.defined()) fm = fm + flow_matching_loss(p.x0_hat, x_0, b.mask);
       x1_hat = p.x1_hat;
+      if (p.x0_hat.defined()) x0_hat = denormalise(p.x0_hat, stats);
     }
     LossTerms out{fm, {{"l_fm", fm}}};
-    add_interaction_loss(out, skeleton_, config_.train, b, denormalise(x1_hat, stats));
+    add_interaction_loss(out, skeleton_, config_.train, b, denormalise(x1_hat, stats), x0_hat);
     return out;
   }
 

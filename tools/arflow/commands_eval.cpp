@@ -139,13 +139,15 @@ void print_recognition(const RecognitionEvalResult& r, const std::string& model_
               r.reverse ? "reverse: generated actors" : "forward: generated reactors", model_dir.c_str(),
               (long long)r.model_step, r.guidance.c_str(), r.recognizer.c_str(), (long long)r.recognizer_step,
               r.ms_per_frame);
-  std::printf("%-40s %18s %16s %16s %16s %14s %16s %14s\n", "", "FID", "Acc", "Div", "MModality", "IF %", "IV cm3",
-              "Skate cm");
+  std::printf("%-40s %18s %16s %16s %16s %14s %16s %14s %14s\n", "", "FID", "Acc", "Div", "MModality", "IF %",
+              "IV cm3", "Skate cm", "Jitter mm");
   for (const auto& row : r.rows)
-    std::printf("%-40s %18s %16s %16s %16s %14s %16s %14s\n", row.name.c_str(),
+    std::printf("%-40s %18s %16s %16s %16s %14s %16s %14s %14s\n", row.name.c_str(),
                 row.has_fid ? cell(row.fid, 3).c_str() : "-", cell(row.accuracy, 3).c_str(),
                 cell(row.diversity, 3).c_str(), cell(row.multimodality, 3).c_str(), cell(row.if_percent, 2).c_str(),
-                cell(row.iv_cm3, 1).c_str(), cell(row.skate_cm, 3).c_str());
+                cell(row.iv_cm3, 1).c_str(), cell(row.skate_cm, 3).c_str(), cell(row.jitter_mm, 2).c_str());
+  std::printf("Jitter: the mean length of a joint's acceleration (second difference over adjacent frames) of the "
+              "generated person, mm/frame^2\n");
 }
 
 void run_recognizer_free(const EvalFlags& f, const PartnerModel& model, const GenerateOptions& g, const Skeleton& skeleton) {
@@ -160,16 +162,18 @@ void run_recognizer_free(const EvalFlags& f, const PartnerModel& model, const Ge
               int(r.sequences), f.reverse ? "reactors" : "actors", r.steps,
               f.reverse ? "reverse: generated actors" : "forward: generated reactors", f.model.c_str(),
               (long long)r.model_step, r.guidance.c_str(), 1e3 * r.generate_seconds / r.steps / r.sequences);
-  std::printf("%-44s %9s %10s %9s %8s %10s %9s %8s\n", "", "MPJPE m", "Frechet", "Div.", "IF %", "IV cm3", "Skate cm",
-              "Contact");
+  std::printf("%-44s %9s %10s %9s %8s %10s %9s %10s %8s\n", "", "MPJPE m", "Frechet", "Div.", "IF %", "IV cm3",
+              "Skate cm", "Jitter mm", "Contact");
   for (const auto& row : r.rows) {
     char contact[16] = "-";
     if (!std::isnan(row.contact_share)) std::snprintf(contact, sizeof contact, "%.3f", row.contact_share);
-    std::printf("%-44s %9.4f %10.4f %9.4f %8.2f %10.2f %9.3f %8s\n", row.name.c_str(), row.mpjpe_m, row.frechet,
-                row.diversity, row.physical.if_percent, row.physical.iv_cm3, row.physical.skate_cm, contact);
+    std::printf("%-44s %9.4f %10.4f %9.4f %8.2f %10.2f %9.3f %10.2f %8s\n", row.name.c_str(), row.mpjpe_m,
+                row.frechet, row.diversity, row.physical.if_percent, row.physical.iv_cm3, row.physical.skate_cm,
+                row.physical.jitter_mm, contact);
   }
   std::printf("Contact: the share of the contact classes' pairs (push, handshake, hug, high five, hand over) where a hand "
-              "comes within 6 cm of the other person's joints\n");
+              "comes within 6 cm of the other person's joints; Jitter: the mean length of a joint's acceleration (second "
+              "difference over adjacent frames) of the generated person, mm/frame^2\n");
   if (r.per_actor >= 2)
     std::printf("per-actor diversity (%d %s of each of the %lld known persons, mean descriptor distance within each): %.4f\n",
                 r.per_actor, f.reverse ? "actions" : "reactions", (long long)r.sequences, r.per_actor_diversity);
