@@ -1004,3 +1004,37 @@ TEST(Cli, AModelFoldersSamplingJsonSetsTheDefaultsAndAGivenFlagWins) {
     EXPECT_EQ(count_lines(r.output), 1) << bad << "\n" << r.output;
   }
 }
+
+// --lambda-vel and --x0-joint-terms reach the run's config.json and its log (the x0 head's terms
+// are logged only with the flag); reverse generation from an x1 run with the placement term but
+// without the x0 head's terms warns, and from one with them it does not.
+TEST(Cli, JointTermFlagsReachTheConfigAndTheLogAndReverseWarnsWithoutThem) {
+  TempDir dir;
+  ASSERT_EQ(run("synth --out " + (dir / "d") + " --train 12 --test 2 --frames 30").code, 0);
+  auto train = [&](const std::string& out, const std::string& flags) {
+    auto r = run("train --data " + (dir / "d/synth_train.h5") + " --out " + (dir / out) +
+                 " --config tiny --steps 10 --origin either --lambda-place 1" + flags);
+    ASSERT_EQ(r.code, 0) << r.output;
+  };
+  train("with", " --lambda-vel 5 --x0-joint-terms on");
+  train("without", "");
+  auto config = [&](const std::string& out) { return nlohmann::json::parse(read_file_bytes(dir / (out + "/config.json")))["train"]; };
+  EXPECT_EQ(config("with")["lambda_vel"].get<double>(), 5.0);
+  EXPECT_TRUE(config("with")["x0_joint_terms"].get<bool>());
+  EXPECT_EQ(config("without")["lambda_vel"].get<double>(), 0.0);
+  EXPECT_FALSE(config("without")["x0_joint_terms"].get<bool>());
+  const auto log_with = read_file_bytes(dir / "with/log.jsonl"), log_without = read_file_bytes(dir / "without/log.jsonl");
+  for (const char* term : {"\"l_vel\"", "\"l_place_x0\"", "\"l_vel_x0\""}) {
+    EXPECT_NE(log_with.find(term), std::string::npos) << term;
+    EXPECT_EQ(log_without.find(term), std::string::npos) << term;
+  }
+  write_npy(dir / "pair.npy", small_pair(12));
+  auto reverse = [&](const std::string& out) {
+    auto r = run("sample --model " + (dir / out) + " --actor " + (dir / "pair.npy") + " --reverse --guidance none --beta 0 --steps 2 --out " +
+                 (dir / (out + ".npy")));
+    EXPECT_EQ(r.code, 0) << r.output;
+    return r.output;
+  };
+  EXPECT_NE(reverse("without").find("--x0-joint-terms on"), std::string::npos);
+  EXPECT_EQ(reverse("with").find("--x0-joint-terms on"), std::string::npos);
+}
