@@ -994,9 +994,17 @@ TEST(Cli, AModelFoldersSamplingJsonSetsTheDefaultsAndAGivenFlagWins) {
   EXPECT_EQ(max_abs_diff(by_file, by_flag), 0.0);
   EXPECT_GT(max_abs_diff(by_file, by_default), 1e-4);
   EXPECT_EQ(max_abs_diff(overridden, by_default), 0.0);
+  // beta_correlation likewise: the file's value equals the flag's, and differs from white noise.
+  write_file_atomic(own + "/sampling.json", "{\"beta\": 0.05, \"beta_correlation\": 0.97}\n");
+  auto [smooth_by_file, said_smooth] = sample(own, "", "smooth_file.npy");
+  EXPECT_NE(said_smooth.find("--beta 0.05 --beta-correlation 0.97"), std::string::npos) << said_smooth;
+  auto [smooth_by_flag, unused4] = sample(plain, " --beta 0.05 --beta-correlation 0.97", "smooth_flag.npy");
+  EXPECT_EQ(max_abs_diff(smooth_by_file, smooth_by_flag), 0.0);
+  EXPECT_GT(max_abs_diff(smooth_by_file, by_file), 1e-4);
+  write_file_atomic(own + "/sampling.json", "{\"beta\": 0.05, \"comment\": \"measured in models/README.md\"}\n");
   ASSERT_EQ(run("pack --model " + own + " --out " + (dir / "packed")).code, 0);
   EXPECT_EQ(read_file_bytes(dir / "packed/sampling.json"), read_file_bytes(own + "/sampling.json"));
-  for (const std::string bad : {"{\"beta\": 2}", "{\"bta\": 0.05}", "{\"guidance\": \"sideways\"}", "[0.05]", "{"}) {
+  for (const std::string bad : {"{\"beta\": 2}", "{\"bta\": 0.05}", "{\"beta_correlation\": 1.5}", "{\"beta_correlation\": \"high\"}", "{\"guidance\": \"sideways\"}", "[0.05]", "{"}) {
     write_file_atomic(own + "/sampling.json", bad);
     auto r = run("sample --model " + own + " --actor " + (dir / "pair.npy") + " --steps 2 --out " + (dir / "bad.npy"));
     EXPECT_EQ(r.code, 2) << bad << "\n" << r.output;

@@ -1,5 +1,7 @@
 // src/flow: the probability path, its conversions (Eq. 4, 7/21, 8, 9/24, 11, 12, 19, 23), samplers
 // and guidance (Alg. 1-2, Eq. 13-17).
+#include <cmath>
+
 #include "arflow/config.h"
 #include "arflow/flow.h"
 #include "arflow/generate.h"
@@ -321,6 +323,51 @@ TEST(Guidance, Eq14Eq16Eq17AndTheRandomDirection) {
   EXPECT_LT(max_abs_diff(d.norm(2, -1), a.norm(2, -1)), 1e-12);  // each frame as long as d's
   torch::manual_seed(3);
   EXPECT_TRUE(torch::equal(random_direction(a), d));
+}
+
+TEST(Guidance, CorrelatedNoiseStaysStandardNormalWithCorrelationRhoToTheLagAndContinuesAcrossCalls) {
+  torch::manual_seed(5);
+  auto xi = torch::randn({64, 400, 8}, torch::kFloat64);
+  EXPECT_TRUE(torch::equal(correlate_in_time(xi, 0), xi));
+  const double rho = 0.9;
+  auto e = correlate_in_time(xi, rho);
+  EXPECT_TRUE(torch::equal(e.select(1, 0), xi.select(1, 0)));  // e_0 = xi_0
+  // The recursion recomputed independently, in closed form: e_i = rho^i xi_0 + fresh sum_k rho^(i-k) xi_k.
+  const double fresh = std::sqrt(1 - rho * rho);
+  auto closed = std::pow(rho, 5) * xi.select(1, 0);
+  for (int k = 1; k <= 5; ++k) closed = closed + fresh * std::pow(rho, 5 - k) * xi.select(1, k);
+  EXPECT_LT(max_abs_diff(e.select(1, 5), closed), 1e-12);
+  // Statistics past the start: unit variance, correlation rho^k at lag k (204,800 values each).
+  auto tail = e.narrow(1, 50, 350);
+  EXPECT_NEAR(tail.var().item<double>(), 1.0, 0.03);
+  for (int lag : {1, 2, 5}) {
+    auto a = tail.narrow(1, 0, 350 - lag), b = tail.narrow(1, lag, 350 - lag);
+    EXPECT_NEAR((a * b).mean().item<double>(), std::pow(rho, lag), 0.03) << lag;
+  }
+  EXPECT_NEAR((xi.narrow(1, 0, 399) * xi.narrow(1, 1, 399)).mean().item<double>(), 0.0, 0.01);  // white
+  // A stream's frame at a time, each continuing the last: the same process as one call.
+  std::vector<torch::Tensor> frames = {correlate_in_time(xi.narrow(1, 0, 1), rho)};
+  for (int i = 1; i < 10; ++i) frames.push_back(correlate_in_time(xi.narrow(1, i, 1), rho, frames.back()));
+  EXPECT_LT(max_abs_diff(torch::cat(frames, 1), e.narrow(1, 0, 10)), 1e-12);
+  // rho = 1: one direction for the whole clip.
+  auto constant = correlate_in_time(xi, 1);
+  EXPECT_TRUE(torch::equal(constant.select(1, 399), xi.select(1, 0)));
+  EXPECT_THROW(correlate_in_time(xi.select(1, 0), rho), UserError);
+  GuidanceOptions bad;
+  bad.beta_correlation = 1.5;
+  EXPECT_THROW(check_guidance(bad), UserError);
+  // Through random_direction: each frame still as long as d's, and neighbouring frames' directions
+  // agree far more than white noise's.
+  auto d = torch::ones({4, 200, 336}, torch::kFloat64);
+  torch::manual_seed(3);
+  auto smooth = random_direction(d, nullptr, 0.97), white = random_direction(d);
+  EXPECT_LT(max_abs_diff(smooth.norm(2, -1), d.norm(2, -1)), 1e-9);
+  auto agreement = [](const torch::Tensor& r) {  // mean cosine of frame i and i+1
+    auto u = r / r.norm(2, -1, true);
+    return (u.narrow(1, 0, 199) * u.narrow(1, 1, 199)).sum(-1).mean().item<double>();
+  };
+  EXPECT_GT(agreement(smooth), 0.9);
+  EXPECT_LT(std::abs(agreement(white)), 0.05);
 }
 
 TEST(Guidance, StochasticSamplingIsSeededAndGivesDifferentReactions) {

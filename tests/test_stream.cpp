@@ -230,30 +230,57 @@ TEST(Stream, ASlideCrossfadesIntoTheNextContext) {
 
 TEST(Stream, PushBatchOfSessionsFadingAtDifferentFramesEqualsEachAlone) {
   // Some sessions in a crossfade and some not, at other phases, with other contexts: the batch's
-  // second pass runs on a subset of rows, and beta's noise of that pass is the first pass's.
-  auto engine = std::make_shared<StreamEngine>(tiny_run(1, 40));
-  GenerateOptions g = re_guid();
-  g.guidance.beta = 0.2;
-  auto options = [&](int64_t context, int64_t fade, uint64_t seed) {
-    auto o = with(g, context, seed);
-    o.fade = fade;
-    return o;
-  };
-  const std::vector<StreamOptions> kinds = {options(12, 3, 1), options(10, 0, 2), options(16, 5, 3)};
-  std::vector<torch::Tensor> actors = {moving_person(35, 21), moving_person(30, 22), moving_person(30, 23)};
-  std::vector<std::unique_ptr<Reactor>> batched;
-  for (const auto& o : kinds) batched.push_back(std::make_unique<Reactor>(engine, o));
-  std::vector<std::vector<torch::Tensor>> out(3);
-  for (int64_t h = 0; h < 5; ++h) out[0].push_back(batched[0]->push(actors[0][h]));  // session 0 is 5 frames ahead
-  for (int64_t h = 0; h < 30; ++h) {
-    auto frames = torch::stack({actors[0][5 + h], actors[1][h], actors[2][h]});
-    auto reactions = Reactor::push_batch({batched[0].get(), batched[1].get(), batched[2].get()}, frames);
-    for (int k = 0; k < 3; ++k) out[k].push_back(reactions[k]);
+  // second pass runs on a subset of rows, and beta's noise of that pass is the first pass's; with
+  // beta_correlation each session's noise continues its own last frame's.
+  for (double correlation : {0.0, 0.8}) {
+    SCOPED_TRACE(correlation);
+    auto engine = std::make_shared<StreamEngine>(tiny_run(1, 40));
+    GenerateOptions g = re_guid();
+    g.guidance.beta = 0.2;
+    g.guidance.beta_correlation = correlation;
+    auto options = [&](int64_t context, int64_t fade, uint64_t seed) {
+      auto o = with(g, context, seed);
+      o.fade = fade;
+      return o;
+    };
+    const std::vector<StreamOptions> kinds = {options(12, 3, 1), options(10, 0, 2), options(16, 5, 3)};
+    std::vector<torch::Tensor> actors = {moving_person(35, 21), moving_person(30, 22), moving_person(30, 23)};
+    std::vector<std::unique_ptr<Reactor>> batched;
+    for (const auto& o : kinds) batched.push_back(std::make_unique<Reactor>(engine, o));
+    std::vector<std::vector<torch::Tensor>> out(3);
+    for (int64_t h = 0; h < 5; ++h) out[0].push_back(batched[0]->push(actors[0][h]));  // session 0 is 5 frames ahead
+    for (int64_t h = 0; h < 30; ++h) {
+      auto frames = torch::stack({actors[0][5 + h], actors[1][h], actors[2][h]});
+      auto reactions = Reactor::push_batch({batched[0].get(), batched[1].get(), batched[2].get()}, frames);
+      for (int k = 0; k < 3; ++k) out[k].push_back(reactions[k]);
+    }
+    for (int k = 0; k < 3; ++k) {
+      Reactor alone(engine, kinds[k]);
+      EXPECT_LT(motion_diff(torch::stack(out[k]), streamed(alone, actors[k])), 1e-4) << "session " << k;
+    }
   }
-  for (int k = 0; k < 3; ++k) {
-    Reactor alone(engine, kinds[k]);
-    EXPECT_LT(motion_diff(torch::stack(out[k]), streamed(alone, actors[k])), 1e-4) << "session " << k;
-  }
+}
+
+TEST(Stream, CorrelatedBetaContinuesEachSessionsNoiseAndResetRestartsIt) {
+  auto engine = std::make_shared<StreamEngine>(tiny_run());
+  auto actor = moving_person(8, 11);
+  GenerateOptions white;
+  white.guidance.beta = 0.2;
+  GenerateOptions smooth = white;
+  smooth.guidance.beta_correlation = 0.9;
+  Reactor a(engine, with(white, 0, 7)), b(engine, with(smooth, 0, 7));
+  auto sa = streamed(a, actor), sb = streamed(b, actor);
+  // The first frame's draws start the process (e_0 = xi_0): the same reaction; later frames differ.
+  EXPECT_LT(motion_diff(sa.narrow(0, 0, 1), sb.narrow(0, 0, 1)), 1e-6);
+  EXPECT_GT(motion_diff(sa.narrow(0, 1, 7), sb.narrow(0, 1, 7)), 1e-4);
+  b.reset();  // forgets the last frame's noise and reseeds
+  EXPECT_EQ(max_abs_diff(streamed(b, actor), sb), 0.0);
+  // Batched beside another session, each continues its own noise.
+  Reactor other(engine, with(smooth, 0, 8));
+  b.reset();
+  std::vector<torch::Tensor> rows;
+  for (int h = 0; h < 8; ++h) rows.push_back(Reactor::push_batch({&other, &b}, torch::stack({actor[h], actor[h]}))[1]);
+  EXPECT_LT(motion_diff(torch::stack(rows), sb), 1e-4);
 }
 
 TEST(Stream, BetaIsSeededPerSession) {

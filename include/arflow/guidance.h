@@ -31,9 +31,14 @@ struct GuidanceOptions {
   double w = 0.7;          // RE-GUID's weight of the predicted start x0_hat against the true x_0 (Eq. 14)
   double lambda_foot = 0;  // weight of the foot-slide loss in L_ref-guid = L_pene + lambda_foot L_foot (App. D.4)
   double beta = 0;         // stochastic sampling (Eq. 16-17) with any kind; 0 = deterministic
+  // Ours (the paper leaves d_random undefined): the correlation of beta's noise from one frame to
+  // the next, in [0,1]. 0 = a fresh direction every frame (white in time, which shakes the generated
+  // person: docs/model.md); rho > 0 = an AR(1) process along time (correlate_in_time).
+  double beta_correlation = 0;
   // The Gaussian source of beta's random direction: a CPU float tensor of standard normals shaped
-  // like its argument. Unset: torch's global generator (the streaming engine gives each session
-  // its own seeded generator).
+  // like its argument, already correlated along time as beta_correlation asks. Unset: torch's
+  // global generator, through correlate_in_time (the streaming engine gives each session its own
+  // seeded generator and keeps each session's last frame of noise).
   std::function<torch::Tensor(const torch::Tensor& like)> noise;
   bool active() const { return kind != GuidanceKind::None || beta > 0; }
 };
@@ -42,7 +47,7 @@ struct GuidanceOptions {
 GuidanceKind parse_guidance(const std::string& name);
 // "none", or e.g. "re-guid lambda_pene=2 zeta=0.5 w=0.7 lambda_foot=0 beta=0.001" (for tables).
 std::string describe(const GuidanceOptions& options);
-// UserError "<flag>: ..." for a negative lambda or zeta, or w or beta outside [0, 1].
+// UserError "<flag>: ..." for a negative lambda or zeta, or w, beta or beta_correlation outside [0, 1].
 void check_guidance(const GuidanceOptions& options);
 
 // The loss guidance descends: L_ref-guid = L_pene + lambda_foot L_foot of the generated person
@@ -77,8 +82,18 @@ torch::Tensor guided_endpoint(const torch::Tensor& x_hat, const GuidanceLoss& lo
 // the length of d in that frame, so that beta is the share of the step that is random whatever
 // the step's size. Drawn on the CPU from `noise` (GuidanceOptions::noise), or else from torch's
 // global generator (seeded: --seed), then moved. d: [B,T,D] -> [B,T,D]
+// rho: beta_correlation, applied to the global generator's draws (a given `noise` is already
+// correlated).
 torch::Tensor random_direction(const torch::Tensor& d,
-                               const std::function<torch::Tensor(const torch::Tensor&)>& noise = nullptr);
+                               const std::function<torch::Tensor(const torch::Tensor&)>& noise = nullptr,
+                               double rho = 0);
+
+// beta's noise made smooth in time (ours): standard normals xi [B,T,D] -> e [B,T,D] with
+// e_i = rho e_{i-1} + sqrt(1 - rho^2) xi_i, so every entry stays standard normal and the correlation
+// of frames k apart is rho^k. e_0 = xi_0, or, given `previous` [B,1,D] (the last frame of an
+// earlier call: a stream, one frame at a time), rho previous + sqrt(1 - rho^2) xi_0. rho = 0
+// returns xi.
+torch::Tensor correlate_in_time(const torch::Tensor& xi, double rho, const torch::Tensor& previous = {});
 
 // What a guided generation adds to the sampler.
 struct GuidanceParts {

@@ -98,7 +98,8 @@ class Reactor {
   // The N Euler steps of one frame for `sessions` over their current (or, with incoming, their
   // next) contexts' caches: x_start [S,1,336] -> the final x [S,1,336] and the state at each step
   // [S,N,336]; each step's token joins those caches. beta's noise: without `rows`, each session
-  // draws its own rows and every draw [S,...] is appended to `drawn`; with rows [S'] (int64, CPU:
+  // draws its own rows, continuing its beta_noise_ (correlate_in_time), and every draw [S,...] is
+  // appended to `drawn`; with rows [S'] (int64, CPU:
   // these sessions' rows in that first pass) the draws are replayed, so both passes of a
   // crossfade see the same noise and the generators advance as without one.
   static std::pair<torch::Tensor, torch::Tensor> run_steps(const std::vector<Reactor*>& sessions,
@@ -116,6 +117,7 @@ class Reactor {
   std::vector<std::vector<KVCache>> incoming_; // [step][layer] the next context during a fade, else empty
   std::deque<torch::Tensor> tokens_;           // per held frame: its state at every step [N,336]
   at::Generator generator_;
+  std::vector<torch::Tensor> beta_noise_;      // [step] the last frame's noise of beta [1,1,336] (beta_correlation)
 };
 
 // The frame formats of `arflow stream`. A JSON frame is 56x3 numbers, nested [[x,y,z],...] or flat

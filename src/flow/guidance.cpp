@@ -1,5 +1,6 @@
 #include "arflow/guidance.h"
 
+#include <cmath>
 #include <memory>
 #include <sstream>
 
@@ -28,7 +29,9 @@ std::string describe(const GuidanceOptions& o) {
     if (o.kind == GuidanceKind::ReGuid) out += " w=" + num(o.w);
     out += " lambda_foot=" + num(o.lambda_foot);
   }
-  return out + " beta=" + num(o.beta);
+  out += " beta=" + num(o.beta);
+  if (o.beta > 0 && o.beta_correlation > 0) out += " beta_correlation=" + num(o.beta_correlation);
+  return out;
 }
 
 void check_guidance(const GuidanceOptions& o) {
@@ -40,6 +43,8 @@ void check_guidance(const GuidanceOptions& o) {
     fail("--zeta-touch", "must be 0 or more (or -1 for --zeta's value), got " + std::to_string(o.zeta_touch));
   if (!in(o.w, 0, 1)) fail("--w", "must be in [0, 1], got " + std::to_string(o.w));
   if (!in(o.beta, 0, 1)) fail("--beta", "must be in [0, 1], got " + std::to_string(o.beta));
+  if (!in(o.beta_correlation, 0, 1))
+    fail("--beta-correlation", "must be in [0, 1], got " + std::to_string(o.beta_correlation));
 }
 
 GuidanceLoss::GuidanceLoss(const Skeleton& skeleton, const torch::Tensor& known_raw, double zeta, double lambda_foot,
@@ -92,8 +97,19 @@ torch::Tensor guided_endpoint(const torch::Tensor& x_hat, const GuidanceLoss& lo
   return x_hat - lambda * grad / stats.std.to(x_hat.device());  // Eq. 13: raw - lambda grad, normalised
 }
 
-torch::Tensor random_direction(const torch::Tensor& d, const std::function<torch::Tensor(const torch::Tensor&)>& source) {
-  auto noise = (source ? source(d) : torch::randn(d.sizes(), torch::kFloat32)).to(d.options());
+torch::Tensor correlate_in_time(const torch::Tensor& xi, double rho, const torch::Tensor& previous) {
+  if (xi.dim() != 3) fail("correlate_in_time", "noise must be [B,T,D], got " + c10::str(xi.sizes()));
+  if (rho == 0) return xi;
+  const double fresh = std::sqrt(1 - rho * rho);
+  auto e = xi.clone();
+  if (previous.defined()) e.select(1, 0).mul_(fresh).add_(previous.select(1, 0), rho);
+  for (int64_t i = 1; i < e.size(1); ++i) e.select(1, i).mul_(fresh).add_(e.select(1, i - 1), rho);
+  return e;
+}
+
+torch::Tensor random_direction(const torch::Tensor& d, const std::function<torch::Tensor(const torch::Tensor&)>& source,
+                               double rho) {
+  auto noise = (source ? source(d) : correlate_in_time(torch::randn(d.sizes(), torch::kFloat32), rho)).to(d.options());
   auto norm = [](const torch::Tensor& x) { return x.norm(2, -1, true); };
   return noise / norm(noise).clamp_min(1e-12) * norm(d);
 }
@@ -114,10 +130,10 @@ Ends ends_of(StepState& s, Direction direction) {
 torch::Tensor stochastic_next(const StepState& s, Direction direction, const GuidanceOptions& o, double sigma_min) {
   const double beta = o.beta;
   if (direction == Direction::Forward) {
-    auto d_mix = mixed_direction(s.x0_hat, s.x1_hat, random_direction(s.x0_hat - s.x1_hat, o.noise), beta);
+    auto d_mix = mixed_direction(s.x0_hat, s.x1_hat, random_direction(s.x0_hat - s.x1_hat, o.noise, o.beta_correlation), beta);
     return stochastic_reproject(s.x1_hat, s.x0_hat, d_mix, s.t_next, sigma_min);
   }
-  auto d_mix = mixed_direction(s.x1_hat, s.x0_hat, random_direction(s.x1_hat - s.x0_hat, o.noise), beta);
+  auto d_mix = mixed_direction(s.x1_hat, s.x0_hat, random_direction(s.x1_hat - s.x0_hat, o.noise, o.beta_correlation), beta);
   return stochastic_reproject_reverse(s.x0_hat, d_mix, s.t_next, sigma_min);
 }
 

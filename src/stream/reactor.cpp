@@ -50,6 +50,7 @@ void Reactor::reset() {
   incoming_.clear();
   frame_ = torch::Tensor();
   generator_ = at::make_generator<at::CPUGeneratorImpl>(options_.seed);
+  beta_noise_.clear();
 }
 
 torch::Tensor Reactor::labels() const {
@@ -155,8 +156,8 @@ torch::Tensor Reactor::push_batch(const std::vector<Reactor*>& sessions, const t
       for (auto& layers : *contexts)
         for (auto& c : layers) used.emplace_back(&c, c.used);
   torch::Tensor x, held;
+  std::vector<torch::Tensor> drawn;  // beta's noise of this frame [S,1,336] per step, drawn once for both passes
   try {
-    std::vector<torch::Tensor> drawn;  // beta's noise of this frame, drawn once for both passes
     std::tie(x, held) = run_steps(sessions, x_start, false, drawn);  // [S,1,336], [S,N,336]
     if (!fading.empty()) {  // the crossfade from the current context's output to the next one's
       const auto rows = torch::tensor(fading, torch::kLong);
@@ -179,6 +180,8 @@ torch::Tensor Reactor::push_batch(const std::vector<Reactor*>& sessions, const t
   for (int64_t s = 0; s < S; ++s) {
     sessions[s]->tokens_.push_back(held[s].clone());
     ++sessions[s]->pushed_;
+    sessions[s]->beta_noise_.clear();  // what the next frame's noise continues
+    for (const auto& d : drawn) sessions[s]->beta_noise_.push_back(d.narrow(0, s, 1));
   }
   auto partner = features_to_person(denormalise(x, run.stats).reshape({S, 1, kNumRows, 6}), clip_frame);  // [S,1,56,3]
   return partner.squeeze(1).cpu();
@@ -200,7 +203,12 @@ std::pair<torch::Tensor, torch::Tensor> Reactor::run_steps(const std::vector<Rea
     std::vector<torch::Tensor> per_session;  // each session draws its own rows
     auto row_sizes = like.sizes().vec();
     row_sizes[0] = 1;
-    for (auto* r : sessions) per_session.push_back(torch::randn(row_sizes, r->generator_, torch::kFloat32));
+    const size_t draw = drawn.size();
+    for (auto* r : sessions) {
+      const auto previous = draw < r->beta_noise_.size() ? r->beta_noise_[draw] : torch::Tensor();
+      per_session.push_back(correlate_in_time(torch::randn(row_sizes, r->generator_, torch::kFloat32),
+                                              guidance.beta_correlation, previous));
+    }
     drawn.push_back(torch::cat(per_session));
     return drawn.back();
   };

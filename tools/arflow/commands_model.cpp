@@ -35,6 +35,7 @@ GenerateOptions generate_options(const SamplingFlags& f, bool reverse) {
   g.guidance.w = f.w;
   g.guidance.lambda_foot = f.lambda_foot;
   g.guidance.beta = f.beta;
+  g.guidance.beta_correlation = f.beta_correlation;
   check_guidance(g.guidance);
   return g;
 }
@@ -52,9 +53,11 @@ ModelSamplingDefaults read_model_sampling_defaults(const std::string& model_dir)
   if (!j.is_object()) fail(path, "must be a JSON object, e.g. {\"beta\": 0.05}");
   for (const auto& [key, value] : j.items()) {
     if (key == "beta" && value.is_number()) d.beta = value.get<double>();
+    else if (key == "beta_correlation" && value.is_number()) d.beta_correlation = value.get<double>();
     else if (key == "guidance" && value.is_string()) d.guidance = value.get<std::string>();
-    else if (key == "beta" || key == "guidance") fail(path, "'" + key + "' has the wrong type (beta: a number, guidance: a string)");
-    else if (key != "comment") fail(path, "unknown key '" + key + "' (known: beta, guidance, comment)");
+    else if (key == "beta" || key == "beta_correlation" || key == "guidance")
+      fail(path, "'" + key + "' has the wrong type (beta, beta_correlation: a number, guidance: a string)");
+    else if (key != "comment") fail(path, "unknown key '" + key + "' (known: beta, beta_correlation, guidance, comment)");
   }
   if (d.guidance) {
     try {
@@ -73,12 +76,15 @@ void fit_sampling_to_model(GenerateOptions& g, const SamplingFlags& f, const Con
     g.guidance.kind = parse_guidance(*own.guidance);  // read_model_sampling_defaults checked the name
     used += " --guidance " + *own.guidance;
   }
-  if (own.beta && f.beta_flag->count() == 0) {
-    g.guidance.beta = *own.beta;
+  auto take = [&](const std::optional<double>& value, const CLI::Option* flag, double& to, const std::string& name) {
+    if (!value || flag->count() > 0) return;
+    to = *value;
     std::ostringstream b;
-    b << *own.beta;
-    used += " --beta " + b.str();
-  }
+    b << *value;
+    used += " " + name + " " + b.str();
+  };
+  take(own.beta, f.beta_flag, g.guidance.beta, "--beta");
+  take(own.beta_correlation, f.beta_correlation_flag, g.guidance.beta_correlation, "--beta-correlation");
   if (!used.empty()) {
     try {
       check_guidance(g.guidance);

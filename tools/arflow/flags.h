@@ -68,8 +68,9 @@ inline DistributedOptions distributed_or_launch(const DistributedFlags& f) {
 struct SamplingFlags {
   int steps = 5;
   std::string guidance = "re-guid", x0_from = "eq11";
-  double lambda_pene = 2, zeta = 0.5, zeta_touch = 0, w = 0.7, lambda_foot = 0, beta = 0.001;
-  CLI::Option *guidance_flag = nullptr, *beta_flag = nullptr;  // to tell a default from a given value
+  double lambda_pene = 2, zeta = 0.5, zeta_touch = 0, w = 0.7, lambda_foot = 0, beta = 0.001, beta_correlation = 0;
+  // to tell a default from a given value
+  CLI::Option *guidance_flag = nullptr, *beta_flag = nullptr, *beta_correlation_flag = nullptr;
   bool guidance_or_beta_given() const { return guidance_flag->count() > 0 || beta_flag->count() > 0; }
 };
 inline void add_sampling_flags(CLI::App* sub, SamplingFlags& f) {
@@ -82,20 +83,21 @@ inline void add_sampling_flags(CLI::App* sub, SamplingFlags& f) {
   sub->add_option("--w", f.w, "re-guid: weight of the predicted start against the true one (Eq. 14), in [0,1]; 1 = no correction");
   sub->add_option("--lambda-foot", f.lambda_foot, "weight of the foot-slide term in the guidance loss (App. D.4; the paper uses 0.5), 0 or more");
   f.beta_flag = sub->add_option("--beta", f.beta, "stochastic sampling: share of each step's direction that is random (Eq. 16-17), in [0,1]; 0 = deterministic. Works with any --guidance");
+  f.beta_correlation_flag = sub->add_option("--beta-correlation", f.beta_correlation, "ours, not the paper's: correlation of --beta's random direction from one frame to the next, in [0,1]; 0 = a fresh direction every frame (white noise, which shakes the generated person); 0.97 keeps the diversity and not the shake (docs/model.md)");
   sub->add_option("--x0-from", f.x0_from, "forward x1-prediction: x0_hat by Eq. 11 (eq11, the paper's) or from the model's x0 head (head)")
       ->check(CLI::IsMember({"eq11", "head"}));
 }
 // The options for generate_partner; UserError "--flag: ..." for a value out of range.
 GenerateOptions generate_options(const SamplingFlags& f, bool reverse);
 // A model folder's own sampling defaults, MODEL/sampling.json, e.g. {"beta": 0.05, "comment": "..."}:
-// the values its card was measured with (models/README.md). Keys: beta, guidance, comment; empty
-// when the file is absent; UserError naming the file for a bad one.
+// the values its card was measured with (models/README.md). Keys: beta, beta_correlation, guidance,
+// comment; empty when the file is absent; UserError naming the file for a bad one.
 struct ModelSamplingDefaults {
-  std::optional<double> beta;
+  std::optional<double> beta, beta_correlation;
   std::optional<std::string> guidance;
 };
 ModelSamplingDefaults read_model_sampling_defaults(const std::string& model_dir);
-// The defaults a model asks for, where --guidance / --beta were not given: MODEL_DIR/sampling.json's
+// The defaults a model asks for, where --guidance / --beta / --beta-correlation were not given: MODEL_DIR/sampling.json's
 // values if it has one; else a diffusion-baseline run samples without guidance or beta (none and 0).
 // Either is said in one line on stderr. Given flags are kept (and the model refuses what it cannot do
 // with its own message).
