@@ -5,7 +5,7 @@
 # against two trivial baselines. Ends by writing demo/out/viewer.html (every generated reaction next
 # to the real one) and a GIF. Sampling uses RE-GUID (the default: lambda_pene 2, zeta 0.5, w 0.7,
 # beta 0.001, or what the model folder's sampling.json says: models/synth-small samples with beta
-# 0.05); the evaluation prints the intersection frequency / volume next to the real data's.
+# 0.05, its noise correlated 0.97 from frame to frame); the evaluation prints the intersection frequency / volume next to the real data's.
 set -euo pipefail
 build=${1:-build}
 out=demo/out
