@@ -1013,7 +1013,7 @@ TEST(Cli, AModelFoldersSamplingJsonSetsTheDefaultsAndAGivenFlagWins) {
   }
 }
 
-// --lambda-vel and --x0-joint-terms reach the run's config.json and its log (the x0 head's terms
+// --lambda-vel, --vel-joints and --x0-joint-terms reach the run's config.json and its log (the x0 head's terms
 // are logged only with the flag); reverse generation from an x1 run with the placement term but
 // without the x0 head's terms warns, and from one with them it does not.
 TEST(Cli, JointTermFlagsReachTheConfigAndTheLogAndReverseWarnsWithoutThem) {
@@ -1024,13 +1024,15 @@ TEST(Cli, JointTermFlagsReachTheConfigAndTheLogAndReverseWarnsWithoutThem) {
                  " --config tiny --steps 10 --origin either --lambda-place 1" + flags);
     ASSERT_EQ(r.code, 0) << r.output;
   };
-  train("with", " --lambda-vel 5 --x0-joint-terms on");
+  train("with", " --lambda-vel 5 --vel-joints root --x0-joint-terms on");
   train("without", "");
   auto config = [&](const std::string& out) { return nlohmann::json::parse(read_file_bytes(dir / (out + "/config.json")))["train"]; };
   EXPECT_EQ(config("with")["lambda_vel"].get<double>(), 5.0);
   EXPECT_TRUE(config("with")["x0_joint_terms"].get<bool>());
   EXPECT_EQ(config("without")["lambda_vel"].get<double>(), 0.0);
   EXPECT_FALSE(config("without")["x0_joint_terms"].get<bool>());
+  EXPECT_EQ(config("with")["vel_joints"].get<std::string>(), "root");
+  EXPECT_EQ(config("without")["vel_joints"].get<std::string>(), "all");
   const auto log_with = read_file_bytes(dir / "with/log.jsonl"), log_without = read_file_bytes(dir / "without/log.jsonl");
   for (const char* term : {"\"l_vel\"", "\"l_place_x0\"", "\"l_vel_x0\""}) {
     EXPECT_NE(log_with.find(term), std::string::npos) << term;

@@ -311,6 +311,17 @@ TEST(Losses, VelocityLossSeesJitterAndNotAConstantOffset) {
   auto moves = [](const torch::Tensor& j) { return j.narrow(0, 1, T - 1) - j.narrow(0, 0, T - 1); };
   auto d2 = (moves(joints(x1)) - moves(joints(x1_hat))).pow(2).sum(-1).narrow(0, 0, 3);  // the 3 moves between real frames
   EXPECT_NEAR(velocity_loss(skeleton, x1, x1_hat, mask).item<double>(), d2.sum().item<double>() / (4 * kNumJoints), 1e-9);
+  // Root only (vel_joints "root"): the pelvis' moves alone. A shaking root moves every joint alike,
+  // so both see the same 3d^2; a shaking finger is seen by the whole-body term and not by the root's.
+  EXPECT_NEAR(velocity_loss(skeleton, x1, shaking, mask, true).item<double>(), 3 * d * d, 1e-9);
+  auto finger = x1.clone().reshape({1, T, kNumRows, 6});
+  finger.select(2, 40).select(-1, 1).add_(torch::tensor({0.3, -0.3, 0.3, -0.3, 0.0}, finger.options()));
+  finger = finger.reshape({1, T, kFeatureDim});
+  EXPECT_GT(velocity_loss(skeleton, x1, finger, mask).item<double>(), 1e-8);
+  EXPECT_LT(velocity_loss(skeleton, x1, finger, mask, true).item<double>(), 1e-20);
+  auto pelvis = [&](const torch::Tensor& x) { return joints(x).narrow(1, 0, 1); };
+  auto p2 = (moves(pelvis(x1)) - moves(pelvis(x1_hat))).pow(2).sum(-1).narrow(0, 0, 3);
+  EXPECT_NEAR(velocity_loss(skeleton, x1, x1_hat, mask, true).item<double>(), p2.sum().item<double>() / 4, 1e-9);
 }
 
 TEST(Losses, InteractionLossGradientMatchesFiniteDifferencesAndIsFiniteAtZeroAndPi) {

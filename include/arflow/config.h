@@ -47,6 +47,9 @@ struct TrainConfig {
   // The placement and velocity terms on the x0 head's predicted actor too (reverse generation reads
   // that head), against the true actor; only where the model has the head.
   bool x0_joint_terms = false;
+  // The joints the velocity term sees: "all" 55, or "root" (the pelvis alone, where the generated
+  // person's jitter starts: docs/model.md).
+  std::string vel_joints = "all";
 };
 
 struct Config {

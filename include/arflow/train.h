@@ -49,8 +49,9 @@ torch::Tensor placement_loss(const Skeleton& skeleton, const torch::Tensor& x_1,
 // moves between adjacent real frames and divided by the real frames (as a mean per frame), so that
 // a prediction whose frames jitter about the right places costs what a viewer sees (L_fm and
 // L_place score each frame on its own). x, x_hat: raw features [B,T,336]; mask [B,T]. 0 for T < 2.
+// root_only: the pelvis alone (TrainConfig::vel_joints "root").
 torch::Tensor velocity_loss(const Skeleton& skeleton, const torch::Tensor& x, const torch::Tensor& x_hat,
-                            const torch::Tensor& mask);
+                            const torch::Tensor& mask, bool root_only = false);
 
 // |v| over the last dim with a finite gradient at v = 0 (sqrt(|v|^2 + eps^2) - eps; error < eps).
 torch::Tensor safe_norm(const torch::Tensor& v, double eps = 1e-8);

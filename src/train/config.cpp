@@ -24,7 +24,7 @@ nlohmann::json to_json(const Config& c) {
                      {"lambda_inter", t.lambda_inter}, {"label_dropout", t.label_dropout},
                      {"log_every", t.log_every}, {"save_every", t.save_every}, {"steps", t.steps}, {"origin", t.origin},
                      {"lambda_place", t.lambda_place}, {"lambda_vel", t.lambda_vel},
-                     {"x0_joint_terms", t.x0_joint_terms}}}};
+                     {"x0_joint_terms", t.x0_joint_terms}, {"vel_joints", t.vel_joints}}}};
 }
 
 namespace {
@@ -110,8 +110,9 @@ Config config_from_json(const nlohmann::json& j, const std::string& where) {
     auto& t = merged["train"];
     c.train = {t["lr"], t["warmup"], t["batch"], t["clip_frames"], t["grad_clip"], t["weight_decay"], t["ema"],
                t["lambda_inter"], t["label_dropout"], t["log_every"], t["save_every"], t["steps"], t["origin"], t["lambda_place"],
-               t["lambda_vel"], t["x0_joint_terms"]};
+               t["lambda_vel"], t["x0_joint_terms"], t["vel_joints"]};
     if (c.train.origin != "actor" && c.train.origin != "either") fail(where, "train.origin must be actor or either");
+    if (c.train.vel_joints != "all" && c.train.vel_joints != "root") fail(where, "train.vel_joints must be all or root");
     check_sizes(c, where);
     if (c.method != "arflow" && c.method != "regennet" && c.method != "stgcn")
       fail(where, "method must be arflow, regennet or stgcn");

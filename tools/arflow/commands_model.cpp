@@ -107,7 +107,7 @@ struct TrainFlags {
               condition = "none", device = "cpu", smplx, origin;
   int64_t steps = 0, batch = 0, save_every = 0;
   double lr = 0, lambda_inter = -1, lambda_place = -1, lambda_vel = -1;
-  std::string x0_joint_terms;
+  std::string x0_joint_terms, vel_joints;
   uint64_t seed = 0;
   bool resume = false, skip_nonfinite = false, skip_bad = false, no_x0_head = false;
   DistributedFlags distributed;
@@ -130,6 +130,7 @@ void run_train(const TrainFlags& f) {
   if (f.lambda_place >= 0) o.config.train.lambda_place = f.lambda_place;
   if (f.lambda_vel >= 0) o.config.train.lambda_vel = f.lambda_vel;
   if (!f.x0_joint_terms.empty()) o.config.train.x0_joint_terms = f.x0_joint_terms == "on";
+  if (!f.vel_joints.empty()) o.config.train.vel_joints = f.vel_joints;
   if (f.no_x0_head) o.config.model.x0_head = false;
   if (f.condition == "label") {
     o.config.model.num_classes = read_dataset_structure(f.data, Flavour::Auto, f.skip_bad).classes.size();  // train() reads the motion
@@ -244,6 +245,7 @@ void register_model_commands(CLI::App& app, Commands& commands) {
     sub->add_option("--lambda-place", f->lambda_place, "weight of our placement loss, the mean squared FK joint distance in m^2 between the predicted and the true reactor in the clip frame (docs/model.md; 0 = off). Not given (shown as -1): the config's (small 1, paper 0)")->check(CLI::NonNegativeNumber);
     sub->add_option("--lambda-vel", f->lambda_vel, "weight of our velocity loss, the mean squared difference in (m/frame)^2 between the frame-to-frame moves of the predicted and the true reactor's FK joints: it penalises jitter, which the per-frame losses do not see (docs/model.md; 0 = off). Not given (shown as -1): the config's")->check(CLI::NonNegativeNumber);
     sub->add_option("--x0-joint-terms", f->x0_joint_terms, "on: the placement and velocity losses also on the x0 head's predicted actor, which --reverse reads (docs/model.md); off: on the reactor alone. Default: the config's")->check(CLI::IsMember({"on", "off"}));
+    sub->add_option("--vel-joints", f->vel_joints, "the joints --lambda-vel's velocity loss sees: all 55, or root (the pelvis alone, where the generated person's jitter starts: docs/model.md). Default: the config's (all)")->check(CLI::IsMember({"all", "root"}));
     sub->add_option("--save-every", f->save_every, "checkpoint every N steps (0 = the config's)")->check(CLI::NonNegativeNumber);
     sub->add_option("--origin", f->origin, "whose first frame defines each training clip's frame (both persons at that person's first-frame root, turned so that it faces +z): actor (sampling uses the actor's frame; the presets) or either (the actor's or the reactor's at random per clip, so that --reverse, which uses the given reactor's frame, is in distribution). Default: the config's")
         ->check(CLI::IsMember({"actor", "either"}));
