@@ -56,8 +56,8 @@ $arflow render "${viewer_inputs[@]}" --out "$out/viewer.html" \
   --title "arflow demo: reactions by models/synth-small, the real ones, then the demo's own run (a hug, and an actor generated from its reaction)"
 echo
 echo "demo took $(( $(date +%s) - start )) s after the build."
-# The IF % and IV cm3 columns of the real row and of the model row (Skate and Contact follow them).
-physical() { awk -v row="$2" '$1 == row { n = NF; print "IF " $(n-3) " %, IV " $(n-2) " cm3, contact " $n ; exit }' "$1"; }
+# The IF % and IV cm3 columns of the real row and of the model row (Skate and Jitter follow them, then Contact).
+physical() { awk -v row="$2" '$1 == row { n = NF; print "IF " $(n-4) " %, IV " $(n-3) " cm3, contact " $n ; exit }' "$1"; }
 echo "body intersection (200 test actors): real $(physical "$out/eval_shipped.txt" real)"
 echo "  models/synth-small with RE-GUID: $(physical "$out/eval_shipped.txt" arflow)"
 echo "  the demo's own 1,000-step run, unguided: $(physical "$out/eval_unguided.txt" arflow)   RE-GUID: $(physical "$out/eval.txt" arflow)"
