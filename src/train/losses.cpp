@@ -110,8 +110,11 @@ torch::Tensor joint_placement(const torch::Tensor& truth, const torch::Tensor& p
 // The move into frame i is frame i's (frame 0 has none), and only a move between two real frames
 // counts; the mean is per real frame, as every other term's, so that shards weighted by their frame
 // shares sum to the whole batch's loss (data-parallel training).
-// truth, predicted: [B,T,J,3] (J = 55, or 1 for the root alone).
-torch::Tensor joint_velocity(const torch::Tensor& truth, const torch::Tensor& predicted, const torch::Tensor& mask) {
+// truth, predicted: [B,T,55,3]; root_only: the pelvis' moves alone (TrainConfig::vel_joints "root").
+torch::Tensor joint_velocity(const torch::Tensor& truth_joints, const torch::Tensor& predicted_joints,
+                             const torch::Tensor& mask, bool root_only) {
+  auto seen = [root_only](const torch::Tensor& j) { return root_only ? j.narrow(2, 0, 1) : j; };  // [B,T,J,3]
+  const auto truth = seen(truth_joints), predicted = seen(predicted_joints);
   const int64_t T = truth.size(1);
   if (T < 2) return (predicted * 0).sum();
   auto step = [T](const torch::Tensor& j) { return j.narrow(1, 1, T - 1) - j.narrow(1, 0, T - 1); };
@@ -120,11 +123,6 @@ torch::Tensor joint_velocity(const torch::Tensor& truth, const torch::Tensor& pr
   auto error = (step(predicted) - step(truth)) * both.to(predicted.dtype()).unsqueeze(-1).unsqueeze(-1);
   auto per_frame = torch::cat({torch::zeros_like(error.narrow(1, 0, 1)), error}, 1);  // [B,T,J,3]
   return 3 * masked_mse(per_frame, torch::zeros_like(per_frame), mask);
-}
-
-// The joints the velocity term sees: [B,T,55,3] -> itself, or the pelvis [B,T,1,3].
-torch::Tensor velocity_joints(const torch::Tensor& joints, bool root_only) {
-  return root_only ? joints.narrow(2, 0, 1) : joints;
 }
 
 }  // namespace
@@ -136,8 +134,7 @@ torch::Tensor placement_loss(const Skeleton& skeleton, const torch::Tensor& x_1,
 
 torch::Tensor velocity_loss(const Skeleton& skeleton, const torch::Tensor& x, const torch::Tensor& x_hat,
                             const torch::Tensor& mask, bool root_only) {
-  return joint_velocity(velocity_joints(person_joints_of(skeleton, x).joints, root_only),
-                        velocity_joints(person_joints_of(skeleton, x_hat).joints, root_only), mask);
+  return joint_velocity(person_joints_of(skeleton, x).joints, person_joints_of(skeleton, x_hat).joints, mask, root_only);
 }
 
 namespace {
@@ -156,9 +153,7 @@ void add_joint_terms(LossTerms& out, const Skeleton& skeleton, const TrainConfig
     out.parts.push_back({name + suffix, term});
   };
   if (c.lambda_place > 0) add(c.lambda_place, "l_place", joint_placement(joints, joints_hat, mask));
-  const bool root_only = c.vel_joints == "root";
-  if (c.lambda_vel > 0)
-    add(c.lambda_vel, "l_vel", joint_velocity(velocity_joints(joints, root_only), velocity_joints(joints_hat, root_only), mask));
+  if (c.lambda_vel > 0) add(c.lambda_vel, "l_vel", joint_velocity(joints, joints_hat, mask, c.vel_joints == "root"));
 }
 
 // out.total += the joint terms of the predicted reactor x1_hat (and of the predicted actor x0_hat,
