@@ -551,7 +551,7 @@ TEST(Cli, TrainResumeSampleEndToEnd) {
   EXPECT_TRUE(torch::isfinite(read_npy(dir / "g4.npy")).all().item<bool>());
   // Guidance values out of range: a clear error, exit 2, nothing written.
   for (const char* bad_flag : {"--lambda-pene -1", "--w 1.5", "--w -0.1", "--beta 2", "--beta -0.5", "--zeta -1",
-                               "--lambda-foot -0.5", "--w nan"}) {
+                               "--lambda-foot -0.5", "--w nan", "--beta-correlation 1.5", "--beta-correlation -0.1"}) {
     auto r = run("sample --model " + runp + " --actor " + (dir / "pair.npy") + " " + bad_flag + " --out " + (dir / "x.npy"));
     EXPECT_EQ(r.code, 2) << bad_flag;
     const std::string flag = std::string(bad_flag).substr(0, std::string(bad_flag).find(' '));

@@ -525,7 +525,8 @@ TEST(FuzzRegressions, EveryFoundInputIsReadOrRefusedWithAUserError) {
 TEST(Config, FieldsMustHaveTheirDefaultsType) {
   for (const char* bad : {R"({"model": {"heads": 8.9e111}})", R"({"model": {"layers": "8"}})", R"({"model": {"layers": 2.5}})",
                           R"({"model": {"causal": 1}})", R"({"train": {"lr": "fast"}})", R"({"train": {"origin": 3}})",
-                          R"({"model": {"layers": 4294967297}})"}) {
+                          R"({"model": {"layers": 4294967297}})", R"({"train": {"vel_joints": "hands"}})",
+                          R"({"train": {"vel_joints": 1}})"}) {
     EXPECT_THROW(config_from_json(nlohmann::json::parse(bad), "c.json"), UserError) << bad;
   }
   // Whole numbers written as floats, and ints where floats are expected, are fine.
