@@ -19,6 +19,13 @@ option(ARFLOW_WITH_DISTRIBUTED "Data-parallel training on LibTorch's c10d (Gloo;
 option(ARFLOW_BUILD_CLI "Build the arflow command line (needs CLI11)" ON)
 option(ARFLOW_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ARFLOW_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(ARFLOW_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer (gcc or clang; make test-asan)" OFF)
+
+if(ARFLOW_SANITIZE)
+  set(ARFLOW_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_compile_options(${ARFLOW_SANITIZE_FLAGS})
+  add_link_options(${ARFLOW_SANITIZE_FLAGS})
+endif()
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
@@ -29,91 +36,88 @@ if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
 endif()
 
 find_package(Torch REQUIRED)
+include(GNUInstallDirs)
 
-configure_file(include/arflow/version.h.in ${CMAKE_BINARY_DIR}/generated/arflow/version.h @ONLY)
+configure_file(include/common/arflow/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/arflow/version.h @ONLY)
+find_package(nlohmann_json 3 REQUIRED)
 
-add_library(arflow
-  src/common/errors.cpp
-  src/common/files.cpp
-  src/common/progress.cpp
-  src/common/memory.cpp
-  src/motion/rotation.cpp
-  src/motion/skeleton.cpp
-  src/motion/pair_layout.cpp
-  src/data/npy.cpp
-  src/data/npz.cpp
-  src/data/dataset.cpp
-  src/io/render.cpp
-  src/io/gif.cpp
-  src/io/viewer.cpp
-  src/io/bvh.cpp
-  src/io/motion_file.cpp
-  src/physics/body.cpp
-  src/physics/physics.cpp
-  src/flow/guidance.cpp
-  ${CMAKE_BINARY_DIR}/generated/viewer_bundle.cpp
-  src/flow/path.cpp
-  src/flow/sampler.cpp
-  src/flow/generate.cpp
-  src/model/decoder.cpp
-  src/model/baseline.cpp
-  src/flow/diffusion.cpp
-  src/flow/roles.cpp
-  src/stream/reactor.cpp
-  src/stream/frames.cpp
-  src/train/config.cpp
-  src/train/checkpoint.cpp
-  src/train/losses.cpp
-  src/train/trainer.cpp
-  src/train/distributed.cpp
-  src/eval/basic_metrics.cpp
-  src/eval/evaluate.cpp
-  src/eval/recognizer.cpp
-)
+# ---- The library: one static library per layer (docs/architecture.md), bottom to top. A layer
+# links only the layers below it, and sees only their headers and its own (include/<layer>/arflow/),
+# so an #include that reaches up a layer fails to build: "arflow/x.h: No such file or directory".
+# train and stream both sit on flow and do not see each other; eval sits on stream.
+function(arflow_layer name below)
+  add_library(arflow_${name} STATIC ${ARGN})
+  target_include_directories(arflow_${name} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include/${name}>
+                                                   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_compile_options(arflow_${name} PRIVATE -Wall -Wextra)
+  if(below)
+    target_link_libraries(arflow_${name} PUBLIC arflow_${below})
+    # LibTorch's headers dominate compile time: parse them once, in the bottom layer.
+    target_precompile_headers(arflow_${name} REUSE_FROM arflow_common)
+  endif()
+endfunction()
+
+arflow_layer(common "" src/common/errors.cpp src/common/files.cpp src/common/progress.cpp src/common/memory.cpp
+             src/common/json_file.cpp)
+target_include_directories(arflow_common PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>)
+target_link_libraries(arflow_common PUBLIC ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json)
+target_precompile_headers(arflow_common PRIVATE <torch/torch.h>)
+arflow_layer(motion common src/motion/rotation.cpp src/motion/skeleton.cpp src/motion/pair_layout.cpp)
+arflow_layer(data motion src/data/npy.cpp src/data/npz.cpp src/data/dataset.cpp src/data/role_annotation.cpp)
+arflow_layer(physics data src/physics/body.cpp src/physics/physics.cpp)
+arflow_layer(io physics src/io/render.cpp src/io/gif.cpp src/io/viewer.cpp src/io/bvh.cpp src/io/motion_file.cpp
+             ${CMAKE_CURRENT_BINARY_DIR}/generated/viewer_bundle.cpp)
+arflow_layer(run io src/run/config.cpp src/run/checkpoint.cpp)
+arflow_layer(model run src/model/decoder.cpp src/model/baseline.cpp src/model/stgcn.cpp)
+arflow_layer(flow model src/flow/path.cpp src/flow/sampler.cpp src/flow/guidance.cpp src/flow/generate.cpp
+             src/flow/diffusion.cpp)
+arflow_layer(train flow src/train/losses.cpp src/train/trainer.cpp src/train/distributed.cpp
+             src/train/recognizer_training.cpp)
+arflow_layer(stream flow src/stream/reactor.cpp src/stream/frames.cpp src/stream/role_switching.cpp)
+arflow_layer(eval stream src/eval/basic_metrics.cpp src/eval/evaluate.cpp src/eval/recognizer.cpp
+             src/eval/role_classifier.cpp src/eval/role_eval.cpp)
+# The whole library, what the command line, the tests and a user link.
+add_library(arflow INTERFACE)
+target_link_libraries(arflow INTERFACE arflow_train arflow_eval)
+add_library(arflow::arflow ALIAS arflow)
+set(ARFLOW_LAYERS common motion data physics io run model flow train stream eval)
+
 # The HTML viewer's script (three.js + web/src/viewer.js, built by `make web`, checked in) is
 # compiled into the library so that `arflow render --out X.html` needs no files at run time.
 add_custom_command(
-  OUTPUT ${CMAKE_BINARY_DIR}/generated/viewer_bundle.cpp
-  COMMAND ${CMAKE_COMMAND} -DIN=${CMAKE_SOURCE_DIR}/web/dist/viewer.bundle.js
-          -DOUT=${CMAKE_BINARY_DIR}/generated/viewer_bundle.cpp -DNAME=kViewerBundle
-          -P ${CMAKE_SOURCE_DIR}/cmake/embed_text.cmake
-  DEPENDS ${CMAKE_SOURCE_DIR}/web/dist/viewer.bundle.js ${CMAKE_SOURCE_DIR}/cmake/embed_text.cmake
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/viewer_bundle.cpp
+  COMMAND ${CMAKE_COMMAND} -DIN=${CMAKE_CURRENT_SOURCE_DIR}/web/dist/viewer.bundle.js
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/generated/viewer_bundle.cpp -DNAME=kViewerBundle
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_text.cmake
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/web/dist/viewer.bundle.js ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_text.cmake
   COMMENT "Embedding the HTML viewer bundle")
-set_source_files_properties(${CMAKE_BINARY_DIR}/generated/viewer_bundle.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
-
-target_include_directories(arflow PUBLIC
-  ${CMAKE_SOURCE_DIR}/include ${CMAKE_BINARY_DIR}/generated)
-find_package(nlohmann_json 3 REQUIRED)
-target_link_libraries(arflow PUBLIC ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json)
-target_compile_options(arflow PRIVATE -Wall -Wextra)
-# LibTorch's headers dominate compile time: parse them once.
-target_precompile_headers(arflow PRIVATE <torch/torch.h>)
+set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/generated/viewer_bundle.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 
 if(ARFLOW_WITH_NPZ)
   # Debian's libzip CMake config references tool binaries it does not ship: use pkg-config.
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
-  target_link_libraries(arflow PRIVATE PkgConfig::LIBZIP)
-  target_compile_definitions(arflow PUBLIC ARFLOW_WITH_NPZ=1)
+  target_link_libraries(arflow_data PRIVATE PkgConfig::LIBZIP)
+  target_compile_definitions(arflow_data PUBLIC ARFLOW_WITH_NPZ=1)
 endif()
 
 if(ARFLOW_WITH_PNG)
   find_package(PNG REQUIRED)
-  target_link_libraries(arflow PRIVATE PNG::PNG)
-  target_compile_definitions(arflow PUBLIC ARFLOW_WITH_PNG=1)
+  target_link_libraries(arflow_io PRIVATE PNG::PNG)
+  target_compile_definitions(arflow_io PUBLIC ARFLOW_WITH_PNG=1)
 endif()
 
 if(ARFLOW_WITH_GIF)
   find_package(GIF 5 REQUIRED)
-  target_link_libraries(arflow PRIVATE GIF::GIF)
-  target_compile_definitions(arflow PUBLIC ARFLOW_WITH_GIF=1)
+  target_link_libraries(arflow_io PRIVATE GIF::GIF)
+  target_compile_definitions(arflow_io PUBLIC ARFLOW_WITH_GIF=1)
 endif()
 
 if(ARFLOW_WITH_HDF5)
   find_package(HDF5 REQUIRED COMPONENTS CXX)
-  target_include_directories(arflow PRIVATE ${HDF5_INCLUDE_DIRS})
-  target_link_libraries(arflow PRIVATE ${HDF5_CXX_LIBRARIES} ${HDF5_LIBRARIES})
-  target_compile_definitions(arflow PUBLIC ARFLOW_WITH_HDF5=1)
+  target_include_directories(arflow_data PRIVATE ${HDF5_INCLUDE_DIRS})
+  target_link_libraries(arflow_data PRIVATE ${HDF5_CXX_LIBRARIES} ${HDF5_LIBRARIES})
+  target_compile_definitions(arflow_data PUBLIC ARFLOW_WITH_HDF5=1)
 endif()
 
 if(ARFLOW_WITH_DISTRIBUTED)
@@ -123,8 +127,8 @@ if(ARFLOW_WITH_DISTRIBUTED)
   if(NOT GLOO_INCLUDE_DIR)
     message(FATAL_ERROR "ARFLOW_WITH_DISTRIBUTED: gloo/algorithm.h not found (apt install libgloo-dev, or -DARFLOW_WITH_DISTRIBUTED=OFF)")
   endif()
-  target_include_directories(arflow PRIVATE ${GLOO_INCLUDE_DIR})
-  target_compile_definitions(arflow PUBLIC ARFLOW_WITH_DISTRIBUTED=1)
+  target_include_directories(arflow_train PRIVATE ${GLOO_INCLUDE_DIR})
+  target_compile_definitions(arflow_train PUBLIC ARFLOW_WITH_DISTRIBUTED=1)
   if(TORCH_CUDA_LIBRARIES)
     set_source_files_properties(src/train/distributed.cpp PROPERTIES COMPILE_DEFINITIONS ARFLOW_WITH_NCCL=1)
   endif()
@@ -132,9 +136,9 @@ endif()
 
 if(ARFLOW_WITH_SYNTH)
   find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-  target_sources(arflow PRIVATE src/data/synth_rig.cpp src/data/synth.cpp src/data/synth_roles.cpp)
-  target_link_libraries(arflow PRIVATE Eigen3::Eigen)
-  target_compile_definitions(arflow PUBLIC ARFLOW_WITH_SYNTH=1)
+  target_sources(arflow_data PRIVATE src/data/synth_rig.cpp src/data/synth.cpp src/data/synth_roles.cpp)
+  target_link_libraries(arflow_data PRIVATE Eigen3::Eigen)
+  target_compile_definitions(arflow_data PUBLIC ARFLOW_WITH_SYNTH=1)
 endif()
 
 if(ARFLOW_BUILD_CLI)
@@ -142,11 +146,33 @@ if(ARFLOW_BUILD_CLI)
   add_executable(arflow_cli tools/arflow/main.cpp tools/arflow/commands_motion.cpp
                             tools/arflow/commands_data.cpp tools/arflow/commands_model.cpp
                             tools/arflow/commands_stream.cpp tools/arflow/commands_bench.cpp
-                            tools/arflow/commands_eval.cpp)
+                            tools/arflow/commands_eval.cpp tools/arflow/launcher.cpp)
   set_target_properties(arflow_cli PROPERTIES OUTPUT_NAME arflow
-                        RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+                        RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   target_link_libraries(arflow_cli PRIVATE arflow CLI11::CLI11 nlohmann_json::nlohmann_json)
-  target_precompile_headers(arflow_cli REUSE_FROM arflow)
+  target_precompile_headers(arflow_cli REUSE_FROM arflow_common)
+endif()
+
+
+# ---- Install: the libraries, every layer's headers into one include/arflow/, the command line, and
+# a CMake package, so that a C++ user writes find_package(arflow) and links arflow::arflow
+# (tests/install_consumer/ is such a user; the test Install.FindPackageLinksAndSamples builds it).
+list(TRANSFORM ARFLOW_LAYERS PREPEND arflow_ OUTPUT_VARIABLE ARFLOW_LAYER_TARGETS)
+install(TARGETS arflow ${ARFLOW_LAYER_TARGETS} EXPORT arflowTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+foreach(layer ${ARFLOW_LAYERS})
+  install(DIRECTORY include/${layer}/arflow DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
+endforeach()
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/arflow/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/arflow)
+install(EXPORT arflowTargets NAMESPACE arflow:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/arflow)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/arflowConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/arflowConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/arflow)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/arflowConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/arflowConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/arflowConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/arflow)
+if(TARGET arflow_cli)
+  install(TARGETS arflow_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 
 if(ARFLOW_BUILD_TESTS)
@@ -158,12 +184,12 @@ if(ARFLOW_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_executable(bench_motion bench/bench_motion.cpp)
   target_link_libraries(bench_motion PRIVATE arflow benchmark::benchmark)
-  target_precompile_headers(bench_motion REUSE_FROM arflow)
-  set_target_properties(bench_motion PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+  target_precompile_headers(bench_motion REUSE_FROM arflow_common)
+  set_target_properties(bench_motion PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/bench)
   if(ARFLOW_WITH_SYNTH AND ARFLOW_WITH_HDF5)  # BM_TrainLoop trains on a synthetic .h5
     add_executable(bench_model bench/bench_model.cpp)
     target_link_libraries(bench_model PRIVATE arflow benchmark::benchmark)
-    target_precompile_headers(bench_model REUSE_FROM arflow)
-    set_target_properties(bench_model PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+    target_precompile_headers(bench_model REUSE_FROM arflow_common)
+    set_target_properties(bench_model PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/bench)
   endif()
 endif()

@@ -41,10 +41,9 @@ fuzz: deps
 # (FuzzRegressions replays such a file); an absurd allocation of ours would fail as a bad_alloc or
 # c10::Error, as it does without ASan, and the tests would see it.
 ASAN_DIR ?= build-asan
-SANITIZE = -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
 test-asan: deps
 	@cmake -S . -B $(ASAN_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DARFLOW_BUILD_BENCH=OFF -DARFLOW_TEST_TIMEOUT=900 \
-	  -DCMAKE_CXX_FLAGS="$(SANITIZE)" -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE)" > /dev/null
+	  -DARFLOW_SANITIZE=ON > /dev/null
 	@cmake --build $(ASAN_DIR) -j $(JOBS)
 	cd $(ASAN_DIR) && ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1:allocator_may_return_null=1:suppressions=$(CURDIR)/fuzz/asan.supp \
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/fuzz/lsan.supp:print_suppressions=0 \

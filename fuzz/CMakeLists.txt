@@ -26,12 +26,14 @@ pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
 
 set(SANITIZE -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 add_library(arflow_readers STATIC
-  ${ROOT}/src/common/errors.cpp ${ROOT}/src/common/files.cpp
+  ${ROOT}/src/common/errors.cpp ${ROOT}/src/common/files.cpp ${ROOT}/src/common/json_file.cpp
   ${ROOT}/src/motion/rotation.cpp ${ROOT}/src/motion/skeleton.cpp ${ROOT}/src/motion/pair_layout.cpp
   ${ROOT}/src/data/npy.cpp ${ROOT}/src/data/npz.cpp ${ROOT}/src/data/dataset.cpp ${ROOT}/src/io/bvh.cpp
-  ${ROOT}/src/train/config.cpp ${ROOT}/src/train/checkpoint.cpp ${ROOT}/src/model/decoder.cpp
+  ${ROOT}/src/run/config.cpp ${ROOT}/src/run/checkpoint.cpp ${ROOT}/src/model/decoder.cpp
   ${ROOT}/src/stream/frames.cpp fuzz_target.cpp)
-target_include_directories(arflow_readers PUBLIC ${ROOT}/include ${HDF5_INCLUDE_DIRS})
+# Every layer's headers (include/<layer>/arflow/): the harnesses are not layered.
+file(GLOB LAYER_INCLUDES LIST_DIRECTORIES true ${ROOT}/include/*)
+target_include_directories(arflow_readers PUBLIC ${LAYER_INCLUDES} ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(arflow_readers PUBLIC ARFLOW_WITH_HDF5=1 ARFLOW_WITH_NPZ=1)
 target_compile_options(arflow_readers PUBLIC ${SANITIZE} -fsanitize=fuzzer-no-link)
 target_link_libraries(arflow_readers PUBLIC ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json PkgConfig::LIBZIP

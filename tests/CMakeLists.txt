@@ -9,10 +9,10 @@ set(ARFLOW_TEST_TIMEOUT 420 CACHE STRING "seconds a test may run before it fails
 function(arflow_test name)
   add_executable(${name} ${name}.cpp test_main.cpp)
   target_link_libraries(${name} PRIVATE arflow GTest::gtest)
-  target_precompile_headers(${name} REUSE_FROM arflow)
+  target_precompile_headers(${name} REUSE_FROM arflow_common)
   target_compile_definitions(${name} PRIVATE
     ARFLOW_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/fixtures"
-    ARFLOW_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+    ARFLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   if(TARGET arflow_cli)
     target_compile_definitions(${name} PRIVATE ARFLOW_BINARY="$<TARGET_FILE:arflow_cli>")
   endif()
@@ -56,4 +56,15 @@ if(ARFLOW_WITH_GIF AND ARFLOW_WITH_PNG AND ARFLOW_BUILD_CLI AND ARFLOW_WITH_SYNT
   arflow_test(test_io)
   target_link_libraries(test_io PRIVATE GIF::GIF PNG::PNG)
   add_dependencies(test_io arflow_cli)
+endif()
+
+# A C++ user of the installed library (tests/install_consumer/): install into a scratch prefix,
+# find_package(arflow), link arflow::arflow, sample from models/synth-small. In the full build (the
+# package then needs every optional dependency it was built with); not under the sanitizers, whose
+# runtime the consumer would lack.
+if(ARFLOW_WITH_HDF5 AND ARFLOW_WITH_NPZ AND NOT ARFLOW_SANITIZE)
+  add_test(NAME Install.FindPackageLinksAndSamples
+           COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${PROJECT_SOURCE_DIR}
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install_consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer/run.cmake)
+  set_tests_properties(Install.FindPackageLinksAndSamples PROPERTIES TIMEOUT ${ARFLOW_TEST_TIMEOUT})
 endif()

@@ -856,7 +856,7 @@ TEST(Cli, BaselineTrainsSamplesAndRefusesReverseAndGuidance) {
   EXPECT_GT(j["by_steps"].begin().value()["ms_per_frame"]["5"].get<double>(), 0) << j.dump();
 }
 
-#include "arflow/roles.h"
+#include "arflow/role_annotation.h"
 
 // The role classifier of the test below (one thread). Release: the small config for 200 steps,
 // measured to reach >= 90% per-frame accuracy on the test sequences with room to spare. Under

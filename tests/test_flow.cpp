@@ -419,3 +419,24 @@ TEST(Guidance, NoGradientReachesTheNetworkAndGuidedModelsGenerate) {
   off.guidance = guidance(GuidanceKind::ReGuid, 0, 1, 0);
   EXPECT_TRUE(torch::equal(model->generate(known, {}, off), reference));  // the model path is bit for bit too
 }
+
+// The library names the option an error is about as a field, not as a flag (the command line maps
+// fields to flags: tools/arflow/flags.h, and Cli.TrainResumeSampleEndToEnd sees --beta-correlation).
+TEST(Errors, AnOptionsErrorCarriesItsFieldAndAFilesErrorNone) {
+  GuidanceOptions o;
+  o.beta_correlation = 1.5;
+  try {
+    check_guidance(o);
+    FAIL() << "beta_correlation 1.5 was accepted";
+  } catch (const UserError& e) {
+    EXPECT_EQ(e.field(), "beta_correlation");
+    EXPECT_EQ(std::string(e.what()), "beta_correlation: " + e.detail());
+    EXPECT_NE(e.detail().find("must be in [0, 1]"), std::string::npos) << e.detail();
+  }
+  try {
+    fail("a.npy", "truncated");
+  } catch (const UserError& e) {
+    EXPECT_EQ(e.field(), "");
+    EXPECT_EQ(std::string(e.what()), "a.npy: truncated");
+  }
+}

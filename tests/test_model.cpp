@@ -683,6 +683,7 @@ TEST(TrainingFeatures, NormalisationMakesTheLossIndependentOfTheFeatureScale) {
 // ---------------------------------------------------------------- the diffusion baseline
 
 #include "arflow/baseline.h"
+#include "arflow/diffusion.h"
 
 TEST(Baseline, PaperConfigCountsReGenNetsParameters) {
   // ReGenNet's CMDM (d = 512, 8 decoder layers, ff 1024, concat fusion), measured with its code:

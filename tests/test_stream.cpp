@@ -7,7 +7,10 @@
 #include "arflow/generate.h"
 #include "arflow/model.h"
 #include "arflow/pair_layout.h"
-#include "arflow/roles.h"
+#include "arflow/role_annotation.h"
+#include "arflow/role_classifier.h"
+#include "arflow/role_eval.h"
+#include "arflow/role_switching.h"
 #include "arflow/stream.h"
 #include "test_helpers.h"
 

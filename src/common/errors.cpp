@@ -10,6 +10,8 @@ void fail(const std::string& where, const std::string& what) {
   throw UserError(where.empty() ? what : where + ": " + what);
 }
 
+void fail_field(const std::string& field, const std::string& what) { throw UserError(field, what); }
+
 namespace {
 std::atomic<int> g_interrupts{0};
 

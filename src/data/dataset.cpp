@@ -31,7 +31,7 @@ Flavour parse_flavour(const std::string& name) {
   if (name == "ntu") return Flavour::Ntu;
   if (name == "chi3d") return Flavour::Chi3d;
   if (name == "synth") return Flavour::Synth;
-  fail("--flavour", "unknown dataset flavour '" + name + "' (auto, ntu, chi3d, synth)");
+  fail_field("flavour", "unknown dataset flavour '" + name + "' (auto, ntu, chi3d, synth)");
 }
 
 const char* flavour_name(Flavour f) {
@@ -458,7 +458,7 @@ BatchLoader::BatchLoader(const MotionDataset& data, LoaderOptions options, int64
   if (options_.shards < 1 || options_.shard < 0 || options_.shard >= options_.shards)
     fail("loader", "shard " + std::to_string(options_.shard) + " of " + std::to_string(options_.shards));
   if (options_.batch_size % options_.shards != 0)
-    fail("--batch", "the batch of " + std::to_string(options_.batch_size) + " cannot be split evenly over " +
+    fail_field("batch", "the batch of " + std::to_string(options_.batch_size) + " cannot be split evenly over " +
                         std::to_string(options_.shards) + " processes (give a multiple of the process count)");
   if (options_.prefetch > 0) worker_ = std::thread([this] { produce(); });
 }

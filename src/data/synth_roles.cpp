@@ -21,6 +21,7 @@
 #include "arflow/errors.h"
 #include "arflow/pair_layout.h"
 #include "arflow/progress.h"
+#include "arflow/role_annotation.h"
 #include "arflow/synth.h"
 #include "synth_internal.h"
 
@@ -182,11 +183,9 @@ void write_role_switching_dataset(const std::string& dir, int64_t train, int64_t
       auto seq = synth_role_switching_sequence(seed, segments, options);
       char key[48];
       std::snprintf(key, sizeof key, "N%06lldA%03d", static_cast<long long>(i), seq.classes[0] + 1);
-      std::map<std::string, double> attributes = {{"first_actor", double(seq.first_actor)},
-                                                  {"segment_frames", double(seq.segment_frames)},
-                                                  {"segments", double(segments)}};
+      auto attributes = RoleAnnotation{seq.first_actor, seq.switches}.attributes();  // who acts when
+      attributes["segment_frames"] = double(seq.segment_frames);                     // Tab. B.6's segments
       for (int s = 0; s < segments; ++s) attributes["class_" + std::to_string(s)] = seq.classes[s];
-      for (int s = 1; s < segments; ++s) attributes["switch_" + std::to_string(s)] = double(seq.switches[s - 1]);
       sequences.push_back({key, seq.motion, seq.classes[0], attributes});
       progress.update(++done);
     }

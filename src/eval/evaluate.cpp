@@ -236,12 +236,12 @@ RecognitionEvalResult evaluate_recognition(const PartnerModel& model, const Reco
                                            const RecognitionEvalOptions& o) {
   const int64_t classes = recognizer.num_classes();
   if (static_cast<int64_t>(test.classes.size()) != classes)
-    fail("--recognizer", "was trained on " + std::to_string(classes) + " classes, " + test.path + " has " +
+    fail_field("recognizer", "was trained on " + std::to_string(classes) + " classes, " + test.path + " has " +
                              std::to_string(test.classes.size()));
   if (test.sequences.size() < 2) fail(test.path, "needs at least 2 test sequences");
   const int64_t T = recognizer.clip_frames();
   if (T > model.config().model.max_frames)
-    fail("--recognizer", "its clips of " + std::to_string(T) + " frames are longer than the model's max_frames (" +
+    fail_field("recognizer", "its clips of " + std::to_string(T) + " frames are longer than the model's max_frames (" +
                              std::to_string(model.config().model.max_frames) + ")");
   const bool reverse = o.generate.reverse, conditioned = model.config().model.num_classes > 0;
   const int64_t n = test.sequences.size(), N = o.samples;

@@ -1,8 +1,8 @@
-// The diffusion baseline's DDPM (baseline.h): cosine schedule, respacing, the forward process and
+// The diffusion baseline's DDPM (diffusion.h): cosine schedule, respacing, the forward process and
 // ancestral sampling, as ReGenNet's diffusion/gaussian_diffusion.py and respace.py.
 #include <cmath>
 
-#include "arflow/baseline.h"
+#include "arflow/diffusion.h"
 #include "arflow/errors.h"
 
 namespace arflow {
@@ -26,7 +26,7 @@ std::vector<int64_t> respaced_timesteps(int64_t steps, int64_t count) {
       for (int64_t t = 0; t < steps; t += stride) use.push_back(t);
       return use;
     }
-  fail("--steps", "no even respacing of " + std::to_string(steps) + " diffusion steps gives " + std::to_string(count) +
+  fail_field("steps", "no even respacing of " + std::to_string(steps) + " diffusion steps gives " + std::to_string(count) +
                       " (e.g. 2, 5, 10, 100)");
 }
 
@@ -88,9 +88,9 @@ class RegenNetModel : public PartnerModel {
   // known: the actor [B,T,336] raw -> the reactor [B,T,336]: from noise, options.steps ancestral
   // steps on the respaced schedule, each predicting x0 from the current sample and the actor.
   torch::Tensor generate(const torch::Tensor& known, const torch::Tensor&, const GenerateOptions& g) const override {
-    if (g.reverse) fail("--reverse", "the regennet baseline is conditioned on the actor: it cannot generate the actor from a reaction");
+    if (g.reverse) fail_field("reverse", "the regennet baseline is conditioned on the actor: it cannot generate the actor from a reaction");
     if (g.guidance.active())
-      fail("--guidance", "the regennet baseline samples without guidance or beta: pass --guidance none --beta 0");
+      fail_field("guidance", "the regennet baseline samples without guidance or beta: pass --guidance none --beta 0");
     torch::NoGradGuard no_grad;
     auto net = net_;  // a handle: forward is not const
     const auto schedule = respace(full_, respaced_timesteps(full_.timesteps.size(), g.steps));

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "arflow/baseline.h"
+#include "arflow/diffusion.h"
 #include "arflow/checkpoint.h"
 #include "arflow/errors.h"
 #include "arflow/files.h"

@@ -13,7 +13,7 @@ GuidanceKind parse_guidance(const std::string& name) {
   if (name == "none") return GuidanceKind::None;
   if (name == "re-guid") return GuidanceKind::ReGuid;
   if (name == "traditional") return GuidanceKind::Traditional;
-  fail("--guidance", "'" + name + "' is not one of none, re-guid, traditional");
+  fail_field("guidance", "'" + name + "' is not one of none, re-guid, traditional");
 }
 
 std::string describe(const GuidanceOptions& o) {
@@ -36,15 +36,15 @@ std::string describe(const GuidanceOptions& o) {
 
 void check_guidance(const GuidanceOptions& o) {
   auto in = [](double v, double lo, double hi) { return v >= lo && v <= hi; };  // false for NaN
-  if (!in(o.lambda_pene, 0, 1e9)) fail("--lambda-pene", "must be 0 or more, got " + std::to_string(o.lambda_pene));
-  if (!in(o.lambda_foot, 0, 1e9)) fail("--lambda-foot", "must be 0 or more, got " + std::to_string(o.lambda_foot));
-  if (!in(o.zeta, 0, 1e9)) fail("--zeta", "must be 0 or more, got " + std::to_string(o.zeta));
+  if (!in(o.lambda_pene, 0, 1e9)) fail_field("lambda_pene", "must be 0 or more, got " + std::to_string(o.lambda_pene));
+  if (!in(o.lambda_foot, 0, 1e9)) fail_field("lambda_foot", "must be 0 or more, got " + std::to_string(o.lambda_foot));
+  if (!in(o.zeta, 0, 1e9)) fail_field("zeta", "must be 0 or more, got " + std::to_string(o.zeta));
   if (!in(o.zeta_touch, -1, 1e9) || (o.zeta_touch < 0 && o.zeta_touch != -1))
-    fail("--zeta-touch", "must be 0 or more (or -1 for --zeta's value), got " + std::to_string(o.zeta_touch));
-  if (!in(o.w, 0, 1)) fail("--w", "must be in [0, 1], got " + std::to_string(o.w));
-  if (!in(o.beta, 0, 1)) fail("--beta", "must be in [0, 1], got " + std::to_string(o.beta));
+    fail_field("zeta_touch", "must be 0 or more (or -1 for --zeta's value), got " + std::to_string(o.zeta_touch));
+  if (!in(o.w, 0, 1)) fail_field("w", "must be in [0, 1], got " + std::to_string(o.w));
+  if (!in(o.beta, 0, 1)) fail_field("beta", "must be in [0, 1], got " + std::to_string(o.beta));
   if (!in(o.beta_correlation, 0, 1))
-    fail("--beta-correlation", "must be in [0, 1], got " + std::to_string(o.beta_correlation));
+    fail_field("beta_correlation", "must be in [0, 1], got " + std::to_string(o.beta_correlation));
 }
 
 GuidanceLoss::GuidanceLoss(const Skeleton& skeleton, const torch::Tensor& known_raw, double zeta, double lambda_foot,

@@ -22,23 +22,23 @@ Reactor::Reactor(std::shared_ptr<const StreamEngine> engine, const StreamOptions
   const auto& g = options_.generate;
   check_guidance(g.guidance);
   if (g.guidance.kind == GuidanceKind::Traditional)
-    fail("--guidance", "traditional guidance differentiates G over the whole clip, which a stream does not have: use re-guid or none");
+    fail_field("guidance", "traditional guidance differentiates G over the whole clip, which a stream does not have: use re-guid or none");
   if (g.guidance.lambda_foot > 0)
-    fail("--lambda-foot", "the foot-slide term couples each frame to the next, which has not arrived when streaming: use 0");
+    fail_field("lambda_foot", "the foot-slide term couples each frame to the next, which has not arrived when streaming: use 0");
   const Config& c = engine_->run().config;
   context_ = options_.context > 0 ? options_.context : c.train.clip_frames;
   if (options_.context < 0 || context_ > c.model.max_frames)
-    fail("--context", "must be 1.." + std::to_string(c.model.max_frames) + " frames (the model's max_frames), got " +
+    fail_field("context", "must be 1.." + std::to_string(c.model.max_frames) + " frames (the model's max_frames), got " +
                           std::to_string(options_.context));
   const int classes = c.model.num_classes;
   if (classes > 0 && (options_.label < 0 || options_.label >= classes))
-    fail("--label", "this model is label-conditioned: give --label 0.." + std::to_string(classes - 1));
+    fail_field("label", "this model is label-conditioned: give --label 0.." + std::to_string(classes - 1));
   sampler_.steps = g.steps;
   sampler_.prediction = c.model.predict_v ? PredictionType::V : PredictionType::X1;
   sampler_.direction = g.reverse ? Direction::Reverse : Direction::Forward;
   sampler_.sigma_min = c.sigma_min;
   sampler_.x0_from_head = g.x0_from_head;
-  if (options_.fade < 0) fail("--fade", "must be 0 (a hard slide) or more frames, got " + std::to_string(options_.fade));
+  if (options_.fade < 0) fail_field("fade", "must be 0 (a hard slide) or more frames, got " + std::to_string(options_.fade));
   fade_ = std::min<int64_t>(options_.fade, drop() - 1);  // so that after a slide the next fade starts on a later frame
   reset();
 }

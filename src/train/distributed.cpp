@@ -1,9 +1,7 @@
 // Data-parallel training on c10d (distributed.h): options from the torchrun environment, the
-// process group, bucketed gradient sums, broadcasts, and the --nproc launcher.
+// process group, bucketed gradient sums, broadcasts, and the rendezvous store of the --nproc
+// launcher (tools/arflow/launcher.cpp runs the processes).
 #include <dlfcn.h>
-#include <signal.h>
-#include <sys/prctl.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -29,28 +27,32 @@
 #include "arflow/errors.h"
 #include "arflow/files.h"
 
-extern char** environ;
-
 namespace arflow {
 
 namespace {
-
-[[maybe_unused]] constexpr int kPeerLostExit = 3;  // a launched worker whose collective failed (the launcher reports it)
 
 [[maybe_unused]] std::string first_line(const std::string& text) {
   const auto end = text.find('\n');
   return end == std::string::npos ? text : text.substr(0, end);
 }
 
-// A whole-string integer, or UserError naming `what`.
-int parse_int(const std::string& text, const std::string& what) {
+// A UserError about a value given as the option `field` (from_option) or as the environment
+// variable `variable`.
+[[noreturn]] void fail_value(bool from_option, const std::string& field, const std::string& variable,
+                             const std::string& what) {
+  if (from_option) fail_field(field, what);
+  fail(variable, what);
+}
+
+// A whole-string integer, or UserError naming where it came from (fail_value).
+int parse_int(const std::string& text, bool from_option, const std::string& field, const std::string& variable) {
   try {
     size_t used = 0;
     const long value = std::stol(text, &used);
     if (used == text.size() && value >= INT32_MIN && value <= INT32_MAX) return static_cast<int>(value);
   } catch (const std::exception&) {
   }
-  fail(what, "'" + text + "' is not an integer");
+  fail_value(from_option, field, variable, "'" + text + "' is not an integer");
 }
 
 const char* env(const char* name) {
@@ -86,32 +88,32 @@ DistributedOptions distributed_options(int rank, int world_size, const std::stri
   const char* rank_env = env("RANK");
   const char* world_env = env("WORLD_SIZE");
   const bool rank_given = rank >= 0 || rank_env, world_given = world_size >= 0 || world_env;
-  o.world_size = world_size >= 0 ? world_size : world_env ? parse_int(world_env, "WORLD_SIZE") : 1;
-  o.rank = rank >= 0 ? rank : rank_env ? parse_int(rank_env, "RANK") : 0;
-  if (o.world_size < 1) fail(world_size >= 0 ? "--world-size" : "WORLD_SIZE", "must be 1 or more, not " + std::to_string(o.world_size));
+  o.world_size = world_size >= 0 ? world_size : world_env ? parse_int(world_env, false, "", "WORLD_SIZE") : 1;
+  o.rank = rank >= 0 ? rank : rank_env ? parse_int(rank_env, false, "", "RANK") : 0;
+  if (o.world_size < 1) fail_value(world_size >= 0, "world_size", "WORLD_SIZE", "must be 1 or more, not " + std::to_string(o.world_size));
   if (world_given && o.world_size > 1 && !rank_given)
     fail("WORLD_SIZE", "is " + std::to_string(o.world_size) + " but RANK is not set: every worker needs its rank "
                            "(torchrun sets both; with srun: RANK=$SLURM_PROCID WORLD_SIZE=$SLURM_NTASKS), or use --rank");
   if (rank_given && !world_given) fail("RANK", "is set but WORLD_SIZE is not (or use --world-size)");
   if (o.rank < 0 || o.rank >= o.world_size)
-    fail(rank >= 0 ? "--rank" : "RANK", std::to_string(o.rank) + " is outside 0.." + std::to_string(o.world_size - 1) +
-                                            " (WORLD_SIZE " + std::to_string(o.world_size) + ")");
-  o.local_rank = env("LOCAL_RANK") ? parse_int(env("LOCAL_RANK"), "LOCAL_RANK") : o.rank;
+    fail_value(rank >= 0, "rank", "RANK", std::to_string(o.rank) + " is outside 0.." + std::to_string(o.world_size - 1) +
+                                              " (WORLD_SIZE " + std::to_string(o.world_size) + ")");
+  o.local_rank = env("LOCAL_RANK") ? parse_int(env("LOCAL_RANK"), false, "", "LOCAL_RANK") : o.rank;
   std::string port_text;
   if (!master.empty()) {
     const auto colon = master.rfind(':');
-    if (colon == std::string::npos || colon == 0) fail("--master", "'" + master + "' is not HOST:PORT");
+    if (colon == std::string::npos || colon == 0) fail_field("master", "'" + master + "' is not HOST:PORT");
     o.master_addr = master.substr(0, colon);
     port_text = master.substr(colon + 1);
   } else {
     if (env("MASTER_ADDR")) o.master_addr = env("MASTER_ADDR");
     if (env("MASTER_PORT")) port_text = env("MASTER_PORT");
   }
-  if (!port_text.empty()) o.master_port = parse_int(port_text, master.empty() ? "MASTER_PORT" : "--master");
+  if (!port_text.empty()) o.master_port = parse_int(port_text, !master.empty(), "master", "MASTER_PORT");
   o.port_given = !port_text.empty();
   if (o.master_port < 1 || o.master_port > 65535)
-    fail(master.empty() ? "MASTER_PORT" : "--master", "port " + std::to_string(o.master_port) + " is outside 1..65535");
-  if (!(timeout_s > 0) || timeout_s > 86400) fail("--dist-timeout", "must be in (0, 86400] seconds");
+    fail_value(!master.empty(), "master", "MASTER_PORT", "port " + std::to_string(o.master_port) + " is outside 1..65535");
+  if (!(timeout_s > 0) || timeout_s > 86400) fail_field("dist_timeout", "must be in (0, 86400] seconds");
   o.timeout_s = timeout_s;
   o.agent_store = env("ARFLOW_AGENT_STORE") != nullptr;
   o.launched = env("ARFLOW_LAUNCHED") != nullptr;
@@ -312,162 +314,43 @@ void broadcast_file(Communicator& communicator, const std::string& path, const s
 
 #ifdef ARFLOW_WITH_DISTRIBUTED
 
-// ---------------------------------------------------------------- the launcher
+// ---------------------------------------------------------------- the launcher's rendezvous
 
-namespace {
+struct RendezvousHost::Impl {
+  c10::intrusive_ptr<c10d::TCPStore> store;
+};
 
-std::atomic<int> g_launcher_signals{0};
-void count_signal(int) { g_launcher_signals.fetch_add(1); }
-
-std::string signal_name(int sig) {
-  const char* name = sigabbrev_np(sig);
-  return name ? std::string("SIG") + name : "signal " + std::to_string(sig);
-}
-
-// KEY=VALUE strings for execve: this environment without the keys we set, then ours.
-std::vector<std::string> worker_environment(const std::vector<std::pair<std::string, std::string>>& ours) {
-  std::vector<std::string> out;
-  for (char** e = environ; *e; ++e) {
-    const std::string entry(*e);
-    bool replaced = false;
-    for (const auto& [key, value] : ours) replaced |= entry.rfind(key + "=", 0) == 0;
-    if (!replaced) out.push_back(entry);
-  }
-  for (const auto& [key, value] : ours) out.push_back(key + "=" + value);
-  return out;
-}
-
-std::vector<char*> c_strings(std::vector<std::string>& strings) {
-  std::vector<char*> out;
-  for (auto& s : strings) out.push_back(s.data());
-  out.push_back(nullptr);
-  return out;
-}
-
-}  // namespace
-
-int launch_workers(int nproc, const std::vector<std::string>& arguments, const DistributedOptions& options) {
-  if (nproc < 1 || nproc > 1024) fail("--nproc", "must be in 1..1024");
-  if (options.world_size > 1 || env("RANK"))
-    fail("--nproc", "cannot start workers from a worker (RANK / WORLD_SIZE are set): give either --nproc or the torchrun environment");
-  // The store lives here, as torchrun's agent's: every worker (rank 0 too) is its client, and the port
-  // is the OS's choice unless MASTER_PORT (or --master) names one.
+RendezvousHost::RendezvousHost(const DistributedOptions& options) : impl_(std::make_unique<Impl>()) {
+  // The store lives in the launcher, as torchrun's agent's: every worker (rank 0 too) is its
+  // client, and the port is the OS's choice unless MASTER_PORT (or --master) names one.
   c10d::TCPStoreOptions so;
   so.port = options.port_given ? static_cast<uint16_t>(options.master_port) : 0;
   so.isServer = true;
   so.waitWorkers = false;
   so.timeout = timeout_of(options);
-  c10::intrusive_ptr<c10d::TCPStore> store;
   quiet_c10d_logging();
   try {
-    store = c10::make_intrusive<c10d::TCPStore>("127.0.0.1", so);
+    impl_->store = c10::make_intrusive<c10d::TCPStore>("127.0.0.1", so);
   } catch (const std::exception& e) {
     fail("MASTER_PORT", "cannot host the rendezvous on port " + std::to_string(so.port) + ": " + store_error(e) +
                             " (pick another MASTER_PORT, or leave it unset for a free one)");
   }
-  const int port = store->getPort();
-  std::string exe = std::filesystem::read_symlink("/proc/self/exe").string();
-  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const std::string threads = std::to_string(std::max(1, cores / nproc));
-
-  struct sigaction action {}, old_int{}, old_term{};
-  action.sa_handler = count_signal;
-  sigemptyset(&action.sa_mask);
-  sigaction(SIGINT, &action, &old_int);
-  sigaction(SIGTERM, &action, &old_term);
-  const pid_t launcher = getpid();
-  std::vector<pid_t> pids(nproc, -1);
-  std::vector<bool> running(nproc, false);
-  for (int r = 0; r < nproc; ++r) {
-    std::vector<std::pair<std::string, std::string>> ours = {
-        {"RANK", std::to_string(r)}, {"LOCAL_RANK", std::to_string(r)}, {"WORLD_SIZE", std::to_string(nproc)},
-        {"MASTER_ADDR", "127.0.0.1"}, {"MASTER_PORT", std::to_string(port)}, {"ARFLOW_AGENT_STORE", "1"},
-        {"ARFLOW_LAUNCHED", "1"}};
-    if (!env("OMP_NUM_THREADS")) ours.push_back({"OMP_NUM_THREADS", threads});  // cores shared, not oversubscribed
-    std::vector<std::string> environment = worker_environment(ours), argv = arguments;
-    auto envp = c_strings(environment), args = c_strings(argv);
-    const pid_t pid = fork();
-    if (pid < 0) fail("--nproc", std::string("cannot start a worker (") + std::strerror(errno) + ")");
-    if (pid == 0) {  // the worker: its own process group (Ctrl-C reaches it through the launcher, once)
-      setpgid(0, 0);
-      prctl(PR_SET_PDEATHSIG, SIGTERM);  // the launcher killed: stop (rank 0 saves)
-      if (getppid() != launcher) _exit(kPeerLostExit);
-      signal(SIGINT, SIG_DFL);
-      signal(SIGTERM, SIG_DFL);
-      execve(exe.c_str(), args.data(), envp.data());
-      _exit(127);
-    }
-    pids[r] = pid;
-    running[r] = true;
-  }
-  std::cerr << "arflow: --nproc " << nproc << ": workers";
-  for (int r = 0; r < nproc; ++r) std::cerr << (r ? ", " : " ") << "rank " << r << " pid " << pids[r];
-  std::cerr << " (" << threads << " thread" << (threads == "1" ? "" : "s") << " each); rendezvous 127.0.0.1:" << port << "\n";
-
-  using Clock = std::chrono::steady_clock;
-  int alive = nproc, forwarded = 0, failed_rank = -1, failed_code = 0, failed_signal = 0;
-  bool sent_kill = false;
-  Clock::time_point kill_at = Clock::time_point::max();
-  const auto grace = std::chrono::milliseconds(static_cast<int64_t>(std::min(options.timeout_s, 10.0) * 1000));
-  auto signal_all = [&](int sig) {
-    for (int r = 0; r < nproc; ++r)
-      if (running[r]) kill(pids[r], sig);
-  };
-  while (alive > 0) {
-    int status = 0;
-    const pid_t pid = waitpid(-1, &status, WNOHANG);
-    if (pid > 0) {
-      const int r = static_cast<int>(std::find(pids.begin(), pids.end(), pid) - pids.begin());
-      if (r >= nproc) continue;
-      running[r] = false;
-      --alive;
-      const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-      // The cause, not a consequence: a peer's death before the "lost contact" of the others it caused.
-      const bool worse = failed_rank < 0 || (failed_code == kPeerLostExit && code != kPeerLostExit && !sent_kill);
-      if (code != 0 && worse) {
-        failed_rank = r;
-        failed_code = code;
-        failed_signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
-      }
-      if (code != 0 && kill_at == Clock::time_point::max()) {  // stop the others: they save nothing half-done
-        signal_all(SIGTERM);
-        kill_at = Clock::now() + grace;
-      }
-      continue;
-    }
-    while (forwarded < g_launcher_signals.load()) {  // Ctrl-C: once to let rank 0 save, twice to stop now
-      signal_all(SIGINT);
-      ++forwarded;
-    }
-    if (Clock::now() >= kill_at) {
-      signal_all(SIGKILL);
-      sent_kill = true;
-      kill_at = Clock::time_point::max() - std::chrono::hours(1);
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
-  sigaction(SIGINT, &old_int, nullptr);
-  sigaction(SIGTERM, &old_term, nullptr);
-  if (failed_rank < 0) return 0;
-  if (failed_code == 130 && forwarded > 0) return 130;  // interrupted: rank 0 said where it saved
-  const std::string who = "worker rank " + std::to_string(failed_rank) + " (pid " + std::to_string(pids[failed_rank]) + ")";
-  if (failed_signal)
-    std::cerr << "arflow: error: " << who << " was killed by " << signal_name(failed_signal) << "; stopped the other workers. "
-              << "The last checkpoint is intact: continue with --resume\n";
-  else if (failed_code == kPeerLostExit)
-    std::cerr << "arflow: error: " << who << " lost contact with its peers (one hung or took longer than --dist-timeout); "
-              << "stopped the other workers\n";
-  else
-    std::cerr << "arflow: error: " << who << " failed (exit " << failed_code << "); stopped the other workers\n";
-  return failed_signal ? 1 : failed_code;
 }
+
+int RendezvousHost::port() const { return impl_->store->getPort(); }
 
 #else
 
-int launch_workers(int, const std::vector<std::string>&, const DistributedOptions&) {
-  fail("--nproc", "this arflow was built without distributed training (ARFLOW_WITH_DISTRIBUTED=OFF: no gloo headers)");
+struct RendezvousHost::Impl {};
+
+RendezvousHost::RendezvousHost(const DistributedOptions&) {
+  fail_field("nproc", "this arflow was built without distributed training (ARFLOW_WITH_DISTRIBUTED=OFF: no gloo headers)");
 }
 
+int RendezvousHost::port() const { return 0; }
+
 #endif
+
+RendezvousHost::~RendezvousHost() = default;
 
 }  // namespace arflow

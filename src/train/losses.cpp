@@ -4,6 +4,7 @@
 #include "arflow/pair_layout.h"
 #include "arflow/train.h"
 #include "arflow/baseline.h"
+#include "arflow/diffusion.h"
 #include "arflow/errors.h"
 #include <ATen/CPUGeneratorImpl.h>
 
@@ -242,7 +243,7 @@ class RegenNetMethod : public TrainingMethod {
 }  // namespace
 
 std::unique_ptr<TrainingMethod> make_regennet_method(const Config& config, const Skeleton& skeleton) {
-  if (config.model.num_classes > 0) fail("--condition", "the regennet baseline is unconstrained (as ReGenNet's --unconstrained runs)");
+  if (config.model.num_classes > 0) fail_field("condition", "the regennet baseline is unconstrained (as ReGenNet's --unconstrained runs)");
   return std::make_unique<RegenNetMethod>(config, skeleton);
 }
 

@@ -144,175 +144,241 @@ void on_root_for_all(Communicator* comm, const std::function<void()>& prepare) {
   if (failed.item<double>() > 0) throw ExitWith(2, "");
 }
 
+// One run's networks, optimizer and place in training, shared by the phases of train_with.
+struct Run {
+  Run(const TrainingMethod& m, const TrainOptions& options, torch::Device d) : method(m), o(options), device(d) {}
+  const TrainingMethod& method;
+  const TrainOptions& o;
+  torch::Device device;
+  std::unique_ptr<Communicator> comm;  // data parallel, or null
+  bool root = true;                    // rank 0 (or the only process): writes the run folder
+  std::shared_ptr<torch::nn::Module> net, ema;
+  std::unique_ptr<torch::optim::AdamW> optimizer;
+  std::vector<NamedModule> modules;  // what a checkpoint holds: model, and ema when it is kept
+  FeatureStats stats{torch::zeros({kFeatureDim}), torch::ones({kFeatureDim})};
+  int64_t step = 0;
+
+  std::string model_path() const { return o.out + "/model.pt"; }
+  void save() const {
+    if (root) save_checkpoint(model_path(), o.config, modules, optimizer.get(), stats, step);
+  }
+  [[noreturn]] void stop_interrupted() const {  // Ctrl-C: keep the work done so far, then stop
+    save();
+    if (root) std::cerr << "\narflow: interrupted at step " << step << "; saved " << model_path() << " (continue with --resume)\n";
+    throw Interrupted();
+  }
+};
+
+// The networks and the optimizer of a fresh run (net, ema, optimizer, modules).
+void make_networks(Run& r) {
+  const auto& train = r.o.config.train;
+  r.net = r.method.make_network();
+  r.ema = r.method.make_network();
+  r.optimizer = std::make_unique<torch::optim::AdamW>(r.net->parameters(),
+                                                      torch::optim::AdamWOptions(train.lr).weight_decay(train.weight_decay));
+  r.modules = {{"model", r.net.get()}};
+  if (train.ema > 0) r.modules.push_back({"ema", r.ema.get()});
+}
+
+// The checkpoint's state when resuming (every rank from rank 0's file: a copy for ranks that may
+// not see its run folder), else a fresh start: the training clips' statistics, and the same
+// initial weights on every rank.
+void restore_or_initialise(Run& r, const MotionDataset& data, const LoaderOptions& lo) {
+  if (r.o.resume) {
+    std::string from = r.model_path();
+    if (r.comm && !r.root) from = (fs::temp_directory_path() / ("arflow-resume-" + std::to_string(getpid()) + ".pt")).string();
+    if (r.comm) broadcast_file(*r.comm, r.model_path(), from);
+    auto info = load_checkpoint(from, r.o.config, r.modules, r.optimizer.get(), true);
+    if (from != r.model_path()) fs::remove(from);
+    r.step = info.step;
+    r.stats = info.stats;
+    return;
+  }
+  if (r.o.config.normalise && r.root) r.stats = training_clip_stats(data, lo);
+  if (r.comm) {
+    r.comm->broadcast(r.stats.mean);
+    r.comm->broadcast(r.stats.std);
+    broadcast_module(*r.comm, *r.net);  // identical initial weights on every rank
+  }
+  copy_parameters(*r.net, *r.ema);
+}
+
+// What one step did, for the log and the progress bar.
+struct StepOutcome {
+  double loss = 0, lr = 0, grad_norm = 0;
+  std::vector<std::pair<std::string, double>> parts;  // the method's named loss terms
+  bool finite = true;  // false: a skipped step (--skip-nonfinite)
+  bool stop = false;   // data parallel: some rank saw Ctrl-C
+};
+
+// Seconds in the collectives since the last log record.
+struct CollectiveSeconds {
+  double wait = 0, transfer = 0;
+  int64_t steps = 0;
+};
+
+// The data-parallel part of a step: one collective for the gradients, the logged values and the
+// stop flags together (each rank's values scaled by its share of the global batch).
+void sum_over_ranks(Run& r, GradientSum& gradient_sum, double share, StepOutcome& s, CollectiveSeconds& collective) {
+  const int64_t n = static_cast<int64_t>(s.parts.size());
+  auto extras = torch::zeros({n + 3}, torch::kFloat64);
+  extras[0] = s.finite ? s.loss * share : 0.0;
+  for (int64_t i = 0; i < n; ++i) extras[1 + i] = std::isfinite(s.parts[i].second) ? s.parts[i].second * share : 0.0;
+  extras[n + 1] = s.finite ? 0 : 1;
+  extras[n + 2] = interrupted() ? 1 : 0;
+  gradient_sum.run(*r.comm, extras);
+  collective.wait += gradient_sum.last_wait_seconds();
+  collective.transfer += gradient_sum.last_transfer_seconds();
+  ++collective.steps;
+  if (extras[n + 1].item<double>() == 0) s.loss = extras[0].item<double>();
+  for (int64_t i = 0; i < n; ++i) s.parts[i].second = extras[1 + i].item<double>();
+  s.finite = extras[n + 1].item<double>() == 0;
+  s.stop = extras[n + 2].item<double>() > 0;
+}
+
+// One optimisation step on the loader's next batch: the loss, backward, the sum over ranks, gradient
+// clipping, AdamW, the EMA. A non-finite step fails (the last checkpoint is kept) or, with
+// --skip-nonfinite, is skipped. Advances r.step either way. buffers: the network's (BatchNorm
+// statistics), rank 0's for all after each step, as DDP's.
+StepOutcome train_step(Run& r, BatchLoader& loader, const FeatureStats& device_stats, GradientSum* gradient_sum,
+                       const std::vector<torch::Tensor>& buffers, CollectiveSeconds& collective) {
+  const auto& train = r.o.config.train;
+  Batch b = loader.next();
+  for (auto* x : {&b.x_0, &b.x_1, &b.mask, &b.labels}) *x = x->to(r.device);
+  LossTerms terms = r.method.loss(*r.net, b, device_stats);
+  StepOutcome s;
+  s.lr = train.lr * std::min(1.0, double(r.step + 1) / std::max(1, train.warmup));
+  for (auto& group : r.optimizer->param_groups()) static_cast<torch::optim::AdamWOptions&>(group.options()).lr(s.lr);
+  r.optimizer->zero_grad();
+  s.loss = terms.total.item<double>();
+  for (const auto& part : terms.parts) s.parts.push_back({part.first, part.second.item<double>()});
+  s.finite = std::isfinite(s.loss);
+  // A rank's share of the global batch: the sum of the ranks' scaled means is the global mean.
+  const double share = r.method.loss_is_frame_mean() ? b.frame_share : b.sample_share;
+  if (s.finite) (r.comm ? terms.total * share : terms.total).backward();
+  if (r.comm) sum_over_ranks(r, *gradient_sum, share, s, collective);
+  if (s.finite) {
+    s.grad_norm = torch::nn::utils::clip_grad_norm_(r.net->parameters(), train.grad_clip);
+    s.finite = std::isfinite(s.grad_norm);
+  }
+  if (!s.finite) {
+    if (!r.o.skip_nonfinite)
+      fail(r.o.out, "non-finite loss or gradient at step " + std::to_string(r.step + 1) +
+                        " (loss " + std::to_string(s.loss) + "); the last checkpoint is kept. "
+                        "Lower --lr or pass --skip-nonfinite");
+    if (r.root) std::cerr << "arflow: warning: skipping step " << r.step + 1 << " (non-finite loss or gradient)\n";
+    r.optimizer->zero_grad();
+    ++r.step;
+    return s;
+  }
+  r.optimizer->step();
+  ++r.step;
+  if (r.comm && !buffers.empty())
+    for (auto buffer : buffers) r.comm->broadcast(buffer);
+  if (train.ema > 0) update_ema(*r.net, *r.ema, train.ema, r.step);
+  return s;
+}
+
+// A step's record in RUN/log.jsonl (UserError when it cannot be written: a full disk). first: the
+// step this session started from; seconds: since then. Resets `collective`.
+void log_step(std::ofstream& log, const std::string& log_path, const Run& r, const StepOutcome& s, int64_t first,
+              double seconds, CollectiveSeconds& collective) {
+  nlohmann::json record{{"step", r.step}, {"loss", s.loss}};
+  for (const auto& [name, value] : s.parts) record[name] = value;
+  record["lr"] = s.lr;
+  record["grad_norm"] = s.grad_norm;
+  record["steps_per_s"] = (r.step - first) / std::max(seconds, 1e-9);
+  if (r.comm) {
+    record["processes"] = r.comm->world_size();
+    record["allreduce_s"] = collective.transfer / std::max<int64_t>(collective.steps, 1);  // per step: the gradient buckets
+    record["sync_wait_s"] = collective.wait / std::max<int64_t>(collective.steps, 1);  // per step: waiting for the slowest rank
+  }
+  collective = {};
+  errno = 0;
+  log << record.dump() << "\n" << std::flush;
+  if (!log) fail(log_path, std::string("cannot write (") + std::strerror(errno ? errno : EIO) + ")");  // a full disk
+}
+
+// The loader's options for this run (data parallel: this rank's shard of every batch).
+LoaderOptions loader_options(const Run& r) {
+  LoaderOptions lo;
+  lo.batch_size = r.o.config.train.batch;
+  lo.clip_frames = r.o.config.train.clip_frames;
+  lo.seed = r.o.seed;
+  lo.origin_either = r.o.config.train.origin == "either";
+  return lo;
+}
+
 }  // namespace
 
 bool train_with(const TrainingMethod& method, const TrainOptions& o) {
   const Config& config = o.config;
-  const torch::Device device = parse_device(o.device);
+  Run r(method, o, parse_device(o.device));
   use_steady_allocator();  // a resumed run must not be slower than a fresh one
-  std::unique_ptr<Communicator> comm;
-  if (o.distributed.active()) comm = std::make_unique<Communicator>(o.distributed, device);
-  const bool root = !comm || comm->rank() == 0;
-  on_root_for_all(comm.get(), [&] { prepare_run_folder(o); });
-  const std::string model_path = o.out + "/model.pt", log_path = o.out + "/log.jsonl";
+  if (o.distributed.active()) r.comm = std::make_unique<Communicator>(o.distributed, r.device);
+  r.root = !r.comm || r.comm->rank() == 0;
+  on_root_for_all(r.comm.get(), [&] { prepare_run_folder(o); });
+  const std::string log_path = o.out + "/log.jsonl";
 
   torch::manual_seed(o.seed);
   const MotionDataset data(read_dataset(o.data, Flavour::Auto, o.skip_bad));
   if (config.model.num_classes > 0 && config.model.num_classes != data.num_classes())
     fail(o.data, "has " + std::to_string(data.num_classes()) + " classes, the config's model.num_classes is " +
                      std::to_string(config.model.num_classes));
-  auto net = method.make_network(), ema = method.make_network();
-  const bool use_ema = config.train.ema > 0;
-  torch::optim::AdamW optimizer(net->parameters(), torch::optim::AdamWOptions(config.train.lr).weight_decay(config.train.weight_decay));
-  LoaderOptions lo;
-  lo.batch_size = config.train.batch;
-  lo.clip_frames = config.train.clip_frames;
-  lo.seed = o.seed;
-  lo.origin_either = config.train.origin == "either";
-  std::vector<NamedModule> modules = {{"model", net.get()}};
-  if (use_ema) modules.push_back({"ema", ema.get()});
-  FeatureStats stats{torch::zeros({kFeatureDim}), torch::ones({kFeatureDim})};
-  int64_t step = 0;
-  if (o.resume) {
-    // Every rank starts from rank 0's checkpoint (a copy for ranks that may not see its run folder).
-    std::string from = model_path;
-    if (comm && !root) from = (fs::temp_directory_path() / ("arflow-resume-" + std::to_string(getpid()) + ".pt")).string();
-    if (comm) broadcast_file(*comm, model_path, from);
-    auto info = load_checkpoint(from, config, modules, &optimizer, true);
-    if (from != model_path) fs::remove(from);
-    step = info.step;
-    stats = info.stats;
-  } else {
-    if (config.normalise && root) stats = training_clip_stats(data, lo);
-    if (comm) {
-      comm->broadcast(stats.mean);
-      comm->broadcast(stats.std);
-      broadcast_module(*comm, *net);  // identical initial weights on every rank
-    }
-    copy_parameters(*net, *ema);
-  }
+  make_networks(r);
+  LoaderOptions lo = loader_options(r);
+  restore_or_initialise(r, data, lo);
   // Dropout: each rank its own stream (rank 0 keeps the one a single process would have).
-  if (comm && !root) torch::manual_seed(mix_seeds(o.seed ^ static_cast<uint64_t>(step), static_cast<uint64_t>(comm->rank())));
+  if (r.comm && !r.root) torch::manual_seed(mix_seeds(o.seed ^ static_cast<uint64_t>(r.step), static_cast<uint64_t>(r.comm->rank())));
   const int64_t total = config.train.steps;
-  if (step >= total) {
-    if (root)
-      std::cerr << "arflow: " << model_path << " is already at step " << step << " of " << total
+  if (r.step >= total) {
+    if (r.root)
+      std::cerr << "arflow: " << r.model_path() << " is already at step " << r.step << " of " << total
                 << ": nothing to do (raise --steps to train further)\n";
     return false;
   }
-  if (comm) {
-    lo.shard = comm->rank();
-    lo.shards = comm->world_size();
+  if (r.comm) {
+    lo.shard = r.comm->rank();
+    lo.shards = r.comm->world_size();
   }
-  net->to(device);
-  ema->to(device);
-  net->train();
-  const FeatureStats device_stats{stats.mean.to(device), stats.std.to(device)};
-  BatchLoader loader(data, lo, step);  // refuses a batch that does not split over the ranks
+  r.net->to(r.device);
+  r.ema->to(r.device);
+  r.net->train();
+  const FeatureStats device_stats{r.stats.mean.to(r.device), r.stats.std.to(r.device)};
+  BatchLoader loader(data, lo, r.step);  // refuses a batch that does not split over the ranks
   std::unique_ptr<GradientSum> gradient_sum;
-  if (comm) {
-    gradient_sum = std::make_unique<GradientSum>(net->parameters());
-    if (root)
-      std::cerr << "arflow: data parallel over " << comm->world_size() << " processes (" << comm->backend()
-                << "): global batch " << lo.batch_size << " = " << comm->world_size() << " x " << lo.batch_size / comm->world_size()
+  if (r.comm) {
+    gradient_sum = std::make_unique<GradientSum>(r.net->parameters());
+    if (r.root)
+      std::cerr << "arflow: data parallel over " << r.comm->world_size() << " processes (" << r.comm->backend()
+                << "): global batch " << lo.batch_size << " = " << r.comm->world_size() << " x " << lo.batch_size / r.comm->world_size()
                 << ", gradients summed in " << gradient_sum->buckets() << " bucket(s)\n";
   }
-  std::vector<torch::Tensor> buffers = net->buffers();  // BatchNorm statistics: rank 0's, as DDP's
+  const std::vector<torch::Tensor> buffers = r.net->buffers();  // BatchNorm statistics: rank 0's, as DDP's
   std::ofstream log;
-  if (root && o.resume) drop_log_records_after(log_path, step);  // redone after a kill: logged once
-  if (root) log.open(log_path, o.resume ? std::ios::app : std::ios::trunc);
+  if (r.root && o.resume) drop_log_records_after(log_path, r.step);  // redone after a kill: logged once
+  if (r.root) log.open(log_path, o.resume ? std::ios::app : std::ios::trunc);
   std::unique_ptr<Progress> progress;
-  if (root) progress = std::make_unique<Progress>("train", total - step, config.train.log_every * 10);
+  if (r.root) progress = std::make_unique<Progress>("train", total - r.step, config.train.log_every * 10);
   const auto start = std::chrono::steady_clock::now();
-  const int64_t first = step;
-  double last_loss = 0, wait_seconds = 0, reduce_seconds = 0;  // in the collectives since the last log record
-  int64_t reduce_steps = 0;
-  auto save = [&] {
-    if (root) save_checkpoint(model_path, config, modules, &optimizer, stats, step);
-  };
-  auto stop_interrupted = [&] {  // Ctrl-C: keep the work done so far, then stop
-    save();
-    if (root) std::cerr << "\narflow: interrupted at step " << step << "; saved " << model_path << " (continue with --resume)\n";
-    throw Interrupted();
-  };
-  while (step < total) {
-    if (!comm && interrupted()) stop_interrupted();
-    Batch b = loader.next();
-    for (auto* x : {&b.x_0, &b.x_1, &b.mask, &b.labels}) *x = x->to(device);
-    LossTerms terms = method.loss(*net, b, device_stats);
-    const double lr = config.train.lr * std::min(1.0, double(step + 1) / std::max(1, config.train.warmup));
-    for (auto& group : optimizer.param_groups()) static_cast<torch::optim::AdamWOptions&>(group.options()).lr(lr);
-    optimizer.zero_grad();
-    double loss_value = terms.total.item<double>();
-    std::vector<double> parts;
-    for (const auto& part : terms.parts) parts.push_back(part.second.item<double>());
-    bool finite = std::isfinite(loss_value), stop = false;
-    // A rank's share of the global batch: the sum of the ranks' scaled means is the global mean.
-    const double share = method.loss_is_frame_mean() ? b.frame_share : b.sample_share;
-    if (finite) (comm ? terms.total * share : terms.total).backward();
-    if (comm) {  // one collective step: gradients, the logged values and the stop flags together
-      const int64_t n = static_cast<int64_t>(parts.size());
-      auto extras = torch::zeros({n + 3}, torch::kFloat64);
-      extras[0] = finite ? loss_value * share : 0.0;
-      for (int64_t i = 0; i < n; ++i) extras[1 + i] = std::isfinite(parts[i]) ? parts[i] * share : 0.0;
-      extras[n + 1] = finite ? 0 : 1;
-      extras[n + 2] = interrupted() ? 1 : 0;
-      gradient_sum->run(*comm, extras);
-      wait_seconds += gradient_sum->last_wait_seconds();
-      reduce_seconds += gradient_sum->last_transfer_seconds();
-      ++reduce_steps;
-      if (extras[n + 1].item<double>() == 0) loss_value = extras[0].item<double>();
-      for (int64_t i = 0; i < n; ++i) parts[i] = extras[1 + i].item<double>();
-      finite = extras[n + 1].item<double>() == 0;
-      stop = extras[n + 2].item<double>() > 0;
-    }
-    double grad_norm = 0;
-    if (finite) {
-      grad_norm = torch::nn::utils::clip_grad_norm_(net->parameters(), config.train.grad_clip);
-      finite = std::isfinite(grad_norm);
-    }
-    if (!finite) {
-      if (!o.skip_nonfinite)
-        fail(o.out, "non-finite loss or gradient at step " + std::to_string(step + 1) +
-                        " (loss " + std::to_string(loss_value) + "); the last checkpoint is kept. "
-                        "Lower --lr or pass --skip-nonfinite");
-      if (root) std::cerr << "arflow: warning: skipping step " << step + 1 << " (non-finite loss or gradient)\n";
-      optimizer.zero_grad();
-      ++step;
-    } else {
-      optimizer.step();
-      ++step;
-      if (comm && !buffers.empty())
-        for (auto& buffer : buffers) comm->broadcast(buffer);
-      if (use_ema) update_ema(*net, *ema, config.train.ema, step);
-      last_loss = loss_value;
-    }
-    if (finite && root && (step % config.train.log_every == 0 || step == total)) {
-      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      nlohmann::json record{{"step", step}, {"loss", loss_value}};
-      for (size_t i = 0; i < parts.size(); ++i) record[terms.parts[i].first] = parts[i];
-      record["lr"] = lr;
-      record["grad_norm"] = grad_norm;
-      record["steps_per_s"] = (step - first) / std::max(seconds, 1e-9);
-      if (comm) {
-        record["processes"] = comm->world_size();
-        record["allreduce_s"] = reduce_seconds / std::max<int64_t>(reduce_steps, 1);  // per step: the gradient buckets
-        record["sync_wait_s"] = wait_seconds / std::max<int64_t>(reduce_steps, 1);  // per step: waiting for the slowest rank
-      }
-      wait_seconds = reduce_seconds = 0;
-      reduce_steps = 0;
-      errno = 0;
-      log << record.dump() << "\n" << std::flush;
-      if (!log) fail(log_path, std::string("cannot write (") + std::strerror(errno ? errno : EIO) + ")");  // a full disk
-    }
+  const int64_t first = r.step;
+  double last_loss = 0;
+  CollectiveSeconds collective;
+  while (r.step < total) {
+    if (!r.comm && interrupted()) r.stop_interrupted();
+    const StepOutcome s = train_step(r, loader, device_stats, gradient_sum.get(), buffers, collective);
+    if (s.finite) last_loss = s.loss;
+    if (s.finite && r.root && (r.step % config.train.log_every == 0 || r.step == total))
+      log_step(log, log_path, r, s, first, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+               collective);
     char status[96];
-    std::snprintf(status, sizeof status, finite ? "loss %.4f" : "skipped", loss_value);
-    if (progress) progress->update(step - first, status);
+    std::snprintf(status, sizeof status, s.finite ? "loss %.4f" : "skipped", s.loss);
+    if (progress) progress->update(r.step - first, status);
     // Skipped steps count: the checkpoint is written on schedule and at the end either way.
-    if (step % config.train.save_every == 0 || step == total) save();
-    if (stop) stop_interrupted();
+    if (r.step % config.train.save_every == 0 || r.step == total) r.save();
+    if (s.stop) r.stop_interrupted();
   }
-  if (!root) return true;
+  if (!r.root) return true;
   char status[96];
   std::snprintf(status, sizeof status, "loss %.4f", last_loss);
   progress->finish(status);

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "arflow/baseline.h"
+#include "arflow/diffusion.h"
 #include "arflow/checkpoint.h"
 #include "arflow/errors.h"
 #include "arflow/files.h"
@@ -208,47 +209,30 @@ std::vector<TimedModel> models_by_steps(const BenchFlags& f, const ARFlowRun* ar
   return models;
 }
 
-void run_bench(const BenchFlags& f) {
-  torch::NoGradGuard no_grad;
-  const int reps = f.quick ? 1 : 3;
-  std::printf("arflow bench: %s, %d LibTorch thread(s)\n", f.model.empty() ? ("config " + f.config + ", random weights").c_str()
-                                                                          : ("run " + f.model).c_str(),
-              torch::get_num_threads());
-  const Machine m = ceilings(3);
-  std::printf("ceilings: sgemm 2048^3 %.1f GFLOP/s, copy 256 MB %.1f GB/s (read + write)\n\n", m.sgemm_gflops, m.copy_gbs);
-  nlohmann::json out = {{"threads", torch::get_num_threads()}, {"sgemm_gflops", m.sgemm_gflops}, {"copy_gbs", m.copy_gbs}};
-
+// ARFlow's run being benchmarked: the trained run of --model, or random weights at --config's preset.
+ARFlowRun bench_run(const BenchFlags& f) {
+  if (!f.model.empty()) return load_arflow_run(f.model, "cpu");
+  torch::manual_seed(0);
   ARFlowRun run;
-  const std::string method = f.model.empty() ? "arflow" : read_run_config(f.model).method;
-  if (method != "arflow") {
-    // A baseline run: the streaming engine and the ARFlow training step do not apply to it.
-    std::printf("a %s run: the streaming, sessions and training sections are ARFlow's; generation by steps only\n\n",
-                method.c_str());
-    bench_generation_by_steps(models_by_steps(f, nullptr), f, reps, out);
-    if (!f.json.empty()) write_file_atomic(f.json, out.dump(1) + "\n");
-    return;
-  }
-  if (!f.model.empty()) {
-    run = load_arflow_run(f.model, "cpu");
-  } else {
-    torch::manual_seed(0);
-    run.config = config_preset(f.config);
-    run.config.model.max_frames = std::max(run.config.model.max_frames, 160);
-    run.net = std::make_shared<ARFlowNetImpl>(run.config.model);
-    run.net->eval();
-    run.stats = {torch::zeros({kFeatureDim}), torch::full({kFeatureDim}, 0.3f)};
-  }
-  auto engine = std::make_shared<StreamEngine>(run);
-  ARFlowNetImpl& net = engine->net();
-  out["config"] = run.config.name;
-  out["parameters"] = net.parameter_count();
+  run.config = config_preset(f.config);
+  run.config.model.max_frames = std::max(run.config.model.max_frames, 160);
+  run.net = std::make_shared<ARFlowNetImpl>(run.config.model);
+  run.net->eval();
+  run.stats = {torch::zeros({kFeatureDim}), torch::full({kFeatureDim}, 0.3f)};
+  return run;
+}
 
-  // Streaming, batch 1: per-frame latency by frame index, cached vs recomputing the prefix.
-  const int64_t T = 150;
-  const std::vector<int64_t> marks = {10, 60, 150};
-  auto actor = synthetic_actor(T);
+// The frames whose latency the streaming tables print.
+const std::vector<int64_t> kStreamMarks = {10, 60, 150};
+
+// Streaming, batch 1: per-frame latency by frame index (actor: [T,56,3], T >= 150), unguided and
+// RE-GUID with the default crossfade, and unguided without it. -> {row: {frameN_ms, p50_ms, p99_ms}}
+nlohmann::json bench_stream_latency(const std::shared_ptr<StreamEngine>& engine, const torch::Tensor& actor,
+                                    const BenchFlags& f) {
+  const int64_t T = actor.size(0);
+  nlohmann::json out;
   std::printf("streaming, 1 session, %d steps, context %lld frames (frames past it slide: the oldest half out; fade: frames "
-              "of crossfade before a slide, two passes each)\n", 5, (long long)run.config.train.clip_frames);
+              "of crossfade before a slide, two passes each)\n", 5, (long long)engine->run().config.train.clip_frames);
   std::printf("%-16s %10s %10s %10s %10s %10s\n", "guidance, fade", "frame 10", "frame 60", "frame 150", "p50", "p99");
   const int64_t fade = StreamOptions{}.fade;
   for (const auto& [guidance, fade_frames] : std::vector<std::pair<std::string, int64_t>>{{"none", fade}, {"re-guid", fade}, {"none", 0}}) {
@@ -271,75 +255,87 @@ void run_bench(const BenchFlags& f) {
       }
     }
     std::printf("%-16s", (guidance + ", " + std::to_string(fade_frames)).c_str());
-    for (int64_t h : marks) {
+    for (int64_t h : kStreamMarks) {
       std::printf(" %7.2f ms", quantile(at[h - 1], 0.5));
-      out["stream"][row]["frame" + std::to_string(h) + "_ms"] = quantile(at[h - 1], 0.5);
+      out[row]["frame" + std::to_string(h) + "_ms"] = quantile(at[h - 1], 0.5);
     }
     std::printf(" %7.2f ms %7.2f ms\n", quantile(all, 0.5), quantile(all, 0.99));
-    out["stream"][row]["p50_ms"] = quantile(all, 0.5);
-    out["stream"][row]["p99_ms"] = quantile(all, 0.99);
+    out[row]["p50_ms"] = quantile(all, 0.5);
+    out[row]["p99_ms"] = quantile(all, 0.99);
   }
-  {
-    // The floor of a streamed frame: every weight matrix read once per step by a matrix-vector
-    // product (what one token through G must do), and G's whole single-token pass.
-    std::vector<torch::Tensor> weights, inputs;
-    for (const auto& p : net.named_parameters())
-      if (p.value().dim() == 2 && p.key().find("label_embedding") == std::string::npos) {
-        weights.push_back(p.value());
-        inputs.push_back(torch::randn({p.value().size(1)}));
-      }
-    const double mv_ms = 1e3 * median_seconds([&] {
-      for (size_t i = 0; i < weights.size(); ++i) torch::mv(weights[i], inputs[i]);
-    }, 20);
-    std::vector<KVCache> caches;
-    net.prime(torch::zeros({1}), {}, caches);
-    auto token = torch::randn({1, 1, kFeatureDim});
-    for (int i = 0; i < 30; ++i) net.forward_streams(token, {&caches});  // 30 frames of history
-    const double g_ms = 1e3 * median_seconds([&] {
-      net.forward_streams(token, {&caches});
-      for (auto& c : caches) c.used -= 1;  // keep the history at 30 frames
-    }, 20);
-    std::printf("floor: %zu weight matrices by mv %.2f ms per step (x5 = %.1f ms per frame); G on one token %.2f ms per step\n",
-                weights.size(), mv_ms, 5 * mv_ms, g_ms);
-    out["stream"]["mv_floor_ms_per_step"] = mv_ms;
-    out["stream"]["g_one_token_ms_per_step"] = g_ms;
-  }
+  return out;
+}
+
+// The floor of a streamed frame: every weight matrix read once per step by a matrix-vector product
+// (what one token through G must do), and G's whole single-token pass.
+// -> {mv_floor_ms_per_step, g_one_token_ms_per_step}
+nlohmann::json bench_stream_floor(ARFlowNetImpl& net) {
+  std::vector<torch::Tensor> weights, inputs;
+  for (const auto& p : net.named_parameters())
+    if (p.value().dim() == 2 && p.key().find("label_embedding") == std::string::npos) {
+      weights.push_back(p.value());
+      inputs.push_back(torch::randn({p.value().size(1)}));
+    }
+  const double mv_ms = 1e3 * median_seconds([&] {
+    for (size_t i = 0; i < weights.size(); ++i) torch::mv(weights[i], inputs[i]);
+  }, 20);
+  std::vector<KVCache> caches;
+  net.prime(torch::zeros({1}), {}, caches);
+  auto token = torch::randn({1, 1, kFeatureDim});
+  for (int i = 0; i < 30; ++i) net.forward_streams(token, {&caches});  // 30 frames of history
+  const double g_ms = 1e3 * median_seconds([&] {
+    net.forward_streams(token, {&caches});
+    for (auto& c : caches) c.used -= 1;  // keep the history at 30 frames
+  }, 20);
+  std::printf("floor: %zu weight matrices by mv %.2f ms per step (x5 = %.1f ms per frame); G on one token %.2f ms per step\n",
+              weights.size(), mv_ms, 5 * mv_ms, g_ms);
+  return {{"mv_floor_ms_per_step", mv_ms}, {"g_one_token_ms_per_step", g_ms}};
+}
+
+// Streaming without the cache: frames 1..h sampled again at every frame h, unguided (G: the net).
+// -> {frameN_ms}
+nlohmann::json bench_stream_naive(const Predictor& G, int64_t max_frames, int reps) {
+  nlohmann::json out;
   SamplerOptions so;  // 5 steps, x1-prediction
-  Predictor G = [&net](const torch::Tensor& x, const torch::Tensor& t) { return net.forward(x, t); };
-  auto x = torch::randn({1, T, kFeatureDim});
+  auto x = torch::randn({1, kStreamMarks.back(), kFeatureDim});
   std::printf("%-10s", "naive");
-  for (int64_t h : marks) {
-    if (h > run.config.model.max_frames) continue;
+  for (int64_t h : kStreamMarks) {
+    if (h > max_frames) continue;
     const double ms = 1e3 * median_seconds([&] { sample(G, x.narrow(1, 0, h), so); }, reps);
     std::printf(" %7.2f ms", ms);
-    out["stream"]["naive"]["frame" + std::to_string(h) + "_ms"] = ms;
+    out["frame" + std::to_string(h) + "_ms"] = ms;
   }
   std::printf("   (recompute frames 1..h at every frame, unguided)\n\n");
+  return out;
+}
 
-  // Many sessions at once: push_batch.
-  {
-    const int S = 16;
-    std::vector<std::unique_ptr<Reactor>> sessions;
-    std::vector<Reactor*> refs;
-    for (int s = 0; s < S; ++s) {
-      sessions.push_back(std::make_unique<Reactor>(engine, StreamOptions{}));
-      refs.push_back(sessions.back().get());
-    }
-    const int64_t frames = f.quick ? 30 : 90;
-    std::vector<double> ms;
-    auto t_all = Clock::now();
-    for (int64_t h = 0; h < frames; ++h) {
-      auto t0 = Clock::now();
-      Reactor::push_batch(refs, actor[h].unsqueeze(0).expand({S, kNumRows, 3}).contiguous());
-      ms.push_back(1e3 * since(t0));
-    }
-    const double fps = double(S * frames) / since(t_all);
-    std::printf("%d sessions with push_batch, %lld frames each, unguided: %.0f frames/s, per push p50 %.1f ms, p99 %.1f ms\n\n", S,
-                (long long)frames, fps, quantile(ms, 0.5), quantile(ms, 0.99));
-    out["push_batch16"] = {{"frames_per_s", fps}, {"p50_ms", quantile(ms, 0.5)}, {"p99_ms", quantile(ms, 0.99)}};
+// 16 sessions at once through push_batch, unguided (actor: [T,56,3]). -> {frames_per_s, p50_ms, p99_ms}
+nlohmann::json bench_push_batch(const std::shared_ptr<StreamEngine>& engine, const torch::Tensor& actor, const BenchFlags& f) {
+  const int S = 16;
+  std::vector<std::unique_ptr<Reactor>> sessions;
+  std::vector<Reactor*> refs;
+  for (int s = 0; s < S; ++s) {
+    sessions.push_back(std::make_unique<Reactor>(engine, StreamOptions{}));
+    refs.push_back(sessions.back().get());
   }
+  const int64_t frames = f.quick ? 30 : 90;
+  std::vector<double> ms;
+  auto t_all = Clock::now();
+  for (int64_t h = 0; h < frames; ++h) {
+    auto t0 = Clock::now();
+    Reactor::push_batch(refs, actor[h].unsqueeze(0).expand({S, kNumRows, 3}).contiguous());
+    ms.push_back(1e3 * since(t0));
+  }
+  const double fps = double(S * frames) / since(t_all);
+  std::printf("%d sessions with push_batch, %lld frames each, unguided: %.0f frames/s, per push p50 %.1f ms, p99 %.1f ms\n\n", S,
+              (long long)frames, fps, quantile(ms, 0.5), quantile(ms, 0.99));
+  return {{"frames_per_s", fps}, {"p50_ms", quantile(ms, 0.5)}, {"p99_ms", quantile(ms, 0.99)}};
+}
 
-  // Offline sampling, batch 64 x 60.
+// Offline sampling, batch 64 x 60, unguided, at 2, 5, 10 (and with --full 100) steps.
+// -> {steps: {s, gflops}}
+nlohmann::json bench_offline(const Predictor& G, const ARFlowNetImpl& net, const BenchFlags& f, int reps, const Machine& m) {
+  nlohmann::json out;
   std::printf("offline sampling, batch 64 x 60 frames, unguided\n%-6s %10s %14s %10s %12s\n", "steps", "seconds", "ms per frame",
               "GFLOP/s", "of sgemm");
   auto x0 = torch::randn({64, 60, kFeatureDim});
@@ -351,57 +347,102 @@ void run_bench(const BenchFlags& f) {
     const double s = steps >= 10 ? median_seconds([&] { sample(G, x0, o); }, 1) : median_seconds([&] { sample(G, x0, o); }, reps);
     const double gflops = forward_flops(net, 64, 60) * steps / s / 1e9;
     std::printf("%-6d %10.3f %14.3f %10.1f %11.0f%%\n", steps, s, 1e3 * s / (64 * 60), gflops, 100 * gflops / m.sgemm_gflops);
-    out["offline"][std::to_string(steps)] = {{"s", s}, {"gflops", gflops}};
+    out[std::to_string(steps)] = {{"s", s}, {"gflops", gflops}};
   }
+  return out;
+}
 
-  bench_generation_by_steps(models_by_steps(f, &run), f, reps, out);
-
-  // One training step, batch 32 x 60 (L_fm + the config's L_inter, backward, AdamW), by phase.
-  {
-    const TrainTiming all = time_training_step(run.config, reps);
-    const double gflops = 3 * forward_flops(net, 32, 60) / all.step / 1e9;  // forward + 2x for backward
-    std::printf("training step, batch 32 x 60, lambda_inter %g: %.3f s (forward + losses %.3f, backward %.3f, AdamW %.3f), "
-                "%.1f GFLOP/s, %.0f%% of sgemm\n",
-                run.config.train.lambda_inter, all.step, all.forward, all.backward, all.optimizer, gflops,
-                100 * gflops / m.sgemm_gflops);
-    out["train_step_s"] = all.step;
-    out["train_phases_s"] = {{"forward_losses", all.forward}, {"backward", all.backward}, {"optimizer", all.optimizer}};
-    if (run.config.train.lambda_inter > 0) {
-      Config without = run.config;
-      without.train.lambda_inter = 0;
-      const TrainTiming fm = time_training_step(without, reps);
-      std::printf("  without L_inter: %.3f s: the interaction loss (FK of both persons, forward and backward) is %.0f%% of a step\n",
-                  fm.step, 100 * std::max(0.0, all.step - fm.step) / all.step);
-      out["train_step_no_inter_s"] = fm.step;
-    }
-    std::printf("\n");
+// One training step, batch 32 x 60 (L_fm + the config's L_inter, backward, AdamW), by phase, and
+// without L_inter when the config has it. -> {train_step_s, train_phases_s, [train_step_no_inter_s]}
+nlohmann::json bench_training_step(const Config& config, const ARFlowNetImpl& net, int reps, const Machine& m) {
+  const TrainTiming all = time_training_step(config, reps);
+  const double gflops = 3 * forward_flops(net, 32, 60) / all.step / 1e9;  // forward + 2x for backward
+  std::printf("training step, batch 32 x 60, lambda_inter %g: %.3f s (forward + losses %.3f, backward %.3f, AdamW %.3f), "
+              "%.1f GFLOP/s, %.0f%% of sgemm\n",
+              config.train.lambda_inter, all.step, all.forward, all.backward, all.optimizer, gflops,
+              100 * gflops / m.sgemm_gflops);
+  nlohmann::json out = {{"train_step_s", all.step},
+                        {"train_phases_s", {{"forward_losses", all.forward}, {"backward", all.backward}, {"optimizer", all.optimizer}}}};
+  if (config.train.lambda_inter > 0) {
+    Config without = config;
+    without.train.lambda_inter = 0;
+    const TrainTiming fm = time_training_step(without, reps);
+    std::printf("  without L_inter: %.3f s: the interaction loss (FK of both persons, forward and backward) is %.0f%% of a step\n",
+                fm.step, 100 * std::max(0.0, all.step - fm.step) / all.step);
+    out["train_step_no_inter_s"] = fm.step;
   }
+  std::printf("\n");
+  return out;
+}
 
-  // The peer, in the same run.
+// The peer (--peer, a PyTorch script), in the same run, against our numbers in `ours`.
+// -> its JSON, or null when it was not run.
+nlohmann::json bench_peer(const BenchFlags& f, const nlohmann::json& ours) {
   auto peer = run_peer(f.peer, f.quick);
   if (peer.is_null()) {
     std::printf("peer: not run (%s)\n", f.peer.empty() ? "no --peer" : "python3-torch or the file is missing");
-  } else {
-    out["peer"] = peer;
-    auto ratio = [](double ours, double theirs) { return theirs > 0 ? ours / theirs : 0.0; };
-    std::printf("peer (%s, torch %s, %d params): ours / peer\n", f.peer.c_str(), peer.value("torch", "?").c_str(),
-                peer.value("params", 0));
-    const double off = out["offline"]["5"]["s"], p_off = peer.value("offline_b64_T60_5steps_s", 0.0);
-    std::printf("  offline 64x60, 5 steps: %.3f s vs %.3f s = %.2f\n", off, p_off, ratio(off, p_off));
-    for (int64_t h : marks) {
-      const std::string k = "frame" + std::to_string(h) + "_ms";
-      const double cached = out["stream"]["none"][k], naive = out["stream"]["naive"][k],
-                   p = peer.value("stream_naive_ms_frame" + std::to_string(h), 0.0);
-      std::printf("  stream frame %3lld: ours cached %.2f ms, ours naive %.2f ms, peer naive %.2f ms = %.3f (cached), %.2f (naive)\n",
-                  (long long)h, cached, naive, p, ratio(cached, p), ratio(naive, p));
-    }
-    const double tr = out["train_step_s"], p_tr = peer.value("train_b32_T60_step_s", 0.0);
-    std::printf("  training step 32x60: %.3f s vs %.3f s = %.2f\n", tr, p_tr, ratio(tr, p_tr));
+    return peer;
   }
-  if (!f.json.empty()) {
-    write_file_atomic(f.json, out.dump(1) + "\n");
-    std::cerr << "arflow: wrote " << f.json << "\n";
+  auto ratio = [](double mine, double theirs) { return theirs > 0 ? mine / theirs : 0.0; };
+  std::printf("peer (%s, torch %s, %d params): ours / peer\n", f.peer.c_str(), peer.value("torch", "?").c_str(),
+              peer.value("params", 0));
+  const double off = ours["offline"]["5"]["s"], p_off = peer.value("offline_b64_T60_5steps_s", 0.0);
+  std::printf("  offline 64x60, 5 steps: %.3f s vs %.3f s = %.2f\n", off, p_off, ratio(off, p_off));
+  for (int64_t h : kStreamMarks) {
+    const std::string k = "frame" + std::to_string(h) + "_ms";
+    const double cached = ours["stream"]["none"][k], naive = ours["stream"]["naive"][k],
+                 p = peer.value("stream_naive_ms_frame" + std::to_string(h), 0.0);
+    std::printf("  stream frame %3lld: ours cached %.2f ms, ours naive %.2f ms, peer naive %.2f ms = %.3f (cached), %.2f (naive)\n",
+                (long long)h, cached, naive, p, ratio(cached, p), ratio(naive, p));
   }
+  const double tr = ours["train_step_s"], p_tr = peer.value("train_b32_T60_step_s", 0.0);
+  std::printf("  training step 32x60: %.3f s vs %.3f s = %.2f\n", tr, p_tr, ratio(tr, p_tr));
+  return peer;
+}
+
+void write_bench_json(const BenchFlags& f, const nlohmann::json& out) {
+  if (f.json.empty()) return;
+  write_file_atomic(f.json, out.dump(1) + "\n");
+  std::cerr << "arflow: wrote " << f.json << "\n";
+}
+
+void run_bench(const BenchFlags& f) {
+  torch::NoGradGuard no_grad;
+  const int reps = f.quick ? 1 : 3;
+  std::printf("arflow bench: %s, %d LibTorch thread(s)\n", f.model.empty() ? ("config " + f.config + ", random weights").c_str()
+                                                                          : ("run " + f.model).c_str(),
+              torch::get_num_threads());
+  const Machine m = ceilings(3);
+  std::printf("ceilings: sgemm 2048^3 %.1f GFLOP/s, copy 256 MB %.1f GB/s (read + write)\n\n", m.sgemm_gflops, m.copy_gbs);
+  nlohmann::json out = {{"threads", torch::get_num_threads()}, {"sgemm_gflops", m.sgemm_gflops}, {"copy_gbs", m.copy_gbs}};
+
+  const std::string method = f.model.empty() ? "arflow" : read_run_config(f.model).method;
+  if (method != "arflow") {
+    // A baseline run: the streaming engine and the ARFlow training step do not apply to it.
+    std::printf("a %s run: the streaming, sessions and training sections are ARFlow's; generation by steps only\n\n",
+                method.c_str());
+    bench_generation_by_steps(models_by_steps(f, nullptr), f, reps, out);
+    write_bench_json(f, out);
+    return;
+  }
+  const ARFlowRun run = bench_run(f);
+  auto engine = std::make_shared<StreamEngine>(run);
+  ARFlowNetImpl& net = engine->net();
+  out["config"] = run.config.name;
+  out["parameters"] = net.parameter_count();
+  const Predictor G = [&net](const torch::Tensor& x, const torch::Tensor& t) { return net.forward(x, t); };
+  const auto actor = synthetic_actor(kStreamMarks.back());
+
+  out["stream"] = bench_stream_latency(engine, actor, f);
+  out["stream"].update(bench_stream_floor(net));
+  out["stream"]["naive"] = bench_stream_naive(G, run.config.model.max_frames, reps);
+  out["push_batch16"] = bench_push_batch(engine, actor, f);
+  out["offline"] = bench_offline(G, net, f, reps, m);
+  bench_generation_by_steps(models_by_steps(f, &run), f, reps, out);
+  out.update(bench_training_step(run.config, net, reps, m));
+  const auto peer = bench_peer(f, out);
+  if (!peer.is_null()) out["peer"] = peer;
+  write_bench_json(f, out);
 }
 
 }  // namespace

@@ -11,12 +11,14 @@
 #include "arflow/dataset.h"
 #include "arflow/errors.h"
 #include "arflow/files.h"
+#include "arflow/json_file.h"
 #include "arflow/generate.h"
 #include "arflow/model.h"
 #include "arflow/motion_file.h"
 #include "arflow/npy.h"
 #include "arflow/pair_layout.h"
-#include "arflow/roles.h"
+#include "arflow/role_classifier.h"
+#include "arflow/role_switching.h"
 #include "arflow/train.h"
 #include "commands.h"
 #include "flags.h"
@@ -44,12 +46,7 @@ ModelSamplingDefaults read_model_sampling_defaults(const std::string& model_dir)
   const std::string path = model_dir + "/sampling.json";
   ModelSamplingDefaults d;
   if (!std::filesystem::is_regular_file(path)) return d;
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(read_file_bytes(path));
-  } catch (const nlohmann::json::exception& e) {
-    fail(path, std::string("is not valid JSON: ") + e.what());
-  }
+  const auto j = read_json_file(path);
   if (!j.is_object()) fail(path, "must be a JSON object, e.g. {\"beta\": 0.05}");
   for (const auto& [key, value] : j.items()) {
     if (key == "beta" && value.is_number()) d.beta = value.get<double>();
@@ -63,7 +60,7 @@ ModelSamplingDefaults read_model_sampling_defaults(const std::string& model_dir)
     try {
       parse_guidance(*d.guidance);  // the names --guidance takes
     } catch (const UserError& e) {
-      fail(path, e.what());
+      fail(path, cli_message(e));
     }
   }
   return d;
@@ -89,7 +86,7 @@ void fit_sampling_to_model(GenerateOptions& g, const SamplingFlags& f, const Con
     try {
       check_guidance(g.guidance);
     } catch (const UserError& e) {
-      fail(model_dir + "/sampling.json", e.what());
+      fail(model_dir + "/sampling.json", cli_message(e));
     }
     std::cerr << "arflow: sampling as " << model_dir << "/sampling.json says:" << used << " (a flag given overrides it)\n";
     return;

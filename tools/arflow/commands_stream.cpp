@@ -53,7 +53,7 @@ class FrameReader {
     try {
       frame = p();
     } catch (const UserError& e) {
-      error = e.what();
+      error = cli_message(e);
     }
     return true;
   }
@@ -110,7 +110,7 @@ void run_stream(const StreamFlags& f) {
         write_frame(out, f32);
         continue;
       } catch (const UserError& e) {
-        error = e.what();
+        error = cli_message(e);
       }
     }
     ++skipped;

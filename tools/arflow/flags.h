@@ -1,5 +1,6 @@
 #pragma once
 // Flag groups that several subcommands share, declared once.
+#include <algorithm>
 #include <optional>
 #include <string>
 #include <vector>
@@ -9,8 +10,21 @@
 #include "arflow/distributed.h"
 #include "arflow/errors.h"
 #include "arflow/generate.h"
+#include "launcher.h"
 
 namespace arflow::cli {
+
+// The flag of a library field: every option the library names in a UserError (errors.h) is the
+// flag of the same name, with dashes ("lambda_foot" -> --lambda-foot).
+inline std::string flag_of(const std::string& field) {
+  std::string flag = "--" + field;
+  std::replace(flag.begin(), flag.end(), '_', '-');
+  return flag;
+}
+// A library error in the command line's words: "--<flag>: <detail>" for a field, else what().
+inline std::string cli_message(const UserError& e) {
+  return e.field().empty() ? std::string(e.what()) : flag_of(e.field()) + ": " + e.detail();
+}
 
 // --smplx NPZ (exact SMPL-X rest joints). `use` says what the skeleton is for.
 inline void add_smplx_flag(CLI::App* sub, std::string& path, const std::string& use = "for exact rest joints") {

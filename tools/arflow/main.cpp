@@ -54,7 +54,7 @@ int main(int argc, char** argv) {
       if (command.app->parsed()) command.run();
     return 0;
   } catch (const arflow::UserError& e) {
-    std::cerr << "arflow: error: " << e.what() << "\n";
+    std::cerr << "arflow: error: " << arflow::cli::cli_message(e) << "\n";
     return 2;
   } catch (const arflow::ExitWith& e) {
     if (*e.what()) std::cerr << "arflow: error: " << e.what() << "\n";

@@ -86,8 +86,16 @@ class TrainingMethod {
 std::unique_ptr<TrainingMethod> make_arflow_method(const Config& config, const Skeleton& skeleton);
 // The ReGenNet-style diffusion baseline (baseline.h): x0-prediction MSE + lambda_inter L_inter.
 std::unique_ptr<TrainingMethod> make_regennet_method(const Config& config, const Skeleton& skeleton);
-// The ST-GCN recognizer (recognizer.h): cross-entropy of the clip pair's class.
+// The ST-GCN recognizer (stgcn.h): cross-entropy of the clip pair's class.
 std::unique_ptr<TrainingMethod> make_recognizer_method(const Config& config);
+
+// The recognizer's config presets (method "stgcn"): "tiny" (tests: width 16, 20 steps), "small"
+// (width 64, batch 32, lr 1e-3, 600 steps: CPU budgets, docs/evaluation.md), "paper" (ReGenNet's:
+// width 256, AdamW lr 1e-4, batch 64), or a JSON file. model.d_model is the width,
+// model.num_classes the classes (set from the data). Every preset floors the input variance at
+// 0.01 (model.input_variance_floor; ReGenNet's 1e-5 lets a millimetre of jitter in a channel that
+// never moves dominate the features: docs/evaluation.md); a JSON file may set 1e-5 for ReGenNet's.
+Config recognizer_preset(const std::string& name_or_file);
 
 struct TrainOptions {
   std::string data;          // training .h5

@@ -1,15 +1,12 @@
 #pragma once
-// The action recognizer of the paper's evaluation (section 4.1, App. H): ReGenNet's two-person
-// ST-GCN (its eval/a2m/recognition/models/stgcn.py; docs/evaluation.md says what we follow and
-// where we differ). Its 256-d features give FID, diversity and multimodality; its logits the
-// accuracy. Trained by the shared training loop as the method "stgcn" (train.h).
-#include <memory>
-#include <string>
+// ReGenNet's two-person ST-GCN, the network of the paper's action recognizer (section 4.1, App. H;
+// its eval/a2m/recognition/models/stgcn.py; docs/evaluation.md says what we follow and where we
+// differ). Trained as the method "stgcn" (train.h: make_recognizer_method), used read-only through
+// Recognizer (recognizer.h).
+#include <cstdint>
+#include <vector>
 
 #include <torch/torch.h>
-
-#include "arflow/config.h"
-#include "arflow/pair_layout.h"
 
 namespace arflow {
 
@@ -60,34 +57,5 @@ struct STGCNImpl : torch::nn::Module {
   torch::Tensor graph;  // [3,56,56] buffer
 };
 TORCH_MODULE(STGCN);
-
-// The recognizer's config presets (method "stgcn"): "tiny" (tests: width 16, 20 steps), "small"
-// (width 64, batch 32, lr 1e-3, 600 steps: CPU budgets, docs/evaluation.md), "paper" (ReGenNet's:
-// width 256, AdamW lr 1e-4, batch 64), or a JSON file. model.d_model is the width,
-// model.num_classes the classes (set from the data). Every preset floors the input variance at
-// 0.01 (model.input_variance_floor; ReGenNet's 1e-5 lets a millimetre of jitter in a channel that
-// never moves dominate the features: docs/evaluation.md); a JSON file may set 1e-5 for ReGenNet's.
-Config recognizer_preset(const std::string& name_or_file);
-
-// A trained recognizer, read-only, in eval mode.
-class Recognizer {
- public:
-  // REC/config.json + REC/model.pt; UserError "<dir>/...: ..." for a missing or corrupt run or a
-  // run of another method.
-  static Recognizer load(const std::string& dir, const std::string& device = "cpu");
-  // Pairs in the file layout, axis-angle [N,T,56,6] (actor channels 0:3) -> features and logits,
-  // batched by `batch`, on CPU.
-  Recognition run(const torch::Tensor& pairs, int64_t batch = 64) const;
-  int num_classes() const { return config_.model.num_classes; }
-  int clip_frames() const { return config_.train.clip_frames; }
-  int64_t step() const { return step_; }
-  const Config& config() const { return config_; }
-
- private:
-  Config config_;
-  std::shared_ptr<STGCNImpl> net_;
-  int64_t step_ = 0;
-  torch::Device device_ = torch::kCPU;
-};
 
 }  // namespace arflow

@@ -1,14 +1,24 @@
 #pragma once
-// One exception type for user errors (bad file, bad flag, bad value). The CLI prints its message
+// One exception type for user errors (bad file, bad option, bad value). The CLI prints its message
 // as `arflow: error: <message>` and exits 2. Anything else that escapes is an internal error (exit 1).
 #include <stdexcept>
 #include <string>
 
 namespace arflow {
 
+// field(): the option the error is about, in the library's name ("roles", "lambda_foot"), or empty
+// (a file's or a value's error). what() is "<field>: <detail>" then. The library never speaks in
+// flags; the command line shows a field as its flag (--roles, --lambda-foot: tools/arflow/flags.h).
 class UserError : public std::runtime_error {
  public:
   explicit UserError(const std::string& message) : std::runtime_error(message) {}
+  UserError(const std::string& field, const std::string& detail)
+      : std::runtime_error(field + ": " + detail), field_(field), detail_(detail) {}
+  const std::string& field() const { return field_; }
+  const std::string& detail() const { return detail_; }  // what() without "<field>: "
+
+ private:
+  std::string field_, detail_;
 };
 
 // Thrown when Ctrl-C was pressed and a long computation noticed it (see interrupt.h).
@@ -30,6 +40,8 @@ class ExitWith : public std::runtime_error {
 
 // "<where>: <what>", the shape of every user-error message that concerns a file.
 [[noreturn]] void fail(const std::string& where, const std::string& what);
+// A UserError about the option `field` (the library's name of it: "roles", "lambda_foot").
+[[noreturn]] void fail_field(const std::string& field, const std::string& what);
 
 // Ctrl-C handling: install_interrupt_handler() makes SIGINT/SIGTERM set a flag instead of killing
 // the process; long loops call check_interrupted(), which throws Interrupted, so destructors run and

@@ -11,7 +11,7 @@
 #include <torch/torch.h>
 
 #include "arflow/config.h"
-#include "arflow/flow.h"
+#include "arflow/prediction.h"
 
 namespace arflow {
 

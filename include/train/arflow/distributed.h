@@ -82,11 +82,25 @@ void broadcast_module(Communicator& communicator, torch::nn::Module& module, int
 // checkpoint a resume starts from, for ranks that cannot see root's run folder.
 void broadcast_file(Communicator& communicator, const std::string& path, const std::string& copy, int root = 0);
 
-// `arflow ... --nproc N`: hosts the store, starts N copies of this binary (`arguments` is its
-// argv without --nproc) with RANK / WORLD_SIZE / LOCAL_RANK / MASTER_ADDR / MASTER_PORT set, and
-// waits. When a worker fails or dies the others are stopped (SIGTERM, then SIGKILL after the
-// grace period) and one line says which; Ctrl-C reaches every worker (rank 0 saves). Returns the
-// exit code: 0 when every worker succeeded, else the first failure's (a signal: 1).
-int launch_workers(int nproc, const std::vector<std::string>& arguments, const DistributedOptions& options);
+// The exit code of a launched worker whose collective failed (a peer died, hung or is unreachable):
+// the launcher (tools/arflow/launcher.cpp) reports the peer that caused it, not this consequence.
+constexpr int kPeerLostExit = 3;
+
+// The rendezvous store of `arflow ... --nproc N`, hosted by the launcher on 127.0.0.1 while it
+// lives, as torchrun's agent hosts it: every worker (rank 0 too) is its client. The port is the
+// OS's choice unless the options name one (MASTER_PORT, --master). UserError "MASTER_PORT: ..."
+// when it cannot be hosted, "nproc: ..." in a build without c10d.
+class RendezvousHost {
+ public:
+  explicit RendezvousHost(const DistributedOptions& options);
+  ~RendezvousHost();
+  RendezvousHost(const RendezvousHost&) = delete;
+  RendezvousHost& operator=(const RendezvousHost&) = delete;
+  int port() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 }  // namespace arflow

@@ -2,10 +2,11 @@
 // The action -> reaction flow (paper §3.1, App. A): each equation is one function (the sampler
 // that runs them is sampler.h); t broadcasts from [B] (or a scalar) against x: [B,T,D].
 // Direction: t = 0 is the actor x_0, t = 1 the reactor x_1 (DESIGN.md §5).
-#include <functional>
 #include <vector>
 
 #include <torch/torch.h>
+
+#include "arflow/prediction.h"  // Prediction, Predictor: what the sampler gets from the network
 
 namespace arflow {
 
@@ -55,15 +56,5 @@ torch::Tensor stochastic_reproject_reverse(const torch::Tensor& x0_prime, const 
 
 // The time grid t_1 = 0 < ... < t_{N+1} = 1 for N Euler steps (uniform).
 std::vector<double> time_grid(int steps);
-
-// What the network predicts at (x_t, t): x1_hat (and x0_hat when the model has that head), or v.
-struct Prediction {
-  torch::Tensor x1_hat;  // [B,T,D] or undefined
-  torch::Tensor x0_hat;  // [B,T,D] or undefined
-  torch::Tensor v;       // [B,T,D] or undefined
-};
-using Predictor = std::function<Prediction(const torch::Tensor& x_t, const torch::Tensor& t)>;
-
-enum class PredictionType { X1, V };
 
 }  // namespace arflow

@@ -69,7 +69,7 @@ class StreamEngine {
 
 class Reactor {
  public:
-  // UserError "--flag: ..." for options streaming cannot honour; "stream: ..." for an offline model.
+  // UserError naming the field (errors.h) for options streaming cannot honour; "stream: ..." for an offline model.
   Reactor(std::shared_ptr<const StreamEngine> engine, const StreamOptions& options);
   // frame: [56,3] axis-angle of the known person (the actor; with reverse, the reactor), world
   // coordinates -> [56,3] the partner's frame, CPU float32. UserError for a wrong shape or a

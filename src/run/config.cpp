@@ -5,6 +5,7 @@
 
 #include "arflow/errors.h"
 #include "arflow/files.h"
+#include "arflow/json_file.h"
 
 namespace arflow {
 
@@ -145,18 +146,11 @@ Config config_preset(const std::string& name) {
     return c;
   }
   if (name.size() > 5 && name.compare(name.size() - 5, 5, ".json") == 0) return read_config_file(name);
-  fail("--config", "unknown config '" + name + "' (tiny, small, paper, or a .json file)");
+  fail_field("config", "unknown config '" + name + "' (tiny, small, paper, or a .json file)");
 }
 
 Config read_config_file(const std::string& path) {
-  require_readable(path);
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(read_file_bytes(path));
-  } catch (const nlohmann::json::exception& e) {
-    fail(path, std::string("not valid JSON: ") + e.what());
-  }
-  return config_from_json(j, path);
+  return config_from_json(read_json_file(path), path);
 }
 
 nlohmann::json architecture_of(const Config& c) {
