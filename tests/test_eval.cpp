@@ -6,10 +6,10 @@
 #include "arflow/metrics.h"
 #include "arflow/recognizer.h"
 #include "arflow/skeleton.h"
+#include "arflow/train.h"  // recognizer_preset
 #include "test_helpers.h"
 #if defined(ARFLOW_WITH_SYNTH) && defined(ARFLOW_WITH_HDF5)
 #include "arflow/synth.h"
-#include "arflow/train.h"
 #endif
 
 using namespace arflow;
