@@ -43,8 +43,14 @@ static void BM_SampleOfflinePaper(benchmark::State& state) {
   benchmark::DoNotOptimize(sample_forward(net, x0));  // warm-up, untimed (the peer's bench() does it too)
   for (auto _ : state) benchmark::DoNotOptimize(sample_forward(net, x0));
 }
-BENCHMARK(BM_SampleOfflinePaper)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1)
-    ->Repetitions(3)->ReportAggregatesOnly(true);
+BENCHMARK(BM_SampleOfflinePaper)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime()
+    ->Iterations(1)
+    ->Repetitions(3)
+    ->ReportAggregatesOnly(true);
 
 // Naive streaming: when frame h arrives, rerun the 5 steps on frames 1..h. Peer, 1 thread: 66.2 /
 // 123 / 222 ms at h = 10 / 60 / 150 (docs/benchmarks.md, 2026-12-13; DESIGN.md §7: 67 / 121 / 219).
@@ -56,8 +62,15 @@ static void BM_StreamNaivePaper(benchmark::State& state) {
   benchmark::DoNotOptimize(sample_forward(net, x0));  // warm-up, untimed
   for (auto _ : state) benchmark::DoNotOptimize(sample_forward(net, x0));
 }
-BENCHMARK(BM_StreamNaivePaper)->Arg(10)->Arg(60)->Arg(150)->Unit(benchmark::kMillisecond)->UseRealTime()
-    ->Iterations(1)->Repetitions(7)->ReportAggregatesOnly(true);
+BENCHMARK(BM_StreamNaivePaper)
+    ->Arg(10)
+    ->Arg(60)
+    ->Arg(150)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1)
+    ->Repetitions(7)
+    ->ReportAggregatesOnly(true);
 
 // One training step (forward, losses, backward, AdamW, by phase, warm-up and median, the peer in
 // the same run): `arflow bench` (tools/arflow/commands_bench.cpp).
@@ -95,10 +108,18 @@ static void BM_TrainLoop(benchmark::State& state, bool resumed) {
   std::filesystem::remove_all(dir);
 }
 // A repetition is one whole run (loader, 300 steps, checkpoints); the median of 3 is reported.
-BENCHMARK_CAPTURE(BM_TrainLoop, fresh, false)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1)
-    ->Repetitions(3)->ReportAggregatesOnly(true);
-BENCHMARK_CAPTURE(BM_TrainLoop, resumed, true)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1)
-    ->Repetitions(3)->ReportAggregatesOnly(true);
+BENCHMARK_CAPTURE(BM_TrainLoop, fresh, false)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1)
+    ->Repetitions(3)
+    ->ReportAggregatesOnly(true);
+BENCHMARK_CAPTURE(BM_TrainLoop, resumed, true)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1)
+    ->Repetitions(3)
+    ->ReportAggregatesOnly(true);
 
 // One sampling step with and without guidance (paper Tab. 5's time per step), batch 16 x 60 frames
 // of real synthetic pairs (every class: half of them touch), 2 threads. G is the config's network
@@ -129,11 +150,29 @@ static void BM_GuidedStep(benchmark::State& state, const std::string& preset, Gu
   benchmark::DoNotOptimize(sample(G, x0, o));  // warm-up, untimed
   for (auto _ : state) benchmark::DoNotOptimize(sample(G, x0, o));
 }
-BENCHMARK_CAPTURE(BM_GuidedStep, small_none, std::string("small"), GuidanceKind::None)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2);
-BENCHMARK_CAPTURE(BM_GuidedStep, small_reguid, std::string("small"), GuidanceKind::ReGuid)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2);
-BENCHMARK_CAPTURE(BM_GuidedStep, small_traditional, std::string("small"), GuidanceKind::Traditional)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2);
-BENCHMARK_CAPTURE(BM_GuidedStep, paper_none, std::string("paper"), GuidanceKind::None)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2);
-BENCHMARK_CAPTURE(BM_GuidedStep, paper_reguid, std::string("paper"), GuidanceKind::ReGuid)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2);
-BENCHMARK_CAPTURE(BM_GuidedStep, paper_traditional, std::string("paper"), GuidanceKind::Traditional)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2);
+BENCHMARK_CAPTURE(BM_GuidedStep, small_none, std::string("small"), GuidanceKind::None)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2);
+BENCHMARK_CAPTURE(BM_GuidedStep, small_reguid, std::string("small"), GuidanceKind::ReGuid)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2);
+BENCHMARK_CAPTURE(BM_GuidedStep, small_traditional, std::string("small"), GuidanceKind::Traditional)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2);
+BENCHMARK_CAPTURE(BM_GuidedStep, paper_none, std::string("paper"), GuidanceKind::None)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2);
+BENCHMARK_CAPTURE(BM_GuidedStep, paper_reguid, std::string("paper"), GuidanceKind::ReGuid)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2);
+BENCHMARK_CAPTURE(BM_GuidedStep, paper_traditional, std::string("paper"), GuidanceKind::Traditional)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2);
 
 BENCHMARK_MAIN();

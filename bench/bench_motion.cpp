@@ -34,7 +34,7 @@ BENCHMARK(BM_Sgemm2048)->Args({2048, 1})->Args({2048, 2})->Unit(benchmark::kMill
 static void BM_Copy256MB(benchmark::State& state) {
   torch::set_num_threads(static_cast<int>(state.range(0)));
   auto src = torch::rand({64 * 1024 * 1024});  // 256 MB of float32
-  auto dst = torch::zeros_like(src);  // touch the pages before timing
+  auto dst = torch::zeros_like(src);           // touch the pages before timing
   dst.copy_(src);
   for (auto _ : state) dst.copy_(src);
   state.counters["GB/s"] = benchmark::Counter(2.0 * src.numel() * 4, benchmark::Counter::kIsIterationInvariantRate,
@@ -52,7 +52,12 @@ static void BM_ForwardKinematics(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(forward_kinematics(skeleton, R, transl).joints);
   state.counters["poses/s"] = benchmark::Counter(double(poses), benchmark::Counter::kIsIterationInvariantRate);
 }
-BENCHMARK(BM_ForwardKinematics)->Args({60, 1})->Args({3840, 1})->Args({3840, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_ForwardKinematics)
+    ->Args({60, 1})
+    ->Args({3840, 1})
+    ->Args({3840, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // FK forward + backward (what L_inter costs per training step).
 static void BM_ForwardKinematicsBackward(benchmark::State& state) {
@@ -94,14 +99,23 @@ static void BM_PhysicalMetrics(benchmark::State& state) {
     motion = torch::cat({motion.narrow(-1, 0, 3), moved}, -1);
   }
   auto skeleton = Skeleton::default_adult();
-  auto joints = torch::stack({person_joints(skeleton, motion.narrow(-1, 0, 3)), person_joints(skeleton, motion.narrow(-1, 3, 3))}, 1);
+  auto joints = torch::stack(
+      {person_joints(skeleton, motion.narrow(-1, 0, 3)), person_joints(skeleton, motion.narrow(-1, 3, 3))}, 1);
   PhysicalMetrics m;
   for (auto _ : state) m = physical_metrics(joints);
   state.counters["frames"] = double(m.frames);
   state.counters["IF %"] = m.if_percent;
   state.counters["IV cm3"] = m.iv_cm3;
 }
-BENCHMARK(BM_PhysicalMetrics)->ArgName("shift_cm")->Arg(-1)->Arg(0)->Arg(10)->Arg(30)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_PhysicalMetrics)
+    ->ArgName("shift_cm")
+    ->Arg(-1)
+    ->Arg(0)
+    ->Arg(10)
+    ->Arg(30)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime()
+    ->Iterations(1);
 
 // Outputs of render/export for one 60-frame pair (a synthetic hug): the GIF (480x360), the HTML
 // viewer page, the BVH text of one person. frames/s = motion frames per second.

@@ -14,6 +14,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       "micro config");
   static arflow::ARFlowNet net(config.model);
   const auto path = arflow::fuzz::as_file(data, size, ".pt");
-  return arflow::fuzz::guarded(
-      [&] { arflow::load_checkpoint(path, config, {{"model", net.ptr().get()}}, nullptr, false); });
+  return arflow::fuzz::guarded([&] {
+    arflow::load_checkpoint(path, config, {{"model", net.ptr().get()}}, nullptr, false);
+  });
 }

@@ -8,7 +8,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   static const bool quiet = [] {
-    H5::Exception::dontPrint();  // HDF5's own error stack would print for every bad input
+    H5::Exception::dontPrint();     // HDF5's own error stack would print for every bad input
     arflow::set_hdf5_probe(false);  // HDF5's crashes are findings here, and a fork per input is slow
     // HDF5's free lists unbounded: by default a closed file's metadata cache (H5C_t, over 64 KB)
     // is past its list's limit and is freed, so every open asked ASan for a fresh mapping, zeroed

@@ -3,5 +3,6 @@
 #include "fuzz_target.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  return arflow::fuzz::guarded([&] { arflow::parse_npy(std::string(reinterpret_cast<const char*>(data), size), "fuzz.npy"); });
+  return arflow::fuzz::guarded(
+      [&] { arflow::parse_npy(std::string(reinterpret_cast<const char*>(data), size), "fuzz.npy"); });
 }

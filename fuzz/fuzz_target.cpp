@@ -18,7 +18,8 @@ struct InputFile {
 
 std::string as_file(const uint8_t* data, size_t size, const char* suffix) {
   static const InputFile file{"/tmp/arflow-fuzz-" + std::to_string(getpid()) + suffix};
-  std::ofstream(file.path, std::ios::binary | std::ios::trunc).write(reinterpret_cast<const char*>(data), std::streamsize(size));
+  std::ofstream(file.path, std::ios::binary | std::ios::trunc)
+      .write(reinterpret_cast<const char*>(data), std::streamsize(size));
   return file.path;
 }
 

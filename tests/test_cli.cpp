@@ -22,10 +22,10 @@
 #include "test_helpers.h"
 
 using namespace arflow;
-using arflow::testing::max_abs_diff;
-using arflow::testing::TempDir;
 using arflow::testing::count_of;
+using arflow::testing::max_abs_diff;
 using arflow::testing::run;
+using arflow::testing::TempDir;
 
 namespace {
 
@@ -44,7 +44,8 @@ int count_lines(const std::string& s) { return static_cast<int>(std::count(s.beg
 TEST(Cli, HelpListsEverySubcommandAndVersionPrints) {
   auto help = run("--help");
   EXPECT_EQ(help.code, 0);
-  for (const char* sub : {"synth", "train", "sample", "recognizer", "eval", "stream", "render", "export", "bench", "fk", "info"})
+  for (const char* sub :
+       {"synth", "train", "sample", "recognizer", "eval", "stream", "render", "export", "bench", "fk", "info"})
     EXPECT_NE(help.output.find(std::string("  ") + sub + " "), std::string::npos) << sub << "\n" << help.output;
   auto version = run("--version");
   EXPECT_EQ(version.code, 0);
@@ -99,8 +100,7 @@ TEST(Cli, BadMotionFilesExitTwoWithOneLineNamingTheFile) {
       std::string args = sub + " --motion " + (dir / file) + (sub == "info" ? "" : " --out " + out);
       auto r = run(args);
       EXPECT_EQ(r.code, 2) << args << "\n" << r.output;
-      EXPECT_EQ(r.output, "arflow: error: " + (dir / file) + ": " +
-                              r.output.substr(r.output.find(": ", 16) + 2))
+      EXPECT_EQ(r.output, "arflow: error: " + (dir / file) + ": " + r.output.substr(r.output.find(": ", 16) + 2))
           << "message must start with the file name: " << r.output;
       EXPECT_NE(r.output.find(message), std::string::npos) << args << "\n" << r.output;
       EXPECT_EQ(count_lines(r.output), 1) << r.output;
@@ -143,7 +143,8 @@ TEST(Cli, ExportNpzHoldsSmplxParameterArrays) {
   EXPECT_EQ(both.read("reactor_body_pose").sizes(), (std::vector<int64_t>{4, 63}));
   EXPECT_EQ(both.read("actor_left_hand_pose").sizes(), (std::vector<int64_t>{4, 45}));
   // body_pose = joints 1..21, transl = row 55
-  EXPECT_LT(max_abs_diff(both.read("reactor_body_pose")[2].reshape({21, 3}), pair[2].narrow(0, 1, 21).narrow(1, 3, 3)), 0.0 + 1e-7);
+  EXPECT_LT(max_abs_diff(both.read("reactor_body_pose")[2].reshape({21, 3}), pair[2].narrow(0, 1, 21).narrow(1, 3, 3)),
+            0.0 + 1e-7);
   EXPECT_LT(max_abs_diff(both.read("actor_transl"), pair.select(1, kTranslationRow).narrow(1, 0, 3)), 1e-7);
   ASSERT_EQ(run("export --motion " + (dir / "pair.npy") + " --person reactor --out " + (dir / "r.npz")).code, 0);
   NpzReader reactor(dir / "r.npz");
@@ -152,7 +153,8 @@ TEST(Cli, ExportNpzHoldsSmplxParameterArrays) {
   // bvh: one file per person, or the one asked for; --out must be a .bvh
   ASSERT_EQ(run("export --motion " + (dir / "pair.npy") + " --format bvh --out " + (dir / "a.bvh")).code, 0);
   EXPECT_TRUE(std::filesystem::exists(dir / "a_actor.bvh") && std::filesystem::exists(dir / "a_reactor.bvh"));
-  ASSERT_EQ(run("export --motion " + (dir / "pair.npy") + " --format bvh --person reactor --out " + (dir / "r.bvh")).code, 0);
+  ASSERT_EQ(
+      run("export --motion " + (dir / "pair.npy") + " --format bvh --person reactor --out " + (dir / "r.bvh")).code, 0);
   EXPECT_EQ(read_file_bytes(dir / "r.bvh"), read_file_bytes(dir / "a_reactor.bvh"));
   auto bvh = run("export --motion " + (dir / "pair.npy") + " --format bvh --out " + (dir / "a.txt"));
   EXPECT_EQ(bvh.code, 2);
@@ -170,8 +172,8 @@ TEST(Cli, BenchPrintsEveryTableAndWritesItsNumbers) {
   auto r = run("--threads 1 bench --config tiny --quick --json " + (dir / "bench.json"));
   ASSERT_EQ(r.code, 0) << r.output;
   for (const char* line : {"ceilings: sgemm", "streaming, 1 session", "floor:", "16 sessions with push_batch",
-                           "offline sampling, batch 64 x 60", "generation by steps (Tab. 3)", "training step, batch 32 x 60",
-                           "peer: not run (no --peer)"})
+                           "offline sampling, batch 64 x 60", "generation by steps (Tab. 3)",
+                           "training step, batch 32 x 60", "peer: not run (no --peer)"})
     EXPECT_NE(r.output.find(line), std::string::npos) << line << "\n" << r.output;
   auto j = nlohmann::json::parse(read_file_bytes(dir / "bench.json"));
   for (const char* key : {"sgemm_gflops", "copy_gbs", "train_step_s"}) EXPECT_GT(j[key].get<double>(), 0) << key;
@@ -186,9 +188,11 @@ TEST(Cli, BenchPrintsEveryTableAndWritesItsNumbers) {
   const auto& by_steps = j["by_steps"];
   ASSERT_EQ(by_steps.size(), 2u) << by_steps.dump();
   EXPECT_EQ(by_steps["arflow tiny (x1, online)"]["parameters"].get<int64_t>(), 52160);
-  EXPECT_EQ(by_steps["regennet tiny (diffusion, online)"]["parameters"].get<int64_t>(), RegenNet(config_preset("tiny").model)->parameter_count());
+  EXPECT_EQ(by_steps["regennet tiny (diffusion, online)"]["parameters"].get<int64_t>(),
+            RegenNet(config_preset("tiny").model)->parameter_count());
   for (const auto& [name, m] : by_steps.items())
-    for (const char* steps : {"2", "5", "10"}) EXPECT_GT(m["ms_per_frame"][steps].get<double>(), 0) << name << " " << steps;
+    for (const char* steps : {"2", "5", "10"})
+      EXPECT_GT(m["ms_per_frame"][steps].get<double>(), 0) << name << " " << steps;
 }
 
 TEST(Cli, StreamThroughAPipeEqualsSampleAndSkipsBadFrames) {
@@ -196,7 +200,8 @@ TEST(Cli, StreamThroughAPipeEqualsSampleAndSkipsBadFrames) {
   ASSERT_EQ(run("synth --out " + (dir / "d") + " --train 12 --test 4 --frames 30").code, 0);
   const std::string runp = dir / "run";
   ASSERT_EQ(run("train --data " + (dir / "d/synth_train.h5") + " --out " + runp + " --config tiny --steps 10").code, 0);
-  ASSERT_EQ(run("data --data " + (dir / "d/synth_train.h5") + " --key N000001A002 --out " + (dir / "pair.npy")).code, 0);
+  ASSERT_EQ(run("data --data " + (dir / "d/synth_train.h5") + " --key N000001A002 --out " + (dir / "pair.npy")).code,
+            0);
   auto pair = read_npy(dir / "pair.npy");  // [30,56,6]
   // Unguided and deterministic: the stream must be offline sampling exactly (RE-GUID's exactness is
   // tested in test_stream, where the push is sure to act; here it is checked more loosely below).
@@ -211,10 +216,22 @@ TEST(Cli, StreamThroughAPipeEqualsSampleAndSkipsBadFrames) {
     flat_bad += "]";
     int frame = 0;
     for (int line = 1; frame < 30; ++line) {
-      if (line == 3) { in << "not json\n"; continue; }
-      if (line == 6) { in << "[[0,0,0]]\n"; continue; }
-      if (line == 10) { in << flat_bad << "\n"; continue; }
-      if (line == 14) { in << "\n{\"frame\": 1}\n"; continue; }  // a blank line is not a frame
+      if (line == 3) {
+        in << "not json\n";
+        continue;
+      }
+      if (line == 6) {
+        in << "[[0,0,0]]\n";
+        continue;
+      }
+      if (line == 10) {
+        in << flat_bad << "\n";
+        continue;
+      }
+      if (line == 14) {
+        in << "\n{\"frame\": 1}\n";
+        continue;
+      }  // a blank line is not a frame
       auto actor = pair[frame++].narrow(-1, 0, 3);
       if (line % 2) {
         in << json_frame(actor) << "\n";
@@ -226,12 +243,12 @@ TEST(Cli, StreamThroughAPipeEqualsSampleAndSkipsBadFrames) {
       }
     }
   }
-  auto s = arflow::testing::run_shell("(" + std::string(ARFLOW_BINARY) + " stream" + flags + " < " + (dir / "in.jsonl") + " > " +
-                                      (dir / "out.jsonl") + ")");
+  auto s = arflow::testing::run_shell("(" + std::string(ARFLOW_BINARY) + " stream" + flags + " < " +
+                                      (dir / "in.jsonl") + " > " + (dir / "out.jsonl") + ")");
   ASSERT_EQ(s.code, 0) << s.output;
   for (const char* line : {"arflow: error: frame 3: not JSON (skipped)", "arflow: error: frame 6: expected 56 rows",
-                           "arflow: error: frame 10: a value is not a finite float32", "arflow: error: frame 14: expected an array",
-                           "34 frames in, 30 reactions out, 4 skipped"})
+                           "arflow: error: frame 10: a value is not a finite float32",
+                           "arflow: error: frame 14: expected an array", "34 frames in, 30 reactions out, 4 skipped"})
     EXPECT_NE(s.output.find(line), std::string::npos) << line << "\n" << s.output;
   std::ifstream out(dir / "out.jsonl");
   std::vector<torch::Tensor> frames;
@@ -278,7 +295,8 @@ TEST(Cli, StreamThroughAPipeEqualsSampleAndSkipsBadFrames) {
                                            (dir / "in.jsonl") + " > /dev/null)");
   EXPECT_EQ(longer.code, 0) << longer.output;
   EXPECT_NE(longer.output.find("warning: --context 80 is longer than the clips the model was trained on (60 frames)"),
-            std::string::npos) << longer.output;
+            std::string::npos)
+      << longer.output;
 }
 
 namespace {
@@ -315,16 +333,24 @@ int write_stream_input(const std::string& path, const torch::Tensor& actor, bool
       } else {
         std::string line;
         switch (rng() % 6) {
-          case 0: line = "not json"; break;
-          case 1: line = "[[0,0,0]]"; break;                          // too few rows
-          case 2: line = "[" + std::string(20000, '9') + "]"; break;   // one huge number, a long line
-          case 3: line = "{\"frame\": 1}"; break;
-          case 4:                                                      // 168 numbers, one beyond float32
+          case 0:
+            line = "not json";
+            break;
+          case 1:
+            line = "[[0,0,0]]";
+            break;  // too few rows
+          case 2:
+            line = "[" + std::string(20000, '9') + "]";
+            break;  // one huge number, a long line
+          case 3:
+            line = "{\"frame\": 1}";
+            break;
+          case 4:  // 168 numbers, one beyond float32
             line = "[1e39";
             for (int k = 1; k < 168; ++k) line += ",0";
             line += "]";
             break;
-          default:                                                     // binary bytes, no newline among them
+          default:  // binary bytes, no newline among them
             for (int k = 0; k < 300; ++k) {
               const char c = static_cast<char>(1 + rng() % 255);
               line += c == '\n' ? 'x' : c;
@@ -333,8 +359,10 @@ int write_stream_input(const std::string& path, const torch::Tensor& actor, bool
         out << line << "\n";
       }
     }
-    if (f32) out.write(reinterpret_cast<const char*>(values + i * per_frame), static_cast<std::streamsize>(per_frame * 4));
-    else out << json_frame(frames[i]) << "\n";
+    if (f32)
+      out.write(reinterpret_cast<const char*>(values + i * per_frame), static_cast<std::streamsize>(per_frame * 4));
+    else
+      out << json_frame(frames[i]) << "\n";
   }
   return bad;
 }
@@ -355,14 +383,18 @@ TEST(Cli, SixteenConcurrentStreamsWithGarbageFramesStayOnTheirCleanResult) {
   for (const auto& s : read_dataset(dir / "d/synth_train.h5").sequences) clips.push_back(s.motion.narrow(-1, 0, 3));
   const int64_t frames = std::getenv("ARFLOW_STRESS_FRAMES") ? std::atoll(std::getenv("ARFLOW_STRESS_FRAMES")) : 1000;
   ASSERT_GE(frames, 60) << "ARFLOW_STRESS_FRAMES";
-  auto actor = torch::cat(clips).repeat({frames / (12 * 30) + 1, 1, 1}).narrow(0, 0, frames).contiguous();  // [frames,56,3]
-  const std::string stream = std::string(ARFLOW_BINARY) + " --threads 1 stream --model " + runp + " --guidance none --beta 0";
+  auto actor =
+      torch::cat(clips).repeat({frames / (12 * 30) + 1, 1, 1}).narrow(0, 0, frames).contiguous();  // [frames,56,3]
+  const std::string stream =
+      std::string(ARFLOW_BINARY) + " --threads 1 stream --model " + runp + " --guidance none --beta 0";
   {
     std::ofstream clean(dir / "clean.f32", std::ios::binary);
-    clean.write(reinterpret_cast<const char*>(actor.data_ptr<float>()), static_cast<std::streamsize>(actor.numel() * 4));
+    clean.write(reinterpret_cast<const char*>(actor.data_ptr<float>()),
+                static_cast<std::streamsize>(actor.numel() * 4));
   }
   // (In parentheses: run_shell appends its own "< /dev/null".)
-  auto reference = arflow::testing::run_shell("(" + stream + " --format f32 < " + (dir / "clean.f32") + " > " + (dir / "clean.out") + ")");
+  auto reference = arflow::testing::run_shell("(" + stream + " --format f32 < " + (dir / "clean.f32") + " > " +
+                                              (dir / "clean.out") + ")");
   ASSERT_EQ(reference.code, 0) << reference.output;
   const auto clean = stream_output(dir / "clean.out", true);
   ASSERT_EQ(clean.size(0), frames);
@@ -370,9 +402,13 @@ TEST(Cli, SixteenConcurrentStreamsWithGarbageFramesStayOnTheirCleanResult) {
   auto pair = torch::zeros({60, kNumRows, 6});
   pair.narrow(-1, 0, 3).copy_(actor.narrow(0, 0, 60));
   write_npy(dir / "first.npy", pair);
-  ASSERT_EQ(run("--threads 1 sample --model " + runp + " --guidance none --beta 0 --actor " + (dir / "first.npy") + " --out " +
-                (dir / "first_out.npy")).code, 0);
-  EXPECT_LT(arflow::testing::motion_diff(clean.narrow(0, 0, 50), read_npy(dir / "first_out.npy").narrow(-1, 3, 3).narrow(0, 0, 50)), 1e-4);
+  ASSERT_EQ(run("--threads 1 sample --model " + runp + " --guidance none --beta 0 --actor " + (dir / "first.npy") +
+                " --out " + (dir / "first_out.npy"))
+                .code,
+            0);
+  EXPECT_LT(arflow::testing::motion_diff(clean.narrow(0, 0, 50),
+                                         read_npy(dir / "first_out.npy").narrow(-1, 3, 3).narrow(0, 0, 50)),
+            1e-4);
   // The 16 streams, all at once.
   std::vector<int> bad(16);
   std::string all;
@@ -380,8 +416,8 @@ TEST(Cli, SixteenConcurrentStreamsWithGarbageFramesStayOnTheirCleanResult) {
     const bool f32 = k % 2;
     const std::string in = dir / ("in" + std::to_string(k)), out = dir / ("out" + std::to_string(k));
     bad[k] = write_stream_input(in, actor, f32, 100 + k);
-    all += "(" + stream + (f32 ? " --format f32" : "") + " < " + in + " > " + out + " 2> " + out + ".err; echo $? > " + out +
-           ".code) & ";
+    all += "(" + stream + (f32 ? " --format f32" : "") + " < " + in + " > " + out + " 2> " + out + ".err; echo $? > " +
+           out + ".code) & ";
   }
   auto ran = arflow::testing::run_shell("(" + all + "wait)");
   ASSERT_EQ(ran.code, 0) << ran.output;
@@ -392,7 +428,9 @@ TEST(Cli, SixteenConcurrentStreamsWithGarbageFramesStayOnTheirCleanResult) {
     EXPECT_GT(bad[k], frames / 100) << "stream " << k;
     EXPECT_EQ(count_of(err, "arflow: error: frame "), bad[k]) << "stream " << k;
     EXPECT_NE(err.find(std::to_string(frames + bad[k]) + " frames in, " + std::to_string(frames) + " reactions out, " +
-                       std::to_string(bad[k]) + " skipped"), std::string::npos) << "stream " << k << ": " << err.substr(err.size() > 400 ? err.size() - 400 : 0);
+                       std::to_string(bad[k]) + " skipped"),
+              std::string::npos)
+        << "stream " << k << ": " << err.substr(err.size() > 400 ? err.size() - 400 : 0);
     const auto got = stream_output(out, k % 2);
     ASSERT_EQ(got.size(0), frames) << "stream " << k;
     EXPECT_EQ(max_abs_diff(got, clean), 0) << "stream " << k << " drifted from the clean stream";
@@ -408,7 +446,8 @@ TEST(Cli, SynthWritesBothSplitsDeterministicallyAndDataReadsThem) {
   ASSERT_EQ(a.sequences.size(), 20u);
   EXPECT_EQ(read_dataset(dir / "a/synth_test.h5").sequences.size(), 10u);
   EXPECT_EQ(a.sequences[7].key, "N000007A008");
-  for (size_t i = 0; i < a.sequences.size(); ++i) EXPECT_TRUE(torch::equal(a.sequences[i].motion, b.sequences[i].motion));
+  for (size_t i = 0; i < a.sequences.size(); ++i)
+    EXPECT_TRUE(torch::equal(a.sequences[i].motion, b.sequences[i].motion));
   auto info = run("data --data " + (dir / "a/synth_train.h5"));
   EXPECT_EQ(info.code, 0) << info.output;
   EXPECT_NE(info.output.find("synth flavour, 20 sequences, 10 classes"), std::string::npos) << info.output;
@@ -431,9 +470,11 @@ TEST(Cli, BadDatasetFilesExitTwoNamingFileAndKey) {
   for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
            {"data --data " + (dir / "missing.h5"), (dir / "missing.h5") + ": cannot open"},
            {"data --data " + (dir / "text.h5"), (dir / "text.h5") + ": not an HDF5 file"},
-           {"data --data " + (dir / "a027.h5") + " --flavour ntu", (dir / "a027.h5") + "[S001C001P001R001A027]: NTU action A027 is not a two-person class"},
+           {"data --data " + (dir / "a027.h5") + " --flavour ntu",
+            (dir / "a027.h5") + "[S001C001P001R001A027]: NTU action A027 is not a two-person class"},
            {"data --data " + (dir / "nan.h5") + " --flavour nonsense", "--flavour"},
-           {"data --data " + (dir / "nan.h5") + " --key N000009A001 --out " + (dir / "x.npy"), (dir / "nan.h5") + ": no sequence with key 'N000009A001'"}}) {
+           {"data --data " + (dir / "nan.h5") + " --key N000009A001 --out " + (dir / "x.npy"),
+            (dir / "nan.h5") + ": no sequence with key 'N000009A001'"}}) {
     auto r = run(args);
     EXPECT_EQ(r.code, 2) << args << "\n" << r.output;
     EXPECT_NE(r.output.find("arflow: error: "), std::string::npos) << r.output;
@@ -472,9 +513,14 @@ TEST(Cli, TrainResumeSampleEndToEnd) {
   EXPECT_EQ(out.sizes(), (std::vector<int64_t>{30, 56, 6}));
   EXPECT_TRUE(torch::isfinite(out).all().item<bool>());
   EXPECT_TRUE(torch::equal(out.narrow(-1, 0, 3), read_npy(dir / "pair.npy").narrow(-1, 0, 3)));  // actor kept
-  ASSERT_EQ(run("sample --model " + runp + " --actor " + data + " --key N000002A003 --count 3 --steps 2 --out " + (dir / "k.npy")).code, 0);
+  ASSERT_EQ(run("sample --model " + runp + " --actor " + data + " --key N000002A003 --count 3 --steps 2 --out " +
+                (dir / "k.npy"))
+                .code,
+            0);
   EXPECT_EQ(read_npy(dir / "k.npy").sizes(), (std::vector<int64_t>{3, 30, 56, 6}));
-  ASSERT_EQ(run("sample --model " + runp + " --actor " + (dir / "pair.npy") + " --reverse --out " + (dir / "rev.npy")).code, 0);
+  ASSERT_EQ(
+      run("sample --model " + runp + " --actor " + (dir / "pair.npy") + " --reverse --out " + (dir / "rev.npy")).code,
+      0);
   auto rev = read_npy(dir / "rev.npy");
   EXPECT_TRUE(torch::equal(rev.narrow(-1, 3, 3), read_npy(dir / "pair.npy").narrow(-1, 3, 3)));  // reactor kept
   EXPECT_TRUE(torch::isfinite(rev).all().item<bool>());
@@ -494,17 +540,22 @@ TEST(Cli, TrainResumeSampleEndToEnd) {
   write_npy(dir / "long.npy", torch::cat({pair, pair, pair}).contiguous());
   auto longer = run("sample --model " + runp + " --actor " + (dir / "long.npy") + " --out " + (dir / "l.npy"));
   ASSERT_EQ(longer.code, 0) << longer.output;
-  EXPECT_NE(longer.output.find("warning: the motion has 90 frames; the model was trained on clips of 60"), std::string::npos)
+  EXPECT_NE(longer.output.find("warning: the motion has 90 frames; the model was trained on clips of 60"),
+            std::string::npos)
       << longer.output;
-  auto ev = run("eval --model " + runp + " --data " + (dir / "d/synth_test.h5") + " --train-data " + data + " --samples 4");
+  auto ev =
+      run("eval --model " + runp + " --data " + (dir / "d/synth_test.h5") + " --train-data " + data + " --samples 4");
   EXPECT_EQ(ev.code, 0) << ev.output;
   EXPECT_NE(ev.output.find("baseline: mean partner"), std::string::npos) << ev.output;
   // --x0-from head reaches the sampler in eval too.
   for (const char* source : {"eq11", "head"})
     ASSERT_EQ(run("eval --model " + runp + " --data " + (dir / "d/synth_test.h5") + " --train-data " + data +
-                  " --samples 4 --x0-from " + source + " --json " + (dir / (std::string(source) + ".json"))).code, 0);
+                  " --samples 4 --x0-from " + source + " --json " + (dir / (std::string(source) + ".json")))
+                  .code,
+              0);
   auto model_row = [&](const char* source) {
-    return nlohmann::json::parse(read_file_bytes(dir / (std::string(source) + ".json")))["rows"][1]["mpjpe_m"].get<double>();
+    return nlohmann::json::parse(read_file_bytes(dir / (std::string(source) + ".json")))["rows"][1]["mpjpe_m"]
+        .get<double>();
   };
   EXPECT_NE(model_row("eq11"), model_row("head"));
   // --per-actor K: the spread of K reactions to each actor is about zero when sampling is
@@ -532,27 +583,39 @@ TEST(Cli, TrainResumeSampleEndToEnd) {
   auto j = nlohmann::json::parse(read_file_bytes(dir / "rev.json"));
   EXPECT_EQ(j["direction"], "reverse");
   EXPECT_EQ(j["rows"].size(), 4u);
-  for (const char* column : {"if_percent", "iv_cm3", "skate_cm", "diversity", "contact_share"}) EXPECT_TRUE(j["rows"][1].contains(column)) << column;
+  for (const char* column : {"if_percent", "iv_cm3", "skate_cm", "diversity", "contact_share"})
+    EXPECT_TRUE(j["rows"][1].contains(column)) << column;
   EXPECT_NE(j["guidance"].get<std::string>().find("re-guid lambda_pene=2"), std::string::npos);
   EXPECT_NE(evr.output.find("IF %"), std::string::npos) << evr.output;
   // Guidance through the binary: RE-GUID (the default) with beta 0.05 gives K different reactions
   // and is seeded; --beta 0 --guidance none gives K equal ones; traditional guidance runs.
-  ASSERT_EQ(run("sample --model " + runp + " --actor " + (dir / "pair.npy") + " --count 3 --beta 0.05 --out " + (dir / "g1.npy")).code, 0);
-  ASSERT_EQ(run("sample --model " + runp + " --actor " + (dir / "pair.npy") + " --count 3 --beta 0.05 --out " + (dir / "g2.npy")).code, 0);
+  ASSERT_EQ(run("sample --model " + runp + " --actor " + (dir / "pair.npy") + " --count 3 --beta 0.05 --out " +
+                (dir / "g1.npy"))
+                .code,
+            0);
+  ASSERT_EQ(run("sample --model " + runp + " --actor " + (dir / "pair.npy") + " --count 3 --beta 0.05 --out " +
+                (dir / "g2.npy"))
+                .code,
+            0);
   auto g1 = read_npy(dir / "g1.npy");
   EXPECT_TRUE(torch::equal(g1, read_npy(dir / "g2.npy")));
   EXPECT_GT(max_abs_diff(g1[0], g1[1]), 1e-2);
-  ASSERT_EQ(run("sample --model " + runp + " --actor " + (dir / "pair.npy") + " --count 2 --guidance none --beta 0 --out " +
-                (dir / "g3.npy")).code, 0);
+  ASSERT_EQ(run("sample --model " + runp + " --actor " + (dir / "pair.npy") +
+                " --count 2 --guidance none --beta 0 --out " + (dir / "g3.npy"))
+                .code,
+            0);
   auto g3 = read_npy(dir / "g3.npy");
   EXPECT_LT(max_abs_diff(g3[0], g3[1]), 1e-4);  // alike up to the batch's float rounding
-  ASSERT_EQ(run("sample --model " + runp + " --actor " + (dir / "pair.npy") + " --guidance traditional --lambda-foot 0.5 --out " +
-                (dir / "g4.npy")).code, 0);
+  ASSERT_EQ(run("sample --model " + runp + " --actor " + (dir / "pair.npy") +
+                " --guidance traditional --lambda-foot 0.5 --out " + (dir / "g4.npy"))
+                .code,
+            0);
   EXPECT_TRUE(torch::isfinite(read_npy(dir / "g4.npy")).all().item<bool>());
   // Guidance values out of range: a clear error, exit 2, nothing written.
   for (const char* bad_flag : {"--lambda-pene -1", "--w 1.5", "--w -0.1", "--beta 2", "--beta -0.5", "--zeta -1",
                                "--lambda-foot -0.5", "--w nan", "--beta-correlation 1.5", "--beta-correlation -0.1"}) {
-    auto r = run("sample --model " + runp + " --actor " + (dir / "pair.npy") + " " + bad_flag + " --out " + (dir / "x.npy"));
+    auto r =
+        run("sample --model " + runp + " --actor " + (dir / "pair.npy") + " " + bad_flag + " --out " + (dir / "x.npy"));
     EXPECT_EQ(r.code, 2) << bad_flag;
     const std::string flag = std::string(bad_flag).substr(0, std::string(bad_flag).find(' '));
     EXPECT_NE(r.output.find("arflow: error: " + flag), std::string::npos) << r.output;
@@ -566,7 +629,9 @@ TEST(Cli, TrainResumeSampleEndToEnd) {
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.output.find("model.pt: not an arflow checkpoint"), std::string::npos) << bad.output;
   EXPECT_FALSE(std::filesystem::exists(dir / "b.npy"));
-  EXPECT_EQ(run("sample --model " + (dir / "nothing") + " --actor " + (dir / "pair.npy") + " --out " + (dir / "c.npy")).code, 2);
+  EXPECT_EQ(
+      run("sample --model " + (dir / "nothing") + " --actor " + (dir / "pair.npy") + " --out " + (dir / "c.npy")).code,
+      2);
   // A hand-edited config.json asking for absurd sizes is refused before anything is allocated
   // (10^6 layers once made sample allocate until the kernel killed it), and heads 0 is no crash.
   auto config = nlohmann::json::parse(read_file_bytes(runp + "/config.json"));
@@ -602,8 +667,10 @@ TEST(Cli, TrainSkipsCorruptSequencesOnlyWhenAsked) {
   write_dataset(dir / "bad.h5", good.classes, sequences);
   auto refused = run("train --data " + (dir / "bad.h5") + " --out " + (dir / "r1") + " --config tiny --steps 2");
   EXPECT_EQ(refused.code, 2);
-  EXPECT_NE(refused.output.find((dir / "bad.h5") + "[N000099A042]: class 42 is outside"), std::string::npos) << refused.output;
-  auto skipped = run("train --data " + (dir / "bad.h5") + " --out " + (dir / "r2") + " --config tiny --steps 2 --skip-bad");
+  EXPECT_NE(refused.output.find((dir / "bad.h5") + "[N000099A042]: class 42 is outside"), std::string::npos)
+      << refused.output;
+  auto skipped =
+      run("train --data " + (dir / "bad.h5") + " --out " + (dir / "r2") + " --config tiny --steps 2 --skip-bad");
   EXPECT_EQ(skipped.code, 0) << skipped.output;
   EXPECT_NE(skipped.output.find("warning: skipping"), std::string::npos) << skipped.output;
   // Label conditioning reads the file's structure (the class count) before the data: the skipped
@@ -622,22 +689,25 @@ TEST(Cli, CtrlCDuringTrainingSavesACheckpointThatResumes) {
   const std::string train = std::string(ARFLOW_BINARY) + " train --data " + (dir / "d/synth_train.h5") + " --out " +
                             (dir / "run") + " --config tiny --steps 1000000 --save-every 1000000";
   // Start training, let it run, press Ctrl-C (SIGINT), collect its exit status.
-  const std::string script = train + " > " + (dir / "log.txt") + " 2>&1 & pid=$!; sleep 5; kill -INT $pid; wait $pid; echo $?";
+  const std::string script =
+      train + " > " + (dir / "log.txt") + " 2>&1 & pid=$!; sleep 5; kill -INT $pid; wait $pid; echo $?";
   FILE* pipe = popen(("sh -c '" + script + "'").c_str(), "r");
   char buffer[64] = {0};
   ASSERT_NE(fgets(buffer, sizeof buffer, pipe), nullptr);
   pclose(pipe);
   EXPECT_EQ(std::atoi(buffer), 130) << read_file_bytes(dir / "log.txt");
-  EXPECT_NE(read_file_bytes(dir / "log.txt").find("interrupted at step"), std::string::npos) << read_file_bytes(dir / "log.txt");
+  EXPECT_NE(read_file_bytes(dir / "log.txt").find("interrupted at step"), std::string::npos)
+      << read_file_bytes(dir / "log.txt");
   auto saved = load_model(dir / "run");  // the checkpoint was written on Ctrl-C (no periodic save ran)
   EXPECT_GT(saved->step(), 0);
   int files = 0;
-  for (auto& e : std::filesystem::directory_iterator(dir / "run")) files += e.path().string().find(".tmp-") != std::string::npos;
+  for (auto& e : std::filesystem::directory_iterator(dir / "run"))
+    files += e.path().string().find(".tmp-") != std::string::npos;
   EXPECT_EQ(files, 0);  // no temporary left behind
   // ... and the run resumes from it: 5 more steps, starting where Ctrl-C stopped it.
   const int64_t stopped = saved->step();
-  auto resumed = run("train --data " + (dir / "d/synth_train.h5") + " --out " + (dir / "run") + " --config tiny --steps " +
-                     std::to_string(stopped + 5) + " --resume");
+  auto resumed = run("train --data " + (dir / "d/synth_train.h5") + " --out " + (dir / "run") +
+                     " --config tiny --steps " + std::to_string(stopped + 5) + " --resume");
   ASSERT_EQ(resumed.code, 0) << resumed.output;
   EXPECT_EQ(load_model(dir / "run")->step(), stopped + 5);
 }
@@ -648,11 +718,19 @@ class SmallDisk {
  public:
   explicit SmallDisk(const std::string& folder) : folder_(folder) {
     std::filesystem::create_directories(folder);
-    if (::geteuid() != 0) { why_ = "not root"; return; }
-    if (::mount("tmpfs", folder.c_str(), "tmpfs", 0, "size=4m") != 0) { why_ = std::strerror(errno); return; }
+    if (::geteuid() != 0) {
+      why_ = "not root";
+      return;
+    }
+    if (::mount("tmpfs", folder.c_str(), "tmpfs", 0, "size=4m") != 0) {
+      why_ = std::strerror(errno);
+      return;
+    }
     mounted_ = true;
   }
-  ~SmallDisk() { if (mounted_) ::umount2(folder_.c_str(), MNT_DETACH); }
+  ~SmallDisk() {
+    if (mounted_) ::umount2(folder_.c_str(), MNT_DETACH);
+  }
   bool mounted() const { return mounted_; }
   const std::string& why() const { return why_; }
   // Writes `name` until no more than `leave` bytes are free (0: until the disk is full); its size.
@@ -660,8 +738,8 @@ class SmallDisk {
     FILE* f = std::fopen((folder_ + "/" + name).c_str(), "ab");
     std::vector<char> block(4096, 'x');
     size_t written = 0;
-    while (std::filesystem::space(folder_).available > leave && std::fwrite(block.data(), 1, block.size(), f) == block.size() &&
-           std::fflush(f) == 0)
+    while (std::filesystem::space(folder_).available > leave &&
+           std::fwrite(block.data(), 1, block.size(), f) == block.size() && std::fflush(f) == 0)
       written += block.size();
     std::fclose(f);
     return written;
@@ -673,7 +751,8 @@ class SmallDisk {
 };
 int temporaries_in(const std::string& folder) {
   int n = 0;
-  for (auto& e : std::filesystem::directory_iterator(folder)) n += e.path().filename().string().find(".tmp-") != std::string::npos;
+  for (auto& e : std::filesystem::directory_iterator(folder))
+    n += e.path().filename().string().find(".tmp-") != std::string::npos;
   return n;
 }
 }  // namespace
@@ -684,17 +763,20 @@ TEST(Cli, AFullDiskIsOneClearErrorAndTheLastCheckpointSurvives) {
   if (!disk.mounted()) GTEST_SKIP() << "full-disk test needs to mount a tmpfs (" << disk.why() << ")";
   ASSERT_EQ(run("synth --out " + (dir / "d") + " --train 8 --test 2 --frames 20").code, 0);
   const std::string run_dir = dir / "disk/run";
-  const std::string train = "train --data " + (dir / "d/synth_train.h5") + " --out " + run_dir + " --config tiny --save-every 10";
+  const std::string train =
+      "train --data " + (dir / "d/synth_train.h5") + " --out " + run_dir + " --config tiny --save-every 10";
   ASSERT_EQ(run(train + " --steps 10").code, 0);
   const std::string checkpoint = read_file_bytes(run_dir + "/model.pt");
-  ASSERT_EQ(run("data --data " + (dir / "d/synth_train.h5") + " --key N000001A002 --out " + (dir / "pair.npy")).code, 0);
+  ASSERT_EQ(run("data --data " + (dir / "d/synth_train.h5") + " --key N000001A002 --out " + (dir / "pair.npy")).code,
+            0);
   // Room for the log and config.json, not for the next checkpoint (1 MB), then no room at all.
   ASSERT_GT(disk.fill("filler", 512 * 1024), 0u);
   for (const std::string file : {"model.pt", "config.json"}) {
     auto full = run(train + " --steps 20 --resume");
     EXPECT_EQ(full.code, 2) << full.output;
     EXPECT_NE(full.output.find("arflow: error: " + run_dir + "/" + file + ": cannot write (No space left on device)"),
-              std::string::npos) << full.output;
+              std::string::npos)
+        << full.output;
     EXPECT_EQ(count_of(full.output, "arflow: error"), 1) << full.output;
     EXPECT_EQ(read_file_bytes(run_dir + "/model.pt"), checkpoint) << "the previous checkpoint changed";
     EXPECT_NE(read_file_bytes(run_dir + "/config.json").find("\"tiny\""), std::string::npos);
@@ -702,7 +784,8 @@ TEST(Cli, AFullDiskIsOneClearErrorAndTheLastCheckpointSurvives) {
     disk.fill("filler");
   }
   // An output that does not fit: one error, no file, no temporary.
-  auto sampled = run("sample --model " + run_dir + " --actor " + (dir / "pair.npy") + " --out " + (dir / "disk/out.npy"));
+  auto sampled =
+      run("sample --model " + run_dir + " --actor " + (dir / "pair.npy") + " --out " + (dir / "disk/out.npy"));
   EXPECT_NE(sampled.code, 0) << sampled.output;
   EXPECT_NE(sampled.output.find("No space left on device"), std::string::npos) << sampled.output;
   EXPECT_FALSE(std::filesystem::exists(dir / "disk/out.npy"));
@@ -721,7 +804,8 @@ TEST(Cli, AFullDiskIsOneClearErrorAndTheLastCheckpointSurvives) {
 TEST(Cli, RecognizerTrainsAndEvalPrintsThePaperTable) {
   TempDir dir;
   ASSERT_EQ(run("synth --out " + (dir / "d") + " --train 24 --test 8 --frames 30").code, 0);
-  const std::string train = dir / "d/synth_train.h5", test = dir / "d/synth_test.h5", rec = dir / "rec", model = dir / "run";
+  const std::string train = dir / "d/synth_train.h5", test = dir / "d/synth_test.h5", rec = dir / "rec",
+                    model = dir / "run";
   auto r = run("recognizer train --data " + train + " --test " + test + " --out " + rec + " --config tiny --steps 6");
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("108362 parameters"), std::string::npos) << r.output;  // width 16, 10 classes
@@ -748,7 +832,7 @@ TEST(Cli, RecognizerTrainsAndEvalPrintsThePaperTable) {
   std::vector<double> fids;
   for (int i = 0; i < 2; ++i) {
     auto a = real[i].to(torch::kFloat64), b = generated[i].to(torch::kFloat64);
-    auto ca = torch::cov(a.t()), cb = torch::cov(b.t());  // unbiased, as np.cov
+    auto ca = torch::cov(a.t()), cb = torch::cov(b.t());       // unbiased, as np.cov
     auto eig = torch::linalg::eigvals(torch::matmul(ca, cb));  // tr sqrt(ca cb) from the eigenvalues of ca cb
     const double tr_root = torch::real(eig).clamp_min(0).sqrt().sum().item<double>();
     fids.push_back(((a.mean(0) - b.mean(0)).pow(2).sum() + ca.trace() + cb.trace()).item<double>() - 2 * tr_root);
@@ -758,8 +842,8 @@ TEST(Cli, RecognizerTrainsAndEvalPrintsThePaperTable) {
   // The Real row depends on the seed alone: a deterministic generation (beta 0 draws no noise from
   // the generator diversity's pairs come from; the default 0.001 does) leaves it as it was, and
   // changes the generated row.
-  auto deterministic = run("eval --model " + model + " --data " + test + " --recognizer " + rec + " --train-data " + train +
-                           " --samples 12 --repeats 2 --beta 0 --json " + (dir / "e2.json"));
+  auto deterministic = run("eval --model " + model + " --data " + test + " --recognizer " + rec + " --train-data " +
+                           train + " --samples 12 --repeats 2 --beta 0 --json " + (dir / "e2.json"));
   ASSERT_EQ(deterministic.code, 0) << deterministic.output;
   auto j2 = nlohmann::json::parse(read_file_bytes(dir / "e2.json"));
   for (const char* metric : {"fid", "accuracy", "diversity", "multimodality"})
@@ -776,14 +860,20 @@ TEST(Cli, EvalRefusesAMismatchedMissingOrForeignRecognizer) {
   std::vector<RawSequence> two;
   for (int i = 0; i < 6; ++i)
     two.push_back({"N" + std::string(5, '0') + std::to_string(i) + "A00" + std::to_string(1 + i % 2),
-                   torch::randn({30, kNumRows, 6}) * 0.1, i % 2, {}});
+                   torch::randn({30, kNumRows, 6}) * 0.1,
+                   i % 2,
+                   {}});
   write_dataset(dir / "two.h5", {"a", "b"}, two);
-  auto two_classes = run("recognizer train --data " + (dir / "two.h5") + " --out " + (dir / "rec2") + " --config tiny --steps 2");
+  auto two_classes =
+      run("recognizer train --data " + (dir / "two.h5") + " --out " + (dir / "rec2") + " --config tiny --steps 2");
   ASSERT_EQ(two_classes.code, 0) << two_classes.output;
-  auto mismatch = run("eval --model " + model + " --data " + test + " --recognizer " + (dir / "rec2") + " --samples 4 --repeats 1");
+  auto mismatch =
+      run("eval --model " + model + " --data " + test + " --recognizer " + (dir / "rec2") + " --samples 4 --repeats 1");
   EXPECT_EQ(mismatch.code, 2);
-  EXPECT_NE(mismatch.output.find("arflow: error: --recognizer: was trained on 2 classes"), std::string::npos) << mismatch.output;
-  auto missing = run("eval --model " + model + " --data " + test + " --recognizer " + (dir / "nothing") + " --samples 4");
+  EXPECT_NE(mismatch.output.find("arflow: error: --recognizer: was trained on 2 classes"), std::string::npos)
+      << mismatch.output;
+  auto missing =
+      run("eval --model " + model + " --data " + test + " --recognizer " + (dir / "nothing") + " --samples 4");
   EXPECT_EQ(missing.code, 2);
   EXPECT_NE(missing.output.find("arflow: error: "), std::string::npos) << missing.output;
   auto foreign = run("eval --model " + model + " --data " + test + " --recognizer " + model + " --samples 4");
@@ -791,10 +881,12 @@ TEST(Cli, EvalRefusesAMismatchedMissingOrForeignRecognizer) {
   EXPECT_NE(foreign.output.find("not a recognizer"), std::string::npos) << foreign.output;
   // A dataset whose keys carry no label.
   write_dataset(dir / "nolabel.h5", {}, {{"walking", torch::zeros({30, kNumRows, 6}), 0, {}}});
-  auto unlabelled = run("recognizer train --data " + (dir / "nolabel.h5") + " --out " + (dir / "rec3") + " --config tiny");
+  auto unlabelled =
+      run("recognizer train --data " + (dir / "nolabel.h5") + " --out " + (dir / "rec3") + " --config tiny");
   EXPECT_EQ(unlabelled.code, 2);
   EXPECT_EQ(unlabelled.output.rfind("arflow: error: ", 0), 0u) << unlabelled.output;
-  auto features = run("eval --model " + model + " --data " + test + " --train-data " + train + " --features " + (dir / "f"));
+  auto features =
+      run("eval --model " + model + " --data " + test + " --train-data " + train + " --features " + (dir / "f"));
   EXPECT_EQ(features.code, 2);
   EXPECT_NE(features.output.find("--features: needs --recognizer"), std::string::npos) << features.output;
 }
@@ -815,7 +907,9 @@ TEST(Cli, BaselineTrainsSamplesAndRefusesReverseAndGuidance) {
   EXPECT_TRUE(torch::isfinite(out).all().item<bool>());
   EXPECT_GT((out[0] - out[1]).abs().max().item<float>(), 1e-4);  // ancestral sampling: two draws differ
   ASSERT_EQ(run("sample --model " + runp + " --actor " + (dir / "pair.npy") + " --out " + (dir / "again.npy") +
-                " --guidance none --beta 0 --count 2 --seed 3").code, 0);
+                " --guidance none --beta 0 --count 2 --seed 3")
+                .code,
+            0);
   EXPECT_EQ(max_abs_diff(read_npy(dir / "again.npy"), out), 0.0);  // the seed fixes the noise
   auto reverse = run("sample --model " + runp + " --actor " + (dir / "pair.npy") + " --out " + (dir / "r.npy") +
                      " --guidance none --beta 0 --reverse");
@@ -823,23 +917,30 @@ TEST(Cli, BaselineTrainsSamplesAndRefusesReverseAndGuidance) {
   EXPECT_NE(reverse.output.find("cannot generate the actor"), std::string::npos) << reverse.output;
   // The defaults (RE-GUID, beta) become what the baseline supports, said in one line; a guidance
   // flag given on purpose is still refused.
-  auto defaults = run("sample --model " + runp + " --actor " + (dir / "pair.npy") + " --out " + (dir / "d.npy") + " --seed 3");
+  auto defaults =
+      run("sample --model " + runp + " --actor " + (dir / "pair.npy") + " --out " + (dir / "d.npy") + " --seed 3");
   ASSERT_EQ(defaults.code, 0) << defaults.output;
   EXPECT_NE(defaults.output.find("using --guidance none --beta 0"), std::string::npos) << defaults.output;
   ASSERT_EQ(run("sample --model " + runp + " --actor " + (dir / "pair.npy") + " --out " + (dir / "e.npy") +
-                " --guidance none --beta 0 --seed 3").code, 0);
+                " --guidance none --beta 0 --seed 3")
+                .code,
+            0);
   EXPECT_EQ(max_abs_diff(read_npy(dir / "d.npy"), read_npy(dir / "e.npy")), 0.0);  // as if they were given
   auto guided = run("sample --model " + runp + " --actor " + (dir / "pair.npy") + " --out " + (dir / "g.npy") +
                     " --guidance re-guid");
   EXPECT_EQ(guided.code, 2);
   EXPECT_NE(guided.output.find("--guidance none --beta 0"), std::string::npos) << guided.output;
-  auto ev = run("eval --model " + runp + " --data " + (dir / "d/synth_test.h5") + " --train-data " + data + " --samples 4");
+  auto ev =
+      run("eval --model " + runp + " --data " + (dir / "d/synth_test.h5") + " --train-data " + data + " --samples 4");
   ASSERT_EQ(ev.code, 0) << ev.output;
   EXPECT_NE(ev.output.find("using --guidance none --beta 0"), std::string::npos) << ev.output;
   // arflow pack: the sampling weights alone, a run of its own that samples the same.
   ASSERT_EQ(run("pack --model " + runp + " --out " + (dir / "packed")).code, 0);
   EXPECT_LT(std::filesystem::file_size(dir / "packed/model.pt"), std::filesystem::file_size(runp + "/model.pt"));
-  ASSERT_EQ(run("sample --model " + (dir / "packed") + " --actor " + (dir / "pair.npy") + " --out " + (dir / "p.npy") + " --seed 3").code, 0);
+  ASSERT_EQ(run("sample --model " + (dir / "packed") + " --actor " + (dir / "pair.npy") + " --out " + (dir / "p.npy") +
+                " --seed 3")
+                .code,
+            0);
   EXPECT_EQ(max_abs_diff(read_npy(dir / "p.npy"), read_npy(dir / "d.npy")), 0.0);
   EXPECT_EQ(run("pack --model " + runp + " --out " + runp).code, 2);
   auto steps = run("sample --model " + runp + " --actor " + (dir / "pair.npy") + " --out " + (dir / "g.npy") +
@@ -897,15 +998,17 @@ TEST(Cli, RoleSwitchingDataClassifierSampleAndEval) {
   // sample --roles auto on a clean test sequence: the chosen direction is the annotation's
   // (forward where A acts) on at least 90% of the frames.
   const auto& seq = test.sequences[0];
-  auto sampled = run("sample --model " + model + " --actor " + roles_test + " --key " + seq.key + " --roles auto --role-classifier " +
-                     rc + " --out " + (dir / "p.npy") + " --roles-out " + (dir / "dir.npy") + " --guidance none");
+  auto sampled = run("sample --model " + model + " --actor " + roles_test + " --key " + seq.key +
+                     " --roles auto --role-classifier " + rc + " --out " + (dir / "p.npy") + " --roles-out " +
+                     (dir / "dir.npy") + " --guidance none");
   ASSERT_EQ(sampled.code, 0) << sampled.output;
   const auto pair = read_npy(dir / "p.npy"), chosen = read_npy(dir / "dir.npy");
   ASSERT_EQ(pair.sizes(), seq.motion.sizes());
   EXPECT_EQ(max_abs_diff(pair.narrow(-1, 0, 3), seq.motion.narrow(-1, 0, 3)), 0);  // the given person, untouched
   const auto truth = acting_person(seq, "seq");  // 1 where B acts, i.e. A reacts: reverse
   const double agree = (chosen == truth).to(torch::kFloat64).mean().item<double>();
-  std::cout << "sample --roles auto follows the annotation on " << 100 * agree << "% of " << truth.numel() << " frames\n";
+  std::cout << "sample --roles auto follows the annotation on " << 100 * agree << "% of " << truth.numel()
+            << " frames\n";
   if (!kSanitized) {  // the classifier's quality: Release only (see kRoleClassifier)
     EXPECT_GE(agree, 0.9);
     EXPECT_GT(chosen.sum().item<int64_t>(), 0);  // both directions were used
@@ -913,12 +1016,14 @@ TEST(Cli, RoleSwitchingDataClassifierSampleAndEval) {
   }
   // eval --roles: Tab. B.6's columns, Real first, and the classifier's accuracy
   auto rec = dir / "rec";
-  ASSERT_EQ(run("recognizer train --data " + (dir / "d/synth_train.h5") + " --out " + rec + " --config tiny --steps 2").code, 0);
-  auto e = run("eval --roles auto --role-classifier " + rc + " --model " + model + " --data " + roles_test + " --recognizer " +
-               rec + " --train-data " + roles_train + " --guidance none --json " + (dir / "e.json"));
+  ASSERT_EQ(
+      run("recognizer train --data " + (dir / "d/synth_train.h5") + " --out " + rec + " --config tiny --steps 2").code,
+      0);
+  auto e = run("eval --roles auto --role-classifier " + rc + " --model " + model + " --data " + roles_test +
+               " --recognizer " + rec + " --train-data " + roles_train + " --guidance none --json " + (dir / "e.json"));
   ASSERT_EQ(e.code, 0) << e.output;
-  for (const char* column : {"FID", "Div", "MModality", "IF %", "IV cm3", "jump m/frm", "Real", "ARFlow, role switching",
-                             "role classifier per-frame accuracy"})
+  for (const char* column : {"FID", "Div", "MModality", "IF %", "IV cm3", "jump m/frm", "Real",
+                             "ARFlow, role switching", "role classifier per-frame accuracy"})
     EXPECT_NE(e.output.find(column), std::string::npos) << column << "\n" << e.output;
   auto j = nlohmann::json::parse(read_file_bytes(dir / "e.json"));
   ASSERT_EQ(j["rows"].size(), 2u);
@@ -927,7 +1032,10 @@ TEST(Cli, RoleSwitchingDataClassifierSampleAndEval) {
   // The Real row depends on the seed alone, not on the generation: the diffusion baseline draws
   // its noise from the generator that diversity's pairs come from, and leaves the row as it was.
   const std::string baseline = dir / "base";
-  ASSERT_EQ(run("train --method regennet --data " + (dir / "d/synth_train.h5") + " --out " + baseline + " --config tiny --steps 2").code, 0);
+  ASSERT_EQ(run("train --method regennet --data " + (dir / "d/synth_train.h5") + " --out " + baseline +
+                " --config tiny --steps 2")
+                .code,
+            0);
   auto eb = run("eval --roles forward --model " + baseline + " --data " + roles_test + " --recognizer " + rec +
                 " --train-data " + roles_train + " --guidance none --beta 0 --json " + (dir / "eb.json"));
   ASSERT_EQ(eb.code, 0) << eb.output;
@@ -935,16 +1043,22 @@ TEST(Cli, RoleSwitchingDataClassifierSampleAndEval) {
   for (const char* metric : {"fid", "accuracy", "diversity", "multimodality", "iv"})
     EXPECT_EQ(jb["rows"][0][metric].get<double>(), j["rows"][0][metric].get<double>()) << metric;
   // Refusals: one line, exit 2.
-  for (const std::string& bad : {
-           "sample --model " + model + " --actor " + roles_test + " --key " + seq.key + " --roles sideways --out " + (dir / "x.npy"),
-           "sample --model " + model + " --actor " + roles_test + " --key " + seq.key + " --roles auto --out " + (dir / "x.npy"),
-           "sample --model " + model + " --actor " + roles_test + " --key " + seq.key + " --roles forward --reverse --out " + (dir / "x.npy"),
-           "sample --model " + model + " --actor " + roles_test + " --key " + seq.key + " --roles auto --role-classifier " + rec +
-               " --out " + (dir / "x.npy"),  // a recognizer that is not a role classifier
-           "recognizer train --roles --data " + (dir / "d/synth_train.h5") + " --out " + (dir / "rc2") + " --config tiny",  // no annotation
-           "eval --roles auto --model " + model + " --data " + roles_test + " --recognizer " + rec,
-           "eval --roles forward --reverse --model " + model + " --data " + roles_test + " --recognizer " + rec,
-           "recognizer train --data " + roles_train + " --out " + (dir / "rc3") + " --config tiny --window 12"}) {  // no --roles
+  for (const std::string& bad :
+       {"sample --model " + model + " --actor " + roles_test + " --key " + seq.key + " --roles sideways --out " +
+            (dir / "x.npy"),
+        "sample --model " + model + " --actor " + roles_test + " --key " + seq.key + " --roles auto --out " +
+            (dir / "x.npy"),
+        "sample --model " + model + " --actor " + roles_test + " --key " + seq.key +
+            " --roles forward --reverse --out " + (dir / "x.npy"),
+        "sample --model " + model + " --actor " + roles_test + " --key " + seq.key +
+            " --roles auto --role-classifier " + rec + " --out " +
+            (dir / "x.npy"),  // a recognizer that is not a role classifier
+        "recognizer train --roles --data " + (dir / "d/synth_train.h5") + " --out " + (dir / "rc2") +
+            " --config tiny",  // no annotation
+        "eval --roles auto --model " + model + " --data " + roles_test + " --recognizer " + rec,
+        "eval --roles forward --reverse --model " + model + " --data " + roles_test + " --recognizer " + rec,
+        "recognizer train --data " + roles_train + " --out " + (dir / "rc3") +
+            " --config tiny --window 12"}) {  // no --roles
     auto r = run(bad);
     EXPECT_EQ(r.code, 2) << bad << "\n" << r.output;
     EXPECT_NE(r.output.find("arflow: error:"), std::string::npos) << bad << "\n" << r.output;
@@ -977,12 +1091,14 @@ TEST(Cli, AModelFoldersSamplingJsonSetsTheDefaultsAndAGivenFlagWins) {
   const std::string own = dir / "own", plain = dir / "plain";
   for (const std::string& folder : {own, plain}) {
     std::filesystem::create_directories(folder);
-    for (const char* name : {"config.json", "model.pt"}) std::filesystem::copy_file(shipped + "/" + name, folder + "/" + name);
+    for (const char* name : {"config.json", "model.pt"})
+      std::filesystem::copy_file(shipped + "/" + name, folder + "/" + name);
   }
   write_file_atomic(own + "/sampling.json", "{\"beta\": 0.05, \"comment\": \"measured in models/README.md\"}\n");
   write_npy(dir / "pair.npy", small_pair(12));
   auto sample = [&](const std::string& model, const std::string& flags, const std::string& out) {
-    auto r = run("sample --model " + model + " --actor " + (dir / "pair.npy") + " --seed 3 --steps 2 --out " + (dir / out) + flags);
+    auto r = run("sample --model " + model + " --actor " + (dir / "pair.npy") + " --seed 3 --steps 2 --out " +
+                 (dir / out) + flags);
     EXPECT_EQ(r.code, 0) << r.output;
     return std::make_pair(read_npy(dir / out), r.output);
   };
@@ -1004,7 +1120,8 @@ TEST(Cli, AModelFoldersSamplingJsonSetsTheDefaultsAndAGivenFlagWins) {
   write_file_atomic(own + "/sampling.json", "{\"beta\": 0.05, \"comment\": \"measured in models/README.md\"}\n");
   ASSERT_EQ(run("pack --model " + own + " --out " + (dir / "packed")).code, 0);
   EXPECT_EQ(read_file_bytes(dir / "packed/sampling.json"), read_file_bytes(own + "/sampling.json"));
-  for (const std::string bad : {"{\"beta\": 2}", "{\"bta\": 0.05}", "{\"beta_correlation\": 1.5}", "{\"beta_correlation\": \"high\"}", "{\"guidance\": \"sideways\"}", "[0.05]", "{"}) {
+  for (const std::string bad : {"{\"beta\": 2}", "{\"bta\": 0.05}", "{\"beta_correlation\": 1.5}",
+                                "{\"beta_correlation\": \"high\"}", "{\"guidance\": \"sideways\"}", "[0.05]", "{"}) {
     write_file_atomic(own + "/sampling.json", bad);
     auto r = run("sample --model " + own + " --actor " + (dir / "pair.npy") + " --steps 2 --out " + (dir / "bad.npy"));
     EXPECT_EQ(r.code, 2) << bad << "\n" << r.output;
@@ -1026,22 +1143,25 @@ TEST(Cli, JointTermFlagsReachTheConfigAndTheLogAndReverseWarnsWithoutThem) {
   };
   train("with", " --lambda-vel 5 --vel-joints root --x0-joint-terms on");
   train("without", "");
-  auto config = [&](const std::string& out) { return nlohmann::json::parse(read_file_bytes(dir / (out + "/config.json")))["train"]; };
+  auto config = [&](const std::string& out) {
+    return nlohmann::json::parse(read_file_bytes(dir / (out + "/config.json")))["train"];
+  };
   EXPECT_EQ(config("with")["lambda_vel"].get<double>(), 5.0);
   EXPECT_TRUE(config("with")["x0_joint_terms"].get<bool>());
   EXPECT_EQ(config("without")["lambda_vel"].get<double>(), 0.0);
   EXPECT_FALSE(config("without")["x0_joint_terms"].get<bool>());
   EXPECT_EQ(config("with")["vel_joints"].get<std::string>(), "root");
   EXPECT_EQ(config("without")["vel_joints"].get<std::string>(), "all");
-  const auto log_with = read_file_bytes(dir / "with/log.jsonl"), log_without = read_file_bytes(dir / "without/log.jsonl");
+  const auto log_with = read_file_bytes(dir / "with/log.jsonl"),
+             log_without = read_file_bytes(dir / "without/log.jsonl");
   for (const char* term : {"\"l_vel\"", "\"l_place_x0\"", "\"l_vel_x0\""}) {
     EXPECT_NE(log_with.find(term), std::string::npos) << term;
     EXPECT_EQ(log_without.find(term), std::string::npos) << term;
   }
   write_npy(dir / "pair.npy", small_pair(12));
   auto reverse = [&](const std::string& out) {
-    auto r = run("sample --model " + (dir / out) + " --actor " + (dir / "pair.npy") + " --reverse --guidance none --beta 0 --steps 2 --out " +
-                 (dir / (out + ".npy")));
+    auto r = run("sample --model " + (dir / out) + " --actor " + (dir / "pair.npy") +
+                 " --reverse --guidance none --beta 0 --steps 2 --out " + (dir / (out + ".npy")));
     EXPECT_EQ(r.code, 0) << r.output;
     return r.output;
   };

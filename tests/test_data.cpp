@@ -11,8 +11,8 @@
 
 using namespace arflow;
 using arflow::testing::max_abs_diff;
-using arflow::testing::turn_scene;
 using arflow::testing::TempDir;
+using arflow::testing::turn_scene;
 
 namespace {
 
@@ -95,12 +95,14 @@ TEST(Npy, BadFilesGiveUserErrorsNamingTheFile) {
   std::string complex = serialize_npy(torch::zeros({2}));
   complex.replace(complex.find("<f4"), 3, "<c8");
   write_file_atomic(dir / "complex.npy", complex);
-  EXPECT_NE(expect_user_error([&] { read_npy(dir / "missing.npy"); }).find("missing.npy: cannot open"), std::string::npos);
+  EXPECT_NE(expect_user_error([&] { read_npy(dir / "missing.npy"); }).find("missing.npy: cannot open"),
+            std::string::npos);
   EXPECT_NE(expect_user_error([&] { read_npy(dir / "text.npy"); }).find("not a .npy file"), std::string::npos);
   EXPECT_NE(expect_user_error([&] { read_npy(dir / "truncated.npy"); }).find("truncated"), std::string::npos);
   EXPECT_NE(expect_user_error([&] { read_npy(dir / "header_cut.npy"); }).find("truncated"), std::string::npos);
   EXPECT_NE(expect_user_error([&] { read_npy(dir / "object.npy"); }).find("pickled"), std::string::npos);
-  EXPECT_NE(expect_user_error([&] { read_npy(dir / "complex.npy"); }).find("unsupported dtype '<c8'"), std::string::npos);
+  EXPECT_NE(expect_user_error([&] { read_npy(dir / "complex.npy"); }).find("unsupported dtype '<c8'"),
+            std::string::npos);
   // The shape tuple: a dimension past int64 (found by fuzz_npy: std::stoll threw out_of_range), and
   // text in the tuple, are refused; Python 2 numpy's "2L" is read.
   auto with_shape = [](const std::string& shape) {  // the header keeps its length: padding absorbs the change
@@ -110,11 +112,17 @@ TEST(Npy, BadFilesGiveUserErrorsNamingTheFile) {
     bytes.replace(at, 4, shape);
     return bytes;
   };
-  EXPECT_NE(expect_user_error([&] { parse_npy(with_shape("(99999999999999999999999,)"), "big.npy"); }).find("too large"), std::string::npos);
-  EXPECT_NE(expect_user_error([&] { parse_npy(with_shape("(2,'x')"), "text.npy"); }).find("not a tuple of whole numbers"), std::string::npos);
+  EXPECT_NE(
+      expect_user_error([&] { parse_npy(with_shape("(99999999999999999999999,)"), "big.npy"); }).find("too large"),
+      std::string::npos);
+  EXPECT_NE(
+      expect_user_error([&] { parse_npy(with_shape("(2,'x')"), "text.npy"); }).find("not a tuple of whole numbers"),
+      std::string::npos);
   EXPECT_EQ(parse_npy(with_shape("(2L, )"), "py2.npy").sizes(), (std::vector<int64_t>{2}));
   // A 0 makes the count 0, but the other dimensions still make the strides (fuzz_npy: a c10::Error).
-  EXPECT_NE(expect_user_error([&] { parse_npy(with_shape("(68, 0, 8100000000800, 56, 6, 56, 6)"), "zero.npy"); }).find("too large"),
+  EXPECT_NE(expect_user_error([&] {
+              parse_npy(with_shape("(68, 0, 8100000000800, 56, 6, 56, 6)"), "zero.npy");
+            }).find("too large"),
             std::string::npos);
   EXPECT_EQ(parse_npy(with_shape("(0, 56, 6)"), "empty.npy").sizes(), (std::vector<int64_t>{0, 56, 6}));
 }
@@ -128,7 +136,8 @@ TEST(Npz, ReadsNumpySavezStoredAndCompressed) {
     EXPECT_TRUE(torch::equal(npz.read("a"), torch::arange(6, torch::kFloat32).reshape({2, 3}))) << name;
     EXPECT_TRUE(torch::equal(npz.read("b"), torch::arange(4, torch::kInt32))) << name;
     EXPECT_FALSE(npz.contains("c"));
-    EXPECT_NE(expect_user_error([&] { npz.read("c"); }).find(std::string(name) + "[c]: no such array"), std::string::npos);
+    EXPECT_NE(expect_user_error([&] { npz.read("c"); }).find(std::string(name) + "[c]: no such array"),
+              std::string::npos);
   }
 }
 
@@ -154,7 +163,8 @@ TEST(Npz, RoundTripsAndNumpyLoadsIt) {
 TEST(Npz, NotAZipIsAUserError) {
   TempDir dir;
   write_file_atomic(dir / "fake.npz", "PK? no, just text");
-  EXPECT_NE(expect_user_error([&] { NpzReader r(dir / "fake.npz"); }).find("fake.npz: not an .npz file"), std::string::npos);
+  EXPECT_NE(expect_user_error([&] { NpzReader r(dir / "fake.npz"); }).find("fake.npz: not an .npz file"),
+            std::string::npos);
   EXPECT_NE(expect_user_error([&] { NpzReader r(dir / "none.npz"); }).find("none.npz: cannot open"), std::string::npos);
 }
 
@@ -219,8 +229,10 @@ TEST(Dataset, KeyParsersReadReGenNetsKeys) {
   EXPECT_EQ(label_from_key("S018C001P008R001A012", Flavour::Ntu, {}, "f"), 11);
   EXPECT_EQ(label_from_key("S018C001P008R002A026", Flavour::Ntu, {}, "f"), 25);
   EXPECT_EQ(label_from_key("A007_S001A003", Flavour::Ntu, {}, "f"), 2);  // the last 'A' counts
-  EXPECT_NE(expect_user_error([] { label_from_key("S001C001P001R001A027", Flavour::Ntu, {}, "x.h5"); })
-                .find("x.h5[S001C001P001R001A027]: NTU action A027 is not a two-person class"), std::string::npos);
+  EXPECT_NE(expect_user_error([] {
+              label_from_key("S001C001P001R001A027", Flavour::Ntu, {}, "x.h5");
+            }).find("x.h5[S001C001P001R001A027]: NTU action A027 is not a two-person class"),
+            std::string::npos);
   EXPECT_THROW(label_from_key("S001C001P001R001A0", Flavour::Ntu, {}, "f"), UserError);
   EXPECT_EQ(label_from_key("s02_Grab_0", Flavour::Chi3d, {}, "f"), 0);
   EXPECT_EQ(label_from_key("s03_Hug 2_4", Flavour::Chi3d, {}, "f"), 4);
@@ -235,8 +247,10 @@ TEST(Dataset, KeyParsersAlsoReadNtuNumbersAndChi3dNames) {
   EXPECT_EQ(label_from_key("S018C001P008R001A106", Flavour::Ntu, {}, "f"), 11);
   EXPECT_EQ(label_from_key("S018C001P008R002A120", Flavour::Ntu, {}, "f"), 25);
   EXPECT_EQ(ntu_class_names().size(), 26u);
-  EXPECT_NE(expect_user_error([] { label_from_key("S001C001P001R001A061", Flavour::Ntu, {}, "x.h5"); })
-                .find("x.h5[S001C001P001R001A061]: NTU action A061 is not a two-person class"), std::string::npos);
+  EXPECT_NE(expect_user_error([] {
+              label_from_key("S001C001P001R001A061", Flavour::Ntu, {}, "x.h5");
+            }).find("x.h5[S001C001P001R001A061]: NTU action A061 is not a two-person class"),
+            std::string::npos);
   EXPECT_THROW(label_from_key("no_label_here", Flavour::Ntu, {}, "f"), UserError);
   EXPECT_EQ(label_from_key("s02_Grab", Flavour::Chi3d, {}, "f"), 0);
   EXPECT_EQ(label_from_key("s03_HoldingHands", Flavour::Chi3d, {}, "f"), 3);
@@ -273,7 +287,8 @@ TEST(Dataset, WriteReadRoundTripAndFlavourDetection) {
   }
   // Labels and flavour detected from the keys: NTU's numbers and Chi3D's names, then files with
   // exactly ReGenNet's keys: NTU120-AS (A001..A026) and Chi3D-AS (_<0..7>).
-  auto labels_of = [&](const std::string& name, std::vector<std::string> keys, Flavour flavour, std::vector<int> labels) {
+  auto labels_of = [&](const std::string& name, std::vector<std::string> keys, Flavour flavour,
+                       std::vector<int> labels) {
     std::vector<std::pair<std::string, torch::Tensor>> content;
     for (const auto& k : keys) content.push_back({k, small_motion(4)});
     write_raw_h5(dir / name, content);
@@ -326,7 +341,8 @@ TEST(Dataset, BadFilesNameTheFileAndKey) {
     write_raw_h5(dir / "classes_number.h5", {{"N000000A001", small_motion(4)}});
     H5::H5File file(dir / "classes_number.h5", H5F_ACC_RDWR);
     const double one = 1;
-    file.createAttribute("classes", H5::PredType::NATIVE_DOUBLE, H5::DataSpace(H5S_SCALAR)).write(H5::PredType::NATIVE_DOUBLE, &one);
+    file.createAttribute("classes", H5::PredType::NATIVE_DOUBLE, H5::DataSpace(H5S_SCALAR))
+        .write(H5::PredType::NATIVE_DOUBLE, &one);
   }
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"missing.h5", "missing.h5: cannot open"},
@@ -339,7 +355,8 @@ TEST(Dataset, BadFilesNameTheFileAndKey) {
       {"empty.h5", "empty.h5: holds no sequences"},
       {"unwritten.h5", "unwritten.h5[S001A050]: stores 0 bytes of the 5376 its shape needs"},
       {"classes_array.h5", "classes_array.h5: root attribute 'classes': must be one string, it holds 3 elements"},
-      {"classes_null.h5", "classes_null.h5: root attribute 'classes': must be one string, it is a null variable-length string"},
+      {"classes_null.h5",
+       "classes_null.h5: root attribute 'classes': must be one string, it is a null variable-length string"},
       {"classes_number.h5", "classes_number.h5: root attribute 'classes': must be one string, it is not a string"},
   };
   for (const auto& [file, message] : cases) {
@@ -371,17 +388,17 @@ TEST(Loader, ClipsOffsetByTheActorsFirstFramePadAndMask) {
   auto c = data.clip(0, 1, 8);
   EXPECT_EQ(c.length, 4);
   EXPECT_NEAR(c.frame[2].item<float>(), 2.1, 1e-6);
-  EXPECT_EQ(c.frame[3].item<float>(), 0.0f);                    // heading of the identity
+  EXPECT_EQ(c.frame[3].item<float>(), 0.0f);  // heading of the identity
   auto x0 = c.x_0.reshape({8, 56, 6}), x1 = c.x_1.reshape({8, 56, 6});
-  EXPECT_LT(x0[0][55].abs().max().item<float>(), 1e-6);            // the actor starts at the origin
+  EXPECT_LT(x0[0][55].abs().max().item<float>(), 1e-6);  // the actor starts at the origin
   EXPECT_NEAR(x0[3][55][2].item<float>(), 0.3, 1e-5);
-  EXPECT_NEAR(x1[0][55][0].item<float>(), 0.5, 1e-6);               // reactor: 1.5 - 1.0
+  EXPECT_NEAR(x1[0][55][0].item<float>(), 0.5, 1e-6);  // reactor: 1.5 - 1.0
   EXPECT_NEAR(x1[0][55][2].item<float>(), 3.0 - 2.1, 1e-5);
-  EXPECT_TRUE(torch::equal(x0[7], x0[3]));                          // padded with the last frame
+  EXPECT_TRUE(torch::equal(x0[7], x0[3]));  // padded with the last frame
   auto r = axis_angle_to_rotation_6d(torch::full({3}, 0.1));
-  EXPECT_LT(max_abs_diff(x0[2][10], r), 1e-6);                      // 6D rotations
+  EXPECT_LT(max_abs_diff(x0[2][10], r), 1e-6);  // 6D rotations
   auto swapped = data.clip(0, 0, 5, /*swap_roles=*/true);
-  EXPECT_NEAR(swapped.frame[0].item<float>(), 1.5, 1e-6);           // the reactor is now x_0
+  EXPECT_NEAR(swapped.frame[0].item<float>(), 1.5, 1e-6);  // the reactor is now x_0
 }
 
 // A sequence turned about the vertical and shifted gives the same training clips (and so the same
@@ -452,7 +469,7 @@ TEST(Loader, StatsAreThoseOfTrainingClipsAndConstantFeaturesAreNotScaled) {
   std::vector<RawSequence> seqs;
   for (int i = 0; i < 2; ++i) {
     auto m = torch::zeros({40, kNumRows, 6});
-    m.select(1, kTranslationRow).select(1, 2).copy_(torch::arange(40) * 0.1);   // actor walks 0.1 m a frame
+    m.select(1, kTranslationRow).select(1, 2).copy_(torch::arange(40) * 0.1);  // actor walks 0.1 m a frame
     m.select(1, kTranslationRow).select(1, 5).copy_(torch::arange(40) * 0.1 + 1);
     m.select(1, 1).select(1, 0).copy_(torch::linspace(-0.5, 0.5, 40) * (i + 1));  // left hip swings
     seqs.push_back({"N00000" + std::to_string(i) + "A001", m, 0, {}});
@@ -481,7 +498,7 @@ TEST(Loader, StatsAreThoseOfTrainingClipsAndConstantFeaturesAreNotScaled) {
   // The hip's 6D entries vary; the rotation rows that never move are centred and not scaled.
   EXPECT_LT(stats.std[6 + 4].item<double>(), 0.9);
   EXPECT_GT(stats.std[6 + 4].item<double>(), kConstantStd);
-  EXPECT_EQ(stats.std[2 * 6].item<float>(), 1.0f);          // joint 2's rotation never changes
+  EXPECT_EQ(stats.std[2 * 6].item<float>(), 1.0f);           // joint 2's rotation never changes
   EXPECT_NEAR(stats.mean[2 * 6].item<float>(), 1.0f, 1e-6);  // its first 6D entry is 1 (identity)
 }
 
@@ -497,7 +514,8 @@ TEST(FuzzRegressions, EveryFoundInputIsReadOrRefusedWithAUserError) {
   namespace fs = std::filesystem;
   const fs::path root = fs::path(ARFLOW_SOURCE_DIR) / "fuzz" / "regressions";
   auto micro = config_from_json(nlohmann::json::parse(R"({"model": {"layers": 1, "d_model": 8, "heads": 1, "ff": 8,
-      "max_frames": 8}, "train": {"ema": 0, "clip_frames": 3, "batch": 2, "steps": 1}})"), "micro");
+      "max_frames": 8}, "train": {"ema": 0, "clip_frames": 3, "batch": 2, "steps": 1}})"),
+                                "micro");
   ARFlowNet net(micro.model);
   int inputs = 0;
   for (const auto& dir : fs::directory_iterator(root))
@@ -523,14 +541,16 @@ TEST(FuzzRegressions, EveryFoundInputIsReadOrRefusedWithAUserError) {
 }
 
 TEST(Config, FieldsMustHaveTheirDefaultsType) {
-  for (const char* bad : {R"({"model": {"heads": 8.9e111}})", R"({"model": {"layers": "8"}})", R"({"model": {"layers": 2.5}})",
-                          R"({"model": {"causal": 1}})", R"({"train": {"lr": "fast"}})", R"({"train": {"origin": 3}})",
-                          R"({"model": {"layers": 4294967297}})", R"({"train": {"vel_joints": "hands"}})",
-                          R"({"train": {"vel_joints": 1}})"}) {
+  for (const char* bad :
+       {R"({"model": {"heads": 8.9e111}})", R"({"model": {"layers": "8"}})", R"({"model": {"layers": 2.5}})",
+        R"({"model": {"causal": 1}})", R"({"train": {"lr": "fast"}})", R"({"train": {"origin": 3}})",
+        R"({"model": {"layers": 4294967297}})", R"({"train": {"vel_joints": "hands"}})",
+        R"({"train": {"vel_joints": 1}})"}) {
     EXPECT_THROW(config_from_json(nlohmann::json::parse(bad), "c.json"), UserError) << bad;
   }
   // Whole numbers written as floats, and ints where floats are expected, are fine.
-  auto c = config_from_json(nlohmann::json::parse(R"({"model": {"layers": 2.0}, "train": {"ema": 0, "steps": 1e3}})"), "c.json");
+  auto c = config_from_json(nlohmann::json::parse(R"({"model": {"layers": 2.0}, "train": {"ema": 0, "steps": 1e3}})"),
+                            "c.json");
   EXPECT_EQ(c.model.layers, 2);
   EXPECT_EQ(c.train.ema, 0.0);
   EXPECT_EQ(c.train.steps, 1000);

@@ -22,11 +22,11 @@
 #include "test_helpers.h"
 
 using namespace arflow;
+using arflow::testing::count_of;
 using arflow::testing::max_abs_diff;
 using arflow::testing::Result;
 using arflow::testing::run;
 using arflow::testing::run_shell;
-using arflow::testing::count_of;
 using arflow::testing::spawn;
 using arflow::testing::TempDir;
 using arflow::testing::wait_for_exit;
@@ -94,8 +94,8 @@ TEST(Communicator, SumsGradientsInBucketsAndKeepsTheUndefinedOnes) {
     EXPECT_EQ(sum.buckets(), 3);
     auto extras = torch::tensor({10.0 * (r + 1), 0.5}, torch::kFloat64);
     sum.run(c, extras);
-    const std::vector<double> summed = {a.grad()[0].item<double>(), a.grad()[2].item<double>(), b.grad()[1].item<double>(),
-                                        extras[0].item<double>(), extras[1].item<double>()};
+    const std::vector<double> summed = {a.grad()[0].item<double>(), a.grad()[2].item<double>(),
+                                        b.grad()[1].item<double>(), extras[0].item<double>(), extras[1].item<double>()};
     EXPECT_EQ(summed, (std::vector<double>{3, 3, 6, 30, 1})) << "rank " << r;
     EXPECT_FALSE(u.grad().defined()) << "rank " << r;
     EXPECT_TRUE(b.grad().defined()) << "rank " << r;  // defined on one rank: 0 on the other, summed
@@ -126,7 +126,8 @@ TEST(Communicator, BroadcastsModulesAndFiles) {
 }
 
 TEST(DistributedOptions, ReadTheTorchrunEnvironmentAndRefuseBadOnes) {
-  for (const char* v : {"RANK", "WORLD_SIZE", "LOCAL_RANK", "MASTER_ADDR", "MASTER_PORT", "ARFLOW_AGENT_STORE", "ARFLOW_LAUNCHED"})
+  for (const char* v :
+       {"RANK", "WORLD_SIZE", "LOCAL_RANK", "MASTER_ADDR", "MASTER_PORT", "ARFLOW_AGENT_STORE", "ARFLOW_LAUNCHED"})
     unsetenv(v);
   EXPECT_FALSE(distributed_options(-1, -1, "", 300).active());
   setenv("RANK", "1", 1);
@@ -144,9 +145,9 @@ TEST(DistributedOptions, ReadTheTorchrunEnvironmentAndRefuseBadOnes) {
   EXPECT_EQ(o.rank, 3);
   EXPECT_EQ(o.master_addr, "host");
   EXPECT_EQ(o.master_port, 1234);
-  EXPECT_THROW(distributed_options(4, -1, "", 60), UserError);        // rank >= world size
-  EXPECT_THROW(distributed_options(-1, -1, "host", 60), UserError);   // no port
-  EXPECT_THROW(distributed_options(-1, -1, "", 0), UserError);        // timeout
+  EXPECT_THROW(distributed_options(4, -1, "", 60), UserError);       // rank >= world size
+  EXPECT_THROW(distributed_options(-1, -1, "host", 60), UserError);  // no port
+  EXPECT_THROW(distributed_options(-1, -1, "", 0), UserError);       // timeout
   setenv("MASTER_PORT", "70000", 1);
   EXPECT_THROW(distributed_options(-1, -1, "", 60), UserError);
   setenv("MASTER_PORT", "29612", 1);
@@ -201,13 +202,12 @@ class DataParallel : public ::testing::Test {
     return d && *d ? std::string(" --device ") + d : "";
   }
   static Result train(const std::string& out, const std::string& more) {
-    return run("train --data " + path("d/synth_train.h5") + " --config " + path("tiny0.json") + " --out " + path(out) + " " + more +
-               device());
+    return run("train --data " + path("d/synth_train.h5") + " --config " + path("tiny0.json") + " --out " + path(out) +
+               " " + more + device());
   }
   static TempDir* dir_;
 };
 TempDir* DataParallel::dir_ = nullptr;
-
 
 }  // namespace
 
@@ -218,14 +218,17 @@ TEST_F(DataParallel, TwoProcessesOfHalfTheBatchEqualOneWithTheWholeBatch) {
     ASSERT_EQ(one.code, 0) << one.output;
     auto two = train(method + "2x8", "--method " + method + " --nproc 2");
     ASSERT_EQ(two.code, 0) << two.output;
-    EXPECT_NE(two.output.find("data parallel over 2 processes (gloo): global batch 16 = 2 x 8"), std::string::npos) << two.output;
+    EXPECT_NE(two.output.find("data parallel over 2 processes (gloo): global batch 16 = 2 x 8"), std::string::npos)
+        << two.output;
     EXPECT_EQ(count_of(two.output, "arflow: training"), 1) << "rank 1 prints nothing: " << two.output;
     // The same job started as torchrun or srun would: two processes, RANK / WORLD_SIZE / MASTER_PORT
     // in their environment, rank 0 hosting the store.
     const std::string job = std::string(ARFLOW_BINARY) + " train --data " + path("d/synth_train.h5") + " --config " +
-                            path("tiny0.json") + " --method " + method + " --out " + path(method + "torchrun") + device();
+                            path("tiny0.json") + " --method " + method + " --out " + path(method + "torchrun") +
+                            device();
     const std::string env = "WORLD_SIZE=2 MASTER_ADDR=127.0.0.1 MASTER_PORT=" + std::to_string(free_port());
-    auto torchrun = run_shell("RANK=1 " + env + " " + job + " > /dev/null 2>&1 & RANK=0 " + env + " " + job + "; r=$?; wait $!; exit $((r + $?))");
+    auto torchrun = run_shell("RANK=1 " + env + " " + job + " > /dev/null 2>&1 & RANK=0 " + env + " " + job +
+                              "; r=$?; wait $!; exit $((r + $?))");
     ASSERT_EQ(torchrun.code, 0) << torchrun.output;
     EXPECT_LT(weights_diff(path(method + "1x16"), path(method + "torchrun")), 1e-5);
     auto half = train(method + "1x8", "--method " + method + " --batch 8");
@@ -274,9 +277,10 @@ std::vector<pid_t> worker_pids(const std::string& log) {
 
 TEST_F(DataParallel, AKilledWorkerStopsTheOthersAndTheCheckpointSurvives) {
   const std::string log = path("killed.log");
-  const pid_t launcher = spawn("train --data " + path("d/synth_train.h5") + " --config " + path("tiny0.json") + " --out " +
-                                   path("killed") + " --steps 1000000 --save-every 5 --nproc 2 --dist-timeout 20",
-                               log);
+  const pid_t launcher =
+      spawn("train --data " + path("d/synth_train.h5") + " --config " + path("tiny0.json") + " --out " +
+                path("killed") + " --steps 1000000 --save-every 5 --nproc 2 --dist-timeout 20",
+            log);
   ASSERT_TRUE(wait_for_file(path("killed/model.pt"), 120)) << read_file_bytes(log);
   const auto pids = worker_pids(log);
   ASSERT_EQ(pids.size(), 2u) << read_file_bytes(log);
@@ -289,18 +293,19 @@ TEST_F(DataParallel, AKilledWorkerStopsTheOthersAndTheCheckpointSurvives) {
   EXPECT_NE(code, 0);
   const std::string output = read_file_bytes(log);
   EXPECT_EQ(count_of(output, "error:"), 1) << output;
-  EXPECT_NE(output.find("worker rank 1 (pid " + std::to_string(pids[1]) + ") was killed by SIGKILL"), std::string::npos) << output;
+  EXPECT_NE(output.find("worker rank 1 (pid " + std::to_string(pids[1]) + ") was killed by SIGKILL"), std::string::npos)
+      << output;
   EXPECT_NE(kill(pids[0], 0), 0) << "rank 0 still runs";
   EXPECT_FALSE(trained_weights(path("killed")).empty());  // the last checkpoint loads
-  auto resumed = train("killed", "--resume --steps 1");  // the binary reads it too (and has nothing to do)
+  auto resumed = train("killed", "--resume --steps 1");   // the binary reads it too (and has nothing to do)
   EXPECT_EQ(resumed.code, 0) << resumed.output;
   EXPECT_NE(resumed.output.find("nothing to do"), std::string::npos) << resumed.output;
 }
 
 TEST_F(DataParallel, CtrlCSavesAndTheRunResumes) {
   const std::string log = path("ctrlc.log");
-  const pid_t launcher = spawn("train --data " + path("d/synth_train.h5") + " --config " + path("tiny0.json") + " --out " +
-                                   path("ctrlc") + " --steps 1000000 --save-every 100000 --nproc 2",
+  const pid_t launcher = spawn("train --data " + path("d/synth_train.h5") + " --config " + path("tiny0.json") +
+                                   " --out " + path("ctrlc") + " --steps 1000000 --save-every 100000 --nproc 2",
                                log);
   ASSERT_TRUE(wait_for_file(path("ctrlc/log.jsonl"), 120)) << read_file_bytes(log);  // training has begun
   const auto pids = worker_pids(log);
@@ -314,7 +319,8 @@ TEST_F(DataParallel, CtrlCSavesAndTheRunResumes) {
 }
 
 TEST_F(DataParallel, BadLaunchesAreRefusedWithOneLine) {
-  const std::string args = "train --data " + path("d/synth_train.h5") + " --config " + path("tiny0.json") + " --out " + path("bad");
+  const std::string args =
+      "train --data " + path("d/synth_train.h5") + " --config " + path("tiny0.json") + " --out " + path("bad");
   const std::string binary = ARFLOW_BINARY;
   auto expect_refused = [&](const std::string& env, const std::string& more, const std::string& message) {
     auto r = run_shell(env + " " + binary + " " + args + " " + more);
@@ -342,14 +348,15 @@ TEST_F(DataParallel, BadLaunchesAreRefusedWithOneLine) {
   close(fd);
   // A peer that never arrives: a timeout with the rendezvous named, not a hang.
   const auto start = std::chrono::steady_clock::now();
-  expect_refused("RANK=1 WORLD_SIZE=2 MASTER_PORT=" + std::to_string(free_port()), "--dist-timeout 2", "rendezvous at 127.0.0.1:");
+  expect_refused("RANK=1 WORLD_SIZE=2 MASTER_PORT=" + std::to_string(free_port()), "--dist-timeout 2",
+                 "rendezvous at 127.0.0.1:");
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 30);
   EXPECT_FALSE(std::filesystem::exists(path("bad/model.pt")));
 }
 
 TEST_F(DataParallel, TheRecognizerTrainsOnTwoProcesses) {
-  auto r = run("recognizer train --data " + path("d/synth_train.h5") + " --test " + path("d/synth_test.h5") + " --out " +
-               path("rec") + " --config tiny --steps 6 --batch 8 --nproc 2");
+  auto r = run("recognizer train --data " + path("d/synth_train.h5") + " --test " + path("d/synth_test.h5") +
+               " --out " + path("rec") + " --config tiny --steps 6 --batch 8 --nproc 2");
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_EQ(count_of(r.output, "accuracy on"), 1) << "rank 0 alone evaluates: " << r.output;
   EXPECT_NE(r.output.find("data parallel over 2 processes"), std::string::npos) << r.output;
@@ -358,7 +365,8 @@ TEST_F(DataParallel, TheRecognizerTrainsOnTwoProcesses) {
 TEST_F(DataParallel, ARunKilledAtRandomMomentsResumesToTheUninterruptedWeights) {
   // One process, dropout on (the tiny preset): kill -9 at several moments, each time --resume from
   // whatever checkpoint is there (or start again if none is yet), then finish.
-  const std::string common = "train --data " + path("d/synth_train.h5") + " --config tiny --steps 40 --save-every 5 --out ";
+  const std::string common =
+      "train --data " + path("d/synth_train.h5") + " --config tiny --steps 40 --save-every 5 --out ";
   ASSERT_EQ(run(common + path("uninterrupted")).code, 0);
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> moment(0.3, 1.8);  // seconds after the start
@@ -369,8 +377,10 @@ TEST_F(DataParallel, ARunKilledAtRandomMomentsResumesToTheUninterruptedWeights) 
     std::this_thread::sleep_for(std::chrono::duration<double>(moment(rng)));
     kill(pid, SIGKILL);
     const int code = wait_for_exit(pid, 60);
-    if (code == 128 + SIGKILL) ++killed;
-    else EXPECT_EQ(code, 0) << read_file_bytes(path("killed9.log"));
+    if (code == 128 + SIGKILL)
+      ++killed;
+    else
+      EXPECT_EQ(code, 0) << read_file_bytes(path("killed9.log"));
   }
   EXPECT_GE(killed, 2) << "the runs ended before the kills: nothing was tested";
   auto last = run(common + path("killed9") + (std::filesystem::exists(path("killed9/model.pt")) ? " --resume" : ""));
@@ -392,8 +402,10 @@ TEST(KilledWriters, TheirTemporariesAreRemovedAndLiveWritersAreLeftAlone) {
   const std::string dead_temp = dir / ("model.pt.tmp-" + std::to_string(dead));
   const std::string live_temp = dir / ("model.pt.tmp-" + std::to_string(getppid()));  // the shell that runs us
   const std::string own_temp = dir / ("log.jsonl.tmp-" + std::to_string(getpid()));
-  for (const auto& p : {dead_temp, live_temp, own_temp, dir / "model.pt", dir / "notes.tmp-x1"}) write_file_atomic(p, "bytes");
+  for (const auto& p : {dead_temp, live_temp, own_temp, dir / "model.pt", dir / "notes.tmp-x1"})
+    write_file_atomic(p, "bytes");
   EXPECT_EQ(remove_stale_temporaries(dir.path().string()), 1);
   EXPECT_FALSE(std::filesystem::exists(dead_temp));
-  for (const auto& p : {live_temp, own_temp, dir / "model.pt", dir / "notes.tmp-x1"}) EXPECT_TRUE(std::filesystem::exists(p)) << p;
+  for (const auto& p : {live_temp, own_temp, dir / "model.pt", dir / "notes.tmp-x1"})
+    EXPECT_TRUE(std::filesystem::exists(p)) << p;
 }

@@ -31,8 +31,10 @@ TEST(Frechet, MatchesTheClosedFormForGaussiansWithCommutingCovariances) {
   // A random rotation Q: covariances Q diag(la) Q^T and Q diag(lb) Q^T commute, and then
   // FD = |mu_a - mu_b|^2 + sum_i (sqrt(la_i) - sqrt(lb_i))^2.
   auto Q = std::get<0>(torch::linalg::qr(torch::randn({d, d}, torch::kFloat64)));
-  auto la = torch::tensor({4.0, 1.0, 0.25, 2.0}, torch::kFloat64), lb = torch::tensor({1.0, 1.0, 1.0, 0.5}, torch::kFloat64);
-  auto mu_a = torch::tensor({1.0, 0.0, -2.0, 0.5}, torch::kFloat64), mu_b = torch::tensor({0.0, 0.5, -1.0, 0.5}, torch::kFloat64);
+  auto la = torch::tensor({4.0, 1.0, 0.25, 2.0}, torch::kFloat64),
+       lb = torch::tensor({1.0, 1.0, 1.0, 0.5}, torch::kFloat64);
+  auto mu_a = torch::tensor({1.0, 0.0, -2.0, 0.5}, torch::kFloat64),
+       mu_b = torch::tensor({0.0, 0.5, -1.0, 0.5}, torch::kFloat64);
   auto A = torch::matmul(whitened(n, d, 1) * la.sqrt(), Q.t()) + mu_a;
   auto B = torch::matmul(whitened(n + 77, d, 2) * lb.sqrt(), Q.t()) + mu_b;
   const double closed = ((mu_a - mu_b).pow(2).sum() + (la.sqrt() - lb.sqrt()).pow(2).sum()).item<double>();
@@ -91,12 +93,14 @@ TEST(Frechet, MatchesTheClosedFormOfATwoByTwoNonCommutingCase) {
     auto acc = x.accessor<double, 2>();
     const int64_t n = x.size(0);
     mean[0] = mean[1] = 0;
-    for (int64_t i = 0; i < n; ++i) for (int j = 0; j < 2; ++j) mean[j] += acc[i][j] / n;
-    for (int j = 0; j < 2; ++j) for (int k = 0; k < 2; ++k) {
-      double s = 0;
-      for (int64_t i = 0; i < n; ++i) s += (acc[i][j] - mean[j]) * (acc[i][k] - mean[k]);
-      cov[j][k] = s / (n - 1);  // np.cov's unbiased estimate
-    }
+    for (int64_t i = 0; i < n; ++i)
+      for (int j = 0; j < 2; ++j) mean[j] += acc[i][j] / n;
+    for (int j = 0; j < 2; ++j)
+      for (int k = 0; k < 2; ++k) {
+        double s = 0;
+        for (int64_t i = 0; i < n; ++i) s += (acc[i][j] - mean[j]) * (acc[i][k] - mean[k]);
+        cov[j][k] = s / (n - 1);  // np.cov's unbiased estimate
+      }
   };
   double ma[2], mb[2], A[2][2], B[2][2];
   moments(a, ma, A);
@@ -154,13 +158,13 @@ TEST(Diversity, DrawsPairsWithReplacement) {
 // either person counts, and so does any joint of the other; a foot does not count as a hand.
 TEST(HandContact, IsAHandWithinReachOfTheOtherPersonInSomeFrame) {
   auto joints = torch::zeros({4, 2, 3, kNumJoints, 3}, torch::kFloat64);
-  joints.select(1, 1).select(-1, 0).fill_(5.0);  // the second person stands 5 m away
-  joints[0][0][1][21] = torch::tensor({4.95, 0.0, 0.0}, torch::kFloat64);   // actor's right wrist, 5 cm
-  joints[1][0][2][40] = torch::tensor({4.93, 0.0, 0.0}, torch::kFloat64);   // actor's finger, 7 cm
-  joints[2][1][0][30] = torch::tensor({0.04, 0.0, 0.0}, torch::kFloat64);   // the other's finger, 4 cm
-  joints[3][0][1][10] = torch::tensor({4.99, 0.0, 0.0}, torch::kFloat64);   // a foot, 1 cm from the other's
-  joints[3][1].narrow(1, 20, 2).select(-1, 0).fill_(8.0);                    // body: not a hand (the other's
-  joints[3][1].narrow(1, 25, 30).select(-1, 0).fill_(8.0);                   // hands are 3 m away)
+  joints.select(1, 1).select(-1, 0).fill_(5.0);                            // the second person stands 5 m away
+  joints[0][0][1][21] = torch::tensor({4.95, 0.0, 0.0}, torch::kFloat64);  // actor's right wrist, 5 cm
+  joints[1][0][2][40] = torch::tensor({4.93, 0.0, 0.0}, torch::kFloat64);  // actor's finger, 7 cm
+  joints[2][1][0][30] = torch::tensor({0.04, 0.0, 0.0}, torch::kFloat64);  // the other's finger, 4 cm
+  joints[3][0][1][10] = torch::tensor({4.99, 0.0, 0.0}, torch::kFloat64);  // a foot, 1 cm from the other's
+  joints[3][1].narrow(1, 20, 2).select(-1, 0).fill_(8.0);                  // body: not a hand (the other's
+  joints[3][1].narrow(1, 25, 30).select(-1, 0).fill_(8.0);                 // hands are 3 m away)
   auto contact = hand_contact(joints);
   ASSERT_EQ(contact.sizes(), (std::vector<int64_t>{4}));
   EXPECT_TRUE(contact[0].item<bool>());
@@ -199,13 +203,15 @@ TEST(Recognizer, PartitionGraphIsTheSpatialStrategyWithHopsCappedAtOne) {
   EXPECT_NEAR(A[0][0][0].item<float>(), 1.0 / 5, 1e-7);
   EXPECT_NEAR(A[0][20][20].item<float>(), 1.0 / 7, 1e-7);
   EXPECT_NEAR(A[0][55][55].item<float>(), 1.0 / 2, 1e-7);
-  EXPECT_NEAR(A[1][0][55].item<float>() + A[2][0][55].item<float>(), 1.0 / 2, 1e-7);  // translation node: joined to the root
+  EXPECT_NEAR(A[1][0][55].item<float>() + A[2][0][55].item<float>(), 1.0 / 2,
+              1e-7);  // translation node: joined to the root
   for (int v = 1; v < 55; ++v) EXPECT_EQ(A.select(1, v).select(1, 55).sum().item<float>(), 0.0f) << v;
   // Subset 2 (neighbours nearer the root): only the root's and its children's edges, because two
   // hops from the root is already "infinitely" far with max_hop = 1 (ReGenNet's Graph).
   auto further = A[2].nonzero();
   std::set<std::pair<int64_t, int64_t>> got;
-  for (int64_t i = 0; i < further.size(0); ++i) got.insert({further[i][0].item<int64_t>(), further[i][1].item<int64_t>()});
+  for (int64_t i = 0; i < further.size(0); ++i)
+    got.insert({further[i][0].item<int64_t>(), further[i][1].item<int64_t>()});
   const std::set<std::pair<int64_t, int64_t>> expected = {{0, 1}, {0, 2}, {0, 3}, {0, 55}, {1, 4}, {2, 5}, {3, 6}};
   EXPECT_EQ(got, expected);
   EXPECT_EQ(A[1].nonzero().size(0), 103);
@@ -218,7 +224,7 @@ TEST(Recognizer, ParameterCountIsFixedByWidthAndClasses) {
   // classifier width*C + C.
   auto count = [](int64_t width, int64_t classes) {
     const int64_t q = width / 4, h = width / 2;
-    const int64_t spec[10][3] = {{6, q, 0}, {q, q, 0}, {q, q, 0}, {q, q, 0}, {q, h, 1},
+    const int64_t spec[10][3] = {{6, q, 0}, {q, q, 0}, {q, q, 0},     {q, q, 0},         {q, h, 1},
                                  {h, h, 0}, {h, h, 0}, {h, width, 1}, {width, width, 0}, {width, width, 0}};
     int64_t n = 2 * 672 + 10 * 3 * 56 * 56 + width * classes + classes;
     for (const auto& s : spec) {
@@ -346,7 +352,8 @@ class EvaluatorSanity : public ::testing::Test {
     o.config.train.steps = 450;
     o.config.train.lr = 3e-3;
     // ARFLOW_TEST_VARIANCE_FLOOR=1e-5 trains ReGenNet's input normalisation: the first test fails.
-    if (const char* floor = std::getenv("ARFLOW_TEST_VARIANCE_FLOOR")) o.config.model.input_variance_floor = std::atof(floor);
+    if (const char* floor = std::getenv("ARFLOW_TEST_VARIANCE_FLOOR"))
+      o.config.model.input_variance_floor = std::atof(floor);
     o.config.train.log_every = 1000;
     o.seed = 1;
     train(o);
@@ -368,7 +375,9 @@ class EvaluatorSanity : public ::testing::Test {
     delete recognizer_;
     delete dir_;
   }
-  struct Score { double fid, accuracy; };
+  struct Score {
+    double fid, accuracy;
+  };
   // FID of generated pairs [N,T,56,6] against the real test pairs, and their accuracy.
   static Score score(const torch::Tensor& generated) {
     auto g = recognizer_->run(generated);
@@ -398,8 +407,8 @@ TEST_F(EvaluatorSanity, JitterScoresLikeRealAnotherClassWorseMoreJitterWorse) {
   {
     SCOPED_TRACE("a reactor of another class scores worse than its own");
     const auto own = score(*test_pairs_), swapped = score(reactors_of_another_class(*test_pairs_, *labels_));
-    std::printf("own reactor: FID %.4g Acc %.3f; another class's: FID %.4g Acc %.3f\n", own.fid, own.accuracy, swapped.fid,
-                swapped.accuracy);
+    std::printf("own reactor: FID %.4g Acc %.3f; another class's: FID %.4g Acc %.3f\n", own.fid, own.accuracy,
+                swapped.fid, swapped.accuracy);
     EXPECT_GT(swapped.fid, real_fid_);
     EXPECT_LT(swapped.accuracy, own.accuracy - 0.3);
   }
@@ -431,11 +440,14 @@ TEST(Baselines, TheMirroredPartnerIsTheKnownPersonTurnedAndPutWherePartnersStart
   auto start = pair_to_features(train_pairs).reactor.select(1, 0).select(1, kNumRows - 1).mean(0);
   EXPECT_NEAR(seen[0][0][kNumRows - 1][0].item<float>(), start[0].item<float>(), 1e-4);
   EXPECT_NEAR(seen[1][0][kNumRows - 1][2].item<float>(), start[2].item<float>(), 1e-4);
-  EXPECT_NEAR(seen[0][0][kNumRows - 1][1].item<float>(), known_seen[0][0][kNumRows - 1][1].item<float>(), 1e-5);  // own height
+  EXPECT_NEAR(seen[0][0][kNumRows - 1][1].item<float>(), known_seen[0][0][kNumRows - 1][1].item<float>(),
+              1e-5);                                                    // own height
   auto facing = rotation_6d_to_matrix(seen.select(2, 0).select(1, 0));  // [2,3,3] first-frame root
-  EXPECT_NEAR(facing[0][2][2].item<float>(), -std::hypot(facing[0][0][2].item<float>(), facing[0][2][2].item<float>()), 1e-4);
+  EXPECT_NEAR(facing[0][2][2].item<float>(), -std::hypot(facing[0][0][2].item<float>(), facing[0][2][2].item<float>()),
+              1e-4);
   // Every other joint moves as the known person's does.
-  EXPECT_LT(arflow::testing::max_abs_diff(seen.narrow(2, 1, kNumRows - 2), known_seen.narrow(2, 1, kNumRows - 2)), 1e-4);
+  EXPECT_LT(arflow::testing::max_abs_diff(seen.narrow(2, 1, kNumRows - 2), known_seen.narrow(2, 1, kNumRows - 2)),
+            1e-4);
 }
 
 TEST(Baselines, TheMeanPartnerIgnoresTheKnownPersonButFollowsTheTrainingPartners) {

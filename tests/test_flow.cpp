@@ -53,11 +53,13 @@ TEST(FlowPath, InterpolationEndpointsAndInverses) {
 TEST(FlowPath, VelocityAndX1ConversionsInvertEachOther) {
   auto x = rand64({2, 6, 3}), x1 = rand64({2, 6, 3});
   auto t = torch::tensor({0.1, 0.9}, torch::kFloat64);
-  auto v = velocity_from_x1(x1, x, t, kSigma);                        // Eq. 7
+  auto v = velocity_from_x1(x1, x, t, kSigma);                            // Eq. 7
   EXPECT_LT(max_abs_diff(x1_from_velocity(v, x, t, kSigma), x1), 1e-12);  // Eq. 23
   // On the path the conditional velocity (Eq. 19) is what Eq. 7 gives for the true x_1.
   auto x0 = rand64({2, 6, 3});
-  EXPECT_LT(max_abs_diff(velocity_from_x1(x1, interpolate(x0, x1, t, kSigma), t, kSigma), target_velocity(x0, x1, kSigma)), 1e-12);
+  EXPECT_LT(
+      max_abs_diff(velocity_from_x1(x1, interpolate(x0, x1, t, kSigma), t, kSigma), target_velocity(x0, x1, kSigma)),
+      1e-12);
   // And it is the time derivative of Eq. 4 (central finite difference).
   const double h = 1e-6;
   auto d = (interpolate(x0, x1, t + h, kSigma) - interpolate(x0, x1, t - h, kSigma)) / (2 * h);
@@ -129,7 +131,7 @@ TEST(FlowSampler, TrainedOnGaussianToGaussianMatchesTheTargetMoments) {
   const auto grid = time_grid(20);
   for (int n = 0; n < 20; ++n) {
     const double t = grid[n], t2 = grid[n + 1], a = 1 - (1 - kSigma) * t, k = 0.25 * t / (0.25 * t * t + a * a);
-    const double x1_slope = k * slope, x1_icpt = 3 + k * (intercept - 3 * t);              // x1_hat
+    const double x1_slope = k * slope, x1_icpt = 3 + k * (intercept - 3 * t);                     // x1_hat
     const double x0_slope = (slope - t * x1_slope) / a, x0_icpt = (intercept - t * x1_icpt) / a;  // Eq. 11
     const double a2 = 1 - (1 - kSigma) * t2;
     slope = t2 * x1_slope + a2 * x0_slope;  // Eq. 12
@@ -180,7 +182,10 @@ TEST(FlowSampler, TheHookSeesEachStepWithGradientsAndItsEditsAreUsed) {
   // Reverse: the times run down, x_start is the reaction.
   auto r = options(2, PredictionType::X1, Direction::Reverse);
   std::vector<double> down;
-  r.hook = [&](StepState& s) { down.push_back(s.t); EXPECT_LT(s.t_next, s.t); };
+  r.hook = [&](StepState& s) {
+    down.push_back(s.t);
+    EXPECT_LT(s.t_next, s.t);
+  };
   sample(garbage, x1, r);
   EXPECT_EQ(down, (std::vector<double>{1.0, 0.5}));
   // Without the x0 head, reverse x1-prediction is refused; x0 from the head is used when asked.
@@ -200,8 +205,8 @@ namespace {
 // reactor (what G predicts) standing 0.15 m in front, the bodies deep in each other.
 struct Scene {
   FeatureStats stats;
-  torch::Tensor frame;      // [B,4] the clip frame
-  torch::Tensor x0, x1;     // [B,T,336] normalised: actor, penetrating reactor
+  torch::Tensor frame;   // [B,4] the clip frame
+  torch::Tensor x0, x1;  // [B,T,336] normalised: actor, penetrating reactor
 };
 Scene penetrating_scene(int64_t B, int64_t T, torch::ScalarType dtype = torch::kFloat32) {
   torch::manual_seed(21);
@@ -272,7 +277,8 @@ TEST(Guidance, WithoutStrengthCorrectionOrRandomnessItIsPlainSamplingBitForBit) 
     EXPECT_TRUE(torch::equal(guided_sample(s, guidance(GuidanceKind::ReGuid, 0, 1, 0), direction), plain));
     EXPECT_TRUE(torch::equal(guided_sample(s, guidance(GuidanceKind::Traditional, 0, 0.3, 0), direction), plain));
     EXPECT_TRUE(torch::equal(guided_sample(s, guidance(GuidanceKind::None, 2, 0.3, 0), direction), plain));
-    EXPECT_FALSE(torch::equal(guided_sample(s, guidance(GuidanceKind::ReGuid, 0, 0.7, 0), direction), plain));  // w acts
+    EXPECT_FALSE(
+        torch::equal(guided_sample(s, guidance(GuidanceKind::ReGuid, 0, 0.7, 0), direction), plain));  // w acts
   }
 }
 
@@ -311,12 +317,16 @@ TEST(Guidance, Eq13IsTheGradientStepInRawFeaturesWithFiniteDifferences) {
 
 TEST(Guidance, Eq14Eq16Eq17AndTheRandomDirection) {
   auto a = rand64({2, 3, 4}), b = rand64({2, 3, 4}), r = rand64({2, 3, 4});
-  EXPECT_LT(max_abs_diff(corrected_start(a, b, 0.7), 0.7 * a + 0.3 * b), 1e-15);  // Eq. 14
+  EXPECT_LT(max_abs_diff(corrected_start(a, b, 0.7), 0.7 * a + 0.3 * b), 1e-15);              // Eq. 14
   EXPECT_LT(max_abs_diff(mixed_direction(a, b, r, 0.25), 0.75 * (a - b) + 0.25 * r), 1e-15);  // Eq. 16
   // Eq. 17 with beta = 0 is Eq. 12; its mirror for reverse likewise
   for (double t : {0.2, 0.6, 1.0}) {
-    EXPECT_LT(max_abs_diff(stochastic_reproject(b, a, mixed_direction(a, b, r, 0), t, kSigma), reproject(b, a, t, kSigma)), 1e-14);
-    EXPECT_LT(max_abs_diff(stochastic_reproject_reverse(a, mixed_direction(b, a, r, 0), t, kSigma), reproject(b, a, t, kSigma)), 1e-14);
+    EXPECT_LT(
+        max_abs_diff(stochastic_reproject(b, a, mixed_direction(a, b, r, 0), t, kSigma), reproject(b, a, t, kSigma)),
+        1e-14);
+    EXPECT_LT(max_abs_diff(stochastic_reproject_reverse(a, mixed_direction(b, a, r, 0), t, kSigma),
+                           reproject(b, a, t, kSigma)),
+              1e-14);
   }
   torch::manual_seed(3);
   auto d = random_direction(a);
@@ -381,7 +391,7 @@ TEST(Guidance, StochasticSamplingIsSeededAndGivesDifferentReactions) {
   auto first = run(1, 0.05);
   EXPECT_TRUE(torch::equal(first, run(1, 0.05)));
   EXPECT_FALSE(torch::equal(first, run(2, 0.05)));
-  EXPECT_GT(max_abs_diff(first[0], first[1]), 1e-3);  // three different reactions to one actor
+  EXPECT_GT(max_abs_diff(first[0], first[1]), 1e-3);      // three different reactions to one actor
   EXPECT_TRUE(torch::equal(run(1, 0)[0], run(2, 0)[1]));  // beta = 0: deterministic, all alike
   // more beta, more spread
   auto spread = [](const torch::Tensor& x) { return (x - x.mean(0)).pow(2).mean().item<double>(); };

@@ -29,7 +29,9 @@ inline double max_abs_diff(const torch::Tensor& a, const torch::Tensor& b) {
 // a translation coordinate (m). Axis-angle itself is compared only through this: near an angle of
 // pi its float32 conversion amplifies a 1e-7 difference of the rotation ~1000x.
 inline double motion_diff(const torch::Tensor& a, const torch::Tensor& b) {
-  auto rot = [](const torch::Tensor& m) { return axis_angle_to_matrix(m.narrow(-2, 0, kNumRows - 1).to(torch::kFloat64)); };
+  auto rot = [](const torch::Tensor& m) {
+    return axis_angle_to_matrix(m.narrow(-2, 0, kNumRows - 1).to(torch::kFloat64));
+  };
   return std::max(max_abs_diff(rot(a), rot(b)), max_abs_diff(a.select(-2, kNumRows - 1), b.select(-2, kNumRows - 1)));
 }
 

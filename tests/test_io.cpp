@@ -45,7 +45,8 @@ torch::Tensor closed_form(char axis, double degrees) {
 // A person [T,56,3] with rotations of every size up to pi and a wandering root.
 torch::Tensor random_person(int64_t T) {
   auto person = torch::zeros({T, kNumRows, 3});
-  person.narrow(1, 0, kNumJoints).copy_(random_axis_angle(T * kNumJoints, M_PI, torch::kFloat32).view({T, kNumJoints, 3}));
+  person.narrow(1, 0, kNumJoints)
+      .copy_(random_axis_angle(T * kNumJoints, M_PI, torch::kFloat32).view({T, kNumJoints, 3}));
   person.select(1, kTranslationRow).copy_(torch::randn({T, 3}) * 0.5);
   return person;
 }
@@ -61,7 +62,8 @@ torch::Tensor hug(int64_t frames = 60) {
 // frame of our files start at 3 + 3 * rank (after the root's 3 position values).
 size_t bvh_rank(const std::string& text, const std::string& joint) {
   std::vector<std::string> names;
-  for (size_t p = text.find("JOINT "); p != std::string::npos && p < text.find("MOTION"); p = text.find("JOINT ", p + 1))
+  for (size_t p = text.find("JOINT "); p != std::string::npos && p < text.find("MOTION");
+       p = text.find("JOINT ", p + 1))
     names.push_back(text.substr(p + 6, text.find('\n', p) - p - 6));
   return std::find(names.begin(), names.end(), joint) - names.begin() + 1;
 }
@@ -85,7 +87,8 @@ bool have_node_packages() { return have("node") && std::filesystem::exists(kWeb 
 TEST(Bvh, EulerChannelsComposeInFileOrderAsClosedForms) {
   auto angles = torch::tensor({{30.0, -45.0, 100.0}}, torch::kFloat64);
   for (std::string order : {"ZXY", "XYZ", "YZX", "ZYX"}) {
-    auto expected = torch::matmul(torch::matmul(closed_form(order[0], 30), closed_form(order[1], -45)), closed_form(order[2], 100));
+    auto expected =
+        torch::matmul(torch::matmul(closed_form(order[0], 30), closed_form(order[1], -45)), closed_form(order[2], 100));
     EXPECT_LT(max_abs_diff(rotation_from_euler(angles, order)[0], expected), 1e-14) << order;
   }
 }
@@ -110,7 +113,8 @@ TEST(Bvh, WriteThenReadGivesTheSameMotionAndJoints) {
   auto person = random_person(25);
   auto skeleton = Skeleton::default_adult();
   const std::string text = bvh_text(person, skeleton, 30);
-  EXPECT_EQ(text.rfind("HIERARCHY\nROOT pelvis\n{\n  OFFSET 0.000000 0.000000 0.000000\n", 0), 0u) << text.substr(0, 120);
+  EXPECT_EQ(text.rfind("HIERARCHY\nROOT pelvis\n{\n  OFFSET 0.000000 0.000000 0.000000\n", 0), 0u)
+      << text.substr(0, 120);
   EXPECT_NE(text.find("Frames: 25\nFrame Time: 0.03333333\n"), std::string::npos);
   auto back = parse_bvh(text, "test.bvh", skeleton);
   EXPECT_NEAR(back.frame_time_s, 1.0 / 30, 1e-8);
@@ -136,7 +140,8 @@ TEST(Bvh, ReadsCentimetresAndOtherChannelOrders) {
     std::string first;
     words >> first;
     if (first == "MOTION") motion = true;
-    if (first == "OFFSET" || (motion && !first.empty() && first != "MOTION" && first != "Frames:" && first != "Frame")) {
+    if (first == "OFFSET" ||
+        (motion && !first.empty() && first != "MOTION" && first != "Frames:" && first != "Frame")) {
       std::vector<double> v;
       if (first != "OFFSET") v.push_back(std::stod(first));
       for (double x; words >> x;) v.push_back(x);
@@ -192,7 +197,8 @@ TEST(Bvh, OtherSkeletonsAndBrokenFilesAreUserErrorsNamingTheFile) {
   EXPECT_NE(message(replaced("Xrotation", "Qrotation")).find("unknown channel 'Qrotation'"), std::string::npos);
   // a rest pose with the left thigh pointing forward instead of down
   const std::string knee = good.substr(good.find("JOINT left_knee"));
-  const std::string offset = knee.substr(knee.find("OFFSET"), knee.find('\n', knee.find("OFFSET")) - knee.find("OFFSET"));
+  const std::string offset =
+      knee.substr(knee.find("OFFSET"), knee.find('\n', knee.find("OFFSET")) - knee.find("OFFSET"));
   EXPECT_NE(message(replaced(offset, "OFFSET 0.0 0.0 0.37")).find("left_knee's rest offset points"), std::string::npos);
   // a skeleton in inches is neither metres nor centimetres
   std::string inches = good;
@@ -201,12 +207,15 @@ TEST(Bvh, OtherSkeletonsAndBrokenFilesAreUserErrorsNamingTheFile) {
     std::istringstream v(inches.substr(p + 6, end - p - 6));
     double x, y, z;
     v >> x >> y >> z;
-    inches.replace(p, end - p, "OFFSET " + std::to_string(x * 39.37) + " " + std::to_string(y * 39.37) + " " + std::to_string(z * 39.37));
+    inches.replace(
+        p, end - p,
+        "OFFSET " + std::to_string(x * 39.37) + " " + std::to_string(y * 39.37) + " " + std::to_string(z * 39.37));
   }
   EXPECT_NE(message(inches).find("neither metres nor centimetres"), std::string::npos);
   // hostile or mistaken numbers: clear errors, no huge allocation, no wrap-around
-  EXPECT_NE(message(replaced("Frame Time: 0.03333333", "Frame Time: 33.333")).find("Frame Time must be 0.0001 to 1 seconds"),
-            std::string::npos);
+  EXPECT_NE(
+      message(replaced("Frame Time: 0.03333333", "Frame Time: 33.333")).find("Frame Time must be 0.0001 to 1 seconds"),
+      std::string::npos);
   EXPECT_NE(message(replaced("Frames: 3", "Frames: 2305843009213693952")).find("MOTION has"), std::string::npos);
   EXPECT_NE(message(replaced("Zrotation Xrotation Yrotation", "Zrotation Xrotation Zrotation")).find("listed twice"),
             std::string::npos);
@@ -237,7 +246,8 @@ TEST(Bvh, StillPositionChannelsBelowTheRootAreIgnoredMovingOnesRejected) {
       std::vector<std::string> v;
       for (std::string w; words >> w;) v.push_back(w);
       const size_t at = 3 + 3 * rank;  // the knee's first rotation value
-      v.insert(v.begin() + at, {std::to_string(knee_offset[0] + dx), std::to_string(knee_offset[1]), std::to_string(knee_offset[2])});
+      v.insert(v.begin() + at,
+               {std::to_string(knee_offset[0] + dx), std::to_string(knee_offset[1]), std::to_string(knee_offset[2])});
       for (size_t i = 0; i < v.size(); ++i) rebuilt += (i ? " " : "") + v[i];
       rebuilt += "\n";
     }
@@ -279,8 +289,8 @@ TEST(Bvh, ThreeJsBvhLoaderPlaysOurFileToOurForwardKinematics) {
           worst = std::max(worst, std::abs(json["positions"][t][i][k].get<double>() - ours[t][j][k].item<double>()));
       }
     EXPECT_LT(worst, 5e-6) << who << ": three.js and our FK disagree by " << worst << " m";  // measured 5.8e-7 m
-    std::printf("%s: three.js BVHLoader + AnimationMixer vs our FK, %lld frames: max |difference| %.2e m\n", who.c_str(),
-                (long long)pair.size(0), worst);
+    std::printf("%s: three.js BVHLoader + AnimationMixer vs our FK, %lld frames: max |difference| %.2e m\n",
+                who.c_str(), (long long)pair.size(0), worst);
   }
 }
 
@@ -288,27 +298,37 @@ TEST(Bvh, SampleTakesABvhActorAndRejectsOtherSkeletons) {
   TempDir dir;
   auto pair = hug(20);
   write_npy(dir / "hug.npy", pair);
-  ASSERT_EQ(run("export --motion " + (dir / "hug.npy") + " --format bvh --person actor --out " + (dir / "actor.bvh")).code, 0);
+  ASSERT_EQ(
+      run("export --motion " + (dir / "hug.npy") + " --format bvh --person actor --out " + (dir / "actor.bvh")).code,
+      0);
   auto info = run("info --motion " + (dir / "actor.bvh") + " --json");
   ASSERT_EQ(info.code, 0) << info.output;
   EXPECT_NE(info.output.find("\"one person\""), std::string::npos);
   // fk of the imported BVH = fk of the original actor
   ASSERT_EQ(run("fk --motion " + (dir / "actor.bvh") + " --out " + (dir / "j.npy")).code, 0);
-  EXPECT_LT(max_abs_diff(read_npy(dir / "j.npy"), person_joints(Skeleton::default_adult(), pair.narrow(-1, 0, 3))), 1e-5);
+  EXPECT_LT(max_abs_diff(read_npy(dir / "j.npy"), person_joints(Skeleton::default_adult(), pair.narrow(-1, 0, 3))),
+            1e-5);
   // a tiny model, then sample from the BVH
   ASSERT_EQ(run("synth --out " + (dir / "d") + " --train 8 --test 2 --seed 1").code, 0);
-  auto trained = run("train --data " + (dir / "d/synth_train.h5") + " --out " + (dir / "run") + " --config tiny --steps 2 --batch 4");
+  auto trained = run("train --data " + (dir / "d/synth_train.h5") + " --out " + (dir / "run") +
+                     " --config tiny --steps 2 --batch 4");
   ASSERT_EQ(trained.code, 0) << trained.output;
-  auto sampled = run("sample --model " + (dir / "run") + " --actor " + (dir / "actor.bvh") + " --out " + (dir / "out.npy"));
+  auto sampled =
+      run("sample --model " + (dir / "run") + " --actor " + (dir / "actor.bvh") + " --out " + (dir / "out.npy"));
   ASSERT_EQ(sampled.code, 0) << sampled.output;
   auto out = read_npy(dir / "out.npy");
   EXPECT_EQ(out.sizes(), pair.sizes());
   EXPECT_LT(max_abs_diff(out.narrow(-1, 0, 3), pair.narrow(-1, 0, 3)), 1e-5);
   // a 24 fps BVH (Blender's default) is resampled to 30 fps for the model; export keeps its rate
-  ASSERT_EQ(run("export --motion " + (dir / "hug.npy") + " --format bvh --person actor --fps 24 --out " + (dir / "a24.bvh")).code, 0);
-  auto resampled = run("sample --model " + (dir / "run") + " --actor " + (dir / "a24.bvh") + " --out " + (dir / "out24.npy"));
+  ASSERT_EQ(
+      run("export --motion " + (dir / "hug.npy") + " --format bvh --person actor --fps 24 --out " + (dir / "a24.bvh"))
+          .code,
+      0);
+  auto resampled =
+      run("sample --model " + (dir / "run") + " --actor " + (dir / "a24.bvh") + " --out " + (dir / "out24.npy"));
   ASSERT_EQ(resampled.code, 0) << resampled.output;
-  EXPECT_NE(resampled.output.find("24 fps resampled to the models' 30 fps (20 -> 24 frames)"), std::string::npos) << resampled.output;
+  EXPECT_NE(resampled.output.find("24 fps resampled to the models' 30 fps (20 -> 24 frames)"), std::string::npos)
+      << resampled.output;
   EXPECT_EQ(read_npy(dir / "out24.npy").size(0), 24);
   ASSERT_EQ(run("export --motion " + (dir / "a24.bvh") + " --format bvh --out " + (dir / "again.bvh")).code, 0);
   EXPECT_NE(read_file_bytes(dir / "again.bvh").find("Frame Time: 0.04166667\n"), std::string::npos);
@@ -317,9 +337,11 @@ TEST(Bvh, SampleTakesABvhActorAndRejectsOtherSkeletons) {
   std::string other = read_file_bytes(dir / "actor.bvh");
   other.replace(other.find("JOINT left_wrist"), 16, "JOINT LeftHand");
   write_file_atomic(dir / "other.bvh", other);
-  auto rejected = run("sample --model " + (dir / "run") + " --actor " + (dir / "other.bvh") + " --out " + (dir / "bad.npy"));
+  auto rejected =
+      run("sample --model " + (dir / "run") + " --actor " + (dir / "other.bvh") + " --out " + (dir / "bad.npy"));
   EXPECT_EQ(rejected.code, 2) << rejected.output;
-  EXPECT_NE(rejected.output.find("arflow: error: " + (dir / "other.bvh") + ": is not an SMPL-X skeleton"), std::string::npos)
+  EXPECT_NE(rejected.output.find("arflow: error: " + (dir / "other.bvh") + ": is not an SMPL-X skeleton"),
+            std::string::npos)
       << rejected.output;
   EXPECT_FALSE(std::filesystem::exists(dir / "bad.npy"));
 }
@@ -330,11 +352,15 @@ TEST(Bvh, ExportAndImportUseTheSmplxRestJointsWhenGiven) {
   torch::manual_seed(9);
   auto rest = Skeleton::default_adult().rest_joints.to(torch::kFloat64);
   auto moved = rest + (torch::rand({kNumJoints, 3}, torch::kFloat64) - 0.5) * 0.02;
-  write_npz(dir / "SMPLX_NEUTRAL.npz", {{"v_template", moved}, {"J_regressor", torch::eye(kNumJoints, torch::kFloat64)}});
+  write_npz(dir / "SMPLX_NEUTRAL.npz",
+            {{"v_template", moved}, {"J_regressor", torch::eye(kNumJoints, torch::kFloat64)}});
   auto pair = hug(10);
   write_npy(dir / "hug.npy", pair);
   const std::string smplx = " --smplx " + (dir / "SMPLX_NEUTRAL.npz");
-  ASSERT_EQ(run("export --motion " + (dir / "hug.npy") + " --format bvh --person reactor --out " + (dir / "r.bvh") + smplx).code, 0);
+  ASSERT_EQ(
+      run("export --motion " + (dir / "hug.npy") + " --format bvh --person reactor --out " + (dir / "r.bvh") + smplx)
+          .code,
+      0);
   const std::string text = read_file_bytes(dir / "r.bvh");
   const auto [x, y, z] = bvh_offset(text, "left_knee");
   auto expected = moved[joint_index("left_knee")] - moved[joint_index("left_hip")];
@@ -361,7 +387,8 @@ TEST(Body, SdfMatchesAFloat64LoopOverCapsules) {
     for (int j = 1; j < kNumJoints; ++j) {
       const int q = kParents[j];
       double ab[3], ap[3], dot = 0, len2 = 0;
-      for (int k = 0; k < 3; ++k) ab[k] = J[j][k] - J[q][k], ap[k] = P[i][k] - J[q][k], dot += ab[k] * ap[k], len2 += ab[k] * ab[k];
+      for (int k = 0; k < 3; ++k)
+        ab[k] = J[j][k] - J[q][k], ap[k] = P[i][k] - J[q][k], dot += ab[k] * ap[k], len2 += ab[k] * ab[k];
       const double u = std::clamp(dot / len2, 0.0, 1.0);
       double d2 = 0;
       for (int k = 0; k < 3; ++k) d2 += std::pow(ap[k] - u * ab[k], 2);
@@ -376,7 +403,7 @@ TEST(Body, LongClipsGoInChunksWithTheSameDepths) {
   auto skeleton = Skeleton::default_adult();
   auto a = person_joints(skeleton, random_person(300));
   auto b = a + torch::rand({300, 1, 1}) * torch::tensor({1.5f, 0.0f, 0.0f});  // 0..1.5 m beside: some overlap
-  auto depth = penetration_depth(a, b);  // 300 frames: three chunks
+  auto depth = penetration_depth(a, b);                                       // 300 frames: three chunks
   ASSERT_EQ(depth.sizes(), (std::vector<int64_t>{300}));
   EXPECT_GT((depth > 0).sum().item<int64_t>(), 30);   // some frames overlap,
   EXPECT_GT((depth == 0).sum().item<int64_t>(), 30);  // some do not: the comparison below means something
@@ -522,8 +549,8 @@ TEST(Render, CliWritesEachFormatWithItsFlagsAndRejectsMisuse) {
   write_npy(dir / "hug.npy", a);
   write_npy(dir / "samples.npy", torch::stack({a, a.flip(0)}));  // [2,30,56,6]
   write_npy(dir / "person.npy", a.narrow(-1, 0, 3).contiguous());
-  auto html = run("render --motion " + (dir / "hug.npy") + " --motion " + (dir / "samples.npy") + " --out " + (dir / "v.html") +
-                  " --title 'my title' --fps 15");
+  auto html = run("render --motion " + (dir / "hug.npy") + " --motion " + (dir / "samples.npy") + " --out " +
+                  (dir / "v.html") + " --title 'my title' --fps 15");
   ASSERT_EQ(html.code, 0) << html.output;
   auto data = viewer_data(read_file_bytes(dir / "v.html"));
   EXPECT_EQ(data["title"], "my title");
@@ -541,20 +568,28 @@ TEST(Render, CliWritesEachFormatWithItsFlagsAndRejectsMisuse) {
   EXPECT_EQ(decoded.frames, 30);
   EXPECT_EQ(decoded.total_delay_cs, 200);  // 30 frames at 15 fps
   // above 50 fps every other frame is kept, at delays browsers honour: 30 frames at 60 fps = 0.5 s
-  ASSERT_EQ(run("render --motion " + (dir / "hug.npy") + " --out " + (dir / "fast.gif") + " --width 64 --height 48 --fps 60").code, 0);
+  ASSERT_EQ(
+      run("render --motion " + (dir / "hug.npy") + " --out " + (dir / "fast.gif") + " --width 64 --height 48 --fps 60")
+          .code,
+      0);
   auto fast = decode_gif(dir / "fast.gif");
   EXPECT_EQ(fast.frames, 15);
   EXPECT_EQ(fast.total_delay_cs, 50);
   // --sample 1 drew sample 1 (sample 0 backwards), not sample 0
-  ASSERT_EQ(run("render --motion " + (dir / "hug.npy") + " --out " + (dir / "h.gif") + " --width 200 --height 150").code, 0);
+  ASSERT_EQ(
+      run("render --motion " + (dir / "hug.npy") + " --out " + (dir / "h.gif") + " --width 200 --height 150").code, 0);
   EXPECT_GT(moved_pixels(decode_gif(dir / "h.gif").rgb[0], decoded.rgb[0]), 100);
 
-  ASSERT_EQ(run("export --motion " + (dir / "hug.npy") + " --format bvh --person actor --fps 24 --out " + (dir / "a.bvh")).code, 0);
+  ASSERT_EQ(
+      run("export --motion " + (dir / "hug.npy") + " --format bvh --person actor --fps 24 --out " + (dir / "a.bvh"))
+          .code,
+      0);
   EXPECT_NE(read_file_bytes(dir / "a.bvh").find("Frame Time: 0.04166667\n"), std::string::npos);
 
   // a long GIF (1,500 frames, about 3 s of work) reports progress; a short one stays quiet
   write_npy(dir / "long.npy", a.repeat({50, 1, 1}));
-  auto long_gif = run("render --motion " + (dir / "long.npy") + " --out " + (dir / "long.gif") + " --width 64 --height 48");
+  auto long_gif =
+      run("render --motion " + (dir / "long.npy") + " --out " + (dir / "long.gif") + " --width 64 --height 48");
   ASSERT_EQ(long_gif.code, 0) << long_gif.output;
   EXPECT_NE(long_gif.output.find("1500/1500"), std::string::npos) << long_gif.output;
   EXPECT_EQ(gif.output.find("30/30"), std::string::npos) << gif.output;
@@ -563,8 +598,10 @@ TEST(Render, CliWritesEachFormatWithItsFlagsAndRejectsMisuse) {
     std::string args, says;
   };
   const std::vector<Misuse> misuses = {
-      {"--motion " + (dir / "samples.npy") + " --sample 2 --out " + (dir / "x.gif"), "has 2 samples, --sample 2 does not exist"},
-      {"--motion " + (dir / "hug.npy") + " --motion " + (dir / "hug.npy") + " --out " + (dir / "x.gif"), "give one --motion"},
+      {"--motion " + (dir / "samples.npy") + " --sample 2 --out " + (dir / "x.gif"),
+       "has 2 samples, --sample 2 does not exist"},
+      {"--motion " + (dir / "hug.npy") + " --motion " + (dir / "hug.npy") + " --out " + (dir / "x.gif"),
+       "give one --motion"},
       {"--motion " + (dir / "person.npy") + " --out " + (dir / "x.html"), "render draws pairs"},
       {"--motion " + (dir / "hug.npy") + " --out " + (dir / "x.jpg"), "--out must end in .html"},
       {"--motion " + (dir / "hug.npy") + " --out " + (dir / "x.gif") + " --width 8", "--width"},
@@ -595,7 +632,11 @@ TEST(Viewer, PageCarriesEverySampleAsOurJointsAndTheBundle) {
   unsigned value = 0;  // the undecoded bits (at most 14): masked, so the shift never overflows
   for (char c : b64) {
     if (c == '=') break;
-    const unsigned d = std::isupper(c) ? c - 'A' : std::islower(c) ? c - 'a' + 26 : std::isdigit(c) ? c - '0' + 52 : c == '+' ? 62 : 63;
+    const unsigned d = std::isupper(c)   ? c - 'A'
+                       : std::islower(c) ? c - 'a' + 26
+                       : std::isdigit(c) ? c - '0' + 52
+                       : c == '+'        ? 62
+                                         : 63;
     value = ((value << 6) | d) & 0xFFFFu, bits += 6;
     if (bits >= 8) bytes += char((value >> (bits - 8)) & 255), bits -= 8;
   }
@@ -632,16 +673,19 @@ Picture read_png(const std::string& path) {
   image.format = PNG_FORMAT_RGBA;
   picture.width = int(image.width), picture.height = int(image.height);
   picture.rgba.resize(PNG_IMAGE_SIZE(image));
-  if (!png_image_finish_read(&image, nullptr, picture.rgba.data(), 0, nullptr)) throw std::runtime_error("cannot decode " + path);
+  if (!png_image_finish_read(&image, nullptr, picture.rgba.data(), 0, nullptr))
+    throw std::runtime_error("cannot decode " + path);
   return picture;
 }
 
 // Headless Chromium opening `url`: a screenshot (PNG) or the DOM after `budget_ms` of virtual time.
 Result chromium(const std::string& url, const std::string& profile, const std::string& what, int budget_ms = 2500) {
-  return run_shell("chromium --headless --no-sandbox --disable-gpu --enable-unsafe-swiftshader --no-first-run "
-                   "--disable-background-networking --disable-component-update --disable-sync --disable-quic "
-                   "--user-data-dir=" + profile + " --window-size=800,600 --virtual-time-budget=" +
-                   std::to_string(budget_ms) + " " + what + " '" + url + "'");
+  return run_shell(
+      "chromium --headless --no-sandbox --disable-gpu --enable-unsafe-swiftshader --no-first-run "
+      "--disable-background-networking --disable-component-update --disable-sync --disable-quic "
+      "--user-data-dir=" +
+      profile + " --window-size=800,600 --virtual-time-budget=" + std::to_string(budget_ms) + " " + what + " '" + url +
+      "'");
 }
 
 }  // namespace
@@ -673,7 +717,8 @@ TEST(Viewer, HeadlessChromiumShowsBothFiguresMovingAndPlaying) {
   const std::string png = dir / "hit.png";
   chromium(page + "#play=0&frame=" + std::to_string(hit), dir / "profile", "--screenshot=" + png);
   const int red_hit = count_colors(read_png(png).rgba, 4).red, red_quiet = count_colors(shots[0].rgba, 4).red;
-  EXPECT_GT(red_hit - red_quiet, 6000) << "frame " << hit << " penetrates: " << red_hit << " red pixels vs " << red_quiet;
+  EXPECT_GT(red_hit - red_quiet, 6000) << "frame " << hit << " penetrates: " << red_hit << " red pixels vs "
+                                       << red_quiet;
   // The frame counter, read back from the DOM: paused at 45, and playing from 0 advances.
   auto paused = chromium(page + "#play=0&frame=45", dir / "profile", "--dump-dom");
   EXPECT_NE(paused.output.find("frame 46 / 60"), std::string::npos) << paused.output.substr(0, 400);

@@ -63,7 +63,8 @@ TEST(Model, KvCachedDecodingEqualsTheFullForward) {
   // One frame at a time, then chunks of 4 + 5.
   std::vector<KVCache> caches;
   std::vector<torch::Tensor> one_by_one;
-  for (int64_t h = 0; h < 9; ++h) one_by_one.push_back(net->forward_cached(x.narrow(1, h, 1), t, labels, caches).x1_hat);
+  for (int64_t h = 0; h < 9; ++h)
+    one_by_one.push_back(net->forward_cached(x.narrow(1, h, 1), t, labels, caches).x1_hat);
   EXPECT_LT(max_abs_diff(torch::cat(one_by_one, 1), full.x1_hat), 1e-5);
   EXPECT_EQ(caches.size(), size_t(c.layers));
   EXPECT_EQ(caches[0].length(), 10);  // z + 9 frames
@@ -77,7 +78,8 @@ TEST(Model, KvCachedDecodingEqualsTheFullForward) {
   EXPECT_THROW(offline->forward_cached(x, t, labels, none), UserError);
   EXPECT_THROW(offline->prime(t, labels, none), UserError);
   EXPECT_THROW(offline->start_streams(t, labels, x, {&none, &other}), UserError);
-  EXPECT_THROW(offline->forward_streams(x.narrow(1, 0, 1), {&caches, &chunked}), UserError);  // primed by the online net
+  EXPECT_THROW(offline->forward_streams(x.narrow(1, 0, 1), {&caches, &chunked}),
+               UserError);  // primed by the online net
 }
 
 TEST(Model, StreamsOfDifferentLengthsBatchedEqualEachStreamAlone) {
@@ -96,7 +98,8 @@ TEST(Model, StreamsOfDifferentLengthsBatchedEqualEachStreamAlone) {
   std::vector<std::vector<KVCache>> caches(2);
   net->prime(t.narrow(0, 0, 1), labels.narrow(0, 0, 1), caches[0]);
   net->prime(t.narrow(0, 1, 1), labels.narrow(0, 1, 1), caches[1]);
-  net->forward_cached(x.narrow(0, 0, 1).narrow(1, 0, 3), t.narrow(0, 0, 1), labels.narrow(0, 0, 1), caches[0]);  // stream 0 is 3 frames ahead
+  net->forward_cached(x.narrow(0, 0, 1).narrow(1, 0, 3), t.narrow(0, 0, 1), labels.narrow(0, 0, 1),
+                      caches[0]);  // stream 0 is 3 frames ahead
   for (int64_t h = 0; h < 4; ++h) {
     auto rows = torch::cat({x.narrow(0, 0, 1).narrow(1, 3 + h, 1), x.narrow(0, 1, 1).narrow(1, h, 1)});  // [2,1,336]
     auto out = net->forward_streams(rows, {&caches[0], &caches[1]}).x1_hat;
@@ -138,7 +141,9 @@ TEST(Model, PaddingFramesAreHiddenFromEveryTokenOffline) {
   auto cut = net->forward(x[0].narrow(0, 0, 5).unsqueeze(0), t.narrow(0, 0, 1));
   EXPECT_LT(max_abs_diff(cut.x1_hat[0], a.x1_hat[0].narrow(0, 0, 5)), 1e-5);
   // Without the mask the padding is seen.
-  EXPECT_GT(max_abs_diff(net->forward(x, t).x1_hat[0].narrow(0, 0, 5), net->forward(other, t).x1_hat[0].narrow(0, 0, 5)), 1e-4);
+  EXPECT_GT(
+      max_abs_diff(net->forward(x, t).x1_hat[0].narrow(0, 0, 5), net->forward(other, t).x1_hat[0].narrow(0, 0, 5)),
+      1e-4);
 }
 
 TEST(Model, OnlineOutputAtAFrameIgnoresLaterFramesOfflineDoesNot) {
@@ -154,7 +159,9 @@ TEST(Model, OnlineOutputAtAFrameIgnoresLaterFramesOfflineDoesNot) {
   EXPECT_LT(max_abs_diff(a.x1_hat.narrow(1, 0, 7), b.x1_hat.narrow(1, 0, 7)), 1e-6);
   EXPECT_LT(max_abs_diff(a.x0_hat.narrow(1, 0, 7), b.x0_hat.narrow(1, 0, 7)), 1e-6);
   EXPECT_GT(max_abs_diff(a.x1_hat.narrow(1, 7, 5), b.x1_hat.narrow(1, 7, 5)), 1e-4);
-  EXPECT_GT(max_abs_diff(offline->forward(x, t).x1_hat.narrow(1, 0, 7), offline->forward(later, t).x1_hat.narrow(1, 0, 7)), 1e-4);
+  EXPECT_GT(
+      max_abs_diff(offline->forward(x, t).x1_hat.narrow(1, 0, 7), offline->forward(later, t).x1_hat.narrow(1, 0, 7)),
+      1e-4);
   EXPECT_EQ(a.x1_hat.sizes(), (std::vector<int64_t>{2, 12, kFeatureDim}));
 }
 
@@ -221,7 +228,8 @@ TEST(Losses, InteractionLossDependsOnTheActor) {
   // Both persons (and the prediction) moved by one rigid motion about the vertical: unchanged.
   const auto shift = torch::tensor({1.5, 0.0, -2.0}, torch::kFloat64);
   for (double yaw : {0.7, -2.5, 3.1}) {
-    const double moved = inter(move_rigidly(x0, yaw, shift), move_rigidly(x1, yaw, shift), move_rigidly(x1_hat, yaw, shift));
+    const double moved =
+        inter(move_rigidly(x0, yaw, shift), move_rigidly(x1, yaw, shift), move_rigidly(x1_hat, yaw, shift));
     EXPECT_NEAR(moved, base, 1e-9 * std::max(1.0, base)) << yaw;
   }
   // Each part is reported and they add up to the total.
@@ -267,7 +275,8 @@ TEST(Losses, PlacementLossIsTheMeanSquaredJointDistance) {
   auto x1 = random_person(T, 0.2, 0.8), x1_hat = random_person(T, -0.1, 1.1);
   auto mask = torch::tensor({true, true, true, false}).reshape({1, T});
   auto joints = [&](const torch::Tensor& x) {
-    return person_joints(skeleton, features_to_person(x.reshape({T, kNumRows, 6}), torch::zeros({kClipFrameDim}, torch::kFloat64)));
+    return person_joints(
+        skeleton, features_to_person(x.reshape({T, kNumRows, 6}), torch::zeros({kClipFrameDim}, torch::kFloat64)));
   };
   auto d2 = (joints(x1) - joints(x1_hat)).pow(2).sum(-1).narrow(0, 0, 3);  // [3 real frames,55]
   EXPECT_NEAR(placement_loss(skeleton, x1, x1_hat, mask).item<double>(), d2.mean().item<double>(), 1e-9);
@@ -306,11 +315,14 @@ TEST(Losses, VelocityLossSeesJitterAndNotAConstantOffset) {
   // Moves are whatever FK gives: a float64 recompute from the joints of a random prediction.
   auto x1_hat = random_person(T, -0.1, 1.1);
   auto joints = [&](const torch::Tensor& x) {
-    return person_joints(skeleton, features_to_person(x.reshape({T, kNumRows, 6}), torch::zeros({kClipFrameDim}, torch::kFloat64)));
+    return person_joints(
+        skeleton, features_to_person(x.reshape({T, kNumRows, 6}), torch::zeros({kClipFrameDim}, torch::kFloat64)));
   };
   auto moves = [](const torch::Tensor& j) { return j.narrow(0, 1, T - 1) - j.narrow(0, 0, T - 1); };
-  auto d2 = (moves(joints(x1)) - moves(joints(x1_hat))).pow(2).sum(-1).narrow(0, 0, 3);  // the 3 moves between real frames
-  EXPECT_NEAR(velocity_loss(skeleton, x1, x1_hat, mask).item<double>(), d2.sum().item<double>() / (4 * kNumJoints), 1e-9);
+  auto d2 =
+      (moves(joints(x1)) - moves(joints(x1_hat))).pow(2).sum(-1).narrow(0, 0, 3);  // the 3 moves between real frames
+  EXPECT_NEAR(velocity_loss(skeleton, x1, x1_hat, mask).item<double>(), d2.sum().item<double>() / (4 * kNumJoints),
+              1e-9);
   // Root only (vel_joints "root"): the pelvis' moves alone. A shaking root moves every joint alike,
   // so both see the same 3d^2; a shaking finger is seen by the whole-body term and not by the root's.
   EXPECT_NEAR(velocity_loss(skeleton, x1, shaking, mask, true).item<double>(), 3 * d * d, 1e-9);
@@ -345,7 +357,8 @@ TEST(Losses, InteractionLossGradientMatchesFiniteDifferencesAndIsFiniteAtZeroAnd
       plus.view({-1})[i] += h;
       minus.view({-1})[i] -= h;
       const double fd = (interaction_loss(skeleton, x0, x1, plus, mask).total().item<double>() -
-                         interaction_loss(skeleton, x0, x1, minus, mask).total().item<double>()) / (2 * h);
+                         interaction_loss(skeleton, x0, x1, minus, mask).total().item<double>()) /
+                        (2 * h);
       worst = std::max(worst, std::abs(fd - grad.view({-1})[i].item<double>()));
     }
     return worst;
@@ -371,10 +384,13 @@ TEST(Training, TheLogHasEveryPartOfTheLoss) {
   train(o);
   auto text = read_file_bytes(dir / "run/log.jsonl");
   auto record = nlohmann::json::parse(text.substr(0, text.find('\n')));
-  for (const char* key : {"loss", "l_fm", "l_inter", "l_inter_body", "l_inter_orient", "l_inter_transl", "lr", "grad_norm"})
+  for (const char* key :
+       {"loss", "l_fm", "l_inter", "l_inter_body", "l_inter_orient", "l_inter_transl", "lr", "grad_norm"})
     EXPECT_TRUE(record.contains(key)) << key;
-  EXPECT_NEAR(record["l_inter"].get<double>(), record["l_inter_body"].get<double>() + record["l_inter_orient"].get<double>() +
-                                                   record["l_inter_transl"].get<double>(), 1e-6);
+  EXPECT_NEAR(record["l_inter"].get<double>(),
+              record["l_inter_body"].get<double>() + record["l_inter_orient"].get<double>() +
+                  record["l_inter_transl"].get<double>(),
+              1e-6);
   EXPECT_NEAR(record["loss"].get<double>(), record["l_fm"].get<double>() + record["l_inter"].get<double>(), 1e-6);
 }
 
@@ -400,7 +416,10 @@ TEST(Sampler, MultiStepGenerationIsCausalOnline) {
   int calls = 0;
   g.reverse = false;
   g.wrap_predictor = [&](const Predictor& G) {
-    return Predictor([&calls, G](const torch::Tensor& x, const torch::Tensor& t) { ++calls; return G(x, t); });
+    return Predictor([&calls, G](const torch::Tensor& x, const torch::Tensor& t) {
+      ++calls;
+      return G(x, t);
+    });
   };
   auto wrapped = model->generate(x0, {}, g);
   EXPECT_EQ(calls, 5);
@@ -458,7 +477,8 @@ TEST(Training, ResumeContinuesExactlyAndCheckpointsAreChecked) {
     auto end = text.rfind('\n', text.size() - 2);
     return text.substr(end + 1);
   };
-  auto la = nlohmann::json::parse(last(dir / "straight/log.jsonl")), lb = nlohmann::json::parse(last(dir / "resumed/log.jsonl"));
+  auto la = nlohmann::json::parse(last(dir / "straight/log.jsonl")),
+       lb = nlohmann::json::parse(last(dir / "resumed/log.jsonl"));
   EXPECT_NEAR(la["loss"].get<double>(), lb["loss"].get<double>(), 1e-5);
   EXPECT_TRUE(std::filesystem::exists(dir / "straight/loss.html"));
   // Starting over an existing run, or resuming with another architecture, is refused.
@@ -535,8 +555,8 @@ std::string feature_data(const TempDir& dir) {
 }
 // One run of the tiny config from seed 7, 1e-3 peak lr, on `data` (default: feature_data);
 // `edit` changes its config.
-std::string feature_run(const TempDir& dir, const std::string& name, int steps, const std::function<void(Config&)>& edit,
-                        const std::string& data = "") {
+std::string feature_run(const TempDir& dir, const std::string& name, int steps,
+                        const std::function<void(Config&)>& edit, const std::string& data = "") {
   auto o = tiny_run(data.empty() ? feature_data(dir) : data, dir / name, steps);
   o.config.model.dropout = 0;
   o.config.train.lr = 1e-3;
@@ -584,8 +604,14 @@ TEST(TrainingFeatures, WeightDecayAndEmaAfterOneStepAreTheirClosedForms) {
   // step 1, ema = d w0 + (1 - d) w1.
   TempDir dir;
   const double lr = 1e-3 / 5;  // step 1 of a 5-step warm-up
-  const auto plain = feature_run(dir, "wd0", 1, [](Config& c) { c.train.weight_decay = 0; c.train.warmup = 5; });
-  const auto decayed = feature_run(dir, "wd", 1, [](Config& c) { c.train.weight_decay = 0.5; c.train.warmup = 5; });
+  const auto plain = feature_run(dir, "wd0", 1, [](Config& c) {
+    c.train.weight_decay = 0;
+    c.train.warmup = 5;
+  });
+  const auto decayed = feature_run(dir, "wd", 1, [](Config& c) {
+    c.train.weight_decay = 0.5;
+    c.train.warmup = 5;
+  });
   const auto w0 = initial_weights(plain), a = module_of(plain, "model"), b = module_of(decayed, "model");
   const auto ema = module_of(plain, "ema");
   const double d = 2.0 / 11.0;
@@ -607,7 +633,8 @@ TEST(TrainingFeatures, ClippingBoundsTheGradientAdamSees) {
   const auto free = feature_run(dir, "free", 2, [](Config& c) { c.train.grad_clip = 1e9; });
   const auto clipped = feature_run(dir, "clipped", 2, [](Config& c) { c.train.grad_clip = 1e-12; });
   const auto w0 = initial_weights(free);
-  const double free_move = largest_move(module_of(free, "model"), w0), clipped_move = largest_move(module_of(clipped, "model"), w0);
+  const double free_move = largest_move(module_of(free, "model"), w0),
+               clipped_move = largest_move(module_of(clipped, "model"), w0);
   EXPECT_GT(free_move, 1e-4);
   EXPECT_LT(clipped_move, 1e-2 * free_move);
   EXPECT_EQ(logged(free, "grad_norm")[0], logged(clipped, "grad_norm")[0]);
@@ -668,10 +695,13 @@ TEST(TrainingFeatures, NormalisationMakesTheLossIndependentOfTheFeatureScale) {
   const std::string scaled = dir / "scaled.h5";
   write_dataset(scaled, data.classes, data.sequences);
   auto first_loss = [&](const std::string& name, bool normalise, const std::string& on) {
-    const auto run = feature_run(dir, name, 1, [=](Config& c) {
-      c.normalise = normalise;
-      c.train.lambda_inter = 0;
-    }, on);
+    const auto run = feature_run(
+        dir, name, 1,
+        [=](Config& c) {
+          c.normalise = normalise;
+          c.train.lambda_inter = 0;
+        },
+        on);
     return logged(run, "l_fm").at(0);
   };
   const double metres = first_loss("m", true, ""), decimetres = first_loss("dm", true, scaled);
@@ -722,7 +752,7 @@ TEST(Diffusion, CosineScheduleAndRespacingAreReGenNets) {
   for (int i : {0, 1, 500, 998})
     EXPECT_NEAR(full.betas[i].item<double>(), 1 - alpha_bar((i + 1) / 1000.0) / alpha_bar(i / 1000.0), 1e-15) << i;
   EXPECT_NEAR(full.betas[0].item<double>(), 4.1284e-5, 1e-8);
-  EXPECT_DOUBLE_EQ(full.betas[999].item<double>(), 0.999);  // clipped
+  EXPECT_DOUBLE_EQ(full.betas[999].item<double>(), 0.999);                                // clipped
   EXPECT_EQ(respaced_timesteps(1000, 5), (std::vector<int64_t>{0, 200, 400, 600, 800}));  // "ddim5"
   EXPECT_EQ(respaced_timesteps(1000, 2), (std::vector<int64_t>{0, 500}));
   EXPECT_EQ(respaced_timesteps(1000, 100).size(), 100u);
@@ -737,7 +767,8 @@ TEST(Diffusion, AncestralStepIsTheGaussianPosteriorOfTheForwardProcess) {
   // x_{k-1} = sqrt(ab_{k-1}) x0 + sqrt(1 - ab_{k-1}) e1, x_k = sqrt(a_k) x_{k-1} + sqrt(1 - a_k) e2:
   // E[x_{k-1} | x_k, x0] and Var by Gaussian conditioning, in float64, against the step.
   const auto s = respace(cosine_schedule(1000), respaced_timesteps(1000, 5));
-  auto x0 = torch::tensor({0.3, -1.2}, torch::kFloat64).unsqueeze(0), x_k = torch::tensor({0.8, 0.1}, torch::kFloat64).unsqueeze(0);
+  auto x0 = torch::tensor({0.3, -1.2}, torch::kFloat64).unsqueeze(0),
+       x_k = torch::tensor({0.8, 0.1}, torch::kFloat64).unsqueeze(0);
   for (int k = 1; k < 5; ++k) {
     const double ab = s.alphas_cumprod[k].item<double>(), ab_prev = s.alphas_cumprod[k - 1].item<double>();
     const double a = ab / ab_prev;
@@ -749,11 +780,16 @@ TEST(Diffusion, AncestralStepIsTheGaussianPosteriorOfTheForwardProcess) {
     EXPECT_LT((ancestral_step(s, k, x_k, x0, zero) - mean).abs().max().item<double>(), 1e-12) << k;
     EXPECT_NEAR((ancestral_step(s, k, x_k, x0, one) - mean)[0][0].item<double>(), std::sqrt(var), 1e-12) << k;
   }
-  EXPECT_LT((ancestral_step(s, 0, x_k, x0, torch::ones_like(x0)) - x0).abs().max().item<double>(), 1e-9);  // the last step lands on x0_hat
+  EXPECT_LT((ancestral_step(s, 0, x_k, x0, torch::ones_like(x0)) - x0).abs().max().item<double>(),
+            1e-9);  // the last step lands on x0_hat
   // The forward process at index k.
   auto noise = torch::tensor({0.5, 0.5}, torch::kFloat64).unsqueeze(0);
   const double ab = s.alphas_cumprod[3].item<double>();
-  EXPECT_LT((diffuse(s, x0, torch::tensor({3}), noise) - (std::sqrt(ab) * x0 + std::sqrt(1 - ab) * noise)).abs().max().item<double>(), 1e-12);
+  EXPECT_LT((diffuse(s, x0, torch::tensor({3}), noise) - (std::sqrt(ab) * x0 + std::sqrt(1 - ab) * noise))
+                .abs()
+                .max()
+                .item<double>(),
+            1e-12);
 }
 
 // ---------------------------------------------------------------- data parallel: shards and shares
@@ -804,7 +840,7 @@ TEST(DataParallelLoader, PerSampleDrawsDoNotDependOnTheBatch) {
   auto all = per_sample_random(seeds, 1, {4}, Draw::Normal, torch::kCPU);
   auto last = per_sample_random(seeds.narrow(0, 2, 1), 1, {4}, Draw::Normal, torch::kCPU);
   EXPECT_TRUE(torch::equal(all[2], last[0]));
-  EXPECT_FALSE(torch::equal(all[0], all[1]));  // seeds differ
+  EXPECT_FALSE(torch::equal(all[0], all[1]));                                                    // seeds differ
   EXPECT_FALSE(torch::equal(all, per_sample_random(seeds, 2, {4}, Draw::Normal, torch::kCPU)));  // streams differ
   auto u = per_sample_random(torch::arange(2000, torch::kLong), 1, {}, Draw::Uniform, torch::kCPU);
   EXPECT_GE(u.min().item<double>(), 0.0);
@@ -847,7 +883,8 @@ TEST(DataParallelLoader, ShareWeightedShardLossesSumToTheGlobalLoss) {
       for (const char* name : {"l_place", "l_vel", "l_place_x0", "l_vel_x0"}) EXPECT_EQ(names.count(name), 1u) << name;
       continue;
     }
-    const double unweighted = 0.5 * (m->loss(*net, first, stats).total.item<double>() + m->loss(*net, second, stats).total.item<double>());
+    const double unweighted =
+        0.5 * (m->loss(*net, first, stats).total.item<double>() + m->loss(*net, second, stats).total.item<double>());
     EXPECT_GT(std::abs(unweighted - global), 1e-4 * global);  // the plain mean of the shards is not it
   }
 }

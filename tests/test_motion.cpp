@@ -21,8 +21,8 @@ const double kPi = 3.14159265358979323846;
 
 // Central finite differences of a scalar function f at x (float64), for `count` coordinates.
 // Returns the largest |analytic - numeric| over those coordinates.
-double gradient_error(const std::function<torch::Tensor(const torch::Tensor&)>& f, torch::Tensor x,
-                      int count = 24, double eps = 1e-6) {
+double gradient_error(const std::function<torch::Tensor(const torch::Tensor&)>& f, torch::Tensor x, int count = 24,
+                      double eps = 1e-6) {
   x = x.detach().clone().set_requires_grad(true);
   auto y = f(x);
   auto analytic = torch::autograd::grad({y}, {x})[0].reshape(-1);
@@ -47,8 +47,10 @@ double gradient_error(const std::function<torch::Tensor(const torch::Tensor&)>& 
 TEST(Rotation, RodriguesMatchesClosedFormAboutZ) {
   for (double theta : {0.0, 1e-7, 0.3, 1.5, 3.0, kPi}) {
     auto R = axis_angle_to_matrix(torch::tensor({0.0, 0.0, theta}, torch::kFloat64));
-    auto expected = torch::tensor({std::cos(theta), -std::sin(theta), 0.0, std::sin(theta),
-                                   std::cos(theta), 0.0, 0.0, 0.0, 1.0}, torch::kFloat64).reshape({3, 3});
+    auto expected =
+        torch::tensor({std::cos(theta), -std::sin(theta), 0.0, std::sin(theta), std::cos(theta), 0.0, 0.0, 0.0, 1.0},
+                      torch::kFloat64)
+            .reshape({3, 3});
     EXPECT_LT(max_abs_diff(R, expected), 1e-12) << "theta " << theta;
   }
 }
@@ -122,9 +124,7 @@ TEST(Rotation, GradientsMatchFiniteDifferences) {
   auto through_6d = [&](const torch::Tensor& x) { return (rotation_6d_to_matrix(x) * weights).sum(); };
   EXPECT_LT(gradient_error(through_6d, torch::randn({4, 6}, torch::kFloat64)), 1e-7);
   auto w3 = torch::randn({4, 3}, torch::kFloat64);
-  auto back_to_aa = [&](const torch::Tensor& x) {
-    return (matrix_to_axis_angle(rotation_6d_to_matrix(x)) * w3).sum();
-  };
+  auto back_to_aa = [&](const torch::Tensor& x) { return (matrix_to_axis_angle(rotation_6d_to_matrix(x)) * w3).sum(); };
   EXPECT_LT(gradient_error(back_to_aa, axis_angle_to_rotation_6d(aa)), 1e-6);
 }
 
@@ -168,9 +168,12 @@ TEST(PairLayout, ResampleMotionKeepsConstantSpeedMotionExact) {
   // same rate: the same motion; a pair resamples both persons
   torch::manual_seed(5);
   auto pair = torch::cat({person, person.flip(0)}, 2);
-  pair.narrow(1, 0, kNumJoints).narrow(2, 3, 3).copy_(random_axis_angle(T * kNumJoints, 3.0, torch::kFloat64).view({T, kNumJoints, 3}));
+  pair.narrow(1, 0, kNumJoints)
+      .narrow(2, 3, 3)
+      .copy_(random_axis_angle(T * kNumJoints, 3.0, torch::kFloat64).view({T, kNumJoints, 3}));
   EXPECT_LT(max_abs_diff(axis_angle_to_matrix(resample_motion(pair, 30, 30).narrow(1, 0, kNumJoints).narrow(2, 3, 3)),
-                         axis_angle_to_matrix(pair.narrow(1, 0, kNumJoints).narrow(2, 3, 3))), 1e-12);
+                         axis_angle_to_matrix(pair.narrow(1, 0, kNumJoints).narrow(2, 3, 3))),
+            1e-12);
   EXPECT_EQ(resample_motion(pair, 30, 60).size(0), 49);
 }
 
@@ -224,8 +227,9 @@ TEST(Skeleton, LoadsRestJointsFromAnSmplxNpz) {
   auto v_template = torch::randn({V, 3}, torch::kFloat64);
   auto regressor = torch::rand({kNumJoints, V}, torch::kFloat64);
   regressor = regressor / regressor.sum(1, true);  // convex combinations, as SMPL-X's regressor
-  auto kintree = torch::stack({torch::tensor(std::vector<int64_t>(kParents.begin(), kParents.end())),
-                               torch::arange(kNumJoints)}).to(torch::kInt64);
+  auto kintree =
+      torch::stack({torch::tensor(std::vector<int64_t>(kParents.begin(), kParents.end())), torch::arange(kNumJoints)})
+          .to(torch::kInt64);
   kintree[0][0] = static_cast<int64_t>(4294967295LL);  // SMPL-X stores the root's parent as uint32 -1
   write_npz(dir / "SMPLX_NEUTRAL.npz", {{"v_template", v_template},
                                         {"J_regressor", regressor},
@@ -252,9 +256,9 @@ TEST(Skeleton, RejectsBadSmplxFiles) {
   write_npz(dir / "no_regressor.npz", {{"v_template", torch::zeros({5, 3})}});
   write_npz(dir / "wrong_joints.npz", {{"v_template", torch::zeros({5, 3})}, {"J_regressor", torch::zeros({24, 5})}});
   auto bad_tree = torch::zeros({2, kNumJoints}, torch::kInt64);
-  write_npz(dir / "wrong_tree.npz", {{"v_template", torch::zeros({5, 3})},
-                                     {"J_regressor", torch::zeros({55, 5})},
-                                     {"kintree_table", bad_tree}});
+  write_npz(
+      dir / "wrong_tree.npz",
+      {{"v_template", torch::zeros({5, 3})}, {"J_regressor", torch::zeros({55, 5})}, {"kintree_table", bad_tree}});
   for (std::string name : {"no_regressor.npz", "wrong_joints.npz", "wrong_tree.npz", "missing.npz"}) {
     try {
       read_smplx_skeleton(dir / name);
@@ -458,6 +462,7 @@ TEST(PairLayout, CheckMotionAcceptsTheThreeShapesAndRejectsTheRest) {
     ADD_FAILURE();
   } catch (const UserError& e) {
     EXPECT_NE(std::string(e.what()).find("clip.npy: motion contains NaN or Inf (first at index [2,7,1])"),
-              std::string::npos) << e.what();
+              std::string::npos)
+        << e.what();
   }
 }

@@ -29,7 +29,8 @@ torch::Tensor standing(int64_t T, const torch::Tensor& translation, double wiggl
 }
 
 // Closest distance of two segments by dense sampling of both (float64).
-double brute_segment_distance(const torch::Tensor& p1, const torch::Tensor& q1, const torch::Tensor& p2, const torch::Tensor& q2) {
+double brute_segment_distance(const torch::Tensor& p1, const torch::Tensor& q1, const torch::Tensor& p2,
+                              const torch::Tensor& q2) {
   auto u = torch::linspace(0, 1, 2001, torch::kFloat64).unsqueeze(-1);
   auto a = p1 + u * (q1 - p1), b = p2 + u * (q2 - p2);  // [2001,3]
   return torch::cdist(a, b).min().item<double>();
@@ -42,9 +43,9 @@ double brute_segment_distance(const torch::Tensor& p1, const torch::Tensor& q1, 
 TEST(Capsule, SdfIsTheClosedFormNegativeInsideZeroOnTheSurfaceUnitGradientOutside) {
   auto c = one(vec(0, 0, 0), vec(0, 0.4, 0), 0.1);
   auto sdf = [&](const torch::Tensor& p) { return capsule_sdf(p.view({1, 1, 3}), c).squeeze(); };
-  EXPECT_NEAR(sdf(vec(0, 0.2, 0)).item<double>(), -0.1, 1e-12);        // on the axis: -r
-  EXPECT_NEAR(sdf(vec(0.1, 0.3, 0)).item<double>(), 0.0, 1e-12);       // on the side
-  EXPECT_NEAR(sdf(vec(0, 0.5, 0)).item<double>(), 0.0, 1e-12);         // on the top cap
+  EXPECT_NEAR(sdf(vec(0, 0.2, 0)).item<double>(), -0.1, 1e-12);                                     // on the axis: -r
+  EXPECT_NEAR(sdf(vec(0.1, 0.3, 0)).item<double>(), 0.0, 1e-12);                                    // on the side
+  EXPECT_NEAR(sdf(vec(0, 0.5, 0)).item<double>(), 0.0, 1e-12);                                      // on the top cap
   EXPECT_NEAR(sdf(vec(0.3, 0.7, 0.4)).item<double>(), std::sqrt(0.09 + 0.09 + 0.16) - 0.1, 1e-12);  // past the end
   EXPECT_NEAR(sdf(vec(0.03, 0.1, -0.04)).item<double>(), 0.05 - 0.1, 1e-12);                        // inside
   torch::manual_seed(3);
@@ -62,10 +63,10 @@ TEST(Capsule, SegmentDistanceMatchesDenseSamplingAlsoForPointsAndParallelSegment
   for (int i = 0; i < 40; ++i) {
     auto p1 = torch::randn({3}, torch::kFloat64), q1 = torch::randn({3}, torch::kFloat64);
     auto p2 = torch::randn({3}, torch::kFloat64), q2 = torch::randn({3}, torch::kFloat64);
-    if (i % 5 == 1) q1 = p1.clone();                       // a point and a segment
+    if (i % 5 == 1) q1 = p1.clone();  // a point and a segment
     if (i % 5 == 2) q2 = p2.clone();
-    if (i % 5 == 3) q1 = p1.clone(), q2 = p2.clone();      // two points
-    if (i % 5 == 4) q2 = p2 + (q1 - p1) * 0.7;             // parallel
+    if (i % 5 == 3) q1 = p1.clone(), q2 = p2.clone();  // two points
+    if (i % 5 == 4) q2 = p2 + (q1 - p1) * 0.7;         // parallel
     const double d = segment_segment_distance(p1, q1, p2, q2).item<double>();
     EXPECT_NEAR(d, brute_segment_distance(p1, q1, p2, q2), 2e-3) << i;
     EXPECT_LE(d, brute_segment_distance(p1, q1, p2, q2) + 1e-12) << i;  // the exact one is never larger
@@ -117,9 +118,10 @@ TEST(Intersection, ACapsuleInsideAnotherGivesItsOwnVolumeCountedOnce) {
 TEST(Intersection, TheColumnCountEqualsEveryLatticeCentreTestedOneByOne) {
   double h = 0.03;
   auto brute = [&](const Capsules& a, const Capsules& b) {  // one frame: [1,C,3] -> cells inside both
-    auto box = [&](const Capsules& c) {  // lattice index range around the capsules, [3] each
+    auto box = [&](const Capsules& c) {                     // lattice index range around the capsules, [3] each
       auto ends = torch::cat({c.start[0], c.end[0]});
-      return std::make_pair(torch::floor(std::get<0>(ends.min(0)) / h - 10), torch::ceil(std::get<0>(ends.max(0)) / h + 10));
+      return std::make_pair(torch::floor(std::get<0>(ends.min(0)) / h - 10),
+                            torch::ceil(std::get<0>(ends.max(0)) / h + 10));
     };
     auto [lo_a, hi_a] = box(a);
     auto [lo_b, hi_b] = box(b);
@@ -151,7 +153,8 @@ TEST(Intersection, TheColumnCountEqualsEveryLatticeCentreTestedOneByOne) {
   auto upright = one(vec(0.0517, 0.7009, 0.0329), vec(0.0517, 1.3021, 0.0329), 0.1013);
   auto slanted = one(vec(-0.2, 0.8, -0.2), vec(0.25, 1.2, 0.15), 0.09);
   auto ball = one(vec(0.1011, 1.0203, 0.0027), vec(0.1011, 1.0203, 0.0027), 0.1493);
-  for (auto [p, q] : {std::pair{level, upright}, {level, slanted}, {upright, slanted}, {ball, slanted}, {ball, level}}) {
+  for (auto [p, q] :
+       {std::pair{level, upright}, {level, slanted}, {upright, slanted}, {ball, slanted}, {ball, level}}) {
     const auto expected = brute(p, q);
     EXPECT_GT(expected, 20);
     EXPECT_EQ(cells(p, q), expected);
@@ -166,7 +169,7 @@ TEST(Intersection, BodiesInChunksAndBatchesGiveTheSameFrames) {
   auto A = body_capsules(a), B = body_capsules(b);
   auto iv = intersection_volume(A, B);
   auto hit = capsules_intersect(A, B);
-  EXPECT_GT(iv[0].item<double>(), 1e-4);   // 0.25 m apart: more than 100 cm³
+  EXPECT_GT(iv[0].item<double>(), 1e-4);  // 0.25 m apart: more than 100 cm³
   EXPECT_EQ(iv[299].item<double>(), 0.0);
   EXPECT_FALSE(hit[299].item<bool>());
   EXPECT_TRUE(torch::equal(hit.logical_not(), hit.logical_not() & (iv == 0)));  // no volume without an intersection
@@ -226,7 +229,8 @@ namespace {
 // Eq. 10 recomputed densely in float64: every point of the person against every collision capsule
 // of the other, min, hinge, the documented weight.
 double dense_penetration_loss(const torch::Tensor& joints, const torch::Tensor& other, double zeta) {
-  auto j = joints.to(torch::kFloat64).reshape({-1, kNumJoints, 3}), o = other.to(torch::kFloat64).reshape({-1, kNumJoints, 3});
+  auto j = joints.to(torch::kFloat64).reshape({-1, kNumJoints, 3}),
+       o = other.to(torch::kFloat64).reshape({-1, kNumJoints, 3});
   auto pts = axis_points(collision_capsules(j), kPointsPerCapsule);
   auto sdf = capsule_sdf(pts.points, collision_capsules(o)) - pts.radius;  // [F,P]
   return torch::relu(zeta - sdf / kPenetrationUnit).sum().item<double>() / (pts.points.size(1) * kGuidanceFrames);
@@ -257,16 +261,17 @@ TEST(PenetrationLoss, EqualsADenseFloat64RecomputeAndDependsOnTheOtherPerson) {
 // zeta_touch recomputed densely: each point's nearest capsule of the other decides, with the
 // point's own capsule, which safe distance applies.
 double dense_touch_loss(const torch::Tensor& joints, const torch::Tensor& other, double zeta, double zeta_touch) {
-  auto j = joints.to(torch::kFloat64).reshape({-1, kNumJoints, 3}), o = other.to(torch::kFloat64).reshape({-1, kNumJoints, 3});
+  auto j = joints.to(torch::kFloat64).reshape({-1, kNumJoints, 3}),
+       o = other.to(torch::kFloat64).reshape({-1, kNumJoints, 3});
   auto mine = collision_capsules(j), theirs = collision_capsules(o);
-  auto pts = axis_points(mine, kPointsPerCapsule);                                 // [F,P,3]
+  auto pts = axis_points(mine, kPointsPerCapsule);  // [F,P,3]
   auto d = point_segment_distance(pts.points.unsqueeze(2), theirs.start.unsqueeze(1), theirs.end.unsqueeze(1)) -
-           theirs.radius - pts.radius.unsqueeze(-1);                               // [F,P,C]
+           theirs.radius - pts.radius.unsqueeze(-1);  // [F,P,C]
   auto [clearance, nearest] = d.min(-1);
   auto touch = touch_capsules();
   auto own = touch.repeat_interleave(kPointsPerCapsule).unsqueeze(0).expand_as(nearest);
-  auto z = torch::where(own | touch.index_select(0, nearest.flatten()).view_as(nearest), torch::full_like(clearance, zeta_touch),
-                        torch::full_like(clearance, zeta));
+  auto z = torch::where(own | touch.index_select(0, nearest.flatten()).view_as(nearest),
+                        torch::full_like(clearance, zeta_touch), torch::full_like(clearance, zeta));
   return torch::relu(z - clearance / kPenetrationUnit).sum().item<double>() / (pts.points.size(1) * kGuidanceFrames);
 }
 
@@ -293,8 +298,11 @@ TEST(PenetrationLoss, ZetaTouchAppliesWhereAForearmOrHandIsInvolved) {
     hand.select(1, joint_index("right_middle1")).copy_(chest + vec(0, 0, z));
     auto mine = collision_capsules(hand), theirs = collision_capsules(a);
     auto pts = axis_points(mine, 64);  // the closest surfaces, sampled densely
-    const double clearance = (point_segment_distance(pts.points.unsqueeze(2), theirs.start.unsqueeze(1), theirs.end.unsqueeze(1)) -
-                              theirs.radius - pts.radius.unsqueeze(-1)).min().item<double>();
+    const double clearance =
+        (point_segment_distance(pts.points.unsqueeze(2), theirs.start.unsqueeze(1), theirs.end.unsqueeze(1)) -
+         theirs.radius - pts.radius.unsqueeze(-1))
+            .min()
+            .item<double>();
     if (clearance < 0.01 || clearance > 0.04) continue;
     found = true;
     EXPECT_GT(penetration_loss(hand, a, 0.5, -1).item<double>(), 0.0) << clearance;

@@ -47,8 +47,9 @@ torch::Tensor moving_person(int64_t T, uint64_t seed) {
   auto drift = random_axis_angle(kNumRows, 0.02, torch::kFloat32).reshape({1, kNumRows, 3});
   auto steps = torch::arange(T, torch::kFloat32).reshape({T, 1, 1});
   auto person = base + steps * drift;
-  person.select(1, kNumRows - 1).copy_(torch::stack({0.02f * torch::arange(T, torch::kFloat32) + 1.0f,
-                                                     torch::full({T}, 0.9f), torch::full({T}, 2.0f)}, 1));
+  person.select(1, kNumRows - 1)
+      .copy_(torch::stack(
+          {0.02f * torch::arange(T, torch::kFloat32) + 1.0f, torch::full({T}, 0.9f), torch::full({T}, 2.0f)}, 1));
   return person;
 }
 
@@ -227,8 +228,21 @@ TEST(Stream, ASlideCrossfadesIntoTheNextContext) {
   // After the fade, the output is the next context's: it stays away from the hard slide's.
   EXPECT_GT(motion_diff(ss.narrow(0, 20, 10), sh.narrow(0, 20, 10)), 1e-6);
   EXPECT_EQ(soft.fade(), 8);
-  EXPECT_EQ(Reactor(engine, [&] { auto o = soft_options; o.fade = 50; return o; }()).fade(), 9);  // context/2 - 1
-  EXPECT_THROW(Reactor(engine, [&] { auto o = soft_options; o.fade = -1; return o; }()), UserError);
+  EXPECT_EQ(Reactor(engine,
+                    [&] {
+                      auto o = soft_options;
+                      o.fade = 50;
+                      return o;
+                    }())
+                .fade(),
+            9);  // context/2 - 1
+  EXPECT_THROW(Reactor(engine,
+                       [&] {
+                         auto o = soft_options;
+                         o.fade = -1;
+                         return o;
+                       }()),
+               UserError);
 }
 
 TEST(Stream, PushBatchOfSessionsFadingAtDifferentFramesEqualsEachAlone) {
@@ -370,10 +384,13 @@ TEST(Roles, HoldSwitchesOnlyAfterHoldFramesOfTheOtherState) {
 TEST(Roles, AnnotationChangesAtEachSwitchAndIsReadFromTheAttributes) {
   EXPECT_TRUE(torch::equal(acting_person(1, {3, 6}, 8), torch::tensor({1, 1, 1, 0, 0, 0, 1, 1}, torch::kLong)));
   EXPECT_TRUE(torch::equal(acting_person(0, {}, 3), torch::zeros({3}, torch::kLong)));
-  RawSequence seq{"N000000A001", torch::zeros({5, kNumRows, 6}), 0,
+  RawSequence seq{"N000000A001",
+                  torch::zeros({5, kNumRows, 6}),
+                  0,
                   {{"first_actor", 0}, {"segments", 3}, {"switch_1", 2}, {"switch_2", 4}}};
   EXPECT_TRUE(torch::equal(acting_person(seq, "s"), torch::tensor({0, 0, 1, 1, 0}, torch::kLong)));
-  for (auto [name, bad] : std::vector<std::pair<std::string, double>>{{"first_actor", 2}, {"switch_2", 1}, {"switch_1", -1}, {"segments", 0.5}}) {
+  for (auto [name, bad] : std::vector<std::pair<std::string, double>>{
+           {"first_actor", 2}, {"switch_2", 1}, {"switch_1", -1}, {"segments", 0.5}}) {
     auto broken = seq;
     broken.attributes[name] = bad;
     EXPECT_THROW(acting_person(broken, "s"), UserError) << name;
@@ -394,7 +411,9 @@ TEST(Roles, WindowsAreTheCausalPastOfOnePersonAndLabelledByItsRole) {
       EXPECT_TRUE(torch::equal(windows[h][i].narrow(-1, 3, 3), person[frame]));
     }
   RawDataset data{"d.h5", Flavour::Synth, {"x"}, {}};
-  data.sequences.push_back({"N000000A001", torch::cat({person, moving_person(T, 10)}, -1), 0,
+  data.sequences.push_back({"N000000A001",
+                            torch::cat({person, moving_person(T, 10)}, -1),
+                            0,
                             {{"first_actor", 1}, {"segments", 2}, {"switch_1", 4}}});
   auto w = role_windows(data, W, 2);  // frames 0, 2, 4, 6 of persons A then B
   ASSERT_EQ(w.size(), 8u);
@@ -486,7 +505,9 @@ TEST(Roles, GenerationFollowsEachDirectionAndCrossfadesAtTheSwitch) {
   auto f = streamed(forward, person), b = streamed(backward, person);
   // before the switch the forward session's partner, from s + blend - 1 on the reverse one's, exactly
   EXPECT_LT(max_abs_diff(out.narrow(0, 0, s), f.narrow(0, 0, s)), 1e-6);
-  EXPECT_LT(max_abs_diff(out.narrow(0, s + blend - 1, T - s - blend + 1), b.narrow(0, s + blend - 1, T - s - blend + 1)), 1e-6);
+  EXPECT_LT(
+      max_abs_diff(out.narrow(0, s + blend - 1, T - s - blend + 1), b.narrow(0, s + blend - 1, T - s - blend + 1)),
+      1e-6);
   // in between, the translation moves from one to the other: at weight w it is (1-w) f + w b
   for (int64_t h = s; h < s + blend - 1; ++h) {
     const double u = double(h - s + 1) / blend, w = u * u * (3 - 2 * u);
@@ -496,7 +517,8 @@ TEST(Roles, GenerationFollowsEachDirectionAndCrossfadesAtTheSwitch) {
   // the two directions really differ (else the crossfade would be untested)
   EXPECT_GT(max_abs_diff(f.narrow(0, s, T - s), b.narrow(0, s, T - s)), 1e-2);
   // one direction only = that session alone
-  EXPECT_LT(max_abs_diff(generate_with_roles(engine, person, torch::zeros({T}, torch::kLong), o, blend, false), f), 1e-6);
+  EXPECT_LT(max_abs_diff(generate_with_roles(engine, person, torch::zeros({T}, torch::kLong), o, blend, false), f),
+            1e-6);
   EXPECT_THROW(generate_with_roles(engine, person, torch::zeros({T - 1}, torch::kLong), o, blend, false), UserError);
   EXPECT_THROW(generate_with_roles(engine, person, torch::full({T}, 2, torch::kLong), o, blend, false), UserError);
 }

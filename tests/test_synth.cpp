@@ -38,19 +38,19 @@ TEST(SynthRig, SolvedRotationsReproduceTheRigJointsThroughOurFk) {
   I.hand[1] = Vec3(0.3, 1.3, 0.2);
   I.reach[1] = 1;
   Pose pose = rig.solve(I);
-  auto fk = forward_kinematics(skeleton, axis_angle_to_matrix(axis_angle_tensor(pose)),
-                               torch::tensor({pose.translation[0], pose.translation[1], pose.translation[2]}, torch::kFloat64));
+  auto fk = forward_kinematics(
+      skeleton, axis_angle_to_matrix(axis_angle_tensor(pose)),
+      torch::tensor({pose.translation[0], pose.translation[1], pose.translation[2]}, torch::kFloat64));
   EXPECT_LT(max_abs_diff(fk.joints, joints_tensor(pose.joints)), 1e-6);
   EXPECT_LT((pose.joints[7] - I.ankle[0]).norm(), 1e-6);
   EXPECT_LT((pose.joints[8] - I.ankle[1]).norm(), 1e-6);
   EXPECT_LT((pose.joints[21] - I.hand[1]).norm(), 1e-6);  // reachable: 0.55 m from the shoulder
 }
 
-
 namespace {
 
-const std::vector<int> kContactClasses = {0, 2, 3, 6, 7};   // push, handshake, hug, high_five, hand_over
-const std::vector<int> kDistantClasses = {4, 8, 9};         // wave, bow, point
+const std::vector<int> kContactClasses = {0, 2, 3, 6, 7};  // push, handshake, hug, high_five, hand_over
+const std::vector<int> kDistantClasses = {4, 8, 9};        // wave, bow, point
 
 struct Generated {
   SynthSequence seq;
@@ -88,7 +88,8 @@ torch::Tensor descriptor(const torch::Tensor& person /*[T,55,3]*/) {
 }
 
 double nearest_centroid_accuracy(const std::vector<torch::Tensor>& train_x, const std::vector<int>& train_y,
-                                 const std::vector<torch::Tensor>& test_x, const std::vector<int>& test_y, int classes) {
+                                 const std::vector<torch::Tensor>& test_x, const std::vector<int>& test_y,
+                                 int classes) {
   std::vector<torch::Tensor> centroid(classes);
   std::vector<int> count(classes, 0);
   for (size_t i = 0; i < train_x.size(); ++i) {
@@ -134,8 +135,12 @@ TEST(SynthCausality, ReactorFramesDoNotDependOnTheActorsFuture) {
           bool same = true;
           for (int j = 0; j < kNumJoints; ++j) same = same && other[k].axis_angle[j] == reactor[k].axis_angle[j];
           same = same && other[k].translation == reactor[k].translation;
-          if (k <= h + delay) EXPECT_TRUE(same) << "class " << c << " frame " << k << " cut " << h;
-          else if (!same) { ++later_changed; break; }
+          if (k <= h + delay)
+            EXPECT_TRUE(same) << "class " << c << " frame " << k << " cut " << h;
+          else if (!same) {
+            ++later_changed;
+            break;
+          }
         }
         ++checks;
       }
@@ -197,13 +202,13 @@ TEST(SynthPlausibility, FeetOnTheGroundJointLimitsNoSlidingNoArmThroughTorso) {
   std::cout << "frames " << frames << ", lowest joint " << worst_floor << " m, frames with both feet up " << floating
             << ", planted steps " << planted_steps << " sliding > 5 mm " << slides << ", knee min flexion "
             << worst_knee << ", elbow min flexion " << worst_elbow << ", wrist-torso min " << worst_torso << " m\n";
-  EXPECT_GT(worst_floor, -0.03);                   // nothing sinks into the floor
-  EXPECT_LT(worst_floor, 0.05);                    // and the lowest toe does reach it (measured 0.02 m)
-  EXPECT_LT(floating, frames / 100);               // somebody standing on nothing: < 1% of frames
-  EXPECT_LT(slides, planted_steps / 50);           // planted feet do not slide
-  EXPECT_GT(worst_knee, -0.1);                     // no knee bends backwards
-  EXPECT_GT(worst_elbow, -0.1);                    // no elbow hyper-extends
-  EXPECT_GT(worst_torso, 0.08);                    // no arm through the torso
+  EXPECT_GT(worst_floor, -0.03);          // nothing sinks into the floor
+  EXPECT_LT(worst_floor, 0.05);           // and the lowest toe does reach it (measured 0.02 m)
+  EXPECT_LT(floating, frames / 100);      // somebody standing on nothing: < 1% of frames
+  EXPECT_LT(slides, planted_steps / 50);  // planted feet do not slide
+  EXPECT_GT(worst_knee, -0.1);            // no knee bends backwards
+  EXPECT_GT(worst_elbow, -0.1);           // no elbow hyper-extends
+  EXPECT_GT(worst_torso, 0.08);           // no arm through the torso
 }
 
 TEST(SynthInteraction, ContactClassesTouchAndDistantOnesDoNot) {
@@ -243,8 +248,10 @@ TEST(SynthClasses, DistinguishableByANearestCentroidClassifier) {
     for (uint64_t i = 0; i < 40; ++i) {
       auto J = canonical(make(c, 9000 + i));
       auto both = torch::cat({descriptor(J[0]), descriptor(J[1])}), reactor = descriptor(J[1]);
-      if (i < 30) train_both.push_back(both), train_reactor.push_back(reactor), train_y.push_back(c);
-      else test_both.push_back(both), test_reactor.push_back(reactor), test_y.push_back(c);
+      if (i < 30)
+        train_both.push_back(both), train_reactor.push_back(reactor), train_y.push_back(c);
+      else
+        test_both.push_back(both), test_reactor.push_back(reactor), test_y.push_back(c);
     }
   const double both = nearest_centroid_accuracy(train_both, train_y, test_both, test_y, 10);
   const double reactor = nearest_centroid_accuracy(train_reactor, train_y, test_reactor, test_y, 10);
@@ -262,14 +269,18 @@ TEST(SynthStyles, ResponsesWithinAClassDifferByStyle) {
     for (uint64_t i = 0; i < 24; ++i) {
       auto g = make(c, 7000 + i);
       auto J = canonical(g)[1];
-      r.push_back({g.seq.style, (J - J[0][0]).index({torch::indexing::Slice(), torch::tensor({0, 15, 20, 21})}).reshape({-1})});
+      r.push_back(
+          {g.seq.style, (J - J[0][0]).index({torch::indexing::Slice(), torch::tensor({0, 15, 20, 21})}).reshape({-1})});
     }
     double within = 0, between = 0;
     int nw = 0, nb = 0;
     for (size_t a = 0; a < r.size(); ++a)
       for (size_t b = a + 1; b < r.size(); ++b) {
         const double d = (r[a].second - r[b].second).norm().item<double>();
-        if (r[a].first == r[b].first) within += d, ++nw; else between += d, ++nb;
+        if (r[a].first == r[b].first)
+          within += d, ++nw;
+        else
+          between += d, ++nb;
       }
     if (nw && nb && between / nb > 1.15 * within / nw) ++classes_with_distinct_styles;
   }
@@ -321,7 +332,8 @@ TEST(SynthRoles, SegmentsAlternateAndJoinWithoutAJump) {
 TEST(SynthRoles, ASegmentNeverChangesWhatCameBefore) {
   SynthOptions options;
   options.frames = 40;
-  const auto three = synth_role_switching_sequence(11, 3, options), four = synth_role_switching_sequence(11, 4, options);
+  const auto three = synth_role_switching_sequence(11, 3, options),
+             four = synth_role_switching_sequence(11, 4, options);
   EXPECT_EQ(max_abs_diff(four.motion.narrow(0, 0, 120), three.motion), 0);
   EXPECT_EQ(three.first_actor, four.first_actor);
   // the other seed, another sequence

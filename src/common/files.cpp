@@ -34,8 +34,7 @@ bool ends_with(const std::string& text, const std::string& suffix) {
 }
 
 AtomicOutput::AtomicOutput(std::string final_path)
-    : final_path_(std::move(final_path)),
-      temp_path_(final_path_ + ".tmp-" + std::to_string(::getpid())) {}
+    : final_path_(std::move(final_path)), temp_path_(final_path_ + ".tmp-" + std::to_string(::getpid())) {}
 
 AtomicOutput::~AtomicOutput() {
   if (fd_ >= 0) ::close(fd_);
@@ -63,7 +62,9 @@ void AtomicOutput::append(const void* data, size_t size) noexcept {
 }
 
 void AtomicOutput::commit() {
-  auto cannot_write = [this](int error) { fail(final_path_, std::string("cannot write (") + std::strerror(error) + ")"); };
+  auto cannot_write = [this](int error) {
+    fail(final_path_, std::string("cannot write (") + std::strerror(error) + ")");
+  };
   if (error_ != 0) cannot_write(error_);
   // Appended: our descriptor. Written by a library: reopened, so fsync reports its write-back errors.
   int fd = fd_ >= 0 ? fd_ : ::open(temp_path_.c_str(), O_RDONLY | O_CLOEXEC);

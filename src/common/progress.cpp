@@ -8,9 +8,12 @@ namespace arflow {
 namespace {
 std::string format_seconds(double s) {
   char buf[32];
-  if (s < 60) std::snprintf(buf, sizeof buf, "%.0fs", s);
-  else if (s < 3600) std::snprintf(buf, sizeof buf, "%dm%02ds", int(s) / 60, int(s) % 60);
-  else std::snprintf(buf, sizeof buf, "%dh%02dm", int(s) / 3600, (int(s) % 3600) / 60);
+  if (s < 60)
+    std::snprintf(buf, sizeof buf, "%.0fs", s);
+  else if (s < 3600)
+    std::snprintf(buf, sizeof buf, "%dm%02ds", int(s) / 60, int(s) % 60);
+  else
+    std::snprintf(buf, sizeof buf, "%dh%02dm", int(s) / 3600, (int(s) % 3600) / 60);
   return buf;
 }
 }  // namespace
@@ -55,9 +58,8 @@ void Progress::draw(const std::string& status, bool final_line) {
   double rate = elapsed > 0 ? done_ / elapsed : 0;
   double eta = rate > 0 ? (total_ - done_) / rate : 0;
   char tail[160];
-  std::snprintf(tail, sizeof tail, " %3.0f%% %lld/%lld %.1f/s elapsed %s eta %s", 100 * fraction,
-                (long long)done_, (long long)total_, rate, format_seconds(elapsed).c_str(),
-                format_seconds(eta).c_str());
+  std::snprintf(tail, sizeof tail, " %3.0f%% %lld/%lld %.1f/s elapsed %s eta %s", 100 * fraction, (long long)done_,
+                (long long)total_, rate, format_seconds(elapsed).c_str(), format_seconds(eta).c_str());
   std::string line = label_;
   if (tty_) {
     const int width = 28;
@@ -66,8 +68,10 @@ void Progress::draw(const std::string& status, bool final_line) {
   }
   line += tail;
   if (!status.empty()) line += "  " + status;
-  if (tty_) std::fprintf(stderr, "\r\033[K%s%s", line.c_str(), final_line && finished_ ? "\n" : "");
-  else std::fprintf(stderr, "%s\n", line.c_str());
+  if (tty_)
+    std::fprintf(stderr, "\r\033[K%s%s", line.c_str(), final_line && finished_ ? "\n" : "");
+  else
+    std::fprintf(stderr, "%s\n", line.c_str());
   std::fflush(stderr);
 }
 

@@ -36,10 +36,14 @@ Flavour parse_flavour(const std::string& name) {
 
 const char* flavour_name(Flavour f) {
   switch (f) {
-    case Flavour::Auto: return "auto";
-    case Flavour::Ntu: return "ntu";
-    case Flavour::Chi3d: return "chi3d";
-    case Flavour::Synth: return "synth";
+    case Flavour::Auto:
+      return "auto";
+    case Flavour::Ntu:
+      return "ntu";
+    case Flavour::Chi3d:
+      return "chi3d";
+    case Flavour::Synth:
+      return "synth";
   }
   return "?";
 }
@@ -56,8 +60,8 @@ const std::vector<std::string>& ntu_class_names() {
 }
 
 const std::vector<std::string>& chi3d_class_names() {
-  static const std::vector<std::string> names = {"Grab", "Handshake", "Hit", "HoldingHands",
-                                                 "Hug", "Kick", "Posing", "Push"};
+  static const std::vector<std::string> names = {"Grab", "Handshake", "Hit",    "HoldingHands",
+                                                 "Hug",  "Kick",      "Posing", "Push"};
   return names;
 }
 
@@ -102,10 +106,12 @@ int label_from_key(const std::string& key, Flavour flavour, const std::vector<st
       if (!std::regex_search(key, m, synth_key)) fail(where, "key is not N<index:06d>A<class:03d>");
       const int c = std::stoi(m[1]);
       if (c < 1 || c > static_cast<int>(classes.size()))
-        fail(where, "class " + std::to_string(c) + " is outside the file's " + std::to_string(classes.size()) + " classes");
+        fail(where,
+             "class " + std::to_string(c) + " is outside the file's " + std::to_string(classes.size()) + " classes");
       return c - 1;
     }
-    case Flavour::Auto: break;
+    case Flavour::Auto:
+      break;
   }
   fail(where, "dataset flavour not resolved");
 }
@@ -148,7 +154,8 @@ std::string read_string_attribute(const H5::Attribute& attr, const std::string& 
     return value;
   }
   const size_t bytes = type.getSize();
-  if (bytes > kMaxStringBytes) fail(what, "must be one string of at most 1 MB, it is " + std::to_string(bytes) + " bytes");
+  if (bytes > kMaxStringBytes)
+    fail(what, "must be one string of at most 1 MB, it is " + std::to_string(bytes) + " bytes");
   std::string value(bytes, '\0');
   attr.read(type, static_cast<void*>(value.data()));  // one element of `bytes` bytes
   return value.substr(0, value.find('\0'));
@@ -177,8 +184,7 @@ Flavour detect_flavour(const std::vector<std::string>& keys, bool has_classes) {
 // One sequence's motion [T,56,6] float32: shape/dtype/finiteness checks; UserError naming `where`
 // (file[key]). Without `with_motion` only the checks of the header run and the result is undefined.
 torch::Tensor read_sequence(const H5::DataSet& ds, const std::string& where, bool with_motion) {
-  if (ds.getTypeClass() != H5T_FLOAT)
-    fail(where, "dtype is not floating point (expected float32 [T,56,6])");
+  if (ds.getTypeClass() != H5T_FLOAT) fail(where, "dtype is not floating point (expected float32 [T,56,6])");
   // HDF5 converts through a buffer of the file type's size per element: a corrupt header's
   // 4-GB "float" would be allocated before any value is read.
   const size_t element_bytes = ds.getFloatType().getSize();
@@ -191,8 +197,8 @@ torch::Tensor read_sequence(const H5::DataSet& ds, const std::string& where, boo
   hsize_t dims[3];
   space.getSimpleExtentDims(dims);
   if (dims[1] != kNumRows || dims[2] != 6 || dims[0] == 0)
-    fail(where, "shape [" + std::to_string(dims[0]) + "," + std::to_string(dims[1]) + "," +
-                    std::to_string(dims[2]) + "], expected [T,56,6] with T >= 1");
+    fail(where, "shape [" + std::to_string(dims[0]) + "," + std::to_string(dims[1]) + "," + std::to_string(dims[2]) +
+                    "], expected [T,56,6] with T >= 1");
   if (dims[0] > kMaxSequenceFrames)  // the header's claim, before allocating it
     fail(where, std::to_string(dims[0]) + " frames: more than " + std::to_string(kMaxSequenceFrames) +
                     " (55 minutes at 30 fps); a corrupt header?");
@@ -219,7 +225,8 @@ std::map<std::string, double> read_number_attributes(const H5::DataSet& ds) {
     H5::Attribute attr = ds.openAttribute(static_cast<unsigned>(a));
     if (attr.getTypeClass() != H5T_FLOAT && attr.getTypeClass() != H5T_INTEGER) continue;
     if (attr.getSpace().getSimpleExtentNpoints() != 1) continue;  // read below into one double
-    if (attr.getDataType().getSize() > 8) continue;  // no number of ours is wider (HDF5 would convert it in a buffer of that size)
+    if (attr.getDataType().getSize() > 8)
+      continue;  // no number of ours is wider (HDF5 would convert it in a buffer of that size)
     double value = 0;
     attr.read(H5::PredType::NATIVE_DOUBLE, &value);
     numbers[attr.getName()] = value;
@@ -249,7 +256,8 @@ RawDataset read_hdf5(const std::string& path, Flavour flavour, bool skip_bad, bo
     const bool has_classes = file.attrExists("classes");
     if (has_classes) {
       try {
-        out.classes = nlohmann::json::parse(read_string_attribute(file.openAttribute("classes"), path + ": root attribute 'classes'"))
+        out.classes = nlohmann::json::parse(
+                          read_string_attribute(file.openAttribute("classes"), path + ": root attribute 'classes'"))
                           .get<std::vector<std::string>>();
       } catch (const nlohmann::json::exception& e) {
         fail(path, std::string("root attribute 'classes' is not a JSON list of names: ") + e.what());
@@ -258,12 +266,14 @@ RawDataset read_hdf5(const std::string& path, Flavour flavour, bool skip_bad, bo
     if (out.flavour == Flavour::Auto) out.flavour = detect_flavour(keys, has_classes);
     if (out.flavour == Flavour::Ntu) out.classes = ntu_class_names();
     if (out.flavour == Flavour::Chi3d) out.classes = chi3d_class_names();
-    if (out.flavour == Flavour::Synth && out.classes.empty()) fail(path, "synth flavour needs the root attribute 'classes'");
+    if (out.flavour == Flavour::Synth && out.classes.empty())
+      fail(path, "synth flavour needs the root attribute 'classes'");
     for (const auto& key : keys) {
       const std::string where = path + "[" + key + "]";
       try {
         const H5::DataSet ds = file.openDataSet(key);  // opened once: the motion, then the attributes
-        RawSequence seq{key, read_sequence(ds, where, with_motion), label_from_key(key, out.flavour, out.classes, path), {}};
+        RawSequence seq{
+            key, read_sequence(ds, where, with_motion), label_from_key(key, out.flavour, out.classes, path), {}};
         seq.attributes = read_number_attributes(ds);
         out.sequences.push_back(std::move(seq));
       } catch (const UserError& e) {
@@ -304,10 +314,12 @@ void probe_in_child(const std::string& path, Flavour flavour) {
     if (errno != EINTR) return;
   if (WIFSIGNALED(status))
     fail(path, "HDF5 crashed reading the file's structure (signal " + std::to_string(WTERMSIG(status)) +
-                   "): it is corrupt in a way HDF5 " + std::to_string(H5_VERS_MAJOR) + "." + std::to_string(H5_VERS_MINOR) + "." +
-                   std::to_string(H5_VERS_RELEASE) + " does not survive (docs/reliability.md)");
+                   "): it is corrupt in a way HDF5 " + std::to_string(H5_VERS_MAJOR) + "." +
+                   std::to_string(H5_VERS_MINOR) + "." + std::to_string(H5_VERS_RELEASE) +
+                   " does not survive (docs/reliability.md)");
   if (WIFEXITED(status) && WEXITSTATUS(status) != 0)
-    fail(path, "HDF5 failed reading the file's structure (exit " + std::to_string(WEXITSTATUS(status)) + "): a corrupt file");
+    fail(path,
+         "HDF5 failed reading the file's structure (exit " + std::to_string(WEXITSTATUS(status)) + "): a corrupt file");
 }
 
 }  // namespace
@@ -352,7 +364,8 @@ void write_dataset(const std::string& path, const std::vector<std::string>& clas
       H5::DataSet ds = file.createDataSet(seq.key, H5::PredType::IEEE_F32LE, H5::DataSpace(3, dims));
       ds.write(motion.data_ptr<float>(), H5::PredType::NATIVE_FLOAT);
       for (const auto& [name, value] : seq.attributes)
-        ds.createAttribute(name, H5::PredType::IEEE_F64LE, H5::DataSpace(H5S_SCALAR)).write(H5::PredType::NATIVE_DOUBLE, &value);
+        ds.createAttribute(name, H5::PredType::IEEE_F64LE, H5::DataSpace(H5S_SCALAR))
+            .write(H5::PredType::NATIVE_DOUBLE, &value);
     }
     file.close();  // flushes; the destructor would swallow a full disk's error
   } catch (const H5::Exception& e) {
@@ -412,7 +425,8 @@ MotionDataset::Clip MotionDataset::clip(int64_t index, int64_t start, int64_t fr
   const int64_t length = std::min(frames, T - start);
   auto take = [&](const torch::Tensor& x) {
     auto part = x.narrow(0, start, length);
-    if (length < frames) part = torch::cat({part, part.narrow(0, length - 1, 1).expand({frames - length, kNumRows, 6})});
+    if (length < frames)
+      part = torch::cat({part, part.narrow(0, length - 1, 1).expand({frames - length, kNumRows, 6})});
     return part.clone();
   };
   auto x_0 = take(first), x_1 = take(second);
@@ -459,7 +473,7 @@ BatchLoader::BatchLoader(const MotionDataset& data, LoaderOptions options, int64
     fail("loader", "shard " + std::to_string(options_.shard) + " of " + std::to_string(options_.shards));
   if (options_.batch_size % options_.shards != 0)
     fail_field("batch", "the batch of " + std::to_string(options_.batch_size) + " cannot be split evenly over " +
-                        std::to_string(options_.shards) + " processes (give a multiple of the process count)");
+                            std::to_string(options_.shards) + " processes (give a multiple of the process count)");
   if (options_.prefetch > 0) worker_ = std::thread([this] { produce(); });
 }
 
@@ -499,12 +513,14 @@ Batch BatchLoader::make(int64_t b) const {
     const int64_t index = perm[item % n];
     const int64_t T = data_.frames_of(index);
     int64_t start = 0;
-    if (options_.random_start && T > F) start = mix_seeds(options_.seed ^ 0xC11F, static_cast<uint64_t>(item)) % (T - F + 1);
+    if (options_.random_start && T > F)
+      start = mix_seeds(options_.seed ^ 0xC11F, static_cast<uint64_t>(item)) % (T - F + 1);
     const int64_t length = std::min(F, T - start);  // as MotionDataset::clip
     global_frames += length;
     const int64_t s = i - first;
     if (s < 0 || s >= local) continue;
-    const bool origin_from_x1 = options_.origin_either && (mix_seeds(options_.seed ^ 0x0419, static_cast<uint64_t>(item)) & 1);
+    const bool origin_from_x1 =
+        options_.origin_either && (mix_seeds(options_.seed ^ 0x0419, static_cast<uint64_t>(item)) & 1);
     auto c = data_.clip(index, start, F, options_.swap_roles, origin_from_x1);
     x0[s] = c.x_0;
     x1[s] = c.x_1;

@@ -13,8 +13,8 @@ namespace {
 
 const char kMagic[] = "\x93NUMPY";
 constexpr size_t kMagicLen = 6;
-constexpr size_t kAlign = 64;           // numpy's ARRAY_ALIGN
-constexpr size_t kGrowthDigits = 21;    // numpy's GROWTH_AXIS_MAX_DIGITS
+constexpr size_t kAlign = 64;         // numpy's ARRAY_ALIGN
+constexpr size_t kGrowthDigits = 21;  // numpy's GROWTH_AXIS_MAX_DIGITS
 
 struct DtypeInfo {
   char kind;  // 'f', 'i', 'u', 'b'
@@ -79,12 +79,14 @@ Header parse_header(const std::string& bytes, const std::string& where) {
   const std::string dims = m[1];
   // numpy writes "()", "(5,)" or "(5, 56, 6)" (Python 2 numpy "(5L, 6L)"): whole numbers and commas.
   static const std::regex tuple(R"(\s*(\d+L?\s*,\s*)*(\d+L?\s*,?\s*)?)");
-  if (!std::regex_match(dims, tuple)) fail(where, "malformed .npy header (shape is not a tuple of whole numbers): (" + dims + ")");
+  if (!std::regex_match(dims, tuple))
+    fail(where, "malformed .npy header (shape is not a tuple of whole numbers): (" + dims + ")");
   static const std::regex number(R"(\d+)");
   std::sregex_iterator it(dims.begin(), dims.end(), number), end;
   for (; it != end; ++it) {
     const std::string digits = it->str();
-    if (digits.size() > 18) fail(where, "shape dimension " + digits.substr(0, 24) + (digits.size() > 24 ? "..." : "") + " is too large");
+    if (digits.size() > 18)
+      fail(where, "shape dimension " + digits.substr(0, 24) + (digits.size() > 24 ? "..." : "") + " is too large");
     h.shape.push_back(std::stoll(digits));  // < 10^18: fits int64
   }
   return h;
@@ -126,7 +128,8 @@ torch::Tensor parse_npy(const std::string& bytes, const std::string& where) {
   std::vector<int64_t> stored_shape = h.shape;
   if (h.fortran_order) std::reverse(stored_shape.begin(), stored_shape.end());
   auto tensor = torch::empty(stored_shape, torch::TensorOptions().dtype(dtype->type));
-  if (nbytes > 0) std::memcpy(tensor.data_ptr(), bytes.data() + h.data_offset, nbytes);  // an empty tensor has no data pointer
+  if (nbytes > 0)
+    std::memcpy(tensor.data_ptr(), bytes.data() + h.data_offset, nbytes);  // an empty tensor has no data pointer
   if (order == '>' && size > 1) byteswap(static_cast<char*>(tensor.data_ptr()), count, size);
   if (h.fortran_order) {
     std::vector<int64_t> perm(h.shape.size());
@@ -138,8 +141,7 @@ torch::Tensor parse_npy(const std::string& bytes, const std::string& where) {
 
 std::string serialize_npy(const torch::Tensor& tensor_in) {
   const DtypeInfo* dtype = find_dtype(tensor_in.scalar_type());
-  if (dtype == nullptr)
-    fail("write_npy", std::string("unsupported dtype ") + c10::toString(tensor_in.scalar_type()));
+  if (dtype == nullptr) fail("write_npy", std::string("unsupported dtype ") + c10::toString(tensor_in.scalar_type()));
   auto tensor = tensor_in.detach().to(torch::kCPU).contiguous();
   std::string descr = std::string(dtype->size == 1 ? "|" : "<") + dtype->kind + std::to_string(dtype->size);
   std::string shape = "(";
@@ -164,8 +166,6 @@ std::string serialize_npy(const torch::Tensor& tensor_in) {
 
 torch::Tensor read_npy(const std::string& path) { return parse_npy(read_file_bytes(path), path); }
 
-void write_npy(const std::string& path, const torch::Tensor& tensor) {
-  write_file_atomic(path, serialize_npy(tensor));
-}
+void write_npy(const std::string& path, const torch::Tensor& tensor) { write_file_atomic(path, serialize_npy(tensor)); }
 
 }  // namespace arflow

@@ -48,7 +48,8 @@ std::vector<std::string> NpzReader::names() const {
     const char* raw = zip_get_name(zip_->handle, i, 0);
     if (raw == nullptr) fail(path_, "corrupt archive (an entry has no name)");
     std::string name = raw;
-    if (name.size() > 4 && name.compare(name.size() - 4, 4, ".npy") == 0) out.push_back(name.substr(0, name.size() - 4));
+    if (name.size() > 4 && name.compare(name.size() - 4, 4, ".npy") == 0)
+      out.push_back(name.substr(0, name.size() - 4));
   }
   return out;
 }

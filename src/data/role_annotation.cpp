@@ -69,15 +69,15 @@ std::vector<RawSequence> role_windows(const RawDataset& data, int64_t window, in
   for (const auto& seq : data.sequences) {
     const auto acting = acting_person(seq, data.path + "[" + seq.key + "]");
     const size_t kept = 2 * size_t((seq.motion.size(0) + stride - 1) / stride);  // both persons' windows
-    if (out.size() + kept > 999999) fail(data.path, "more than 999,999 role windows: use a larger --window or fewer sequences");
+    if (out.size() + kept > 999999)
+      fail(data.path, "more than 999,999 role windows: use a larger --window or fewer sequences");
     for (int p = 0; p < 2; ++p) {
       const auto windows = person_windows(seq.motion.narrow(-1, 3 * p, 3), window, stride);
       for (int64_t h = 0; h < seq.motion.size(0); h += stride) {
         const int label = acting[h].item<int64_t>() == p ? 0 : 1;
         char key[64];
         std::snprintf(key, sizeof key, "N%06zuA%03d", out.size(), label + 1);
-        out.push_back({key, windows[h / stride].contiguous(), label,
-                       {{"person", double(p)}, {"frame", double(h)}}});
+        out.push_back({key, windows[h / stride].contiguous(), label, {{"person", double(p)}, {"frame", double(h)}}});
       }
     }
   }

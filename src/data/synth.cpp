@@ -17,8 +17,8 @@ constexpr double kPi = 3.14159265358979323846;
 enum Class { kPush, kPunch, kHandshake, kHug, kWave, kKick, kHighFive, kHandOver, kBow, kPoint, kNumClasses };
 const int kStyles[kNumClasses] = {3, 4, 3, 3, 3, 3, 3, 2, 3, 3};
 
-constexpr int kPelvisJ = 0, kLeftAnkleJ = 7, kRightAnkleJ = 8, kHeadJ = 15,
-              kLeftShoulderJ = 16, kRightShoulderJ = 17, kLeftWristJ = 20, kRightWristJ = 21;
+constexpr int kPelvisJ = 0, kLeftAnkleJ = 7, kRightAnkleJ = 8, kHeadJ = 15, kLeftShoulderJ = 16, kRightShoulderJ = 17,
+              kLeftWristJ = 20, kRightWristJ = 21;
 
 uint64_t splitmix64(uint64_t x) {
   x += 0x9E3779B97F4A7C15ULL;
@@ -147,14 +147,22 @@ struct Liveliness {
 // Pelvis distance from the reactor at which the actor performs each class (0 = stays).
 double stand_distance(int c) {
   switch (c) {
-    case kPush: return 0.58;
-    case kPunch: return 0.85;
-    case kHandshake: return 0.80;
-    case kHug: return 0.34;
-    case kKick: return 1.0;
-    case kHighFive: return 0.85;
-    case kHandOver: return 0.80;
-    default: return 0;
+    case kPush:
+      return 0.58;
+    case kPunch:
+      return 0.85;
+    case kHandshake:
+      return 0.80;
+    case kHug:
+      return 0.34;
+    case kKick:
+      return 1.0;
+    case kHighFive:
+      return 0.85;
+    case kHandOver:
+      return 0.80;
+    default:
+      return 0;
   }
 }
 
@@ -224,7 +232,8 @@ void actor_script(const Params& p, const ActorPlan& plan, double t, Intent& I) {
     }
     case kHandshake: {
       const double w = envelope(s, 0, 0.45 * T, 1.5 * T, 0.4 * T);
-      const double shake = 0.035 * a * std::sin(2 * kPi * 2.4 * (s - 0.6 * T)) * envelope(s, 0.6 * T, 0.1, 1.4 * T, 0.1);
+      const double shake =
+          0.035 * a * std::sin(2 * kPi * 2.4 * (s - 0.6 * T)) * envelope(s, 0.6 * T, 0.1, 1.4 * T, 0.1);
       I.hand[1] = Vec3(mid.x() - 0.02, 1.0 + shake, mid.z() - 0.06);
       I.reach[1] = w;
       I.curl[1] = 0.15 + 0.35 * w;
@@ -477,8 +486,10 @@ void reactor_script(const Params& p, double t, ReactorState& st, const DelayedVi
     }
     case kKick: {
       const double w = ramp(r, 0, 0.4 * T);
-      if (style == 0) move(back_dir * 0.45 * w), I.lean = 0.2 * envelope(r, 0, 0.2, 0.6 * T, 0.4);
-      else move(left_dir * 0.45 * w * (style == 1 ? 1 : -1));
+      if (style == 0)
+        move(back_dir * 0.45 * w), I.lean = 0.2 * envelope(r, 0, 0.2, 0.6 * T, 0.4);
+      else
+        move(left_dir * 0.45 * w * (style == 1 ? 1 : -1));
       for (int side = 0; side < 2; ++side) {
         I.hand[side] = in_body(I, Vec3(side == 0 ? 0.2 : -0.2, 1.05, 0.3));
         I.reach[side] = 0.6 * envelope(r, 0, 0.2, 0.8 * T, 0.4);
@@ -563,7 +574,8 @@ double Random::normal() {
 int Random::integer(int n) { return static_cast<int>(uniform() * n) % n; }
 
 Params sample_params(int class_index, uint64_t seed, const SynthOptions& options) {
-  if (class_index < 0 || class_index >= kNumClasses) fail("synth", "unknown class index " + std::to_string(class_index));
+  if (class_index < 0 || class_index >= kNumClasses)
+    fail("synth", "unknown class index " + std::to_string(class_index));
   Random r(seed);
   Params p;
   p.class_index = class_index;
@@ -576,8 +588,7 @@ Params sample_params(int class_index, uint64_t seed, const SynthOptions& options
   p.onset = r.uniform(0.05, 0.3) * stretch;
   p.reaction_time = r.uniform(0.15, 0.4);
   const double stand = stand_distance(class_index);
-  p.distance = stand > 0 ? r.uniform(std::max(0.6, stand), std::max(0.6, stand) + 0.5 * stretch)
-                         : r.uniform(1.0, 2.0);
+  p.distance = stand > 0 ? r.uniform(std::max(0.6, stand), std::max(0.6, stand) + 0.5 * stretch) : r.uniform(1.0, 2.0);
   p.lateral = r.uniform(-0.12, 0.12);
   p.facing = r.uniform(-0.35, 0.35);
   p.amplitude = r.uniform(0.7, 1.3);
@@ -634,18 +645,18 @@ std::vector<Pose> generate_actor(const Params& p, const Rig& rig) {
 std::vector<Pose> generate_reactor(const Params& p, const Rig& rig, const std::vector<Joints>& actor_joints) {
   DelayedView view(actor_joints, delay_frames(p));
   ReactorState state;
-  return animate(
-      p, rig, p.noise_seed ^ 0x5eed5eedULL, 0.3 * p.tempo,
-      [&](int64_t k, double t) {
-        view.at_frame(k);
-        Intent I = reactor_start(p);
-        reactor_script(p, t, state, view, I);
-        return I;
-      },
-      {});
+  return animate(p, rig, p.noise_seed ^ 0x5eed5eedULL, 0.3 * p.tempo,
+                 [&](int64_t k, double t) {
+                   view.at_frame(k);
+                   Intent I = reactor_start(p);
+                   reactor_script(p, t, state, view, I);
+                   return I;
+                 },
+                 {});
 }
 
-torch::Tensor to_pair(const Params& p, const Rig& rig, const std::vector<Pose>& actor, const std::vector<Pose>& reactor) {
+torch::Tensor to_pair(const Params& p, const Rig& rig, const std::vector<Pose>& actor,
+                      const std::vector<Pose>& reactor) {
   const int64_t T = static_cast<int64_t>(actor.size());
   auto pair = torch::zeros({T, kNumRows, 6});
   auto a = pair.accessor<float, 3>();
@@ -677,7 +688,7 @@ torch::Tensor to_pair(const Params& p, const Rig& rig, const std::vector<Pose>& 
 namespace arflow {
 
 const std::vector<std::string>& synth_class_names() {
-  static const std::vector<std::string> names = {"push", "punch", "handshake", "hug", "wave",
+  static const std::vector<std::string> names = {"push", "punch",     "handshake", "hug", "wave",
                                                  "kick", "high_five", "hand_over", "bow", "point"};
   return names;
 }
@@ -722,12 +733,16 @@ void write_synth_dataset(const std::string& dir, int64_t train, int64_t test, co
     for (int64_t i = 0; i < count; ++i) {
       check_interrupted();
       const int c = static_cast<int>(i % static_cast<int64_t>(classes.size()));
-      const uint64_t seed = synth::Random(options.seed * 0x100000001B3ULL + (uint64_t(split) << 40) + uint64_t(i)).next();
+      const uint64_t seed =
+          synth::Random(options.seed * 0x100000001B3ULL + (uint64_t(split) << 40) + uint64_t(i)).next();
       auto seq = synth_sequence(c, seed, options);
       char key[32];
       std::snprintf(key, sizeof key, "N%06lldA%03d", static_cast<long long>(i), c + 1);
-      sequences.push_back({key, seq.motion, c,
-                           {{"style", double(seq.style)}, {"reaction_time_s", seq.reaction_time}, {"distance_m", seq.distance}}});
+      sequences.push_back(
+          {key,
+           seq.motion,
+           c,
+           {{"style", double(seq.style)}, {"reaction_time_s", seq.reaction_time}, {"distance_m", seq.distance}}});
       progress.update(++done);
     }
     write_dataset(dir + (split == 0 ? "/synth_train.h5" : "/synth_test.h5"), classes, sequences);

@@ -28,17 +28,17 @@ struct Params {
   int style = 0;
   double fps = 30;
   int64_t frames = 60;
-  double tempo = 1;            // > 1 slower
-  double onset = 0.3;          // s, when the actor starts
-  double reaction_time = 0.25; // s, the reactor's delay line
-  double distance = 1.2;       // m, initial pelvis distance
-  double lateral = 0;          // m, reactor's sideways offset
-  double facing = 0;           // rad, reactor's yaw away from facing the actor
-  double amplitude = 1;        // scales the actors' gestures
+  double tempo = 1;                                   // > 1 slower
+  double onset = 0.3;                                 // s, when the actor starts
+  double reaction_time = 0.25;                        // s, the reactor's delay line
+  double distance = 1.2;                              // m, initial pelvis distance
+  double lateral = 0;                                 // m, reactor's sideways offset
+  double facing = 0;                                  // rad, reactor's yaw away from facing the actor
+  double amplitude = 1;                               // scales the actors' gestures
   double actor_height = 0.89, reactor_height = 0.89;  // standing pelvis heights
-  double penetration = 0.02;   // m, how far contact targets go into the other body
-  double side = 1;             // +1 / -1 choices (pointing side, ...)
-  double world_yaw = 0;        // rigid transform of the whole scene
+  double penetration = 0.02;                          // m, how far contact targets go into the other body
+  double side = 1;                                    // +1 / -1 choices (pointing side, ...)
+  double world_yaw = 0;                               // rigid transform of the whole scene
   double world_x = 0, world_z = 0;
   uint64_t noise_seed = 0;
 };

@@ -7,10 +7,9 @@ namespace arflow::synth {
 
 namespace {
 
-constexpr int kPelvis = 0, kLeftHip = 1, kRightHip = 2, kSpine1 = 3, kLeftKnee = 4, kRightKnee = 5,
-              kSpine2 = 6, kLeftAnkle = 7, kRightAnkle = 8, kSpine3 = 9, kNeck = 12,
-              kLeftCollar = 13, kRightCollar = 14, kHead = 15, kLeftShoulder = 16,
-              kRightShoulder = 17, kLeftElbow = 18, kRightElbow = 19, kLeftWrist = 20,
+constexpr int kPelvis = 0, kLeftHip = 1, kRightHip = 2, kSpine1 = 3, kLeftKnee = 4, kRightKnee = 5, kSpine2 = 6,
+              kLeftAnkle = 7, kRightAnkle = 8, kSpine3 = 9, kNeck = 12, kLeftCollar = 13, kRightCollar = 14, kHead = 15,
+              kLeftShoulder = 16, kRightShoulder = 17, kLeftElbow = 18, kRightElbow = 19, kLeftWrist = 20,
               kRightWrist = 21;
 
 // Orthonormal frame with first column u and second column n (made orthogonal to u).
@@ -40,9 +39,7 @@ double smoothstep(double x) {
   return x * x * (3 - 2 * x);
 }
 
-double ramp(double t, double start, double duration) {
-  return smoothstep((t - start) / std::max(duration, 1e-6));
-}
+double ramp(double t, double start, double duration) { return smoothstep((t - start) / std::max(duration, 1e-6)); }
 
 Rig::Rig(const Skeleton& skeleton) {
   auto J = skeleton.rest_joints.to(torch::kFloat64).contiguous();
@@ -70,8 +67,8 @@ void Rig::forward(const std::array<Mat3, kNumJoints>& local, const Vec3& transla
 // hinge axis `flex_axis` (rest-pose flexion axis of the mid joint) mapped onto the bend normal.
 // The mid joint's local rotation is then a rotation about its flexion axis by a positive angle:
 // elbows and knees only ever flex, never hyper-extend.
-void Rig::solve_limb(Pose& pose, std::array<Mat3, kNumJoints>& local, int root, int mid, int end,
-                     const Vec3& target, const Vec3& pole, const Vec3& flex_axis) const {
+void Rig::solve_limb(Pose& pose, std::array<Mat3, kNumJoints>& local, int root, int mid, int end, const Vec3& target,
+                     const Vec3& pole, const Vec3& flex_axis) const {
   const Vec3 S = pose.joints[root];
   const double a = (rest_[mid] - rest_[root]).norm(), b = (rest_[end] - rest_[mid]).norm();
   Vec3 to_target = target - S;
@@ -130,8 +127,8 @@ Pose Rig::solve(const Intent& in) const {
   }
   // Arms: elbows point back, down and out.
   for (int side = 0; side < 2; ++side) {
-    const int shoulder = side == 0 ? kLeftShoulder : kRightShoulder,
-              elbow = side == 0 ? kLeftElbow : kRightElbow, wrist = side == 0 ? kLeftWrist : kRightWrist;
+    const int shoulder = side == 0 ? kLeftShoulder : kRightShoulder, elbow = side == 0 ? kLeftElbow : kRightElbow,
+              wrist = side == 0 ? kLeftWrist : kRightWrist;
     const double out = side == 0 ? 1 : -1;
     const Vec3 relaxed = relaxed_hand(pose, side);
     const double w = std::clamp(in.reach[side], 0.0, 1.0);

@@ -23,14 +23,14 @@ double ramp(double t, double start, double duration);  // smoothstep((t - start)
 
 // One frame of a person's intentions, in world space (y up, metres, radians).
 struct Intent {
-  double x = 0, z = 0;       // pelvis ground position
-  double yaw = 0;            // facing: 0 = +z, positive turns left (towards +x)
+  double x = 0, z = 0;  // pelvis ground position
+  double yaw = 0;       // facing: 0 = +z, positive turns left (towards +x)
   double pelvis_height = 0.89;
-  double lean = 0;           // torso pitch, positive = forward
-  double side_lean = 0;      // torso roll, positive = towards the person's left
-  double twist = 0;          // torso yaw relative to the pelvis, positive = left
-  Vec3 look{0, 1.6, 10};     // world point the head looks at
-  double nod = 0;            // extra head pitch (positive = down)
+  double lean = 0;        // torso pitch, positive = forward
+  double side_lean = 0;   // torso roll, positive = towards the person's left
+  double twist = 0;       // torso yaw relative to the pelvis, positive = left
+  Vec3 look{0, 1.6, 10};  // world point the head looks at
+  double nod = 0;         // extra head pitch (positive = down)
   // Hands (0 = left, 1 = right): wrist target, blended with the relaxed arm by `reach` in [0,1].
   std::array<Vec3, 2> hand{Vec3::Zero(), Vec3::Zero()};
   std::array<double, 2> reach{0, 0};
@@ -47,8 +47,8 @@ struct Intent {
 struct Pose {
   std::array<Vec3, kNumJoints> axis_angle;
   Vec3 translation;
-  std::array<Vec3, kNumJoints> joints;    // world positions
-  std::array<Mat3, kNumJoints> global;    // world rotations
+  std::array<Vec3, kNumJoints> joints;  // world positions
+  std::array<Mat3, kNumJoints> global;  // world rotations
 };
 
 class Rig {
@@ -62,8 +62,8 @@ class Rig {
 
  private:
   void forward(const std::array<Mat3, kNumJoints>& local, const Vec3& translation, Pose& pose) const;
-  void solve_limb(Pose& pose, std::array<Mat3, kNumJoints>& local, int root, int mid, int end,
-                  const Vec3& target, const Vec3& pole, const Vec3& flex_axis) const;
+  void solve_limb(Pose& pose, std::array<Mat3, kNumJoints>& local, int root, int mid, int end, const Vec3& target,
+                  const Vec3& pole, const Vec3& flex_axis) const;
 
   std::array<Vec3, kNumJoints> rest_;
   double thigh_, shin_;

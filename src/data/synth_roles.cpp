@@ -151,7 +151,7 @@ RoleSwitchingSequence synth_role_switching_sequence(uint64_t seed, int segments,
     const uint64_t segment_seed = r.next();
     out.classes.push_back(c);
     const auto pair = synth_sequence(c, segment_seed, segment_options).motion;  // actor 0:3, reactor 3:6
-    const int actor = (out.first_actor + s) % 2;                               // the person acting now
+    const int actor = (out.first_actor + s) % 2;                                // the person acting now
     if (s > 0) {  // the roles change when the new actor starts: its onset (frame 0 is dropped)
       const auto onset = std::llround(synth::sample_params(c, segment_seed, segment_options).onset * options.fps);
       out.switches.push_back(s * options.frames + std::max<int64_t>(0, onset - 1));
@@ -167,7 +167,8 @@ RoleSwitchingSequence synth_role_switching_sequence(uint64_t seed, int segments,
 
 void write_role_switching_dataset(const std::string& dir, int64_t train, int64_t test, const SynthOptions& options) {
   if (train < 1 || test < 1) fail("synth", "--train and --test must be at least 1");
-  if (options.frames < kBlendFrames + 1) fail("synth", "--frames (one segment) must be at least " + std::to_string(kBlendFrames + 1));
+  if (options.frames < kBlendFrames + 1)
+    fail("synth", "--frames (one segment) must be at least " + std::to_string(kBlendFrames + 1));
   if (!(options.fps > 0)) fail("synth", "--fps must be positive");
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
@@ -178,7 +179,8 @@ void write_role_switching_dataset(const std::string& dir, int64_t train, int64_t
     std::vector<RawSequence> sequences;
     for (int64_t i = 0; i < (split == 0 ? train : test); ++i) {
       check_interrupted();
-      const uint64_t seed = synth::Random(options.seed * 0x100000001B3ULL + (uint64_t(split) << 40) + (1ULL << 39) + uint64_t(i)).next();
+      const uint64_t seed =
+          synth::Random(options.seed * 0x100000001B3ULL + (uint64_t(split) << 40) + (1ULL << 39) + uint64_t(i)).next();
       const int segments = 3 + static_cast<int>(seed % 2);  // 3 or 4: at least two switches
       auto seq = synth_role_switching_sequence(seed, segments, options);
       char key[48];

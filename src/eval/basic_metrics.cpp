@@ -13,9 +13,9 @@ torch::Tensor canonical_joints(const Skeleton& skeleton, const torch::Tensor& pa
   auto pairs = pairs_in.to(torch::kFloat64);
   if (pairs.dim() != 4 || pairs.size(2) != kNumRows || pairs.size(3) != 6)
     fail("canonical_joints", "pairs must be [N,T,56,6], got " + c10::str(pairs.sizes()));
-  auto joints = pair_joints(skeleton, pairs).transpose(1, 2);                              // [N,2,T,55,3]
-  auto undo = yaw_rotation(-clip_frame_of(pairs).select(-1, 3));                            // [N,3,3] R_y(-yaw)
-  auto origin = joints.select(1, 0).select(1, 0).select(1, 0).clone();                       // actor pelvis, frame 0
+  auto joints = pair_joints(skeleton, pairs).transpose(1, 2);           // [N,2,T,55,3]
+  auto undo = yaw_rotation(-clip_frame_of(pairs).select(-1, 3));        // [N,3,3] R_y(-yaw)
+  auto origin = joints.select(1, 0).select(1, 0).select(1, 0).clone();  // actor pelvis, frame 0
   origin.select(-1, 1).zero_();
   auto centred = joints - origin.reshape({-1, 1, 1, 1, 3});
   return torch::matmul(centred, undo.transpose(-1, -2).reshape({-1, 1, 1, 3, 3}));
@@ -74,7 +74,8 @@ double per_actor_diversity(const torch::Tensor& features) {
   return (distances.sum({1, 2}) / double(K * (K - 1))).mean().item<double>();
 }
 
-double multimodality(const torch::Tensor& features, const torch::Tensor& labels_in, int64_t num_classes, int64_t times) {
+double multimodality(const torch::Tensor& features, const torch::Tensor& labels_in, int64_t num_classes,
+                     int64_t times) {
   if (features.size(0) != labels_in.size(0) || num_classes < 1)
     fail("multimodality", "needs one label per row and at least one class");
   auto f = features.to(torch::kFloat64);

@@ -17,8 +17,10 @@ torch::Tensor first_pairs(const RawDataset& d, int64_t n, int64_t T, bool swap) 
   std::vector<torch::Tensor> out;
   for (int64_t i = 0; i < std::min<int64_t>(n, d.sequences.size()); ++i) {
     auto m = d.sequences[i].motion;
-    if (m.size(0) >= T) m = m.narrow(0, 0, T);
-    else m = torch::cat({m, m.narrow(0, m.size(0) - 1, 1).expand({T - m.size(0), kNumRows, 6})});
+    if (m.size(0) >= T)
+      m = m.narrow(0, 0, T);
+    else
+      m = torch::cat({m, m.narrow(0, m.size(0) - 1, 1).expand({T - m.size(0), kNumRows, 6})});
     if (swap) m = torch::cat({m.narrow(-1, 3, 3), m.narrow(-1, 0, 3)}, -1);
     out.push_back(m);
   }
@@ -56,19 +58,22 @@ torch::Tensor partner_features(const torch::Tensor& train_pairs) { return pair_t
 }  // namespace
 
 std::unique_ptr<PartnerModel> mirrored_partner(const Config& config, const torch::Tensor& train_pairs) {
-  auto start = partner_features(train_pairs).select(1, 0).select(1, kNumRows - 1).mean(0);  // [6] mean root row, frame 0
+  auto start =
+      partner_features(train_pairs).select(1, 0).select(1, kNumRows - 1).mean(0);  // [6] mean root row, frame 0
   // The frame (o_x, 0, o_z, pi): the known person turned by pi about the vertical, then moved there.
   auto turn = torch::stack({start[0], torch::zeros({}), start[2], torch::full({}, M_PI)}).to(torch::kFloat32);
-  return std::make_unique<TrivialPartner>(config, "baseline: mirrored known person", [turn](const torch::Tensor& known) {
-    return features_from_clip_frame(known, turn.to(known.dtype()).expand({known.size(0), kClipFrameDim}));
-  });
+  return std::make_unique<TrivialPartner>(
+      config, "baseline: mirrored known person", [turn](const torch::Tensor& known) {
+        return features_from_clip_frame(known, turn.to(known.dtype()).expand({known.size(0), kClipFrameDim}));
+      });
 }
 
 std::unique_ptr<PartnerModel> mean_partner(const Config& config, const torch::Tensor& train_pairs) {
   auto mean = partner_features(train_pairs).mean(0);  // [T,56,6]
   return std::make_unique<TrivialPartner>(config, "baseline: mean partner", [mean](const torch::Tensor& known) {
     const int64_t B = known.size(0), T = known.size(1), have = mean.size(0);
-    auto m = T <= have ? mean.narrow(0, 0, T) : torch::cat({mean, mean.narrow(0, have - 1, 1).expand({T - have, kNumRows, 6})});
+    auto m = T <= have ? mean.narrow(0, 0, T)
+                       : torch::cat({mean, mean.narrow(0, have - 1, 1).expand({T - have, kNumRows, 6})});
     return m.to(known.dtype()).unsqueeze(0).expand({B, T, kNumRows, 6});
   });
 }
@@ -146,7 +151,7 @@ EvalResult evaluate_generation(const PartnerModel& model, const RawDataset& test
             row("baseline: mirrored known person", mirror), row("baseline: mean partner", mean)};
   if (o.per_actor >= 2) {  // per_actor partners of every known person, side by side
     const int64_t K = o.per_actor;
-    auto asked = generate_all(model, test_pairs.repeat_interleave(K, 0), o);  // [N*K,T,56,6]
+    auto asked = generate_all(model, test_pairs.repeat_interleave(K, 0), o);    // [N*K,T,56,6]
     auto descriptors = reaction_descriptor(canonical_joints(skeleton, asked));  // [N*K,288]
     r.per_actor = o.per_actor;
     r.per_actor_diversity = per_actor_diversity(descriptors.reshape({N, K, descriptors.size(1)}));
@@ -157,17 +162,30 @@ EvalResult evaluate_generation(const PartnerModel& model, const RawDataset& test
 nlohmann::json to_json(const EvalResult& r) {
   nlohmann::json rows = nlohmann::json::array();
   for (const auto& row : r.rows)
-    rows.push_back({{"name", row.name}, {"mpjpe_m", row.mpjpe_m}, {"frechet", row.frechet}, {"diversity", row.diversity},
-                    {"if_percent", row.physical.if_percent}, {"iv_cm3", row.physical.iv_cm3},
-                    {"skate_cm", row.physical.skate_cm}, {"jitter_mm", row.physical.jitter_mm},
-                    {"contact_share", std::isnan(row.contact_share) ? nlohmann::json() : nlohmann::json(row.contact_share)}});
-  return {{"sequences", r.sequences}, {"frames", r.frames}, {"steps", r.steps}, {"guidance", r.guidance},
-          {"generate_seconds", r.generate_seconds},
-          {"ms_per_step_per_sequence", 1e3 * r.generate_seconds / std::max(1, r.steps) / std::max<int64_t>(1, r.sequences)},
-          {"direction", r.reverse ? "reverse" : "forward"}, {"model", r.model}, {"model_step", r.model_step},
-          {"per_actor", r.per_actor},
-          {"per_actor_diversity", std::isnan(r.per_actor_diversity) ? nlohmann::json() : nlohmann::json(r.per_actor_diversity)},
-          {"rows", rows}};
+    rows.push_back(
+        {{"name", row.name},
+         {"mpjpe_m", row.mpjpe_m},
+         {"frechet", row.frechet},
+         {"diversity", row.diversity},
+         {"if_percent", row.physical.if_percent},
+         {"iv_cm3", row.physical.iv_cm3},
+         {"skate_cm", row.physical.skate_cm},
+         {"jitter_mm", row.physical.jitter_mm},
+         {"contact_share", std::isnan(row.contact_share) ? nlohmann::json() : nlohmann::json(row.contact_share)}});
+  return {
+      {"sequences", r.sequences},
+      {"frames", r.frames},
+      {"steps", r.steps},
+      {"guidance", r.guidance},
+      {"generate_seconds", r.generate_seconds},
+      {"ms_per_step_per_sequence", 1e3 * r.generate_seconds / std::max(1, r.steps) / std::max<int64_t>(1, r.sequences)},
+      {"direction", r.reverse ? "reverse" : "forward"},
+      {"model", r.model},
+      {"model_step", r.model_step},
+      {"per_actor", r.per_actor},
+      {"per_actor_diversity",
+       std::isnan(r.per_actor_diversity) ? nlohmann::json() : nlohmann::json(r.per_actor_diversity)},
+      {"rows", rows}};
 }
 
 }  // namespace arflow
@@ -237,12 +255,12 @@ RecognitionEvalResult evaluate_recognition(const PartnerModel& model, const Reco
   const int64_t classes = recognizer.num_classes();
   if (static_cast<int64_t>(test.classes.size()) != classes)
     fail_field("recognizer", "was trained on " + std::to_string(classes) + " classes, " + test.path + " has " +
-                             std::to_string(test.classes.size()));
+                                 std::to_string(test.classes.size()));
   if (test.sequences.size() < 2) fail(test.path, "needs at least 2 test sequences");
   const int64_t T = recognizer.clip_frames();
   if (T > model.config().model.max_frames)
     fail_field("recognizer", "its clips of " + std::to_string(T) + " frames are longer than the model's max_frames (" +
-                             std::to_string(model.config().model.max_frames) + ")");
+                                 std::to_string(model.config().model.max_frames) + ")");
   const bool reverse = o.generate.reverse, conditioned = model.config().model.num_classes > 0;
   const int64_t n = test.sequences.size(), N = o.samples;
   auto pairs = first_pairs(test, n, T);  // [n,T,56,6] actor channels first
@@ -299,7 +317,8 @@ RecognitionEvalResult evaluate_recognition(const PartnerModel& model, const Reco
       auto recognised = recognizer.run(generated_pairs);
       RepeatMetrics g = recognition_metrics(recognised, chosen_labels, classes);
       g.fid = frechet_distance(real_r.features, recognised.features);
-      g.physical = physical_metrics(canonical_joints(skeleton, reverse ? swap_persons(generated_pairs) : generated_pairs));
+      g.physical =
+          physical_metrics(canonical_joints(skeleton, reverse ? swap_persons(generated_pairs) : generated_pairs));
       generated_rows[m].push_back(g);
       if (m == 0) generated_features.push_back(recognised.features);
     }
@@ -325,11 +344,13 @@ RecognitionEvalResult evaluate_recognition(const PartnerModel& model, const Reco
   result.model = model.describe();
   result.model_step = model.step();
   result.guidance = describe(o.generate.guidance);
-  result.recognizer = "stgcn " + recognizer.config().name + " (width " + std::to_string(recognizer.config().model.d_model) + ")";
+  result.recognizer =
+      "stgcn " + recognizer.config().name + " (width " + std::to_string(recognizer.config().model.d_model) + ")";
   result.recognizer_step = recognizer.step();
   result.ms_per_frame = 1e3 * seconds / std::max(1, o.repeats) / double(N * T);
   result.rows = {summarise("Real", real_rows, train != nullptr)};
-  for (size_t m = 0; m < generators.size(); ++m) result.rows.push_back(summarise(generators[m]->describe(), generated_rows[m], true));
+  for (size_t m = 0; m < generators.size(); ++m)
+    result.rows.push_back(summarise(generators[m]->describe(), generated_rows[m], true));
   return result;
 }
 
@@ -339,16 +360,29 @@ nlohmann::json to_json(const RecognitionEvalResult& r) {
   };
   nlohmann::json rows = nlohmann::json::array();
   for (const auto& row : r.rows)
-    rows.push_back({{"name", row.name}, {"fid", row.has_fid ? interval(row.fid) : nlohmann::json()},
-                    {"accuracy", interval(row.accuracy)}, {"diversity", interval(row.diversity)},
-                    {"multimodality", interval(row.multimodality)}, {"if", interval(row.if_percent)},
-                    {"iv", interval(row.iv_cm3)}, {"skate", interval(row.skate_cm)},
+    rows.push_back({{"name", row.name},
+                    {"fid", row.has_fid ? interval(row.fid) : nlohmann::json()},
+                    {"accuracy", interval(row.accuracy)},
+                    {"diversity", interval(row.diversity)},
+                    {"multimodality", interval(row.multimodality)},
+                    {"if", interval(row.if_percent)},
+                    {"iv", interval(row.iv_cm3)},
+                    {"skate", interval(row.skate_cm)},
                     {"jitter", interval(row.jitter_mm)}});
-  return {{"samples", r.samples}, {"repeats", r.repeats}, {"frames", r.frames}, {"test_sequences", r.test_sequences},
-          {"steps", r.steps}, {"direction", r.reverse ? "reverse" : "forward"}, {"guidance", r.guidance},
-          {"model", r.model}, {"model_step", r.model_step}, {"recognizer", r.recognizer},
-          {"recognizer_step", r.recognizer_step}, {"ms_per_frame", r.ms_per_frame},
-          {"units", {{"if", "% of frames"}, {"iv", "cm^3 per frame"}, {"skate", "cm"}, {"jitter", "mm/frame^2"}}}, {"rows", rows}};
+  return {{"samples", r.samples},
+          {"repeats", r.repeats},
+          {"frames", r.frames},
+          {"test_sequences", r.test_sequences},
+          {"steps", r.steps},
+          {"direction", r.reverse ? "reverse" : "forward"},
+          {"guidance", r.guidance},
+          {"model", r.model},
+          {"model_step", r.model_step},
+          {"recognizer", r.recognizer},
+          {"recognizer_step", r.recognizer_step},
+          {"ms_per_frame", r.ms_per_frame},
+          {"units", {{"if", "% of frames"}, {"iv", "cm^3 per frame"}, {"skate", "cm"}, {"jitter", "mm/frame^2"}}},
+          {"rows", rows}};
 }
 
 }  // namespace arflow

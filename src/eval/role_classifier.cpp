@@ -1,7 +1,6 @@
 // The role classifier (role_classifier.h).
 #include "arflow/role_classifier.h"
 
-
 #include <filesystem>
 
 #include <nlohmann/json.hpp>
@@ -48,7 +47,8 @@ RoleClassifier RoleClassifier::load(const std::string& dir, const std::string& d
   if (!j.contains("hold") || !j["hold"].is_number_integer() || j["hold"].get<int64_t>() < 0)
     fail(marker, "needs \"hold\": a whole number of frames >= 0");
   auto recognizer = Recognizer::load(dir, device);
-  if (recognizer.num_classes() != 2) fail(dir, "is a recognizer of " + std::to_string(recognizer.num_classes()) + " classes, not a role classifier (2)");
+  if (recognizer.num_classes() != 2)
+    fail(dir, "is a recognizer of " + std::to_string(recognizer.num_classes()) + " classes, not a role classifier (2)");
   return RoleClassifier(std::move(recognizer), j["hold"].get<int64_t>());
 }
 

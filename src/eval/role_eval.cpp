@@ -14,9 +14,9 @@ namespace arflow {
 namespace {
 
 struct Segmented {
-  torch::Tensor acting;   // [T] int64, per frame (acting_person)
-  int first_actor = 0;    // segment k's actor: (first_actor + k) mod 2
-  int64_t length = 0;     // L
+  torch::Tensor acting;  // [T] int64, per frame (acting_person)
+  int first_actor = 0;   // segment k's actor: (first_actor + k) mod 2
+  int64_t length = 0;    // L
   std::vector<int64_t> classes;
 };
 
@@ -28,7 +28,8 @@ Segmented segments_of(const RawSequence& seq, const std::string& where) {
   Segmented s{acting, static_cast<int>(seq.attributes.at("first_actor")), static_cast<int64_t>(length->second), {}};
   for (int64_t k = 0; k * s.length < seq.motion.size(0); ++k) {
     const auto c = seq.attributes.find("class_" + std::to_string(k));
-    if (c == seq.attributes.end()) fail(where, "has no attribute class_" + std::to_string(k) + " (each segment's class)");
+    if (c == seq.attributes.end())
+      fail(where, "has no attribute class_" + std::to_string(k) + " (each segment's class)");
     s.classes.push_back(static_cast<int64_t>(c->second));
   }
   return s;
@@ -48,7 +49,7 @@ torch::Tensor segment_windows(const torch::Tensor& pair, const Segmented& s, boo
 }
 
 struct Windows {
-  std::vector<torch::Tensor> pairs;  // [S,L,56,6] per sequence, by role
+  std::vector<torch::Tensor> pairs;        // [S,L,56,6] per sequence, by role
   std::vector<torch::Tensor> given_first;  // the same, A (the given person) in channels 0:3
   std::vector<int64_t> labels;
   SegmentSteps steps;  // the partner's
@@ -61,8 +62,8 @@ struct Windows {
   }
 };
 
-RoleEvalRow score(const std::string& name, const Windows& w, const Recognizer& recognizer, const torch::Tensor& reference,
-                  const Skeleton& skeleton) {
+RoleEvalRow score(const std::string& name, const Windows& w, const Recognizer& recognizer,
+                  const torch::Tensor& reference, const Skeleton& skeleton) {
   auto pairs = torch::cat(w.pairs);  // [N,L,56,6]
   auto out = recognizer.run(pairs);
   auto labels = torch::tensor(w.labels, torch::kLong);
@@ -97,14 +98,17 @@ void SegmentSteps::add(const Skeleton& skeleton, const torch::Tensor& person, in
 }
 
 RoleEvalResult evaluate_role_switching(const std::string& model_dir, const Recognizer& recognizer,
-                                       const RoleClassifier* classifier, const RawDataset& test, const RawDataset* train,
-                                       const Skeleton& skeleton, const RoleEvalOptions& options, const std::string& device) {
+                                       const RoleClassifier* classifier, const RawDataset& test,
+                                       const RawDataset* train, const Skeleton& skeleton,
+                                       const RoleEvalOptions& options, const std::string& device) {
   check_role_request(options.roles, classifier != nullptr, false, read_run_config(model_dir), true);
   if (static_cast<int>(test.classes.size()) != recognizer.num_classes())
-    fail(test.path, "has " + std::to_string(test.classes.size()) + " classes, the recognizer " + std::to_string(recognizer.num_classes()));
+    fail(test.path, "has " + std::to_string(test.classes.size()) + " classes, the recognizer " +
+                        std::to_string(recognizer.num_classes()));
   const auto [model, engine] = load_role_run(model_dir, device);
   const bool arflow = engine != nullptr;
-  const int64_t n = options.samples > 0 ? std::min<int64_t>(options.samples, test.sequences.size()) : test.sequences.size();
+  const int64_t n =
+      options.samples > 0 ? std::min<int64_t>(options.samples, test.sequences.size()) : test.sequences.size();
   RoleEvalResult result;
   result.sequences = n;
   result.roles = options.roles;
@@ -123,7 +127,7 @@ RoleEvalResult evaluate_role_switching(const std::string& model_dir, const Recog
       torch::Tensor reverse = torch::full({given.size(0)}, options.roles == "reverse" ? 1 : 0, torch::kLong);
       if (options.roles == "auto") {
         const auto raw = classifier->raw_roles(given);
-        reverse = hold_roles(raw, classifier->hold());  // A reacting -> generate the actor
+        reverse = hold_roles(raw, classifier->hold());     // A reacting -> generate the actor
         agreement.add(raw, s.acting, classifier->hold());  // A reacts where B acts
       }
       partner = generate_with_roles(engine, given, reverse, options.stream, options.blend, false);
@@ -134,7 +138,8 @@ RoleEvalResult evaluate_role_switching(const std::string& model_dir, const Recog
       g.reverse = false;
       partner = generate_partners(*model, persons, g).reshape({S * s.length, kNumRows, 3});
       if (partner.size(0) < given.size(0))  // a last partial segment: not scored, repeat the last frame
-        partner = torch::cat({partner, partner[-1].unsqueeze(0).expand({given.size(0) - partner.size(0), kNumRows, 3})});
+        partner =
+            torch::cat({partner, partner[-1].unsqueeze(0).expand({given.size(0) - partner.size(0), kNumRows, 3})});
     }
     real.add(skeleton, seq.motion, s);
     generated.add(skeleton, torch::cat({given, partner}, -1), s);
@@ -146,7 +151,8 @@ RoleEvalResult evaluate_role_switching(const std::string& model_dir, const Recog
   torch::Tensor reference;
   if (train) {
     Windows train_windows;
-    for (const auto& seq : train->sequences) train_windows.add(skeleton, seq.motion, segments_of(seq, train->path + "[" + seq.key + "]"));
+    for (const auto& seq : train->sequences)
+      train_windows.add(skeleton, seq.motion, segments_of(seq, train->path + "[" + seq.key + "]"));
     reference = recognizer.run(torch::cat(train_windows.pairs)).features;
   }
   const auto real_features = recognizer.run(torch::cat(real.pairs)).features;
@@ -156,8 +162,9 @@ RoleEvalResult evaluate_role_switching(const std::string& model_dir, const Recog
   // baseline's noise), so the Real row is the same in every eval --roles of a test set.
   torch::manual_seed(options.stream.seed);
   result.rows.push_back(score("Real", real, recognizer, reference, skeleton));
-  const std::string name = arflow ? (options.roles == "auto" ? "ARFlow, role switching" : "ARFlow, " + options.roles + " only")
-                                  : "ReGenNet baseline, forward only";
+  const std::string name =
+      arflow ? (options.roles == "auto" ? "ARFlow, role switching" : "ARFlow, " + options.roles + " only")
+             : "ReGenNet baseline, forward only";
   result.rows.push_back(score(name, generated, recognizer, real_features, skeleton));
   return result;
 }
@@ -165,16 +172,21 @@ RoleEvalResult evaluate_role_switching(const std::string& model_dir, const Recog
 nlohmann::json to_json(const RoleEvalResult& r) {
   nlohmann::json rows = nlohmann::json::array();
   for (const auto& row : r.rows) {
-    nlohmann::json j = {{"name", row.name}, {"accuracy", row.accuracy}, {"diversity", row.diversity},
-                        {"multimodality", row.multimodality}, {"if", row.physical.if_percent},
-                        {"iv", row.physical.iv_cm3}, {"skate", row.physical.skate_cm},
+    nlohmann::json j = {{"name", row.name},
+                        {"accuracy", row.accuracy},
+                        {"diversity", row.diversity},
+                        {"multimodality", row.multimodality},
+                        {"if", row.physical.if_percent},
+                        {"iv", row.physical.iv_cm3},
+                        {"skate", row.physical.skate_cm},
                         {"jitter", row.physical.jitter_mm},
-                        {"boundary_step_m", row.boundary_step_m}, {"other_step_m", row.other_step_m}};
+                        {"boundary_step_m", row.boundary_step_m},
+                        {"other_step_m", row.other_step_m}};
     j["fid"] = row.has_fid ? nlohmann::json(row.fid) : nlohmann::json(nullptr);
     rows.push_back(j);
   }
   nlohmann::json j = {{"sequences", r.sequences}, {"windows", r.windows}, {"segment_frames", r.segment_frames},
-                      {"model", r.model}, {"roles", r.roles}, {"rows", rows}};
+                      {"model", r.model},         {"roles", r.roles},     {"rows", rows}};
   if (r.role_accuracy >= 0) j["role_accuracy"] = {{"raw", r.raw_role_accuracy}, {"held", r.role_accuracy}};
   return j;
 }

@@ -26,8 +26,8 @@ std::vector<int64_t> respaced_timesteps(int64_t steps, int64_t count) {
       for (int64_t t = 0; t < steps; t += stride) use.push_back(t);
       return use;
     }
-  fail_field("steps", "no even respacing of " + std::to_string(steps) + " diffusion steps gives " + std::to_string(count) +
-                      " (e.g. 2, 5, 10, 100)");
+  fail_field("steps", "no even respacing of " + std::to_string(steps) + " diffusion steps gives " +
+                          std::to_string(count) + " (e.g. 2, 5, 10, 100)");
 }
 
 DiffusionSchedule respace(const DiffusionSchedule& full, const std::vector<int64_t>& use) {
@@ -54,13 +54,14 @@ torch::Tensor rows(const torch::Tensor& values, const torch::Tensor& x) {
 }
 }  // namespace
 
-torch::Tensor diffuse(const DiffusionSchedule& s, const torch::Tensor& x_0, const torch::Tensor& k, const torch::Tensor& noise) {
+torch::Tensor diffuse(const DiffusionSchedule& s, const torch::Tensor& x_0, const torch::Tensor& k,
+                      const torch::Tensor& noise) {
   auto ac = s.alphas_cumprod.index_select(0, k.to(torch::kCPU));
   return rows(ac.sqrt(), x_0) * x_0 + rows((1 - ac).sqrt(), x_0) * noise;
 }
 
-torch::Tensor ancestral_step(const DiffusionSchedule& s, int64_t k, const torch::Tensor& x_t, const torch::Tensor& x0_hat,
-                             const torch::Tensor& noise) {
+torch::Tensor ancestral_step(const DiffusionSchedule& s, int64_t k, const torch::Tensor& x_t,
+                             const torch::Tensor& x0_hat, const torch::Tensor& noise) {
   const double beta = s.betas[k].item<double>(), ac = s.alphas_cumprod[k].item<double>();
   const double ac_prev = k > 0 ? s.alphas_cumprod[k - 1].item<double>() : 1.0;
   const double coef1 = beta * std::sqrt(ac_prev) / (1 - ac), coef2 = (1 - ac_prev) * std::sqrt(1 - beta) / (1 - ac);
@@ -75,7 +76,11 @@ namespace {
 class RegenNetModel : public PartnerModel {
  public:
   RegenNetModel(Config config, RegenNet net, FeatureStats stats, int64_t step, torch::Device device)
-      : config_(std::move(config)), net_(std::move(net)), stats_(std::move(stats)), step_(step), device_(device),
+      : config_(std::move(config)),
+        net_(std::move(net)),
+        stats_(std::move(stats)),
+        step_(step),
+        device_(device),
         full_(cosine_schedule()) {
     net_->to(device_);
     net_->eval();
@@ -88,14 +93,17 @@ class RegenNetModel : public PartnerModel {
   // known: the actor [B,T,336] raw -> the reactor [B,T,336]: from noise, options.steps ancestral
   // steps on the respaced schedule, each predicting x0 from the current sample and the actor.
   torch::Tensor generate(const torch::Tensor& known, const torch::Tensor&, const GenerateOptions& g) const override {
-    if (g.reverse) fail_field("reverse", "the regennet baseline is conditioned on the actor: it cannot generate the actor from a reaction");
+    if (g.reverse)
+      fail_field("reverse",
+                 "the regennet baseline is conditioned on the actor: it cannot generate the actor from a reaction");
     if (g.guidance.active())
       fail_field("guidance", "the regennet baseline samples without guidance or beta: pass --guidance none --beta 0");
     torch::NoGradGuard no_grad;
     auto net = net_;  // a handle: forward is not const
     const auto schedule = respace(full_, respaced_timesteps(full_.timesteps.size(), g.steps));
     auto actor = normalise(known.to(device_), stats_);
-    auto x = torch::randn(actor.sizes(), torch::kFloat32).to(device_);  // the CPU generator: --seed reproduces on any device
+    auto x =
+        torch::randn(actor.sizes(), torch::kFloat32).to(device_);  // the CPU generator: --seed reproduces on any device
     const int64_t B = actor.size(0);
     for (int64_t k = int64_t(schedule.timesteps.size()) - 1; k >= 0; --k) {
       auto t = torch::full({B}, double(schedule.timesteps[k]), torch::kFloat32);

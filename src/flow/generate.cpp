@@ -28,12 +28,15 @@ class ARFlowModel : public PartnerModel {
            (config_.model.causal ? "online" : "offline") + ")";
   }
 
-  torch::Tensor generate(const torch::Tensor& known, const torch::Tensor& labels, const GenerateOptions& g) const override {
+  torch::Tensor generate(const torch::Tensor& known, const torch::Tensor& labels,
+                         const GenerateOptions& g) const override {
     check_guidance(g.guidance);
     torch::NoGradGuard no_grad;
     auto net = net_;
     torch::Tensor l = labels.defined() ? labels.to(device_) : labels;
-    Predictor G = [net, l](const torch::Tensor& x_t, const torch::Tensor& t) mutable { return net->forward(x_t, t, l); };
+    Predictor G = [net, l](const torch::Tensor& x_t, const torch::Tensor& t) mutable {
+      return net->forward(x_t, t, l);
+    };
     if (g.wrap_predictor) G = g.wrap_predictor(G);
     SamplerOptions o;
     o.steps = g.steps;
@@ -90,7 +93,8 @@ void pack_weights(const std::string& dir, const std::string& out, const Config& 
 Config generator_config(const std::string& dir) {
   Config config = read_run_config(dir);
   if (config.method == "stgcn")
-    fail(dir + "/config.json", "is a recognizer run (arflow recognizer train), not a generator: give it as --recognizer");
+    fail(dir + "/config.json",
+         "is a recognizer run (arflow recognizer train), not a generator: give it as --recognizer");
   return config;
 }
 }  // namespace
@@ -117,8 +121,10 @@ void pack_run(const std::string& dir, const std::string& out) {
   std::error_code ec;
   std::filesystem::create_directories(out, ec);
   if (ec) fail(out, "cannot create the folder: " + ec.message());
-  if (config.method == "regennet") pack_weights<RegenNet>(dir, out, config);
-  else pack_weights<ARFlowNet>(dir, out, config);
+  if (config.method == "regennet")
+    pack_weights<RegenNet>(dir, out, config);
+  else
+    pack_weights<ARFlowNet>(dir, out, config);
   write_file_atomic(out + "/config.json", to_json(config).dump(2) + "\n");
   // The sampling defaults of a model folder (the CLI reads them) travel with its weights.
   if (std::filesystem::is_regular_file(dir + "/sampling.json"))
@@ -172,7 +178,7 @@ torch::Tensor generate_partner(const PartnerModel& model, const torch::Tensor& p
 torch::Tensor generate_partners(const PartnerModel& model, const torch::Tensor& persons, const GenerateOptions& options,
                                 const torch::Tensor& labels) {
   const int64_t B = persons.size(0), T = persons.size(1);
-  auto frame = clip_frame_of(persons);                                                     // [B,4]
+  auto frame = clip_frame_of(persons);  // [B,4]
   auto known = person_to_features(persons, frame).reshape({B, T, kFeatureDim});
   auto generated = model.generate(known, labels, options).reshape({B, T, kNumRows, 6});
   return features_to_person(generated, frame);

@@ -22,10 +22,13 @@ std::string describe(const GuidanceOptions& o) {
     s << v;
     return s.str();
   };
-  std::string kind = o.kind == GuidanceKind::ReGuid ? "re-guid" : o.kind == GuidanceKind::Traditional ? "traditional" : "none";
+  std::string kind = o.kind == GuidanceKind::ReGuid        ? "re-guid"
+                     : o.kind == GuidanceKind::Traditional ? "traditional"
+                                                           : "none";
   std::string out = kind;
   if (o.kind != GuidanceKind::None) {
-    out += " lambda_pene=" + num(o.lambda_pene) + " zeta=" + num(o.zeta) + " zeta_touch=" + num(o.zeta_touch < 0 ? o.zeta : o.zeta_touch);
+    out += " lambda_pene=" + num(o.lambda_pene) + " zeta=" + num(o.zeta) +
+           " zeta_touch=" + num(o.zeta_touch < 0 ? o.zeta : o.zeta_touch);
     if (o.kind == GuidanceKind::ReGuid) out += " w=" + num(o.w);
     out += " lambda_foot=" + num(o.lambda_foot);
   }
@@ -85,8 +88,8 @@ torch::Tensor GuidanceLoss::gradient(const torch::Tensor& generated_raw) const {
                  .squeeze(-1);
   }
   if (frames.size(0) == 0) return grad.view_as(generated_raw);
-  auto near = flat.index_select(0, frames).requires_grad_(true);                                 // [F',1,336]
-  auto other = known_joints_.reshape({B * T, 1, kNumJoints, 3}).index_select(0, frames);         // [F',1,55,3]
+  auto near = flat.index_select(0, frames).requires_grad_(true);                          // [F',1,336]
+  auto other = known_joints_.reshape({B * T, 1, kNumJoints, 3}).index_select(0, frames);  // [F',1,55,3]
   auto g = torch::autograd::grad({penetration_loss(joints(near), other, zeta_, zeta_touch_)}, {near})[0];
   return grad.index_copy_(0, frames, g).view_as(generated_raw);
 }
@@ -130,10 +133,12 @@ Ends ends_of(StepState& s, Direction direction) {
 torch::Tensor stochastic_next(const StepState& s, Direction direction, const GuidanceOptions& o, double sigma_min) {
   const double beta = o.beta;
   if (direction == Direction::Forward) {
-    auto d_mix = mixed_direction(s.x0_hat, s.x1_hat, random_direction(s.x0_hat - s.x1_hat, o.noise, o.beta_correlation), beta);
+    auto d_mix =
+        mixed_direction(s.x0_hat, s.x1_hat, random_direction(s.x0_hat - s.x1_hat, o.noise, o.beta_correlation), beta);
     return stochastic_reproject(s.x1_hat, s.x0_hat, d_mix, s.t_next, sigma_min);
   }
-  auto d_mix = mixed_direction(s.x1_hat, s.x0_hat, random_direction(s.x1_hat - s.x0_hat, o.noise, o.beta_correlation), beta);
+  auto d_mix =
+      mixed_direction(s.x1_hat, s.x0_hat, random_direction(s.x1_hat - s.x0_hat, o.noise, o.beta_correlation), beta);
   return stochastic_reproject_reverse(s.x0_hat, d_mix, s.t_next, sigma_min);
 }
 
@@ -146,7 +151,8 @@ GuidanceParts make_guidance(const GuidanceOptions& o, const Skeleton& skeleton, 
   if (!o.active()) return parts;
   const bool pushes = o.kind != GuidanceKind::None && o.lambda_pene > 0;
   std::shared_ptr<GuidanceLoss> loss;
-  if (pushes) loss = std::make_shared<GuidanceLoss>(skeleton, denormalise(x_start, stats), o.zeta, o.lambda_foot, o.zeta_touch);
+  if (pushes)
+    loss = std::make_shared<GuidanceLoss>(skeleton, denormalise(x_start, stats), o.zeta, o.lambda_foot, o.zeta_touch);
   const Direction direction = sampler.direction;
   const double sigma_min = sampler.sigma_min;
   auto through_g = std::make_shared<torch::Tensor>();  // traditional: grad_{x_t} L of this step
@@ -161,7 +167,8 @@ GuidanceParts make_guidance(const GuidanceOptions& o, const Skeleton& skeleton, 
         auto p = G(x, t);
         auto [x1_hat, x0_hat] = predicted_endpoints(p, x, t, endpoints);
         auto generated = endpoints.direction == Direction::Forward ? x1_hat : x0_hat;
-        *through_g = torch::autograd::grad({(*loss)(denormalise(generated, stats))}, {x})[0];  // Alg. 1 line 9, through G
+        *through_g =
+            torch::autograd::grad({(*loss)(denormalise(generated, stats))}, {x})[0];  // Alg. 1 line 9, through G
         return Prediction{p.x1_hat.defined() ? p.x1_hat.detach() : p.x1_hat,
                           p.x0_hat.defined() ? p.x0_hat.detach() : p.x0_hat, p.v.defined() ? p.v.detach() : p.v};
       };
@@ -172,11 +179,12 @@ GuidanceParts make_guidance(const GuidanceOptions& o, const Skeleton& skeleton, 
     if (o.kind == GuidanceKind::ReGuid) {
       auto e = ends_of(s, direction);
       if (pushes) e.generated = guided_endpoint(e.generated, *loss, stats, o.lambda_pene);  // Eq. 13
-      e.known = corrected_start(e.known, s.x_start, o.w);                                 // Eq. 14
+      e.known = corrected_start(e.known, s.x_start, o.w);                                   // Eq. 14
     }
     if (o.beta > 0) s.x_next = stochastic_next(s, direction, o, sigma_min);  // Eq. 16-17
     if (o.kind == GuidanceKind::Traditional && pushes) {
-      auto next = s.x_next.defined() ? s.x_next : reproject(s.x1_hat, s.x0_hat, s.t_next, sigma_min);  // Eq. 9 as Eq. 12
+      auto next =
+          s.x_next.defined() ? s.x_next : reproject(s.x1_hat, s.x0_hat, s.t_next, sigma_min);  // Eq. 9 as Eq. 12
       // raw x -= lambda grad_raw L, on normalised features: the normalised gradient over std^2
       auto std2 = stats.std.to(next.device()).pow(2);
       s.x_next = next - o.lambda_pene * *through_g / std2;

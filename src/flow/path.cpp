@@ -11,7 +11,8 @@ torch::Tensor expand_time(const torch::Tensor& t, const torch::Tensor& like) {
   return t.to(like.dtype()).reshape(shape);
 }
 
-torch::Tensor interpolate(const torch::Tensor& x_0, const torch::Tensor& x_1, const torch::Tensor& t, double sigma_min) {
+torch::Tensor interpolate(const torch::Tensor& x_0, const torch::Tensor& x_1, const torch::Tensor& t,
+                          double sigma_min) {
   auto T = expand_time(t, x_1);
   return T * x_1 + (1 - (1 - sigma_min) * T) * x_0;  // Eq. 4
 }
@@ -20,17 +21,20 @@ torch::Tensor target_velocity(const torch::Tensor& x_0, const torch::Tensor& x_1
   return x_1 - (1 - sigma_min) * x_0;  // Eq. 19
 }
 
-torch::Tensor velocity_from_x1(const torch::Tensor& x1_hat, const torch::Tensor& x_t, const torch::Tensor& t, double sigma_min) {
+torch::Tensor velocity_from_x1(const torch::Tensor& x1_hat, const torch::Tensor& x_t, const torch::Tensor& t,
+                               double sigma_min) {
   auto T = expand_time(t, x_t);
   return (x1_hat - (1 - sigma_min) * x_t) / (1 - (1 - sigma_min) * T);  // Eq. 7 / 21
 }
 
-torch::Tensor x1_from_velocity(const torch::Tensor& v, const torch::Tensor& x_t, const torch::Tensor& t, double sigma_min) {
+torch::Tensor x1_from_velocity(const torch::Tensor& v, const torch::Tensor& x_t, const torch::Tensor& t,
+                               double sigma_min) {
   auto T = expand_time(t, x_t);
   return (1 - sigma_min) * x_t + (1 - (1 - sigma_min) * T) * v;  // Eq. 23
 }
 
-torch::Tensor x0_from_x1(const torch::Tensor& x1_hat, const torch::Tensor& x_t, const torch::Tensor& t, double sigma_min) {
+torch::Tensor x0_from_x1(const torch::Tensor& x1_hat, const torch::Tensor& x_t, const torch::Tensor& t,
+                         double sigma_min) {
   auto T = expand_time(t, x_t);
   return x1_hat + (x_t - (1 + sigma_min * T) * x1_hat) / (1 - (1 - sigma_min) * T);  // Eq. 11
 }
@@ -39,12 +43,14 @@ torch::Tensor x0_from_velocity(const torch::Tensor& v, const torch::Tensor& x_t,
   return x_t - expand_time(t, x_t) * v;  // Eq. 4 - t * Eq. 19
 }
 
-torch::Tensor x1_from_x0(const torch::Tensor& x0_hat, const torch::Tensor& x_t, const torch::Tensor& t, double sigma_min) {
+torch::Tensor x1_from_x0(const torch::Tensor& x0_hat, const torch::Tensor& x_t, const torch::Tensor& t,
+                         double sigma_min) {
   auto T = expand_time(t, x_t);
   return (x_t - (1 - (1 - sigma_min) * T) * x0_hat) / T;  // Eq. 4 solved for x_1
 }
 
-torch::Tensor euler_step_x1(const torch::Tensor& x_t, const torch::Tensor& x1_hat, double t, double t_next, double sigma_min) {
+torch::Tensor euler_step_x1(const torch::Tensor& x_t, const torch::Tensor& x1_hat, double t, double t_next,
+                            double sigma_min) {
   const double den = 1 - (1 - sigma_min) * t;
   return (1 - (1 - sigma_min) * t_next) / den * x_t + (t_next - t) / den * x1_hat;  // Eq. 9 / 24
 }
@@ -61,14 +67,14 @@ torch::Tensor corrected_start(const torch::Tensor& x0_hat, const torch::Tensor& 
   return w * x0_hat + (1 - w) * x_0;  // Eq. 14
 }
 
-torch::Tensor mixed_direction(const torch::Tensor& x0_star, const torch::Tensor& x1_prime, const torch::Tensor& d_random,
-                              double beta) {
+torch::Tensor mixed_direction(const torch::Tensor& x0_star, const torch::Tensor& x1_prime,
+                              const torch::Tensor& d_random, double beta) {
   auto d = x0_star - x1_prime;
   return d + beta * (d_random - d);  // Eq. 16
 }
 
-torch::Tensor stochastic_reproject(const torch::Tensor& x1_prime, const torch::Tensor& x0_star, const torch::Tensor& d_mix,
-                                   double t_next, double sigma_min) {
+torch::Tensor stochastic_reproject(const torch::Tensor& x1_prime, const torch::Tensor& x0_star,
+                                   const torch::Tensor& d_mix, double t_next, double sigma_min) {
   return x1_prime + (1 - t_next) * d_mix + sigma_min * t_next * x0_star;  // Eq. 17
 }
 

@@ -22,9 +22,12 @@ constexpr double kDegrees = 180.0 / M_PI;
 torch::Tensor axis_rotation(char axis, const torch::Tensor& angle) {
   auto c = angle.cos(), s = angle.sin(), one = torch::ones_like(angle), zero = torch::zeros_like(angle);
   std::vector<torch::Tensor> m;
-  if (axis == 'X') m = {one, zero, zero, zero, c, -s, zero, s, c};
-  else if (axis == 'Y') m = {c, zero, s, zero, one, zero, -s, zero, c};
-  else m = {c, -s, zero, s, c, zero, zero, zero, one};
+  if (axis == 'X')
+    m = {one, zero, zero, zero, c, -s, zero, s, c};
+  else if (axis == 'Y')
+    m = {c, zero, s, zero, one, zero, -s, zero, c};
+  else
+    m = {c, -s, zero, s, c, zero, zero, zero, one};
   auto sizes = angle.sizes().vec();
   sizes.insert(sizes.end(), {3, 3});
   return torch::stack(m, -1).reshape(sizes);
@@ -40,7 +43,8 @@ std::vector<std::vector<int>> children_of() {
 void append_numbers(std::string& s, const double* v, int n) {
   char buf[32];
   for (int i = 0; i < n; ++i) {
-    std::snprintf(buf, sizeof buf, "%s%.6f", s.empty() || s.back() == '\n' || s.back() == ' ' ? "" : " ", v[i] == 0 ? 0.0 : v[i]);
+    std::snprintf(buf, sizeof buf, "%s%.6f", s.empty() || s.back() == '\n' || s.back() == ' ' ? "" : " ",
+                  v[i] == 0 ? 0.0 : v[i]);
     s += buf;
   }
 }
@@ -51,8 +55,9 @@ void append_joint(std::string& s, int j, const torch::TensorAccessor<double, 2>&
   s += pad + (j == 0 ? "ROOT " : "JOINT ") + kJointNames[j] + "\n" + pad + "{\n" + pad + "  OFFSET ";
   const double zero[3] = {0, 0, 0}, offset[3] = {offsets[j][0], offsets[j][1], offsets[j][2]};
   append_numbers(s, j == 0 ? zero : offset, 3);
-  s += "\n" + pad + (j == 0 ? "  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
-                            : "  CHANNELS 3 Zrotation Xrotation Yrotation\n");
+  s += "\n" + pad +
+       (j == 0 ? "  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
+               : "  CHANNELS 3 Zrotation Xrotation Yrotation\n");
   for (int child : children[j]) append_joint(s, child, offsets, children, depth + 1);
   if (children[j].empty()) {  // End Site: half the incoming bone, in its direction
     const double end[3] = {offset[0] / 2, offset[1] / 2, offset[2] / 2};
@@ -100,7 +105,7 @@ std::string bvh_text(const torch::Tensor& person_in, const Skeleton& skeleton, d
 
   const int64_t T = person.size(0);
   auto euler = euler_zxy_from_rotation(axis_angle_to_matrix(person.narrow(1, 0, kNumJoints))).contiguous();  // [T,55,3]
-  auto root = (person.select(1, kTranslationRow) + offsets[0]).contiguous();                                  // [T,3]
+  auto root = (person.select(1, kTranslationRow) + offsets[0]).contiguous();                                 // [T,3]
   auto e = euler.accessor<double, 3>();
   auto r = root.accessor<double, 2>();
   std::vector<int> order;
@@ -175,7 +180,7 @@ Tokens tokenize(const std::string& text, const std::string& where) {
 
 struct BvhJoint {
   std::string name;
-  int parent;                         // index into the file's joint list, -1 for the root
+  int parent;  // index into the file's joint list, -1 for the root
   double offset[3];
   std::vector<std::string> channels;  // e.g. Xposition, Zrotation
   int first_value;                    // index of its first channel within a frame's values
@@ -232,13 +237,17 @@ std::vector<int> match_smplx(const std::vector<BvhJoint>& joints, const std::str
   std::string missing;
   for (int j = 0; j < kNumJoints; ++j) {
     auto it = by_name.find(kJointNames[j]);
-    if (it == by_name.end()) missing += (missing.empty() ? "" : ", ") + std::string(kJointNames[j]);
-    else file_index[j] = it->second;
+    if (it == by_name.end())
+      missing += (missing.empty() ? "" : ", ") + std::string(kJointNames[j]);
+    else
+      file_index[j] = it->second;
   }
   if (!missing.empty() || joints.size() != size_t(kNumJoints)) {
     std::string what = "is not an SMPL-X skeleton:";
-    if (joints.size() != size_t(kNumJoints)) what += " it has " + std::to_string(joints.size()) + " joints, SMPL-X has 55;";
-    if (!missing.empty()) what += " no joint named " + missing.substr(0, 300) + " (arflow export --format bvh writes the names)";
+    if (joints.size() != size_t(kNumJoints))
+      what += " it has " + std::to_string(joints.size()) + " joints, SMPL-X has 55;";
+    if (!missing.empty())
+      what += " no joint named " + missing.substr(0, 300) + " (arflow export --format bvh writes the names)";
     fail(where, what);
   }
   for (int j = 1; j < kNumJoints; ++j) {
@@ -262,10 +271,11 @@ void check_static_positions(const std::vector<BvhJoint>& joints, const std::vect
       if (joint.channels[i].find("position") == std::string::npos) continue;
       const double offset = joint.offset[joint.channels[i][0] - 'X'];
       auto column = values.select(1, joint.first_value + int(i));
-      const double from_offset = (column - offset).abs().max().item<double>(), from_zero = column.abs().max().item<double>();
+      const double from_offset = (column - offset).abs().max().item<double>(),
+                   from_zero = column.abs().max().item<double>();
       if (from_offset > 1e-5 + 1e-4 * std::abs(offset) && from_zero > 1e-5)
-        fail(where, std::string("joint ") + kJointNames[j] + "'s " + joint.channels[i] + " channel moves it (by up to " +
-                        std::to_string(std::min(from_offset, from_zero)) +
+        fail(where, std::string("joint ") + kJointNames[j] + "'s " + joint.channels[i] +
+                        " channel moves it (by up to " + std::to_string(std::min(from_offset, from_zero)) +
                         "): arflow takes translation on the root only (export with root translation only)");
     }
   }
@@ -286,16 +296,17 @@ double offset_scale(const std::vector<BvhJoint>& joints, const std::vector<int>&
     ratios.push_back(lf / lo);
     const double cosine = lf > 0 ? (o[j][0] * f[0] + o[j][1] * f[1] + o[j][2] * f[2]) / (lo * lf) : -1;
     if (cosine < std::cos(30.0 / kDegrees))
-      fail(where, std::string("joint ") + kJointNames[j] + "'s rest offset points " +
-                      std::to_string(int(std::acos(std::clamp(cosine, -1.0, 1.0)) * kDegrees)) +
-                      " degrees away from SMPL-X's: another rest pose (arflow needs the SMPL-X T-pose rest, y up, facing +z)");
+      fail(where,
+           std::string("joint ") + kJointNames[j] + "'s rest offset points " +
+               std::to_string(int(std::acos(std::clamp(cosine, -1.0, 1.0)) * kDegrees)) +
+               " degrees away from SMPL-X's: another rest pose (arflow needs the SMPL-X T-pose rest, y up, facing +z)");
   }
   std::nth_element(ratios.begin(), ratios.begin() + ratios.size() / 2, ratios.end());
   const double median = ratios[ratios.size() / 2];
   if (median > 0.75 && median < 1.33) return 1.0;
   if (median > 75 && median < 133) return 0.01;
-  fail(where, "bone lengths are " + std::to_string(median) +
-                  "x SMPL-X's: neither metres nor centimetres of an SMPL-X body");
+  fail(where,
+       "bone lengths are " + std::to_string(median) + "x SMPL-X's: neither metres nor centimetres of an SMPL-X body");
 }
 
 }  // namespace
@@ -353,8 +364,8 @@ BvhMotion parse_bvh(const std::string& text, const std::string& where, const Ske
     person.select(1, j).copy_(matrix_to_axis_angle(rotation_from_euler(angles, order)));
     if (j == 0) {
       auto root_offset = torch::tensor({joint.offset[0], joint.offset[1], joint.offset[2]}, torch::kFloat64);
-      person.select(1, kTranslationRow).copy_((position + root_offset) * scale -
-                                              skeleton.rest_joints[0].to(torch::kFloat64));
+      person.select(1, kTranslationRow)
+          .copy_((position + root_offset) * scale - skeleton.rest_joints[0].to(torch::kFloat64));
     }
   }
   auto result = person.to(torch::kFloat32);

@@ -91,7 +91,8 @@ std::vector<Rgb> palette() {
 // What every frame shares (the camera is fixed): background, the floor below the horizon, its grid.
 Canvas draw_scenery(const Camera& camera, const GifOptions& o) {
   Canvas canvas(o.width, o.height, kBackground);
-  const Vec3 far = camera.project({camera.eye[0] + camera.forward[0] * 100, 0, camera.eye[2] + camera.forward[2] * 100});
+  const Vec3 far =
+      camera.project({camera.eye[0] + camera.forward[0] * 100, 0, camera.eye[2] + camera.forward[2] * 100});
   canvas.fill_rect(0, std::clamp(int(far[1]), 0, o.height), o.width - 1, o.height - 1, kFloor);
   const double x0 = std::round(camera.eye[0]), z0 = std::round(camera.eye[2]);
   for (double u = -8; u <= 8; u += 0.5)
@@ -122,13 +123,15 @@ Canvas draw_frame(const torch::TensorAccessor<double, 3>& joints, const Camera& 
   for (int p = 0; p < 2; ++p)
     for (int j = 1; j < kNumJoints; ++j) {
       const int q = kParents[j];
-      const Vec3 wa{joints[p][q][0], joints[p][q][1], joints[p][q][2]}, wb{joints[p][j][0], joints[p][j][1], joints[p][j][2]};
+      const Vec3 wa{joints[p][q][0], joints[p][q][1], joints[p][q][2]},
+          wb{joints[p][j][0], joints[p][j][1], joints[p][j][2]};
       const Vec3 a = camera.project(wa), b = camera.project(wb);
       if (a[2] <= 0.1 || b[2] <= 0.1) continue;
       bones.push_back({(a[2] + b[2]) / 2, a, b, camera.focal * kCapsuleRadius[j] / ((a[2] + b[2]) / 2), p});
       // shadow: the bone flattened onto the floor
       const Vec3 sa = camera.project({wa[0], 0, wa[2]}), sb = camera.project({wb[0], 0, wb[2]});
-      if (sa[2] > 0.1 && sb[2] > 0.1) canvas.line(sa[0], sa[1], sb[0], sb[1], 2 * bones.back().radius_px * 0.8, kShadow);
+      if (sa[2] > 0.1 && sb[2] > 0.1)
+        canvas.line(sa[0], sa[1], sb[0], sb[1], 2 * bones.back().radius_px * 0.8, kShadow);
     }
   std::sort(bones.begin(), bones.end(), [](const Bone& x, const Bone& y) { return x.depth > y.depth; });
   const double near = camera.project({joints[0][0][0], 0, joints[0][0][2]})[2] - 1.0;
@@ -150,7 +153,8 @@ void write_gif(const std::string& path, const torch::Tensor& pair_in, const Skel
 #ifdef ARFLOW_WITH_GIF
   auto pair = check_motion(pair_in, path).data;
   if (pair.dim() != 3 || pair.size(-1) != 6) fail(path, "a GIF shows one pair [T,56,6]");
-  if (o.width < 16 || o.height < 16 || o.width > 4096 || o.height > 4096) fail(path, "GIF size must be 16..4096 pixels");
+  if (o.width < 16 || o.height < 16 || o.width > 4096 || o.height > 4096)
+    fail(path, "GIF size must be 16..4096 pixels");
   const int64_t T = pair.size(0);
   auto joints = pair_joints(skeleton, pair);  // [T,2,55,3]
   auto hits = penetrating_frames(joints).contiguous();
@@ -161,18 +165,19 @@ void write_gif(const std::string& path, const torch::Tensor& pair_in, const Skel
 
   const auto colors = palette();
   std::map<uint32_t, uint8_t> index_of;
-  for (size_t i = 0; i < colors.size(); ++i) index_of[(colors[i].r << 16) | (colors[i].g << 8) | colors[i].b] = uint8_t(i);
+  for (size_t i = 0; i < colors.size(); ++i)
+    index_of[(colors[i].r << 16) | (colors[i].g << 8) | colors[i].b] = uint8_t(i);
   std::vector<GifColorType> map(256, GifColorType{0, 0, 0});
   for (size_t i = 0; i < colors.size(); ++i) map[i] = {colors[i].r, colors[i].g, colors[i].b};
 
   AtomicOutput out(path);
   int error = 0;
   // Closed on every path out (an error or Ctrl-C leaves no file: AtomicOutput removes the temp).
-  std::unique_ptr<GifFileType, void (*)(GifFileType*)> owner(
-      EGifOpenFileName(out.temp_path().c_str(), false, &error), [](GifFileType* g) {
-        int ignored = 0;
-        if (g) EGifCloseFile(g, &ignored);
-      });
+  std::unique_ptr<GifFileType, void (*)(GifFileType*)> owner(EGifOpenFileName(out.temp_path().c_str(), false, &error),
+                                                             [](GifFileType* g) {
+                                                               int ignored = 0;
+                                                               if (g) EGifCloseFile(g, &ignored);
+                                                             });
   GifFileType* gif = owner.get();
   if (!gif) fail(path, std::string("cannot create GIF: ") + GifErrorString(error));
   auto check = [&](int status, const char* what) {
@@ -190,7 +195,7 @@ void write_gif(const std::string& path, const torch::Tensor& pair_in, const Skel
   check(EGifPutExtensionTrailer(gif), "loop extension");
 
   std::vector<GifPixelType> previous, indices(size_t(o.width) * o.height);
-  std::unique_ptr<Progress> progress;  // a bar for the long ones
+  std::unique_ptr<Progress> progress;                                     // a bar for the long ones
   if (T >= 1500) progress = std::make_unique<Progress>("gif", T, T / 4);  // about 3 s and more
   // Browsers play delays under 2 cs as 10 cs: above 50 fps, keep every `stride`-th frame.
   const int64_t stride = std::max<int64_t>(1, int64_t(std::ceil(o.fps / 50.0 - 1e-9)));

@@ -32,8 +32,7 @@ Skeleton read_smplx_skeleton(const std::string& path) {
     for (int j = 1; j < kNumJoints; ++j)
       if (tree[0][j].item<int64_t>() != kParents[j])
         fail(path, "kintree_table: parent of joint " + std::to_string(j) + " is " +
-                       std::to_string(tree[0][j].item<int64_t>()) + ", SMPL-X has " +
-                       std::to_string(kParents[j]));
+                       std::to_string(tree[0][j].item<int64_t>()) + ", SMPL-X has " + std::to_string(kParents[j]));
   }
   auto J = torch::matmul(regressor, vertices).to(torch::kFloat32);
   if (!torch::isfinite(J).all().item<bool>()) fail(path, "rest joints are not finite");

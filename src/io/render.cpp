@@ -68,8 +68,8 @@ void Canvas::write_png(const std::string& path) const {
     fail(path, "PNG encoding failed");
   }
   png_init_io(png, file);
-  png_set_IHDR(png, info, width_, height_, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
-               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_IHDR(png, info, width_, height_, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+               PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);
   for (int y = 0; y < height_; ++y)
     png_write_row(png, const_cast<png_bytep>(&pixels_[static_cast<size_t>(y) * width_ * 3]));
@@ -136,7 +136,7 @@ Canvas contact_sheet(const torch::Tensor& pair_in, const Skeleton& skeleton, int
 }
 
 torch::Tensor penetrating_frames(const torch::Tensor& joints) {
-  auto actor = joints.select(-3, 0), reactor = joints.select(-3, 1);  // [...,T,55,3]
+  auto actor = joints.select(-3, 0), reactor = joints.select(-3, 1);                                  // [...,T,55,3]
   auto depth = torch::maximum(penetration_depth(actor, reactor), penetration_depth(reactor, actor));  // [...,T]
   return depth > kPenetratingDepth;
 }

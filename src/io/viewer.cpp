@@ -70,17 +70,20 @@ std::string viewer_html(const std::vector<ViewerMotion>& motions, const Skeleton
     if (pair.dim() != 3 || pair.size(-1) != 6) fail(motion.name, "the viewer shows pairs [T,56,6]");
     auto joints = pair_joints(skeleton, pair);  // [T,2,55,3]
     auto hits = penetrating_frames(joints).to(torch::kInt32).contiguous();
-    data["samples"].push_back({{"name", motion.name},
-                               {"frames", pair.size(0)},
-                               {"actor", joints_base64(joints.select(1, 0))},
-                               {"reactor", joints_base64(joints.select(1, 1))},
-                               {"penetrating", std::vector<int>(hits.data_ptr<int>(), hits.data_ptr<int>() + hits.numel())}});
+    data["samples"].push_back(
+        {{"name", motion.name},
+         {"frames", pair.size(0)},
+         {"actor", joints_base64(joints.select(1, 0))},
+         {"reactor", joints_base64(joints.select(1, 1))},
+         {"penetrating", std::vector<int>(hits.data_ptr<int>(), hits.data_ptr<int>() + hits.numel())}});
   }
   return "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
          "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
-         "<meta name=\"generator\" content=\"arflow " ARFLOW_VERSION "\">\n<title>arflow</title>\n</head>\n<body>\n"
+         "<meta name=\"generator\" content=\"arflow " ARFLOW_VERSION
+         "\">\n<title>arflow</title>\n</head>\n<body>\n"
          "<script type=\"application/json\" id=\"arflow-data\">" +
-         script_safe(data.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)) + "</script>\n<script>\n" + kViewerBundle + "\n</script>\n</body>\n</html>\n";
+         script_safe(data.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)) + "</script>\n<script>\n" +
+         kViewerBundle + "\n</script>\n</body>\n</html>\n";
 }
 
 void write_viewer(const std::string& path, const std::vector<ViewerMotion>& motions, const Skeleton& skeleton,

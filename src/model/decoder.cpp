@@ -12,8 +12,8 @@ namespace F = torch::nn::functional;
 
 torch::Tensor sinusoidal_embedding(const torch::Tensor& p, int64_t d) {
   auto half = torch::arange(0, d, 2, p.options().dtype(torch::kFloat32));
-  auto freq = torch::exp(half * (-std::log(10000.0) / d));                 // [d/2]
-  auto angle = p.to(torch::kFloat32).unsqueeze(-1) * freq;                 // [N,d/2]
+  auto freq = torch::exp(half * (-std::log(10000.0) / d));                                  // [d/2]
+  auto angle = p.to(torch::kFloat32).unsqueeze(-1) * freq;                                  // [N,d/2]
   return torch::stack({torch::sin(angle), torch::cos(angle)}, -1).reshape({p.size(0), d});  // interleaved
 }
 
@@ -68,7 +68,8 @@ SelfAttentionImpl::SelfAttentionImpl(int64_t d, int64_t heads_) : heads(heads_),
 namespace {
 // Scaled dot-product attention: q: [B,H,L,dh], k, v: [B,H,L_keys,dh], mask additive or undefined
 // -> [B,H,L,dh]
-torch::Tensor attend(const torch::Tensor& q, const torch::Tensor& k, const torch::Tensor& v, const torch::Tensor& mask) {
+torch::Tensor attend(const torch::Tensor& q, const torch::Tensor& k, const torch::Tensor& v,
+                     const torch::Tensor& mask) {
   auto scores = torch::matmul(q, k.transpose(-2, -1)) / std::sqrt(double(q.size(-1)));  // [B,H,L,L_keys]
   if (mask.defined()) scores = scores + mask;
   return torch::matmul(torch::softmax(scores, -1), v);
@@ -104,7 +105,8 @@ torch::Tensor SelfAttentionImpl::forward(const torch::Tensor& x, const torch::Te
 torch::Tensor SelfAttentionImpl::cross(const torch::Tensor& x, const torch::Tensor& memory) {
   const int64_t B = x.size(0), L = x.size(1), M = memory.size(1), d = heads * head_dim;
   auto q = torch::nn::functional::linear(x, in_proj->weight.narrow(0, 0, d), in_proj->bias.narrow(0, 0, d));
-  auto kv = torch::nn::functional::linear(memory, in_proj->weight.narrow(0, d, 2 * d), in_proj->bias.narrow(0, d, 2 * d));
+  auto kv =
+      torch::nn::functional::linear(memory, in_proj->weight.narrow(0, d, 2 * d), in_proj->bias.narrow(0, d, 2 * d));
   auto heads_of = [&](const torch::Tensor& t, int64_t n) { return t.reshape({B, n, heads, head_dim}).transpose(1, 2); };
   auto out = attend(heads_of(q, L), heads_of(kv.narrow(-1, 0, d), M), heads_of(kv.narrow(-1, d, d), M), {});
   return project(out_proj, out.transpose(1, 2).reshape({B, L, d}));
@@ -136,8 +138,8 @@ torch::Tensor TransformerLayerImpl::forward(const torch::Tensor& x, const torch:
 ARFlowNetImpl::ARFlowNetImpl(const ModelConfig& c) : config(c) {
   const int64_t d = c.d_model;
   input = register_module("input", torch::nn::Linear(kFeatureDim, d));
-  time_mlp = register_module("time_mlp", torch::nn::Sequential(torch::nn::Linear(d, d), torch::nn::SiLU(),
-                                                                torch::nn::Linear(d, d)));
+  time_mlp = register_module(
+      "time_mlp", torch::nn::Sequential(torch::nn::Linear(d, d), torch::nn::SiLU(), torch::nn::Linear(d, d)));
   if (c.num_classes > 0)  // index num_classes = "no label" (classifier-free dropout)
     label_embedding = register_module("label_embedding", torch::nn::Embedding(c.num_classes + 1, d));
   layers = register_module("layers", torch::nn::ModuleList());
@@ -173,7 +175,8 @@ torch::Tensor ARFlowNetImpl::embed_frames(const torch::Tensor& x_t, const std::v
   return project(input, x_t) + (rows.size() == 1 ? rows[0] : torch::stack(rows));  // [T,d] or [B,T,d]
 }
 
-torch::Tensor ARFlowNetImpl::run_layers(torch::Tensor h, const torch::Tensor& mask, const std::vector<CacheRefs>& per_layer) {
+torch::Tensor ARFlowNetImpl::run_layers(torch::Tensor h, const torch::Tensor& mask,
+                                        const std::vector<CacheRefs>& per_layer) {
   if (!per_layer.empty() && per_layer.size() != layers->size()) fail("model", "one CacheRefs per layer expected");
   for (size_t i = 0; i < layers->size(); ++i)
     h = layers[i]->as<TransformerLayer>()->forward(h, mask, per_layer.empty() ? CacheRefs{} : per_layer[i]);
@@ -193,12 +196,13 @@ Prediction ARFlowNetImpl::heads(const torch::Tensor& states) {
 
 Prediction ARFlowNetImpl::forward(const torch::Tensor& x_t, const torch::Tensor& t, const torch::Tensor& labels,
                                   const torch::Tensor& frame_valid) {
-  auto frames = embed_frames(x_t, {0});                                          // [B,T,d]
+  auto frames = embed_frames(x_t, {0});  // [B,T,d]
   const int64_t B = frames.size(0), T = frames.size(1);
-  auto h = torch::cat({embed_z(t, labels), frames}, 1);                          // [B,1+T,d]
-  torch::Tensor key_valid;  // z is always visible, so no query row is fully hidden
+  auto h = torch::cat({embed_z(t, labels), frames}, 1);  // [B,1+T,d]
+  torch::Tensor key_valid;                               // z is always visible, so no query row is fully hidden
   if (frame_valid.defined())
-    key_valid = torch::cat({torch::ones({B, 1}, frame_valid.options().dtype(torch::kBool)), frame_valid.to(torch::kBool)}, 1);
+    key_valid =
+        torch::cat({torch::ones({B, 1}, frame_valid.options().dtype(torch::kBool)), frame_valid.to(torch::kBool)}, 1);
   auto mask = attention_mask(T + 1, T + 1, config.causal, key_valid, h.options());
   return heads(run_layers(h, mask).narrow(1, 1, T));
 }
@@ -226,15 +230,16 @@ void ARFlowNetImpl::prime(const torch::Tensor& t, const torch::Tensor& labels, s
 
 void ARFlowNetImpl::start_streams(const torch::Tensor& t, const torch::Tensor& labels, const torch::Tensor& x,
                                   const std::vector<std::vector<KVCache>*>& streams) {
-  if (x.size(0) != int64_t(streams.size()) || t.size(0) != x.size(0)) fail("model", "start_streams: one row per stream");
+  if (x.size(0) != int64_t(streams.size()) || t.size(0) != x.size(0))
+    fail("model", "start_streams: one row per stream");
   for (auto* stream : streams)
     for (auto& c : *stream) c.clear();
   auto h = torch::cat({embed_z(t, labels), embed_frames(x, {0})}, 1);  // [S,1+L,d]
   run_layers(h, {}, per_layer_refs(config, streams, layers->size()));  // one cache per row: causal within each
 }
 
-Prediction ARFlowNetImpl::forward_cached(const torch::Tensor& x_new, const torch::Tensor& t, const torch::Tensor& labels,
-                                         std::vector<KVCache>& caches) {
+Prediction ARFlowNetImpl::forward_cached(const torch::Tensor& x_new, const torch::Tensor& t,
+                                         const torch::Tensor& labels, std::vector<KVCache>& caches) {
   if (caches.empty() || caches[0].length() == 0) prime(t, labels, caches);
   const int64_t past = caches[0].length();  // tokens seen: z + earlier frames
   auto h = embed_frames(x_new, {past - 1});
@@ -243,7 +248,8 @@ Prediction ARFlowNetImpl::forward_cached(const torch::Tensor& x_new, const torch
   return heads(run_layers(h, mask, per_layer_refs(config, {&caches}, layers->size())));
 }
 
-Prediction ARFlowNetImpl::forward_streams(const torch::Tensor& x_new, const std::vector<std::vector<KVCache>*>& streams) {
+Prediction ARFlowNetImpl::forward_streams(const torch::Tensor& x_new,
+                                          const std::vector<std::vector<KVCache>*>& streams) {
   if (x_new.size(0) != int64_t(streams.size()) || x_new.size(1) != 1)
     fail("model", "forward_streams takes one frame per stream: [S,1,336]");
   std::vector<int64_t> first;

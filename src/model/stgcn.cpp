@@ -38,9 +38,12 @@ torch::Tensor stgcn_partition_graph() {
     for (int w = 0; w < V; ++w) {
       if (hop[v][w] > max_hop) continue;
       const float weight = static_cast<float>(1.0 / degree[w]);
-      if (hop[v][w] == 0) a[0][v][w] = weight;
-      else if (hop[v][center] >= hop[w][center]) a[1][v][w] = weight;  // v as far from the root as w, or further
-      else a[2][v][w] = weight;
+      if (hop[v][w] == 0)
+        a[0][v][w] = weight;
+      else if (hop[v][center] >= hop[w][center])
+        a[1][v][w] = weight;  // v as far from the root as w, or further
+      else
+        a[2][v][w] = weight;
     }
   return A;
 }
@@ -79,17 +82,21 @@ torch::Tensor STGCNBlockImpl::forward(const torch::Tensor& x, const torch::Tenso
 
 STGCNImpl::STGCNImpl(int64_t num_classes, int64_t width, double input_variance_floor) {
   if (num_classes < 1 || width < 4 || width % 4 != 0)
-    fail("stgcn", "needs at least 1 class and a width divisible by 4, got " + std::to_string(num_classes) + " classes, width " +
-                      std::to_string(width));
+    fail("stgcn", "needs at least 1 class and a width divisible by 4, got " + std::to_string(num_classes) +
+                      " classes, width " + std::to_string(width));
   data_bn = register_module(
-      "data_bn", torch::nn::BatchNorm1d(torch::nn::BatchNormOptions(kPersons * kNumRows * kChannels).eps(input_variance_floor)));
+      "data_bn",
+      torch::nn::BatchNorm1d(torch::nn::BatchNormOptions(kPersons * kNumRows * kChannels).eps(input_variance_floor)));
   blocks = register_module("blocks", torch::nn::ModuleList());
   using R = STGCNBlockImpl::Residual;
-  struct Spec { int64_t in, out, stride; R residual; };
+  struct Spec {
+    int64_t in, out, stride;
+    R residual;
+  };
   const int64_t q = width / 4, h = width / 2;
-  const Spec specs[] = {{kChannels, q, 1, R::None}, {q, q, 1, R::Identity}, {q, q, 1, R::Identity},
-                        {q, q, 1, R::Identity},     {q, h, 2, R::Projection}, {h, h, 1, R::Identity},
-                        {h, h, 1, R::Identity},     {h, width, 2, R::Projection}, {width, width, 1, R::Identity},
+  const Spec specs[] = {{kChannels, q, 1, R::None},    {q, q, 1, R::Identity},       {q, q, 1, R::Identity},
+                        {q, q, 1, R::Identity},        {q, h, 2, R::Projection},     {h, h, 1, R::Identity},
+                        {h, h, 1, R::Identity},        {h, width, 2, R::Projection}, {width, width, 1, R::Identity},
                         {width, width, 1, R::Identity}};
   for (size_t i = 0; i < std::size(specs); ++i) {
     const auto& s = specs[i];
@@ -104,7 +111,8 @@ STGCNImpl::STGCNImpl(int64_t num_classes, int64_t width, double input_variance_f
 Recognition STGCNImpl::forward(const torch::Tensor& x_0, const torch::Tensor& x_1) {
   const int64_t N = x_0.size(0), T = x_0.size(1), V = kNumRows, C = kChannels;
   if (x_0.sizes() != x_1.sizes() || x_0.dim() != 3 || x_0.size(2) != kFeatureDim)
-    fail("stgcn", "expects two [N,T,336] feature tensors, got " + c10::str(x_0.sizes()) + " and " + c10::str(x_1.sizes()));
+    fail("stgcn",
+         "expects two [N,T,336] feature tensors, got " + c10::str(x_0.sizes()) + " and " + c10::str(x_1.sizes()));
   auto x = torch::stack({x_0, x_1}, 1).view({N, kPersons, T, V, C});
   x = x.permute({0, 1, 3, 4, 2}).reshape({N, kPersons * V * C, T});  // BN channel = (person, node, channel)
   x = data_bn->forward(x).view({N, kPersons, V, C, T}).permute({0, 1, 3, 4, 2}).reshape({N * kPersons, C, T, V});

@@ -166,13 +166,15 @@ torch::Tensor pair_joints(const Skeleton& skeleton, const torch::Tensor& pair) {
 
 CheckedMotion check_motion(const torch::Tensor& motion, const std::string& where) {
   if (!motion.is_floating_point())
-    fail(where, std::string("motion must be float32 (or float64), got ") +
-                    c10::toString(motion.scalar_type()));
+    fail(where, std::string("motion must be float32 (or float64), got ") + c10::toString(motion.scalar_type()));
   auto s = motion.sizes();
   MotionKind kind;
-  if (motion.dim() == 3 && s[1] == kNumRows && s[2] == 6) kind = MotionKind::Pair;
-  else if (motion.dim() == 4 && s[2] == kNumRows && s[3] == 6) kind = MotionKind::PairSamples;
-  else if (motion.dim() == 3 && s[1] == kNumRows && s[2] == 3) kind = MotionKind::Person;
+  if (motion.dim() == 3 && s[1] == kNumRows && s[2] == 6)
+    kind = MotionKind::Pair;
+  else if (motion.dim() == 4 && s[2] == kNumRows && s[3] == 6)
+    kind = MotionKind::PairSamples;
+  else if (motion.dim() == 3 && s[1] == kNumRows && s[2] == 3)
+    kind = MotionKind::Person;
   else
     fail(where, "motion has shape " + c10::str(s) +
                     ", expected [T,56,6] (a pair), [K,T,56,6] (K pairs) or [T,56,3] (one person)");
@@ -205,15 +207,16 @@ torch::Tensor resample_motion(const torch::Tensor& motion, double from_fps, doub
   const int64_t out_frames = int64_t(std::floor((T - 1) * to_fps / from_fps + 1e-9)) + 1;
   auto source = torch::arange(out_frames, torch::kFloat64) * (from_fps / to_fps);  // [T'] source frame times
   auto i0 = source.floor().to(torch::kLong).clamp_max(T - 1), i1 = (i0 + 1).clamp_max(T - 1);
-  auto w = (source - i0.to(torch::kFloat64)).to(motion.dtype());                    // [T']
-  auto a = motion.index_select(0, i0), b = motion.index_select(0, i1);            // [T',56,C]
+  auto w = (source - i0.to(torch::kFloat64)).to(motion.dtype());        // [T']
+  auto a = motion.index_select(0, i0), b = motion.index_select(0, i1);  // [T',56,C]
   std::vector<torch::Tensor> persons;
   for (int64_t c = 0; c < motion.size(2); c += 3) {
     auto ra = a.narrow(2, c, 3), rb = b.narrow(2, c, 3);
     auto q = slerp(matrix_to_quaternion(axis_angle_to_matrix(ra.narrow(1, 0, kNumJoints))),
                    matrix_to_quaternion(axis_angle_to_matrix(rb.narrow(1, 0, kNumJoints))),
                    w.unsqueeze(1).expand({out_frames, kNumJoints}));
-    auto translation = torch::lerp(ra.narrow(1, kTranslationRow, 1), rb.narrow(1, kTranslationRow, 1), w.view({-1, 1, 1}));
+    auto translation =
+        torch::lerp(ra.narrow(1, kTranslationRow, 1), rb.narrow(1, kTranslationRow, 1), w.view({-1, 1, 1}));
     persons.push_back(torch::cat({quaternion_to_axis_angle(q), translation}, 1));
   }
   return torch::cat(persons, 2);

@@ -23,8 +23,7 @@ void check_last_dims(const torch::Tensor& x, std::initializer_list<int64_t> dims
 // sqrt(max(x, 0)) with a zero (not infinite) gradient where x <= 0.
 torch::Tensor sqrt_positive_part(const torch::Tensor& x) {
   auto positive = x > 0;
-  return torch::where(positive, torch::sqrt(torch::where(positive, x, torch::ones_like(x))),
-                      torch::zeros_like(x));
+  return torch::where(positive, torch::sqrt(torch::where(positive, x, torch::ones_like(x))), torch::zeros_like(x));
 }
 
 }  // namespace
@@ -33,8 +32,12 @@ torch::Tensor skew(const torch::Tensor& v) {
   check_last_dims(v, {3}, "skew");
   auto x = v.select(-1, 0), y = v.select(-1, 1), z = v.select(-1, 2);
   auto o = torch::zeros_like(x);
-  return torch::stack({o, -z, y, z, o, -x, -y, x, o}, -1).reshape(
-      [&] { auto s = v.sizes().vec(); s.back() = 3; s.push_back(3); return s; }());
+  return torch::stack({o, -z, y, z, o, -x, -y, x, o}, -1).reshape([&] {
+    auto s = v.sizes().vec();
+    s.back() = 3;
+    s.push_back(3);
+    return s;
+  }());
 }
 
 torch::Tensor axis_angle_to_matrix(const torch::Tensor& aa) {
@@ -56,17 +59,15 @@ torch::Tensor matrix_to_quaternion(const torch::Tensor& R) {
   auto m = [&](int i, int j) { return R.select(-2, i).select(-1, j); };
   auto m00 = m(0, 0), m11 = m(1, 1), m22 = m(2, 2);
   // |q_k| * 2 for k = w, x, y, z
-  auto q_abs = sqrt_positive_part(torch::stack({1 + m00 + m11 + m22, 1 + m00 - m11 - m22,
-                                                1 - m00 + m11 - m22, 1 - m00 - m11 + m22}, -1));
-  auto w2 = q_abs.select(-1, 0), x2 = q_abs.select(-1, 1), y2 = q_abs.select(-1, 2),
-       z2 = q_abs.select(-1, 3);
+  auto q_abs = sqrt_positive_part(
+      torch::stack({1 + m00 + m11 + m22, 1 + m00 - m11 - m22, 1 - m00 + m11 - m22, 1 - m00 - m11 + m22}, -1));
+  auto w2 = q_abs.select(-1, 0), x2 = q_abs.select(-1, 1), y2 = q_abs.select(-1, 2), z2 = q_abs.select(-1, 3);
   // Four candidate quaternions (each scaled by 2|q_k|), one per pivot.
-  auto cands = torch::stack(
-      {torch::stack({w2 * w2, m(2, 1) - m(1, 2), m(0, 2) - m(2, 0), m(1, 0) - m(0, 1)}, -1),
-       torch::stack({m(2, 1) - m(1, 2), x2 * x2, m(1, 0) + m(0, 1), m(0, 2) + m(2, 0)}, -1),
-       torch::stack({m(0, 2) - m(2, 0), m(1, 0) + m(0, 1), y2 * y2, m(1, 2) + m(2, 1)}, -1),
-       torch::stack({m(1, 0) - m(0, 1), m(2, 0) + m(0, 2), m(2, 1) + m(1, 2), z2 * z2}, -1)},
-      -2);  // [...,4,4]
+  auto cands = torch::stack({torch::stack({w2 * w2, m(2, 1) - m(1, 2), m(0, 2) - m(2, 0), m(1, 0) - m(0, 1)}, -1),
+                             torch::stack({m(2, 1) - m(1, 2), x2 * x2, m(1, 0) + m(0, 1), m(0, 2) + m(2, 0)}, -1),
+                             torch::stack({m(0, 2) - m(2, 0), m(1, 0) + m(0, 1), y2 * y2, m(1, 2) + m(2, 1)}, -1),
+                             torch::stack({m(1, 0) - m(0, 1), m(2, 0) + m(0, 2), m(2, 1) + m(1, 2), z2 * z2}, -1)},
+                            -2);  // [...,4,4]
   auto denom = 2.0 * q_abs.clamp_min(0.1).unsqueeze(-1);
   cands = cands / denom;
   auto best = q_abs.argmax(-1, /*keepdim=*/true);  // [...,1]
@@ -93,9 +94,7 @@ torch::Tensor quaternion_to_axis_angle(const torch::Tensor& q_in) {
   return xyz * factor;
 }
 
-torch::Tensor matrix_to_axis_angle(const torch::Tensor& R) {
-  return quaternion_to_axis_angle(matrix_to_quaternion(R));
-}
+torch::Tensor matrix_to_axis_angle(const torch::Tensor& R) { return quaternion_to_axis_angle(matrix_to_quaternion(R)); }
 
 torch::Tensor matrix_to_rotation_6d(const torch::Tensor& R) {
   check_last_dims(R, {3, 3}, "matrix_to_rotation_6d");

@@ -5,22 +5,18 @@
 namespace arflow {
 
 const std::array<int, kNumJoints> kParents = {
-    -1, 0,  0,  0,  1,  2,  3,  4,  5,  6,  7,  8,  9,  9,  9,  12, 13, 14, 16,
-    17, 18, 19, 15, 15, 15, 20, 25, 26, 20, 28, 29, 20, 31, 32, 20, 34, 35, 20,
-    37, 38, 21, 40, 41, 21, 43, 44, 21, 46, 47, 21, 49, 50, 21, 52, 53};
+    -1, 0,  0,  0,  1,  2,  3,  4,  5,  6,  7,  8,  9,  9,  9,  12, 13, 14, 16, 17, 18, 19, 15, 15, 15, 20, 25, 26,
+    20, 28, 29, 20, 31, 32, 20, 34, 35, 20, 37, 38, 21, 40, 41, 21, 43, 44, 21, 46, 47, 21, 49, 50, 21, 52, 53};
 
 const std::array<const char*, kNumJoints> kJointNames = {
-    "pelvis",        "left_hip",      "right_hip",     "spine1",        "left_knee",
-    "right_knee",    "spine2",        "left_ankle",    "right_ankle",   "spine3",
-    "left_foot",     "right_foot",    "neck",          "left_collar",   "right_collar",
-    "head",          "left_shoulder", "right_shoulder", "left_elbow",   "right_elbow",
-    "left_wrist",    "right_wrist",   "jaw",           "left_eye",      "right_eye",
-    "left_index1",   "left_index2",   "left_index3",   "left_middle1",  "left_middle2",
-    "left_middle3",  "left_pinky1",   "left_pinky2",   "left_pinky3",   "left_ring1",
-    "left_ring2",    "left_ring3",    "left_thumb1",   "left_thumb2",   "left_thumb3",
-    "right_index1",  "right_index2",  "right_index3",  "right_middle1", "right_middle2",
-    "right_middle3", "right_pinky1",  "right_pinky2",  "right_pinky3",  "right_ring1",
-    "right_ring2",   "right_ring3",   "right_thumb1",  "right_thumb2",  "right_thumb3"};
+    "pelvis",       "left_hip",      "right_hip",     "spine1",         "left_knee",    "right_knee",   "spine2",
+    "left_ankle",   "right_ankle",   "spine3",        "left_foot",      "right_foot",   "neck",         "left_collar",
+    "right_collar", "head",          "left_shoulder", "right_shoulder", "left_elbow",   "right_elbow",  "left_wrist",
+    "right_wrist",  "jaw",           "left_eye",      "right_eye",      "left_index1",  "left_index2",  "left_index3",
+    "left_middle1", "left_middle2",  "left_middle3",  "left_pinky1",    "left_pinky2",  "left_pinky3",  "left_ring1",
+    "left_ring2",   "left_ring3",    "left_thumb1",   "left_thumb2",    "left_thumb3",  "right_index1", "right_index2",
+    "right_index3", "right_middle1", "right_middle2", "right_middle3",  "right_pinky1", "right_pinky2", "right_pinky3",
+    "right_ring1",  "right_ring2",   "right_ring3",   "right_thumb1",   "right_thumb2", "right_thumb3"};
 
 int joint_index(const std::string& name) {
   for (int j = 0; j < kNumJoints; ++j)
@@ -118,8 +114,8 @@ torch::Tensor Skeleton::offsets(torch::ScalarType dtype) const {
   auto rest_joints = this->rest_joints.to(dtype);
   auto parents = torch::tensor(std::vector<int64_t>(kParents.begin() + 1, kParents.end()));
   auto children = rest_joints.index({torch::indexing::Slice(1)});
-  return torch::cat({rest_joints.index({torch::indexing::Slice(0, 1)}),
-                     children - rest_joints.index_select(0, parents)});
+  return torch::cat(
+      {rest_joints.index({torch::indexing::Slice(0, 1)}), children - rest_joints.index_select(0, parents)});
 }
 
 Skeleton Skeleton::default_adult() {
@@ -137,36 +133,32 @@ Skeleton Skeleton::default_adult() {
 
 FkResult forward_kinematics(const Skeleton& skeleton, const torch::Tensor& rotations,
                             const torch::Tensor& translation) {
-  if (rotations.dim() < 3 || rotations.size(-3) != kNumJoints || rotations.size(-2) != 3 ||
-      rotations.size(-1) != 3)
+  if (rotations.dim() < 3 || rotations.size(-3) != kNumJoints || rotations.size(-2) != 3 || rotations.size(-1) != 3)
     fail("forward_kinematics", "rotations must be [...,55,3,3], got " + c10::str(rotations.sizes()));
   if (translation.size(-1) != 3 ||
-      translation.sizes().slice(0, translation.dim() - 1) !=
-          rotations.sizes().slice(0, rotations.dim() - 3))
-    fail("forward_kinematics", "translation must be [...,3] matching rotations " +
-                                   c10::str(rotations.sizes()) + ", got " +
-                                   c10::str(translation.sizes()));
+      translation.sizes().slice(0, translation.dim() - 1) != rotations.sizes().slice(0, rotations.dim() - 3))
+    fail("forward_kinematics", "translation must be [...,3] matching rotations " + c10::str(rotations.sizes()) +
+                                   ", got " + c10::str(translation.sizes()));
   const Levels& L = tree_levels();
   auto offsets = skeleton.offsets(rotations.scalar_type()).to(rotations.device());  // [55,3]
 
   // Level 0: the pelvis.
-  auto R_prev = rotations.narrow(-3, 0, 1);                                      // [...,1,3,3]
-  auto p_prev = (translation + offsets[0]).unsqueeze(-2);                        // [...,1,3]
+  auto R_prev = rotations.narrow(-3, 0, 1);                // [...,1,3,3]
+  auto p_prev = (translation + offsets[0]).unsqueeze(-2);  // [...,1,3]
   std::vector<torch::Tensor> R_levels{R_prev}, p_levels{p_prev};
   for (size_t l = 1; l < L.joints.size(); ++l) {
     auto joints = index_tensor(L.joints[l], rotations.device());
-    auto R_parent = R_prev.index_select(-3, index_tensor(L.parent_slot[l], rotations.device()));    // [...,n,3,3]
-    auto p_parent = p_prev.index_select(-2, index_tensor(L.parent_slot[l], rotations.device()));    // [...,n,3]
-    auto local = rotations.index_select(-3, joints);                             // [...,n,3,3]
-    auto offset = offsets.index_select(0, joints).unsqueeze(-1);                 // [n,3,1]
+    auto R_parent = R_prev.index_select(-3, index_tensor(L.parent_slot[l], rotations.device()));  // [...,n,3,3]
+    auto p_parent = p_prev.index_select(-2, index_tensor(L.parent_slot[l], rotations.device()));  // [...,n,3]
+    auto local = rotations.index_select(-3, joints);                                              // [...,n,3,3]
+    auto offset = offsets.index_select(0, joints).unsqueeze(-1);                                  // [n,3,1]
     R_prev = torch::matmul(R_parent, local);
     p_prev = p_parent + torch::matmul(R_parent, offset).squeeze(-1);
     R_levels.push_back(R_prev);
     p_levels.push_back(p_prev);
   }
   auto order = index_tensor(L.joint_order_to_level_order, rotations.device());
-  return {torch::cat(p_levels, -2).index_select(-2, order),
-          torch::cat(R_levels, -3).index_select(-3, order)};
+  return {torch::cat(p_levels, -2).index_select(-2, order), torch::cat(R_levels, -3).index_select(-3, order)};
 }
 
 }  // namespace arflow

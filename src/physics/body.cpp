@@ -9,22 +9,22 @@ namespace arflow {
 const std::array<float, kNumJoints> kCapsuleRadius = [] {
   std::array<float, kNumJoints> r{};
   const float body[25] = {
-      0.0f,                  // pelvis: no bone
-      0.09f,   0.09f,        // pelvis -> hips
-      0.11f,                 // pelvis -> spine1
-      0.07f,   0.07f,        // thighs
-      0.11f,                 // spine1 -> spine2
-      0.05f,   0.05f,        // shins
-      0.12f,                 // spine2 -> spine3 (chest)
-      0.04f,   0.04f,        // feet
-      0.05f,                 // neck
-      0.06f,   0.06f,        // spine3 -> collars
-      0.06f,                 // neck -> head
-      0.055f,  0.055f,       // collar -> shoulder
-      0.045f,  0.045f,       // upper arms
-      0.038f,  0.038f,       // forearms
-      0.06f,                 // jaw
-      0.09f,   0.09f,        // head -> eyes: the skull
+      0.0f,            // pelvis: no bone
+      0.09f,  0.09f,   // pelvis -> hips
+      0.11f,           // pelvis -> spine1
+      0.07f,  0.07f,   // thighs
+      0.11f,           // spine1 -> spine2
+      0.05f,  0.05f,   // shins
+      0.12f,           // spine2 -> spine3 (chest)
+      0.04f,  0.04f,   // feet
+      0.05f,           // neck
+      0.06f,  0.06f,   // spine3 -> collars
+      0.06f,           // neck -> head
+      0.055f, 0.055f,  // collar -> shoulder
+      0.045f, 0.045f,  // upper arms
+      0.038f, 0.038f,  // forearms
+      0.06f,           // jaw
+      0.09f,  0.09f,   // head -> eyes: the skull
   };
   for (int j = 0; j < 25; ++j) r[j] = body[j];
   for (int j = 25; j < kNumJoints; ++j) r[j] = (kParents[j] == 20 || kParents[j] == 21) ? 0.02f : 0.01f;
@@ -75,7 +75,7 @@ Capsules collision_capsules(const torch::Tensor& joints) {
 }
 
 AxisPoints axis_points(const Capsules& c, int k) {
-  auto u = ((torch::arange(k, c.start.options()) + 0.5) / k).view({k, 1});      // [k,1]
+  auto u = ((torch::arange(k, c.start.options()) + 0.5) / k).view({k, 1});    // [k,1]
   auto points = c.start.unsqueeze(-2) + u * (c.end - c.start).unsqueeze(-2);  // [...,C,k,3]
   auto sizes = c.start.sizes().vec();
   sizes[sizes.size() - 2] *= k;
@@ -101,7 +101,8 @@ torch::Tensor segment_segment_distance(const torch::Tensor& p1, const torch::Ten
   auto a = dot(d1, d1), e = dot(d2, d2), f = dot(d2, r), c = dot(d1, r), b = dot(d1, d2);
   auto a_safe = a.clamp_min(eps), e_safe = e.clamp_min(eps);
   auto denom = a * e - b * b;
-  auto s = torch::where(denom > 1e-9 * a * e, ((b * f - c * e) / denom.clamp_min(eps)).clamp(0, 1), torch::zeros_like(a));
+  auto s =
+      torch::where(denom > 1e-9 * a * e, ((b * f - c * e) / denom.clamp_min(eps)).clamp(0, 1), torch::zeros_like(a));
   auto t = (b * s + f) / e_safe;
   s = torch::where(t < 0, (-c / a_safe).clamp(0, 1), torch::where(t > 1, ((b - c) / a_safe).clamp(0, 1), s));
   t = t.clamp(0, 1);
@@ -112,7 +113,8 @@ torch::Tensor segment_segment_distance(const torch::Tensor& p1, const torch::Ten
 }
 
 torch::Tensor capsule_sdf(const torch::Tensor& points, const Capsules& c) {
-  auto distance = point_segment_distance(points.unsqueeze(-2), c.start.unsqueeze(-3), c.end.unsqueeze(-3));  // [...,P,C]
+  auto distance =
+      point_segment_distance(points.unsqueeze(-2), c.start.unsqueeze(-3), c.end.unsqueeze(-3));  // [...,P,C]
   return std::get<0>((distance - c.radius).min(-1));
 }
 
@@ -125,8 +127,8 @@ namespace {
 // penetration_depth of one batch of frames: a, b [N,55,3] -> [N]. Its intermediates are
 // [N,270,54,3]: the public function feeds it bounded chunks.
 torch::Tensor penetration_depth_chunk(const torch::Tensor& a_joints, const torch::Tensor& b_joints) {
-  auto on_b = axis_points(body_capsules(b_joints), 5);                                  // [N,270,3]
-  auto depth = on_b.radius - body_sdf(on_b.points, a_joints);                            // [N,270]
+  auto on_b = axis_points(body_capsules(b_joints), 5);         // [N,270,3]
+  auto depth = on_b.radius - body_sdf(on_b.points, a_joints);  // [N,270]
   return std::get<0>(depth.max(-1)).clamp_min(0);
 }
 

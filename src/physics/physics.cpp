@@ -13,7 +13,7 @@ namespace arflow {
 
 namespace {
 
-constexpr int64_t kChunkFrames = 256;      // frames at a time: pair tables [256,54,54] stay small
+constexpr int64_t kChunkFrames = 256;  // frames at a time: pair tables [256,54,54] stay small
 
 Capsules narrow_frames(const Capsules& c, int64_t first, int64_t n) {
   return {c.start.narrow(0, first, n), c.end.narrow(0, first, n), c.radius};
@@ -36,11 +36,13 @@ torch::Tensor overlapping_pairs(const Capsules& a_in, const Capsules& b_in) {
   const Capsules b{b_in.start.index_select(0, frames), b_in.end.index_select(0, frames), b_in.radius};
   auto centre = [](const Capsules& c) { return (c.start + c.end) / 2; };
   auto bound = [](const Capsules& c) { return (c.end - c.start).norm(2, -1) / 2 + c.radius; };  // [n',C]
-  auto gap = (centre(a).unsqueeze(-2) - centre(b).unsqueeze(-3)).norm(2, -1) - bound(a).unsqueeze(-1) - bound(b).unsqueeze(-2);
+  auto gap =
+      (centre(a).unsqueeze(-2) - centre(b).unsqueeze(-3)).norm(2, -1) - bound(a).unsqueeze(-1) - bound(b).unsqueeze(-2);
   auto near = (gap < 0).nonzero();  // [K',3]
   if (near.size(0) == 0) return near;
   auto f = near.select(1, 0), i = near.select(1, 1), j = near.select(1, 2);
-  auto d = segment_segment_distance(a.start.index({f, i}), a.end.index({f, i}), b.start.index({f, j}), b.end.index({f, j}));
+  auto d =
+      segment_segment_distance(a.start.index({f, i}), a.end.index({f, i}), b.start.index({f, j}), b.end.index({f, j}));
   auto keep = (d < a.radius.index_select(0, i) + b.radius.index_select(0, j)).nonzero().squeeze(-1);
   auto pairs = near.index_select(0, keep);
   pairs.select(1, 0).copy_(frames.index_select(0, pairs.select(1, 0)));  // back to the caller's frame numbers
@@ -113,8 +115,10 @@ size_t merge_spans(std::vector<Span>& spans) {
   std::sort(spans.begin(), spans.end(), [](const Span& p, const Span& q) { return p.lo < q.lo; });
   size_t n = 0;
   for (const auto& sp : spans) {
-    if (n > 0 && sp.lo <= spans[n - 1].hi) spans[n - 1].hi = std::max(spans[n - 1].hi, sp.hi);
-    else spans[n++] = sp;
+    if (n > 0 && sp.lo <= spans[n - 1].hi)
+      spans[n - 1].hi = std::max(spans[n - 1].hi, sp.hi);
+    else
+      spans[n++] = sp;
   }
   spans.resize(n);
   return n;
@@ -194,8 +198,10 @@ int64_t cells_inside_both(const Capsules& a, const Capsules& b, int64_t frame, c
     for (size_t i = 0, j = 0; i < p.size() && j < q.size();) {  // the overlaps of two sorted, disjoint span lists
       auto [first, last] = lattice_range(std::max(p[i].lo, q[j].lo), std::min(p[i].hi, q[j].hi), h);
       cells += std::max<int64_t>(0, last - first + 1);
-      if (p[i].hi < q[j].hi) ++i;
-      else ++j;
+      if (p[i].hi < q[j].hi)
+        ++i;
+      else
+        ++j;
     }
   }
   return cells;
@@ -229,8 +235,10 @@ Intersection intersect(const Capsules& a_in, const Capsules& b_in, double h) {
     for (int64_t k = 0; k < rows.size(0);) {  // one frame's pairs at a time
       const int64_t frame = rows[k][0];
       std::vector<bool> used_a(size_t(Ca), false), used_b(size_t(Cb), false);
-      for (; k < rows.size(0) && rows[k][0] == frame; ++k) used_a[size_t(rows[k][1])] = used_b[size_t(rows[k][2])] = true;
-      volume[first + frame] = double(cells_inside_both(a_data, b_data, first + frame, used_a, used_b, h, columns)) * h * h * h;
+      for (; k < rows.size(0) && rows[k][0] == frame; ++k)
+        used_a[size_t(rows[k][1])] = used_b[size_t(rows[k][2])] = true;
+      volume[first + frame] =
+          double(cells_inside_both(a_data, b_data, first + frame, used_a, used_b, h, columns)) * h * h * h;
     }
   }
   return out;
@@ -274,7 +282,8 @@ FootSteps foot_steps(const torch::Tensor& joints, const torch::Tensor& floor) {
   auto feet = foot_joints(joints);
   auto contact = foot_contacts(joints.detach(), floor);
   auto both = contact.narrow(-2, 1, T - 1) & contact.narrow(-2, 0, T - 1);
-  auto move = (feet.narrow(-3, 1, T - 1) - feet.narrow(-3, 0, T - 1)) * torch::tensor({1.0, 0.0, 1.0}, joints.options());
+  auto move =
+      (feet.narrow(-3, 1, T - 1) - feet.narrow(-3, 0, T - 1)) * torch::tensor({1.0, 0.0, 1.0}, joints.options());
   return {move, both};
 }
 
@@ -302,8 +311,7 @@ PhysicalMetrics physical_metrics(const torch::Tensor& joints_in) {
   if (joints.size(2) > 1) {
     auto steps = foot_steps(other, foot_floor(known));
     const auto contacts = steps.both.sum().item<int64_t>();
-    if (contacts > 0)
-      m.skate_cm = (steps.move.norm(2, -1) * steps.both).sum().item<double>() / double(contacts) * 100;
+    if (contacts > 0) m.skate_cm = (steps.move.norm(2, -1) * steps.both).sum().item<double>() / double(contacts) * 100;
   }
   if (joints.size(2) > 2) m.jitter_mm = joint_acceleration(other).norm(2, -1).mean().item<double>() * 1000;
   return m;
@@ -333,7 +341,8 @@ torch::Tensor reach_candidates(const Capsules& me, const Capsules& them, double 
 
 void check_pair_joints(const torch::Tensor& joints, const torch::Tensor& other, const char* who) {
   if (joints.sizes() != other.sizes() || joints.dim() < 3 || joints.size(-2) != kNumJoints || joints.size(-1) != 3)
-    fail(who, "two [...,T,55,3] of the same shape, got " + c10::str(joints.sizes()) + " and " + c10::str(other.sizes()));
+    fail(who,
+         "two [...,T,55,3] of the same shape, got " + c10::str(joints.sizes()) + " and " + c10::str(other.sizes()));
 }
 
 }  // namespace
@@ -367,27 +376,30 @@ torch::Tensor penetration_loss(const torch::Tensor& joints, const torch::Tensor&
   const auto points = axis_points(me, kPointsPerCapsule);  // [F,P,3]
   const int64_t P = points.points.size(1), k = kPointsPerCapsule;
   const auto candidates = reach_candidates(me, them, zeta * kPenetrationUnit);  // [K,3]
-  if (candidates.size(0) == 0) return (joints * 0).sum();  // zero, and still connected to `joints`
+  if (candidates.size(0) == 0) return (joints * 0).sum();                       // zero, and still connected to `joints`
   auto f = candidates.select(1, 0), i = candidates.select(1, 1), j = candidates.select(1, 2);
-  auto index = i.unsqueeze(-1) * k + torch::arange(k, i.options());                                  // [K,k] my points
-  auto p = points.points.index({f.unsqueeze(-1), index});                                             // [K,k,3]
-  auto clearance = point_segment_distance(p, them.start.index({f, j}).unsqueeze(1), them.end.index({f, j}).unsqueeze(1)) -
-                   them.radius.index_select(0, j).unsqueeze(-1) - points.radius.index_select(0, index.flatten()).view_as(index);
+  auto index = i.unsqueeze(-1) * k + torch::arange(k, i.options());  // [K,k] my points
+  auto p = points.points.index({f.unsqueeze(-1), index});            // [K,k,3]
+  auto clearance =
+      point_segment_distance(p, them.start.index({f, j}).unsqueeze(1), them.end.index({f, j}).unsqueeze(1)) -
+      them.radius.index_select(0, j).unsqueeze(-1) - points.radius.index_select(0, index.flatten()).view_as(index);
   // Each point's nearest candidate capsule (the SDF is the minimum over capsules), one per point
   // (ties, as at a joint where two capsules meet, keep the first): the candidates of one of my
   // capsules are consecutive rows, laid out densely over their capsules for an argmin.
   torch::Tensor nearest;  // [K,k] bool
   {
     torch::NoGradGuard no_grad;
-    auto rank = std::get<1>(torch::unique_consecutive(f * int64_t(me.start.size(1)) + i, true));  // [K] my capsule's row
+    auto rank =
+        std::get<1>(torch::unique_consecutive(f * int64_t(me.start.size(1)) + i, true));  // [K] my capsule's row
     const int64_t groups = rank.max().item<int64_t>() + 1, C = them.start.size(1);
     auto dense = torch::full({groups, C, k}, std::numeric_limits<double>::infinity(), clearance.options());
     dense.index_put_({rank, j}, clearance.detach());
-    auto best = dense.argmin(1);                                        // [groups,k]
-    nearest = best.index_select(0, rank) == j.unsqueeze(-1);           // [K,k]
+    auto best = dense.argmin(1);                              // [groups,k]
+    nearest = best.index_select(0, rank) == j.unsqueeze(-1);  // [K,k]
   }
   const auto touch = touch_capsules().to(i.device());
-  auto pair_zeta = torch::where(touch.index_select(0, i) | touch.index_select(0, j), torch::full_like(clearance.select(-1, 0), zeta_touch),
+  auto pair_zeta = torch::where(touch.index_select(0, i) | touch.index_select(0, j),
+                                torch::full_like(clearance.select(-1, 0), zeta_touch),
                                 torch::full_like(clearance.select(-1, 0), zeta_body));  // [K]
   auto hinge = torch::relu(pair_zeta.unsqueeze(-1) - clearance / kPenetrationUnit) * nearest;
   return hinge.sum() / (double(P) * kGuidanceFrames);

@@ -10,7 +10,8 @@ namespace arflow {
 torch::Device parse_device(const std::string& device) {
   if (device == "cpu") return torch::kCPU;
   if (device == "cuda") {
-    if (!torch::cuda::is_available()) fail_field("device", "cuda requested but this LibTorch has no usable CUDA device");
+    if (!torch::cuda::is_available())
+      fail_field("device", "cuda requested but this LibTorch has no usable CUDA device");
     return torch::kCUDA;
   }
   fail_field("device", "unknown device '" + device + "' (cpu or cuda)");

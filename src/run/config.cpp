@@ -16,16 +16,36 @@ nlohmann::json to_json(const Config& c) {
           {"method", c.method},
           {"sigma_min", c.sigma_min},
           {"normalise", c.normalise},
-          {"model", {{"layers", m.layers}, {"d_model", m.d_model}, {"heads", m.heads}, {"ff", m.ff},
-                     {"dropout", m.dropout}, {"max_frames", m.max_frames}, {"causal", m.causal},
-                     {"predict_v", m.predict_v}, {"x0_head", m.x0_head}, {"num_classes", m.num_classes},
-                     {"input_variance_floor", m.input_variance_floor}}},
-          {"train", {{"lr", t.lr}, {"warmup", t.warmup}, {"batch", t.batch}, {"clip_frames", t.clip_frames},
-                     {"grad_clip", t.grad_clip}, {"weight_decay", t.weight_decay}, {"ema", t.ema},
-                     {"lambda_inter", t.lambda_inter}, {"label_dropout", t.label_dropout},
-                     {"log_every", t.log_every}, {"save_every", t.save_every}, {"steps", t.steps}, {"origin", t.origin},
-                     {"lambda_place", t.lambda_place}, {"lambda_vel", t.lambda_vel},
-                     {"x0_joint_terms", t.x0_joint_terms}, {"vel_joints", t.vel_joints}}}};
+          {"model",
+           {{"layers", m.layers},
+            {"d_model", m.d_model},
+            {"heads", m.heads},
+            {"ff", m.ff},
+            {"dropout", m.dropout},
+            {"max_frames", m.max_frames},
+            {"causal", m.causal},
+            {"predict_v", m.predict_v},
+            {"x0_head", m.x0_head},
+            {"num_classes", m.num_classes},
+            {"input_variance_floor", m.input_variance_floor}}},
+          {"train",
+           {{"lr", t.lr},
+            {"warmup", t.warmup},
+            {"batch", t.batch},
+            {"clip_frames", t.clip_frames},
+            {"grad_clip", t.grad_clip},
+            {"weight_decay", t.weight_decay},
+            {"ema", t.ema},
+            {"lambda_inter", t.lambda_inter},
+            {"label_dropout", t.label_dropout},
+            {"log_every", t.log_every},
+            {"save_every", t.save_every},
+            {"steps", t.steps},
+            {"origin", t.origin},
+            {"lambda_place", t.lambda_place},
+            {"lambda_vel", t.lambda_vel},
+            {"x0_joint_terms", t.x0_joint_terms},
+            {"vel_joints", t.vel_joints}}}};
 }
 
 namespace {
@@ -68,9 +88,8 @@ void check_sizes(const Config& c, const std::string& where) {
 nlohmann::json checked_value(const nlohmann::json& base, const nlohmann::json& value, const std::string& key,
                              const std::string& where) {
   if (base.is_number_integer()) {
-    const bool whole = value.is_number_integer() ||
-                       (value.is_number_float() && std::isfinite(value.get<double>()) &&
-                        value.get<double>() == std::floor(value.get<double>()));
+    const bool whole = value.is_number_integer() || (value.is_number_float() && std::isfinite(value.get<double>()) &&
+                                                     value.get<double>() == std::floor(value.get<double>()));
     if (!whole) fail(where, key + " must be a whole number, got " + value.dump());
     const double v = value.get<double>();
     if (v < -2147483648.0 || v > 2147483647.0) fail(where, key + " is out of range: " + value.dump());
@@ -94,8 +113,10 @@ Config config_from_json(const nlohmann::json& j, const std::string& where) {
         for (auto it = over.begin(); it != over.end(); ++it) {
           const std::string key = path.empty() ? it.key() : path + "." + it.key();
           if (!base.contains(it.key())) fail(where, "unknown config field '" + key + "'");
-          if (base[it.key()].is_object()) overlay(base[it.key()], it.value(), key);
-          else base[it.key()] = checked_value(base[it.key()], it.value(), key, where);
+          if (base[it.key()].is_object())
+            overlay(base[it.key()], it.value(), key);
+          else
+            base[it.key()] = checked_value(base[it.key()], it.value(), key, where);
         }
       };
   overlay(merged, j, "");
@@ -106,14 +127,25 @@ Config config_from_json(const nlohmann::json& j, const std::string& where) {
     c.sigma_min = merged["sigma_min"];
     c.normalise = merged["normalise"];
     auto& m = merged["model"];
-    c.model = {m["layers"], m["d_model"], m["heads"], m["ff"], m["dropout"], m["max_frames"],
-               m["causal"], m["predict_v"], m["x0_head"], m["num_classes"], m["input_variance_floor"]};
+    c.model = {m["layers"],
+               m["d_model"],
+               m["heads"],
+               m["ff"],
+               m["dropout"],
+               m["max_frames"],
+               m["causal"],
+               m["predict_v"],
+               m["x0_head"],
+               m["num_classes"],
+               m["input_variance_floor"]};
     auto& t = merged["train"];
-    c.train = {t["lr"], t["warmup"], t["batch"], t["clip_frames"], t["grad_clip"], t["weight_decay"], t["ema"],
-               t["lambda_inter"], t["label_dropout"], t["log_every"], t["save_every"], t["steps"], t["origin"], t["lambda_place"],
-               t["lambda_vel"], t["x0_joint_terms"], t["vel_joints"]};
+    c.train = {
+        t["lr"],     t["warmup"],       t["batch"],         t["clip_frames"],    t["grad_clip"],  t["weight_decay"],
+        t["ema"],    t["lambda_inter"], t["label_dropout"], t["log_every"],      t["save_every"], t["steps"],
+        t["origin"], t["lambda_place"], t["lambda_vel"],    t["x0_joint_terms"], t["vel_joints"]};
     if (c.train.origin != "actor" && c.train.origin != "either") fail(where, "train.origin must be actor or either");
-    if (c.train.vel_joints != "all" && c.train.vel_joints != "root") fail(where, "train.vel_joints must be all or root");
+    if (c.train.vel_joints != "all" && c.train.vel_joints != "root")
+      fail(where, "train.vel_joints must be all or root");
     check_sizes(c, where);
     if (c.method != "arflow" && c.method != "regennet" && c.method != "stgcn")
       fail(where, "method must be arflow, regennet or stgcn");
@@ -149,9 +181,7 @@ Config config_preset(const std::string& name) {
   fail_field("config", "unknown config '" + name + "' (tiny, small, paper, or a .json file)");
 }
 
-Config read_config_file(const std::string& path) {
-  return config_from_json(read_json_file(path), path);
-}
+Config read_config_file(const std::string& path) { return config_from_json(read_json_file(path), path); }
 
 nlohmann::json architecture_of(const Config& c) {
   auto j = to_json(c)["model"];

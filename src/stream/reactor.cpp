@@ -22,14 +22,17 @@ Reactor::Reactor(std::shared_ptr<const StreamEngine> engine, const StreamOptions
   const auto& g = options_.generate;
   check_guidance(g.guidance);
   if (g.guidance.kind == GuidanceKind::Traditional)
-    fail_field("guidance", "traditional guidance differentiates G over the whole clip, which a stream does not have: use re-guid or none");
+    fail_field(
+        "guidance",
+        "traditional guidance differentiates G over the whole clip, which a stream does not have: use re-guid or none");
   if (g.guidance.lambda_foot > 0)
-    fail_field("lambda_foot", "the foot-slide term couples each frame to the next, which has not arrived when streaming: use 0");
+    fail_field("lambda_foot",
+               "the foot-slide term couples each frame to the next, which has not arrived when streaming: use 0");
   const Config& c = engine_->run().config;
   context_ = options_.context > 0 ? options_.context : c.train.clip_frames;
   if (options_.context < 0 || context_ > c.model.max_frames)
-    fail_field("context", "must be 1.." + std::to_string(c.model.max_frames) + " frames (the model's max_frames), got " +
-                          std::to_string(options_.context));
+    fail_field("context", "must be 1.." + std::to_string(c.model.max_frames) +
+                              " frames (the model's max_frames), got " + std::to_string(options_.context));
   const int classes = c.model.num_classes;
   if (classes > 0 && (options_.label < 0 || options_.label >= classes))
     fail_field("label", "this model is label-conditioned: give --label 0.." + std::to_string(classes - 1));
@@ -38,7 +41,8 @@ Reactor::Reactor(std::shared_ptr<const StreamEngine> engine, const StreamOptions
   sampler_.direction = g.reverse ? Direction::Reverse : Direction::Forward;
   sampler_.sigma_min = c.sigma_min;
   sampler_.x0_from_head = g.x0_from_head;
-  if (options_.fade < 0) fail_field("fade", "must be 0 (a hard slide) or more frames, got " + std::to_string(options_.fade));
+  if (options_.fade < 0)
+    fail_field("fade", "must be 0 (a hard slide) or more frames, got " + std::to_string(options_.fade));
   fade_ = std::min<int64_t>(options_.fade, drop() - 1);  // so that after a slide the next fade starts on a later frame
   reset();
 }
@@ -124,15 +128,16 @@ torch::Tensor Reactor::push_batch(const std::vector<Reactor*>& sessions, const t
   const int64_t S = int64_t(sessions.size());
   if (S == 0) fail("stream", "push_batch needs at least one session");
   if (frames_in.dim() != 3 || frames_in.size(0) != S || frames_in.size(1) != kNumRows || frames_in.size(2) != 3)
-    fail("stream", "push_batch takes [S,56,3] for S = " + std::to_string(S) + " sessions, got " + c10::str(frames_in.sizes()));
+    fail("stream",
+         "push_batch takes [S,56,3] for S = " + std::to_string(S) + " sessions, got " + c10::str(frames_in.sizes()));
   if (!torch::isfinite(frames_in).all().item<bool>()) fail("stream", "a frame has a NaN or infinite value");
   Reactor& first = *sessions[0];
   if (S > 1) {  // one session is always compatible with itself
     const std::string how = describe(first.options_.generate.guidance);
     for (auto* r : sessions)
       if (r->engine_ != first.engine_ || r->sampler_.steps != first.sampler_.steps ||
-          r->sampler_.direction != first.sampler_.direction || r->sampler_.x0_from_head != first.sampler_.x0_from_head ||
-          describe(r->options_.generate.guidance) != how)
+          r->sampler_.direction != first.sampler_.direction ||
+          r->sampler_.x0_from_head != first.sampler_.x0_from_head || describe(r->options_.generate.guidance) != how)
         fail("stream", "push_batch needs sessions of one engine with the same steps, direction and guidance");
   }
   torch::NoGradGuard no_grad;
@@ -147,8 +152,9 @@ torch::Tensor Reactor::push_batch(const std::vector<Reactor*>& sessions, const t
     clip_frames.push_back(r.frame_);
     if (!r.incoming_.empty()) fading.push_back(s);
   }
-  auto clip_frame = torch::stack(clip_frames);                                                  // [S,4]
-  auto x_start = normalise(person_to_features(frames, clip_frame).reshape({S, 1, kFeatureDim}), run.stats);  // [S,1,336]
+  auto clip_frame = torch::stack(clip_frames);  // [S,4]
+  auto x_start =
+      normalise(person_to_features(frames, clip_frame).reshape({S, 1, kFeatureDim}), run.stats);  // [S,1,336]
   // A failed pass leaves no token of this frame in any cache (the frame is not held either).
   std::vector<std::pair<KVCache*, int64_t>> used;
   for (auto* r : sessions)
@@ -189,7 +195,8 @@ torch::Tensor Reactor::push_batch(const std::vector<Reactor*>& sessions, const t
 
 std::pair<torch::Tensor, torch::Tensor> Reactor::run_steps(const std::vector<Reactor*>& sessions,
                                                            const torch::Tensor& x_start, bool incoming,
-                                                           std::vector<torch::Tensor>& drawn, const torch::Tensor& rows) {
+                                                           std::vector<torch::Tensor>& drawn,
+                                                           const torch::Tensor& rows) {
   Reactor& first = *sessions[0];
   const ARFlowRun& run = first.engine_->run();
   SamplerOptions o = first.sampler_;
@@ -197,7 +204,8 @@ std::pair<torch::Tensor, torch::Tensor> Reactor::run_steps(const std::vector<Rea
   size_t replayed = 0;
   guidance.noise = [&](const torch::Tensor& like) {
     if (rows.defined()) {  // the second pass: the first pass's draws, its rows of these sessions
-      if (replayed >= drawn.size()) fail("stream", "internal error: the crossfade's pass drew more noise than the first");
+      if (replayed >= drawn.size())
+        fail("stream", "internal error: the crossfade's pass drew more noise than the first");
       return drawn[replayed++].index_select(0, rows);
     }
     std::vector<torch::Tensor> per_session;  // each session draws its own rows

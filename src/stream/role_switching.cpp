@@ -1,7 +1,6 @@
 // Role switching: one model, two directions, a crossfade at each switch (role_switching.h).
 #include "arflow/role_switching.h"
 
-
 #include "arflow/checkpoint.h"
 #include "arflow/errors.h"
 #include "arflow/pair_layout.h"
@@ -17,8 +16,9 @@ void check_role_request(const std::string& roles, bool has_classifier, bool reve
   if (roles == "auto" && !has_classifier) fail_field("role_classifier", "is needed with --roles auto");
   if (roles != "auto" && has_classifier) fail_field("role_classifier", "is used only with --roles auto");
   if (run.method != "arflow" && !(baseline_forward && roles == "forward"))
-    fail_field("roles", "the " + run.method + " baseline is conditional: it generates only forward and cannot switch roles" +
-                        (baseline_forward ? " (--roles forward)" : ""));
+    fail_field("roles", "the " + run.method +
+                            " baseline is conditional: it generates only forward and cannot switch roles" +
+                            (baseline_forward ? " (--roles forward)" : ""));
   if (run.method == "arflow" && run.model.num_classes > 0)
     fail_field("roles", "needs an unconstrained model (no --condition label)");
 }

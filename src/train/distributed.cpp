@@ -79,7 +79,9 @@ const char* env(const char* name) {
   if (auto* level = static_cast<int32_t*>(dlsym(RTLD_DEFAULT, "_ZN3fLI17FLAGS_minloglevelE"))) *level = 3;
 }
 
-[[maybe_unused]] bool is_loopback(const std::string& host) { return host == "localhost" || host.rfind("127.", 0) == 0 || host == "::1"; }
+[[maybe_unused]] bool is_loopback(const std::string& host) {
+  return host == "localhost" || host.rfind("127.", 0) == 0 || host == "::1";
+}
 
 }  // namespace
 
@@ -90,14 +92,18 @@ DistributedOptions distributed_options(int rank, int world_size, const std::stri
   const bool rank_given = rank >= 0 || rank_env, world_given = world_size >= 0 || world_env;
   o.world_size = world_size >= 0 ? world_size : world_env ? parse_int(world_env, false, "", "WORLD_SIZE") : 1;
   o.rank = rank >= 0 ? rank : rank_env ? parse_int(rank_env, false, "", "RANK") : 0;
-  if (o.world_size < 1) fail_value(world_size >= 0, "world_size", "WORLD_SIZE", "must be 1 or more, not " + std::to_string(o.world_size));
+  if (o.world_size < 1)
+    fail_value(world_size >= 0, "world_size", "WORLD_SIZE", "must be 1 or more, not " + std::to_string(o.world_size));
   if (world_given && o.world_size > 1 && !rank_given)
-    fail("WORLD_SIZE", "is " + std::to_string(o.world_size) + " but RANK is not set: every worker needs its rank "
-                           "(torchrun sets both; with srun: RANK=$SLURM_PROCID WORLD_SIZE=$SLURM_NTASKS), or use --rank");
+    fail("WORLD_SIZE",
+         "is " + std::to_string(o.world_size) +
+             " but RANK is not set: every worker needs its rank "
+             "(torchrun sets both; with srun: RANK=$SLURM_PROCID WORLD_SIZE=$SLURM_NTASKS), or use --rank");
   if (rank_given && !world_given) fail("RANK", "is set but WORLD_SIZE is not (or use --world-size)");
   if (o.rank < 0 || o.rank >= o.world_size)
-    fail_value(rank >= 0, "rank", "RANK", std::to_string(o.rank) + " is outside 0.." + std::to_string(o.world_size - 1) +
-                                              " (WORLD_SIZE " + std::to_string(o.world_size) + ")");
+    fail_value(rank >= 0, "rank", "RANK",
+               std::to_string(o.rank) + " is outside 0.." + std::to_string(o.world_size - 1) + " (WORLD_SIZE " +
+                   std::to_string(o.world_size) + ")");
   o.local_rank = env("LOCAL_RANK") ? parse_int(env("LOCAL_RANK"), false, "", "LOCAL_RANK") : o.rank;
   std::string port_text;
   if (!master.empty()) {
@@ -112,7 +118,8 @@ DistributedOptions distributed_options(int rank, int world_size, const std::stri
   if (!port_text.empty()) o.master_port = parse_int(port_text, !master.empty(), "master", "MASTER_PORT");
   o.port_given = !port_text.empty();
   if (o.master_port < 1 || o.master_port > 65535)
-    fail_value(!master.empty(), "master", "MASTER_PORT", "port " + std::to_string(o.master_port) + " is outside 1..65535");
+    fail_value(!master.empty(), "master", "MASTER_PORT",
+               "port " + std::to_string(o.master_port) + " is outside 1..65535");
   if (!(timeout_s > 0) || timeout_s > 86400) fail_field("dist_timeout", "must be in (0, 86400] seconds");
   o.timeout_s = timeout_s;
   o.agent_store = env("ARFLOW_AGENT_STORE") != nullptr;
@@ -133,9 +140,12 @@ struct Communicator::Impl {
 
   [[noreturn]] void lost(const std::exception& e) const {
     throw ExitWith(options.launched ? kPeerLostExit : 1,
-                   options.launched ? "" : "rank " + std::to_string(options.rank) + " of " + std::to_string(options.world_size) +
-                                               ": a collective failed: a peer died, is unreachable or took longer than "
-                                               "--dist-timeout (" + first_line(e.what()) + ")");
+                   options.launched
+                       ? ""
+                       : "rank " + std::to_string(options.rank) + " of " + std::to_string(options.world_size) +
+                             ": a collective failed: a peer died, is unreachable or took longer than "
+                             "--dist-timeout (" +
+                             first_line(e.what()) + ")");
   }
   // Runs a collective on `tensor` in place.
   template <class Launch>
@@ -163,13 +173,16 @@ Communicator::Communicator(const DistributedOptions& o, const torch::Device& dev
   so.timeout = timeout_of(o);
   quiet_c10d_logging();
   try {
-    impl_->store = c10::make_intrusive<c10d::PrefixStore>("arflow", c10::make_intrusive<c10d::TCPStore>(o.master_addr, so));
+    impl_->store =
+        c10::make_intrusive<c10d::PrefixStore>("arflow", c10::make_intrusive<c10d::TCPStore>(o.master_addr, so));
   } catch (const std::exception& e) {
     const std::string what = store_error(e);
     if (so.isServer && what.find("imed out") == std::string::npos)
-      fail("MASTER_PORT", "rank 0 cannot host the rendezvous at " + where + ": " + what + " (pick another MASTER_PORT)");
-    fail("rendezvous at " + where, "not every worker arrived within " + std::to_string(int(o.timeout_s)) + " s (--dist-timeout; " +
-                                       std::to_string(o.world_size) + " expected: " + what + ")");
+      fail("MASTER_PORT",
+           "rank 0 cannot host the rendezvous at " + where + ": " + what + " (pick another MASTER_PORT)");
+    fail("rendezvous at " + where, "not every worker arrived within " + std::to_string(int(o.timeout_s)) +
+                                       " s (--dist-timeout; " + std::to_string(o.world_size) + " expected: " + what +
+                                       ")");
   }
   try {
 #ifdef ARFLOW_WITH_NCCL
@@ -196,7 +209,8 @@ Communicator::Communicator(const DistributedOptions& o, const torch::Device& dev
     impl_->backend = device.is_cuda() ? "gloo (CUDA tensors through host memory: this LibTorch has no NCCL)" : "gloo";
   } catch (const std::exception& e) {
     fail("rendezvous at " + where, "the " + std::to_string(o.world_size) + " workers did not connect within " +
-                                       std::to_string(int(o.timeout_s)) + " s (--dist-timeout): " + first_line(e.what()));
+                                       std::to_string(int(o.timeout_s)) +
+                                       " s (--dist-timeout): " + first_line(e.what()));
   }
 }
 
@@ -222,7 +236,8 @@ struct Communicator::Impl {
   std::string backend;
 };
 Communicator::Communicator(const DistributedOptions&, const torch::Device&) {
-  fail("WORLD_SIZE", "this arflow was built without distributed training (ARFLOW_WITH_DISTRIBUTED=OFF: no gloo headers)");
+  fail("WORLD_SIZE",
+       "this arflow was built without distributed training (ARFLOW_WITH_DISTRIBUTED=OFF: no gloo headers)");
 }
 Communicator::~Communicator() = default;
 int Communicator::rank() const { return impl_->options.rank; }
@@ -235,12 +250,14 @@ void Communicator::broadcast(torch::Tensor&, int) {}
 
 // ---------------------------------------------------------------- gradients and broadcasts
 
-GradientSum::GradientSum(std::vector<torch::Tensor> parameters, int64_t bucket_bytes) : parameters_(std::move(parameters)) {
+GradientSum::GradientSum(std::vector<torch::Tensor> parameters, int64_t bucket_bytes)
+    : parameters_(std::move(parameters)) {
   int64_t bytes = 0;
   for (size_t i = 0; i < parameters_.size(); ++i) {
     const auto& p = parameters_[i];
     const int64_t size = p.numel() * static_cast<int64_t>(p.element_size());
-    if (buckets_.empty() || bytes + size > bucket_bytes || p.scalar_type() != parameters_[buckets_.back()[0]].scalar_type()) {
+    if (buckets_.empty() || bytes + size > bucket_bytes ||
+        p.scalar_type() != parameters_[buckets_.back()[0]].scalar_type()) {
       buckets_.emplace_back();
       bytes = 0;
     }
@@ -344,7 +361,8 @@ int RendezvousHost::port() const { return impl_->store->getPort(); }
 struct RendezvousHost::Impl {};
 
 RendezvousHost::RendezvousHost(const DistributedOptions&) {
-  fail_field("nproc", "this arflow was built without distributed training (ARFLOW_WITH_DISTRIBUTED=OFF: no gloo headers)");
+  fail_field("nproc",
+             "this arflow was built without distributed training (ARFLOW_WITH_DISTRIBUTED=OFF: no gloo headers)");
 }
 
 int RendezvousHost::port() const { return 0; }

@@ -10,9 +10,10 @@
 
 namespace arflow {
 
-torch::Tensor flow_matching_loss(const torch::Tensor& prediction, const torch::Tensor& target, const torch::Tensor& mask) {
-  auto m = mask.to(prediction.dtype()).unsqueeze(-1);                // [B,T,1]
-  auto squared = (target - prediction).pow(2) * m;                   // Eq. 5
+torch::Tensor flow_matching_loss(const torch::Tensor& prediction, const torch::Tensor& target,
+                                 const torch::Tensor& mask) {
+  auto m = mask.to(prediction.dtype()).unsqueeze(-1);  // [B,T,1]
+  auto squared = (target - prediction).pow(2) * m;     // Eq. 5
   return squared.sum() / (m.sum() * prediction.size(-1)).clamp_min(1);
 }
 
@@ -31,9 +32,7 @@ torch::Tensor per_sample_random(const torch::Tensor& seeds, uint64_t stream, at:
   return torch::stack(rows).to(device);  // the CPU generator: the same numbers on any device
 }
 
-torch::Tensor safe_norm(const torch::Tensor& v, double eps) {
-  return (v.pow(2).sum(-1) + eps * eps).sqrt() - eps;
-}
+torch::Tensor safe_norm(const torch::Tensor& v, double eps) { return (v.pow(2).sum(-1) + eps * eps).sqrt() - eps; }
 
 namespace {
 
@@ -95,8 +94,8 @@ InteractionTerms interaction_loss(const Skeleton& skeleton, const torch::Tensor&
   const auto actor = interaction_state(skeleton, x_0);
   const auto truth = pair_scalars(actor, interaction_state(skeleton, x_1));
   const auto pred = pair_scalars(actor, interaction_state(skeleton, x1_hat));
-  return {masked_mse(truth.joint_distance, pred.joint_distance, mask),  // Eq. 6, body
-          masked_mse(truth.root_angle, pred.root_angle, mask),          // Eq. 6, orientation
+  return {masked_mse(truth.joint_distance, pred.joint_distance, mask),               // Eq. 6, body
+          masked_mse(truth.root_angle, pred.root_angle, mask),                       // Eq. 6, orientation
           masked_mse(truth.translation_distance, pred.translation_distance, mask)};  // Eq. 6, translation
 }
 
@@ -135,7 +134,8 @@ torch::Tensor placement_loss(const Skeleton& skeleton, const torch::Tensor& x_1,
 
 torch::Tensor velocity_loss(const Skeleton& skeleton, const torch::Tensor& x, const torch::Tensor& x_hat,
                             const torch::Tensor& mask, bool root_only) {
-  return joint_velocity(person_joints_of(skeleton, x).joints, person_joints_of(skeleton, x_hat).joints, mask, root_only);
+  return joint_velocity(person_joints_of(skeleton, x).joints, person_joints_of(skeleton, x_hat).joints, mask,
+                        root_only);
 }
 
 namespace {
@@ -148,7 +148,8 @@ constexpr uint64_t kTimeStream = 1, kLabelDropStream = 2, kNoiseStream = 3;
 void add_joint_terms(LossTerms& out, const Skeleton& skeleton, const TrainConfig& c, const torch::Tensor& truth,
                      const torch::Tensor& predicted, const torch::Tensor& mask, const std::string& suffix) {
   if (c.lambda_place <= 0 && c.lambda_vel <= 0) return;
-  const auto joints = person_joints_of(skeleton, truth).joints, joints_hat = person_joints_of(skeleton, predicted).joints;
+  const auto joints = person_joints_of(skeleton, truth).joints,
+             joints_hat = person_joints_of(skeleton, predicted).joints;
   auto add = [&](double weight, const char* name, const torch::Tensor& term) {
     out.total = out.total + weight * term;
     out.parts.push_back({name + suffix, term});
@@ -168,8 +169,10 @@ void add_interaction_loss(LossTerms& out, const Skeleton& skeleton, const TrainC
   if (lambda_inter <= 0) return;
   auto inter = interaction_loss(skeleton, b.x_0, b.x_1, x1_hat, b.mask);
   out.total = out.total + lambda_inter * inter.total();
-  out.parts.insert(out.parts.end(), {{"l_inter", inter.total()}, {"l_inter_body", inter.body},
-                                     {"l_inter_orient", inter.orient}, {"l_inter_transl", inter.transl}});
+  out.parts.insert(out.parts.end(), {{"l_inter", inter.total()},
+                                     {"l_inter_body", inter.body},
+                                     {"l_inter_orient", inter.orient},
+                                     {"l_inter_transl", inter.transl}});
 }
 
 class ARFlowMethod : public TrainingMethod {
@@ -188,7 +191,8 @@ class ARFlowMethod : public TrainingMethod {
     if (config_.model.num_classes > 0) {
       labels = b.labels.clone();
       labels.masked_fill_(per_sample_random(b.sample_seeds, kLabelDropStream, {}, Draw::Uniform, labels.device()) <
-                              config_.train.label_dropout, -1);
+                              config_.train.label_dropout,
+                          -1);
     }
     auto p = net.forward(x_t, t, labels, b.mask);  // padding frames are hidden from every token
     torch::Tensor fm, x1_hat, x0_hat;
@@ -224,8 +228,11 @@ class RegenNetMethod : public TrainingMethod {
     auto& net = static_cast<RegenNetImpl&>(module);
     auto x_0 = normalise(b.x_0, stats), x_1 = normalise(b.x_1, stats);
     const int64_t K = schedule_.timesteps.size();  // uniform timesteps
-    auto k = (per_sample_random(b.sample_seeds, kTimeStream, {}, Draw::Uniform, torch::kCPU) * K).to(torch::kLong).clamp_max(K - 1);
-    auto noise = per_sample_random(b.sample_seeds, kNoiseStream, {x_1.size(1), x_1.size(2)}, Draw::Normal, x_1.device());
+    auto k = (per_sample_random(b.sample_seeds, kTimeStream, {}, Draw::Uniform, torch::kCPU) * K)
+                 .to(torch::kLong)
+                 .clamp_max(K - 1);
+    auto noise =
+        per_sample_random(b.sample_seeds, kNoiseStream, {x_1.size(1), x_1.size(2)}, Draw::Normal, x_1.device());
     auto x_t = diffuse(schedule_, x_1, k, noise);
     auto x1_hat = net.forward(x_t, x_0, k, b.mask);
     auto reconstruction = flow_matching_loss(x1_hat, x_1, b.mask);  // the same masked MSE as Eq. 5
@@ -243,7 +250,8 @@ class RegenNetMethod : public TrainingMethod {
 }  // namespace
 
 std::unique_ptr<TrainingMethod> make_regennet_method(const Config& config, const Skeleton& skeleton) {
-  if (config.model.num_classes > 0) fail_field("condition", "the regennet baseline is unconstrained (as ReGenNet's --unconstrained runs)");
+  if (config.model.num_classes > 0)
+    fail_field("condition", "the regennet baseline is unconstrained (as ReGenNet's --unconstrained runs)");
   return std::make_unique<RegenNetMethod>(config, skeleton);
 }
 

@@ -37,7 +37,8 @@ Config recognizer_preset(const std::string& name) {
       c.name = name;
       return c;
     }
-  if (!ends_with(name, ".json")) fail_field("config", "unknown recognizer config '" + name + "' (tiny, small, paper, or a .json file)");
+  if (!ends_with(name, ".json"))
+    fail_field("config", "unknown recognizer config '" + name + "' (tiny, small, paper, or a .json file)");
   auto merged = recognizer_overlay("paper");
   merged.merge_patch(read_json_file(name));
   Config c = config_from_json(merged, name);

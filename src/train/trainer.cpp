@@ -56,12 +56,11 @@ void write_loss_chart(const std::string& log_path, const std::string& out_path) 
        << "<body style='font-family:sans-serif'><h3>Training loss (log scale) — " << log_path << "</h3>"
        << "<svg width=" << W << " height=" << H << " style='border:1px solid #ccc'>"
        << "<path d='" << path.str() << "' fill=none stroke='#2a5bd7' stroke-width=1.5 />"
-       << "<text x=" << L << " y=" << H - 15 << ">step 0</text><text x=" << W - R - 90 << " y=" << H - 15
-       << ">step " << x_max << "</text><text x=5 y=" << T + 10 << ">" << std::pow(10, y_max)
-       << "</text><text x=5 y=" << H - Bm << ">" << std::pow(10, y_min) << "</text></svg></body>";
+       << "<text x=" << L << " y=" << H - 15 << ">step 0</text><text x=" << W - R - 90 << " y=" << H - 15 << ">step "
+       << x_max << "</text><text x=5 y=" << T + 10 << ">" << std::pow(10, y_max) << "</text><text x=5 y=" << H - Bm
+       << ">" << std::pow(10, y_min) << "</text></svg></body>";
   write_file_atomic(out_path, html.str());
 }
-
 
 // Buffers (BatchNorm's running statistics) are copied as they are: they are not averaged.
 void copy_buffers(torch::nn::Module& from, torch::nn::Module& to) {
@@ -114,7 +113,8 @@ void prepare_run_folder(const TrainOptions& o) {
   if (ec) fail(o.out, "cannot create the run folder (" + ec.message() + ")");
   const std::string model_path = o.out + "/model.pt";
   if (const int stale = remove_stale_temporaries(o.out))  // a killed run's half-written checkpoint
-    std::cerr << "arflow: removed " << stale << " temporary file" << (stale > 1 ? "s" : "") << " a killed run left in " << o.out << "\n";
+    std::cerr << "arflow: removed " << stale << " temporary file" << (stale > 1 ? "s" : "") << " a killed run left in "
+              << o.out << "\n";
   if (o.resume) {
     if (!fs::exists(model_path)) fail(model_path, "--resume: no checkpoint to resume from");
     if (architecture_of(read_run_config(o.out)) != architecture_of(o.config))
@@ -164,7 +164,9 @@ struct Run {
   }
   [[noreturn]] void stop_interrupted() const {  // Ctrl-C: keep the work done so far, then stop
     save();
-    if (root) std::cerr << "\narflow: interrupted at step " << step << "; saved " << model_path() << " (continue with --resume)\n";
+    if (root)
+      std::cerr << "\narflow: interrupted at step " << step << "; saved " << model_path()
+                << " (continue with --resume)\n";
     throw Interrupted();
   }
 };
@@ -174,8 +176,8 @@ void make_networks(Run& r) {
   const auto& train = r.o.config.train;
   r.net = r.method.make_network();
   r.ema = r.method.make_network();
-  r.optimizer = std::make_unique<torch::optim::AdamW>(r.net->parameters(),
-                                                      torch::optim::AdamWOptions(train.lr).weight_decay(train.weight_decay));
+  r.optimizer = std::make_unique<torch::optim::AdamW>(
+      r.net->parameters(), torch::optim::AdamWOptions(train.lr).weight_decay(train.weight_decay));
   r.modules = {{"model", r.net.get()}};
   if (train.ema > 0) r.modules.push_back({"ema", r.ema.get()});
 }
@@ -186,7 +188,8 @@ void make_networks(Run& r) {
 void restore_or_initialise(Run& r, const MotionDataset& data, const LoaderOptions& lo) {
   if (r.o.resume) {
     std::string from = r.model_path();
-    if (r.comm && !r.root) from = (fs::temp_directory_path() / ("arflow-resume-" + std::to_string(getpid()) + ".pt")).string();
+    if (r.comm && !r.root)
+      from = (fs::temp_directory_path() / ("arflow-resume-" + std::to_string(getpid()) + ".pt")).string();
     if (r.comm) broadcast_file(*r.comm, r.model_path(), from);
     auto info = load_checkpoint(from, r.o.config, r.modules, r.optimizer.get(), true);
     if (from != r.model_path()) fs::remove(from);
@@ -207,8 +210,8 @@ void restore_or_initialise(Run& r, const MotionDataset& data, const LoaderOption
 struct StepOutcome {
   double loss = 0, lr = 0, grad_norm = 0;
   std::vector<std::pair<std::string, double>> parts;  // the method's named loss terms
-  bool finite = true;  // false: a skipped step (--skip-nonfinite)
-  bool stop = false;   // data parallel: some rank saw Ctrl-C
+  bool finite = true;                                 // false: a skipped step (--skip-nonfinite)
+  bool stop = false;                                  // data parallel: some rank saw Ctrl-C
 };
 
 // Seconds in the collectives since the last log record.
@@ -263,8 +266,9 @@ StepOutcome train_step(Run& r, BatchLoader& loader, const FeatureStats& device_s
   }
   if (!s.finite) {
     if (!r.o.skip_nonfinite)
-      fail(r.o.out, "non-finite loss or gradient at step " + std::to_string(r.step + 1) +
-                        " (loss " + std::to_string(s.loss) + "); the last checkpoint is kept. "
+      fail(r.o.out, "non-finite loss or gradient at step " + std::to_string(r.step + 1) + " (loss " +
+                        std::to_string(s.loss) +
+                        "); the last checkpoint is kept. "
                         "Lower --lr or pass --skip-nonfinite");
     if (r.root) std::cerr << "arflow: warning: skipping step " << r.step + 1 << " (non-finite loss or gradient)\n";
     r.optimizer->zero_grad();
@@ -290,8 +294,10 @@ void log_step(std::ofstream& log, const std::string& log_path, const Run& r, con
   record["steps_per_s"] = (r.step - first) / std::max(seconds, 1e-9);
   if (r.comm) {
     record["processes"] = r.comm->world_size();
-    record["allreduce_s"] = collective.transfer / std::max<int64_t>(collective.steps, 1);  // per step: the gradient buckets
-    record["sync_wait_s"] = collective.wait / std::max<int64_t>(collective.steps, 1);  // per step: waiting for the slowest rank
+    record["allreduce_s"] =
+        collective.transfer / std::max<int64_t>(collective.steps, 1);  // per step: the gradient buckets
+    record["sync_wait_s"] =
+        collective.wait / std::max<int64_t>(collective.steps, 1);  // per step: waiting for the slowest rank
   }
   collective = {};
   errno = 0;
@@ -329,7 +335,8 @@ bool train_with(const TrainingMethod& method, const TrainOptions& o) {
   LoaderOptions lo = loader_options(r);
   restore_or_initialise(r, data, lo);
   // Dropout: each rank its own stream (rank 0 keeps the one a single process would have).
-  if (r.comm && !r.root) torch::manual_seed(mix_seeds(o.seed ^ static_cast<uint64_t>(r.step), static_cast<uint64_t>(r.comm->rank())));
+  if (r.comm && !r.root)
+    torch::manual_seed(mix_seeds(o.seed ^ static_cast<uint64_t>(r.step), static_cast<uint64_t>(r.comm->rank())));
   const int64_t total = config.train.steps;
   if (r.step >= total) {
     if (r.root)
@@ -351,8 +358,9 @@ bool train_with(const TrainingMethod& method, const TrainOptions& o) {
     gradient_sum = std::make_unique<GradientSum>(r.net->parameters());
     if (r.root)
       std::cerr << "arflow: data parallel over " << r.comm->world_size() << " processes (" << r.comm->backend()
-                << "): global batch " << lo.batch_size << " = " << r.comm->world_size() << " x " << lo.batch_size / r.comm->world_size()
-                << ", gradients summed in " << gradient_sum->buckets() << " bucket(s)\n";
+                << "): global batch " << lo.batch_size << " = " << r.comm->world_size() << " x "
+                << lo.batch_size / r.comm->world_size() << ", gradients summed in " << gradient_sum->buckets()
+                << " bucket(s)\n";
   }
   const std::vector<torch::Tensor> buffers = r.net->buffers();  // BatchNorm statistics: rank 0's, as DDP's
   std::ofstream log;
@@ -369,8 +377,8 @@ bool train_with(const TrainingMethod& method, const TrainOptions& o) {
     const StepOutcome s = train_step(r, loader, device_stats, gradient_sum.get(), buffers, collective);
     if (s.finite) last_loss = s.loss;
     if (s.finite && r.root && (r.step % config.train.log_every == 0 || r.step == total))
-      log_step(log, log_path, r, s, first, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
-               collective);
+      log_step(log, log_path, r, s, first,
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), collective);
     char status[96];
     std::snprintf(status, sizeof status, s.finite ? "loss %.4f" : "skipped", s.loss);
     if (progress) progress->update(r.step - first, status);

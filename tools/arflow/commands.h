@@ -14,11 +14,11 @@ struct Command {
 };
 using Commands = std::vector<Command>;
 
-void register_motion_commands(CLI::App& app, Commands& commands);   // info, fk, export
-void register_data_commands(CLI::App& app, Commands& commands);     // synth, data
-void register_model_commands(CLI::App& app, Commands& commands);    // train, sample
+void register_motion_commands(CLI::App& app, Commands& commands);  // info, fk, export
+void register_data_commands(CLI::App& app, Commands& commands);    // synth, data
+void register_model_commands(CLI::App& app, Commands& commands);   // train, sample
 void register_stream_commands(CLI::App& app, Commands& commands);  // stream
 void register_bench_commands(CLI::App& app, Commands& commands);   // bench
-void register_eval_commands(CLI::App& app, Commands& commands);     // recognizer, eval
+void register_eval_commands(CLI::App& app, Commands& commands);    // recognizer, eval
 
 }  // namespace arflow::cli

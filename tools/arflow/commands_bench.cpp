@@ -59,7 +59,8 @@ struct BenchFlags {
 double forward_flops(const ARFlowNetImpl& net, int64_t B, int64_t T) {
   double weights = 0;  // multiply-adds per token of the linear layers
   for (const auto& p : net.named_parameters())
-    if (p.value().dim() == 2 && p.key().find("label_embedding") == std::string::npos) weights += double(p.value().numel());
+    if (p.value().dim() == 2 && p.key().find("label_embedding") == std::string::npos)
+      weights += double(p.value().numel());
   const double tokens = double(T + 1);
   return double(B) * (2 * weights * tokens + net.config.layers * 4.0 * tokens * tokens * net.config.d_model);
 }
@@ -137,7 +138,8 @@ nlohmann::json run_peer(const std::string& path, bool quick) {
       break;
     }
   if (python.empty()) return nullptr;
-  const std::string command = python + " '" + path + "' --threads " + std::to_string(torch::get_num_threads()) + (quick ? " --quick" : "");
+  const std::string command =
+      python + " '" + path + "' --threads " + std::to_string(torch::get_num_threads()) + (quick ? " --quick" : "");
   std::cerr << "arflow: bench: running the peer: " << command << "\n";
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return nullptr;
@@ -157,7 +159,8 @@ struct TimedModel {
   std::unique_ptr<PartnerModel> model;
   int64_t parameters;
 };
-void bench_generation_by_steps(const std::vector<TimedModel>& models, const BenchFlags& f, int reps, nlohmann::json& out) {
+void bench_generation_by_steps(const std::vector<TimedModel>& models, const BenchFlags& f, int reps,
+                               nlohmann::json& out) {
   const int64_t B = 16, T = 60;
   std::printf("generation by steps (Tab. 3), batch %lld x %lld frames, unguided, ms per generated frame\n%-34s %12s",
               (long long)B, (long long)T, "method", "parameters");
@@ -231,11 +234,14 @@ nlohmann::json bench_stream_latency(const std::shared_ptr<StreamEngine>& engine,
                                     const BenchFlags& f) {
   const int64_t T = actor.size(0);
   nlohmann::json out;
-  std::printf("streaming, 1 session, %d steps, context %lld frames (frames past it slide: the oldest half out; fade: frames "
-              "of crossfade before a slide, two passes each)\n", 5, (long long)engine->run().config.train.clip_frames);
+  std::printf(
+      "streaming, 1 session, %d steps, context %lld frames (frames past it slide: the oldest half out; fade: frames "
+      "of crossfade before a slide, two passes each)\n",
+      5, (long long)engine->run().config.train.clip_frames);
   std::printf("%-16s %10s %10s %10s %10s %10s\n", "guidance, fade", "frame 10", "frame 60", "frame 150", "p50", "p99");
   const int64_t fade = StreamOptions{}.fade;
-  for (const auto& [guidance, fade_frames] : std::vector<std::pair<std::string, int64_t>>{{"none", fade}, {"re-guid", fade}, {"none", 0}}) {
+  for (const auto& [guidance, fade_frames] :
+       std::vector<std::pair<std::string, int64_t>>{{"none", fade}, {"re-guid", fade}, {"none", 0}}) {
     StreamOptions o;
     o.generate.guidance.kind = parse_guidance(guidance);
     o.fade = fade_frames;
@@ -276,19 +282,24 @@ nlohmann::json bench_stream_floor(ARFlowNetImpl& net) {
       weights.push_back(p.value());
       inputs.push_back(torch::randn({p.value().size(1)}));
     }
-  const double mv_ms = 1e3 * median_seconds([&] {
-    for (size_t i = 0; i < weights.size(); ++i) torch::mv(weights[i], inputs[i]);
-  }, 20);
+  const double mv_ms = 1e3 * median_seconds(
+                                 [&] {
+                                   for (size_t i = 0; i < weights.size(); ++i) torch::mv(weights[i], inputs[i]);
+                                 },
+                                 20);
   std::vector<KVCache> caches;
   net.prime(torch::zeros({1}), {}, caches);
   auto token = torch::randn({1, 1, kFeatureDim});
   for (int i = 0; i < 30; ++i) net.forward_streams(token, {&caches});  // 30 frames of history
-  const double g_ms = 1e3 * median_seconds([&] {
-    net.forward_streams(token, {&caches});
-    for (auto& c : caches) c.used -= 1;  // keep the history at 30 frames
-  }, 20);
-  std::printf("floor: %zu weight matrices by mv %.2f ms per step (x5 = %.1f ms per frame); G on one token %.2f ms per step\n",
-              weights.size(), mv_ms, 5 * mv_ms, g_ms);
+  const double g_ms = 1e3 * median_seconds(
+                                [&] {
+                                  net.forward_streams(token, {&caches});
+                                  for (auto& c : caches) c.used -= 1;  // keep the history at 30 frames
+                                },
+                                20);
+  std::printf(
+      "floor: %zu weight matrices by mv %.2f ms per step (x5 = %.1f ms per frame); G on one token %.2f ms per step\n",
+      weights.size(), mv_ms, 5 * mv_ms, g_ms);
   return {{"mv_floor_ms_per_step", mv_ms}, {"g_one_token_ms_per_step", g_ms}};
 }
 
@@ -310,7 +321,8 @@ nlohmann::json bench_stream_naive(const Predictor& G, int64_t max_frames, int re
 }
 
 // 16 sessions at once through push_batch, unguided (actor: [T,56,3]). -> {frames_per_s, p50_ms, p99_ms}
-nlohmann::json bench_push_batch(const std::shared_ptr<StreamEngine>& engine, const torch::Tensor& actor, const BenchFlags& f) {
+nlohmann::json bench_push_batch(const std::shared_ptr<StreamEngine>& engine, const torch::Tensor& actor,
+                                const BenchFlags& f) {
   const int S = 16;
   std::vector<std::unique_ptr<Reactor>> sessions;
   std::vector<Reactor*> refs;
@@ -327,26 +339,30 @@ nlohmann::json bench_push_batch(const std::shared_ptr<StreamEngine>& engine, con
     ms.push_back(1e3 * since(t0));
   }
   const double fps = double(S * frames) / since(t_all);
-  std::printf("%d sessions with push_batch, %lld frames each, unguided: %.0f frames/s, per push p50 %.1f ms, p99 %.1f ms\n\n", S,
-              (long long)frames, fps, quantile(ms, 0.5), quantile(ms, 0.99));
+  std::printf(
+      "%d sessions with push_batch, %lld frames each, unguided: %.0f frames/s, per push p50 %.1f ms, p99 %.1f ms\n\n",
+      S, (long long)frames, fps, quantile(ms, 0.5), quantile(ms, 0.99));
   return {{"frames_per_s", fps}, {"p50_ms", quantile(ms, 0.5)}, {"p99_ms", quantile(ms, 0.99)}};
 }
 
 // Offline sampling, batch 64 x 60, unguided, at 2, 5, 10 (and with --full 100) steps.
 // -> {steps: {s, gflops}}
-nlohmann::json bench_offline(const Predictor& G, const ARFlowNetImpl& net, const BenchFlags& f, int reps, const Machine& m) {
+nlohmann::json bench_offline(const Predictor& G, const ARFlowNetImpl& net, const BenchFlags& f, int reps,
+                             const Machine& m) {
   nlohmann::json out;
-  std::printf("offline sampling, batch 64 x 60 frames, unguided\n%-6s %10s %14s %10s %12s\n", "steps", "seconds", "ms per frame",
-              "GFLOP/s", "of sgemm");
+  std::printf("offline sampling, batch 64 x 60 frames, unguided\n%-6s %10s %14s %10s %12s\n", "steps", "seconds",
+              "ms per frame", "GFLOP/s", "of sgemm");
   auto x0 = torch::randn({64, 60, kFeatureDim});
   std::vector<int> step_counts = {2, 5, 10};
   if (f.full) step_counts.push_back(100);
   for (int steps : step_counts) {
     SamplerOptions o;
     o.steps = steps;
-    const double s = steps >= 10 ? median_seconds([&] { sample(G, x0, o); }, 1) : median_seconds([&] { sample(G, x0, o); }, reps);
+    const double s =
+        steps >= 10 ? median_seconds([&] { sample(G, x0, o); }, 1) : median_seconds([&] { sample(G, x0, o); }, reps);
     const double gflops = forward_flops(net, 64, 60) * steps / s / 1e9;
-    std::printf("%-6d %10.3f %14.3f %10.1f %11.0f%%\n", steps, s, 1e3 * s / (64 * 60), gflops, 100 * gflops / m.sgemm_gflops);
+    std::printf("%-6d %10.3f %14.3f %10.1f %11.0f%%\n", steps, s, 1e3 * s / (64 * 60), gflops,
+                100 * gflops / m.sgemm_gflops);
     out[std::to_string(steps)] = {{"s", s}, {"gflops", gflops}};
   }
   return out;
@@ -357,18 +373,22 @@ nlohmann::json bench_offline(const Predictor& G, const ARFlowNetImpl& net, const
 nlohmann::json bench_training_step(const Config& config, const ARFlowNetImpl& net, int reps, const Machine& m) {
   const TrainTiming all = time_training_step(config, reps);
   const double gflops = 3 * forward_flops(net, 32, 60) / all.step / 1e9;  // forward + 2x for backward
-  std::printf("training step, batch 32 x 60, lambda_inter %g: %.3f s (forward + losses %.3f, backward %.3f, AdamW %.3f), "
-              "%.1f GFLOP/s, %.0f%% of sgemm\n",
-              config.train.lambda_inter, all.step, all.forward, all.backward, all.optimizer, gflops,
-              100 * gflops / m.sgemm_gflops);
-  nlohmann::json out = {{"train_step_s", all.step},
-                        {"train_phases_s", {{"forward_losses", all.forward}, {"backward", all.backward}, {"optimizer", all.optimizer}}}};
+  std::printf(
+      "training step, batch 32 x 60, lambda_inter %g: %.3f s (forward + losses %.3f, backward %.3f, AdamW %.3f), "
+      "%.1f GFLOP/s, %.0f%% of sgemm\n",
+      config.train.lambda_inter, all.step, all.forward, all.backward, all.optimizer, gflops,
+      100 * gflops / m.sgemm_gflops);
+  nlohmann::json out = {
+      {"train_step_s", all.step},
+      {"train_phases_s", {{"forward_losses", all.forward}, {"backward", all.backward}, {"optimizer", all.optimizer}}}};
   if (config.train.lambda_inter > 0) {
     Config without = config;
     without.train.lambda_inter = 0;
     const TrainTiming fm = time_training_step(without, reps);
-    std::printf("  without L_inter: %.3f s: the interaction loss (FK of both persons, forward and backward) is %.0f%% of a step\n",
-                fm.step, 100 * std::max(0.0, all.step - fm.step) / all.step);
+    std::printf(
+        "  without L_inter: %.3f s: the interaction loss (FK of both persons, forward and backward) is %.0f%% of a "
+        "step\n",
+        fm.step, 100 * std::max(0.0, all.step - fm.step) / all.step);
     out["train_step_no_inter_s"] = fm.step;
   }
   std::printf("\n");
@@ -392,8 +412,10 @@ nlohmann::json bench_peer(const BenchFlags& f, const nlohmann::json& ours) {
     const std::string k = "frame" + std::to_string(h) + "_ms";
     const double cached = ours["stream"]["none"][k], naive = ours["stream"]["naive"][k],
                  p = peer.value("stream_naive_ms_frame" + std::to_string(h), 0.0);
-    std::printf("  stream frame %3lld: ours cached %.2f ms, ours naive %.2f ms, peer naive %.2f ms = %.3f (cached), %.2f (naive)\n",
-                (long long)h, cached, naive, p, ratio(cached, p), ratio(naive, p));
+    std::printf(
+        "  stream frame %3lld: ours cached %.2f ms, ours naive %.2f ms, peer naive %.2f ms = %.3f (cached), %.2f "
+        "(naive)\n",
+        (long long)h, cached, naive, p, ratio(cached, p), ratio(naive, p));
   }
   const double tr = ours["train_step_s"], p_tr = peer.value("train_b32_T60_step_s", 0.0);
   std::printf("  training step 32x60: %.3f s vs %.3f s = %.2f\n", tr, p_tr, ratio(tr, p_tr));
@@ -409,12 +431,14 @@ void write_bench_json(const BenchFlags& f, const nlohmann::json& out) {
 void run_bench(const BenchFlags& f) {
   torch::NoGradGuard no_grad;
   const int reps = f.quick ? 1 : 3;
-  std::printf("arflow bench: %s, %d LibTorch thread(s)\n", f.model.empty() ? ("config " + f.config + ", random weights").c_str()
-                                                                          : ("run " + f.model).c_str(),
+  std::printf("arflow bench: %s, %d LibTorch thread(s)\n",
+              f.model.empty() ? ("config " + f.config + ", random weights").c_str() : ("run " + f.model).c_str(),
               torch::get_num_threads());
   const Machine m = ceilings(3);
-  std::printf("ceilings: sgemm 2048^3 %.1f GFLOP/s, copy 256 MB %.1f GB/s (read + write)\n\n", m.sgemm_gflops, m.copy_gbs);
-  nlohmann::json out = {{"threads", torch::get_num_threads()}, {"sgemm_gflops", m.sgemm_gflops}, {"copy_gbs", m.copy_gbs}};
+  std::printf("ceilings: sgemm 2048^3 %.1f GFLOP/s, copy 256 MB %.1f GB/s (read + write)\n\n", m.sgemm_gflops,
+              m.copy_gbs);
+  nlohmann::json out = {
+      {"threads", torch::get_num_threads()}, {"sgemm_gflops", m.sgemm_gflops}, {"copy_gbs", m.copy_gbs}};
 
   const std::string method = f.model.empty() ? "arflow" : read_run_config(f.model).method;
   if (method != "arflow") {
@@ -449,11 +473,20 @@ void run_bench(const BenchFlags& f) {
 
 void register_bench_commands(CLI::App& app, Commands& commands) {
   auto f = std::make_shared<BenchFlags>();
-  auto* sub = app.add_subcommand("bench", "Latency and throughput: streaming, many sessions, offline sampling, generation by steps for ARFlow and the diffusion baseline (Tab. 3), a training step, and the PyTorch peer");
-  sub->footer("Use the global --threads to fix LibTorch's intra-op threads (DESIGN.md §7 measures with 1). Record results in docs/benchmarks.md.");
-  sub->add_option("--config", f->config, "network preset with random weights (tiny, small, paper)")->check(CLI::IsMember({"tiny", "small", "paper"}));
-  sub->add_option("--model", f->model, "time a trained run instead (its config and weights); a diffusion-baseline run gets the generation-by-steps table only");
-  sub->add_option("--peer", f->peer, "the PyTorch peer script (../shared/peers/arflow_ref.py), run when python3-torch is installed");
+  auto* sub =
+      app.add_subcommand("bench",
+                         "Latency and throughput: streaming, many sessions, offline sampling, generation by steps for "
+                         "ARFlow and the diffusion baseline (Tab. 3), a training step, and the PyTorch peer");
+  sub->footer(
+      "Use the global --threads to fix LibTorch's intra-op threads (DESIGN.md §7 measures with 1). Record results in "
+      "docs/benchmarks.md.");
+  sub->add_option("--config", f->config, "network preset with random weights (tiny, small, paper)")
+      ->check(CLI::IsMember({"tiny", "small", "paper"}));
+  sub->add_option("--model", f->model,
+                  "time a trained run instead (its config and weights); a diffusion-baseline run gets the "
+                  "generation-by-steps table only");
+  sub->add_option("--peer", f->peer,
+                  "the PyTorch peer script (../shared/peers/arflow_ref.py), run when python3-torch is installed");
   sub->add_option("--json", f->json, "also write every number to this JSON file");
   sub->add_flag("--quick", f->quick, "one timed repetition instead of three, fewer frames (a smoke run)");
   sub->add_flag("--full", f->full, "also time 100-step sampling, offline and by steps (minutes with the paper config)");

@@ -35,10 +35,12 @@ void run_data_info(const std::string& path, const std::string& flavour, bool ski
     frames_max = std::max(frames_max, T);
     frames_sum += T;
   }
-  nlohmann::json out = {{"file", path}, {"flavour", flavour_name(data.flavour)},
-                        {"sequences", data.sequences.size()}, {"classes", data.classes},
-                        {"frames", {{"min", frames_min}, {"max", frames_max},
-                                    {"mean", double(frames_sum) / data.sequences.size()}}}};
+  nlohmann::json out = {
+      {"file", path},
+      {"flavour", flavour_name(data.flavour)},
+      {"sequences", data.sequences.size()},
+      {"classes", data.classes},
+      {"frames", {{"min", frames_min}, {"max", frames_max}, {"mean", double(frames_sum) / data.sequences.size()}}}};
   for (const auto& [label, count] : per_class) out["per_class"][data.classes[label]] = count;
   if (as_json) {
     std::cout << out.dump(1) << "\n";
@@ -54,7 +56,9 @@ void run_data_info(const std::string& path, const std::string& flavour, bool ski
 
 void register_data_commands(CLI::App& app, Commands& commands) {
   {
-    auto* sub = app.add_subcommand("synth", "Write the synthetic two-person interaction benchmark: DIR/synth_train.h5 and DIR/synth_test.h5 (ReGenNet layout; see docs/benchmark.md)");
+    auto* sub = app.add_subcommand("synth",
+                                   "Write the synthetic two-person interaction benchmark: DIR/synth_train.h5 and "
+                                   "DIR/synth_test.h5 (ReGenNet layout; see docs/benchmark.md)");
     auto out = std::make_shared<std::string>();
     auto train = std::make_shared<int64_t>(4000);
     auto test = std::make_shared<int64_t>(1000);
@@ -62,11 +66,15 @@ void register_data_commands(CLI::App& app, Commands& commands) {
     sub->add_option("--out", *out, "output folder (created if missing)")->required();
     sub->add_option("--train", *train, "training sequences (classes balanced)")->check(CLI::PositiveNumber);
     sub->add_option("--test", *test, "test sequences (disjoint seeds)")->check(CLI::PositiveNumber);
-    sub->add_option("--frames", options->frames, "frames per sequence (60 as NTU120-AS, 150 as Chi3D-AS)")->check(CLI::Range(2, 100000));
+    sub->add_option("--frames", options->frames, "frames per sequence (60 as NTU120-AS, 150 as Chi3D-AS)")
+        ->check(CLI::Range(2, 100000));
     sub->add_option("--fps", options->fps, "frame rate")->check(CLI::PositiveNumber);
     sub->add_option("--seed", options->seed, "random seed: the same seed writes the same files");
     auto roles = std::make_shared<bool>(false);
-    sub->add_flag("--role-switching", *roles, "write DIR/roles_train.h5 and DIR/roles_test.h5 instead: 3 or 4 segments of --frames frames each in which the acting person alternates, with the per-frame role annotation (attributes first_actor, segment_frames; docs/benchmark.md)");
+    sub->add_flag("--role-switching", *roles,
+                  "write DIR/roles_train.h5 and DIR/roles_test.h5 instead: 3 or 4 segments of --frames frames each in "
+                  "which the acting person alternates, with the per-frame role annotation (attributes first_actor, "
+                  "segment_frames; docs/benchmark.md)");
     commands.push_back({sub, [=] {
                           const std::string name = *roles ? "roles" : "synth";
                           if (*roles)
@@ -78,13 +86,16 @@ void register_data_commands(CLI::App& app, Commands& commands) {
                         }});
   }
   {
-    auto* sub = app.add_subcommand("data", "Check a dataset file (.h5, ReGenNet layout) and print its sequences per class");
+    auto* sub =
+        app.add_subcommand("data", "Check a dataset file (.h5, ReGenNet layout) and print its sequences per class");
     auto path = std::make_shared<std::string>();
     auto flavour = std::make_shared<std::string>("auto");
     auto skip_bad = std::make_shared<bool>(false);
     auto json = std::make_shared<bool>(false);
     sub->add_option("--data", *path, "dataset file: NTU120-AS, Chi3D-AS or synth .h5")->required();
-    sub->add_option("--flavour", *flavour, "how labels are read from keys (as ReGenNet's feeders): auto, ntu (A001..A026 after the last 'A'), chi3d (_<0..7> after the last '_'), synth (N<i>A<c> + 'classes' attribute)")
+    sub->add_option("--flavour", *flavour,
+                    "how labels are read from keys (as ReGenNet's feeders): auto, ntu (A001..A026 after the last 'A'), "
+                    "chi3d (_<0..7> after the last '_'), synth (N<i>A<c> + 'classes' attribute)")
         ->check(CLI::IsMember({"auto", "ntu", "chi3d", "synth"}));
     add_skip_bad_flag(sub, *skip_bad);
     sub->add_flag("--json", *json, "print JSON");

@@ -65,10 +65,11 @@ void print_role_accuracy(const RecognizerFlags& f) {
       agreement.add(classifier.raw_roles(seq.motion.narrow(-1, 3 * p, 3).contiguous()), truth, classifier.hold());
     }
   }
-  std::printf("%s per-frame role accuracy on %s (%zu sequences x 2 persons, %lld-frame causal windows): %.4f raw, "
-              "%.4f held for %lld frames\n",
-              f.test.empty() ? "training-set" : "held-out", split.c_str(), data.sequences.size(), (long long)f.window,
-              agreement.raw_rate(), agreement.held_rate(), (long long)classifier.hold());
+  std::printf(
+      "%s per-frame role accuracy on %s (%zu sequences x 2 persons, %lld-frame causal windows): %.4f raw, "
+      "%.4f held for %lld frames\n",
+      f.test.empty() ? "training-set" : "held-out", split.c_str(), data.sequences.size(), (long long)f.window,
+      agreement.raw_rate(), agreement.held_rate(), (long long)classifier.hold());
 }
 
 void run_recognizer_train(const RecognizerFlags& f) {
@@ -80,7 +81,8 @@ void run_recognizer_train(const RecognizerFlags& f) {
   if (f.roles)
     o.data = write_role_windows(f, o.config);
   else
-    o.config.model.num_classes = static_cast<int>(read_dataset_structure(f.data, Flavour::Auto, f.skip_bad).classes.size());
+    o.config.model.num_classes =
+        static_cast<int>(read_dataset_structure(f.data, Flavour::Auto, f.skip_bad).classes.size());
   if (f.steps > 0) o.config.train.steps = static_cast<int>(f.steps);
   if (f.batch > 0) o.config.train.batch = static_cast<int>(f.batch);
   if (f.save_every > 0) o.config.train.save_every = static_cast<int>(f.save_every);
@@ -92,10 +94,11 @@ void run_recognizer_train(const RecognizerFlags& f) {
   o.skip_bad = f.skip_bad;
   if (!f.test.empty()) require_readable(f.test);  // before training, not after
   const STGCN probe(o.config.model.num_classes, o.config.model.d_model);
-  if (o.distributed.rank == 0) std::cerr << "arflow: training the ST-GCN recognizer " << o.config.name << " (" << probe->parameter_count()
-            << " parameters, width " << o.config.model.d_model << ", " << o.config.model.num_classes << " classes, "
-            << o.config.train.clip_frames << "-frame clips) on " << f.data << " for " << o.config.train.steps
-            << " steps -> " << f.out << (f.roles ? " (role classifier)" : "") << "\n";
+  if (o.distributed.rank == 0)
+    std::cerr << "arflow: training the ST-GCN recognizer " << o.config.name << " (" << probe->parameter_count()
+              << " parameters, width " << o.config.model.d_model << ", " << o.config.model.num_classes << " classes, "
+              << o.config.train.clip_frames << "-frame clips) on " << f.data << " for " << o.config.train.steps
+              << " steps -> " << f.out << (f.roles ? " (role classifier)" : "") << "\n";
   const bool trained = train(o);
   if (o.distributed.rank != 0) return;  // rank 0 reports the held-out accuracy
   if (trained) std::cerr << "arflow: wrote " << f.out << "/model.pt, log.jsonl, loss.html\n";
@@ -135,51 +138,58 @@ std::string cell(const Interval& i, int decimals) {
 
 // The paper's table (Tab. 1 layout): Real first, then the model.
 void print_recognition(const RecognitionEvalResult& r, const std::string& model_dir) {
-  std::printf("%lld pairs x %d repeats from %lld test sequences, %lld frames, %d sampling steps, %s, model %s (step %lld)\n"
-              "sampling: %s; recognizer: %s (step %lld); generation %.3f ms per frame (batched)\n"
-              "± is the 95%% interval of the mean over the repeats\n",
-              (long long)r.samples, r.repeats, (long long)r.test_sequences, (long long)r.frames, r.steps,
-              r.reverse ? "reverse: generated actors" : "forward: generated reactors", model_dir.c_str(),
-              (long long)r.model_step, r.guidance.c_str(), r.recognizer.c_str(), (long long)r.recognizer_step,
-              r.ms_per_frame);
-  std::printf("%-40s %18s %16s %16s %16s %14s %16s %14s %14s\n", "", "FID", "Acc", "Div", "MModality", "IF %",
-              "IV cm3", "Skate cm", "Jitter mm");
+  std::printf(
+      "%lld pairs x %d repeats from %lld test sequences, %lld frames, %d sampling steps, %s, model %s (step %lld)\n"
+      "sampling: %s; recognizer: %s (step %lld); generation %.3f ms per frame (batched)\n"
+      "± is the 95%% interval of the mean over the repeats\n",
+      (long long)r.samples, r.repeats, (long long)r.test_sequences, (long long)r.frames, r.steps,
+      r.reverse ? "reverse: generated actors" : "forward: generated reactors", model_dir.c_str(),
+      (long long)r.model_step, r.guidance.c_str(), r.recognizer.c_str(), (long long)r.recognizer_step, r.ms_per_frame);
+  std::printf("%-40s %18s %16s %16s %16s %14s %16s %14s %14s\n", "", "FID", "Acc", "Div", "MModality", "IF %", "IV cm3",
+              "Skate cm", "Jitter mm");
   for (const auto& row : r.rows)
     std::printf("%-40s %18s %16s %16s %16s %14s %16s %14s %14s\n", row.name.c_str(),
                 row.has_fid ? cell(row.fid, 3).c_str() : "-", cell(row.accuracy, 3).c_str(),
                 cell(row.diversity, 3).c_str(), cell(row.multimodality, 3).c_str(), cell(row.if_percent, 2).c_str(),
                 cell(row.iv_cm3, 1).c_str(), cell(row.skate_cm, 3).c_str(), cell(row.jitter_mm, 2).c_str());
-  std::printf("Jitter: the mean length of a joint's acceleration (second difference over adjacent frames) of the "
-              "generated person, mm/frame^2\n");
+  std::printf(
+      "Jitter: the mean length of a joint's acceleration (second difference over adjacent frames) of the "
+      "generated person, mm/frame^2\n");
 }
 
-void run_recognizer_free(const EvalFlags& f, const PartnerModel& model, const GenerateOptions& g, const Skeleton& skeleton) {
-  if (f.train_data.empty()) fail("--train-data", "is required without --recognizer (the reference distribution and the baselines)");
+void run_recognizer_free(const EvalFlags& f, const PartnerModel& model, const GenerateOptions& g,
+                         const Skeleton& skeleton) {
+  if (f.train_data.empty())
+    fail("--train-data", "is required without --recognizer (the reference distribution and the baselines)");
   EvalOptions o;
   o.samples = f.samples > 0 ? f.samples : 200;
   o.generate = g;
   o.per_actor = f.per_actor;
   auto r = evaluate_generation(model, read_dataset(f.data, Flavour::Auto, f.skip_bad),
                                read_dataset(f.train_data, Flavour::Auto, f.skip_bad), skeleton, o);
-  std::printf("%d test %s, %d sampling steps (ARFlow: Euler; the diffusion baseline: its schedule respaced), %s, model %s (step %lld)\nsampling: %s, %.3f ms per step per sequence\n",
-              int(r.sequences), f.reverse ? "reactors" : "actors", r.steps,
-              f.reverse ? "reverse: generated actors" : "forward: generated reactors", f.model.c_str(),
-              (long long)r.model_step, r.guidance.c_str(), 1e3 * r.generate_seconds / r.steps / r.sequences);
+  std::printf(
+      "%d test %s, %d sampling steps (ARFlow: Euler; the diffusion baseline: its schedule respaced), %s, model %s "
+      "(step %lld)\nsampling: %s, %.3f ms per step per sequence\n",
+      int(r.sequences), f.reverse ? "reactors" : "actors", r.steps,
+      f.reverse ? "reverse: generated actors" : "forward: generated reactors", f.model.c_str(), (long long)r.model_step,
+      r.guidance.c_str(), 1e3 * r.generate_seconds / r.steps / r.sequences);
   std::printf("%-44s %9s %10s %9s %8s %10s %9s %10s %8s\n", "", "MPJPE m", "Frechet", "Div.", "IF %", "IV cm3",
               "Skate cm", "Jitter mm", "Contact");
   for (const auto& row : r.rows) {
     char contact[16] = "-";
     if (!std::isnan(row.contact_share)) std::snprintf(contact, sizeof contact, "%.3f", row.contact_share);
-    std::printf("%-44s %9.4f %10.4f %9.4f %8.2f %10.2f %9.3f %10.2f %8s\n", row.name.c_str(), row.mpjpe_m,
-                row.frechet, row.diversity, row.physical.if_percent, row.physical.iv_cm3, row.physical.skate_cm,
+    std::printf("%-44s %9.4f %10.4f %9.4f %8.2f %10.2f %9.3f %10.2f %8s\n", row.name.c_str(), row.mpjpe_m, row.frechet,
+                row.diversity, row.physical.if_percent, row.physical.iv_cm3, row.physical.skate_cm,
                 row.physical.jitter_mm, contact);
   }
-  std::printf("Contact: the share of the contact classes' pairs (push, handshake, hug, high five, hand over) where a hand "
-              "comes within 6 cm of the other person's joints; Jitter: the mean length of a joint's acceleration (second "
-              "difference over adjacent frames) of the generated person, mm/frame^2\n");
+  std::printf(
+      "Contact: the share of the contact classes' pairs (push, handshake, hug, high five, hand over) where a hand "
+      "comes within 6 cm of the other person's joints; Jitter: the mean length of a joint's acceleration (second "
+      "difference over adjacent frames) of the generated person, mm/frame^2\n");
   if (r.per_actor >= 2)
-    std::printf("per-actor diversity (%d %s of each of the %lld known persons, mean descriptor distance within each): %.4f\n",
-                r.per_actor, f.reverse ? "actions" : "reactions", (long long)r.sequences, r.per_actor_diversity);
+    std::printf(
+        "per-actor diversity (%d %s of each of the %lld known persons, mean descriptor distance within each): %.4f\n",
+        r.per_actor, f.reverse ? "actions" : "reactions", (long long)r.sequences, r.per_actor_diversity);
   if (!f.json.empty()) write_file_atomic(f.json, to_json(r).dump(1) + "\n");
 }
 
@@ -191,7 +201,8 @@ void run_role_eval(const EvalFlags& f, GenerateOptions g, const Skeleton& skelet
   if (f.recognizer.empty()) fail("--roles", "needs --recognizer (FID of the segment windows)");
   const auto recognizer = Recognizer::load(f.recognizer, f.device);
   std::unique_ptr<RoleClassifier> classifier;
-  if (!f.role_classifier.empty()) classifier = std::make_unique<RoleClassifier>(RoleClassifier::load(f.role_classifier, f.device));
+  if (!f.role_classifier.empty())
+    classifier = std::make_unique<RoleClassifier>(RoleClassifier::load(f.role_classifier, f.device));
   RoleEvalOptions o;
   o.roles = f.roles;
   o.samples = f.samples;
@@ -200,13 +211,18 @@ void run_role_eval(const EvalFlags& f, GenerateOptions g, const Skeleton& skelet
   o.stream.seed = f.seed;
   const auto test = read_dataset(f.data, Flavour::Auto, f.skip_bad);
   std::unique_ptr<RawDataset> train;
-  if (!f.train_data.empty()) train = std::make_unique<RawDataset>(read_dataset(f.train_data, Flavour::Auto, f.skip_bad));
-  const auto r = evaluate_role_switching(f.model, recognizer, classifier.get(), test, train.get(), skeleton, o, f.device);
-  std::printf("role switching: %lld test sequences, person A given, %lld segment windows of %lld frames; model %s (%s); "
-              "roles %s\n", (long long)r.sequences, (long long)r.windows, (long long)r.segment_frames, f.model.c_str(),
-              r.model.c_str(), r.roles.c_str());
+  if (!f.train_data.empty())
+    train = std::make_unique<RawDataset>(read_dataset(f.train_data, Flavour::Auto, f.skip_bad));
+  const auto r =
+      evaluate_role_switching(f.model, recognizer, classifier.get(), test, train.get(), skeleton, o, f.device);
+  std::printf(
+      "role switching: %lld test sequences, person A given, %lld segment windows of %lld frames; model %s (%s); "
+      "roles %s\n",
+      (long long)r.sequences, (long long)r.windows, (long long)r.segment_frames, f.model.c_str(), r.model.c_str(),
+      r.roles.c_str());
   if (r.role_accuracy >= 0)
-    std::printf("role classifier per-frame accuracy (person A): %.4f raw, %.4f held\n", r.raw_role_accuracy, r.role_accuracy);
+    std::printf("role classifier per-frame accuracy (person A): %.4f raw, %.4f held\n", r.raw_role_accuracy,
+                r.role_accuracy);
   std::printf("%-34s %10s %7s %8s %10s %7s %8s %9s %12s %12s\n", "", "FID", "Acc", "Div", "MModality", "IF %", "IV cm3",
               "Skate cm", "jump m/frm", "other m/frm");
   for (const auto& row : r.rows) {
@@ -244,7 +260,8 @@ void run_eval(const EvalFlags& f) {
   o.features_dir = f.features;
   const auto test = read_dataset(f.data, Flavour::Auto, f.skip_bad);
   std::unique_ptr<RawDataset> train;
-  if (!f.train_data.empty()) train = std::make_unique<RawDataset>(read_dataset(f.train_data, Flavour::Auto, f.skip_bad));
+  if (!f.train_data.empty())
+    train = std::make_unique<RawDataset>(read_dataset(f.train_data, Flavour::Auto, f.skip_bad));
   auto r = evaluate_recognition(*model, recognizer, test, train.get(), skeleton, o);
   print_recognition(r, f.model);
   if (!f.json.empty()) write_file_atomic(f.json, to_json(r).dump(1) + "\n");
@@ -257,50 +274,88 @@ void run_eval(const EvalFlags& f) {
 
 void register_eval_commands(CLI::App& app, Commands& commands) {
   {
-    auto* group = app.add_subcommand("recognizer", "The ST-GCN action recognizer of the paper's evaluation (ReGenNet's evaluator)");
+    auto* group = app.add_subcommand("recognizer",
+                                     "The ST-GCN action recognizer of the paper's evaluation (ReGenNet's evaluator)");
     group->require_subcommand(1);
     auto f = std::make_shared<RecognizerFlags>();
-    auto* sub = group->add_subcommand("train", "Train the recognizer on labelled pairs (actor and reactor) with the shared training loop");
+    auto* sub = group->add_subcommand(
+        "train", "Train the recognizer on labelled pairs (actor and reactor) with the shared training loop");
     sub->add_option("--data", f->data, "training dataset .h5 (labels from its keys)")->required();
     sub->add_option("--out", f->out, "run folder: config.json, model.pt, log.jsonl, loss.html")->required();
     sub->add_option("--test", f->test, "test dataset .h5: its accuracy is printed at the end (held out)");
-    sub->add_option("--config", f->config, "tiny (tests), small (width 64, CPU budgets), paper (ReGenNet's: width 256, AdamW lr 1e-4, batch 64), or a JSON file");
+    sub->add_option("--config", f->config,
+                    "tiny (tests), small (width 64, CPU budgets), paper (ReGenNet's: width 256, AdamW lr 1e-4, batch "
+                    "64), or a JSON file");
     sub->add_option("--steps", f->steps, "training steps (0 = the config's)")->check(CLI::NonNegativeNumber);
     sub->add_option("--batch", f->batch, "batch size (0 = the config's)")->check(CLI::NonNegativeNumber);
     sub->add_option("--lr", f->lr, "learning rate, AdamW (0 = the config's)")->check(CLI::NonNegativeNumber);
-    sub->add_option("--save-every", f->save_every, "checkpoint every N steps (0 = the config's)")->check(CLI::NonNegativeNumber);
+    sub->add_option("--save-every", f->save_every, "checkpoint every N steps (0 = the config's)")
+        ->check(CLI::NonNegativeNumber);
     add_device_flag(sub, f->device);
     add_seed_flag(sub, f->seed, "fixes initialisation and data order");
     sub->add_flag("--resume", f->resume, "continue OUT/model.pt exactly where it stopped (same config)");
     add_skip_bad_flag(sub, f->skip_bad, "--data and --test");
-    auto* roles = sub->add_flag("--roles", f->roles, "train the role classifier instead (paper App. B.5): --data is role-switching sequences (arflow synth --role-switching); it learns from causal windows of one person whether that person acts or reacts (written to OUT/role_windows.h5); prints the per-frame accuracy on --test");
-    sub->add_option("--window", f->window, "with --roles: frames of a window (the person's recent past, frame h included)")->check(CLI::Range(1, 1000))->needs(roles);
-    sub->add_option("--hold", f->hold, "with --roles: frames the other state must last before the classifier's state switches (a causal debounce; 1 = none)")->check(CLI::Range(1, 1000))->needs(roles);
+    auto* roles =
+        sub->add_flag("--roles", f->roles,
+                      "train the role classifier instead (paper App. B.5): --data is role-switching sequences (arflow "
+                      "synth --role-switching); it learns from causal windows of one person whether that person acts "
+                      "or reacts (written to OUT/role_windows.h5); prints the per-frame accuracy on --test");
+    sub->add_option("--window", f->window,
+                    "with --roles: frames of a window (the person's recent past, frame h included)")
+        ->check(CLI::Range(1, 1000))
+        ->needs(roles);
+    sub->add_option("--hold", f->hold,
+                    "with --roles: frames the other state must last before the classifier's state switches (a causal "
+                    "debounce; 1 = none)")
+        ->check(CLI::Range(1, 1000))
+        ->needs(roles);
     add_distributed_flags(sub, f->distributed);
     commands.push_back({sub, [f] { run_recognizer_train(*f); }});
   }
   {
     auto f = std::make_shared<EvalFlags>();
-    auto* sub = app.add_subcommand("eval", "Evaluate a model as the paper does: with --recognizer, FID / Acc / Div / MModality (±95% interval over --repeats seeds), IF / IV / Skate and latency; without, joint errors and a Frechet distance on joint descriptors against two trivial baselines");
+    auto* sub = app.add_subcommand("eval",
+                                   "Evaluate a model as the paper does: with --recognizer, FID / Acc / Div / MModality "
+                                   "(±95% interval over --repeats seeds), IF / IV / Skate and latency; without, joint "
+                                   "errors and a Frechet distance on joint descriptors against two trivial baselines");
     sub->add_option("--model", f->model, "run folder")->required();
     sub->add_option("--data", f->data, "test dataset .h5 (labelled)")->required();
-    sub->add_option("--recognizer", f->recognizer, "recognizer run folder (arflow recognizer train), trained on the same classes");
-    sub->add_option("--train-data", f->train_data, "training dataset .h5: with --recognizer, the Real row's FID (test vs training pairs) and the rows of the two trivial baselines (mirrored known person, mean partner); without, the reference distribution and the baselines (required)");
-    sub->add_option("--samples", f->samples, "pairs generated per repeat (default 1000 with --recognizer; without: test sequences, the first N, default 200)")->check(CLI::Range(0, 1000000));
-    sub->add_option("--per-actor", f->per_actor, "without --recognizer: also generate K partners of every known person and print their spread, the per-actor diversity (what --beta is for; 0 = off, else 2 or more)")
+    sub->add_option("--recognizer", f->recognizer,
+                    "recognizer run folder (arflow recognizer train), trained on the same classes");
+    sub->add_option("--train-data", f->train_data,
+                    "training dataset .h5: with --recognizer, the Real row's FID (test vs training pairs) and the rows "
+                    "of the two trivial baselines (mirrored known person, mean partner); without, the reference "
+                    "distribution and the baselines (required)");
+    sub->add_option("--samples", f->samples,
+                    "pairs generated per repeat (default 1000 with --recognizer; without: test sequences, the first N, "
+                    "default 200)")
+        ->check(CLI::Range(0, 1000000));
+    sub->add_option("--per-actor", f->per_actor,
+                    "without --recognizer: also generate K partners of every known person and print their spread, the "
+                    "per-actor diversity (what --beta is for; 0 = off, else 2 or more)")
         ->check(CLI::Range(0, 1000));
-    sub->add_option("--repeats", f->repeats, "with --recognizer: evaluations with seeds seed, seed+1, ... (the paper: 20)")->check(CLI::Range(1, 1000));
-    sub->add_flag("--reverse", f->reverse, "evaluate reverse generation: each test reactor (placed at its own start; the actor is never read) -> a generated actor");
+    sub->add_option("--repeats", f->repeats,
+                    "with --recognizer: evaluations with seeds seed, seed+1, ... (the paper: 20)")
+        ->check(CLI::Range(1, 1000));
+    sub->add_flag("--reverse", f->reverse,
+                  "evaluate reverse generation: each test reactor (placed at its own start; the actor is never read) "
+                  "-> a generated actor");
     add_sampling_flags(sub, f->sampling);
     sub->add_option("--json", f->json, "also write the table as JSON (each metric: mean, ci95, regennet_pm)");
-    sub->add_option("--features", f->features, "with --recognizer: a folder for real.npy and generated.npy (the recognizer's features, [repeats,pairs,width]) and labels.npy, to recompute FID elsewhere");
+    sub->add_option("--features", f->features,
+                    "with --recognizer: a folder for real.npy and generated.npy (the recognizer's features, "
+                    "[repeats,pairs,width]) and labels.npy, to recompute FID elsewhere");
     add_device_flag(sub, f->device);
     add_seed_flag(sub, f->seed);
     add_skip_bad_flag(sub, f->skip_bad, "--data and --train-data");
     add_smplx_flag(sub, f->smplx, "for the FK of guidance and of the metrics");
-    sub->add_option("--roles", f->roles, "Tab. B.6 on role-switching sequences (--data roles_test.h5): person A given, its partner generated with the direction of the role classifier's state (auto), or forward / reverse only (the baseline: forward only); --samples = test sequences (default all)")
+    sub->add_option("--roles", f->roles,
+                    "Tab. B.6 on role-switching sequences (--data roles_test.h5): person A given, its partner "
+                    "generated with the direction of the role classifier's state (auto), or forward / reverse only "
+                    "(the baseline: forward only); --samples = test sequences (default all)")
         ->check(CLI::IsMember({"auto", "forward", "reverse"}));
-    sub->add_option("--role-classifier", f->role_classifier, "role classifier run folder (arflow recognizer train --roles), for --roles auto");
+    sub->add_option("--role-classifier", f->role_classifier,
+                    "role classifier run folder (arflow recognizer train --roles), for --roles auto");
     commands.push_back({sub, [f] { run_eval(*f); }});
   }
 }

@@ -49,12 +49,16 @@ ModelSamplingDefaults read_model_sampling_defaults(const std::string& model_dir)
   const auto j = read_json_file(path);
   if (!j.is_object()) fail(path, "must be a JSON object, e.g. {\"beta\": 0.05}");
   for (const auto& [key, value] : j.items()) {
-    if (key == "beta" && value.is_number()) d.beta = value.get<double>();
-    else if (key == "beta_correlation" && value.is_number()) d.beta_correlation = value.get<double>();
-    else if (key == "guidance" && value.is_string()) d.guidance = value.get<std::string>();
+    if (key == "beta" && value.is_number())
+      d.beta = value.get<double>();
+    else if (key == "beta_correlation" && value.is_number())
+      d.beta_correlation = value.get<double>();
+    else if (key == "guidance" && value.is_string())
+      d.guidance = value.get<std::string>();
     else if (key == "beta" || key == "beta_correlation" || key == "guidance")
       fail(path, "'" + key + "' has the wrong type (beta, beta_correlation: a number, guidance: a string)");
-    else if (key != "comment") fail(path, "unknown key '" + key + "' (known: beta, beta_correlation, guidance, comment)");
+    else if (key != "comment")
+      fail(path, "unknown key '" + key + "' (known: beta, beta_correlation, guidance, comment)");
   }
   if (d.guidance) {
     try {
@@ -66,7 +70,8 @@ ModelSamplingDefaults read_model_sampling_defaults(const std::string& model_dir)
   return d;
 }
 
-void fit_sampling_to_model(GenerateOptions& g, const SamplingFlags& f, const Config& model, const std::string& model_dir) {
+void fit_sampling_to_model(GenerateOptions& g, const SamplingFlags& f, const Config& model,
+                           const std::string& model_dir) {
   const auto own = read_model_sampling_defaults(model_dir);
   std::string used;
   if (own.guidance && f.guidance_flag->count() == 0) {
@@ -88,7 +93,8 @@ void fit_sampling_to_model(GenerateOptions& g, const SamplingFlags& f, const Con
     } catch (const UserError& e) {
       fail(model_dir + "/sampling.json", cli_message(e));
     }
-    std::cerr << "arflow: sampling as " << model_dir << "/sampling.json says:" << used << " (a flag given overrides it)\n";
+    std::cerr << "arflow: sampling as " << model_dir << "/sampling.json says:" << used
+              << " (a flag given overrides it)\n";
     return;
   }
   if (model.method != "regennet" || !g.guidance.active() || f.guidance_or_beta_given()) return;
@@ -100,8 +106,8 @@ void fit_sampling_to_model(GenerateOptions& g, const SamplingFlags& f, const Con
 namespace {
 
 struct TrainFlags {
-  std::string data, out, config = "small", method = "arflow", setting = "online", prediction = "x1",
-              condition = "none", device = "cpu", smplx, origin;
+  std::string data, out, config = "small", method = "arflow", setting = "online", prediction = "x1", condition = "none",
+                         device = "cpu", smplx, origin;
   int64_t steps = 0, batch = 0, save_every = 0;
   double lr = 0, lambda_inter = -1, lambda_place = -1, lambda_vel = -1;
   std::string x0_joint_terms, vel_joints;
@@ -130,7 +136,8 @@ void run_train(const TrainFlags& f) {
   if (!f.vel_joints.empty()) o.config.train.vel_joints = f.vel_joints;
   if (f.no_x0_head) o.config.model.x0_head = false;
   if (f.condition == "label") {
-    o.config.model.num_classes = read_dataset_structure(f.data, Flavour::Auto, f.skip_bad).classes.size();  // train() reads the motion
+    o.config.model.num_classes =
+        read_dataset_structure(f.data, Flavour::Auto, f.skip_bad).classes.size();  // train() reads the motion
   }
   o.data = f.data;
   o.out = f.out;
@@ -141,12 +148,15 @@ void run_train(const TrainFlags& f) {
   o.skip_bad = f.skip_bad;
   o.smplx = f.smplx;
   const bool baseline = f.method == "regennet";
-  if (baseline && f.prediction != "x1") fail("--prediction", "the regennet baseline predicts the clean reactor (x0 of its diffusion)");
-  const int64_t parameters = baseline ? RegenNet(o.config.model)->parameter_count() : ARFlowNet(o.config.model)->parameter_count();
-  if (root) std::cerr << "arflow: training " << (baseline ? "the regennet baseline " : "") << o.config.name << " (" << parameters
-            << " parameters, " << (o.config.model.causal ? "online" : "offline") << ", "
-            << (baseline ? "diffusion, x0" : f.prediction) << "-prediction) on "
-            << f.data << " for " << o.config.train.steps << " steps -> " << f.out << "\n";
+  if (baseline && f.prediction != "x1")
+    fail("--prediction", "the regennet baseline predicts the clean reactor (x0 of its diffusion)");
+  const int64_t parameters =
+      baseline ? RegenNet(o.config.model)->parameter_count() : ARFlowNet(o.config.model)->parameter_count();
+  if (root)
+    std::cerr << "arflow: training " << (baseline ? "the regennet baseline " : "") << o.config.name << " ("
+              << parameters << " parameters, " << (o.config.model.causal ? "online" : "offline") << ", "
+              << (baseline ? "diffusion, x0" : f.prediction) << "-prediction) on " << f.data << " for "
+              << o.config.train.steps << " steps -> " << f.out << "\n";
   if (train(o) && root) std::cerr << "arflow: wrote " << f.out << "/model.pt, log.jsonl, loss.html\n";
 }
 
@@ -167,7 +177,8 @@ torch::Tensor read_known_person(const SampleFlags& f) {
     motion = find_sequence(read_dataset(f.actor), f.key).motion;
   } else {
     auto m = read_motion_file(f.actor);
-    if (m.kind == MotionKind::PairSamples) fail(f.actor, "holds several samples; give one pair [T,56,6] or a person [T,56,3]");
+    if (m.kind == MotionKind::PairSamples)
+      fail(f.actor, "holds several samples; give one pair [T,56,6] or a person [T,56,3]");
     motion = m.data;
     if (m.fps > 0 && std::abs(m.fps - kMotionFps) > 1e-3 * kMotionFps) {  // e.g. Blender's 24 fps
       motion = resample_motion(m.data, m.fps, kMotionFps);
@@ -196,10 +207,12 @@ void run_sample_with_roles(const SampleFlags& f, const GenerateOptions& options)
   write_npy(f.out, torch::cat({person, partner}, -1).contiguous());
   if (!f.roles_out.empty()) write_npy(f.roles_out, reverse);
   const int64_t reversed = reverse.sum().item<int64_t>(),
-                switches = T > 1 ? (reverse.narrow(0, 1, T - 1) != reverse.narrow(0, 0, T - 1)).sum().item<int64_t>() : 0;
-  std::cerr << "arflow: wrote " << f.out << " [" << T << ", 56, 6] (the given person in channels 0:3, the partner in 3:6; "
-            << T - reversed << " frames forward, " << reversed << " reverse, " << switches << " switches; "
-            << options.steps << " steps of " << model->describe() << ")\n";
+                switches =
+                    T > 1 ? (reverse.narrow(0, 1, T - 1) != reverse.narrow(0, 0, T - 1)).sum().item<int64_t>() : 0;
+  std::cerr << "arflow: wrote " << f.out << " [" << T
+            << ", 56, 6] (the given person in channels 0:3, the partner in 3:6; " << T - reversed << " frames forward, "
+            << reversed << " reverse, " << switches << " switches; " << options.steps << " steps of "
+            << model->describe() << ")\n";
 }
 
 void run_sample(const SampleFlags& f) {
@@ -219,7 +232,8 @@ void run_sample(const SampleFlags& f) {
   auto pairs = f.reverse ? torch::cat({partner, known}, -1) : torch::cat({known, partner}, -1);
   write_npy(f.out, (f.count == 1 ? pairs[0] : pairs).contiguous());
   std::cerr << "arflow: wrote " << f.out << " " << c10::str((f.count == 1 ? pairs[0] : pairs).sizes()) << " ("
-            << (f.reverse ? "generated actor" : "generated reactor") << ", " << options.steps << " steps of " << model->describe() << ")\n";
+            << (f.reverse ? "generated actor" : "generated reactor") << ", " << options.steps << " steps of "
+            << model->describe() << ")\n";
 }
 
 }  // namespace
@@ -229,28 +243,65 @@ void register_model_commands(CLI::App& app, Commands& commands) {
     auto f = std::make_shared<TrainFlags>();
     auto* sub = app.add_subcommand("train", "Train an ARFlow model on a ReGenNet-format dataset (.h5)");
     sub->add_option("--data", f->data, "training dataset .h5 (NTU120-AS, Chi3D-AS or arflow synth)")->required();
-    sub->add_option("--out", f->out, "run folder: config.json, model.pt (latest, atomically replaced), log.jsonl, loss.html")->required();
-    sub->add_option("--config", f->config, "tiny (tests), small (make demo), paper (8 layers, d=512: App. G), or a JSON file");
-    sub->add_option("--method", f->method, "arflow, or regennet: the ReGenNet-style conditional diffusion baseline (same trainer, data and budget; the recognizer trains with arflow recognizer train)")->check(CLI::IsMember({"arflow", "regennet"}));
-    sub->add_option("--setting", f->setting, "online: causal mask, a frame sees only the past; offline: full attention")->check(CLI::IsMember({"online", "offline"}));
-    sub->add_option("--prediction", f->prediction, "x1: G predicts the clean reaction (and x0); v: the velocity")->check(CLI::IsMember({"x1", "v"}));
-    sub->add_option("--condition", f->condition, "none (unconstrained), or label: the action label joins the token z")->check(CLI::IsMember({"none", "label"}));
+    sub->add_option("--out", f->out,
+                    "run folder: config.json, model.pt (latest, atomically replaced), log.jsonl, loss.html")
+        ->required();
+    sub->add_option("--config", f->config,
+                    "tiny (tests), small (make demo), paper (8 layers, d=512: App. G), or a JSON file");
+    sub->add_option("--method", f->method,
+                    "arflow, or regennet: the ReGenNet-style conditional diffusion baseline (same trainer, data and "
+                    "budget; the recognizer trains with arflow recognizer train)")
+        ->check(CLI::IsMember({"arflow", "regennet"}));
+    sub->add_option("--setting", f->setting, "online: causal mask, a frame sees only the past; offline: full attention")
+        ->check(CLI::IsMember({"online", "offline"}));
+    sub->add_option("--prediction", f->prediction, "x1: G predicts the clean reaction (and x0); v: the velocity")
+        ->check(CLI::IsMember({"x1", "v"}));
+    sub->add_option("--condition", f->condition, "none (unconstrained), or label: the action label joins the token z")
+        ->check(CLI::IsMember({"none", "label"}));
     sub->add_option("--steps", f->steps, "training steps (0 = the config's)")->check(CLI::NonNegativeNumber);
-    sub->add_option("--batch", f->batch, "batch size (0 = the config's); with several processes the global batch, split evenly")->check(CLI::NonNegativeNumber);
-    sub->add_option("--lr", f->lr, "peak learning rate, AdamW with linear warm-up (0 = the config's)")->check(CLI::NonNegativeNumber);
-    sub->add_option("--lambda-inter", f->lambda_inter, "weight of the interaction loss L_inter (Eq. 6; the paper's 1). Not given (shown as -1): the config's (small 0, paper 1)")->check(CLI::NonNegativeNumber);
-    sub->add_option("--lambda-place", f->lambda_place, "weight of our placement loss, the mean squared FK joint distance in m^2 between the predicted and the true reactor in the clip frame (docs/model.md; 0 = off). Not given (shown as -1): the config's (small 1, paper 0)")->check(CLI::NonNegativeNumber);
-    sub->add_option("--lambda-vel", f->lambda_vel, "weight of our velocity loss, the mean squared difference in (m/frame)^2 between the frame-to-frame moves of the predicted and the true reactor's FK joints: it penalises jitter, which the per-frame losses do not see (docs/model.md; 0 = off). Not given (shown as -1): the config's")->check(CLI::NonNegativeNumber);
-    sub->add_option("--x0-joint-terms", f->x0_joint_terms, "on: the placement and velocity losses also on the x0 head's predicted actor, which --reverse reads (docs/model.md); off: on the reactor alone. Default: the config's")->check(CLI::IsMember({"on", "off"}));
-    sub->add_option("--vel-joints", f->vel_joints, "the joints --lambda-vel's velocity loss sees: all 55, or root (the pelvis alone, where the generated person's jitter starts: docs/model.md). Default: the config's (all)")->check(CLI::IsMember({"all", "root"}));
-    sub->add_option("--save-every", f->save_every, "checkpoint every N steps (0 = the config's)")->check(CLI::NonNegativeNumber);
-    sub->add_option("--origin", f->origin, "whose first frame defines each training clip's frame (both persons at that person's first-frame root, turned so that it faces +z): actor (sampling uses the actor's frame; the presets) or either (the actor's or the reactor's at random per clip, so that --reverse, which uses the given reactor's frame, is in distribution). Default: the config's")
+    sub->add_option("--batch", f->batch,
+                    "batch size (0 = the config's); with several processes the global batch, split evenly")
+        ->check(CLI::NonNegativeNumber);
+    sub->add_option("--lr", f->lr, "peak learning rate, AdamW with linear warm-up (0 = the config's)")
+        ->check(CLI::NonNegativeNumber);
+    sub->add_option("--lambda-inter", f->lambda_inter,
+                    "weight of the interaction loss L_inter (Eq. 6; the paper's 1). Not given (shown as -1): the "
+                    "config's (small 0, paper 1)")
+        ->check(CLI::NonNegativeNumber);
+    sub->add_option("--lambda-place", f->lambda_place,
+                    "weight of our placement loss, the mean squared FK joint distance in m^2 between the predicted and "
+                    "the true reactor in the clip frame (docs/model.md; 0 = off). Not given (shown as -1): the "
+                    "config's (small 1, paper 0)")
+        ->check(CLI::NonNegativeNumber);
+    sub->add_option(
+           "--lambda-vel", f->lambda_vel,
+           "weight of our velocity loss, the mean squared difference in (m/frame)^2 between the frame-to-frame moves "
+           "of the predicted and the true reactor's FK joints: it penalises jitter, which the per-frame losses do not "
+           "see (docs/model.md; 0 = off). Not given (shown as -1): the config's")
+        ->check(CLI::NonNegativeNumber);
+    sub->add_option("--x0-joint-terms", f->x0_joint_terms,
+                    "on: the placement and velocity losses also on the x0 head's predicted actor, which --reverse "
+                    "reads (docs/model.md); off: on the reactor alone. Default: the config's")
+        ->check(CLI::IsMember({"on", "off"}));
+    sub->add_option("--vel-joints", f->vel_joints,
+                    "the joints --lambda-vel's velocity loss sees: all 55, or root (the pelvis alone, where the "
+                    "generated person's jitter starts: docs/model.md). Default: the config's (all)")
+        ->check(CLI::IsMember({"all", "root"}));
+    sub->add_option("--save-every", f->save_every, "checkpoint every N steps (0 = the config's)")
+        ->check(CLI::NonNegativeNumber);
+    sub->add_option("--origin", f->origin,
+                    "whose first frame defines each training clip's frame (both persons at that person's first-frame "
+                    "root, turned so that it faces +z): actor (sampling uses the actor's frame; the presets) or either "
+                    "(the actor's or the reactor's at random per clip, so that --reverse, which uses the given "
+                    "reactor's frame, is in distribution). Default: the config's")
         ->check(CLI::IsMember({"actor", "either"}));
-    sub->add_flag("--no-x0-head", f->no_x0_head, "train x1_hat alone, as the paper (no x0_hat head: no reverse generation for x1-prediction)");
+    sub->add_flag("--no-x0-head", f->no_x0_head,
+                  "train x1_hat alone, as the paper (no x0_hat head: no reverse generation for x1-prediction)");
     add_device_flag(sub, f->device);
     add_seed_flag(sub, f->seed, "fixes initialisation, data order and timesteps");
     sub->add_flag("--resume", f->resume, "continue RUN/model.pt exactly where it stopped (same config)");
-    sub->add_flag("--skip-nonfinite", f->skip_nonfinite, "skip a step whose loss or gradient is NaN/Inf instead of stopping");
+    sub->add_flag("--skip-nonfinite", f->skip_nonfinite,
+                  "skip a step whose loss or gradient is NaN/Inf instead of stopping");
     add_skip_bad_flag(sub, f->skip_bad, "--data");
     add_smplx_flag(sub, f->smplx, "for the FK of the interaction loss");
     add_distributed_flags(sub, f->distributed);
@@ -258,22 +309,36 @@ void register_model_commands(CLI::App& app, Commands& commands) {
   }
   {
     auto f = std::make_shared<SampleFlags>();
-    auto* sub = app.add_subcommand("sample", "Generate reactions to an actor (or, with --reverse, actions to a reaction)");
+    auto* sub =
+        app.add_subcommand("sample", "Generate reactions to an actor (or, with --reverse, actions to a reaction)");
     sub->add_option("--model", f->model, "run folder written by arflow train")->required();
-    sub->add_option("--actor", f->actor, "the known person, at most the model's max_frames long (frames past its training clip length use untrained positions: a warning says so): pair .npy [T,56,6] (its actor is used), person .npy [T,56,3], a BVH of one person on the SMPL-X skeleton (arflow export --format bvh, or edited in Blender), or .h5 with --key")->required();
+    sub->add_option(
+           "--actor", f->actor,
+           "the known person, at most the model's max_frames long (frames past its training clip length use untrained "
+           "positions: a warning says so): pair .npy [T,56,6] (its actor is used), person .npy [T,56,3], a BVH of one "
+           "person on the SMPL-X skeleton (arflow export --format bvh, or edited in Blender), or .h5 with --key")
+        ->required();
     sub->add_option("--key", f->key, "sequence key in an .h5 --actor");
     sub->add_option("--out", f->out, "output .npy: pair [T,56,6], or [K,T,56,6] with --count K")->required();
     add_sampling_flags(sub, f->sampling);
     sub->add_option("--count", f->count, "samples per actor, batched")->check(CLI::Range(1, 10000));
     sub->add_option("--label", f->label, "action label (0-based) for label-conditioned models");
-    sub->add_flag("--reverse", f->reverse, "generate the actor from the reaction (a pair's reactor, whose actor channels are never read, or a person file), placed at the reactor's start");
+    sub->add_flag("--reverse", f->reverse,
+                  "generate the actor from the reaction (a pair's reactor, whose actor channels are never read, or a "
+                  "person file), placed at the reactor's start");
     add_device_flag(sub, f->device);
     add_seed_flag(sub, f->seed, "fixes the random numbers of --beta: same seed, same output");
     add_smplx_flag(sub, f->smplx, "for the FK of guidance");
-    sub->add_option("--roles", f->roles, "role switching (paper App. B.5): the given person (the pair's channels 0:3) may act or react; auto: a role classifier's state picks, per frame, forward (it acts: generate the reaction) or reverse (it reacts: generate the action), joined without a jump; forward / reverse: one direction; streamed, so any length")
+    sub->add_option(
+           "--roles", f->roles,
+           "role switching (paper App. B.5): the given person (the pair's channels 0:3) may act or react; auto: a role "
+           "classifier's state picks, per frame, forward (it acts: generate the reaction) or reverse (it reacts: "
+           "generate the action), joined without a jump; forward / reverse: one direction; streamed, so any length")
         ->check(CLI::IsMember({"auto", "forward", "reverse"}));
-    sub->add_option("--role-classifier", f->role_classifier, "role classifier run folder (arflow recognizer train --roles), for --roles auto");
-    sub->add_option("--roles-out", f->roles_out, "with --roles: also write the direction of each frame, .npy [T] int64 (0 forward, 1 reverse)");
+    sub->add_option("--role-classifier", f->role_classifier,
+                    "role classifier run folder (arflow recognizer train --roles), for --roles auto");
+    sub->add_option("--roles-out", f->roles_out,
+                    "with --roles: also write the direction of each frame, .npy [T] int64 (0 forward, 1 reverse)");
     commands.push_back({sub, [f] { run_sample(*f); }});
   }
   {
@@ -281,14 +346,17 @@ void register_model_commands(CLI::App& app, Commands& commands) {
       std::string model, out;
     };
     auto f = std::make_shared<PackFlags>();
-    auto* sub = app.add_subcommand("pack", "Write a trained run's sampling weights (EMA) as a small run folder of its own, without the optimizer state (how models/ is made)");
+    auto* sub = app.add_subcommand("pack",
+                                   "Write a trained run's sampling weights (EMA) as a small run folder of its own, "
+                                   "without the optimizer state (how models/ is made)");
     sub->add_option("--model", f->model, "run folder written by arflow train")->required();
-    sub->add_option("--out", f->out, "the new run folder: config.json and model.pt (created; must differ from --model)")->required();
+    sub->add_option("--out", f->out, "the new run folder: config.json and model.pt (created; must differ from --model)")
+        ->required();
     commands.push_back({sub, [f] {
-      pack_run(f->model, f->out);
-      std::cerr << "arflow: wrote " << f->out << "/config.json and model.pt (" << std::filesystem::file_size(f->out + "/model.pt")
-                << " bytes)\n";
-    }});
+                          pack_run(f->model, f->out);
+                          std::cerr << "arflow: wrote " << f->out << "/config.json and model.pt ("
+                                    << std::filesystem::file_size(f->out + "/model.pt") << " bytes)\n";
+                        }});
   }
 }
 

@@ -25,9 +25,12 @@ using torch::indexing::Slice;
 
 const char* kind_name(MotionKind kind) {
   switch (kind) {
-    case MotionKind::Pair: return "pair";
-    case MotionKind::PairSamples: return "pair samples";
-    case MotionKind::Person: return "one person";
+    case MotionKind::Pair:
+      return "pair";
+    case MotionKind::PairSamples:
+      return "pair samples";
+    case MotionKind::Person:
+      return "one person";
   }
   return "?";
 }
@@ -50,15 +53,19 @@ void run_info(const std::string& path, double fps_flag, bool as_json, const std:
                         {"frames", frames},
                         {"seconds", frames / fps}};
   for (const auto& [name, person] : persons_of(motion)) {
-    auto joints = person_joints(skeleton, person);                    // [...,T,55,3]
-    auto pelvis = joints.select(-2, 0);                           // [...,T,3]
+    auto joints = person_joints(skeleton, person);  // [...,T,55,3]
+    auto pelvis = joints.select(-2, 0);             // [...,T,3]
     auto speed = (joints.narrow(-3, 1, frames - 1) - joints.narrow(-3, 0, frames - 1)).norm(2, -1) * fps;
-    out[name] = {{"lowest_joint_m", joints.select(-1, 1).min().item<double>()},
-                 {"pelvis_height_m", {pelvis.select(-1, 1).min().item<double>(),
-                                      pelvis.select(-1, 1).max().item<double>()}},
-                 {"root_path_m", frames > 1 ? (pelvis.narrow(-2, 1, frames - 1) - pelvis.narrow(-2, 0, frames - 1))
-                                                  .norm(2, -1).sum(-1).mean().item<double>() : 0.0},
-                 {"max_joint_speed_m_s", frames > 1 ? speed.max().item<double>() : 0.0}};
+    out[name] = {
+        {"lowest_joint_m", joints.select(-1, 1).min().item<double>()},
+        {"pelvis_height_m", {pelvis.select(-1, 1).min().item<double>(), pelvis.select(-1, 1).max().item<double>()}},
+        {"root_path_m", frames > 1 ? (pelvis.narrow(-2, 1, frames - 1) - pelvis.narrow(-2, 0, frames - 1))
+                                         .norm(2, -1)
+                                         .sum(-1)
+                                         .mean()
+                                         .item<double>()
+                                   : 0.0},
+        {"max_joint_speed_m_s", frames > 1 ? speed.max().item<double>() : 0.0}};
   }
   if (as_json) {
     std::cout << out.dump(1) << "\n";
@@ -79,7 +86,8 @@ void run_fk(const std::string& path, const std::string& out_path, const std::str
   auto skeleton = load_skeleton(smplx);
   auto motion = read_motion_file(path, skeleton);
   // pairs: [...,T,2,55,3] (actor, reactor); one person: [T,55,3]
-  auto result = motion.kind == MotionKind::Person ? person_joints(skeleton, motion.data) : pair_joints(skeleton, motion.data);
+  auto result =
+      motion.kind == MotionKind::Person ? person_joints(skeleton, motion.data) : pair_joints(skeleton, motion.data);
   write_npy(out_path, result.contiguous());
   std::cerr << "arflow: wrote " << out_path << " " << c10::str(result.sizes()) << "\n";
 }
@@ -89,9 +97,9 @@ NamedArrays smplx_arrays(const torch::Tensor& person, const std::string& prefix)
   auto rows = [&](int first, int count) {
     return person.index({Slice(), Slice(first, first + count)}).reshape({person.size(0), 3 * count}).contiguous();
   };
-  return {{prefix + "global_orient", rows(0, 1)},    {prefix + "body_pose", rows(1, 21)},
-          {prefix + "jaw_pose", rows(22, 1)},        {prefix + "leye_pose", rows(23, 1)},
-          {prefix + "reye_pose", rows(24, 1)},       {prefix + "left_hand_pose", rows(25, 15)},
+  return {{prefix + "global_orient", rows(0, 1)},     {prefix + "body_pose", rows(1, 21)},
+          {prefix + "jaw_pose", rows(22, 1)},         {prefix + "leye_pose", rows(23, 1)},
+          {prefix + "reye_pose", rows(24, 1)},        {prefix + "left_hand_pose", rows(25, 15)},
           {prefix + "right_hand_pose", rows(40, 15)}, {prefix + "transl", rows(55, 1)}};
 }
 
@@ -99,7 +107,8 @@ NamedArrays smplx_arrays(const torch::Tensor& person, const std::string& prefix)
 torch::Tensor pick_sample(const CheckedMotion& motion, const std::string& path, int sample) {
   if (motion.kind == MotionKind::PairSamples) {
     if (sample >= motion.data.size(0))
-      fail(path, "has " + std::to_string(motion.data.size(0)) + " samples, --sample " + std::to_string(sample) + " does not exist");
+      fail(path, "has " + std::to_string(motion.data.size(0)) + " samples, --sample " + std::to_string(sample) +
+                     " does not exist");
     return motion.data[sample];
   }
   if (sample != 0) fail(path, "holds one motion, --sample " + std::to_string(sample) + " does not exist");
@@ -158,7 +167,8 @@ struct RenderFlags {
 void run_render(const RenderFlags& f) {
   const bool html = ends_with(f.out, ".html"), gif = ends_with(f.out, ".gif"), png = ends_with(f.out, ".png");
   if (!html && !gif && !png) fail(f.out, "--out must end in .html (viewer), .gif (animation) or .png (contact sheet)");
-  if (!html && f.paths.size() > 1) fail(f.out, "a .gif or .png shows one motion: give one --motion (the viewer takes several)");
+  if (!html && f.paths.size() > 1)
+    fail(f.out, "a .gif or .png shows one motion: give one --motion (the viewer takes several)");
   auto skeleton = load_skeleton(f.smplx);
   std::vector<ViewerMotion> motions;  // the pairs to show, named
   for (const auto& path : f.paths) {
@@ -189,13 +199,25 @@ void run_render(const RenderFlags& f) {
 
 void register_motion_commands(CLI::App& app, Commands& commands) {
   {
-    auto* sub = app.add_subcommand("render", "Draw pair motions: a self-contained HTML viewer (.html), an animated GIF (.gif) or a PNG contact sheet (.png); actor blue, reactor green");
+    auto* sub = app.add_subcommand("render",
+                                   "Draw pair motions: a self-contained HTML viewer (.html), an animated GIF (.gif) or "
+                                   "a PNG contact sheet (.png); actor blue, reactor green");
     auto f = std::make_shared<RenderFlags>();
-    sub->add_option("--motion", f->paths, "pair [T,56,6] or samples [K,T,56,6] (.npy); repeat it to put several files in one viewer, where every sample is selectable")->required();
-    sub->add_option("--out", f->out, "output: .html (viewer: play/pause, scrub bar, speed, orbit camera, frame counter, penetrating frames in red), .gif (animation from a fixed camera) or .png (side view over top view)")->required();
-    sub->add_option("--fps", f->fps, "frame rate of the motion (playback speed of the viewer and the GIF)")->check(CLI::Range(1.0, 1000.0));
-    sub->add_option("--sample", f->sample, "which sample of a [K,T,56,6] file a .gif or .png shows (0-based; the viewer shows all)")->check(CLI::NonNegativeNumber);
-    sub->add_option("--panels", f->panels, ".png: frames shown, evenly spaced from first to last")->check(CLI::Range(1, 64));
+    sub->add_option("--motion", f->paths,
+                    "pair [T,56,6] or samples [K,T,56,6] (.npy); repeat it to put several files in one viewer, where "
+                    "every sample is selectable")
+        ->required();
+    sub->add_option("--out", f->out,
+                    "output: .html (viewer: play/pause, scrub bar, speed, orbit camera, frame counter, penetrating "
+                    "frames in red), .gif (animation from a fixed camera) or .png (side view over top view)")
+        ->required();
+    sub->add_option("--fps", f->fps, "frame rate of the motion (playback speed of the viewer and the GIF)")
+        ->check(CLI::Range(1.0, 1000.0));
+    sub->add_option("--sample", f->sample,
+                    "which sample of a [K,T,56,6] file a .gif or .png shows (0-based; the viewer shows all)")
+        ->check(CLI::NonNegativeNumber);
+    sub->add_option("--panels", f->panels, ".png: frames shown, evenly spaced from first to last")
+        ->check(CLI::Range(1, 64));
     sub->add_option("--width", f->width, ".gif: width in pixels")->check(CLI::Range(16, 4096));
     sub->add_option("--height", f->height, ".gif: height in pixels")->check(CLI::Range(16, 4096));
     sub->add_option("--title", f->title, ".html: the viewer's title (default: the first file's name)");
@@ -208,8 +230,11 @@ void register_motion_commands(CLI::App& app, Commands& commands) {
     auto fps = std::make_shared<double>(0.0);
     auto json = std::make_shared<bool>(false);
     auto smplx = std::make_shared<std::string>();
-    sub->add_option("--motion", *path, "motion file: pair [T,56,6], samples [K,T,56,6] or one person [T,56,3] (.npy), or one person .bvh")->required();
-    sub->add_option("--fps", *fps, "frame rate of the motion, for seconds and speeds (default: a .bvh's own, else 30)")->check(CLI::PositiveNumber);
+    sub->add_option("--motion", *path,
+                    "motion file: pair [T,56,6], samples [K,T,56,6] or one person [T,56,3] (.npy), or one person .bvh")
+        ->required();
+    sub->add_option("--fps", *fps, "frame rate of the motion, for seconds and speeds (default: a .bvh's own, else 30)")
+        ->check(CLI::PositiveNumber);
     sub->add_flag("--json", *json, "print JSON instead of text");
     add_smplx_flag(sub, *smplx);
     commands.push_back({sub, [=] { run_info(*path, *fps, *json, *smplx); }});
@@ -219,22 +244,38 @@ void register_motion_commands(CLI::App& app, Commands& commands) {
     auto path = std::make_shared<std::string>();
     auto out = std::make_shared<std::string>();
     auto smplx = std::make_shared<std::string>();
-    sub->add_option("--motion", *path, "motion file: pair [T,56,6], samples [K,T,56,6] or one person [T,56,3] (.npy), or one person .bvh")->required();
-    sub->add_option("--out", *out, "output .npy: [T,2,55,3] for a pair (actor, reactor), [K,T,2,55,3] for samples, [T,55,3] for one person; metres")->required();
+    sub->add_option("--motion", *path,
+                    "motion file: pair [T,56,6], samples [K,T,56,6] or one person [T,56,3] (.npy), or one person .bvh")
+        ->required();
+    sub->add_option("--out", *out,
+                    "output .npy: [T,2,55,3] for a pair (actor, reactor), [K,T,2,55,3] for samples, [T,55,3] for one "
+                    "person; metres")
+        ->required();
     add_smplx_flag(sub, *smplx);
     commands.push_back({sub, [=] { run_fk(*path, *out, *smplx); }});
   }
   {
-    auto* sub = app.add_subcommand("export", "Export a motion to SMPL-X parameter arrays (.npz) or BVH (Blender, Unity, MotionBuilder)");
+    auto* sub = app.add_subcommand(
+        "export", "Export a motion to SMPL-X parameter arrays (.npz) or BVH (Blender, Unity, MotionBuilder)");
     auto f = std::make_shared<ExportFlags>();
-    sub->add_option("--motion", f->path, "motion file: pair [T,56,6], samples [K,T,56,6] or one person [T,56,3] (.npy or .bvh)")->required();
-    sub->add_option("--format", f->format, "npz: arrays global_orient [T,3], body_pose [T,63], jaw/leye/reye_pose [T,3], left/right_hand_pose [T,45], transl [T,3] (what smplx.SMPLX takes); bvh: the SMPL-X hierarchy with rest offsets in metres, root position + ZXY Euler channels in degrees")
+    sub->add_option("--motion", f->path,
+                    "motion file: pair [T,56,6], samples [K,T,56,6] or one person [T,56,3] (.npy or .bvh)")
+        ->required();
+    sub->add_option("--format", f->format,
+                    "npz: arrays global_orient [T,3], body_pose [T,63], jaw/leye/reye_pose [T,3], left/right_hand_pose "
+                    "[T,45], transl [T,3] (what smplx.SMPLX takes); bvh: the SMPL-X hierarchy with rest offsets in "
+                    "metres, root position + ZXY Euler channels in degrees")
         ->check(CLI::IsMember({"npz", "bvh"}));
-    sub->add_option("--out", f->out, "output path (bvh with both persons: NAME.bvh becomes NAME_actor.bvh and NAME_reactor.bvh)")->required();
-    sub->add_option("--person", f->person, "actor, reactor, or both (npz: arrays prefixed actor_/reactor_; bvh: one file each)")
+    sub->add_option("--out", f->out,
+                    "output path (bvh with both persons: NAME.bvh becomes NAME_actor.bvh and NAME_reactor.bvh)")
+        ->required();
+    sub->add_option("--person", f->person,
+                    "actor, reactor, or both (npz: arrays prefixed actor_/reactor_; bvh: one file each)")
         ->check(CLI::IsMember({"actor", "reactor", "both"}));
-    sub->add_option("--sample", f->sample, "which sample of a [K,T,56,6] file (0-based)")->check(CLI::NonNegativeNumber);
-    sub->add_option("--fps", f->fps, "bvh: frame rate written as Frame Time (default: a .bvh input's own, else 30)")->check(CLI::Range(1.0, 1000.0));
+    sub->add_option("--sample", f->sample, "which sample of a [K,T,56,6] file (0-based)")
+        ->check(CLI::NonNegativeNumber);
+    sub->add_option("--fps", f->fps, "bvh: frame rate written as Frame Time (default: a .bvh input's own, else 30)")
+        ->check(CLI::Range(1.0, 1000.0));
     add_smplx_flag(sub, f->smplx, "for the bvh rest offsets (its exact rest joints)");
     commands.push_back({sub, [=] { run_export(*f); }});
   }

@@ -36,14 +36,16 @@ class FrameReader {
       const size_t got = std::fread(values, 1, sizeof values, stdin);
       if (got == 0) return false;
       if (got < sizeof values) {
-        error = "incomplete: " + std::to_string(got) + " of " + std::to_string(sizeof values) + " bytes before the end of the input";
+        error = "incomplete: " + std::to_string(got) + " of " + std::to_string(sizeof values) +
+                " bytes before the end of the input";
         return true;
       }
       return parse([&] { return f32_frame(values); }, frame, error);
     }
     std::string line;
     while (std::getline(std::cin, line))
-      if (line.find_first_not_of(" \t\r") != std::string::npos) return parse([&] { return parse_json_frame(line); }, frame, error);
+      if (line.find_first_not_of(" \t\r") != std::string::npos)
+        return parse([&] { return parse_json_frame(line); }, frame, error);
     return false;  // blank lines are not frames
   }
 
@@ -89,11 +91,13 @@ void run_stream(const StreamFlags& f) {
   Reactor reactor(engine, o);
   const int64_t trained = engine->run().config.train.clip_frames;
   if (reactor.context() > trained)
-    std::cerr << "arflow: warning: --context " << reactor.context() << " is longer than the clips the model was trained on ("
-              << trained << " frames): frames past " << trained << " use positions it never saw in training\n";
+    std::cerr << "arflow: warning: --context " << reactor.context()
+              << " is longer than the clips the model was trained on (" << trained << " frames): frames past "
+              << trained << " use positions it never saw in training\n";
   std::cerr << "arflow: streaming " << (f.reverse ? "actions to reaction" : "reactions to actor") << " frames ("
-            << o.generate.steps << " Euler steps, " << describe(o.generate.guidance) << ", context " << reactor.context()
-            << " frames, crossfade " << reactor.fade() << " frames before each slide, " << f.format << "); end the input to stop\n";
+            << o.generate.steps << " Euler steps, " << describe(o.generate.guidance) << ", context "
+            << reactor.context() << " frames, crossfade " << reactor.fade() << " frames before each slide, " << f.format
+            << "); end the input to stop\n";
   const bool f32 = f.format == "f32";
   FrameReader reader(f32);
   std::vector<double> latency_ms;
@@ -116,9 +120,12 @@ void run_stream(const StreamFlags& f) {
     ++skipped;
     std::cerr << "arflow: error: frame " << number << ": " << error << " (skipped)\n";
   }
-  std::fprintf(stderr, "arflow: %lld frames in, %lld reactions out, %lld skipped; latency per frame p50 %.2f ms, p99 %.2f ms, max %.2f ms\n",
+  std::fprintf(stderr,
+               "arflow: %lld frames in, %lld reactions out, %lld skipped; latency per frame p50 %.2f ms, p99 %.2f ms, "
+               "max %.2f ms\n",
                (long long)number, (long long)latency_ms.size(), (long long)skipped, percentile(latency_ms, 0.5),
-               percentile(latency_ms, 0.99), latency_ms.empty() ? 0.0 : *std::max_element(latency_ms.begin(), latency_ms.end()));
+               percentile(latency_ms, 0.99),
+               latency_ms.empty() ? 0.0 : *std::max_element(latency_ms.begin(), latency_ms.end()));
   if (interrupted()) throw Interrupted();
 }
 
@@ -126,22 +133,29 @@ void run_stream(const StreamFlags& f) {
 
 void register_stream_commands(CLI::App& app, Commands& commands) {
   auto f = std::make_shared<StreamFlags>();
-  auto* sub = app.add_subcommand(
-      "stream", "Real-time reactions: actor frames on stdin as they arrive, one reaction frame on stdout per frame, flushed at once");
+  auto* sub = app.add_subcommand("stream",
+                                 "Real-time reactions: actor frames on stdin as they arrive, one reaction frame on "
+                                 "stdout per frame, flushed at once");
   sub->footer(
-      "Input: one frame per line (jsonl: 56x3 axis-angle numbers, nested [[x,y,z],...] or flat [x0,...,x167], the 56th row "
-      "the root translation in metres) or raw float32 frames of 168 values (f32, this machine's byte order). Output: the "
-      "partner's frame in the same format. A bad frame gets one 'arflow: error: frame N: ...' line on stderr and no output "
+      "Input: one frame per line (jsonl: 56x3 axis-angle numbers, nested [[x,y,z],...] or flat [x0,...,x167], the 56th "
+      "row "
+      "the root translation in metres) or raw float32 frames of 168 values (f32, this machine's byte order). Output: "
+      "the "
+      "partner's frame in the same format. A bad frame gets one 'arflow: error: frame N: ...' line on stderr and no "
+      "output "
       "line; the stream goes on. End of input ends the stream; latency p50/p99 is printed on stderr.");
   sub->add_option("--model", f->model, "run folder written by arflow train (an online model)")->required();
-  sub->add_option("--format", f->format, "frame format on stdin and stdout: jsonl or f32")->check(CLI::IsMember({"jsonl", "f32"}));
+  sub->add_option("--format", f->format, "frame format on stdin and stdout: jsonl or f32")
+      ->check(CLI::IsMember({"jsonl", "f32"}));
   add_sampling_flags(sub, f->sampling);
-  sub->add_option("--context", f->context,
-                  "frames of history the engine keeps (0 = the training clip length); when full, the oldest half slides out")
+  sub->add_option(
+         "--context", f->context,
+         "frames of history the engine keeps (0 = the training clip length); when full, the oldest half slides out")
       ->check(CLI::NonNegativeNumber);
-  sub->add_option("--fade", f->fade,
-                  "frames before each slide over which the output crossfades from the old context to the next one, so the "
-                  "partner does not jump (those frames cost two passes; at most context/2 - 1; 0 = a hard slide)")
+  sub->add_option(
+         "--fade", f->fade,
+         "frames before each slide over which the output crossfades from the old context to the next one, so the "
+         "partner does not jump (those frames cost two passes; at most context/2 - 1; 0 = a hard slide)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   sub->add_option("--label", f->label, "action label (0-based) for label-conditioned models");

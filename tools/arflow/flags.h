@@ -33,7 +33,8 @@ inline void add_smplx_flag(CLI::App* sub, std::string& path, const std::string& 
 inline void add_device_flag(CLI::App* sub, std::string& device) {
   sub->add_option("--device", device, "cpu or cuda")->check(CLI::IsMember({"cpu", "cuda"}));
 }
-inline void add_seed_flag(CLI::App* sub, uint64_t& seed, const std::string& fixes = "fixes the random numbers: same seed, same output") {
+inline void add_seed_flag(CLI::App* sub, uint64_t& seed,
+                          const std::string& fixes = "fixes the random numbers: same seed, same output") {
   sub->add_option("--seed", seed, "random seed: " + fixes);
 }
 inline void add_skip_bad_flag(CLI::App* sub, bool& skip_bad, const std::string& what = "the dataset") {
@@ -54,11 +55,20 @@ struct DistributedFlags {
   double timeout_s = 300;
 };
 inline void add_distributed_flags(CLI::App* sub, DistributedFlags& f) {
-  sub->add_option("--nproc", f.nproc, "data parallel on this machine: start N worker processes (Gloo on CPU, NCCL on CUDA), each training batch/N of every batch; 0 = one process, or the workers the environment describes")->check(CLI::Range(0, 1024));
-  sub->add_option("--rank", f.rank, "this worker's rank, 0..world size - 1 (-1 = RANK from the environment)")->check(CLI::Range(-1, 1 << 20));
-  sub->add_option("--world-size", f.world_size, "number of workers in the job (-1 = WORLD_SIZE from the environment, else 1)")->check(CLI::Range(-1, 1 << 20));
-  sub->add_option("--master", f.master, "HOST:PORT of rank 0's rendezvous store (default: MASTER_ADDR:MASTER_PORT, else 127.0.0.1:29500)");
-  sub->add_option("--dist-timeout", f.timeout_s, "seconds every worker may take to arrive, and any collective to complete, before the job stops with an error");
+  sub->add_option("--nproc", f.nproc,
+                  "data parallel on this machine: start N worker processes (Gloo on CPU, NCCL on CUDA), each training "
+                  "batch/N of every batch; 0 = one process, or the workers the environment describes")
+      ->check(CLI::Range(0, 1024));
+  sub->add_option("--rank", f.rank, "this worker's rank, 0..world size - 1 (-1 = RANK from the environment)")
+      ->check(CLI::Range(-1, 1 << 20));
+  sub->add_option("--world-size", f.world_size,
+                  "number of workers in the job (-1 = WORLD_SIZE from the environment, else 1)")
+      ->check(CLI::Range(-1, 1 << 20));
+  sub->add_option("--master", f.master,
+                  "HOST:PORT of rank 0's rendezvous store (default: MASTER_ADDR:MASTER_PORT, else 127.0.0.1:29500)");
+  sub->add_option(
+      "--dist-timeout", f.timeout_s,
+      "seconds every worker may take to arrive, and any collective to complete, before the job stops with an error");
 }
 // The worker's place in the job; with --nproc, runs the workers instead and ends with their exit code.
 inline DistributedOptions distributed_or_launch(const DistributedFlags& f) {
@@ -88,17 +98,35 @@ struct SamplingFlags {
   bool guidance_or_beta_given() const { return guidance_flag->count() > 0 || beta_flag->count() > 0; }
 };
 inline void add_sampling_flags(CLI::App* sub, SamplingFlags& f) {
-  sub->add_option("--steps", f.steps, "Euler steps = network evaluations (the paper uses 5)")->check(CLI::Range(1, 1000));
-  f.guidance_flag = sub->add_option("--guidance", f.guidance, "re-guid: push the predicted partner out of the known person's body, then reproject toward the true start (Alg. 2, the paper's); traditional: the gradient through the network added after each Euler step (Alg. 1, slower); none")
-      ->check(CLI::IsMember({"none", "re-guid", "traditional"}));
+  sub->add_option("--steps", f.steps, "Euler steps = network evaluations (the paper uses 5)")
+      ->check(CLI::Range(1, 1000));
+  f.guidance_flag = sub->add_option("--guidance", f.guidance,
+                                    "re-guid: push the predicted partner out of the known person's body, then "
+                                    "reproject toward the true start (Alg. 2, the paper's); traditional: the gradient "
+                                    "through the network added after each Euler step (Alg. 1, slower); none")
+                        ->check(CLI::IsMember({"none", "re-guid", "traditional"}));
   sub->add_option("--lambda-pene", f.lambda_pene, "guidance strength lambda_pene (Eq. 13), 0 or more");
-  sub->add_option("--zeta", f.zeta, "safe distance of the penetration loss, in units of 0.1 m: body surfaces closer than zeta x 0.1 m are pushed apart (Eq. 10), 0 or more");
-  sub->add_option("--zeta-touch", f.zeta_touch, "ours, not the paper's: the safe distance where a forearm or hand of either person is involved, same units as --zeta; 0 lets hands rest on the other body (a hug, a handshake) and still pushes them out of it; -1 = --zeta's value (the paper's one safe distance)");
-  sub->add_option("--w", f.w, "re-guid: weight of the predicted start against the true one (Eq. 14), in [0,1]; 1 = no correction");
-  sub->add_option("--lambda-foot", f.lambda_foot, "weight of the foot-slide term in the guidance loss (App. D.4; the paper uses 0.5), 0 or more");
-  f.beta_flag = sub->add_option("--beta", f.beta, "stochastic sampling: share of each step's direction that is random (Eq. 16-17), in [0,1]; 0 = deterministic. Works with any --guidance");
-  f.beta_correlation_flag = sub->add_option("--beta-correlation", f.beta_correlation, "ours, not the paper's: correlation of --beta's random direction from one frame to the next, in [0,1]; 0 = a fresh direction every frame (white noise, which shakes the generated person); 0.97 keeps the diversity and not the shake (docs/model.md)");
-  sub->add_option("--x0-from", f.x0_from, "forward x1-prediction: x0_hat by Eq. 11 (eq11, the paper's) or from the model's x0 head (head)")
+  sub->add_option("--zeta", f.zeta,
+                  "safe distance of the penetration loss, in units of 0.1 m: body surfaces closer than zeta x 0.1 m "
+                  "are pushed apart (Eq. 10), 0 or more");
+  sub->add_option("--zeta-touch", f.zeta_touch,
+                  "ours, not the paper's: the safe distance where a forearm or hand of either person is involved, same "
+                  "units as --zeta; 0 lets hands rest on the other body (a hug, a handshake) and still pushes them out "
+                  "of it; -1 = --zeta's value (the paper's one safe distance)");
+  sub->add_option("--w", f.w,
+                  "re-guid: weight of the predicted start against the true one (Eq. 14), in [0,1]; 1 = no correction");
+  sub->add_option("--lambda-foot", f.lambda_foot,
+                  "weight of the foot-slide term in the guidance loss (App. D.4; the paper uses 0.5), 0 or more");
+  f.beta_flag = sub->add_option("--beta", f.beta,
+                                "stochastic sampling: share of each step's direction that is random (Eq. 16-17), in "
+                                "[0,1]; 0 = deterministic. Works with any --guidance");
+  f.beta_correlation_flag =
+      sub->add_option("--beta-correlation", f.beta_correlation,
+                      "ours, not the paper's: correlation of --beta's random direction from one frame to the next, in "
+                      "[0,1]; 0 = a fresh direction every frame (white noise, which shakes the generated person); 0.97 "
+                      "keeps the diversity and not the shake (docs/model.md)");
+  sub->add_option("--x0-from", f.x0_from,
+                  "forward x1-prediction: x0_hat by Eq. 11 (eq11, the paper's) or from the model's x0 head (head)")
       ->check(CLI::IsMember({"eq11", "head"}));
 }
 // The options for generate_partner; UserError "--flag: ..." for a value out of range.
@@ -111,10 +139,11 @@ struct ModelSamplingDefaults {
   std::optional<std::string> guidance;
 };
 ModelSamplingDefaults read_model_sampling_defaults(const std::string& model_dir);
-// The defaults a model asks for, where --guidance / --beta / --beta-correlation were not given: MODEL_DIR/sampling.json's
-// values if it has one; else a diffusion-baseline run samples without guidance or beta (none and 0).
-// Either is said in one line on stderr. Given flags are kept (and the model refuses what it cannot do
-// with its own message).
-void fit_sampling_to_model(GenerateOptions& g, const SamplingFlags& f, const Config& model, const std::string& model_dir);
+// The defaults a model asks for, where --guidance / --beta / --beta-correlation were not given:
+// MODEL_DIR/sampling.json's values if it has one; else a diffusion-baseline run samples without guidance or beta (none
+// and 0). Either is said in one line on stderr. Given flags are kept (and the model refuses what it cannot do with its
+// own message).
+void fit_sampling_to_model(GenerateOptions& g, const SamplingFlags& f, const Config& model,
+                           const std::string& model_dir);
 
 }  // namespace arflow::cli

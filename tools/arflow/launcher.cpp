@@ -83,10 +83,12 @@ pid_t start_worker(const std::string& exe, std::vector<std::string> arguments,
 int report_failure(int rank, pid_t pid, int code, int signal_number) {
   const std::string who = "worker rank " + std::to_string(rank) + " (pid " + std::to_string(pid) + ")";
   if (signal_number)
-    std::cerr << "arflow: error: " << who << " was killed by " << signal_name(signal_number) << "; stopped the other workers. "
+    std::cerr << "arflow: error: " << who << " was killed by " << signal_name(signal_number)
+              << "; stopped the other workers. "
               << "The last checkpoint is intact: continue with --resume\n";
   else if (code == kPeerLostExit)
-    std::cerr << "arflow: error: " << who << " lost contact with its peers (one hung or took longer than --dist-timeout); "
+    std::cerr << "arflow: error: " << who
+              << " lost contact with its peers (one hung or took longer than --dist-timeout); "
               << "stopped the other workers\n";
   else
     std::cerr << "arflow: error: " << who << " failed (exit " << code << "); stopped the other workers\n";
@@ -98,14 +100,17 @@ int report_failure(int rank, pid_t pid, int code, int signal_number) {
 int launch_workers(int nproc, const std::vector<std::string>& arguments, const DistributedOptions& options) {
   if (nproc < 1 || nproc > 1024) fail("--nproc", "must be in 1..1024");
   if (options.world_size > 1 || in_environment("RANK"))
-    fail("--nproc", "cannot start workers from a worker (RANK / WORLD_SIZE are set): give either --nproc or the torchrun environment");
+    fail("--nproc",
+         "cannot start workers from a worker (RANK / WORLD_SIZE are set): give either --nproc or the torchrun "
+         "environment");
   const RendezvousHost store(options);  // lives until every worker has ended
   const int port = store.port();
   std::string exe = std::filesystem::read_symlink("/proc/self/exe").string();
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const std::string threads = std::to_string(std::max(1, cores / nproc));
 
-  struct sigaction action {}, old_int{}, old_term{};
+  struct sigaction action {
+  }, old_int{}, old_term{};
   action.sa_handler = count_signal;
   sigemptyset(&action.sa_mask);
   sigaction(SIGINT, &action, &old_int);
@@ -115,16 +120,18 @@ int launch_workers(int nproc, const std::vector<std::string>& arguments, const D
   std::vector<bool> running(nproc, false);
   for (int r = 0; r < nproc; ++r) {
     std::vector<std::pair<std::string, std::string>> ours = {
-        {"RANK", std::to_string(r)}, {"LOCAL_RANK", std::to_string(r)}, {"WORLD_SIZE", std::to_string(nproc)},
+        {"RANK", std::to_string(r)},  {"LOCAL_RANK", std::to_string(r)},     {"WORLD_SIZE", std::to_string(nproc)},
         {"MASTER_ADDR", "127.0.0.1"}, {"MASTER_PORT", std::to_string(port)}, {"ARFLOW_AGENT_STORE", "1"},
         {"ARFLOW_LAUNCHED", "1"}};
-    if (!in_environment("OMP_NUM_THREADS")) ours.push_back({"OMP_NUM_THREADS", threads});  // cores shared, not oversubscribed
+    if (!in_environment("OMP_NUM_THREADS"))
+      ours.push_back({"OMP_NUM_THREADS", threads});  // cores shared, not oversubscribed
     pids[r] = start_worker(exe, arguments, ours, launcher);
     running[r] = true;
   }
   std::cerr << "arflow: --nproc " << nproc << ": workers";
   for (int r = 0; r < nproc; ++r) std::cerr << (r ? ", " : " ") << "rank " << r << " pid " << pids[r];
-  std::cerr << " (" << threads << " thread" << (threads == "1" ? "" : "s") << " each); rendezvous 127.0.0.1:" << port << "\n";
+  std::cerr << " (" << threads << " thread" << (threads == "1" ? "" : "s") << " each); rendezvous 127.0.0.1:" << port
+            << "\n";
 
   using Clock = std::chrono::steady_clock;
   int alive = nproc, forwarded = 0, failed_rank = -1, failed_code = 0, failed_signal = 0;

@@ -11,17 +11,16 @@
 #include "flags.h"
 
 int main(int argc, char** argv) {
-  CLI::App app{"arflow: human action->reaction motion synthesis with flow matching (ARFlow).\n"
-               "Motion files are ReGenNet-layout .npy pairs [T,56,6] (see README.md)."};
+  CLI::App app{
+      "arflow: human action->reaction motion synthesis with flow matching (ARFlow).\n"
+      "Motion files are ReGenNet-layout .npy pairs [T,56,6] (see README.md)."};
   app.name("arflow");
-  app.set_version_flag("--version", std::string("arflow ") + ARFLOW_VERSION + " (LibTorch " +
-                                        TORCH_VERSION + ")");
+  app.set_version_flag("--version", std::string("arflow ") + ARFLOW_VERSION + " (LibTorch " + TORCH_VERSION + ")");
   app.require_subcommand(1);
   app.option_defaults()->always_capture_default();  // --help shows every default
   app.fallthrough();
   int threads = 0;
-  app.add_option("--threads", threads,
-                 "intra-op threads for LibTorch (0 = LibTorch's default, the number of cores)")
+  app.add_option("--threads", threads, "intra-op threads for LibTorch (0 = LibTorch's default, the number of cores)")
       ->check(CLI::NonNegativeNumber);
 
   arflow::cli::command_line().assign(argv, argv + argc);

@@ -29,8 +29,8 @@ const char* flavour_name(Flavour f);
 
 struct RawSequence {
   std::string key;
-  torch::Tensor motion;  // [T,56,6] float32 axis-angle pair
-  int label;             // 0-based class index
+  torch::Tensor motion;                      // [T,56,6] float32 axis-angle pair
+  int label;                                 // 0-based class index
   std::map<std::string, double> attributes;  // numeric per-sequence attributes, if any
 };
 
@@ -95,7 +95,7 @@ struct LoaderOptions {
   // Clip origin (train.origin): false = x_0's person's first frame (the actor's, as ReGenNet);
   // true = either person's, chosen per clip (seeded by the item's index).
   bool origin_either = false;
-  int prefetch = 2;          // batches prepared ahead by a background thread (0 = none)
+  int prefetch = 2;  // batches prepared ahead by a background thread (0 = none)
   // Data parallel: this loader makes shard `shard` of `shards` of every global batch of batch_size
   // (samples [shard*B/shards, (shard+1)*B/shards)); batch_size must be a multiple of shards.
   int shard = 0, shards = 1;

@@ -30,9 +30,9 @@ class NpzReader {
 
 // Reads every entry of the zip archive at `path` to its end, so that libzip checks each entry's
 // CRC-32 (and ZIP_CHECKCONS the directory): what is wrong with a damaged one ("Not a zip archive",
-// "CRC error", ...), or "" when it is whole. Checkpoints are zip archives and LibTorch's reader skips the CRCs; a damaged checkpoint
-// crashed inside LibTorch's TorchScript parser (found by fuzz_checkpoint), so load_checkpoint
-// checks first.
+// "CRC error", ...), or "" when it is whole. Checkpoints are zip archives and LibTorch's reader skips the CRCs; a
+// damaged checkpoint crashed inside LibTorch's TorchScript parser (found by fuzz_checkpoint), so load_checkpoint checks
+// first.
 std::string zip_integrity_error(const std::string& path);
 
 using NamedArrays = std::vector<std::pair<std::string, torch::Tensor>>;

@@ -40,10 +40,10 @@ void write_synth_dataset(const std::string& dir, int64_t train, int64_t test, co
 // `options.frames` frames each, one class each, in which the acting person alternates; joined
 // without a jump (src/data/synth_roles.cpp says how), causal for whoever acts in each segment.
 struct RoleSwitchingSequence {
-  torch::Tensor motion;      // [segments * L, 56, 6] float32: person A in channels 0:3, B in 3:6
-  int first_actor = 0;       // who acts in the first segment: 0 = A, 1 = B
-  int64_t segment_frames = 0;  // L: segment s is frames s*L .. (s+1)*L - 1
-  std::vector<int> classes;  // each segment's class (0-based): push, punch, kick or point
+  torch::Tensor motion;           // [segments * L, 56, 6] float32: person A in channels 0:3, B in 3:6
+  int first_actor = 0;            // who acts in the first segment: 0 = A, 1 = B
+  int64_t segment_frames = 0;     // L: segment s is frames s*L .. (s+1)*L - 1
+  std::vector<int> classes;       // each segment's class (0-based): push, punch, kick or point
   std::vector<int64_t> switches;  // segments - 1 frames: where the acting person changes (the new
                                   // segment's actor starts: its onset, 0.05-0.3 s into it)
 };

@@ -20,18 +20,19 @@
 namespace arflow {
 
 struct EvalOptions {
-  int64_t samples = 200;   // test sequences (the first N)
+  int64_t samples = 200;     // test sequences (the first N)
   int64_t reference = 1000;  // training sequences for the reference distribution and the baselines
   GenerateOptions generate;  // steps, direction (reverse: the known person is the reactor), x0 source, hook
-  int64_t batch = 64;      // sequences generated at once
-  int per_actor = 0;       // >= 2: also generate this many partners of every known person, for their spread
+  int64_t batch = 64;        // sequences generated at once
+  int per_actor = 0;         // >= 2: also generate this many partners of every known person, for their spread
 };
 
 struct EvalRow {
   std::string name;
-  double mpjpe_m;   // mean per-joint position error of the generated person, metres
-  double frechet;   // Fréchet distance of reaction descriptors to the training set's
-  double diversity; // mean distance between the descriptors of random pairs of sequences (Guo et al. 2020's Div, on our descriptor)
+  double mpjpe_m;    // mean per-joint position error of the generated person, metres
+  double frechet;    // Fréchet distance of reaction descriptors to the training set's
+  double diversity;  // mean distance between the descriptors of random pairs of sequences (Guo et al. 2020's Div, on
+                     // our descriptor)
   PhysicalMetrics physical;  // IV / IF of the pair, skate of the generated (or real) person
   // The share of the contact classes' pairs with hand contact (metrics.h hand_contact); NaN when
   // the test set has no contact class.
@@ -45,9 +46,9 @@ struct EvalResult {
   std::string model;  // PartnerModel::describe()
   int64_t model_step = 0;
   double generate_seconds = 0;  // wall time of generating the N partners (batched)
-  std::string guidance;  // "none", "re-guid ...", "traditional ..." with its parameters
-  std::vector<EvalRow> rows;  // real, the model, mirrored-actor baseline, mean-reaction baseline
-  int per_actor = 0;  // EvalOptions::per_actor
+  std::string guidance;         // "none", "re-guid ...", "traditional ..." with its parameters
+  std::vector<EvalRow> rows;    // real, the model, mirrored-actor baseline, mean-reaction baseline
+  int per_actor = 0;            // EvalOptions::per_actor
   // The model's per_actor_diversity (metrics.h) of per_actor partners of each known person, on the
   // reaction descriptors; NaN unless per_actor >= 2.
   double per_actor_diversity = std::nan("");
@@ -101,7 +102,7 @@ struct RecognitionEvalResult {
   bool reverse = false;
   std::string model, guidance, recognizer;
   int64_t model_step = 0, recognizer_step = 0;
-  double ms_per_frame = 0;  // generation wall time per generated frame (batched), mean over repeats
+  double ms_per_frame = 0;           // generation wall time per generated frame (batched), mean over repeats
   std::vector<RecognitionRow> rows;  // "Real", the model, then (with a training set) the two baselines
 };
 

@@ -43,7 +43,8 @@ double per_actor_diversity(const torch::Tensor& features);
 // 0..num_classes-1), `times` pairs (S_l = 20) of rows of that class drawn with replacement; the
 // sum of their feature distances divided by times x num_classes (ReGenNet divides by all the
 // classes, present or not). features: [N,F]. torch's global generator.
-double multimodality(const torch::Tensor& features, const torch::Tensor& labels, int64_t num_classes, int64_t times = 20);
+double multimodality(const torch::Tensor& features, const torch::Tensor& labels, int64_t num_classes,
+                     int64_t times = 20);
 
 // Recognition accuracy: the share of rows whose largest logit is the label. logits [N,C], labels [N].
 double recognition_accuracy(const torch::Tensor& logits, const torch::Tensor& labels);

@@ -40,7 +40,7 @@ struct RoleEvalRow {
   std::string name;
   bool has_fid = true;
   double fid = 0, accuracy = 0, diversity = 0, multimodality = 0;
-  PhysicalMetrics physical;  // of the segment windows, person 0 the given person
+  PhysicalMetrics physical;    // of the segment windows, person 0 the given person
   double boundary_step_m = 0;  // the partner's mean joint move from frame s-1 to s at the segment boundaries
   double other_step_m = 0;     // ... at every other frame
 };
@@ -48,7 +48,7 @@ struct RoleEvalResult {
   int64_t sequences = 0, windows = 0, segment_frames = 0;
   std::string model, roles;
   double raw_role_accuracy = -1, role_accuracy = -1;  // per frame, vs the annotation (auto only)
-  std::vector<RoleEvalRow> rows;  // Real, the model
+  std::vector<RoleEvalRow> rows;                      // Real, the model
 };
 // Tab. B.6's protocol on role-switching sequences (roles_test.h5): person A of each sequence is
 // given; the model generates B over the whole sequence (an ARFlow run: generate_with_roles with the
@@ -60,9 +60,9 @@ struct RoleEvalResult {
 // the windows; the boundary jump of the partner. UserError for a baseline with auto or reverse,
 // auto without a classifier (check_role_request), a recognizer of another class count.
 RoleEvalResult evaluate_role_switching(const std::string& model_dir, const Recognizer& recognizer,
-                                       const RoleClassifier* classifier, const RawDataset& test, const RawDataset* train,
-                                       const Skeleton& skeleton, const RoleEvalOptions& options,
-                                       const std::string& device = "cpu");
+                                       const RoleClassifier* classifier, const RawDataset& test,
+                                       const RawDataset* train, const Skeleton& skeleton,
+                                       const RoleEvalOptions& options, const std::string& device = "cpu");
 nlohmann::json to_json(const RoleEvalResult& result);
 
 }  // namespace arflow

@@ -30,12 +30,13 @@ std::vector<int64_t> respaced_timesteps(int64_t steps, int64_t count);
 DiffusionSchedule respace(const DiffusionSchedule& full, const std::vector<int64_t>& use);
 // q(x_t | x_0): sqrt(alpha_bar) x_0 + sqrt(1 - alpha_bar) noise at schedule index k: [B] long;
 // x_0, noise: [B,...].
-torch::Tensor diffuse(const DiffusionSchedule& s, const torch::Tensor& x_0, const torch::Tensor& k, const torch::Tensor& noise);
+torch::Tensor diffuse(const DiffusionSchedule& s, const torch::Tensor& x_0, const torch::Tensor& k,
+                      const torch::Tensor& noise);
 // One ancestral step at index k from x_t with the predicted x0_hat: the posterior mean
 // coef1 x0_hat + coef2 x_t plus sqrt(posterior variance) noise ("fixed small"), no noise at k = 0.
 // x_t, x0_hat, noise: [B,...].
-torch::Tensor ancestral_step(const DiffusionSchedule& s, int64_t k, const torch::Tensor& x_t, const torch::Tensor& x0_hat,
-                             const torch::Tensor& noise);
+torch::Tensor ancestral_step(const DiffusionSchedule& s, int64_t k, const torch::Tensor& x_t,
+                             const torch::Tensor& x0_hat, const torch::Tensor& noise);
 
 // A trained baseline as a PartnerModel: generate() samples with options.steps respaced steps;
 // reverse generation and guidance are refused (UserError: a conditional model has no reverse).

@@ -18,17 +18,22 @@ torch::Tensor interpolate(const torch::Tensor& x_0, const torch::Tensor& x_1, co
 // Eq. 19: the conditional velocity u = x_1 - (1 - sigma_min) x_0 (the v-prediction target)
 torch::Tensor target_velocity(const torch::Tensor& x_0, const torch::Tensor& x_1, double sigma_min);
 // Eq. 7 / 21: v = (x1_hat - (1 - sigma_min) x_t) / (1 - (1 - sigma_min) t)
-torch::Tensor velocity_from_x1(const torch::Tensor& x1_hat, const torch::Tensor& x_t, const torch::Tensor& t, double sigma_min);
+torch::Tensor velocity_from_x1(const torch::Tensor& x1_hat, const torch::Tensor& x_t, const torch::Tensor& t,
+                               double sigma_min);
 // Eq. 23: x1_hat = (1 - sigma_min) x_t + (1 - (1 - sigma_min) t) v
-torch::Tensor x1_from_velocity(const torch::Tensor& v, const torch::Tensor& x_t, const torch::Tensor& t, double sigma_min);
+torch::Tensor x1_from_velocity(const torch::Tensor& v, const torch::Tensor& x_t, const torch::Tensor& t,
+                               double sigma_min);
 // Eq. 11: x0_hat = x1_hat + (x_t - (1 + sigma_min t) x1_hat) / (1 - (1 - sigma_min) t)
-torch::Tensor x0_from_x1(const torch::Tensor& x1_hat, const torch::Tensor& x_t, const torch::Tensor& t, double sigma_min);
+torch::Tensor x0_from_x1(const torch::Tensor& x1_hat, const torch::Tensor& x_t, const torch::Tensor& t,
+                         double sigma_min);
 // Eq. 4 with Eq. 19 solved for x_0 (v-prediction): x0_hat = x_t - t v  (exact at every t, also t = 1)
 torch::Tensor x0_from_velocity(const torch::Tensor& v, const torch::Tensor& x_t, const torch::Tensor& t);
 // Mirror of Eq. 11 for reverse generation: x1_hat = (x_t - (1 - (1 - sigma_min) t) x0_hat) / t
-torch::Tensor x1_from_x0(const torch::Tensor& x0_hat, const torch::Tensor& x_t, const torch::Tensor& t, double sigma_min);
+torch::Tensor x1_from_x0(const torch::Tensor& x0_hat, const torch::Tensor& x_t, const torch::Tensor& t,
+                         double sigma_min);
 // Eq. 9 / 24: x_{n+1} = (1-(1-s)t')/(1-(1-s)t) x_t + (t'-t)/(1-(1-s)t) x1_hat   (t' = t_{n+1})
-torch::Tensor euler_step_x1(const torch::Tensor& x_t, const torch::Tensor& x1_hat, double t, double t_next, double sigma_min);
+torch::Tensor euler_step_x1(const torch::Tensor& x_t, const torch::Tensor& x1_hat, double t, double t_next,
+                            double sigma_min);
 // Eq. 8: x_{n+1} = x_t + (t' - t) v
 torch::Tensor euler_step_v(const torch::Tensor& x_t, const torch::Tensor& v, double t, double t_next);
 // Eq. 12 (the reprojection form of Eq. 9): x_{n+1} = t' x1_hat + (1 - (1 - s) t') x0_hat
@@ -40,13 +45,13 @@ torch::Tensor corrected_start(const torch::Tensor& x0_hat, const torch::Tensor& 
 
 // Eq. 16: d_mix = d + beta (d_random - d) with d = x0_star - x1_prime, the projection direction
 // mixed with a random one (beta = 0: d).
-torch::Tensor mixed_direction(const torch::Tensor& x0_star, const torch::Tensor& x1_prime, const torch::Tensor& d_random,
-                              double beta);
+torch::Tensor mixed_direction(const torch::Tensor& x0_star, const torch::Tensor& x1_prime,
+                              const torch::Tensor& d_random, double beta);
 
 // Eq. 17: x_{n+1} = x1_prime + (1 - t') d_mix + sigma_min t' x0_star (equals Eq. 12 when
 // d_mix = x0_star - x1_prime).
-torch::Tensor stochastic_reproject(const torch::Tensor& x1_prime, const torch::Tensor& x0_star, const torch::Tensor& d_mix,
-                                   double t_next, double sigma_min);
+torch::Tensor stochastic_reproject(const torch::Tensor& x1_prime, const torch::Tensor& x0_star,
+                                   const torch::Tensor& d_mix, double t_next, double sigma_min);
 
 // Mirror of Eq. 17 for reverse generation (the generated endpoint is x_0, t runs down to 0):
 // x_{n+1} = x0_prime + t' d_mix + sigma_min t' x0_prime, d_mix from d = x1_star - x0_prime; equals

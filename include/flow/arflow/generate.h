@@ -16,12 +16,12 @@
 namespace arflow {
 
 struct GenerateOptions {
-  int steps = 5;           // network evaluations (sampler.h)
-  bool reverse = false;    // given the reaction, generate the action
+  int steps = 5;         // network evaluations (sampler.h)
+  bool reverse = false;  // given the reaction, generate the action
   bool x0_from_head = false;
-  GuidanceOptions guidance;  // RE-GUID / traditional guidance / stochastic sampling (guidance.h)
+  GuidanceOptions guidance;                       // RE-GUID / traditional guidance / stochastic sampling (guidance.h)
   Skeleton skeleton = Skeleton::default_adult();  // the FK of guidance's losses
-  StepHook hook;           // any other edit of a step, run after guidance's (sampler.h)
+  StepHook hook;                                  // any other edit of a step, run after guidance's (sampler.h)
   // Wraps G before sampling (traditional guidance differentiates through G: its wrapper turns
   // gradients on itself, since the sampler calls G without them). Optional.
   std::function<Predictor(const Predictor&)> wrap_predictor;
@@ -54,15 +54,15 @@ void pack_run(const std::string& dir, const std::string& out);
 
 // The partner of a known person: person: [T,56,3] axis-angle (the actor; with reverse, the
 // reactor). The clip frame is the known person's first frame (translation and heading), so nothing
-// of the unknown person is read; the partner is mapped back into the input's world frame. label: for label-conditioned models. Returns [K,T,56,3] axis-angle of
-// the K = count generated partners, batched. Warns once on stderr when T is longer than the clips
-// the model was trained on (those positions were never trained), and when a model trained with
+// of the unknown person is read; the partner is mapped back into the input's world frame. label: for label-conditioned
+// models. Returns [K,T,56,3] axis-angle of the K = count generated partners, batched. Warns once on stderr when T is
+// longer than the clips the model was trained on (those positions were never trained), and when a model trained with
 // the actor's origin (train.origin = "actor") is run in reverse.
 torch::Tensor generate_partner(const PartnerModel& model, const torch::Tensor& person, int count,
                                const GenerateOptions& options, int label = -1);
 
-// The partners of B known persons at once, each clip in its own clip frame (its first frame): persons: [B,T,56,3] axis-angle, labels: [B] or undefined -> [B,T,56,3]. No checks
-// or warnings (generate_partner adds them).
+// The partners of B known persons at once, each clip in its own clip frame (its first frame): persons: [B,T,56,3]
+// axis-angle, labels: [B] or undefined -> [B,T,56,3]. No checks or warnings (generate_partner adds them).
 torch::Tensor generate_partners(const PartnerModel& model, const torch::Tensor& persons, const GenerateOptions& options,
                                 const torch::Tensor& labels = {});
 

@@ -20,15 +20,15 @@ enum class Direction { Forward, Reverse };  // x_0 (actor) -> x_1 (reactor), or 
 // One step as the hook sees it. The hook may replace x1_hat and x0_hat; the sampler then moves to
 // t_next on the straight path through them (Eq. 12): x_next = t_next x1_hat + (1-(1-s) t_next) x0_hat.
 struct StepState {
-  int step = 0;            // n = 0 .. N-1
+  int step = 0;              // n = 0 .. N-1
   double t = 0, t_next = 0;  // grid times (Reverse: t > t_next)
-  torch::Tensor x_t;       // [B,T,D] the state at t
-  torch::Tensor x_start;   // [B,T,D] the known endpoint the run started from (x_0, or x_1 reversed)
-  torch::Tensor x1_hat;    // [B,T,D] predicted reaction endpoint
-  torch::Tensor x0_hat;    // [B,T,D] predicted action endpoint
+  torch::Tensor x_t;         // [B,T,D] the state at t
+  torch::Tensor x_start;     // [B,T,D] the known endpoint the run started from (x_0, or x_1 reversed)
+  torch::Tensor x1_hat;      // [B,T,D] predicted reaction endpoint
+  torch::Tensor x0_hat;      // [B,T,D] predicted action endpoint
   // Left undefined, the sampler moves by Eq. 12 through x1_hat and x0_hat; a hook that sets it
   // (stochastic sampling, Eq. 17; traditional guidance, Alg. 1) chooses the next state itself.
-  torch::Tensor x_next;    // [B,T,D]
+  torch::Tensor x_next;  // [B,T,D]
 };
 // Runs with gradients enabled (the sampler itself runs without): a hook can differentiate a loss
 // of x1_hat through FK, never through G (G's prediction is computed outside the hook).

@@ -58,8 +58,8 @@ struct GifOptions {
 void write_gif(const std::string& path, const torch::Tensor& pair, const Skeleton& skeleton, const GifOptions& options);
 
 struct ViewerMotion {
-  std::string name;   // shown in the sample menu
-  torch::Tensor pair; // [T,56,6]
+  std::string name;    // shown in the sample menu
+  torch::Tensor pair;  // [T,56,6]
 };
 // The HTML viewer: one self-contained page (three.js bundled in, no network) showing the motions,
 // selectable, with play/pause, scrub bar, speed, orbit camera, frame counter and penetrating

@@ -9,11 +9,11 @@
 
 namespace arflow {
 
-constexpr int kNumJoints = 55;      // rows 0..54 of a motion frame: joint rotations
-constexpr int kTranslationRow = 55; // row 55: root translation
+constexpr int kNumJoints = 55;       // rows 0..54 of a motion frame: joint rotations
+constexpr int kTranslationRow = 55;  // row 55: root translation
 constexpr int kNumRows = 56;
 
-extern const std::array<int, kNumJoints> kParents;            // -1 for the pelvis
+extern const std::array<int, kNumJoints> kParents;             // -1 for the pelvis
 extern const std::array<const char*, kNumJoints> kJointNames;  // "pelvis", "left_hip", ...
 
 // Index of a joint by name; UserError for an unknown name.
@@ -41,7 +41,6 @@ struct FkResult {
 //   rotations: [...,55,3,3] local joint rotations (row 0 = global orientation)
 //   translation: [...,3] root translation
 // Runs level by level over the tree depth (11 levels), each level one batched matmul.
-FkResult forward_kinematics(const Skeleton& skeleton, const torch::Tensor& rotations,
-                            const torch::Tensor& translation);
+FkResult forward_kinematics(const Skeleton& skeleton, const torch::Tensor& rotations, const torch::Tensor& translation);
 
 }  // namespace arflow

@@ -48,7 +48,8 @@ torch::Tensor foot_contacts(const torch::Tensor& joints, const torch::Tensor& fl
 struct PhysicalMetrics {
   double iv_cm3 = 0;      // Eq. 25: intersection volume per frame, cm³, averaged over frames and samples
   double if_percent = 0;  // Eq. 26: frames whose bodies intersect (capsules_intersect), % of all frames
-  double skate_cm = 0;    // foot skate of person 1: mean horizontal move of a foot joint in contact in two adjacent frames, cm
+  double skate_cm =
+      0;  // foot skate of person 1: mean horizontal move of a foot joint in contact in two adjacent frames, cm
   // Jitter of person 1 (ours, not the paper's): the mean length of a joint's acceleration, the
   // second difference of its position over three adjacent frames, mm/frame^2 (0 for a person at
   // rest or in uniform motion; an alternating offset of d mm gives 4d)

@@ -14,10 +14,10 @@ struct ModelConfig {
   int ff = 1024;
   double dropout = 0.1;
   int max_frames = 1000;
-  bool causal = true;          // online (directional mask) vs offline
-  bool predict_v = false;      // v-prediction (one head) instead of x1 (+ x0) prediction
-  bool x0_head = true;         // second head for reverse generation (x1-prediction only)
-  int num_classes = 0;         // > 0: the action label joins the token z ("constrained")
+  bool causal = true;      // online (directional mask) vs offline
+  bool predict_v = false;  // v-prediction (one head) instead of x1 (+ x0) prediction
+  bool x0_head = true;     // second head for reverse generation (x1-prediction only)
+  int num_classes = 0;     // > 0: the action label joins the token z ("constrained")
   // Recognizer (method stgcn) only: the least variance its input BatchNorm divides by (its eps).
   // 1e-5 is BatchNorm's and ReGenNet's; the recognizer presets use 0.01 (docs/evaluation.md).
   double input_variance_floor = 1e-5;
@@ -42,8 +42,8 @@ struct TrainConfig {
   // "either" (the actor's or the reactor's, chosen at random per clip, so that reverse generation
   // from a lone reactor, placed at its own start, is in distribution).
   std::string origin = "actor";
-  double lambda_place = 0.0;   // weight of our placement term (train.h placement_loss; not the paper's)
-  double lambda_vel = 0.0;     // weight of our joint velocity term (train.h velocity_loss; not the paper's)
+  double lambda_place = 0.0;  // weight of our placement term (train.h placement_loss; not the paper's)
+  double lambda_vel = 0.0;    // weight of our joint velocity term (train.h velocity_loss; not the paper's)
   // The placement and velocity terms on the x0 head's predicted actor too (reverse generation reads
   // that head), against the true actor; only where the model has the head.
   bool x0_joint_terms = false;
@@ -58,7 +58,7 @@ struct Config {
   ModelConfig model;
   TrainConfig train;
   double sigma_min = 1e-4;
-  bool normalise = true;       // per-feature mean/std from the training split, stored in the checkpoint
+  bool normalise = true;  // per-feature mean/std from the training split, stored in the checkpoint
 };
 
 // "tiny" (tests), "small" (make demo), "paper" (App. G), or a path to a JSON file (any subset of

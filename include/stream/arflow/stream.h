@@ -87,7 +87,7 @@ class Reactor {
   const StreamOptions& options() const { return options_; }
 
  private:
-  void start(const torch::Tensor& frame);  // frame: [4], the clip frame (pair_layout.h)
+  void start(const torch::Tensor& frame);         // frame: [4], the clip frame (pair_layout.h)
   void before_frame(const torch::Tensor& frame);  // frame [1,56,3]: start, slide, begin the fade
   void slide();
   void begin_fade();
@@ -112,12 +112,12 @@ class Reactor {
   StreamOptions options_;
   SamplerOptions sampler_;
   int64_t context_ = 0, pushed_ = 0, fade_ = 0;
-  torch::Tensor frame_;                        // [4] the clip frame of the first frame pushed
-  std::vector<std::vector<KVCache>> caches_;   // [step][layer]
-  std::vector<std::vector<KVCache>> incoming_; // [step][layer] the next context during a fade, else empty
-  std::deque<torch::Tensor> tokens_;           // per held frame: its state at every step [N,336]
+  torch::Tensor frame_;                         // [4] the clip frame of the first frame pushed
+  std::vector<std::vector<KVCache>> caches_;    // [step][layer]
+  std::vector<std::vector<KVCache>> incoming_;  // [step][layer] the next context during a fade, else empty
+  std::deque<torch::Tensor> tokens_;            // per held frame: its state at every step [N,336]
   at::Generator generator_;
-  std::vector<torch::Tensor> beta_noise_;      // [step] the last frame's noise of beta [1,1,336] (beta_correlation)
+  std::vector<torch::Tensor> beta_noise_;  // [step] the last frame's noise of beta [1,1,336] (beta_correlation)
 };
 
 // The frame formats of `arflow stream`. A JSON frame is 56x3 numbers, nested [[x,y,z],...] or flat

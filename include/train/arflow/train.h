@@ -18,7 +18,8 @@
 namespace arflow {
 
 // Eq. 5: mean over real frames (mask [B,T]) and features of |target - prediction|^2. [B,T,D] each.
-torch::Tensor flow_matching_loss(const torch::Tensor& prediction, const torch::Tensor& target, const torch::Tensor& mask);
+torch::Tensor flow_matching_loss(const torch::Tensor& prediction, const torch::Tensor& target,
+                                 const torch::Tensor& mask);
 
 // The three terms of L_inter, as ReGenNet computes them (docs/model.md): scalars that depend on
 // both persons, compared between the truth (actor x_0, reactor x_1) and the prediction (actor x_0,
@@ -67,8 +68,8 @@ torch::Tensor per_sample_random(const torch::Tensor& seeds, uint64_t stream, at:
 
 // What one training step of a method gives the loop.
 struct LossTerms {
-  torch::Tensor total;                                        // 0-dim, differentiable
-  std::vector<std::pair<std::string, torch::Tensor>> parts;   // logged by name ("l_fm", ...)
+  torch::Tensor total;                                       // 0-dim, differentiable
+  std::vector<std::pair<std::string, torch::Tensor>> parts;  // logged by name ("l_fm", ...)
 };
 
 // A method the loop trains: the network it makes and the loss of a batch.
@@ -98,15 +99,15 @@ std::unique_ptr<TrainingMethod> make_recognizer_method(const Config& config);
 Config recognizer_preset(const std::string& name_or_file);
 
 struct TrainOptions {
-  std::string data;          // training .h5
-  std::string out;           // run folder
+  std::string data;  // training .h5
+  std::string out;   // run folder
   Config config;
   bool resume = false;
   std::string device = "cpu";
   uint64_t seed = 0;
   bool skip_nonfinite = false;
-  bool skip_bad = false;     // skip corrupt sequences of the dataset with a warning
-  std::string smplx;         // optional SMPLX_NEUTRAL.npz for the FK of L_inter
+  bool skip_bad = false;  // skip corrupt sequences of the dataset with a warning
+  std::string smplx;      // optional SMPLX_NEUTRAL.npz for the FK of L_inter
   // Data parallel (distributed.h): this process is rank r of world_size; config.train.batch is the
   // global batch (each rank trains batch / world_size of it). Only rank 0 writes the run folder.
   DistributedOptions distributed;
