@@ -1,9 +1,9 @@
-# arflow: make demo | make test | make build | make bench | make fuzz | make test-asan | make web   (see README.md)
+# arflow: make demo | make test | make build | make bench | make fuzz | make test-asan | make web | make format   (see README.md)
 BUILD_DIR ?= build
 JOBS ?= 2
 CMAKE_FLAGS ?=
 
-.PHONY: deps configure build test test-asan demo bench fuzz web clean
+.PHONY: deps configure build test test-asan demo bench fuzz web format check-format clean
 FUZZ_SECONDS ?= 60
 
 deps:
@@ -53,6 +53,13 @@ test-asan: deps
 # Rebuild the viewer bundle (web/dist/viewer.bundle.js, checked in) after editing web/src/.
 web: deps
 	@cd web && node build.mjs && echo "web/dist/viewer.bundle.js rebuilt: commit it"
+
+# The C++ style of .clang-format: `make format` rewrites the files, `make check-format` (CI) checks them.
+format: deps
+	@scripts/check-format.sh --fix
+
+check-format: deps
+	@scripts/check-format.sh
 
 clean:
 	rm -rf $(BUILD_DIR)

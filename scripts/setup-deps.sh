@@ -20,6 +20,7 @@ PACKAGES=(
   python3-numpy           # tests check that numpy.load reads our .npy/.npz files
   chromium                # tests open the HTML viewer in headless Chromium and take screenshots
   clang libfuzzer-14-dev  # make fuzz: libFuzzer harnesses with ASan + UBSan (fuzz/)
+  clang-format            # the format check (scripts/check-format.sh, .clang-format)
   libgloo-dev             # the headers of c10d's Gloo process group (arflow train --nproc; the code is in libtorch)
 )
 # node + npm for web/ (three.js: the viewer's bundle and the BVH test's reader). The machines
