@@ -2,14 +2,10 @@
 // process group, bucketed gradient sums, broadcasts, and the rendezvous store of the --nproc
 // launcher (tools/arflow/launcher.cpp runs the processes).
 #include <dlfcn.h>
-#include <unistd.h>
 
-#include <atomic>
 #include <chrono>
+#include <cstdlib>
 #include <cstring>
-#include <filesystem>
-#include <iostream>
-#include <thread>
 
 #ifdef ARFLOW_WITH_DISTRIBUTED
 #define USE_C10D_GLOO 1  // what LibTorch's own build defines: the Gloo process group's declarations
