@@ -17,6 +17,7 @@ option(ARFLOW_WITH_PNG "PNG pictures (libpng)" ON)
 option(ARFLOW_WITH_GIF "Animated GIFs (giflib)" ON)
 option(ARFLOW_WITH_DISTRIBUTED "Data-parallel training on LibTorch's c10d (Gloo; NCCL with a CUDA LibTorch): needs the gloo headers" ON)
 option(ARFLOW_BUILD_CLI "Build the arflow command line (needs CLI11)" ON)
+option(ARFLOW_WITH_PYTHON "The Python package arflow, build/python/arflow (pybind11, Debian's python3-torch)" ON)
 option(ARFLOW_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ARFLOW_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(ARFLOW_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer (gcc or clang; make test-asan)" OFF)
@@ -47,7 +48,13 @@ find_package(nlohmann_json 3 REQUIRED)
 # train and stream both sit on flow and do not see each other; eval sits on stream.
 function(arflow_layer name below)
   add_library(arflow_${name} STATIC ${ARGN})
+  # Position-independent: the layers go into shared objects too (the Python module, a user's plugin).
+  set_target_properties(arflow_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  # Public headers (installed): include/<layer>/arflow/x.h, spelled "arflow/x.h". Internal ones sit
+  # beside the sources, src/<layer>/x.h, spelled "x.h": seen by this layer, those above, the CLI and
+  # the tests, never installed (docs/architecture.md lists both).
   target_include_directories(arflow_${name} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include/${name}>
+                                                   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src/${name}>
                                                    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_compile_options(arflow_${name} PRIVATE -Wall -Wextra)
   if(below)
@@ -57,13 +64,22 @@ function(arflow_layer name below)
   endif()
 endfunction()
 
-arflow_layer(common "" src/common/errors.cpp src/common/files.cpp src/common/progress.cpp src/common/memory.cpp
+# A program that reuses the layers' precompiled LibTorch headers must be compiled with their -fPIC
+# (gcc refuses a header precompiled with other -fpic/-fpie settings, and the program would parse
+# LibTorch's headers again, about 20 s a file).
+function(arflow_reuse_pch target)
+  target_precompile_headers(${target} REUSE_FROM arflow_common)
+  target_compile_options(${target} PRIVATE -fPIC)
+endfunction()
+
+arflow_layer(common "" src/common/errors.cpp src/common/files.cpp src/common/progress.cpp src/common/allocator.cpp
              src/common/json_file.cpp)
 target_include_directories(arflow_common PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>)
 target_link_libraries(arflow_common PUBLIC ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json)
 target_precompile_headers(arflow_common PRIVATE <torch/torch.h>)
 arflow_layer(motion common src/motion/rotation.cpp src/motion/skeleton.cpp src/motion/pair_layout.cpp)
-arflow_layer(data motion src/data/npy.cpp src/data/npz.cpp src/data/dataset.cpp src/data/role_annotation.cpp)
+arflow_layer(data motion src/data/npy.cpp src/data/npz.cpp src/data/dataset.cpp src/data/loader.cpp
+             src/data/role_annotation.cpp)
 arflow_layer(physics data src/physics/body.cpp src/physics/physics.cpp)
 arflow_layer(io physics src/io/render.cpp src/io/gif.cpp src/io/viewer.cpp src/io/bvh.cpp src/io/motion_file.cpp
              ${CMAKE_CURRENT_BINARY_DIR}/generated/viewer_bundle.cpp)
@@ -150,7 +166,7 @@ if(ARFLOW_BUILD_CLI)
   set_target_properties(arflow_cli PROPERTIES OUTPUT_NAME arflow
                         RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   target_link_libraries(arflow_cli PRIVATE arflow CLI11::CLI11 nlohmann_json::nlohmann_json)
-  target_precompile_headers(arflow_cli REUSE_FROM arflow_common)
+  arflow_reuse_pch(arflow_cli)
 endif()
 
 
@@ -175,6 +191,10 @@ if(TARGET arflow_cli)
   install(TARGETS arflow_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 
+if(ARFLOW_WITH_PYTHON)
+  add_subdirectory(python)
+endif()
+
 if(ARFLOW_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
@@ -184,12 +204,12 @@ if(ARFLOW_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_executable(bench_motion bench/bench_motion.cpp)
   target_link_libraries(bench_motion PRIVATE arflow benchmark::benchmark)
-  target_precompile_headers(bench_motion REUSE_FROM arflow_common)
+  arflow_reuse_pch(bench_motion)
   set_target_properties(bench_motion PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/bench)
   if(ARFLOW_WITH_SYNTH AND ARFLOW_WITH_HDF5)  # BM_TrainLoop trains on a synthetic .h5
     add_executable(bench_model bench/bench_model.cpp)
     target_link_libraries(bench_model PRIVATE arflow benchmark::benchmark)
-    target_precompile_headers(bench_model REUSE_FROM arflow_common)
+    arflow_reuse_pch(bench_model)
     set_target_properties(bench_model PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/bench)
   endif()
 endif()

@@ -43,7 +43,7 @@ fuzz: deps
 ASAN_DIR ?= build-asan
 test-asan: deps
 	@cmake -S . -B $(ASAN_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DARFLOW_BUILD_BENCH=OFF -DARFLOW_TEST_TIMEOUT=900 \
-	  -DARFLOW_SANITIZE=ON > /dev/null
+	  -DARFLOW_SANITIZE=ON -DARFLOW_WITH_PYTHON=OFF > /dev/null
 	@cmake --build $(ASAN_DIR) -j $(JOBS)
 	cd $(ASAN_DIR) && ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1:allocator_may_return_null=1:suppressions=$(CURDIR)/fuzz/asan.supp \
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/fuzz/lsan.supp:print_suppressions=0 \

@@ -1,6 +1,6 @@
 // Benchmarks of the ARFlow network: offline sampling, naive streaming (recompute the prefix each
 // frame) and the training loop, for the configs `small` and `paper`; the peer to compare with is
-// ../shared/peers/arflow_ref.py (DESIGN.md §7). Measured as the peer measures itself: one untimed
+// ../shared/peers/arflow_ref.py. Measured as the peer measures itself: one untimed
 // warm-up pass, then the median of several single passes (3 offline, 7 streaming), so the cold
 // first pass is in neither side's figure. Argument = LibTorch intra-op threads.
 #include <benchmark/benchmark.h>
@@ -13,8 +13,8 @@
 #include "arflow/model.h"
 #include "arflow/pair_layout.h"
 #include "arflow/sampler.h"
-#include "arflow/synth.h"
 #include "arflow/train.h"
+#include "synth.h"
 
 using namespace arflow;
 
@@ -35,7 +35,7 @@ torch::Tensor sample_forward(ARFlowNet net, const torch::Tensor& x0) {
 }  // namespace
 
 // Offline: a batch of 64 actors x 60 frames, 5 Euler steps. Peer, 1 thread: 5.92 s in the same
-// session as ours (docs/benchmarks.md, 2026-12-13); DESIGN.md §7's earlier measurement 6.37 s.
+// session as ours (docs/benchmarks.md, 2026-12-13); an earlier measurement 6.37 s.
 static void BM_SampleOfflinePaper(benchmark::State& state) {
   torch::set_num_threads(static_cast<int>(state.range(0)));
   auto net = make_net("paper");
@@ -53,7 +53,7 @@ BENCHMARK(BM_SampleOfflinePaper)
     ->ReportAggregatesOnly(true);
 
 // Naive streaming: when frame h arrives, rerun the 5 steps on frames 1..h. Peer, 1 thread: 66.2 /
-// 123 / 222 ms at h = 10 / 60 / 150 (docs/benchmarks.md, 2026-12-13; DESIGN.md §7: 67 / 121 / 219).
+// 123 / 222 ms at h = 10 / 60 / 150 (docs/benchmarks.md, 2026-12-13; earlier: 67 / 121 / 219).
 // The KV-cached engine (src/stream/) is timed by `arflow bench`.
 static void BM_StreamNaivePaper(benchmark::State& state) {
   torch::set_num_threads(1);

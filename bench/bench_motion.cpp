@@ -1,4 +1,4 @@
-// Benchmarks of the motion core, with the machine's two ceilings (DESIGN.md §7):
+// Benchmarks of the motion core, with the machine's two ceilings (docs/benchmarks.md):
 // sgemm GFLOP/s (2048^3 through LibTorch) and copy bandwidth (256 MB, bytes read + written).
 // Second argument of each benchmark = LibTorch intra-op threads.
 #include <fstream>
@@ -17,7 +17,7 @@
 #include "arflow/render.h"
 #include "arflow/rotation.h"
 #include "arflow/skeleton.h"
-#include "arflow/synth.h"
+#include "synth.h"
 
 using namespace arflow;
 

@@ -31,8 +31,8 @@ add_library(arflow_readers STATIC
   ${ROOT}/src/data/npy.cpp ${ROOT}/src/data/npz.cpp ${ROOT}/src/data/dataset.cpp ${ROOT}/src/io/bvh.cpp
   ${ROOT}/src/run/config.cpp ${ROOT}/src/run/checkpoint.cpp ${ROOT}/src/model/decoder.cpp
   ${ROOT}/src/stream/frames.cpp fuzz_target.cpp)
-# Every layer's headers (include/<layer>/arflow/): the harnesses are not layered.
-file(GLOB LAYER_INCLUDES LIST_DIRECTORIES true ${ROOT}/include/*)
+# Every layer's headers, public (include/<layer>/) and internal (src/<layer>/): the harnesses are not layered.
+file(GLOB LAYER_INCLUDES LIST_DIRECTORIES true ${ROOT}/include/* ${ROOT}/src/*)
 target_include_directories(arflow_readers PUBLIC ${LAYER_INCLUDES} ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(arflow_readers PUBLIC ARFLOW_WITH_HDF5=1 ARFLOW_WITH_NPZ=1)
 target_compile_options(arflow_readers PUBLIC ${SANITIZE} -fsanitize=fuzzer-no-link)

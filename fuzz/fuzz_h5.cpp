@@ -5,6 +5,7 @@
 
 #include "arflow/dataset.h"
 #include "fuzz_target.h"
+#include "hdf5_probe.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   static const bool quiet = [] {

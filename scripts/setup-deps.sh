@@ -18,6 +18,8 @@ PACKAGES=(
   libpng-dev              # arflow render --out FILE.png (contact sheets)
   libeigen3-dev           # small fixed-size geometry in the synthetic benchmark generator
   python3-numpy           # tests check that numpy.load reads our .npy/.npz files
+  python3-dev pybind11-dev python3-torch  # the Python package (python/): Debian's PyTorch, on the same libtorch
+  python3-pytest python3-h5py             # its tests (pytest; h5py reads the .h5 files our reader reads)
   chromium                # tests open the HTML viewer in headless Chromium and take screenshots
   clang libfuzzer-14-dev  # make fuzz: libFuzzer harnesses with ASan + UBSan (fuzz/)
   clang-format            # the format check (scripts/check-format.sh, .clang-format)

@@ -5,11 +5,15 @@ include(GoogleTest)
 # project machine, 2026-12-19; it timed out at 300 s beside two other processes).
 set(ARFLOW_TEST_TIMEOUT 420 CACHE STRING "seconds a test may run before it fails")
 
-# One test program per concern, plus the end-to-end CLI tests.
-function(arflow_test name)
-  add_executable(${name} ${name}.cpp test_main.cpp)
+# One test program per src/ folder (tests/<folder>/test_<folder>.cpp; data and train have a second
+# one for the parts that need more: the synthetic benchmark, c10d), plus the end-to-end CLI tests
+# (tests/tools/). PATH is the file without .cpp; the program is named after the file.
+function(arflow_test path)
+  get_filename_component(name ${path} NAME)
+  add_executable(${name} ${path}.cpp test_main.cpp)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # test_helpers.h
   target_link_libraries(${name} PRIVATE arflow GTest::gtest)
-  target_precompile_headers(${name} REUSE_FROM arflow_common)
+  arflow_reuse_pch(${name})
   target_compile_definitions(${name} PRIVATE
     ARFLOW_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/fixtures"
     ARFLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -27,35 +31,46 @@ function(arflow_test name)
 endfunction()
 
 # Each program is built when the parts it tests are (with every option OFF: the core's tests).
-arflow_test(test_motion)
-arflow_test(test_flow)
-arflow_test(test_eval)
-arflow_test(test_physics)
-arflow_test(test_stream)
+foreach(folder common motion run model flow physics stream eval)
+  arflow_test(${folder}/test_${folder})
+endforeach()
 if(ARFLOW_WITH_HDF5 AND ARFLOW_WITH_NPZ)
-  arflow_test(test_data)
+  arflow_test(data/test_data)
   target_include_directories(test_data PRIVATE ${HDF5_INCLUDE_DIRS})
   target_link_libraries(test_data PRIVATE ${HDF5_CXX_LIBRARIES} ${HDF5_LIBRARIES})
 endif()
 if(ARFLOW_WITH_HDF5 AND ARFLOW_WITH_SYNTH)
-  arflow_test(test_model)
-  arflow_test(test_synth)
+  arflow_test(train/test_train)
+  arflow_test(data/test_synth)
   target_link_libraries(test_synth PRIVATE Eigen3::Eigen)
-  endif()
+endif()
 if(ARFLOW_BUILD_CLI AND ARFLOW_WITH_HDF5 AND ARFLOW_WITH_SYNTH AND ARFLOW_WITH_NPZ AND ARFLOW_WITH_PNG)
-  arflow_test(test_cli)
+  arflow_test(tools/test_cli)
   add_dependencies(test_cli arflow_cli)
 endif()
 if(ARFLOW_WITH_DISTRIBUTED AND ARFLOW_BUILD_CLI AND ARFLOW_WITH_HDF5 AND ARFLOW_WITH_SYNTH)
   # c10d in one process (two ranks on threads), then --nproc / torchrun launches of the binary
-  arflow_test(test_distributed)
+  arflow_test(train/test_distributed)
   add_dependencies(test_distributed arflow_cli)
 endif()
 if(ARFLOW_WITH_GIF AND ARFLOW_WITH_PNG AND ARFLOW_BUILD_CLI AND ARFLOW_WITH_SYNTH AND ARFLOW_WITH_HDF5 AND ARFLOW_WITH_NPZ)
-  # src/io (BVH, GIF, viewer; node and headless Chromium checks) and src/physics/body
-  arflow_test(test_io)
+  # src/io: BVH, GIF, render and the viewer (node and headless Chromium checks)
+  arflow_test(io/test_io)
   target_link_libraries(test_io PRIVATE GIF::GIF PNG::PNG)
   add_dependencies(test_io arflow_cli)
+endif()
+
+# The Python package (python/, docs/python.md): its pytest suite and the example, run with the
+# package as `make build` leaves it (PYTHONPATH=build/python) and the binary it is compared with.
+if(TARGET arflow_python AND TARGET arflow_cli AND ARFLOW_WITH_HDF5 AND ARFLOW_WITH_SYNTH)
+  set(ARFLOW_PYTHON_ENV "PYTHONPATH=${PROJECT_BINARY_DIR}/python" "ARFLOW_BINARY=$<TARGET_FILE:arflow_cli>"
+                        "ARFLOW_SOURCE_DIR=${PROJECT_SOURCE_DIR}" "OMP_NUM_THREADS=1")
+  add_test(NAME Python.Package COMMAND ${ARFLOW_PYTHON} -m pytest -q -p no:cacheprovider
+                                       ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  add_test(NAME Python.ExampleReact COMMAND ${ARFLOW_PYTHON} ${PROJECT_SOURCE_DIR}/examples/python/react.py
+                                            --out ${CMAKE_CURRENT_BINARY_DIR}/example_react)
+  set_tests_properties(Python.Package Python.ExampleReact PROPERTIES ENVIRONMENT "${ARFLOW_PYTHON_ENV}"
+                       TIMEOUT ${ARFLOW_TEST_TIMEOUT})
 endif()
 
 # A C++ user of the installed library (tests/install_consumer/): install into a scratch prefix,

@@ -74,6 +74,28 @@ inline torch::Tensor random_axis_angle(int64_t n, double max_angle, torch::Scala
   return (axis * angle).to(dtype);
 }
 
+// A person [T,56,3] with rotations of every size up to pi and a wandering root.
+inline torch::Tensor random_person(int64_t T) {
+  auto person = torch::zeros({T, kNumRows, 3});
+  person.narrow(1, 0, kNumJoints)
+      .copy_(random_axis_angle(T * kNumJoints, M_PI, torch::kFloat32).view({T, kNumJoints, 3}));
+  person.select(1, kTranslationRow).copy_(torch::randn({T, 3}) * 0.5);
+  return person;
+}
+
+// A person moving smoothly: [T,56,3] axis-angle rotations and a walking root.
+inline torch::Tensor moving_person(int64_t T, uint64_t seed) {
+  torch::manual_seed(seed);
+  auto base = random_axis_angle(kNumRows, 0.4, torch::kFloat32).reshape({1, kNumRows, 3});
+  auto drift = random_axis_angle(kNumRows, 0.02, torch::kFloat32).reshape({1, kNumRows, 3});
+  auto steps = torch::arange(T, torch::kFloat32).reshape({T, 1, 1});
+  auto person = base + steps * drift;
+  person.select(1, kNumRows - 1)
+      .copy_(torch::stack(
+          {0.02f * torch::arange(T, torch::kFloat32) + 1.0f, torch::full({T}, 0.9f), torch::full({T}, 2.0f)}, 1));
+  return person;
+}
+
 struct Result {
   int code;
   std::string output;  // stdout and stderr together

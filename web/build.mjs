@@ -1,7 +1,7 @@
 // Bundles the viewer (src/viewer.js + three.js) into one minified script:
 //   node build.mjs [OUT]    (default dist/viewer.bundle.js; `make web` runs it)
 // The bundle is checked in and compiled into arflow (cmake/embed_text.cmake), so building arflow
-// needs no npm; tests/test_io.cpp rebuilds it to a temp file and checks the checked-in one is current.
+// needs no npm; tests/io/test_io.cpp rebuilds it to a temp file and checks the checked-in one is current.
 import { build } from 'esbuild';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';

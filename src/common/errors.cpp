@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <csignal>
+#include <mutex>
 #include <unistd.h>
 
 namespace arflow {
@@ -18,6 +19,7 @@ std::atomic<int> g_interrupts{0};
 void on_signal(int) {
   if (g_interrupts.fetch_add(1) >= 1) _exit(130);  // second Ctrl-C: leave now
 }
+void on_signal_in_scope(int) { g_interrupts.fetch_add(1); }
 }  // namespace
 
 void install_interrupt_handler() {
@@ -32,6 +34,29 @@ bool interrupted() { return g_interrupts.load() > 0; }
 
 void check_interrupted() {
   if (interrupted()) throw Interrupted();
+}
+
+namespace {
+std::mutex g_scope_mutex;
+int g_scopes = 0;                 // InterruptScopes alive
+struct sigaction g_host_handler;  // the SIGINT handler before the first of them
+}  // namespace
+
+InterruptScope::InterruptScope() {
+  std::lock_guard<std::mutex> lock(g_scope_mutex);
+  if (g_scopes++ > 0) return;
+  struct sigaction action {};
+  action.sa_handler = on_signal_in_scope;
+  sigemptyset(&action.sa_mask);
+  g_interrupts = 0;
+  sigaction(SIGINT, &action, &g_host_handler);
+}
+
+InterruptScope::~InterruptScope() {
+  std::lock_guard<std::mutex> lock(g_scope_mutex);
+  if (--g_scopes > 0) return;
+  sigaction(SIGINT, &g_host_handler, nullptr);
+  g_interrupts = 0;
 }
 
 }  // namespace arflow

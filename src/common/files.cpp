@@ -1,4 +1,4 @@
-#include "arflow/files.h"
+#include "files.h"
 
 #include <cerrno>
 #include <cstdio>
@@ -15,9 +15,18 @@
 
 namespace arflow {
 
+namespace {
+// "<path>: cannot open (<why>)"; FileNotFound when the file or a folder on its path does not exist.
+[[noreturn]] void fail_open(const std::string& path, int error) {
+  const std::string message = (path.empty() ? "" : path + ": ") + "cannot open (" + std::strerror(error) + ")";
+  if (error == ENOENT || error == ENOTDIR) throw FileNotFound(message);
+  throw UserError(message);
+}
+}  // namespace
+
 std::string read_file_bytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) fail(path, std::string("cannot open (") + std::strerror(errno) + ")");
+  if (!in) fail_open(path, errno);
   std::ostringstream buffer;
   buffer << in.rdbuf();
   if (in.bad()) fail(path, "read error");
@@ -26,7 +35,7 @@ std::string read_file_bytes(const std::string& path) {
 
 void require_readable(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) fail(path, std::string("cannot open (") + std::strerror(errno) + ")");
+  if (!in) fail_open(path, errno);
 }
 
 bool ends_with(const std::string& text, const std::string& suffix) {

@@ -1,8 +1,8 @@
 // A JSON file read whole (json_file.h).
-#include "arflow/json_file.h"
+#include "json_file.h"
 
 #include "arflow/errors.h"
-#include "arflow/files.h"
+#include "files.h"
 
 namespace arflow {
 

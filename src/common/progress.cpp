@@ -1,4 +1,4 @@
-#include "arflow/progress.h"
+#include "progress.h"
 
 #include <cstdio>
 #include <unistd.h>

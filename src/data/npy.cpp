@@ -5,7 +5,7 @@
 #include <regex>
 
 #include "arflow/errors.h"
-#include "arflow/files.h"
+#include "files.h"
 
 namespace arflow {
 

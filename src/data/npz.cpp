@@ -3,8 +3,8 @@
 #include <filesystem>
 
 #include "arflow/errors.h"
-#include "arflow/files.h"
 #include "arflow/npy.h"
+#include "files.h"
 
 #ifdef ARFLOW_WITH_NPZ
 #include <zip.h>

@@ -1,5 +1,5 @@
 // Role-switching sequences as data (role_annotation.h).
-#include "arflow/role_annotation.h"
+#include "role_annotation.h"
 
 #include <cmath>
 #include <cstdio>

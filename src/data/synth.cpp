@@ -1,7 +1,7 @@
 // The synthetic two-person interaction benchmark. Each person is driven by timed, eased intentions
 // (synth_rig.h turns them into joint rotations). The actor follows a per-class script; the reactor
 // is a state machine fed by a delay line of the actor's joint positions (its reaction time), so a
-// reactor frame depends only on what the actor did before it. See docs/benchmark.md.
+// reactor frame depends only on what the actor did before it. See docs/synthetic_benchmark.md.
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -194,125 +194,167 @@ Intent reactor_start(const Params& p) {
   return I;
 }
 
+// What every actor gesture reads: the parameters and plan, the time, the reactor's initial body and
+// two spots derived from it before the gesture moves the actor's hands.
+struct ActorScene {
+  const Params& p;
+  const ActorPlan& plan;
+  double t, s;  // scene time; script time of the gesture (t - plan.act)
+  double a, T;  // amplitude, tempo
+  Intent R;     // the reactor's initial body
+  Vec3 reactor_chest, mid;
+};
+
+void actor_push(const ActorScene& c, Intent& I) {
+  const double a = c.a, T = c.T, s = c.s;
+  const Intent& R = c.R;
+  const Vec3& reactor_chest = c.reactor_chest;
+  const Params& p = c.p;
+  const double w = envelope(s, 0, 0.25 * T, 0.75 * T, 0.4 * T);
+  const double shove = ramp(s, 0.22 * T, 0.15 * T) * (1 - ramp(s, 0.6 * T, 0.3 * T));
+  for (int side = 0; side < 2; ++side) {
+    const double x = side == 0 ? 0.13 : -0.13;
+    I.hand[side] = reactor_chest + rot_y(R.yaw) * Vec3(-x, 0, 0.07 - p.penetration - 0.08 * a * shove);
+    I.hand[side].y() += -0.02;
+    I.reach[side] = w;
+  }
+  I.lean = 0.2 * a * w + 0.1 * shove;
+}
+
+void actor_punch(const ActorScene& c, Intent& I) {
+  const double a = c.a, T = c.T, s = c.s;
+  const Intent& R = c.R;
+  const double cock = envelope(s, 0, 0.2 * T, 0.2 * T, 0.12 * T);
+  const double thrust = envelope(s, 0.22 * T, 0.13 * T, 0.45 * T, 0.35 * T);
+  const Vec3 target = in_body(R, Vec3(0, 1.52, 0.25));  // stops short of the face
+  const Vec3 cocked = in_body(I, Vec3(-0.22, 1.3, 0.05));
+  I.hand[1] = thrust > 0 ? lerp(cocked, target, thrust) : cocked;
+  I.reach[1] = std::max(cock, thrust);
+  I.hand[0] = in_body(I, Vec3(0.12, 1.42, 0.25));  // guard
+  I.reach[0] = envelope(s, 0, 0.2 * T, 0.8 * T, 0.3 * T);
+  I.twist = 0.35 * a * thrust - 0.15 * cock;
+  I.lean = 0.15 * thrust;
+}
+
+void actor_handshake(const ActorScene& c, Intent& I) {
+  const double a = c.a, T = c.T, s = c.s;
+  const Vec3& mid = c.mid;
+  const double w = envelope(s, 0, 0.45 * T, 1.5 * T, 0.4 * T);
+  const double shake = 0.035 * a * std::sin(2 * kPi * 2.4 * (s - 0.6 * T)) * envelope(s, 0.6 * T, 0.1, 1.4 * T, 0.1);
+  I.hand[1] = Vec3(mid.x() - 0.02, 1.0 + shake, mid.z() - 0.06);
+  I.reach[1] = w;
+  I.curl[1] = 0.15 + 0.35 * w;
+  I.lean = 0.08 * w;
+  I.look = lerp(I.look, I.hand[1], 0.4 * w);
+}
+
+void actor_hug(const ActorScene& c, Intent& I) {
+  const double T = c.T, s = c.s, t = c.t;
+  const Intent& R = c.R;
+  const ActorPlan& plan = c.plan;
+  const Params& p = c.p;
+  const double open = envelope(t, plan.walk_end - 0.6 * T, 0.4 * T, plan.act + 0.45 * T, 0.2 * T);
+  const double wrap = envelope(s, 0.35 * T, 0.35 * T, 1.5 * T, 0.4 * T);
+  for (int side = 0; side < 2; ++side) {
+    const double x = side == 0 ? 1 : -1;
+    const Vec3 wide = in_body(I, Vec3(0.55 * x, 1.35, 0.25));
+    const Vec3 around = in_body(R, Vec3(-0.1 * x, 1.2 + 0.06 * x, -0.12 - p.penetration));
+    I.hand[side] = wrap > 0 ? lerp(wide, around, wrap) : wide;
+    I.reach[side] = std::max(open, wrap);
+  }
+  I.lean = 0.1 * wrap;
+  I.look = in_body(R, Vec3(0.5, 1.5, -0.5));  // head beside the partner's
+}
+
+void actor_wave(const ActorScene& c, Intent& I) {
+  const double a = c.a, T = c.T, s = c.s;
+  const double up = envelope(s, 0, 0.35 * T, 1.35 * T, 0.35 * T);
+  const double wave = std::sin(2 * kPi * 2.3 * (s - 0.35 * T)) * envelope(s, 0.3 * T, 0.1, 1.3 * T, 0.1);
+  I.hand[1] = in_body(I, Vec3(-0.32 - 0.1 * a * wave, 1.62 + 0.05 * a, 0.12));
+  I.reach[1] = up;
+  I.wrist_pitch[1] = -0.3 * up;
+  I.curl[1] = 0.05;
+}
+
+void actor_kick(const ActorScene& c, Intent& I) {
+  const double a = c.a, T = c.T, s = c.s;
+  I.hold_feet = s > -0.05 && s < 1.0 * T;
+  I.lean = -0.25 * a * envelope(s, 0, 0.2 * T, 0.45 * T, 0.3 * T);
+  for (int side = 0; side < 2; ++side) {
+    I.hand[side] = in_body(I, Vec3(side == 0 ? 0.25 : -0.25, 1.15, 0.25));
+    I.reach[side] = 0.6 * envelope(s, 0, 0.2 * T, 0.6 * T, 0.3 * T);
+  }
+  // the kicking foot is placed after the foot planner (see kick_foot)
+}
+
+void actor_high_five(const ActorScene& c, Intent& I) {
+  const double a = c.a, T = c.T, s = c.s;
+  const Vec3& mid = c.mid;
+  const double up = envelope(s, 0, 0.45 * T, 1.1 * T, 0.4 * T);
+  I.hand[1] = Vec3(mid.x() - 0.05, 1.72 + 0.05 * a, mid.z() - 0.05);
+  I.reach[1] = up;
+  I.wrist_pitch[1] = -0.7 * up;
+  I.curl[1] = 0.0;
+  I.look = lerp(I.look, I.hand[1], 0.5 * up);
+}
+
+void actor_hand_over(const ActorScene& c, Intent& I) {
+  const double T = c.T, s = c.s;
+  const Vec3& mid = c.mid;
+  const double out = envelope(s, 0, 0.5 * T, 1.35 * T, 0.45 * T);
+  I.hand[1] = Vec3(mid.x() - 0.04, 1.05, mid.z() - 0.08);
+  I.reach[1] = out;
+  I.curl[1] = 0.7 * (1 - ramp(s, 1.1 * T, 0.2 * T)) + 0.1;  // holds, then lets go
+  I.look = lerp(I.look, I.hand[1], 0.6 * out);
+}
+
+void actor_bow(const ActorScene& c, Intent& I) {
+  const double a = c.a, T = c.T, s = c.s;
+  const double bow = envelope(s, 0, 0.5 * T, 0.85 * T, 0.5 * T);
+  I.lean = (0.45 + 0.3 * a) * bow;
+  I.nod = 0.3 * bow;
+  for (int side = 0; side < 2; ++side) {
+    I.hand[side] = in_body(I, Vec3(side == 0 ? 0.05 : -0.05, 0.85, 0.18));
+    I.reach[side] = 0.8 * bow;
+  }
+}
+
+void actor_point(const ActorScene& c, Intent& I) {
+  const double T = c.T, s = c.s;
+  const Params& p = c.p;
+  const int side = p.side > 0 ? 0 : 1;  // pointing to the left uses the left arm
+  const double up = envelope(s, 0, 0.4 * T, 1.3 * T, 0.4 * T);
+  const Vec3 spot = in_body(I, Vec3(2.2 * p.side, 1.2, 1.4));
+  const Vec3 shoulder = in_body(I, Vec3(side == 0 ? 0.18 : -0.18, 1.38, 0));
+  I.hand[side] = shoulder + (spot - shoulder).normalized() * 0.56;
+  I.reach[side] = up;
+  I.curl[side] = 0.6;
+  I.look = lerp(I.look, spot, up);
+  I.twist = 0.25 * p.side * up;
+}
+
+// The gesture of each class, in Class order.
+using ActorGesture = void (*)(const ActorScene&, Intent&);
+constexpr ActorGesture kActorGestures[kNumClasses] = {actor_push, actor_punch, actor_handshake, actor_hug,
+                                                      actor_wave, actor_kick,  actor_high_five, actor_hand_over,
+                                                      actor_bow,  actor_point};
+
 void actor_script(const Params& p, const ActorPlan& plan, double t, Intent& I) {
-  const double a = p.amplitude, T = p.tempo;
   const Intent R = reactor_start(p);
   const double walk = ramp(t, plan.walk_start, plan.walk_end - plan.walk_start);
   I.z = plan.z_end * walk;
   I.pelvis_height = p.actor_height - 0.02 * envelope(t, plan.walk_start, 0.2, plan.walk_end - 0.2, 0.2);
   I.look = in_body(R, Vec3(0, 1.58, 0));
-  const double s = t - plan.act;  // script time of the gesture
-  const Vec3 reactor_chest = in_body(R, Vec3(0, 1.25, 0.11));
-  const Vec3 mid = 0.5 * (Vec3(I.x, 0, I.z) + Vec3(R.x, 0, R.z));
-  switch (p.class_index) {
-    case kPush: {
-      const double w = envelope(s, 0, 0.25 * T, 0.75 * T, 0.4 * T);
-      const double shove = ramp(s, 0.22 * T, 0.15 * T) * (1 - ramp(s, 0.6 * T, 0.3 * T));
-      for (int side = 0; side < 2; ++side) {
-        const double x = side == 0 ? 0.13 : -0.13;
-        I.hand[side] = reactor_chest + rot_y(R.yaw) * Vec3(-x, 0, 0.07 - p.penetration - 0.08 * a * shove);
-        I.hand[side].y() += -0.02;
-        I.reach[side] = w;
-      }
-      I.lean = 0.2 * a * w + 0.1 * shove;
-      break;
-    }
-    case kPunch: {
-      const double cock = envelope(s, 0, 0.2 * T, 0.2 * T, 0.12 * T);
-      const double thrust = envelope(s, 0.22 * T, 0.13 * T, 0.45 * T, 0.35 * T);
-      const Vec3 target = in_body(R, Vec3(0, 1.52, 0.25));  // stops short of the face
-      const Vec3 cocked = in_body(I, Vec3(-0.22, 1.3, 0.05));
-      I.hand[1] = thrust > 0 ? lerp(cocked, target, thrust) : cocked;
-      I.reach[1] = std::max(cock, thrust);
-      I.hand[0] = in_body(I, Vec3(0.12, 1.42, 0.25));  // guard
-      I.reach[0] = envelope(s, 0, 0.2 * T, 0.8 * T, 0.3 * T);
-      I.twist = 0.35 * a * thrust - 0.15 * cock;
-      I.lean = 0.15 * thrust;
-      break;
-    }
-    case kHandshake: {
-      const double w = envelope(s, 0, 0.45 * T, 1.5 * T, 0.4 * T);
-      const double shake =
-          0.035 * a * std::sin(2 * kPi * 2.4 * (s - 0.6 * T)) * envelope(s, 0.6 * T, 0.1, 1.4 * T, 0.1);
-      I.hand[1] = Vec3(mid.x() - 0.02, 1.0 + shake, mid.z() - 0.06);
-      I.reach[1] = w;
-      I.curl[1] = 0.15 + 0.35 * w;
-      I.lean = 0.08 * w;
-      I.look = lerp(I.look, I.hand[1], 0.4 * w);
-      break;
-    }
-    case kHug: {
-      const double open = envelope(t, plan.walk_end - 0.6 * T, 0.4 * T, plan.act + 0.45 * T, 0.2 * T);
-      const double wrap = envelope(s, 0.35 * T, 0.35 * T, 1.5 * T, 0.4 * T);
-      for (int side = 0; side < 2; ++side) {
-        const double x = side == 0 ? 1 : -1;
-        const Vec3 wide = in_body(I, Vec3(0.55 * x, 1.35, 0.25));
-        const Vec3 around = in_body(R, Vec3(-0.1 * x, 1.2 + 0.06 * x, -0.12 - p.penetration));
-        I.hand[side] = wrap > 0 ? lerp(wide, around, wrap) : wide;
-        I.reach[side] = std::max(open, wrap);
-      }
-      I.lean = 0.1 * wrap;
-      I.look = in_body(R, Vec3(0.5, 1.5, -0.5));  // head beside the partner's
-      break;
-    }
-    case kWave: {
-      const double up = envelope(s, 0, 0.35 * T, 1.35 * T, 0.35 * T);
-      const double wave = std::sin(2 * kPi * 2.3 * (s - 0.35 * T)) * envelope(s, 0.3 * T, 0.1, 1.3 * T, 0.1);
-      I.hand[1] = in_body(I, Vec3(-0.32 - 0.1 * a * wave, 1.62 + 0.05 * a, 0.12));
-      I.reach[1] = up;
-      I.wrist_pitch[1] = -0.3 * up;
-      I.curl[1] = 0.05;
-      break;
-    }
-    case kKick: {
-      I.hold_feet = s > -0.05 && s < 1.0 * T;
-      I.lean = -0.25 * a * envelope(s, 0, 0.2 * T, 0.45 * T, 0.3 * T);
-      for (int side = 0; side < 2; ++side) {
-        I.hand[side] = in_body(I, Vec3(side == 0 ? 0.25 : -0.25, 1.15, 0.25));
-        I.reach[side] = 0.6 * envelope(s, 0, 0.2 * T, 0.6 * T, 0.3 * T);
-      }
-      break;  // the kicking foot is placed after the foot planner (see kick_foot)
-    }
-    case kHighFive: {
-      const double up = envelope(s, 0, 0.45 * T, 1.1 * T, 0.4 * T);
-      I.hand[1] = Vec3(mid.x() - 0.05, 1.72 + 0.05 * a, mid.z() - 0.05);
-      I.reach[1] = up;
-      I.wrist_pitch[1] = -0.7 * up;
-      I.curl[1] = 0.0;
-      I.look = lerp(I.look, I.hand[1], 0.5 * up);
-      break;
-    }
-    case kHandOver: {
-      const double out = envelope(s, 0, 0.5 * T, 1.35 * T, 0.45 * T);
-      I.hand[1] = Vec3(mid.x() - 0.04, 1.05, mid.z() - 0.08);
-      I.reach[1] = out;
-      I.curl[1] = 0.7 * (1 - ramp(s, 1.1 * T, 0.2 * T)) + 0.1;  // holds, then lets go
-      I.look = lerp(I.look, I.hand[1], 0.6 * out);
-      break;
-    }
-    case kBow: {
-      const double bow = envelope(s, 0, 0.5 * T, 0.85 * T, 0.5 * T);
-      I.lean = (0.45 + 0.3 * a) * bow;
-      I.nod = 0.3 * bow;
-      for (int side = 0; side < 2; ++side) {
-        I.hand[side] = in_body(I, Vec3(side == 0 ? 0.05 : -0.05, 0.85, 0.18));
-        I.reach[side] = 0.8 * bow;
-      }
-      break;
-    }
-    case kPoint: {
-      const int side = p.side > 0 ? 0 : 1;  // pointing to the left uses the left arm
-      const double up = envelope(s, 0, 0.4 * T, 1.3 * T, 0.4 * T);
-      const Vec3 spot = in_body(I, Vec3(2.2 * p.side, 1.2, 1.4));
-      const Vec3 shoulder = in_body(I, Vec3(side == 0 ? 0.18 : -0.18, 1.38, 0));
-      I.hand[side] = shoulder + (spot - shoulder).normalized() * 0.56;
-      I.reach[side] = up;
-      I.curl[side] = 0.6;
-      I.look = lerp(I.look, spot, up);
-      I.twist = 0.25 * p.side * up;
-      break;
-    }
-  }
+  const ActorScene scene{p,
+                         plan,
+                         t,
+                         t - plan.act,
+                         p.amplitude,
+                         p.tempo,
+                         R,
+                         in_body(R, Vec3(0, 1.25, 0.11)),
+                         0.5 * (Vec3(I.x, 0, I.z) + Vec3(R.x, 0, R.z))};
+  kActorGestures[p.class_index](scene, I);
 }
 
 // The kick overrides the planted right foot: out towards the partner's belly and back.
@@ -383,176 +425,229 @@ bool trigger_condition(int c, const Joints& o, const Joints& before, const Joint
   return false;
 }
 
+// What every reaction reads: the parameters, the actor as seen now, the time since the reactor
+// noticed, its style, its own directions at that moment, and its state across frames.
+struct ReactorScene {
+  const Params& p;
+  const Joints& o;  // the actor's joints as the reactor sees them now
+  double r, T;      // time since the trigger; tempo
+  int style;
+  Vec3 back_dir, left_dir;  // the reactor's backward and left at the trigger frame's yaw
+  ReactorState& st;
+};
+
+// Moves the reactor's pelvis on the ground by `offset`.
+void step_by(Intent& I, const Vec3& offset) { I.x += offset.x(), I.z += offset.z(); }
+
+void reactor_push(const ReactorScene& c, Intent& I) {
+  const double T = c.T, r = c.r;
+  const int style = c.style;
+  const Vec3& back_dir = c.back_dir;
+  const Params& p = c.p;
+  const double dist[3] = {0.45, 0.55, 0.35};
+  const double dur[3] = {0.45, 0.8, 0.55};
+  const double w = ramp(r, 0, dur[style] * T);
+  step_by(I, back_dir * dist[style] * w);
+  if (style == 2) I.yaw += 0.5 * p.side * w;
+  const double hunch = envelope(r, 0, 0.12, 0.35 * T, 0.5 * T);
+  I.lean = 0.3 * hunch;
+  I.side_lean = style == 2 ? 0.15 * p.side * hunch : 0;
+  for (int side = 0; side < 2; ++side) {
+    I.hand[side] = in_body(I, Vec3(side == 0 ? 0.3 : -0.3, 1.15, 0.35));
+    I.reach[side] = 0.7 * hunch;
+  }
+}
+
+void reactor_punch(const ReactorScene& c, Intent& I) {
+  const double T = c.T, r = c.r;
+  const int style = c.style;
+  const Vec3& back_dir = c.back_dir;
+  const Vec3& left_dir = c.left_dir;
+  const double w = envelope(r, 0, 0.22 * T, 0.7 * T, 0.45 * T);
+  if (style == 0 || style == 1) {
+    const double dir = style == 0 ? 1 : -1;
+    I.side_lean = 0.35 * dir * w;
+    step_by(I, left_dir * 0.12 * dir * w);
+    I.lean = 0.1 * w;
+  } else if (style == 2) {
+    for (int side = 0; side < 2; ++side) {
+      I.hand[side] = in_body(I, Vec3(side == 0 ? 0.09 : -0.09, 1.5, 0.24));
+      I.reach[side] = w;
+      I.curl[side] = 0.8 * w;
+    }
+    I.lean = -0.08 * w;
+    I.nod = 0.2 * w;
+  } else {
+    I.lean = -0.3 * w;
+    step_by(I, back_dir * 0.3 * ramp(r, 0, 0.4 * T));
+  }
+}
+
+void reactor_handshake(const ReactorScene& c, Intent& I) {
+  const Joints& o = c.o;
+  const double T = c.T, r = c.r;
+  const int style = c.style;
+  ReactorState& st = c.st;
+  const Params& p = c.p;
+  // Hand to where the actor's hand was seen, smoothed; joins the shake with its own rhythm.
+  const Vec3 seen = o[kRightWristJ];
+  if (!st.smoothed_init) st.smoothed_hand = seen, st.smoothed_init = true;
+  st.smoothed_hand = lerp(st.smoothed_hand, seen, 0.25);
+  const double w = envelope(r, 0, 0.4 * T, 1.4 * T, 0.4 * T);
+  const double shake = 0.03 * std::sin(2 * kPi * 2.4 * (r - 0.4 * T)) * envelope(r, 0.4 * T, 0.1, 1.3 * T, 0.1);
+  // Palms clasp: the wrists stop a few centimetres apart (less when `penetration` is large).
+  I.hand[1] = st.smoothed_hand + Vec3(0, shake, 0) - rot_y(I.yaw) * Vec3(0, 0, 0.05 - p.penetration);
+  I.reach[1] = w;
+  I.curl[1] = 0.15 + 0.35 * w;
+  if (style == 1) I.lean = 0.3 * w, I.nod = 0.2 * w;
+  if (style == 2) {
+    I.hand[0] = st.smoothed_hand + Vec3(0, 0.07, 0);
+    I.reach[0] = envelope(r, 0.2 * T, 0.4 * T, 1.2 * T, 0.4 * T);
+    I.curl[0] = 0.4;
+  }
+}
+
+void reactor_hug(const ReactorScene& c, Intent& I) {
+  const Joints& o = c.o;
+  const double T = c.T, r = c.r;
+  const int style = c.style;
+  const Params& p = c.p;
+  const double open = envelope(r, 0, 0.3 * T, 0.35 * T, 0.2 * T);
+  const double wrap = envelope(r, 0.3 * T, 0.35 * T, 1.4 * T, 0.4 * T);
+  const Vec3 a_pelvis = o[kPelvisJ];
+  const Vec3 a_left = (o[kLeftShoulderJ] - o[kRightShoulderJ]).normalized();
+  const Vec3 a_back = a_left.cross(Vec3(0, 1, 0)).normalized() * -1;  // actor's backward
+  for (int side = 0; side < 2; ++side) {
+    if (style == 1 && side == 0) continue;  // one-arm hug: the right arm only
+    const double x = side == 0 ? 1 : -1;
+    const Vec3 wide = in_body(I, Vec3(0.5 * x, 1.35, 0.25));
+    Vec3 around = Vec3(a_pelvis.x(), 1.22, a_pelvis.z()) + a_left * (0.1 * x) + a_back * (0.12 + p.penetration);
+    if (style == 2 && side == 1) around.y() += 0.05 * std::sin(2 * kPi * 3 * r);
+    I.hand[side] = wrap > 0 ? lerp(wide, around, wrap) : wide;
+    I.reach[side] = std::max(open, wrap);
+  }
+  I.look = o[kHeadJ] + a_left * 0.5 + a_back * 0.5;
+  if (style == 1) I.yaw += 0.3 * wrap;
+}
+
+void reactor_wave(const ReactorScene& c, Intent& I) {
+  const double T = c.T, r = c.r;
+  const int style = c.style;
+  const double up = envelope(r, 0, 0.35 * T, 1.1 * T, 0.35 * T);
+  const double wave = std::sin(2 * kPi * 2.2 * (r - 0.35 * T)) * envelope(r, 0.3 * T, 0.1, 1.0 * T, 0.1);
+  if (style == 2) {
+    I.nod = 0.3 * std::max(0.0, std::sin(2 * kPi * 1.6 * r)) * envelope(r, 0, 0.1, 1.2 * T, 0.2);
+    I.hand[1] = in_body(I, Vec3(-0.3, 1.3, 0.25));
+    I.reach[1] = 0.7 * up;
+  } else {
+    const int side = style == 0 ? 1 : 0;
+    const double x = side == 0 ? 1 : -1;
+    I.hand[side] = in_body(I, Vec3(x * (0.32 + 0.1 * wave), 1.62, 0.12));
+    I.reach[side] = up;
+    I.wrist_pitch[side] = -0.3 * up;
+  }
+}
+
+void reactor_kick(const ReactorScene& c, Intent& I) {
+  const double T = c.T, r = c.r;
+  const int style = c.style;
+  const Vec3& back_dir = c.back_dir;
+  const Vec3& left_dir = c.left_dir;
+  const double w = ramp(r, 0, 0.4 * T);
+  if (style == 0)
+    step_by(I, back_dir * 0.45 * w), I.lean = 0.2 * envelope(r, 0, 0.2, 0.6 * T, 0.4);
+  else
+    step_by(I, left_dir * 0.45 * w * (style == 1 ? 1 : -1));
+  for (int side = 0; side < 2; ++side) {
+    I.hand[side] = in_body(I, Vec3(side == 0 ? 0.2 : -0.2, 1.05, 0.3));
+    I.reach[side] = 0.6 * envelope(r, 0, 0.2, 0.8 * T, 0.4);
+  }
+}
+
+void reactor_high_five(const ReactorScene& c, Intent& I) {
+  const Joints& o = c.o;
+  const double T = c.T, r = c.r;
+  const int style = c.style;
+  const Vec3& left_dir = c.left_dir;
+  const Params& p = c.p;
+  const double up = envelope(r, 0, 0.35 * T, 0.7 * T, 0.4 * T);
+  const Vec3 seen = o[kRightWristJ] - rot_y(I.yaw) * Vec3(0, 0, 0.05 - p.penetration);
+  const int first = style == 1 ? 1 : 0;
+  for (int side = 0; side < 2; ++side) {
+    if (style != 2 && side != first) continue;
+    const double spread = style == 2 ? (side == 0 ? 0.12 : -0.12) : 0;
+    I.hand[side] = seen + left_dir * spread;
+    I.reach[side] = up;
+    I.wrist_pitch[side] = -0.7 * up;
+    I.curl[side] = 0;
+  }
+}
+
+void reactor_hand_over(const ReactorScene& c, Intent& I) {
+  const Joints& o = c.o;
+  const double T = c.T, r = c.r;
+  const int style = c.style;
+  ReactorState& st = c.st;
+  const int side = style == 0 ? 1 : 0;
+  if (!st.smoothed_init) st.anchor = o[kRightWristJ], st.smoothed_init = true;
+  const double take = envelope(r, 0, 0.45 * T, 0.85 * T, 0.5 * T);
+  const double keep = ramp(r, 0.85 * T, 0.5 * T) * (1 - ramp(r, 1.6 * T, 0.4 * T));
+  const Vec3 grasp = st.anchor + Vec3(0, 0.04, 0);
+  const Vec3 chest = in_body(I, Vec3(side == 0 ? 0.1 : -0.1, 1.12, 0.28));
+  I.hand[side] = keep > 0 ? lerp(grasp, chest, ramp(r, 0.85 * T, 0.5 * T)) : grasp;
+  I.reach[side] = std::max(take, keep);
+  I.curl[side] = 0.15 + 0.6 * ramp(r, 0.4 * T, 0.15 * T);
+  I.lean = 0.12 * take;
+  I.look = lerp(I.look, grasp, take);
+}
+
+void reactor_bow(const ReactorScene& c, Intent& I) {
+  const double T = c.T, r = c.r;
+  const int style = c.style;
+  const double depth[3] = {0.75, 0.35, 0.0};
+  const double w = envelope(r, 0, 0.45 * T, 0.75 * T, 0.45 * T);
+  I.lean = depth[style] * w;
+  I.nod = (style == 2 ? 0.45 : 0.3) * w;
+}
+
+void reactor_point(const ReactorScene& c, Intent& I) {
+  const Joints& o = c.o;
+  const double T = c.T, r = c.r;
+  const int style = c.style;
+  const int arm = o[kLeftWristJ].y() > o[kRightWristJ].y() ? kLeftWristJ : kRightWristJ;
+  const int shoulder = arm == kLeftWristJ ? kLeftShoulderJ : kRightShoulderJ;
+  const Vec3 spot = o[arm] + 3.0 * (o[arm] - o[shoulder]);
+  const double w = envelope(r, 0, 0.4 * T, 1.3 * T, 0.5 * T);
+  I.look = lerp(I.look, spot, w);
+  if (style == 1) {
+    const Vec3 to = spot - Vec3(I.x, 0, I.z);
+    const double want = std::atan2(to.x(), to.z());
+    I.yaw += std::clamp(wrap_angle(want - I.yaw), -0.7, 0.7) * ramp(r, 0.1 * T, 0.6 * T);
+  }
+  if (style == 2) {  // points along, with the arm on the spot's side
+    const Vec3 local = rot_y(I.yaw).transpose() * (spot - Vec3(I.x, 0, I.z));
+    const int hand = local.x() > 0 ? 0 : 1;
+    const Vec3 my_shoulder = in_body(I, Vec3(hand == 0 ? 0.18 : -0.18, 1.38, 0));
+    I.hand[hand] = my_shoulder + (spot - my_shoulder).normalized() * 0.56;
+    I.reach[hand] = envelope(r, 0.15 * T, 0.4 * T, 1.1 * T, 0.4 * T);
+    I.curl[hand] = 0.6;
+  }
+}
+
+// The reaction of each class, in Class order.
+using Reaction = void (*)(const ReactorScene&, Intent&);
+constexpr Reaction kReactions[kNumClasses] = {reactor_push, reactor_punch, reactor_handshake, reactor_hug,
+                                              reactor_wave, reactor_kick,  reactor_high_five, reactor_hand_over,
+                                              reactor_bow,  reactor_point};
+
 void reactor_script(const Params& p, double t, ReactorState& st, const DelayedView& view, Intent& I) {
   const Joints& o = view.now();
-  const double T = p.tempo;
   I.look = o[kHeadJ];
   if (st.trigger < 0 && trigger_condition(p.class_index, o, view.before(), view.first(), p.fps, I)) st.trigger = t;
   if (st.trigger < 0) return;
-  const double r = t - st.trigger;  // time since the reactor noticed
-  const int style = p.style;
-  const Vec3 back_dir = rot_y(I.yaw) * Vec3(0, 0, -1), left_dir = rot_y(I.yaw) * Vec3(1, 0, 0);
-  auto move = [&](const Vec3& offset) { I.x += offset.x(), I.z += offset.z(); };
-  switch (p.class_index) {
-    case kPush: {
-      const double dist[3] = {0.45, 0.55, 0.35};
-      const double dur[3] = {0.45, 0.8, 0.55};
-      const double w = ramp(r, 0, dur[style] * T);
-      move(back_dir * dist[style] * w);
-      if (style == 2) I.yaw += 0.5 * p.side * w;
-      const double hunch = envelope(r, 0, 0.12, 0.35 * T, 0.5 * T);
-      I.lean = 0.3 * hunch;
-      I.side_lean = style == 2 ? 0.15 * p.side * hunch : 0;
-      for (int side = 0; side < 2; ++side) {
-        I.hand[side] = in_body(I, Vec3(side == 0 ? 0.3 : -0.3, 1.15, 0.35));
-        I.reach[side] = 0.7 * hunch;
-      }
-      break;
-    }
-    case kPunch: {
-      const double w = envelope(r, 0, 0.22 * T, 0.7 * T, 0.45 * T);
-      if (style == 0 || style == 1) {
-        const double dir = style == 0 ? 1 : -1;
-        I.side_lean = 0.35 * dir * w;
-        move(left_dir * 0.12 * dir * w);
-        I.lean = 0.1 * w;
-      } else if (style == 2) {
-        for (int side = 0; side < 2; ++side) {
-          I.hand[side] = in_body(I, Vec3(side == 0 ? 0.09 : -0.09, 1.5, 0.24));
-          I.reach[side] = w;
-          I.curl[side] = 0.8 * w;
-        }
-        I.lean = -0.08 * w;
-        I.nod = 0.2 * w;
-      } else {
-        I.lean = -0.3 * w;
-        move(back_dir * 0.3 * ramp(r, 0, 0.4 * T));
-      }
-      break;
-    }
-    case kHandshake: {
-      // Hand to where the actor's hand was seen, smoothed; joins the shake with its own rhythm.
-      const Vec3 seen = o[kRightWristJ];
-      if (!st.smoothed_init) st.smoothed_hand = seen, st.smoothed_init = true;
-      st.smoothed_hand = lerp(st.smoothed_hand, seen, 0.25);
-      const double w = envelope(r, 0, 0.4 * T, 1.4 * T, 0.4 * T);
-      const double shake = 0.03 * std::sin(2 * kPi * 2.4 * (r - 0.4 * T)) * envelope(r, 0.4 * T, 0.1, 1.3 * T, 0.1);
-      // Palms clasp: the wrists stop a few centimetres apart (less when `penetration` is large).
-      I.hand[1] = st.smoothed_hand + Vec3(0, shake, 0) - rot_y(I.yaw) * Vec3(0, 0, 0.05 - p.penetration);
-      I.reach[1] = w;
-      I.curl[1] = 0.15 + 0.35 * w;
-      if (style == 1) I.lean = 0.3 * w, I.nod = 0.2 * w;
-      if (style == 2) {
-        I.hand[0] = st.smoothed_hand + Vec3(0, 0.07, 0);
-        I.reach[0] = envelope(r, 0.2 * T, 0.4 * T, 1.2 * T, 0.4 * T);
-        I.curl[0] = 0.4;
-      }
-      break;
-    }
-    case kHug: {
-      const double open = envelope(r, 0, 0.3 * T, 0.35 * T, 0.2 * T);
-      const double wrap = envelope(r, 0.3 * T, 0.35 * T, 1.4 * T, 0.4 * T);
-      const Vec3 a_pelvis = o[kPelvisJ];
-      const Vec3 a_left = (o[kLeftShoulderJ] - o[kRightShoulderJ]).normalized();
-      const Vec3 a_back = a_left.cross(Vec3(0, 1, 0)).normalized() * -1;  // actor's backward
-      for (int side = 0; side < 2; ++side) {
-        if (style == 1 && side == 0) continue;  // one-arm hug: the right arm only
-        const double x = side == 0 ? 1 : -1;
-        const Vec3 wide = in_body(I, Vec3(0.5 * x, 1.35, 0.25));
-        Vec3 around = Vec3(a_pelvis.x(), 1.22, a_pelvis.z()) + a_left * (0.1 * x) + a_back * (0.12 + p.penetration);
-        if (style == 2 && side == 1) around.y() += 0.05 * std::sin(2 * kPi * 3 * r);
-        I.hand[side] = wrap > 0 ? lerp(wide, around, wrap) : wide;
-        I.reach[side] = std::max(open, wrap);
-      }
-      I.look = o[kHeadJ] + a_left * 0.5 + a_back * 0.5;
-      if (style == 1) I.yaw += 0.3 * wrap;
-      break;
-    }
-    case kWave: {
-      const double up = envelope(r, 0, 0.35 * T, 1.1 * T, 0.35 * T);
-      const double wave = std::sin(2 * kPi * 2.2 * (r - 0.35 * T)) * envelope(r, 0.3 * T, 0.1, 1.0 * T, 0.1);
-      if (style == 2) {
-        I.nod = 0.3 * std::max(0.0, std::sin(2 * kPi * 1.6 * r)) * envelope(r, 0, 0.1, 1.2 * T, 0.2);
-        I.hand[1] = in_body(I, Vec3(-0.3, 1.3, 0.25));
-        I.reach[1] = 0.7 * up;
-      } else {
-        const int side = style == 0 ? 1 : 0;
-        const double x = side == 0 ? 1 : -1;
-        I.hand[side] = in_body(I, Vec3(x * (0.32 + 0.1 * wave), 1.62, 0.12));
-        I.reach[side] = up;
-        I.wrist_pitch[side] = -0.3 * up;
-      }
-      break;
-    }
-    case kKick: {
-      const double w = ramp(r, 0, 0.4 * T);
-      if (style == 0)
-        move(back_dir * 0.45 * w), I.lean = 0.2 * envelope(r, 0, 0.2, 0.6 * T, 0.4);
-      else
-        move(left_dir * 0.45 * w * (style == 1 ? 1 : -1));
-      for (int side = 0; side < 2; ++side) {
-        I.hand[side] = in_body(I, Vec3(side == 0 ? 0.2 : -0.2, 1.05, 0.3));
-        I.reach[side] = 0.6 * envelope(r, 0, 0.2, 0.8 * T, 0.4);
-      }
-      break;
-    }
-    case kHighFive: {
-      const double up = envelope(r, 0, 0.35 * T, 0.7 * T, 0.4 * T);
-      const Vec3 seen = o[kRightWristJ] - rot_y(I.yaw) * Vec3(0, 0, 0.05 - p.penetration);
-      const int first = style == 1 ? 1 : 0;
-      for (int side = 0; side < 2; ++side) {
-        if (style != 2 && side != first) continue;
-        const double spread = style == 2 ? (side == 0 ? 0.12 : -0.12) : 0;
-        I.hand[side] = seen + left_dir * spread;
-        I.reach[side] = up;
-        I.wrist_pitch[side] = -0.7 * up;
-        I.curl[side] = 0;
-      }
-      break;
-    }
-    case kHandOver: {
-      const int side = style == 0 ? 1 : 0;
-      if (!st.smoothed_init) st.anchor = o[kRightWristJ], st.smoothed_init = true;
-      const double take = envelope(r, 0, 0.45 * T, 0.85 * T, 0.5 * T);
-      const double keep = ramp(r, 0.85 * T, 0.5 * T) * (1 - ramp(r, 1.6 * T, 0.4 * T));
-      const Vec3 grasp = st.anchor + Vec3(0, 0.04, 0);
-      const Vec3 chest = in_body(I, Vec3(side == 0 ? 0.1 : -0.1, 1.12, 0.28));
-      I.hand[side] = keep > 0 ? lerp(grasp, chest, ramp(r, 0.85 * T, 0.5 * T)) : grasp;
-      I.reach[side] = std::max(take, keep);
-      I.curl[side] = 0.15 + 0.6 * ramp(r, 0.4 * T, 0.15 * T);
-      I.lean = 0.12 * take;
-      I.look = lerp(I.look, grasp, take);
-      break;
-    }
-    case kBow: {
-      const double depth[3] = {0.75, 0.35, 0.0};
-      const double w = envelope(r, 0, 0.45 * T, 0.75 * T, 0.45 * T);
-      I.lean = depth[style] * w;
-      I.nod = (style == 2 ? 0.45 : 0.3) * w;
-      break;
-    }
-    case kPoint: {
-      const int arm = o[kLeftWristJ].y() > o[kRightWristJ].y() ? kLeftWristJ : kRightWristJ;
-      const int shoulder = arm == kLeftWristJ ? kLeftShoulderJ : kRightShoulderJ;
-      const Vec3 spot = o[arm] + 3.0 * (o[arm] - o[shoulder]);
-      const double w = envelope(r, 0, 0.4 * T, 1.3 * T, 0.5 * T);
-      I.look = lerp(I.look, spot, w);
-      if (style == 1) {
-        const Vec3 to = spot - Vec3(I.x, 0, I.z);
-        const double want = std::atan2(to.x(), to.z());
-        I.yaw += std::clamp(wrap_angle(want - I.yaw), -0.7, 0.7) * ramp(r, 0.1 * T, 0.6 * T);
-      }
-      if (style == 2) {  // points along, with the arm on the spot's side
-        const Vec3 local = rot_y(I.yaw).transpose() * (spot - Vec3(I.x, 0, I.z));
-        const int hand = local.x() > 0 ? 0 : 1;
-        const Vec3 my_shoulder = in_body(I, Vec3(hand == 0 ? 0.18 : -0.18, 1.38, 0));
-        I.hand[hand] = my_shoulder + (spot - my_shoulder).normalized() * 0.56;
-        I.reach[hand] = envelope(r, 0.15 * T, 0.4 * T, 1.1 * T, 0.4 * T);
-        I.curl[hand] = 0.6;
-      }
-      break;
-    }
-  }
+  const ReactorScene scene{
+      p, o, t - st.trigger, p.tempo, p.style, rot_y(I.yaw) * Vec3(0, 0, -1), rot_y(I.yaw) * Vec3(1, 0, 0), st};
+  kReactions[p.class_index](scene, I);
 }
 
 }  // namespace
@@ -712,7 +807,7 @@ SynthSequence synth_sequence(int class_index, uint64_t seed, const SynthOptions&
 #include <filesystem>
 
 #include "arflow/dataset.h"
-#include "arflow/progress.h"
+#include "progress.h"
 
 namespace arflow {
 

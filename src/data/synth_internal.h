@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "arflow/synth.h"
+#include "synth.h"
 #include "synth_rig.h"
 
 namespace arflow::synth {

@@ -1,4 +1,4 @@
-// Role-switching sequences of the synthetic benchmark (paper App. B.5; docs/benchmark.md, "Role
+// Role-switching sequences of the synthetic benchmark (paper App. B.5; docs/synthetic_benchmark.md, "Role
 // switching"): segments of the plain benchmark's interactions in which the acting person alternates
 // (A punches and B dodges, then B pushes and A staggers, ...), joined into one continuous motion.
 //
@@ -20,9 +20,9 @@
 #include "arflow/dataset.h"
 #include "arflow/errors.h"
 #include "arflow/pair_layout.h"
-#include "arflow/progress.h"
-#include "arflow/role_annotation.h"
-#include "arflow/synth.h"
+#include "progress.h"
+#include "role_annotation.h"
+#include "synth.h"
 #include "synth_internal.h"
 
 namespace arflow {

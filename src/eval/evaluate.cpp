@@ -9,7 +9,7 @@
 #include "arflow/errors.h"
 #include "arflow/metrics.h"
 #include "arflow/npy.h"
-#include "arflow/progress.h"
+#include "progress.h"
 
 namespace arflow {
 
@@ -102,6 +102,7 @@ EvalResult evaluate_generation(const PartnerModel& model, const RawDataset& test
                                const Skeleton& skeleton, const EvalOptions& o) {
   if (model.config().model.num_classes > 0)
     fail("eval", "label-conditioned models are not evaluated yet (the evaluation issue)");
+  torch::manual_seed(o.seed);
   const int64_t T = model.config().train.clip_frames;
   const bool reverse = o.generate.reverse;
   auto test_pairs = first_pairs(test, o.samples, T, reverse);
@@ -247,11 +248,9 @@ RecognitionRow summarise(const std::string& name, const std::vector<RepeatMetric
   return row;
 }
 
-}  // namespace
-
-RecognitionEvalResult evaluate_recognition(const PartnerModel& model, const Recognizer& recognizer,
-                                           const RawDataset& test, const RawDataset* train, const Skeleton& skeleton,
-                                           const RecognitionEvalOptions& o) {
+// The recognizer fits the test set (its classes) and the model (its clip length T <= max_frames):
+// returns T. UserError naming the field otherwise.
+int64_t check_recognition_inputs(const PartnerModel& model, const Recognizer& recognizer, const RawDataset& test) {
   const int64_t classes = recognizer.num_classes();
   if (static_cast<int64_t>(test.classes.size()) != classes)
     fail_field("recognizer", "was trained on " + std::to_string(classes) + " classes, " + test.path + " has " +
@@ -261,6 +260,84 @@ RecognitionEvalResult evaluate_recognition(const PartnerModel& model, const Reco
   if (T > model.config().model.max_frames)
     fail_field("recognizer", "its clips of " + std::to_string(T) + " frames are longer than the model's max_frames (" +
                                  std::to_string(model.config().model.max_frames) + ")");
+  return T;
+}
+
+// The generated pairs [N,T,56,6] (file layout, actor channels first) of the known persons of
+// `pairs` [N,T,56,6] (the actor's channels, or with generate.reverse the reactor's), `batch` at a
+// time; labels [N] are given to a label-conditioned model (undefined: none). after_batch(done)
+// after each batch.
+torch::Tensor generate_pairs(const PartnerModel& generator, const torch::Tensor& pairs, const torch::Tensor& labels,
+                             const GenerateOptions& generate, int64_t batch,
+                             const std::function<void(int64_t)>& after_batch) {
+  const int64_t N = pairs.size(0);
+  const bool reverse = generate.reverse;
+  std::vector<torch::Tensor> generated;
+  for (int64_t first = 0; first < N; first += batch) {
+    check_interrupted();
+    const int64_t b = std::min(batch, N - first);
+    auto known = pairs.narrow(0, first, b).narrow(-1, reverse ? 3 : 0, 3).contiguous();  // [b,T,56,3]
+    auto partner =
+        generate_partners(generator, known, generate, labels.defined() ? labels.narrow(0, first, b) : torch::Tensor());
+    generated.push_back(reverse ? torch::cat({partner, known}, -1) : torch::cat({known, partner}, -1));
+    after_batch(first + b);
+  }
+  return torch::cat(generated);
+}
+
+// One repeat's metrics of generated pairs [N,T,56,6] against the real pairs' recognizer features
+// [N,W] (FID), with the recognizer's features of the generated pairs [N,W].
+struct ScoredRepeat {
+  RepeatMetrics metrics;
+  torch::Tensor features;
+};
+ScoredRepeat score_generated(const Recognizer& recognizer, const torch::Tensor& generated_pairs,
+                             const torch::Tensor& real_features, const torch::Tensor& labels, const Skeleton& skeleton,
+                             bool reverse) {
+  auto recognised = recognizer.run(generated_pairs);
+  RepeatMetrics g = recognition_metrics(recognised, labels, recognizer.num_classes());
+  g.fid = frechet_distance(real_features, recognised.features);
+  g.physical = physical_metrics(canonical_joints(skeleton, reverse ? swap_persons(generated_pairs) : generated_pairs));
+  return {g, recognised.features};
+}
+
+// features_dir's real.npy, generated.npy [R,N,W] and labels.npy [R,N] (RecognitionEvalOptions).
+void write_recognition_features(const std::string& dir, const std::vector<torch::Tensor>& real,
+                                const std::vector<torch::Tensor>& generated, const std::vector<torch::Tensor>& labels) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) fail(dir, "cannot create the folder (" + ec.message() + ")");
+  write_npy(dir + "/real.npy", torch::stack(real).contiguous());
+  write_npy(dir + "/generated.npy", torch::stack(generated).contiguous());
+  write_npy(dir + "/labels.npy", torch::stack(labels).contiguous());
+}
+
+// The result's description of the run (everything but the rows and the timing).
+RecognitionEvalResult describe_recognition_run(const PartnerModel& model, const Recognizer& recognizer,
+                                               const RecognitionEvalOptions& o, int64_t frames,
+                                               int64_t test_sequences) {
+  RecognitionEvalResult result;
+  result.samples = o.samples;
+  result.frames = frames;
+  result.test_sequences = test_sequences;
+  result.repeats = o.repeats;
+  result.steps = o.generate.steps;
+  result.reverse = o.generate.reverse;
+  result.model = model.describe();
+  result.model_step = model.step();
+  result.guidance = describe(o.generate.guidance);
+  result.recognizer =
+      "stgcn " + recognizer.config().name + " (width " + std::to_string(recognizer.config().model.d_model) + ")";
+  result.recognizer_step = recognizer.step();
+  return result;
+}
+
+}  // namespace
+
+RecognitionEvalResult evaluate_recognition(const PartnerModel& model, const Recognizer& recognizer,
+                                           const RawDataset& test, const RawDataset* train, const Skeleton& skeleton,
+                                           const RecognitionEvalOptions& o) {
+  const int64_t T = check_recognition_inputs(model, recognizer, test), classes = recognizer.num_classes();
   const bool reverse = o.generate.reverse, conditioned = model.config().model.num_classes > 0;
   const int64_t n = test.sequences.size(), N = o.samples;
   auto pairs = first_pairs(test, n, T);  // [n,T,56,6] actor channels first
@@ -301,52 +378,24 @@ RecognitionEvalResult evaluate_recognition(const PartnerModel& model, const Reco
     t.physical = real_physical;
     real_rows.push_back(t);
     for (size_t m = 0; m < generators.size(); ++m) {
-      std::vector<torch::Tensor> generated;
       const auto started = std::chrono::steady_clock::now();
-      for (int64_t first = 0; first < N; first += o.batch) {
-        check_interrupted();
-        const int64_t b = std::min(o.batch, N - first);
-        auto known = chosen.narrow(0, first, b).narrow(-1, reverse ? 3 : 0, 3).contiguous();  // [b,T,56,3]
-        auto partner = generate_partners(*generators[m], known, o.generate,
-                                         conditioned && m == 0 ? chosen_labels.narrow(0, first, b) : torch::Tensor());
-        generated.push_back(reverse ? torch::cat({partner, known}, -1) : torch::cat({known, partner}, -1));
-        if (m == 0) progress.update(r * N + first + b);
-      }
+      auto generated_pairs =
+          generate_pairs(*generators[m], chosen, conditioned && m == 0 ? chosen_labels : torch::Tensor(), o.generate,
+                         o.batch, [&](int64_t done) {
+                           if (m == 0) progress.update(r * N + done);
+                         });
       if (m == 0) seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-      auto generated_pairs = torch::cat(generated);
-      auto recognised = recognizer.run(generated_pairs);
-      RepeatMetrics g = recognition_metrics(recognised, chosen_labels, classes);
-      g.fid = frechet_distance(real_r.features, recognised.features);
-      g.physical =
-          physical_metrics(canonical_joints(skeleton, reverse ? swap_persons(generated_pairs) : generated_pairs));
-      generated_rows[m].push_back(g);
-      if (m == 0) generated_features.push_back(recognised.features);
+      auto scored = score_generated(recognizer, generated_pairs, real_r.features, chosen_labels, skeleton, reverse);
+      generated_rows[m].push_back(scored.metrics);
+      if (m == 0) generated_features.push_back(scored.features);
     }
     real_features.push_back(real_r.features);
     drawn_labels.push_back(chosen_labels);
   }
   progress.finish();
-  if (!o.features_dir.empty()) {
-    std::error_code ec;
-    std::filesystem::create_directories(o.features_dir, ec);
-    if (ec) fail(o.features_dir, "cannot create the folder (" + ec.message() + ")");
-    write_npy(o.features_dir + "/real.npy", torch::stack(real_features).contiguous());
-    write_npy(o.features_dir + "/generated.npy", torch::stack(generated_features).contiguous());
-    write_npy(o.features_dir + "/labels.npy", torch::stack(drawn_labels).contiguous());
-  }
-  RecognitionEvalResult result;
-  result.samples = N;
-  result.frames = T;
-  result.test_sequences = n;
-  result.repeats = o.repeats;
-  result.steps = o.generate.steps;
-  result.reverse = reverse;
-  result.model = model.describe();
-  result.model_step = model.step();
-  result.guidance = describe(o.generate.guidance);
-  result.recognizer =
-      "stgcn " + recognizer.config().name + " (width " + std::to_string(recognizer.config().model.d_model) + ")";
-  result.recognizer_step = recognizer.step();
+  if (!o.features_dir.empty())
+    write_recognition_features(o.features_dir, real_features, generated_features, drawn_labels);
+  RecognitionEvalResult result = describe_recognition_run(model, recognizer, o, T, n);
   result.ms_per_frame = 1e3 * seconds / std::max(1, o.repeats) / double(N * T);
   result.rows = {summarise("Real", real_rows, train != nullptr)};
   for (size_t m = 0; m < generators.size(); ++m)

@@ -3,6 +3,7 @@
 
 #include "arflow/checkpoint.h"
 #include "arflow/errors.h"
+#include "stgcn.h"
 
 namespace arflow {
 

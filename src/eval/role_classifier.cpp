@@ -1,14 +1,14 @@
 // The role classifier (role_classifier.h).
-#include "arflow/role_classifier.h"
+#include "role_classifier.h"
 
 #include <filesystem>
 
 #include <nlohmann/json.hpp>
 
 #include "arflow/errors.h"
-#include "arflow/files.h"
-#include "arflow/json_file.h"
-#include "arflow/role_annotation.h"
+#include "files.h"
+#include "json_file.h"
+#include "role_annotation.h"
 
 namespace arflow {
 

@@ -1,13 +1,13 @@
 // Tab. B.6: role switching evaluated (role_eval.h).
-#include "arflow/role_eval.h"
+#include "role_eval.h"
 
 #include "arflow/checkpoint.h"
 #include "arflow/errors.h"
 #include "arflow/generate.h"
 #include "arflow/metrics.h"
 #include "arflow/pair_layout.h"
-#include "arflow/progress.h"
-#include "arflow/role_annotation.h"
+#include "progress.h"
+#include "role_annotation.h"
 
 namespace arflow {
 

@@ -2,8 +2,8 @@
 // ancestral sampling, as ReGenNet's diffusion/gaussian_diffusion.py and respace.py.
 #include <cmath>
 
-#include "arflow/diffusion.h"
 #include "arflow/errors.h"
+#include "diffusion.h"
 
 namespace arflow {
 

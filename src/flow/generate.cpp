@@ -2,13 +2,15 @@
 
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 
-#include "arflow/baseline.h"
-#include "arflow/diffusion.h"
 #include "arflow/checkpoint.h"
 #include "arflow/errors.h"
-#include "arflow/files.h"
 #include "arflow/model.h"
+#include "baseline.h"
+#include "diffusion.h"
+#include "files.h"
+#include "json_file.h"
 
 namespace arflow {
 
@@ -129,6 +131,85 @@ void pack_run(const std::string& dir, const std::string& out) {
   // The sampling defaults of a model folder (the CLI reads them) travel with its weights.
   if (std::filesystem::is_regular_file(dir + "/sampling.json"))
     write_file_atomic(out + "/sampling.json", read_file_bytes(dir + "/sampling.json"));
+}
+
+GenerateOptions generate_options(const SamplingSettings& s, bool reverse) {
+  if (s.x0_from != "eq11" && s.x0_from != "head") fail_field("x0_from", "is eq11 or head, not '" + s.x0_from + "'");
+  GenerateOptions g;
+  g.steps = s.steps;
+  g.reverse = reverse;
+  g.x0_from_head = s.x0_from == "head";
+  g.guidance.kind = parse_guidance(s.guidance);
+  g.guidance.lambda_pene = s.lambda_pene;
+  g.guidance.zeta = s.zeta;
+  g.guidance.zeta_touch = s.zeta_touch;
+  g.guidance.w = s.w;
+  g.guidance.lambda_foot = s.lambda_foot;
+  g.guidance.beta = s.beta;
+  g.guidance.beta_correlation = s.beta_correlation;
+  check_guidance(g.guidance);
+  return g;
+}
+
+ModelSamplingDefaults read_model_sampling_defaults(const std::string& dir) {
+  const std::string path = dir + "/sampling.json";
+  ModelSamplingDefaults d;
+  if (!std::filesystem::is_regular_file(path)) return d;
+  const auto j = read_json_file(path);
+  if (!j.is_object()) fail(path, "must be a JSON object, e.g. {\"beta\": 0.05}");
+  for (const auto& [key, value] : j.items()) {
+    if (key == "beta" && value.is_number())
+      d.beta = value.get<double>();
+    else if (key == "beta_correlation" && value.is_number())
+      d.beta_correlation = value.get<double>();
+    else if (key == "guidance" && value.is_string())
+      d.guidance = value.get<std::string>();
+    else if (key == "beta" || key == "beta_correlation" || key == "guidance")
+      fail(path, "'" + key + "' has the wrong type (beta, beta_correlation: a number, guidance: a string)");
+    else if (key != "comment")
+      fail(path, "unknown key '" + key + "' (known: beta, beta_correlation, guidance, comment)");
+  }
+  if (d.guidance) {
+    try {
+      parse_guidance(*d.guidance);
+    } catch (const UserError& e) {
+      fail(path, e.what());
+    }
+  }
+  return d;
+}
+
+SamplingFit fit_sampling_to_run(GenerateOptions& g, const GivenSampling& given, const Config& run,
+                                const std::string& dir) {
+  const auto own = read_model_sampling_defaults(dir);
+  SamplingFit fit;
+  if (own.guidance && !given.guidance) {
+    g.guidance.kind = parse_guidance(*own.guidance);  // read_model_sampling_defaults checked the name
+    fit.taken.push_back({"guidance", *own.guidance});
+  }
+  auto take = [&](const std::optional<double>& value, bool was_given, double& to, const std::string& field) {
+    if (!value || was_given) return;
+    to = *value;
+    std::ostringstream text;
+    text << *value;
+    fit.taken.push_back({field, text.str()});
+  };
+  take(own.beta, given.beta, g.guidance.beta, "beta");
+  take(own.beta_correlation, given.beta_correlation, g.guidance.beta_correlation, "beta_correlation");
+  if (!fit.taken.empty()) {
+    try {
+      check_guidance(g.guidance);
+    } catch (const UserError& e) {
+      fail(dir + "/sampling.json", e.what());
+    }
+    fit.source = SamplingFit::Source::RunFile;
+    return fit;
+  }
+  if (run.method != "regennet" || !g.guidance.active() || given.guidance || given.beta) return fit;
+  g.guidance.kind = GuidanceKind::None;
+  g.guidance.beta = 0;
+  fit.source = SamplingFit::Source::Baseline;
+  return fit;
 }
 
 std::unique_ptr<PartnerModel> load_model(const std::string& dir, const std::string& device) {

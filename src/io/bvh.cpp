@@ -8,9 +8,9 @@
 #include <sstream>
 
 #include "arflow/errors.h"
-#include "arflow/files.h"
 #include "arflow/pair_layout.h"
 #include "arflow/rotation.h"
+#include "files.h"
 
 namespace arflow {
 

@@ -8,10 +8,10 @@
 
 #include "arflow/body.h"
 #include "arflow/errors.h"
-#include "arflow/files.h"
 #include "arflow/pair_layout.h"
-#include "arflow/progress.h"
 #include "arflow/render.h"
+#include "files.h"
+#include "progress.h"
 
 #ifdef ARFLOW_WITH_GIF
 #include <gif_lib.h>

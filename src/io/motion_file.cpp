@@ -2,9 +2,9 @@
 
 #include "arflow/bvh.h"
 #include "arflow/errors.h"
-#include "arflow/files.h"
 #include "arflow/npy.h"
 #include "arflow/npz.h"
+#include "files.h"
 
 namespace arflow {
 
@@ -41,6 +41,29 @@ Skeleton read_smplx_skeleton(const std::string& path) {
 
 Skeleton load_skeleton(const std::string& smplx_npz_path_or_empty) {
   return smplx_npz_path_or_empty.empty() ? Skeleton::default_adult() : read_smplx_skeleton(smplx_npz_path_or_empty);
+}
+
+NamedArrays smplx_arrays(const torch::Tensor& person, const std::string& prefix) {
+  auto rows = [&](int first, int count) {
+    return person.narrow(1, first, count).reshape({person.size(0), 3 * count}).contiguous();
+  };
+  return {{prefix + "global_orient", rows(0, 1)},     {prefix + "body_pose", rows(1, 21)},
+          {prefix + "jaw_pose", rows(22, 1)},         {prefix + "leye_pose", rows(23, 1)},
+          {prefix + "reye_pose", rows(24, 1)},        {prefix + "left_hand_pose", rows(25, 15)},
+          {prefix + "right_hand_pose", rows(40, 15)}, {prefix + "transl", rows(55, 1)}};
+}
+
+NamedArrays smplx_arrays_of(const torch::Tensor& motion, const std::string& person) {
+  if (motion.dim() != 3 || motion.size(1) != kNumRows || (motion.size(2) != 3 && motion.size(2) != 6))
+    fail_field("motion", "must be a person [T,56,3] or a pair [T,56,6], not " + c10::str(motion.sizes()));
+  if (person != "both" && person != "actor" && person != "reactor")
+    fail_field("person", "is both, actor or reactor, not '" + person + "'");
+  if (motion.size(2) == 3) return smplx_arrays(motion);
+  if (person != "both") return smplx_arrays(motion.narrow(-1, person == "actor" ? 0 : 3, 3));
+  auto arrays = smplx_arrays(motion.narrow(-1, 0, 3), "actor_");
+  const auto reactor = smplx_arrays(motion.narrow(-1, 3, 3), "reactor_");
+  arrays.insert(arrays.end(), reactor.begin(), reactor.end());
+  return arrays;
 }
 
 }  // namespace arflow

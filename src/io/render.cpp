@@ -8,8 +8,8 @@
 
 #include "arflow/body.h"
 #include "arflow/errors.h"
-#include "arflow/files.h"
 #include "arflow/pair_layout.h"
+#include "files.h"
 
 #ifdef ARFLOW_WITH_PNG
 #include <png.h>

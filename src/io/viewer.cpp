@@ -5,10 +5,10 @@
 
 #include "arflow/body.h"
 #include "arflow/errors.h"
-#include "arflow/files.h"
 #include "arflow/pair_layout.h"
 #include "arflow/render.h"
 #include "arflow/version.h"
+#include "files.h"
 
 namespace arflow {
 

@@ -1,6 +1,6 @@
 // The diffusion baseline's network (baseline.h), as ReGenNet's model/cmdm.py (arch "online",
 // cm_mode "concat", unconstrained).
-#include "arflow/baseline.h"
+#include "baseline.h"
 
 #include "arflow/pair_layout.h"
 

@@ -1,5 +1,5 @@
 // ReGenNet's two-person ST-GCN (stgcn.h).
-#include "arflow/stgcn.h"
+#include "stgcn.h"
 
 #include <limits>
 

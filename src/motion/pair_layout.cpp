@@ -3,8 +3,8 @@
 #include <cmath>
 
 #include "arflow/errors.h"
-#include "arflow/files.h"
 #include "arflow/rotation.h"
+#include "files.h"
 
 namespace arflow {
 

@@ -1,9 +1,9 @@
 #include "arflow/checkpoint.h"
 
 #include "arflow/errors.h"
-#include "arflow/files.h"
 #include "arflow/npz.h"
 #include "arflow/pair_layout.h"
+#include "files.h"
 
 namespace arflow {
 

@@ -4,8 +4,8 @@
 #include <fstream>
 
 #include "arflow/errors.h"
-#include "arflow/files.h"
-#include "arflow/json_file.h"
+#include "files.h"
+#include "json_file.h"
 
 namespace arflow {
 
@@ -158,7 +158,7 @@ Config config_from_json(const nlohmann::json& j, const std::string& where) {
 
 // Presets as overlays on the paper config (App. G: 8 layers, d = 512, 4 heads, ff 1024). `small`
 // trains with our placement term (lambda_place 1) and without L_inter: at CPU budgets L_inter makes
-// reactors worse, with or without the placement term (docs/model.md, "The canonical frame").
+// reactors worse, with or without the placement term (docs/records/model_experiments.md, "The canonical frame").
 const nlohmann::json& presets() {
   static const nlohmann::json p = nlohmann::json::parse(R"({
     "paper": {},

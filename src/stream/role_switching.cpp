@@ -1,10 +1,10 @@
 // Role switching: one model, two directions, a crossfade at each switch (role_switching.h).
-#include "arflow/role_switching.h"
+#include "role_switching.h"
 
 #include "arflow/checkpoint.h"
 #include "arflow/errors.h"
 #include "arflow/pair_layout.h"
-#include "arflow/progress.h"
+#include "progress.h"
 
 namespace arflow {
 

@@ -21,7 +21,7 @@
 
 #include "arflow/distributed.h"
 #include "arflow/errors.h"
-#include "arflow/files.h"
+#include "files.h"
 
 namespace arflow {
 

@@ -1,11 +1,11 @@
 // ARFlow's losses (Eq. 5, 6) and the ARFlow training method the loop runs.
+#include "arflow/errors.h"
 #include "arflow/flow.h"
 #include "arflow/model.h"
 #include "arflow/pair_layout.h"
 #include "arflow/train.h"
-#include "arflow/baseline.h"
-#include "arflow/diffusion.h"
-#include "arflow/errors.h"
+#include "baseline.h"
+#include "diffusion.h"
 #include <ATen/CPUGeneratorImpl.h>
 
 namespace arflow {

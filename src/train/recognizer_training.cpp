@@ -1,9 +1,9 @@
 // The recognizer's training: its config presets and its training method "stgcn" (train.h).
 #include "arflow/errors.h"
-#include "arflow/files.h"
-#include "arflow/json_file.h"
-#include "arflow/stgcn.h"
 #include "arflow/train.h"
+#include "files.h"
+#include "json_file.h"
+#include "stgcn.h"
 
 namespace arflow {
 

@@ -13,11 +13,11 @@
 #include "arflow/checkpoint.h"
 #include "arflow/distributed.h"
 #include "arflow/errors.h"
-#include "arflow/files.h"
-#include "arflow/memory.h"
 #include "arflow/motion_file.h"
-#include "arflow/progress.h"
 #include "arflow/train.h"
+#include "allocator.h"
+#include "files.h"
+#include "progress.h"
 
 namespace arflow {
 

@@ -1,7 +1,7 @@
 // arflow bench: the machine's ceilings, then streaming (KV-cached engine vs recomputing the prefix),
 // many sessions at once, offline sampling and a training step, with the PyTorch peer
 // (../shared/peers/arflow_ref.py) run in the same process tree when python3-torch is installed
-// (DESIGN.md §7). Prints tables; --json writes every number.
+// (docs/benchmarks.md). Prints tables; --json writes every number.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -10,18 +10,18 @@
 
 #include <nlohmann/json.hpp>
 
-#include "arflow/baseline.h"
-#include "arflow/diffusion.h"
 #include "arflow/checkpoint.h"
 #include "arflow/errors.h"
-#include "arflow/files.h"
 #include "arflow/generate.h"
 #include "arflow/model.h"
 #include "arflow/pair_layout.h"
 #include "arflow/sampler.h"
 #include "arflow/stream.h"
 #include "arflow/train.h"
+#include "baseline.h"
 #include "commands.h"
+#include "diffusion.h"
+#include "files.h"
 
 namespace arflow::cli {
 
@@ -478,7 +478,8 @@ void register_bench_commands(CLI::App& app, Commands& commands) {
                          "Latency and throughput: streaming, many sessions, offline sampling, generation by steps for "
                          "ARFlow and the diffusion baseline (Tab. 3), a training step, and the PyTorch peer");
   sub->footer(
-      "Use the global --threads to fix LibTorch's intra-op threads (DESIGN.md §7 measures with 1). Record results in "
+      "Use the global --threads to fix LibTorch's intra-op threads (docs/benchmarks.md measures with 1). Record "
+      "results in "
       "docs/benchmarks.md.");
   sub->add_option("--config", f->config, "network preset with random weights (tiny, small, paper)")
       ->check(CLI::IsMember({"tiny", "small", "paper"}));

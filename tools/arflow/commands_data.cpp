@@ -8,9 +8,9 @@
 #include "arflow/dataset.h"
 #include "arflow/errors.h"
 #include "arflow/npy.h"
-#include "arflow/synth.h"
 #include "commands.h"
 #include "flags.h"
+#include "synth.h"
 
 namespace arflow::cli {
 
@@ -58,7 +58,7 @@ void register_data_commands(CLI::App& app, Commands& commands) {
   {
     auto* sub = app.add_subcommand("synth",
                                    "Write the synthetic two-person interaction benchmark: DIR/synth_train.h5 and "
-                                   "DIR/synth_test.h5 (ReGenNet layout; see docs/benchmark.md)");
+                                   "DIR/synth_test.h5 (ReGenNet layout; see docs/synthetic_benchmark.md)");
     auto out = std::make_shared<std::string>();
     auto train = std::make_shared<int64_t>(4000);
     auto test = std::make_shared<int64_t>(1000);
@@ -74,7 +74,7 @@ void register_data_commands(CLI::App& app, Commands& commands) {
     sub->add_flag("--role-switching", *roles,
                   "write DIR/roles_train.h5 and DIR/roles_test.h5 instead: 3 or 4 segments of --frames frames each in "
                   "which the acting person alternates, with the per-frame role annotation (attributes first_actor, "
-                  "segment_frames; docs/benchmark.md)");
+                  "segment_frames; docs/synthetic_benchmark.md)");
     commands.push_back({sub, [=] {
                           const std::string name = *roles ? "roles" : "synth";
                           if (*roles)

@@ -7,18 +7,19 @@
 #include "arflow/dataset.h"
 #include "arflow/errors.h"
 #include "arflow/evaluate.h"
-#include "arflow/files.h"
 #include "arflow/generate.h"
 #include "arflow/metrics.h"
 #include "arflow/motion_file.h"
 #include "arflow/recognizer.h"
-#include "arflow/role_annotation.h"
-#include "arflow/role_classifier.h"
-#include "arflow/role_eval.h"
-#include "arflow/role_switching.h"
 #include "arflow/train.h"
 #include "commands.h"
+#include "files.h"
 #include "flags.h"
+#include "role_annotation.h"
+#include "role_classifier.h"
+#include "role_eval.h"
+#include "role_switching.h"
+#include "stgcn.h"
 
 namespace arflow::cli {
 
@@ -165,6 +166,7 @@ void run_recognizer_free(const EvalFlags& f, const PartnerModel& model, const Ge
   o.samples = f.samples > 0 ? f.samples : 200;
   o.generate = g;
   o.per_actor = f.per_actor;
+  o.seed = f.seed;
   auto r = evaluate_generation(model, read_dataset(f.data, Flavour::Auto, f.skip_bad),
                                read_dataset(f.train_data, Flavour::Auto, f.skip_bad), skeleton, o);
   std::printf(
@@ -239,7 +241,6 @@ void run_eval(const EvalFlags& f) {
   auto g = generate_options(f.sampling, f.reverse);
   const auto skeleton = load_skeleton(f.smplx);
   g.skeleton = skeleton;
-  torch::manual_seed(f.seed);
   if (f.per_actor == 1) fail("--per-actor", "needs 2 or more partners of each person to measure their spread (0: off)");
   if (f.per_actor > 0 && (!f.recognizer.empty() || !f.roles.empty()))
     fail("--per-actor", "is measured on the joint descriptors: use it without --recognizer and --roles");

@@ -6,101 +6,36 @@
 
 #include <nlohmann/json.hpp>
 
-#include "arflow/baseline.h"
 #include "arflow/checkpoint.h"
 #include "arflow/dataset.h"
 #include "arflow/errors.h"
-#include "arflow/files.h"
-#include "arflow/json_file.h"
 #include "arflow/generate.h"
 #include "arflow/model.h"
 #include "arflow/motion_file.h"
 #include "arflow/npy.h"
 #include "arflow/pair_layout.h"
-#include "arflow/role_classifier.h"
-#include "arflow/role_switching.h"
 #include "arflow/train.h"
+#include "baseline.h"
 #include "commands.h"
+#include "files.h"
 #include "flags.h"
+#include "role_classifier.h"
+#include "role_switching.h"
 
 namespace arflow::cli {
 
-GenerateOptions generate_options(const SamplingFlags& f, bool reverse) {
-  GenerateOptions g;
-  g.steps = f.steps;
-  g.reverse = reverse;
-  g.x0_from_head = f.x0_from == "head";
-  g.guidance.kind = parse_guidance(f.guidance);
-  g.guidance.lambda_pene = f.lambda_pene;
-  g.guidance.zeta = f.zeta;
-  g.guidance.zeta_touch = f.zeta_touch;
-  g.guidance.w = f.w;
-  g.guidance.lambda_foot = f.lambda_foot;
-  g.guidance.beta = f.beta;
-  g.guidance.beta_correlation = f.beta_correlation;
-  check_guidance(g.guidance);
-  return g;
-}
-
-ModelSamplingDefaults read_model_sampling_defaults(const std::string& model_dir) {
-  const std::string path = model_dir + "/sampling.json";
-  ModelSamplingDefaults d;
-  if (!std::filesystem::is_regular_file(path)) return d;
-  const auto j = read_json_file(path);
-  if (!j.is_object()) fail(path, "must be a JSON object, e.g. {\"beta\": 0.05}");
-  for (const auto& [key, value] : j.items()) {
-    if (key == "beta" && value.is_number())
-      d.beta = value.get<double>();
-    else if (key == "beta_correlation" && value.is_number())
-      d.beta_correlation = value.get<double>();
-    else if (key == "guidance" && value.is_string())
-      d.guidance = value.get<std::string>();
-    else if (key == "beta" || key == "beta_correlation" || key == "guidance")
-      fail(path, "'" + key + "' has the wrong type (beta, beta_correlation: a number, guidance: a string)");
-    else if (key != "comment")
-      fail(path, "unknown key '" + key + "' (known: beta, beta_correlation, guidance, comment)");
-  }
-  if (d.guidance) {
-    try {
-      parse_guidance(*d.guidance);  // the names --guidance takes
-    } catch (const UserError& e) {
-      fail(path, cli_message(e));
-    }
-  }
-  return d;
-}
-
 void fit_sampling_to_model(GenerateOptions& g, const SamplingFlags& f, const Config& model,
                            const std::string& model_dir) {
-  const auto own = read_model_sampling_defaults(model_dir);
-  std::string used;
-  if (own.guidance && f.guidance_flag->count() == 0) {
-    g.guidance.kind = parse_guidance(*own.guidance);  // read_model_sampling_defaults checked the name
-    used += " --guidance " + *own.guidance;
+  const GivenSampling given{f.guidance_flag->count() > 0, f.beta_flag->count() > 0,
+                            f.beta_correlation_flag->count() > 0};
+  const auto fit = fit_sampling_to_run(g, given, model, model_dir);
+  if (fit.source == SamplingFit::Source::RunFile) {
+    std::cerr << "arflow: sampling as " << model_dir << "/sampling.json says:";
+    for (const auto& [field, value] : fit.taken) std::cerr << " " << flag_of(field) << " " << value;
+    std::cerr << " (a flag given overrides it)\n";
+  } else if (fit.source == SamplingFit::Source::Baseline) {
+    std::cerr << "arflow: the regennet baseline samples without guidance or beta: using --guidance none --beta 0\n";
   }
-  auto take = [&](const std::optional<double>& value, const CLI::Option* flag, double& to, const std::string& name) {
-    if (!value || flag->count() > 0) return;
-    to = *value;
-    std::ostringstream b;
-    b << *value;
-    used += " " + name + " " + b.str();
-  };
-  take(own.beta, f.beta_flag, g.guidance.beta, "--beta");
-  take(own.beta_correlation, f.beta_correlation_flag, g.guidance.beta_correlation, "--beta-correlation");
-  if (!used.empty()) {
-    try {
-      check_guidance(g.guidance);
-    } catch (const UserError& e) {
-      fail(model_dir + "/sampling.json", cli_message(e));
-    }
-    std::cerr << "arflow: sampling as " << model_dir << "/sampling.json says:" << used
-              << " (a flag given overrides it)\n";
-    return;
-  }
-  if (model.method != "regennet" || !g.guidance.active() || f.guidance_or_beta_given()) return;
-  g.guidance.kind = GuidanceKind::None;
-  g.guidance.beta = 0;
-  std::cerr << "arflow: the regennet baseline samples without guidance or beta: using --guidance none --beta 0\n";
 }
 
 namespace {
@@ -203,6 +138,7 @@ void run_sample_with_roles(const SampleFlags& f, const GenerateOptions& options)
   StreamOptions stream;
   stream.generate = options;
   stream.seed = f.seed;
+  torch::manual_seed(f.seed);
   const auto partner = generate_with_roles(engine, person, reverse, stream);
   write_npy(f.out, torch::cat({person, partner}, -1).contiguous());
   if (!f.roles_out.empty()) write_npy(f.roles_out, reverse);
@@ -218,7 +154,6 @@ void run_sample_with_roles(const SampleFlags& f, const GenerateOptions& options)
 void run_sample(const SampleFlags& f) {
   auto options = generate_options(f.sampling, f.reverse);
   options.skeleton = load_skeleton(f.smplx);
-  torch::manual_seed(f.seed);
   if (!f.roles.empty()) return run_sample_with_roles(f, options);
   if (!f.role_classifier.empty() || !f.roles_out.empty()) fail("--role-classifier", "and --roles-out need --roles");
   auto model = load_model(f.model, f.device);
@@ -227,6 +162,7 @@ void run_sample(const SampleFlags& f) {
   if (classes > 0 && (f.label < 0 || f.label >= classes))
     fail("--label", "this model is label-conditioned: give --label 0.." + std::to_string(classes - 1));
   auto person = read_known_person(f);
+  torch::manual_seed(f.seed);  // after loading: the same seed gives the same output however the model was loaded
   auto partner = generate_partner(*model, person, f.count, options, f.label);  // [K,T,56,3]
   auto known = person.unsqueeze(0).expand_as(partner);
   auto pairs = f.reverse ? torch::cat({partner, known}, -1) : torch::cat({known, partner}, -1);
@@ -236,128 +172,137 @@ void run_sample(const SampleFlags& f) {
             << model->describe() << ")\n";
 }
 
+// arflow train: the flags of TrainFlags, then run_train.
+void register_train(CLI::App& app, Commands& commands) {
+  auto f = std::make_shared<TrainFlags>();
+  auto* sub = app.add_subcommand("train", "Train an ARFlow model on a ReGenNet-format dataset (.h5)");
+  sub->add_option("--data", f->data, "training dataset .h5 (NTU120-AS, Chi3D-AS or arflow synth)")->required();
+  sub->add_option("--out", f->out,
+                  "run folder: config.json, model.pt (latest, atomically replaced), log.jsonl, loss.html")
+      ->required();
+  sub->add_option("--config", f->config,
+                  "tiny (tests), small (make demo), paper (8 layers, d=512: App. G), or a JSON file");
+  sub->add_option("--method", f->method,
+                  "arflow, or regennet: the ReGenNet-style conditional diffusion baseline (same trainer, data and "
+                  "budget; the recognizer trains with arflow recognizer train)")
+      ->check(CLI::IsMember({"arflow", "regennet"}));
+  sub->add_option("--setting", f->setting, "online: causal mask, a frame sees only the past; offline: full attention")
+      ->check(CLI::IsMember({"online", "offline"}));
+  sub->add_option("--prediction", f->prediction, "x1: G predicts the clean reaction (and x0); v: the velocity")
+      ->check(CLI::IsMember({"x1", "v"}));
+  sub->add_option("--condition", f->condition, "none (unconstrained), or label: the action label joins the token z")
+      ->check(CLI::IsMember({"none", "label"}));
+  sub->add_option("--steps", f->steps, "training steps (0 = the config's)")->check(CLI::NonNegativeNumber);
+  sub->add_option("--batch", f->batch,
+                  "batch size (0 = the config's); with several processes the global batch, split evenly")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--lr", f->lr, "peak learning rate, AdamW with linear warm-up (0 = the config's)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--lambda-inter", f->lambda_inter,
+                  "weight of the interaction loss L_inter (Eq. 6; the paper's 1). Not given (shown as -1): the "
+                  "config's (small 0, paper 1)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--lambda-place", f->lambda_place,
+                  "weight of our placement loss, the mean squared FK joint distance in m^2 between the predicted and "
+                  "the true reactor in the clip frame (docs/model.md; 0 = off). Not given (shown as -1): the "
+                  "config's (small 1, paper 0)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option(
+         "--lambda-vel", f->lambda_vel,
+         "weight of our velocity loss, the mean squared difference in (m/frame)^2 between the frame-to-frame moves "
+         "of the predicted and the true reactor's FK joints: it penalises jitter, which the per-frame losses do not "
+         "see (docs/model.md; 0 = off). Not given (shown as -1): the config's")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--x0-joint-terms", f->x0_joint_terms,
+                  "on: the placement and velocity losses also on the x0 head's predicted actor, which --reverse "
+                  "reads (docs/model.md); off: on the reactor alone. Default: the config's")
+      ->check(CLI::IsMember({"on", "off"}));
+  sub->add_option("--vel-joints", f->vel_joints,
+                  "the joints --lambda-vel's velocity loss sees: all 55, or root (the pelvis alone, where the "
+                  "generated person's jitter starts: docs/model.md). Default: the config's (all)")
+      ->check(CLI::IsMember({"all", "root"}));
+  sub->add_option("--save-every", f->save_every, "checkpoint every N steps (0 = the config's)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--origin", f->origin,
+                  "whose first frame defines each training clip's frame (both persons at that person's first-frame "
+                  "root, turned so that it faces +z): actor (sampling uses the actor's frame; the presets) or either "
+                  "(the actor's or the reactor's at random per clip, so that --reverse, which uses the given "
+                  "reactor's frame, is in distribution). Default: the config's")
+      ->check(CLI::IsMember({"actor", "either"}));
+  sub->add_flag("--no-x0-head", f->no_x0_head,
+                "train x1_hat alone, as the paper (no x0_hat head: no reverse generation for x1-prediction)");
+  add_device_flag(sub, f->device);
+  add_seed_flag(sub, f->seed, "fixes initialisation, data order and timesteps");
+  sub->add_flag("--resume", f->resume, "continue RUN/model.pt exactly where it stopped (same config)");
+  sub->add_flag("--skip-nonfinite", f->skip_nonfinite,
+                "skip a step whose loss or gradient is NaN/Inf instead of stopping");
+  add_skip_bad_flag(sub, f->skip_bad, "--data");
+  add_smplx_flag(sub, f->smplx, "for the FK of the interaction loss");
+  add_distributed_flags(sub, f->distributed);
+  commands.push_back({sub, [f] { run_train(*f); }});
+}
+
+// arflow sample: the flags of SampleFlags, then run_sample.
+void register_sample(CLI::App& app, Commands& commands) {
+  auto f = std::make_shared<SampleFlags>();
+  auto* sub =
+      app.add_subcommand("sample", "Generate reactions to an actor (or, with --reverse, actions to a reaction)");
+  sub->add_option("--model", f->model, "run folder written by arflow train")->required();
+  sub->add_option(
+         "--actor", f->actor,
+         "the known person, at most the model's max_frames long (frames past its training clip length use untrained "
+         "positions: a warning says so): pair .npy [T,56,6] (its actor is used), person .npy [T,56,3], a BVH of one "
+         "person on the SMPL-X skeleton (arflow export --format bvh, or edited in Blender), or .h5 with --key")
+      ->required();
+  sub->add_option("--key", f->key, "sequence key in an .h5 --actor");
+  sub->add_option("--out", f->out, "output .npy: pair [T,56,6], or [K,T,56,6] with --count K")->required();
+  add_sampling_flags(sub, f->sampling);
+  sub->add_option("--count", f->count, "samples per actor, batched")->check(CLI::Range(1, 10000));
+  sub->add_option("--label", f->label, "action label (0-based) for label-conditioned models");
+  sub->add_flag("--reverse", f->reverse,
+                "generate the actor from the reaction (a pair's reactor, whose actor channels are never read, or a "
+                "person file), placed at the reactor's start");
+  add_device_flag(sub, f->device);
+  add_seed_flag(sub, f->seed, "fixes the random numbers of --beta: same seed, same output");
+  add_smplx_flag(sub, f->smplx, "for the FK of guidance");
+  sub->add_option(
+         "--roles", f->roles,
+         "role switching (paper App. B.5): the given person (the pair's channels 0:3) may act or react; auto: a role "
+         "classifier's state picks, per frame, forward (it acts: generate the reaction) or reverse (it reacts: "
+         "generate the action), joined without a jump; forward / reverse: one direction; streamed, so any length")
+      ->check(CLI::IsMember({"auto", "forward", "reverse"}));
+  sub->add_option("--role-classifier", f->role_classifier,
+                  "role classifier run folder (arflow recognizer train --roles), for --roles auto");
+  sub->add_option("--roles-out", f->roles_out,
+                  "with --roles: also write the direction of each frame, .npy [T] int64 (0 forward, 1 reverse)");
+  commands.push_back({sub, [f] { run_sample(*f); }});
+}
+
+// arflow pack: a run's EMA weights as a run folder of its own (pack_run).
+void register_pack(CLI::App& app, Commands& commands) {
+  struct PackFlags {
+    std::string model, out;
+  };
+  auto f = std::make_shared<PackFlags>();
+  auto* sub = app.add_subcommand("pack",
+                                 "Write a trained run's sampling weights (EMA) as a small run folder of its own, "
+                                 "without the optimizer state (how models/ is made)");
+  sub->add_option("--model", f->model, "run folder written by arflow train")->required();
+  sub->add_option("--out", f->out, "the new run folder: config.json and model.pt (created; must differ from --model)")
+      ->required();
+  commands.push_back({sub, [f] {
+                        pack_run(f->model, f->out);
+                        std::cerr << "arflow: wrote " << f->out << "/config.json and model.pt ("
+                                  << std::filesystem::file_size(f->out + "/model.pt") << " bytes)\n";
+                      }});
+}
+
 }  // namespace
 
 void register_model_commands(CLI::App& app, Commands& commands) {
-  {
-    auto f = std::make_shared<TrainFlags>();
-    auto* sub = app.add_subcommand("train", "Train an ARFlow model on a ReGenNet-format dataset (.h5)");
-    sub->add_option("--data", f->data, "training dataset .h5 (NTU120-AS, Chi3D-AS or arflow synth)")->required();
-    sub->add_option("--out", f->out,
-                    "run folder: config.json, model.pt (latest, atomically replaced), log.jsonl, loss.html")
-        ->required();
-    sub->add_option("--config", f->config,
-                    "tiny (tests), small (make demo), paper (8 layers, d=512: App. G), or a JSON file");
-    sub->add_option("--method", f->method,
-                    "arflow, or regennet: the ReGenNet-style conditional diffusion baseline (same trainer, data and "
-                    "budget; the recognizer trains with arflow recognizer train)")
-        ->check(CLI::IsMember({"arflow", "regennet"}));
-    sub->add_option("--setting", f->setting, "online: causal mask, a frame sees only the past; offline: full attention")
-        ->check(CLI::IsMember({"online", "offline"}));
-    sub->add_option("--prediction", f->prediction, "x1: G predicts the clean reaction (and x0); v: the velocity")
-        ->check(CLI::IsMember({"x1", "v"}));
-    sub->add_option("--condition", f->condition, "none (unconstrained), or label: the action label joins the token z")
-        ->check(CLI::IsMember({"none", "label"}));
-    sub->add_option("--steps", f->steps, "training steps (0 = the config's)")->check(CLI::NonNegativeNumber);
-    sub->add_option("--batch", f->batch,
-                    "batch size (0 = the config's); with several processes the global batch, split evenly")
-        ->check(CLI::NonNegativeNumber);
-    sub->add_option("--lr", f->lr, "peak learning rate, AdamW with linear warm-up (0 = the config's)")
-        ->check(CLI::NonNegativeNumber);
-    sub->add_option("--lambda-inter", f->lambda_inter,
-                    "weight of the interaction loss L_inter (Eq. 6; the paper's 1). Not given (shown as -1): the "
-                    "config's (small 0, paper 1)")
-        ->check(CLI::NonNegativeNumber);
-    sub->add_option("--lambda-place", f->lambda_place,
-                    "weight of our placement loss, the mean squared FK joint distance in m^2 between the predicted and "
-                    "the true reactor in the clip frame (docs/model.md; 0 = off). Not given (shown as -1): the "
-                    "config's (small 1, paper 0)")
-        ->check(CLI::NonNegativeNumber);
-    sub->add_option(
-           "--lambda-vel", f->lambda_vel,
-           "weight of our velocity loss, the mean squared difference in (m/frame)^2 between the frame-to-frame moves "
-           "of the predicted and the true reactor's FK joints: it penalises jitter, which the per-frame losses do not "
-           "see (docs/model.md; 0 = off). Not given (shown as -1): the config's")
-        ->check(CLI::NonNegativeNumber);
-    sub->add_option("--x0-joint-terms", f->x0_joint_terms,
-                    "on: the placement and velocity losses also on the x0 head's predicted actor, which --reverse "
-                    "reads (docs/model.md); off: on the reactor alone. Default: the config's")
-        ->check(CLI::IsMember({"on", "off"}));
-    sub->add_option("--vel-joints", f->vel_joints,
-                    "the joints --lambda-vel's velocity loss sees: all 55, or root (the pelvis alone, where the "
-                    "generated person's jitter starts: docs/model.md). Default: the config's (all)")
-        ->check(CLI::IsMember({"all", "root"}));
-    sub->add_option("--save-every", f->save_every, "checkpoint every N steps (0 = the config's)")
-        ->check(CLI::NonNegativeNumber);
-    sub->add_option("--origin", f->origin,
-                    "whose first frame defines each training clip's frame (both persons at that person's first-frame "
-                    "root, turned so that it faces +z): actor (sampling uses the actor's frame; the presets) or either "
-                    "(the actor's or the reactor's at random per clip, so that --reverse, which uses the given "
-                    "reactor's frame, is in distribution). Default: the config's")
-        ->check(CLI::IsMember({"actor", "either"}));
-    sub->add_flag("--no-x0-head", f->no_x0_head,
-                  "train x1_hat alone, as the paper (no x0_hat head: no reverse generation for x1-prediction)");
-    add_device_flag(sub, f->device);
-    add_seed_flag(sub, f->seed, "fixes initialisation, data order and timesteps");
-    sub->add_flag("--resume", f->resume, "continue RUN/model.pt exactly where it stopped (same config)");
-    sub->add_flag("--skip-nonfinite", f->skip_nonfinite,
-                  "skip a step whose loss or gradient is NaN/Inf instead of stopping");
-    add_skip_bad_flag(sub, f->skip_bad, "--data");
-    add_smplx_flag(sub, f->smplx, "for the FK of the interaction loss");
-    add_distributed_flags(sub, f->distributed);
-    commands.push_back({sub, [f] { run_train(*f); }});
-  }
-  {
-    auto f = std::make_shared<SampleFlags>();
-    auto* sub =
-        app.add_subcommand("sample", "Generate reactions to an actor (or, with --reverse, actions to a reaction)");
-    sub->add_option("--model", f->model, "run folder written by arflow train")->required();
-    sub->add_option(
-           "--actor", f->actor,
-           "the known person, at most the model's max_frames long (frames past its training clip length use untrained "
-           "positions: a warning says so): pair .npy [T,56,6] (its actor is used), person .npy [T,56,3], a BVH of one "
-           "person on the SMPL-X skeleton (arflow export --format bvh, or edited in Blender), or .h5 with --key")
-        ->required();
-    sub->add_option("--key", f->key, "sequence key in an .h5 --actor");
-    sub->add_option("--out", f->out, "output .npy: pair [T,56,6], or [K,T,56,6] with --count K")->required();
-    add_sampling_flags(sub, f->sampling);
-    sub->add_option("--count", f->count, "samples per actor, batched")->check(CLI::Range(1, 10000));
-    sub->add_option("--label", f->label, "action label (0-based) for label-conditioned models");
-    sub->add_flag("--reverse", f->reverse,
-                  "generate the actor from the reaction (a pair's reactor, whose actor channels are never read, or a "
-                  "person file), placed at the reactor's start");
-    add_device_flag(sub, f->device);
-    add_seed_flag(sub, f->seed, "fixes the random numbers of --beta: same seed, same output");
-    add_smplx_flag(sub, f->smplx, "for the FK of guidance");
-    sub->add_option(
-           "--roles", f->roles,
-           "role switching (paper App. B.5): the given person (the pair's channels 0:3) may act or react; auto: a role "
-           "classifier's state picks, per frame, forward (it acts: generate the reaction) or reverse (it reacts: "
-           "generate the action), joined without a jump; forward / reverse: one direction; streamed, so any length")
-        ->check(CLI::IsMember({"auto", "forward", "reverse"}));
-    sub->add_option("--role-classifier", f->role_classifier,
-                    "role classifier run folder (arflow recognizer train --roles), for --roles auto");
-    sub->add_option("--roles-out", f->roles_out,
-                    "with --roles: also write the direction of each frame, .npy [T] int64 (0 forward, 1 reverse)");
-    commands.push_back({sub, [f] { run_sample(*f); }});
-  }
-  {
-    struct PackFlags {
-      std::string model, out;
-    };
-    auto f = std::make_shared<PackFlags>();
-    auto* sub = app.add_subcommand("pack",
-                                   "Write a trained run's sampling weights (EMA) as a small run folder of its own, "
-                                   "without the optimizer state (how models/ is made)");
-    sub->add_option("--model", f->model, "run folder written by arflow train")->required();
-    sub->add_option("--out", f->out, "the new run folder: config.json and model.pt (created; must differ from --model)")
-        ->required();
-    commands.push_back({sub, [f] {
-                          pack_run(f->model, f->out);
-                          std::cerr << "arflow: wrote " << f->out << "/config.json and model.pt ("
-                                    << std::filesystem::file_size(f->out + "/model.pt") << " bytes)\n";
-                        }});
-  }
+  register_train(app, commands);
+  register_sample(app, commands);
+  register_pack(app, commands);
 }
 
 }  // namespace arflow::cli

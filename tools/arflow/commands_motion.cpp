@@ -7,21 +7,19 @@
 
 #include "arflow/bvh.h"
 #include "arflow/errors.h"
-#include "arflow/files.h"
+#include "arflow/motion_file.h"
 #include "arflow/npy.h"
 #include "arflow/npz.h"
-#include "arflow/motion_file.h"
 #include "arflow/pair_layout.h"
 #include "arflow/render.h"
 #include "arflow/skeleton.h"
 #include "commands.h"
+#include "files.h"
 #include "flags.h"
 
 namespace arflow::cli {
 
 namespace {
-
-using torch::indexing::Slice;
 
 const char* kind_name(MotionKind kind) {
   switch (kind) {
@@ -92,17 +90,6 @@ void run_fk(const std::string& path, const std::string& out_path, const std::str
   std::cerr << "arflow: wrote " << out_path << " " << c10::str(result.sizes()) << "\n";
 }
 
-// SMPL-X parameter arrays of one person [T,56,3], as smplx.SMPLX.forward takes them.
-NamedArrays smplx_arrays(const torch::Tensor& person, const std::string& prefix) {
-  auto rows = [&](int first, int count) {
-    return person.index({Slice(), Slice(first, first + count)}).reshape({person.size(0), 3 * count}).contiguous();
-  };
-  return {{prefix + "global_orient", rows(0, 1)},     {prefix + "body_pose", rows(1, 21)},
-          {prefix + "jaw_pose", rows(22, 1)},         {prefix + "leye_pose", rows(23, 1)},
-          {prefix + "reye_pose", rows(24, 1)},        {prefix + "left_hand_pose", rows(25, 15)},
-          {prefix + "right_hand_pose", rows(40, 15)}, {prefix + "transl", rows(55, 1)}};
-}
-
 // The one pair [T,56,6] (or person [T,56,3]) of a checked motion: sample `sample` of a samples file.
 torch::Tensor pick_sample(const CheckedMotion& motion, const std::string& path, int sample) {
   if (motion.kind == MotionKind::PairSamples) {
@@ -148,11 +135,7 @@ void run_export(const ExportFlags& f) {
     }
     return;
   }
-  NamedArrays arrays;
-  for (const auto& [who, person] : persons) {
-    auto named = smplx_arrays(person, persons.size() > 1 ? who + "_" : "");
-    arrays.insert(arrays.end(), named.begin(), named.end());
-  }
+  const auto arrays = smplx_arrays_of(data, f.person);
   write_npz(f.out, arrays);
   std::cerr << "arflow: wrote " << f.out << " (" << arrays.size() << " arrays)\n";
 }

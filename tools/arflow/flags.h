@@ -87,15 +87,10 @@ inline DistributedOptions distributed_or_launch(const DistributedFlags& f) {
   throw ExitWith(launch_workers(f.nproc, argv, options), "");
 }
 
-// How a trained model generates: sample, eval (and stream, later). Defaults are the paper's
-// (App. G; beta = 0.001 is Tab. C.1's chosen row).
-struct SamplingFlags {
-  int steps = 5;
-  std::string guidance = "re-guid", x0_from = "eq11";
-  double lambda_pene = 2, zeta = 0.5, zeta_touch = 0, w = 0.7, lambda_foot = 0, beta = 0.001, beta_correlation = 0;
-  // to tell a default from a given value
+// How a trained model generates: sample, eval and stream. The values and their defaults are the
+// library's SamplingSettings (generate.h); the options tell a default from a given value.
+struct SamplingFlags : SamplingSettings {
   CLI::Option *guidance_flag = nullptr, *beta_flag = nullptr, *beta_correlation_flag = nullptr;
-  bool guidance_or_beta_given() const { return guidance_flag->count() > 0 || beta_flag->count() > 0; }
 };
 inline void add_sampling_flags(CLI::App* sub, SamplingFlags& f) {
   sub->add_option("--steps", f.steps, "Euler steps = network evaluations (the paper uses 5)")
@@ -129,20 +124,9 @@ inline void add_sampling_flags(CLI::App* sub, SamplingFlags& f) {
                   "forward x1-prediction: x0_hat by Eq. 11 (eq11, the paper's) or from the model's x0 head (head)")
       ->check(CLI::IsMember({"eq11", "head"}));
 }
-// The options for generate_partner; UserError "--flag: ..." for a value out of range.
-GenerateOptions generate_options(const SamplingFlags& f, bool reverse);
-// A model folder's own sampling defaults, MODEL/sampling.json, e.g. {"beta": 0.05, "comment": "..."}:
-// the values its card was measured with (models/README.md). Keys: beta, beta_correlation, guidance,
-// comment; empty when the file is absent; UserError naming the file for a bad one.
-struct ModelSamplingDefaults {
-  std::optional<double> beta, beta_correlation;
-  std::optional<std::string> guidance;
-};
-ModelSamplingDefaults read_model_sampling_defaults(const std::string& model_dir);
-// The defaults a model asks for, where --guidance / --beta / --beta-correlation were not given:
-// MODEL_DIR/sampling.json's values if it has one; else a diffusion-baseline run samples without guidance or beta (none
-// and 0). Either is said in one line on stderr. Given flags are kept (and the model refuses what it cannot do with its
-// own message).
+// The defaults a model asks for, where --guidance / --beta / --beta-correlation were not given
+// (fit_sampling_to_run, generate.h: the run's sampling.json, or none and 0 for the diffusion
+// baseline), said in one line on stderr.
 void fit_sampling_to_model(GenerateOptions& g, const SamplingFlags& f, const Config& model,
                            const std::string& model_dir);
 

@@ -5,8 +5,8 @@
 #include <torch/version.h>
 
 #include "arflow/errors.h"
-#include "arflow/memory.h"
 #include "arflow/version.h"
+#include "allocator.h"
 #include "commands.h"
 #include "flags.h"
 

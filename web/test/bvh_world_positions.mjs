@@ -2,7 +2,7 @@
 // AnimationMixer, writing every joint's world position at every frame as JSON:
 //   node web/test/bvh_world_positions.mjs FILE.bvh OUT.json
 //   OUT.json: { "frames": T, "frame_time": s, "names": [J names], "positions": [T][J][3] }
-// An independent reader for arflow's BVH export test (tests/test_io.cpp).
+// An independent reader for arflow's BVH export test (tests/io/test_io.cpp).
 import { readFileSync, writeFileSync } from 'node:fs';
 import { AnimationMixer, LoopOnce, Vector3 } from 'three';
 import { BVHLoader } from 'three/examples/jsm/loaders/BVHLoader.js';

@@ -21,7 +21,14 @@ class UserError : public std::runtime_error {
   std::string field_, detail_;
 };
 
-// Thrown when Ctrl-C was pressed and a long computation noticed it (see interrupt.h).
+// A UserError about a file or folder that does not exist ("<path>: cannot open (No such file or
+// directory)"): the Python module raises FileNotFoundError for it, ValueError for other UserErrors.
+class FileNotFound : public UserError {
+ public:
+  using UserError::UserError;
+};
+
+// Thrown when Ctrl-C was pressed and a long computation noticed it (check_interrupted, below).
 class Interrupted : public std::runtime_error {
  public:
   Interrupted() : std::runtime_error("interrupted") {}
@@ -49,5 +56,17 @@ class ExitWith : public std::runtime_error {
 void install_interrupt_handler();
 bool interrupted();
 void check_interrupted();
+
+// For a host that owns the process's signals (the Python module): while one is alive, SIGINT sets
+// the flag check_interrupted reads (a second one does not exit). Scopes may overlap, on any
+// threads: the first installs the handler and clears the flag, the last puts the previous SIGINT
+// handler back and clears the flag.
+class InterruptScope {
+ public:
+  InterruptScope();
+  ~InterruptScope();
+  InterruptScope(const InterruptScope&) = delete;
+  InterruptScope& operator=(const InterruptScope&) = delete;
+};
 
 }  // namespace arflow

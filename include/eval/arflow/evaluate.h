@@ -25,6 +25,7 @@ struct EvalOptions {
   GenerateOptions generate;  // steps, direction (reverse: the known person is the reactor), x0 source, hook
   int64_t batch = 64;        // sequences generated at once
   int per_actor = 0;         // >= 2: also generate this many partners of every known person, for their spread
+  uint64_t seed = 0;         // torch's default generator is seeded with it first (beta's noise)
 };
 
 struct EvalRow {

@@ -1,6 +1,6 @@
 #pragma once
-// The action recognizer of the paper's evaluation (section 4.1, App. H): a trained ST-GCN
-// (stgcn.h), read-only. Its 256-d features give FID, diversity and multimodality; its logits the
+// The action recognizer of the paper's evaluation (section 4.1, App. H): a trained ST-GCN,
+// read-only. Its 256-d features give FID, diversity and multimodality; its logits the
 // accuracy. Trained by the shared training loop as the method "stgcn" (train.h).
 #include <memory>
 #include <string>
@@ -9,9 +9,11 @@
 
 #include "arflow/config.h"
 #include "arflow/pair_layout.h"
-#include "arflow/stgcn.h"
+#include "arflow/prediction.h"
 
 namespace arflow {
+
+struct STGCNImpl;  // the network (an internal header of the model layer)
 
 // A trained recognizer, read-only, in eval mode.
 class Recognizer {

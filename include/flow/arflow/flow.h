@@ -1,7 +1,7 @@
 #pragma once
 // The action -> reaction flow (paper §3.1, App. A): each equation is one function (the sampler
 // that runs them is sampler.h); t broadcasts from [B] (or a scalar) against x: [B,T,D].
-// Direction: t = 0 is the actor x_0, t = 1 the reactor x_1 (DESIGN.md §5).
+// Direction: t = 0 is the actor x_0, t = 1 the reactor x_1 (docs/model.md).
 #include <vector>
 
 #include <torch/torch.h>

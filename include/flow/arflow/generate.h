@@ -4,7 +4,10 @@
 // run folder, and generating the partner of a known person.
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <torch/torch.h>
 
@@ -26,6 +29,19 @@ struct GenerateOptions {
   // gradients on itself, since the sampler calls G without them). Optional.
   std::function<Predictor(const Predictor&)> wrap_predictor;
 };
+
+// How a trained model generates, as values (the command line's sampling flags and the Python
+// module's keyword arguments hold these defaults: the paper's, App. G; beta = 0.001 is Tab. C.1's
+// chosen row). guidance: "re-guid", "traditional" or "none" (parse_guidance); x0_from: "eq11" or
+// "head".
+struct SamplingSettings {
+  int steps = 5;
+  std::string guidance = "re-guid", x0_from = "eq11";
+  double lambda_pene = 2, zeta = 0.5, zeta_touch = 0, w = 0.7, lambda_foot = 0, beta = 0.001, beta_correlation = 0;
+};
+struct GenerateOptions;
+// The options for generate_partner; UserError naming the field for a value out of range.
+GenerateOptions generate_options(const SamplingSettings& s, bool reverse);
 
 // A trained generator of one person of a pair given the other.
 class PartnerModel {
@@ -51,6 +67,33 @@ std::unique_ptr<PartnerModel> load_model(const std::string& dir, const std::stri
 // the statistics and step, and no optimizer state: what sample, eval, stream and render need, in a
 // quarter of a training checkpoint (models/ ships such folders). UserError for a bad run or folder.
 void pack_run(const std::string& dir, const std::string& out);
+
+// A run folder's own sampling defaults, RUN/sampling.json, e.g. {"beta": 0.05, "comment": "..."}:
+// the values its model card was measured with (models/README.md). Keys: beta, beta_correlation,
+// guidance (a parse_guidance name), comment; all unset when the file is absent; UserError naming
+// the file for a bad one. The command line and the Python module use them where the user gave none.
+struct ModelSamplingDefaults {
+  std::optional<double> beta, beta_correlation;
+  std::optional<std::string> guidance;
+};
+ModelSamplingDefaults read_model_sampling_defaults(const std::string& dir);
+
+// Which of guidance, beta and beta_correlation the caller set itself (a flag, a keyword argument).
+struct GivenSampling {
+  bool guidance = false, beta = false, beta_correlation = false;
+};
+// What fit_sampling_to_run changed: from the run's sampling.json (each (field, value) taken, e.g.
+// ("beta", "0.05")), or, for a diffusion-baseline run, guidance none and beta 0.
+struct SamplingFit {
+  enum class Source { None, RunFile, Baseline } source = Source::None;
+  std::vector<std::pair<std::string, std::string>> taken;
+};
+// The options of run `dir` (its config `run`) that the caller did not give, from the run's
+// sampling.json; without one, a diffusion-baseline run samples without guidance or beta, which it
+// does not support, unless either was given (then the model refuses it with its own message).
+// UserError naming sampling.json for a value out of range.
+SamplingFit fit_sampling_to_run(GenerateOptions& g, const GivenSampling& given, const Config& run,
+                                const std::string& dir);
 
 // The partner of a known person: person: [T,56,3] axis-angle (the actor; with reverse, the
 // reactor). The clip frame is the known person's first frame (translation and heading), so nothing

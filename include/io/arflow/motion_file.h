@@ -3,6 +3,7 @@
 // src/motion holds the maths only).
 #include <string>
 
+#include "arflow/npz.h"
 #include "arflow/pair_layout.h"
 #include "arflow/skeleton.h"
 
@@ -19,5 +20,13 @@ CheckedMotion read_motion_file(const std::string& path, const Skeleton& skeleton
 Skeleton read_smplx_skeleton(const std::string& path);
 // "" -> Skeleton::default_adult(), otherwise read_smplx_skeleton(path).
 Skeleton load_skeleton(const std::string& smplx_npz_path_or_empty);
+
+// SMPL-X parameter arrays of one person [T,56,3], as smplx.SMPLX.forward takes them, each named
+// prefix + global_orient [T,3], body_pose [T,63], jaw_pose, leye_pose, reye_pose [T,3],
+// left_hand_pose, right_hand_pose [T,45], transl [T,3] (what `arflow export --format npz` writes).
+NamedArrays smplx_arrays(const torch::Tensor& person, const std::string& prefix = "");
+// The same for a motion: a person [T,56,3] unprefixed; of a pair [T,56,6] the persons `person`
+// names ("both", "actor" or "reactor"), prefixed actor_ / reactor_ when both.
+NamedArrays smplx_arrays_of(const torch::Tensor& motion, const std::string& person = "both");
 
 }  // namespace arflow

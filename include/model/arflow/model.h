@@ -1,5 +1,5 @@
 #pragma once
-// The network G of ARFlow (paper App. F, DESIGN.md §5): a linear input projection of x_t to d, a
+// The network G of ARFlow (paper App. F; docs/model.md): a linear input projection of x_t to d, a
 // sinusoidal positional embedding, the token z (timestep embedding + optional action-label
 // embedding) prepended to the frame tokens, a stack of self-attention Transformer layers with a
 // causal ("directional") mask in the online setting, and linear output heads back to 336 features

@@ -1,5 +1,6 @@
 #pragma once
-// What a network of the flow predicts at (x_t, t) (model.h computes it, sampler.h consumes it).
+// What the networks return: the flow network G at (x_t, t) (model.h computes it, sampler.h
+// consumes it), and the action recognizer's ST-GCN (recognizer.h).
 #include <functional>
 
 #include <torch/torch.h>
@@ -15,5 +16,11 @@ struct Prediction {
 using Predictor = std::function<Prediction(const torch::Tensor& x_t, const torch::Tensor& t)>;
 
 enum class PredictionType { X1, V };
+
+// The ST-GCN recognizer on N pairs.
+struct Recognition {
+  torch::Tensor features;  // [N,width] after global pooling and the mean over the 2 persons
+  torch::Tensor logits;    // [N,classes]
+};
 
 }  // namespace arflow

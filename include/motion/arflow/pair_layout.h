@@ -1,5 +1,5 @@
 #pragma once
-// The ReGenNet motion layout and the model's per-person features (DESIGN.md §2).
+// The ReGenNet motion layout and the model's per-person features (docs/conventions.md).
 //
 // Pair file layout, axis-angle: [...,T,56,6]; rows 0..54 joint rotations (row 0 global orientation),
 // row 55 root translation (metres); channels 0:3 actor, 3:6 reactor. One person: [...,T,56,3].

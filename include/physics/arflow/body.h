@@ -1,5 +1,5 @@
 #pragma once
-// The body as capsules on the skeleton's bones (DESIGN.md §5): bone j is the segment from joint
+// The body as capsules on the skeleton's bones (docs/physics.md): bone j is the segment from joint
 // parent(j) to joint j with radius kCapsuleRadius[j]. Used by the viewer and GIF (what is drawn),
 // by the physical metrics (IV/IF: what intersects, physics.h) and, as a coarser body without the
 // fingers, by the penetration loss of guidance. Radii are an adult's, in metres.

@@ -1,30 +1,12 @@
 #pragma once
-// The real-time reaction engine (DESIGN.md §5, last point; docs/streaming.md): actor frames come
-// one at a time, and each gets its reaction frame at once, without the future.
-//
-// Why it is exact: with the causal mask and beta = 0, frame h's state at every Euler step depends
-// only on frames <= h at that step. So the engine keeps, for each of the N steps, a per-layer KV
-// cache of the tokens the offline sampler would have at that step (z_n and the earlier frames'
-// states x_{t_n}), and a new frame costs one token per step per layer. Its output equals offline
-// `arflow sample` on the same clip (tests: 1e-4), unguided and with RE-GUID (the penetration
-// gradient of a frame needs only that frame of the actor).
-//
-// Bounded memory: each session keeps at most `context` frames (the training clip length by
-// default). When a frame arrives and the context is full, the oldest half slides out and the
-// newest half is re-encoded at positions 0.. from the states it had (one batched pass per step):
-// positions stay within those the model was trained on, frames keep between context/2 and context
-// frames of history, and from the first slide (with a fade, below: from its first crossfade
-// frame) on the output is no longer the offline result on
-// the whole clip (that one sees all earlier frames, at positions past training). The re-encoding
-// frame costs more (docs/benchmarks.md).
-//
-// No jump at a slide: with `fade` = F > 0 the next context is re-encoded F frames before the
-// slide and runs beside the current one, and the output crossfades from the current context's to
-// the next one's (normalised features mixed with crossfade_weight(k, F + 1), k = 1..F), so those F
-// frames cost two passes. With F = 0 the context changes in one frame, and the partner can jump.
-//
-// Threads: a StreamEngine (weights, read-only) may serve sessions on several threads at once; a
-// Reactor session is used by one thread at a time (push_batch: by the calling thread only).
+// The real-time reaction engine: actor frames come one at a time, and each gets its reaction frame
+// at once, without the future. Contract (docs/streaming.md says why and how it is measured):
+// - exact: up to the first slide of the context (with a fade: its first crossfade frame) the
+//   output equals offline sampling of the same clip (tests: 1e-4), unguided and with RE-GUID;
+// - bounded: a session keeps at most `context` frames; when full, the oldest half slides out and
+//   the rest is re-encoded, crossfading over `fade` frames so the partner does not jump;
+// - threads: one StreamEngine (read-only weights) serves sessions on several threads at once; a
+//   Reactor is used by one thread at a time (push_batch: by the calling thread).
 #include <cstdint>
 #include <deque>
 #include <memory>

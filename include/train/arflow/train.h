@@ -11,8 +11,8 @@
 #include <torch/torch.h>
 
 #include "arflow/config.h"
-#include "arflow/dataset.h"
 #include "arflow/distributed.h"
+#include "arflow/loader.h"
 #include "arflow/skeleton.h"
 
 namespace arflow {

@@ -1,0 +1,51 @@
+// src/common: errors that name their field or file, and files written atomically.
+#include <filesystem>
+#include <fstream>
+
+#include "arflow/errors.h"
+#include "arflow/guidance.h"
+#include "arflow/npy.h"
+#include "files.h"
+#include "test_helpers.h"
+
+using namespace arflow;
+using arflow::testing::TempDir;
+
+TEST(AtomicOutput, FailureLeavesNeitherFinalNorTemporaryFile) {
+  TempDir dir;
+  const std::string path = dir / "out.npy";
+  write_npy(path, torch::ones({2}));
+  const std::string before = read_file_bytes(path);
+  try {
+    AtomicOutput out(path);
+    std::ofstream(out.temp_path()) << "partial";
+    throw std::runtime_error("crash while writing");
+  } catch (const std::runtime_error&) {
+  }
+  EXPECT_EQ(read_file_bytes(path), before);  // the previous file is intact
+  int files = 0;
+  for (auto& entry : std::filesystem::directory_iterator(dir.path())) files += entry.is_regular_file();
+  EXPECT_EQ(files, 1);  // and no temporary is left behind
+  EXPECT_THROW(write_npy(dir / "no/such/folder/x.npy", torch::ones({2})), UserError);
+}
+
+// The library names the option an error is about as a field, not as a flag (the command line maps
+// fields to flags: tools/arflow/flags.h, and Cli.TrainResumeSampleEndToEnd sees --beta-correlation).
+TEST(Errors, AnOptionsErrorCarriesItsFieldAndAFilesErrorNone) {
+  GuidanceOptions o;
+  o.beta_correlation = 1.5;
+  try {
+    check_guidance(o);
+    FAIL() << "beta_correlation 1.5 was accepted";
+  } catch (const UserError& e) {
+    EXPECT_EQ(e.field(), "beta_correlation");
+    EXPECT_EQ(std::string(e.what()), "beta_correlation: " + e.detail());
+    EXPECT_NE(e.detail().find("must be in [0, 1]"), std::string::npos) << e.detail();
+  }
+  try {
+    fail("a.npy", "truncated");
+  } catch (const UserError& e) {
+    EXPECT_EQ(e.field(), "");
+    EXPECT_EQ(std::string(e.what()), "a.npy: truncated");
+  }
+}

@@ -1,0 +1,313 @@
+// src/model: the network G (App. F), the diffusion baseline's network (ReGenNet's CMDM) and the
+// recognizer's ST-GCN.
+#include <set>
+
+#include "arflow/config.h"
+#include "arflow/errors.h"
+#include "arflow/model.h"
+#include "arflow/pair_layout.h"
+#include "arflow/train.h"  // recognizer_preset
+#include "baseline.h"
+#include "stgcn.h"
+#include "test_helpers.h"
+
+using namespace arflow;
+using arflow::testing::max_abs_diff;
+
+namespace {
+// Parameters of the paper config counted by hand from its shapes.
+int64_t paper_parameter_count() {
+  const int64_t d = 512, ff = 1024, D = 336, L = 8;
+  const int64_t input = D * d + d, time = 2 * (d * d + d);
+  const int64_t layer = (d * 3 * d + 3 * d) + (d * d + d) + (d * ff + ff) + (ff * d + d) + 2 * 2 * d;
+  const int64_t heads = 2 * (d * D + D);  // x1_hat and x0_hat
+  return input + time + L * layer + heads;
+}
+}  // namespace
+
+TEST(Model, PaperConfigHasTheCountedParametersCloseToThePapers) {
+  ARFlowNet net(config_preset("paper").model);
+  EXPECT_EQ(net->parameter_count(), paper_parameter_count());
+  EXPECT_EQ(net->parameter_count(), 17864864);  // the paper reports 17.87M
+}
+
+TEST(Model, WithoutTheX0HeadThePaperConfigHasOneHeadLess) {
+  auto c = config_preset("paper").model;
+  c.x0_head = false;
+  ARFlowNet net(c);
+  EXPECT_EQ(net->parameter_count(), paper_parameter_count() - (512 * 336 + 336));  // 17.69M
+  auto p = net->forward(torch::randn({1, 3, kFeatureDim}), torch::tensor({0.5f}));
+  EXPECT_TRUE(p.x1_hat.defined());
+  EXPECT_FALSE(p.x0_hat.defined());
+}
+
+TEST(Model, KvCachedDecodingEqualsTheFullForward) {
+  torch::manual_seed(2);
+  auto c = config_preset("tiny").model;
+  c.dropout = 0;
+  c.num_classes = 3;
+  ARFlowNet net(c);
+  net->eval();
+  torch::NoGradGuard no_grad;
+  auto x = torch::randn({2, 9, kFeatureDim}), t = torch::tensor({0.3f, 0.7f});
+  auto labels = torch::tensor({1, -1}, torch::kLong);
+  auto full = net->forward(x, t, labels);
+  // One frame at a time, then chunks of 4 + 5.
+  std::vector<KVCache> caches;
+  std::vector<torch::Tensor> one_by_one;
+  for (int64_t h = 0; h < 9; ++h)
+    one_by_one.push_back(net->forward_cached(x.narrow(1, h, 1), t, labels, caches).x1_hat);
+  EXPECT_LT(max_abs_diff(torch::cat(one_by_one, 1), full.x1_hat), 1e-5);
+  EXPECT_EQ(caches.size(), size_t(c.layers));
+  EXPECT_EQ(caches[0].length(), 10);  // z + 9 frames
+  std::vector<KVCache> chunked;
+  auto a = net->forward_cached(x.narrow(1, 0, 4), t, labels, chunked);
+  auto b = net->forward_cached(x.narrow(1, 4, 5), t, labels, chunked);
+  EXPECT_LT(max_abs_diff(torch::cat({a.x0_hat, b.x0_hat}, 1), full.x0_hat), 1e-5);
+  c.causal = false;
+  ARFlowNet offline(c);
+  std::vector<KVCache> none, other;  // every incremental path refuses an offline model
+  EXPECT_THROW(offline->forward_cached(x, t, labels, none), UserError);
+  EXPECT_THROW(offline->prime(t, labels, none), UserError);
+  EXPECT_THROW(offline->start_streams(t, labels, x, {&none, &other}), UserError);
+  EXPECT_THROW(offline->forward_streams(x.narrow(1, 0, 1), {&caches, &chunked}),
+               UserError);  // primed by the online net
+}
+
+TEST(Model, StreamsOfDifferentLengthsBatchedEqualEachStreamAlone) {
+  // forward_streams runs one new frame of each of S streams at once (linear layers on all rows,
+  // attention per stream against its own cache): each row must equal that stream's full forward.
+  torch::manual_seed(5);
+  auto c = config_preset("tiny").model;
+  c.num_classes = 3;
+  ARFlowNet net(c);
+  net->eval();
+  torch::NoGradGuard no_grad;
+  auto x = torch::randn({2, 7, kFeatureDim});
+  auto t = torch::tensor({0.4f, 0.4f});
+  auto labels = torch::tensor({2, -1}, torch::kLong);
+  auto full = net->forward(x, t, labels).x1_hat;  // [2,7,336]
+  std::vector<std::vector<KVCache>> caches(2);
+  net->prime(t.narrow(0, 0, 1), labels.narrow(0, 0, 1), caches[0]);
+  net->prime(t.narrow(0, 1, 1), labels.narrow(0, 1, 1), caches[1]);
+  net->forward_cached(x.narrow(0, 0, 1).narrow(1, 0, 3), t.narrow(0, 0, 1), labels.narrow(0, 0, 1),
+                      caches[0]);  // stream 0 is 3 frames ahead
+  for (int64_t h = 0; h < 4; ++h) {
+    auto rows = torch::cat({x.narrow(0, 0, 1).narrow(1, 3 + h, 1), x.narrow(0, 1, 1).narrow(1, h, 1)});  // [2,1,336]
+    auto out = net->forward_streams(rows, {&caches[0], &caches[1]}).x1_hat;
+    EXPECT_LT(max_abs_diff(out[0][0], full[0][3 + h]), 1e-5) << h;
+    EXPECT_LT(max_abs_diff(out[1][0], full[1][h]), 1e-5) << h;
+  }
+  EXPECT_EQ(caches[0][0].length(), 8);  // z + 7 frames
+  EXPECT_EQ(caches[1][0].length(), 5);
+  // One stream alone goes through matrix-vector products (project): the same numbers.
+  auto one = net->forward_streams(x.narrow(0, 1, 1).narrow(1, 4, 1), {&caches[1]}).x1_hat;
+  EXPECT_LT(max_abs_diff(one[0][0], full[1][4]), 1e-5);
+}
+
+TEST(Model, ProjectOfOneRowEqualsLinear) {
+  torch::manual_seed(6);
+  torch::nn::Linear linear(5, 3);
+  auto x = torch::randn({1, 1, 5});
+  EXPECT_EQ(project(linear, x).sizes(), (std::vector<int64_t>{1, 1, 3}));
+  EXPECT_LT(max_abs_diff(project(linear, x), linear(x)), 1e-6);
+  auto many = torch::randn({4, 5});
+  EXPECT_LT(max_abs_diff(project(linear, many), linear(many)), 1e-6);
+}
+
+TEST(Model, PaddingFramesAreHiddenFromEveryTokenOffline) {
+  torch::manual_seed(4);
+  auto c = config_preset("tiny").model;
+  c.dropout = 0;
+  c.causal = false;
+  ARFlowNet net(c);
+  auto x = torch::randn({2, 8, kFeatureDim}), t = torch::rand({2});
+  auto valid = torch::ones({2, 8}, torch::kBool);
+  valid[0].narrow(0, 5, 3).fill_(false);  // sample 0: 5 real frames + 3 of padding
+  auto other = x.clone();
+  other[0].narrow(0, 5, 3).add_(torch::randn({3, kFeatureDim}) * 3);
+  auto a = net->forward(x, t, {}, valid), b = net->forward(other, t, {}, valid);
+  EXPECT_LT(max_abs_diff(a.x1_hat[0].narrow(0, 0, 5), b.x1_hat[0].narrow(0, 0, 5)), 1e-6);
+  EXPECT_LT(max_abs_diff(a.x1_hat[1], b.x1_hat[1]), 1e-6);
+  // The same clip cut to its 5 real frames gives the same output on them.
+  auto cut = net->forward(x[0].narrow(0, 0, 5).unsqueeze(0), t.narrow(0, 0, 1));
+  EXPECT_LT(max_abs_diff(cut.x1_hat[0], a.x1_hat[0].narrow(0, 0, 5)), 1e-5);
+  // Without the mask the padding is seen.
+  EXPECT_GT(
+      max_abs_diff(net->forward(x, t).x1_hat[0].narrow(0, 0, 5), net->forward(other, t).x1_hat[0].narrow(0, 0, 5)),
+      1e-4);
+}
+
+TEST(Model, OnlineOutputAtAFrameIgnoresLaterFramesOfflineDoesNot) {
+  auto c = config_preset("tiny").model;
+  c.dropout = 0;
+  ARFlowNet online(c);
+  c.causal = false;
+  ARFlowNet offline(c);
+  auto x = torch::randn({2, 12, kFeatureDim}), t = torch::rand({2});
+  auto later = x.clone();
+  later.narrow(1, 7, 5).add_(torch::randn({2, 5, kFeatureDim}));
+  auto a = online->forward(x, t), b = online->forward(later, t);
+  EXPECT_LT(max_abs_diff(a.x1_hat.narrow(1, 0, 7), b.x1_hat.narrow(1, 0, 7)), 1e-6);
+  EXPECT_LT(max_abs_diff(a.x0_hat.narrow(1, 0, 7), b.x0_hat.narrow(1, 0, 7)), 1e-6);
+  EXPECT_GT(max_abs_diff(a.x1_hat.narrow(1, 7, 5), b.x1_hat.narrow(1, 7, 5)), 1e-4);
+  EXPECT_GT(
+      max_abs_diff(offline->forward(x, t).x1_hat.narrow(1, 0, 7), offline->forward(later, t).x1_hat.narrow(1, 0, 7)),
+      1e-4);
+  EXPECT_EQ(a.x1_hat.sizes(), (std::vector<int64_t>{2, 12, kFeatureDim}));
+}
+
+TEST(Model, VPredictionHasOneHeadAndTimestepMatters) {
+  auto c = config_preset("tiny").model;
+  c.predict_v = true;
+  c.dropout = 0;
+  ARFlowNet net(c);
+  auto x = torch::randn({1, 5, kFeatureDim});
+  auto p = net->forward(x, torch::tensor({0.1f}));
+  EXPECT_TRUE(p.v.defined());
+  EXPECT_FALSE(p.x1_hat.defined());
+  EXPECT_GT(max_abs_diff(p.v, net->forward(x, torch::tensor({0.9f})).v), 1e-4);
+  EXPECT_THROW(net->forward(torch::randn({1, 400, kFeatureDim}), torch::tensor({0.1f})), UserError);  // > max_frames
+}
+
+// ---------------------------------------------------------------- the diffusion baseline's network
+
+TEST(Baseline, PaperConfigCountsReGenNetsParameters) {
+  // ReGenNet's CMDM (d = 512, 8 decoder layers, ff 1024, concat fusion), measured with its code:
+  // 26,803,024 (docs/benchmarks.md). And the closed form for any size: two input projections,
+  // the fusion, the timestep MLP, per layer self- and cross-attention 2 (4d^2 + 4d), the FFN and
+  // three LayerNorms, the output projection.
+  EXPECT_EQ(RegenNet(config_preset("paper").model)->parameter_count(), 26803024);
+  for (const char* preset : {"tiny", "small", "paper"}) {
+    const auto m = config_preset(preset).model;
+    const int64_t d = m.d_model, F = 336;
+    const int64_t count = 2 * (F * d + d) + (2 * d * d + d) + 2 * (d * d + d) + (d * F + F) +
+                          m.layers * (2 * (4 * d * d + 4 * d) + (d * m.ff + m.ff) + (m.ff * d + d) + 6 * d);
+    EXPECT_EQ(RegenNet(m)->parameter_count(), count) << preset;
+  }
+}
+
+TEST(Baseline, OnlineNetworkSeesThePastTheActorAndTheTimestep) {
+  torch::manual_seed(1);
+  RegenNet net(config_preset("tiny").model);
+  net->eval();
+  torch::NoGradGuard no_grad;
+  auto x_t = torch::randn({2, 10, 336}), actor = torch::randn({2, 10, 336}), t = torch::tensor({10.0, 500.0});
+  auto out = net->forward(x_t, actor, t);
+  ASSERT_EQ(out.sizes(), x_t.sizes());
+  auto later = actor.clone();
+  later.narrow(1, 6, 4) += 1;
+  auto changed = net->forward(x_t, later, t);
+  EXPECT_LT((changed.narrow(1, 0, 6) - out.narrow(1, 0, 6)).abs().max().item<float>(), 1e-6);  // causal
+  EXPECT_GT((changed.narrow(1, 6, 4) - out.narrow(1, 6, 4)).abs().max().item<float>(), 1e-4);  // the actor counts
+  EXPECT_GT((net->forward(x_t, actor, torch::tensor({11.0, 500.0}))[0] - out[0]).abs().max().item<float>(), 1e-5);
+}
+
+// ---------------------------------------------------------------- the recognizer's network (ST-GCN)
+
+TEST(Recognizer, PartitionGraphIsTheSpatialStrategyWithHopsCappedAtOne) {
+  auto A = stgcn_partition_graph();
+  ASSERT_EQ(A.sizes(), (std::vector<int64_t>{3, 56, 56}));
+  auto columns = A.sum(torch::IntArrayRef{0, 1});
+  EXPECT_LT((columns - 1).abs().max().item<float>(), 1e-6);  // every node averages its neighbourhood
+  // Degrees (self included): pelvis 5 (itself, both hips, spine1, translation), wrists 7, leaves 2.
+  EXPECT_NEAR(A[0][0][0].item<float>(), 1.0 / 5, 1e-7);
+  EXPECT_NEAR(A[0][20][20].item<float>(), 1.0 / 7, 1e-7);
+  EXPECT_NEAR(A[0][55][55].item<float>(), 1.0 / 2, 1e-7);
+  EXPECT_NEAR(A[1][0][55].item<float>() + A[2][0][55].item<float>(), 1.0 / 2,
+              1e-7);  // translation node: joined to the root
+  for (int v = 1; v < 55; ++v) EXPECT_EQ(A.select(1, v).select(1, 55).sum().item<float>(), 0.0f) << v;
+  // Subset 2 (neighbours nearer the root): only the root's and its children's edges, because two
+  // hops from the root is already "infinitely" far with max_hop = 1 (ReGenNet's Graph).
+  auto further = A[2].nonzero();
+  std::set<std::pair<int64_t, int64_t>> got;
+  for (int64_t i = 0; i < further.size(0); ++i)
+    got.insert({further[i][0].item<int64_t>(), further[i][1].item<int64_t>()});
+  const std::set<std::pair<int64_t, int64_t>> expected = {{0, 1}, {0, 2}, {0, 3}, {0, 55}, {1, 4}, {2, 5}, {3, 6}};
+  EXPECT_EQ(got, expected);
+  EXPECT_EQ(A[1].nonzero().size(0), 103);
+  EXPECT_EQ(A[0].nonzero().size(0), 56);
+}
+
+TEST(Recognizer, ParameterCountIsFixedByWidthAndClasses) {
+  // Counted independently: per block gcn (in*3out + 3out), BN 2out, tcn (9 out^2 + out), BN 2out,
+  // residual projection (in*out + out + 2out); 10 edge importances 3x56x56; data_bn 2x672;
+  // classifier width*C + C.
+  auto count = [](int64_t width, int64_t classes) {
+    const int64_t q = width / 4, h = width / 2;
+    const int64_t spec[10][3] = {{6, q, 0}, {q, q, 0}, {q, q, 0},     {q, q, 0},         {q, h, 1},
+                                 {h, h, 0}, {h, h, 0}, {h, width, 1}, {width, width, 0}, {width, width, 0}};
+    int64_t n = 2 * 672 + 10 * 3 * 56 * 56 + width * classes + classes;
+    for (const auto& s : spec) {
+      const int64_t in = s[0], out = s[1];
+      n += in * 3 * out + 3 * out + 2 * out + 9 * out * out + out + 2 * out;
+      if (s[2]) n += in * out + out + 2 * out;
+    }
+    return n;
+  };
+  EXPECT_EQ(count(256, 26), 3167194);  // ReGenNet's evaluator on NTU120-AS (hand count of its stgcn.py)
+  for (auto [width, classes] : {std::pair<int64_t, int64_t>{256, 26}, {256, 8}, {64, 10}, {16, 2}})
+    EXPECT_EQ(STGCN(classes, width)->parameter_count(), count(width, classes)) << width << " " << classes;
+  EXPECT_THROW(STGCN(10, 30), UserError);
+}
+
+TEST(Recognizer, GraphConvolutionEqualsOneConvolutionThenTheContraction) {
+  // The block runs the 3 subsets one at a time; ReGenNet runs one conv to 3 x out channels and
+  // einsum('nkctv,kvw->nctw'). Same weights, same numbers.
+  torch::manual_seed(3);
+  STGCNBlock block(6, 8, 1, STGCNBlockImpl::Residual::None);
+  block->eval();
+  torch::NoGradGuard no_grad;
+  auto x = torch::randn({2, 6, 5, 56}), graph = stgcn_partition_graph() * (1 + torch::rand({3, 56, 56}));
+  auto h = block->gcn->forward(x).view({2, 3, 8, 5, 56});
+  h = torch::einsum("nkctv,kvw->nctw", {h, graph});
+  auto expected = torch::relu(block->bn2->forward(block->tcn->forward(torch::relu(block->bn1->forward(h)))));
+  EXPECT_LT((block->forward(x, graph) - expected).abs().max().item<float>(), 1e-5);
+}
+
+TEST(Recognizer, FeaturesDependOnBothPersonsAndNotOnTheBatch) {
+  torch::manual_seed(4);
+  STGCN net(5, 16);
+  net->eval();
+  torch::NoGradGuard no_grad;
+  auto x_0 = torch::randn({3, 12, 336}), x_1 = torch::randn({3, 12, 336});
+  auto out = net->forward(x_0, x_1);
+  ASSERT_EQ(out.features.sizes(), (std::vector<int64_t>{3, 16}));
+  ASSERT_EQ(out.logits.sizes(), (std::vector<int64_t>{3, 5}));
+  auto other = x_1.clone();
+  other[0] += 0.5;
+  auto changed = net->forward(x_0, other);
+  EXPECT_GT((changed.features[0] - out.features[0]).abs().max().item<float>(), 1e-4);  // the reactor counts
+  EXPECT_LT((changed.features[1] - out.features[1]).abs().max().item<float>(), 1e-6);  // rows are independent (eval BN)
+  auto moved = x_0.clone();
+  moved[1] += 0.5;
+  EXPECT_GT((net->forward(moved, x_1).features[1] - out.features[1]).abs().max().item<float>(), 1e-4);  // the actor too
+  auto alone = net->forward(x_0.narrow(0, 2, 1), x_1.narrow(0, 2, 1));
+  EXPECT_LT((alone.features[0] - out.features[2]).abs().max().item<float>(), 1e-5);
+  EXPECT_EQ(net->forward(torch::randn({1, 7, 336}), torch::randn({1, 7, 336})).features.size(1), 16);  // any length
+  EXPECT_THROW(net->forward(x_0, torch::randn({3, 12, 335})), UserError);
+}
+
+TEST(Recognizer, TheInputVarianceFloorBoundsWhatAChannelThatNeverMovesCanDo) {
+  EXPECT_EQ(recognizer_preset("small").model.input_variance_floor, 0.01);
+  auto old = to_json(recognizer_preset("tiny"));
+  old["model"].erase("input_variance_floor");  // a recognizer trained before the field: ReGenNet's
+  EXPECT_EQ(config_from_json(old, "old run").model.input_variance_floor, 1e-5);
+  // Two nets with the same weights whose input statistics say no channel ever moved (variance 1e-8):
+  // a 1e-3 deviation moves the features far more under ReGenNet's floor than under ours.
+  torch::manual_seed(8);
+  STGCN regennet(3, 16, 1e-5), ours(3, 16, 0.01);
+  torch::NoGradGuard no_grad;
+  auto a = regennet->named_parameters(), b = ours->named_parameters();
+  for (const auto& p : a) b[p.key()].copy_(p.value());
+  for (auto* net : {&regennet, &ours}) {
+    (*net)->data_bn->running_var.fill_(1e-8);
+    (*net)->eval();
+  }
+  EXPECT_EQ(ours->data_bn->options.eps(), 0.01);
+  auto x = torch::zeros({1, 8, 336}), nudged = x + 1e-3;
+  auto change = [&](STGCN& net) {
+    return (net->forward(x, nudged).features - net->forward(x, x).features).abs().max().item<double>();
+  };
+  EXPECT_GT(change(regennet), 10 * change(ours));
+}
