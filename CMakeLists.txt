@@ -30,10 +30,12 @@ endif()
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
-  # Sloppiness settings let ccache cache translation units built with a precompiled header.
+  # Sloppiness settings let ccache cache translation units built with a precompiled header. The
+  # base directory makes paths below the source tree relative, so that a clone in another folder
+  # (CI's, a second checkout) hits what this one compiled.
   set(CMAKE_CXX_COMPILER_LAUNCHER
       env CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime
-      ${CCACHE_PROGRAM})
+      CCACHE_BASEDIR=${CMAKE_CURRENT_SOURCE_DIR} ${CCACHE_PROGRAM})
 endif()
 
 find_package(Torch REQUIRED)
