@@ -108,7 +108,6 @@ SamplingRequest sampling_request(int steps, const std::optional<std::string>& gu
 }
 GenerateOptions resolve(const SamplingRequest& r, bool reverse, const Config& run, const std::string& dir,
                         const Skeleton& skeleton) {
-  if (r.settings.steps < 1 || r.settings.steps > 1000) fail_field("steps", "must be in [1, 1000]");
   auto g = generate_options(r.settings, reverse);
   g.skeleton = skeleton;
   fit_sampling_to_run(g, r.given, run, dir);
@@ -286,14 +285,14 @@ std::string evaluate(const Model& model, const std::string& test, const std::opt
     if (train) train_data = std::make_unique<RawDataset>(read_dataset(*train, Flavour::Auto, skip_bad));
     if (!recognizer) {
       EvalOptions o;
-      o.samples = samples > 0 ? samples : 200;
+      if (samples > 0) o.samples = samples;  // else EvalOptions' default
       o.generate = options;
       o.seed = seed;
       return to_json(evaluate_generation(model.partner_model(), test_data, *train_data, model.skeleton(), o)).dump();
     }
     const auto r = Recognizer::load(*recognizer);
     RecognitionEvalOptions o;
-    o.samples = samples > 0 ? samples : 1000;
+    if (samples > 0) o.samples = samples;  // else RecognitionEvalOptions' default
     o.repeats = repeats;
     o.seed = seed;
     o.generate = options;

@@ -134,6 +134,7 @@ void pack_run(const std::string& dir, const std::string& out) {
 }
 
 GenerateOptions generate_options(const SamplingSettings& s, bool reverse) {
+  if (s.steps < 1 || s.steps > 1000) fail_field("steps", "must be in [1, 1000]");
   if (s.x0_from != "eq11" && s.x0_from != "head") fail_field("x0_from", "is eq11 or head, not '" + s.x0_from + "'");
   GenerateOptions g;
   g.steps = s.steps;

@@ -163,7 +163,7 @@ void run_recognizer_free(const EvalFlags& f, const PartnerModel& model, const Ge
   if (f.train_data.empty())
     fail("--train-data", "is required without --recognizer (the reference distribution and the baselines)");
   EvalOptions o;
-  o.samples = f.samples > 0 ? f.samples : 200;
+  if (f.samples > 0) o.samples = f.samples;  // else EvalOptions' default
   o.generate = g;
   o.per_actor = f.per_actor;
   o.seed = f.seed;
@@ -254,7 +254,7 @@ void run_eval(const EvalFlags& f) {
   }
   const auto recognizer = Recognizer::load(f.recognizer, f.device);
   RecognitionEvalOptions o;
-  o.samples = f.samples > 0 ? f.samples : 1000;
+  if (f.samples > 0) o.samples = f.samples;  // else RecognitionEvalOptions' default
   o.repeats = f.repeats;
   o.seed = f.seed;
   o.generate = g;
