@@ -86,7 +86,8 @@ arflow_layer(physics data src/physics/body.cpp src/physics/physics.cpp)
 arflow_layer(io physics src/io/render.cpp src/io/gif.cpp src/io/viewer.cpp src/io/bvh.cpp src/io/motion_file.cpp
              ${CMAKE_CURRENT_BINARY_DIR}/generated/viewer_bundle.cpp)
 arflow_layer(run io src/run/config.cpp src/run/checkpoint.cpp)
-arflow_layer(model run src/model/decoder.cpp src/model/baseline.cpp src/model/stgcn.cpp)
+arflow_layer(model run src/model/decoder.cpp src/model/baseline.cpp src/model/stgcn.cpp src/model/row_ops.cpp
+             src/model/token_pass.cpp)
 arflow_layer(flow model src/flow/path.cpp src/flow/sampler.cpp src/flow/guidance.cpp src/flow/generate.cpp
              src/flow/diffusion.cpp)
 arflow_layer(train flow src/train/losses.cpp src/train/trainer.cpp src/train/distributed.cpp

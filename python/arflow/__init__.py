@@ -166,10 +166,12 @@ Model.sample.__doc__ += _SAMPLING_DOC
 Model.reactor.__doc__ += _SAMPLING_DOC
 
 
-def load(run_dir, device="cpu", smplx=None):
+def load(run_dir, device="cpu", smplx=None, weights="fp32"):
     """Loads a run folder (config.json and model.pt). device is "cpu" or "cuda". smplx is a
-    SMPLX_NEUTRAL.npz whose rest joints guidance uses (default: the built-in adult skeleton)."""
-    return Model(_arflow.Model(str(run_dir), device, _path(smplx)))
+    SMPLX_NEUTRAL.npz whose rest joints guidance uses (default: the built-in adult skeleton).
+    weights is "fp32" (as trained) or "int8": each linear layer of G rounded per output row, as
+    `--weights int8`; reactors then read the int8 bytes, sample computes the same rounded model."""
+    return Model(_arflow.Model(str(run_dir), device, _path(smplx), weights))
 
 
 def fk(motion, smplx=None):

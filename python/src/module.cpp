@@ -122,9 +122,10 @@ GenerateOptions resolve(const SamplingRequest& r, bool reverse, const Config& ru
 // A loaded run folder: the partner model, and the streaming engine once a reactor asks for it.
 class Model {
  public:
-  Model(std::string dir, std::string device, std::string smplx)
+  Model(std::string dir, std::string device, std::string smplx, const std::string& weights)
       : dir_(std::move(dir)), device_(std::move(device)), skeleton_(load_skeleton(smplx)) {
-    model_ = compute([&] { return load_model(dir_, device_); });
+    engine_options_.weights = parse_weight_format(weights);
+    model_ = compute([&] { return load_model(dir_, device_, engine_options_.weights); });
   }
   const std::string& dir() const { return dir_; }
   std::string config_json() const { return to_json(model_->config()).dump(); }
@@ -162,7 +163,7 @@ class Model {
   }
 
   std::shared_ptr<const StreamEngine> engine() {
-    if (!engine_) engine_ = compute([&] { return StreamEngine::load(dir_, device_); });
+    if (!engine_) engine_ = compute([&] { return StreamEngine::load(dir_, device_, engine_options_); });
     return engine_;
   }
   const PartnerModel& partner_model() const { return *model_; }
@@ -173,6 +174,7 @@ class Model {
   Skeleton skeleton_;
   std::unique_ptr<PartnerModel> model_;
   std::shared_ptr<const StreamEngine> engine_;
+  EngineOptions engine_options_;
 };
 
 // A streaming session (stream.h): push one frame of the known person, get the partner's frame.
@@ -361,8 +363,8 @@ PYBIND11_MODULE(_arflow, m) {
   m.def("default_sampling", &default_sampling);
 
   py::class_<Model>(m, "Model")
-      .def(py::init<std::string, std::string, std::string>(), py::arg("run_dir"), py::arg("device") = "cpu",
-           py::arg("smplx") = "")
+      .def(py::init<std::string, std::string, std::string, std::string>(), py::arg("run_dir"),
+           py::arg("device") = "cpu", py::arg("smplx") = "", py::arg("weights") = "fp32")
       .def_property_readonly("dir", &Model::dir)
       .def_property_readonly("config_json", &Model::config_json)
       .def_property_readonly("step", &Model::step)

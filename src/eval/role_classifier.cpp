@@ -1,6 +1,7 @@
 // The role classifier (role_classifier.h).
 #include "role_classifier.h"
 
+#include <algorithm>
 #include <filesystem>
 
 #include <nlohmann/json.hpp>
@@ -12,18 +13,20 @@
 
 namespace arflow {
 
+int64_t RoleHold::push(int64_t raw) {
+  if (state_ < 0 || hold_ <= 1) return state_ = raw;
+  run_ = raw != state_ ? run_ + 1 : 0;
+  if (run_ >= hold_) state_ = raw, run_ = 0;
+  return state_;
+}
+
 torch::Tensor hold_roles(const torch::Tensor& raw, int64_t hold) {
-  if (hold <= 1 || raw.size(0) == 0) return raw.clone();
   auto r = raw.to(torch::kLong).contiguous();
   auto out = torch::empty_like(r);
   const int64_t* in = r.data_ptr<int64_t>();
   int64_t* o = out.data_ptr<int64_t>();
-  int64_t state = in[0], run = 0;
-  for (int64_t h = 0; h < r.size(0); ++h) {
-    run = in[h] != state ? run + 1 : 0;
-    if (run >= hold) state = in[h], run = 0;
-    o[h] = state;
-  }
+  RoleHold held(hold);
+  for (int64_t h = 0; h < r.size(0); ++h) o[h] = held.push(in[h]);
   return out;
 }
 
@@ -54,6 +57,16 @@ RoleClassifier RoleClassifier::load(const std::string& dir, const std::string& d
 
 torch::Tensor RoleClassifier::raw_roles(const torch::Tensor& person) const {
   return recognizer_.run(person_windows(person, window())).logits.argmax(-1);
+}
+
+int64_t RoleClassifier::raw_role_now(const torch::Tensor& recent) const {
+  const int64_t L = recent.size(0);
+  if (L == 0) fail("roles", "the role classifier needs at least one frame");
+  const auto start = std::max<int64_t>(0, L - window());  // frames before the last window are not read
+  const auto last = recent.narrow(0, start, L - start);
+  return recognizer_.run(person_windows(last, window()).narrow(0, last.size(0) - 1, 1))
+      .logits.argmax(-1)
+      .item<int64_t>();
 }
 
 torch::Tensor RoleClassifier::roles(const torch::Tensor& person) const { return hold_roles(raw_roles(person), hold_); }

@@ -19,6 +19,10 @@ class RoleClassifier {
   // person: [T,56,3] -> [T] int64, the classifier's state at each frame (0 acting, 1 reacting),
   // from frames <= h only: the raw argmax, held (hold_roles) for `hold()` frames.
   torch::Tensor raw_roles(const torch::Tensor& person) const;
+  // The raw state at the last frame of `recent` [L,56,3], the person's latest frames (live use:
+  // the last window() frames suffice; fewer at a stream's start) -> 0 acting, 1 reacting. The same
+  // as raw_roles(person)'s value at that frame.
+  int64_t raw_role_now(const torch::Tensor& recent) const;
   torch::Tensor roles(const torch::Tensor& person) const;
   int64_t window() const { return recognizer_.clip_frames(); }
   int64_t hold() const { return hold_; }
@@ -45,5 +49,14 @@ struct RoleAgreement {
 // A causal debounce: the state changes to the other value only after `hold` consecutive frames of
 // it. raw: [T] int64 -> [T] int64. hold <= 1 returns raw.
 torch::Tensor hold_roles(const torch::Tensor& raw, int64_t hold);
+// The same debounce one frame at a time (a live stream): push(raw) -> the held state.
+class RoleHold {
+ public:
+  explicit RoleHold(int64_t hold) : hold_(hold) {}
+  int64_t push(int64_t raw);
+
+ private:
+  int64_t hold_, state_ = -1, run_ = 0;  // state_ -1: no frame yet (the first frame sets it)
+};
 
 }  // namespace arflow

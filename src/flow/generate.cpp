@@ -213,13 +213,16 @@ SamplingFit fit_sampling_to_run(GenerateOptions& g, const GivenSampling& given, 
   return fit;
 }
 
-std::unique_ptr<PartnerModel> load_model(const std::string& dir, const std::string& device) {
+std::unique_ptr<PartnerModel> load_model(const std::string& dir, const std::string& device, WeightFormat weights) {
   const Config config = generator_config(dir);
   if (config.method == "regennet") {
+    if (weights != WeightFormat::Fp32)
+      fail_field("weights", "int8 weights are for ARFlow runs; " + dir + " is a diffusion-baseline run");
     auto [net, info] = load_weights<RegenNet>(dir, config);
     return make_regennet_model(config, net, info.stats, info.step, parse_device(device));
   }
   auto run = load_arflow_run(dir, device);
+  use_weight_format(*run.net, weights);
   return make_arflow_model(run.config, run.net, run.stats, run.step, run.device);
 }
 

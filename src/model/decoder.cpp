@@ -50,6 +50,31 @@ void KVCache::append(const torch::Tensor& k_new, const torch::Tensor& v_new) {
   used += L;
 }
 
+void KVCache::reserve(int64_t extra) {
+  if (!k.defined()) fail("model", "KVCache::reserve needs the storage of a first append");
+  if (used + extra <= k.size(2)) return;
+  auto sizes = k.sizes().vec();
+  sizes[2] = std::max(used + extra, 2 * k.size(2));
+  auto k2 = torch::empty(sizes, k.options()), v2 = torch::empty(sizes, v.options());
+  k2.narrow(2, 0, used).copy_(keys());
+  v2.narrow(2, 0, used).copy_(values());
+  k = k2;
+  v = v2;
+}
+
+KVCache KVCache::prefix(int64_t tokens, int64_t capacity) const {
+  if (tokens > used) fail("model", "KVCache::prefix: more tokens than the cache holds");
+  auto sizes = k.sizes().vec();
+  sizes[2] = std::max(capacity, tokens);
+  KVCache c;
+  c.k = torch::empty(sizes, k.options());
+  c.v = torch::empty(sizes, v.options());
+  c.k.narrow(2, 0, tokens).copy_(k.narrow(2, 0, tokens));
+  c.v.narrow(2, 0, tokens).copy_(v.narrow(2, 0, tokens));
+  c.used = tokens;
+  return c;
+}
+
 torch::Tensor project(const torch::nn::Linear& linear, const torch::Tensor& x) {
   const int64_t in = x.size(-1);
   if (x.numel() != in) return linear.ptr()->forward(x);
@@ -252,13 +277,44 @@ Prediction ARFlowNetImpl::forward_streams(const torch::Tensor& x_new,
                                           const std::vector<std::vector<KVCache>*>& streams) {
   if (x_new.size(0) != int64_t(streams.size()) || x_new.size(1) != 1)
     fail("model", "forward_streams takes one frame per stream: [S,1,336]");
-  std::vector<int64_t> first;
-  for (auto* stream : streams) {
+  std::vector<int64_t> first;  // each row's frame position: after its stream's tokens and the rows before it
+  for (size_t s = 0; s < streams.size(); ++s) {
+    auto* stream = streams[s];
     if (stream->empty() || (*stream)[0].length() == 0) fail("model", "forward_streams needs primed caches");
-    first.push_back((*stream)[0].length() - 1);
+    first.push_back((*stream)[0].length() - 1 + std::count(streams.begin(), streams.begin() + s, stream));
   }
   auto h = embed_frames(x_new, first);
   return heads(run_layers(h, {}, per_layer_refs(config, streams, layers->size())));
+}
+
+WeightFormat parse_weight_format(const std::string& name) {
+  if (name == "fp32") return WeightFormat::Fp32;
+  if (name == "int8") return WeightFormat::Int8;
+  fail_field("weights", "'" + name + "' is not one of fp32, int8");
+}
+
+std::string weight_format_name(WeightFormat format) { return format == WeightFormat::Int8 ? "int8" : "fp32"; }
+
+std::pair<torch::Tensor, torch::Tensor> quantize_rows(const torch::Tensor& weight) {
+  auto w = weight.detach().to(torch::kCPU, torch::kFloat32);
+  auto scale = w.abs().amax(1) / 127.0;                                 // [out]
+  auto safe = torch::where(scale > 0, scale, torch::ones_like(scale));  // an all-zero row stays 0
+  auto q = torch::round(w / safe.unsqueeze(1)).clamp(-127, 127).to(torch::kInt8);
+  return {q, scale};
+}
+
+void use_weight_format(ARFlowNetImpl& net, WeightFormat format) {
+  if (format == WeightFormat::Fp32) return;
+  torch::NoGradGuard no_grad;
+  std::vector<torch::nn::Linear> linears;  // the layer stack's: 97 % of the frame path's weights
+  for (const auto& m : *net.layers) {
+    auto layer = m->as<TransformerLayer>();
+    linears.insert(linears.end(), {layer->attention->in_proj, layer->attention->out_proj, layer->ff1, layer->ff2});
+  }
+  for (auto& linear : linears) {
+    auto [q, scale] = quantize_rows(linear->weight);
+    linear->weight.copy_(q.to(torch::kFloat32) * scale.unsqueeze(1));
+  }
 }
 
 int64_t ARFlowNetImpl::parameter_count() const {

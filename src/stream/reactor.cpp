@@ -4,17 +4,42 @@
 #include "arflow/guidance.h"
 #include "arflow/pair_layout.h"
 #include "arflow/stream.h"
+#include "token_pass.h"
 
 namespace arflow {
 
-StreamEngine::StreamEngine(ARFlowRun run) : run_(std::move(run)) {
+namespace {
+// A copy of G's weights and buffers (the int8 engine rounds its own, not the caller's).
+std::shared_ptr<ARFlowNetImpl> copy_of(const ARFlowNetImpl& net) {
+  auto copy = std::make_shared<ARFlowNetImpl>(net.config);
+  torch::NoGradGuard no_grad;
+  auto to = copy->named_parameters(), to_buffers = copy->named_buffers();
+  for (const auto& p : net.named_parameters()) to[p.key()].copy_(p.value());
+  for (const auto& b : net.named_buffers()) to_buffers[b.key()].copy_(b.value());
+  copy->to(net.positions.device());
+  return copy;
+}
+}  // namespace
+
+StreamEngine::StreamEngine(ARFlowRun run, const EngineOptions& options) : run_(std::move(run)), options_(options) {
   if (!run_.config.model.causal)
     fail("stream", "this model is offline (non-causal): streaming needs an online model (train --setting online)");
+  if (options_.weights != WeightFormat::Fp32) {
+    run_.net = copy_of(*run_.net);
+    use_weight_format(*run_.net, options_.weights);
+  }
   run_.net->eval();
+  if (options_.fused && run_.device.is_cpu()) pass_ = std::make_shared<const TokenPass>(*run_.net, options_.weights);
 }
 
-std::shared_ptr<StreamEngine> StreamEngine::load(const std::string& dir, const std::string& device) {
-  return std::make_shared<StreamEngine>(load_arflow_run(dir, device));
+std::shared_ptr<StreamEngine> StreamEngine::load(const std::string& dir, const std::string& device,
+                                                 const EngineOptions& options) {
+  return std::make_shared<StreamEngine>(load_arflow_run(dir, device), options);
+}
+
+Prediction StreamEngine::step(const torch::Tensor& x, const std::vector<std::vector<KVCache>*>& streams) const {
+  if (pass_) return pass_->forward(x, streams);
+  return run_.net->forward_streams(x, streams);
 }
 
 Reactor::Reactor(std::shared_ptr<const StreamEngine> engine, const StreamOptions& options)
@@ -69,52 +94,54 @@ double crossfade_weight(int64_t k, int64_t n) {
 
 int64_t Reactor::drop() const { return std::max<int64_t>(context_ / 2, 1); }
 
-// Every step's caches from z and the states at that step of the held frames from `first` on, all
-// steps in one pass.
-void Reactor::encode(std::vector<std::vector<KVCache>>& caches, int64_t first) {
-  caches.assign(sampler_.steps, {});
-  const auto dev = engine_->run().device;
+// Every step's caches with the token z alone (a clip's start), all steps in one pass, with room for
+// a whole context.
+void Reactor::start(const torch::Tensor& frame) {
+  frame_ = frame;
+  caches_.assign(sampler_.steps, {});
   const int N = sampler_.steps;
   std::vector<double> times;
   std::vector<std::vector<KVCache>*> streams;
   for (int n = 0; n < N; ++n) {
     times.push_back(step_times(n, sampler_).first);
-    streams.push_back(&caches[n]);
+    streams.push_back(&caches_[n]);
   }
-  auto t = torch::tensor(times, torch::TensorOptions().dtype(torch::kFloat32)).to(dev);
+  auto t = torch::tensor(times, torch::TensorOptions().dtype(torch::kFloat32)).to(engine_->run().device);
   auto l = labels();
   if (l.defined()) l = l.expand({N});
-  torch::Tensor x = torch::empty({N, 0, kFeatureDim}, t.options());
-  if (first < int64_t(tokens_.size()))
-    x = torch::stack(std::vector<torch::Tensor>(tokens_.begin() + first, tokens_.end()), 1);  // [N,held-first,336]
-  engine_->net().start_streams(t, l, x, streams);
+  engine_->net().start_streams(t, l, torch::empty({N, 0, kFeatureDim}, t.options()), streams);
+  for (auto& layers : caches_)
+    for (auto& c : layers) c.reserve(context_ + 1);
 }
 
-void Reactor::start(const torch::Tensor& frame) {
-  frame_ = frame;
-  encode(caches_, 0);
+void Reactor::start_next_context() {
+  incoming_.assign(caches_.size(), {});
+  for (size_t n = 0; n < caches_.size(); ++n)
+    for (const auto& c : caches_[n]) incoming_[n].push_back(c.prefix(1, context_ + 1));  // z: position 0
 }
 
 void Reactor::slide() {
-  if (fade_ > 0) {  // the next context was started fade_ frames ago (begin_fade)
-    caches_ = std::move(incoming_);
-    incoming_.clear();
-  } else {
-    encode(caches_, drop());
-  }
+  if (incoming_.empty()) start_next_context();  // a context of 1 frame: the next one is z alone
+  caches_ = std::move(incoming_);
+  incoming_.clear();
   for (int64_t i = 0; i < drop(); ++i) tokens_.pop_front();
 }
-
-void Reactor::begin_fade() { encode(incoming_, drop()); }
 
 void Reactor::before_frame(const torch::Tensor& frame) {
   if (pushed_ == 0) return start(clip_frame_of(frame));
   if (context_frames() == context_) slide();
-  if (fade_ > 0 && context_frames() == context_ - fade_) begin_fade();
+  if (incoming_.empty() && context_frames() >= drop()) start_next_context();
 }
 
-double Reactor::fade_weight() const {
+int64_t Reactor::pending() const {
   if (incoming_.empty()) return 0;
+  return context_frames() - drop() - (incoming_[0][0].length() - 1);
+}
+
+bool Reactor::fading() const { return fade_ > 0 && !incoming_.empty() && context_frames() >= context_ - fade_; }
+
+double Reactor::fade_weight() const {
+  if (!fading()) return 0;
   return crossfade_weight(context_frames() - (context_ - fade_) + 1, fade_ + 1);
 }
 
@@ -145,12 +172,9 @@ torch::Tensor Reactor::push_batch(const std::vector<Reactor*>& sessions, const t
   auto frames = frames_in.to(run.device, torch::kFloat32).unsqueeze(1);  // [S,1,56,3]
 
   std::vector<torch::Tensor> clip_frames;
-  std::vector<int64_t> fading;  // the sessions whose next context runs beside the current one
   for (int64_t s = 0; s < S; ++s) {
-    Reactor& r = *sessions[s];
-    r.before_frame(frames[s]);
-    clip_frames.push_back(r.frame_);
-    if (!r.incoming_.empty()) fading.push_back(s);
+    sessions[s]->before_frame(frames[s]);
+    clip_frames.push_back(sessions[s]->frame_);
   }
   auto clip_frame = torch::stack(clip_frames);  // [S,4]
   auto x_start =
@@ -162,23 +186,9 @@ torch::Tensor Reactor::push_batch(const std::vector<Reactor*>& sessions, const t
       for (auto& layers : *contexts)
         for (auto& c : layers) used.emplace_back(&c, c.used);
   torch::Tensor x, held;
-  std::vector<torch::Tensor> drawn;  // beta's noise of this frame [S,1,336] per step, drawn once for both passes
+  std::vector<torch::Tensor> drawn;  // beta's noise of this frame [S,1,336] per step
   try {
-    std::tie(x, held) = run_steps(sessions, x_start, false, drawn);  // [S,1,336], [S,N,336]
-    if (!fading.empty()) {  // the crossfade from the current context's output to the next one's
-      const auto rows = torch::tensor(fading, torch::kLong);
-      std::vector<Reactor*> subset;
-      std::vector<double> weights;
-      for (auto s : fading) {
-        subset.push_back(sessions[s]);
-        weights.push_back(sessions[s]->fade_weight());
-      }
-      const auto on_device = rows.to(x.device());
-      auto [x_next, held_next] = run_steps(subset, x_start.index_select(0, on_device), true, drawn, rows);
-      const auto w = torch::tensor(weights, x.options()).view({-1, 1, 1});
-      x.index_copy_(0, on_device, (1 - w) * x.index_select(0, on_device) + w * x_next);
-      held.index_copy_(0, on_device, held_next);  // the states the next context's caches hold
-    }
+    std::tie(x, held) = run_steps(sessions, x_start, drawn);  // [S,1,336], [S,N,336]
   } catch (...) {
     for (auto& [cache, n] : used) cache->used = n;
     throw;
@@ -193,22 +203,69 @@ torch::Tensor Reactor::push_batch(const std::vector<Reactor*>& sessions, const t
   return partner.squeeze(1).cpu();
 }
 
+// The rows of one frame's passes of G. The advancing rows (those with a trajectory of their own)
+// are the S sessions' frames against their current contexts, then the F fading sessions' frames
+// against their next contexts: x [S+F,1,336] at each step. The extra rows run against a warm next
+// context without a trajectory of their own: a session's pending held frames (their states at the
+// step, from tokens_), then its frame in the current context's state.
+struct Reactor::FrameRows {
+  std::vector<int64_t> fading;  // sessions in a fade, in order
+  struct Extra {
+    int64_t session;
+    int64_t held;  // index into tokens_ of a pending frame, or -1: this frame (in the current context's state)
+  };
+  std::vector<Extra> extra;
+  int64_t rows() const { return int64_t(fading.size() + extra.size()); }
+
+  explicit FrameRows(const std::vector<Reactor*>& sessions) {
+    for (int64_t s = 0; s < int64_t(sessions.size()); ++s) {
+      const Reactor& r = *sessions[s];
+      if (r.incoming_.empty()) continue;
+      if (r.fading() && r.pending() > 0)  // a fade starts frames after a slide, when nothing is pending
+        fail("stream", "internal error: a fade with pending frames");
+      for (int64_t i = r.context_frames() - r.pending(); i < r.context_frames(); ++i) extra.push_back({s, i});
+      if (r.fading())
+        fading.push_back(s);
+      else
+        extra.push_back({s, -1});
+    }
+  }
+
+  // Step n's input of G for every row, with each row's caches: x [S+F,1,336] -> [S+F+extra,1,336].
+  torch::Tensor inputs(const std::vector<Reactor*>& sessions, int n, const torch::Tensor& x,
+                       std::vector<std::vector<KVCache>*>& streams) const {
+    const int64_t S = int64_t(sessions.size());
+    streams.clear();
+    for (int64_t s = 0; s < S; ++s) streams.push_back(&sessions[s]->caches_[n]);
+    for (auto s : fading) streams.push_back(&sessions[s]->incoming_[n]);
+    if (extra.empty()) return x;
+    std::vector<torch::Tensor> rows = {x};
+    for (const auto& e : extra) {
+      const Reactor& r = *sessions[e.session];
+      rows.push_back(e.held < 0 ? x.narrow(0, e.session, 1) : r.tokens_[e.held].narrow(0, n, 1).unsqueeze(0));
+      streams.push_back(&sessions[e.session]->incoming_[n]);
+    }
+    auto all = torch::cat(rows);  // extra rows after the advancing ones; each stream's rows stay in order
+    return all;
+  }
+};
+
 std::pair<torch::Tensor, torch::Tensor> Reactor::run_steps(const std::vector<Reactor*>& sessions,
-                                                           const torch::Tensor& x_start, bool incoming,
-                                                           std::vector<torch::Tensor>& drawn,
-                                                           const torch::Tensor& rows) {
+                                                           const torch::Tensor& x_start,
+                                                           std::vector<torch::Tensor>& drawn) {
   Reactor& first = *sessions[0];
   const ARFlowRun& run = first.engine_->run();
+  const int64_t S = int64_t(sessions.size());
+  const FrameRows frame_rows(sessions);
+  const bool any_fade = !frame_rows.fading.empty();
+  const auto fading = torch::tensor(frame_rows.fading, torch::kLong).to(x_start.device());
+  auto both = [&](const torch::Tensor& per_session) {  // [S,...] -> [S+F,...]: the fading sessions' rows again
+    return any_fade ? torch::cat({per_session, per_session.index_select(0, fading)}) : per_session;
+  };
   SamplerOptions o = first.sampler_;
   GuidanceOptions guidance = first.options_.generate.guidance;
-  size_t replayed = 0;
   guidance.noise = [&](const torch::Tensor& like) {
-    if (rows.defined()) {  // the second pass: the first pass's draws, its rows of these sessions
-      if (replayed >= drawn.size())
-        fail("stream", "internal error: the crossfade's pass drew more noise than the first");
-      return drawn[replayed++].index_select(0, rows);
-    }
-    std::vector<torch::Tensor> per_session;  // each session draws its own rows
+    std::vector<torch::Tensor> per_session;  // each session draws its own row
     auto row_sizes = like.sizes().vec();
     row_sizes[0] = 1;
     const size_t draw = drawn.size();
@@ -218,25 +275,40 @@ std::pair<torch::Tensor, torch::Tensor> Reactor::run_steps(const std::vector<Rea
                                               guidance.beta_correlation, previous));
     }
     drawn.push_back(torch::cat(per_session));
-    return drawn.back();
+    return both(drawn.back());
   };
-  if (guidance.active()) o.hook = make_guidance(guidance, first.options_.generate.skeleton, run.stats, o, x_start).hook;
+  const auto x_starts = both(x_start);  // [S+F,1,336]
+  if (guidance.active())
+    o.hook = make_guidance(guidance, first.options_.generate.skeleton, run.stats, o, x_starts).hook;
 
-  std::vector<std::vector<KVCache>*> streams(sessions.size());
-  std::vector<torch::Tensor> states;  // x at each step [S,1,336]
-  auto x = x_start;
+  std::vector<std::vector<KVCache>*> streams;
+  std::vector<torch::Tensor> states;  // x at each step [S+F,1,336]
+  auto x = x_starts;
+  const int64_t advancing = x.size(0);
   for (int n = 0; n < o.steps; ++n) {
-    for (size_t s = 0; s < sessions.size(); ++s)
-      streams[s] = &(incoming ? sessions[s]->incoming_ : sessions[s]->caches_)[n];
+    auto p = first.engine_->step(frame_rows.inputs(sessions, n, x, streams), streams);
+    if (frame_rows.rows() > int64_t(frame_rows.fading.size()))  // the extra rows only extend their caches
+      for (auto* head : {&p.x1_hat, &p.x0_hat, &p.v})
+        if (head->defined()) *head = head->narrow(0, 0, advancing);
     StepState st;
     st.step = n;
     std::tie(st.t, st.t_next) = step_times(n, o);
     st.x_t = x;
-    st.x_start = x_start;
+    st.x_start = x_starts;
     states.push_back(x);
-    x = advance(first.engine_->net().forward_streams(x, streams), st, o);
+    x = advance(p, st, o);
   }
-  return {x, torch::stack(states, 1).squeeze(2)};
+  auto held = torch::stack(states, 1).squeeze(2);  // [S+F,N,336]
+  if (!any_fade) return {x, held};
+  std::vector<double> weights;
+  for (auto s : frame_rows.fading) weights.push_back(sessions[s]->fade_weight());
+  const auto w = torch::tensor(weights, x.options()).view({-1, 1, 1});
+  auto out = x.narrow(0, 0, S).clone();
+  auto next = x.narrow(0, S, int64_t(weights.size()));
+  out.index_copy_(0, fading, (1 - w) * out.index_select(0, fading) + w * next);
+  auto held_s = held.narrow(0, 0, S).clone();
+  held_s.index_copy_(0, fading, held.narrow(0, S, int64_t(weights.size())));  // the states the next contexts hold
+  return {out, held_s};
 }
 
 }  // namespace arflow

@@ -30,6 +30,36 @@ RoleRun load_role_run(const std::string& dir, const std::string& device) {
   return {std::move(model), std::make_shared<StreamEngine>(std::move(run))};
 }
 
+RoleSwitcher::RoleSwitcher(const std::shared_ptr<const StreamEngine>& engine, const StreamOptions& options,
+                           int64_t blend, std::array<bool, 2> needed)
+    : blend_(blend) {
+  for (int d = 0; d < 2; ++d) {
+    if (!needed[d]) continue;
+    StreamOptions o = options;
+    o.generate.reverse = d == 1;
+    o.seed = options.seed + uint64_t(d);
+    sessions_[d] = std::make_unique<Reactor>(engine, o);
+  }
+}
+
+torch::Tensor RoleSwitcher::push(const torch::Tensor& frame, int64_t reverse) {
+  if (reverse != 0 && reverse != 1) fail_field("roles", "a direction is 0 (forward) or 1 (reverse)");
+  if (!sessions_[reverse]) fail_field("roles", "this switcher was made without that direction");
+  torch::Tensor partner[2];
+  for (int d = 0; d < 2; ++d)
+    if (sessions_[d]) partner[d] = sessions_[d]->push(frame);
+  if (last_ >= 0 && reverse != last_) switched_at_ = frames_, ++switches_;
+  last_ = reverse;
+  const int64_t h = frames_++;
+  if (switched_at_ < 0 || h - switched_at_ + 1 >= blend_) return partner[reverse];
+  const double w = crossfade_weight(h - switched_at_ + 1, blend_);
+  // Both partners as features in one frame (at the given person's translation now), mixed.
+  const auto at = translation_frame(frame[kTranslationRow]);
+  const auto old_features = person_to_features(partner[1 - reverse].unsqueeze(0), at);
+  const auto new_features = person_to_features(partner[reverse].unsqueeze(0), at);
+  return features_to_person((1 - w) * old_features + w * new_features, at)[0];
+}
+
 torch::Tensor generate_with_roles(const std::shared_ptr<const StreamEngine>& engine, const torch::Tensor& person,
                                   const torch::Tensor& reverse, const StreamOptions& options, int64_t blend,
                                   bool progress) {
@@ -39,36 +69,14 @@ torch::Tensor generate_with_roles(const std::shared_ptr<const StreamEngine>& eng
   if (T > 0 && (direction.min().item<int64_t>() < 0 || direction.max().item<int64_t>() > 1))
     fail_field("roles", "a direction is 0 (forward) or 1 (reverse)");
   const int64_t* dir = direction.data_ptr<int64_t>();
-  const bool any[2] = {(direction == 0).any().item<bool>(), (direction == 1).any().item<bool>()};
-  std::unique_ptr<Reactor> sessions[2];
-  for (int d = 0; d < 2; ++d) {
-    if (!any[d]) continue;
-    StreamOptions o = options;
-    o.generate.reverse = d == 1;
-    o.seed = options.seed + uint64_t(d);
-    sessions[d] = std::make_unique<Reactor>(engine, o);
-  }
+  RoleSwitcher switcher(engine, options, blend,
+                        {(direction == 0).any().item<bool>(), (direction == 1).any().item<bool>()});
   auto out = torch::empty({T, kNumRows, 3});
   std::unique_ptr<Progress> bar;
   if (progress) bar = std::make_unique<Progress>("roles", T);
-  int64_t switched_at = -1;
   for (int64_t h = 0; h < T; ++h) {
     check_interrupted();
-    torch::Tensor partner[2];
-    for (int d = 0; d < 2; ++d)
-      if (sessions[d]) partner[d] = sessions[d]->push(person[h]);
-    const int64_t now = dir[h];
-    if (h > 0 && now != dir[h - 1]) switched_at = h;
-    torch::Tensor frame = partner[now];
-    if (switched_at >= 0 && h - switched_at + 1 < blend) {
-      const double w = crossfade_weight(h - switched_at + 1, blend);
-      // Both partners as features in one frame (at the given person's translation now), mixed.
-      const auto at = translation_frame(person[h][kTranslationRow]);
-      const auto old_features = person_to_features(partner[1 - now].unsqueeze(0), at);
-      const auto new_features = person_to_features(partner[now].unsqueeze(0), at);
-      frame = features_to_person((1 - w) * old_features + w * new_features, at)[0];
-    }
-    out[h] = frame;
+    out[h] = switcher.push(person[h], dir[h]);
     if (bar) bar->update(h + 1);
   }
   if (bar) bar->finish();

@@ -3,6 +3,7 @@
 // changes over time. ARFlow runs forward (generate the reaction) or in reverse (generate the
 // action) with the same model, and the generated partner is joined across a switch without a
 // jump. The role classifier that decides the direction is role_classifier.h.
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -25,6 +26,27 @@ namespace arflow {
 torch::Tensor generate_with_roles(const std::shared_ptr<const StreamEngine>& engine, const torch::Tensor& person,
                                   const torch::Tensor& reverse, const StreamOptions& options, int64_t blend = 10,
                                   bool progress = true);
+
+// The same one frame at a time (generate_with_roles runs it; `arflow stream --roles` too): the
+// direction of each frame is given as it comes.
+class RoleSwitcher {
+ public:
+  // needed: the directions {forward, reverse} that will be asked for (a live stream: both; each
+  // needed one is a session that sees every frame, seeded options.seed + its index).
+  RoleSwitcher(const std::shared_ptr<const StreamEngine>& engine, const StreamOptions& options, int64_t blend = 10,
+               std::array<bool, 2> needed = {true, true});
+  // frame [56,3] of the given person (world coordinates), reverse: 0 (it acts) or 1 (it reacts)
+  // -> the partner's frame [56,3], crossfaded from the old direction's for `blend` frames after a
+  // switch.
+  torch::Tensor push(const torch::Tensor& frame, int64_t reverse);
+  int64_t frames() const { return frames_; }
+  int64_t switches() const { return switches_; }
+  const Reactor& session() const { return sessions_[0] ? *sessions_[0] : *sessions_[1]; }  // context, fade
+
+ private:
+  std::unique_ptr<Reactor> sessions_[2];
+  int64_t blend_, frames_ = 0, switches_ = 0, switched_at_ = -1, last_ = -1;
+};
 
 // The role flags of sample and eval checked against a run's config before anything is loaded:
 // roles is auto, forward or reverse; a role classifier with auto and only then; no --reverse (the

@@ -8,7 +8,9 @@
 #include "arflow/pair_layout.h"
 #include "arflow/train.h"  // recognizer_preset
 #include "baseline.h"
+#include "row_ops.h"
 #include "stgcn.h"
+#include "token_pass.h"
 #include "test_helpers.h"
 
 using namespace arflow;
@@ -103,6 +105,113 @@ TEST(Model, StreamsOfDifferentLengthsBatchedEqualEachStreamAlone) {
   // One stream alone goes through matrix-vector products (project): the same numbers.
   auto one = net->forward_streams(x.narrow(0, 1, 1).narrow(1, 4, 1), {&caches[1]}).x1_hat;
   EXPECT_LT(max_abs_diff(one[0][0], full[1][4]), 1e-5);
+}
+
+TEST(Model, RowsSharingAStreamAreItsNextTokensInOrder) {
+  // Two rows of one stream in one forward_streams call: the second sees the first, as two frames
+  // of forward_cached would (the streaming engine's catch-up of a next context).
+  torch::manual_seed(8);
+  ARFlowNet net(config_preset("tiny").model);
+  net->eval();
+  torch::NoGradGuard no_grad;
+  auto x = torch::randn({1, 5, kFeatureDim});
+  auto t = torch::tensor({0.6f});
+  auto full = net->forward(x, t).x1_hat;  // [1,5,336]
+  std::vector<KVCache> caches, other;
+  net->forward_cached(x.narrow(1, 0, 3), t, {}, caches);
+  net->prime(t, {}, other);
+  auto rows = torch::cat({x.narrow(1, 3, 1), x.narrow(1, 0, 1), x.narrow(1, 4, 1)});  // [3,1,336]
+  auto out = net->forward_streams(rows, {&caches, &other, &caches}).x1_hat;
+  EXPECT_LT(max_abs_diff(out[0][0], full[0][3]), 1e-5);
+  EXPECT_LT(max_abs_diff(out[1][0], full[0][0]), 1e-5);
+  EXPECT_LT(max_abs_diff(out[2][0], full[0][4]), 1e-5);
+  EXPECT_EQ(caches[0].length(), 6);
+}
+
+namespace {
+// y = W x + b in float64 from the weight's int8 rounding (or the weight itself): x [R,in] -> [R,out]
+torch::Tensor reference_product(const torch::Tensor& w, const torch::Tensor& b, const torch::Tensor& x, bool int8) {
+  auto weight = w.to(torch::kFloat64);
+  if (int8) {
+    auto [q, scale] = quantize_rows(w);
+    weight = q.to(torch::kFloat64) * scale.to(torch::kFloat64).unsqueeze(1);
+  }
+  return torch::matmul(x.to(torch::kFloat64), weight.t()) + b.to(torch::kFloat64);
+}
+}  // namespace
+
+TEST(Model, RowLinearEqualsAFloat64ProductForEveryRowCountAndBothFormats) {
+  // 37 x 45: neither a multiple of 8 (the vector tails); 1..9 rows: one block, several, and sgemm's.
+  torch::manual_seed(9);
+  auto w = torch::randn({37, 45}), b = torch::randn({37});
+  for (auto format : {WeightFormat::Fp32, WeightFormat::Int8}) {
+    RowLinear linear(w, b, format);
+    for (int64_t rows = 1; rows <= 9; ++rows) {
+      auto x = torch::randn({rows, 45});
+      auto y = torch::empty({rows, 37});
+      linear.apply(x.data_ptr<float>(), rows, y.data_ptr<float>());
+      EXPECT_LT(max_abs_diff(y, reference_product(w, b, x, format == WeightFormat::Int8)), 1e-4) << rows;
+    }
+  }
+  EXPECT_EQ(RowLinear(w, b, WeightFormat::Int8).bytes(), 37 * 45);
+  EXPECT_EQ(RowLinear(w, b, WeightFormat::Fp32).bytes(), 4 * 37 * 45);
+}
+
+TEST(Model, Int8RoundingIsWithinHalfAStepAndRoundingAgainChangesNothing) {
+  torch::manual_seed(10);
+  auto w = torch::randn({6, 20});
+  w[2].zero_();  // an all-zero row stays zero (no division by a zero scale)
+  auto [q, scale] = quantize_rows(w);
+  auto rounded = q.to(torch::kFloat32) * scale.unsqueeze(1);
+  EXPECT_LE(((w - rounded).abs() - scale.unsqueeze(1) / 2).max().item<float>(), 1e-6);
+  EXPECT_EQ(q.abs().amax(1)[0].item<int>(), 127);  // each row's largest weight uses the full range
+  EXPECT_EQ(rounded[2].abs().max().item<float>(), 0);
+  auto [q2, scale2] = quantize_rows(rounded);
+  EXPECT_TRUE(torch::equal(q, q2));
+  ARFlowNet net(config_preset("tiny").model);
+  auto before = net->layers[0]->as<TransformerLayer>()->ff1->weight.clone();
+  auto head = net->head->weight.clone();
+  use_weight_format(*net, WeightFormat::Int8);
+  auto after = net->layers[0]->as<TransformerLayer>()->ff1->weight;
+  EXPECT_GT(max_abs_diff(before, after), 0);
+  EXPECT_TRUE(torch::equal(quantize_rows(before).first, quantize_rows(after).first));
+  EXPECT_TRUE(torch::equal(head, net->head->weight));  // the heads (and the input) stay fp32
+  EXPECT_THROW(parse_weight_format("int4"), UserError);
+}
+
+TEST(Model, TokenPassEqualsForwardStreamsInBothFormats) {
+  // An odd width (36, 3 heads of 12, ff 52: the vector tails), the x0 head, streams of different
+  // lengths and two rows of one stream. fp32: the net's numbers; int8: the rounded net's.
+  torch::manual_seed(11);
+  auto c = config_preset("tiny").model;
+  c.d_model = 36;
+  c.heads = 3;
+  c.ff = 52;
+  for (auto format : {WeightFormat::Fp32, WeightFormat::Int8}) {
+    ARFlowNet net(c);
+    net->eval();
+    torch::NoGradGuard no_grad;
+    TokenPass pass(*net, format);
+    use_weight_format(*net, format);  // the reference computes with the same rounded weights
+    std::vector<std::vector<KVCache>> a(3), b(3);
+    auto t = torch::tensor({0.2f, 0.5f, 0.9f});
+    auto history = torch::randn({3, 4, kFeatureDim});
+    net->start_streams(t, {}, history.narrow(1, 0, 4), {&a[0], &a[1], &a[2]});
+    net->start_streams(t, {}, history.narrow(1, 0, 4), {&b[0], &b[1], &b[2]});
+    for (auto& c0 : a[2]) c0.used = 2;  // stream 2 holds z and one frame
+    for (auto& c0 : b[2]) c0.used = 2;
+    for (int frame = 0; frame < 3; ++frame) {
+      auto x = torch::randn({4, 1, kFeatureDim});
+      auto mine = pass.forward(x, {&a[0], &a[1], &a[2], &a[1]});
+      auto reference = net->forward_streams(x, {&b[0], &b[1], &b[2], &b[1]});
+      EXPECT_LT(max_abs_diff(mine.x1_hat, reference.x1_hat), 1e-4) << frame;
+      EXPECT_LT(max_abs_diff(mine.x0_hat, reference.x0_hat), 1e-4) << frame;
+    }
+    EXPECT_EQ(a[1][0].length(), b[1][0].length());
+    EXPECT_EQ(a[2][0].length(), 5);  // 2 + 3 frames
+    const int64_t ends = kFeatureDim * 36 + 2 * 36 * kFeatureDim, layers = 2 * (36 * 108 + 36 * 36 + 2 * 36 * 52);
+    EXPECT_EQ(pass.weight_bytes(), 4 * ends + (format == WeightFormat::Int8 ? 1 : 4) * layers);  // int8: the layers
+  }
 }
 
 TEST(Model, ProjectOfOneRowEqualsLinear) {

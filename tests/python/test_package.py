@@ -127,6 +127,22 @@ def test_reactor_push_frame_by_frame_equals_the_command_lines_stream(model, acto
     assert np.abs(both[:, 0] - got[:8]).max() <= 1e-4 and np.abs(both[:, 1] - got[:8]).max() <= 1e-4
 
 
+def test_int8_weights_equal_the_command_lines_and_stay_near_fp32(model, actor):
+    lines = "".join(json.dumps(frame.tolist()) + "\n" for frame in actor)
+    out = cli("stream", "--model", SHIPPED, "--weights", "int8", "--seed", 4, stdin=lines.encode())
+    expected = np.array([json.loads(line) for line in out.decode().splitlines()], dtype=np.float32)
+    int8 = arflow.load(SHIPPED, weights="int8")
+    r = int8.reactor(seed=4)
+    got = np.stack([r.push(frame) for frame in actor])
+    assert np.abs(got - expected).max() <= 1e-4
+    reference = model.reactor(seed=4)
+    fp32 = np.stack([reference.push(frame) for frame in actor])
+    assert np.abs(arflow.fk(got) - arflow.fk(fp32)).max() > 1e-5  # int8 rounds ...
+    assert np.abs(arflow.fk(got) - arflow.fk(fp32)).max() < 0.05  # ... to within 5 cm on the shipped model
+    with pytest.raises(ValueError, match="weights"):
+        arflow.load(SHIPPED, weights="int4")
+
+
 # ---------------------------------------------------------------- readers, writers, kinematics, physics
 
 

@@ -233,6 +233,43 @@ TEST(Stream, ASlideCrossfadesIntoTheNextContext) {
                UserError);
 }
 
+TEST(Stream, FusedPassEqualsLibTorchOpsThroughSlidesAndFades) {
+  // The fused one-token pass against the same schedule on LibTorch ops, through several slides of
+  // an odd context (after each slide one held frame is pending for the next context) and an even
+  // one, with a crossfade, RE-GUID and beta.
+  const auto run = tiny_run(3, 40);
+  EngineOptions ops;
+  ops.fused = false;
+  auto fused = std::make_shared<StreamEngine>(run), reference = std::make_shared<StreamEngine>(run, ops);
+  auto actor = moving_person(45, 4);
+  auto g = re_guid();
+  g.guidance.beta = 0.05;
+  for (int64_t context : {11, 12}) {
+    auto o = with(g, context, 5);
+    o.fade = 3;
+    Reactor a(fused, o), b(reference, o);
+    EXPECT_LT(motion_diff(streamed(a, actor), streamed(b, actor)), 1e-4) << context;
+    EXPECT_EQ(a.context_frames(), b.context_frames());
+  }
+}
+
+TEST(Stream, Int8WeightsStreamTheRoundedModelExactlyAndStayNearFp32) {
+  const auto run = tiny_run(2);
+  EngineOptions int8;
+  int8.weights = WeightFormat::Int8;
+  auto engine = std::make_shared<StreamEngine>(run, int8);
+  auto actor = moving_person(20, 2);
+  Reactor r(engine, with(re_guid()));
+  auto s = streamed(r, actor);
+  // The engine's run holds its rounded copy of G: offline sampling of it is the stream's result.
+  EXPECT_LT(motion_diff(s, offline(engine->run(), actor, re_guid())), 1e-4);
+  auto ff1 = [](ARFlowNetImpl& net) { return net.layers[0]->as<TransformerLayer>()->ff1->weight; };
+  EXPECT_GT(max_abs_diff(ff1(engine->net()), ff1(*run.net)), 0);  // rounded in the engine's copy, not the caller's
+  const double from_fp32 = motion_diff(s, offline(run, actor, re_guid()));
+  EXPECT_GT(from_fp32, 1e-5);  // int8 is not fp32 ...
+  EXPECT_LT(from_fp32, 0.05);  // ... but close (a rotation entry or a translation in m)
+}
+
 TEST(Stream, PushBatchOfSessionsFadingAtDifferentFramesEqualsEachAlone) {
   // Some sessions in a crossfade and some not, at other phases, with other contexts: the batch's
   // second pass runs on a subset of rows, and beta's noise of that pass is the first pass's; with

@@ -177,10 +177,16 @@ TEST(Cli, BenchPrintsEveryTableAndWritesItsNumbers) {
     EXPECT_NE(r.output.find(line), std::string::npos) << line << "\n" << r.output;
   auto j = nlohmann::json::parse(read_file_bytes(dir / "bench.json"));
   for (const char* key : {"sgemm_gflops", "copy_gbs", "train_step_s"}) EXPECT_GT(j[key].get<double>(), 0) << key;
-  for (const char* guidance : {"none", "re-guid", "none_fade0"}) {
-    EXPECT_GT(j["stream"][guidance]["p50_ms"].get<double>(), 0);
-    EXPECT_GE(j["stream"][guidance]["p99_ms"].get<double>(), j["stream"][guidance]["p50_ms"].get<double>());
+  for (const char* engine : {"ops fp32", "fused fp32", "fused int8"}) {
+    for (const char* sampling : {", none", ", re-guid + beta"}) {
+      const auto& row = j["stream"][std::string(engine) + sampling];
+      EXPECT_GT(row["p50_ms"].get<double>(), 0) << engine << sampling;
+      EXPECT_GE(row["p99_ms"].get<double>(), row["p50_ms"].get<double>());
+    }
+    EXPECT_GT(j["stream"]["g_one_token_ms_per_step"][engine].get<double>(), 0) << engine;
+    EXPECT_GT(j["push_batch16"][engine]["frames_per_s"].get<double>(), 0) << engine;
   }
+  EXPECT_EQ(j["stream"]["none"], j["stream"]["fused fp32, none"]);
   EXPECT_GT(j["stream"]["naive"]["frame150_ms"].get<double>(), 0);
   EXPECT_GT(j["offline"]["5"]["s"].get<double>(), j["offline"]["2"]["s"].get<double>() * 0.5);
   EXPECT_EQ(j["parameters"].get<int64_t>(), 52160);  // the tiny preset, as train prints
@@ -270,6 +276,20 @@ TEST(Cli, StreamThroughAPipeEqualsSampleAndSkipsBadFrames) {
   ASSERT_EQ(bytes.size(), 30u * 672);
   auto raw = torch::from_blob(bytes.data(), {30, 56, 3}, torch::kFloat32);
   EXPECT_LT(arflow::testing::motion_diff(raw, offline), 1e-4);
+  // Int8 weights: the stream is offline sampling of the same rounded model.
+  ASSERT_EQ(run("sample --weights int8 --actor " + (dir / "pair.npy") + " --out " + (dir / "int8.npy") + flags).code,
+            0);
+  auto q = arflow::testing::run_shell("(" + std::string(ARFLOW_BINARY) + " stream --weights int8 --format f32" + flags +
+                                      " < " + (dir / "in.f32") + " > " + (dir / "int8.f32") + ")");
+  ASSERT_EQ(q.code, 0) << q.output;
+  auto int8_bytes = read_file_bytes(dir / "int8.f32");
+  ASSERT_EQ(int8_bytes.size(), 30u * 672);
+  auto int8_offline = read_npy(dir / "int8.npy").narrow(-1, 3, 3);
+  EXPECT_LT(
+      arflow::testing::motion_diff(torch::from_blob(int8_bytes.data(), {30, 56, 3}, torch::kFloat32), int8_offline),
+      1e-4);
+  EXPECT_GT(arflow::testing::motion_diff(int8_offline, offline), 1e-6);  // int8 really rounded the weights
+  EXPECT_EQ(run("stream --weights int4" + flags).code, 2);
   // The defaults (RE-GUID, beta 0 for determinism): the penetration loss is piecewise (a hinge, the
   // nearest capsule), and its gradient is divided by the feature std, so the 1e-6 difference of
   // G's matrix-vector and matrix-matrix paths can grow; measured 1.4e-4 here (docs/streaming.md).
@@ -1009,6 +1029,27 @@ TEST(Cli, RoleSwitchingDataClassifierSampleAndEval) {
   const double agree = (chosen == truth).to(torch::kFloat64).mean().item<double>();
   std::cout << "sample --roles auto follows the annotation on " << 100 * agree << "% of " << truth.numel()
             << " frames\n";
+  // stream --roles auto: the classifier decides live, frame by frame, and the partner is sample's.
+  {
+    std::ofstream in(dir / "a.f32", std::ios::binary);
+    auto a = seq.motion.narrow(-1, 0, 3).contiguous();
+    in.write(reinterpret_cast<const char*>(a.data_ptr<float>()), a.numel() * 4);
+  }
+  auto live = arflow::testing::run_shell("(" + std::string(ARFLOW_BINARY) + " stream --format f32 --model " + model +
+                                         " --roles auto --role-classifier " + rc + " --guidance none < " +
+                                         (dir / "a.f32") + " > " + (dir / "live.f32") + ")");
+  ASSERT_EQ(live.code, 0) << live.output;
+  auto live_bytes = read_file_bytes(dir / "live.f32");
+  ASSERT_EQ(int64_t(live_bytes.size()), seq.motion.size(0) * 672);
+  EXPECT_LT(
+      arflow::testing::motion_diff(torch::from_blob(live_bytes.data(), {seq.motion.size(0), 56, 3}, torch::kFloat32),
+                                   pair.narrow(-1, 3, 3)),
+      1e-4);
+  const int64_t switches =
+      (chosen.narrow(0, 1, chosen.size(0) - 1) != chosen.narrow(0, 0, chosen.size(0) - 1)).sum().item<int64_t>();
+  EXPECT_NE(live.output.find(", " + std::to_string(switches) + " role switches;"), std::string::npos) << live.output;
+  EXPECT_EQ(run("stream --model " + model + " --roles auto").code, 2);             // no classifier
+  EXPECT_EQ(run("stream --model " + model + " --role-classifier " + rc).code, 2);  // no --roles
   if (!kSanitized) {  // the classifier's quality: Release only (see kRoleClassifier)
     EXPECT_GE(agree, 0.9);
     EXPECT_GT(chosen.sum().item<int64_t>(), 0);  // both directions were used

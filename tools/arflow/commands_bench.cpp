@@ -51,7 +51,7 @@ double quantile(std::vector<double> v, double q) {
 
 struct BenchFlags {
   std::string config = "paper", model, peer, json;
-  bool quick = false, full = false;
+  bool quick = false, full = false, stream_only = false;
 };
 
 // Matrix-product FLOPs of one evaluation of G on B sequences of T frames (linear layers on every
@@ -228,79 +228,114 @@ ARFlowRun bench_run(const BenchFlags& f) {
 // The frames whose latency the streaming tables print.
 const std::vector<int64_t> kStreamMarks = {10, 60, 150};
 
-// Streaming, batch 1: per-frame latency by frame index (actor: [T,56,3], T >= 150), unguided and
-// RE-GUID with the default crossfade, and unguided without it. -> {row: {frameN_ms, p50_ms, p99_ms}}
-nlohmann::json bench_stream_latency(const std::shared_ptr<StreamEngine>& engine, const torch::Tensor& actor,
-                                    const BenchFlags& f) {
-  const int64_t T = actor.size(0);
-  nlohmann::json out;
-  std::printf(
-      "streaming, 1 session, %d steps, context %lld frames (frames past it slide: the oldest half out; fade: frames "
-      "of crossfade before a slide, two passes each)\n",
-      5, (long long)engine->run().config.train.clip_frames);
-  std::printf("%-16s %10s %10s %10s %10s %10s\n", "guidance, fade", "frame 10", "frame 60", "frame 150", "p50", "p99");
-  const int64_t fade = StreamOptions{}.fade;
-  for (const auto& [guidance, fade_frames] :
-       std::vector<std::pair<std::string, int64_t>>{{"none", fade}, {"re-guid", fade}, {"none", 0}}) {
-    StreamOptions o;
-    o.generate.guidance.kind = parse_guidance(guidance);
-    o.fade = fade_frames;
-    const std::string row = guidance + (fade_frames == fade ? "" : "_fade" + std::to_string(fade_frames));
-    std::vector<std::vector<double>> at(T);
-    std::vector<double> all;
-    for (int r = 0; r < (f.quick ? 2 : 5); ++r) {
-      Reactor reactor(engine, o);
-      for (int64_t h = 0; h < T; ++h) {
-        auto t0 = Clock::now();
-        reactor.push(actor[h]);
-        const double ms = 1e3 * since(t0);
-        if (r > 0) {  // the first session warms up
-          at[h].push_back(ms);
-          all.push_back(ms);
-        }
-      }
-    }
-    std::printf("%-16s", (guidance + ", " + std::to_string(fade_frames)).c_str());
-    for (int64_t h : kStreamMarks) {
-      std::printf(" %7.2f ms", quantile(at[h - 1], 0.5));
-      out[row]["frame" + std::to_string(h) + "_ms"] = quantile(at[h - 1], 0.5);
-    }
-    std::printf(" %7.2f ms %7.2f ms\n", quantile(all, 0.5), quantile(all, 0.99));
-    out[row]["p50_ms"] = quantile(all, 0.5);
-    out[row]["p99_ms"] = quantile(all, 0.99);
-  }
-  return out;
+// The engines the streaming tables compare, on the same weights: LibTorch ops (forward_streams,
+// the code before the fused pass), the fused pass with fp32 weights, and with int8 weights.
+struct BenchEngine {
+  std::string name;  // "ops fp32", "fused fp32", "fused int8"
+  std::shared_ptr<StreamEngine> engine;
+};
+std::vector<BenchEngine> bench_engines(const ARFlowRun& run) {
+  auto make = [&](bool fused, WeightFormat w) {
+    EngineOptions o;
+    o.fused = fused;
+    o.weights = w;
+    return std::make_shared<StreamEngine>(run, o);
+  };
+  return {{"ops fp32", make(false, WeightFormat::Fp32)},
+          {"fused fp32", make(true, WeightFormat::Fp32)},
+          {"fused int8", make(true, WeightFormat::Int8)}};
 }
 
 // The floor of a streamed frame: every weight matrix read once per step by a matrix-vector product
-// (what one token through G must do), and G's whole single-token pass.
-// -> {mv_floor_ms_per_step, g_one_token_ms_per_step}
-nlohmann::json bench_stream_floor(ARFlowNetImpl& net) {
+// (what one token through G must do), and each engine's G on one token against 30 cached frames.
+// -> {mv_floor_ms_per_step, weight_mb, g_one_token_ms_per_step: {engine: ms}}
+nlohmann::json bench_stream_floor(const std::vector<BenchEngine>& engines) {
   std::vector<torch::Tensor> weights, inputs;
-  for (const auto& p : net.named_parameters())
-    if (p.value().dim() == 2 && p.key().find("label_embedding") == std::string::npos) {
+  double bytes = 0;
+  for (const auto& p : engines[0].engine->net().named_parameters())
+    if (p.value().dim() == 2 && p.key().find("label_embedding") == std::string::npos &&
+        p.key().find("time_mlp") == std::string::npos) {
       weights.push_back(p.value());
       inputs.push_back(torch::randn({p.value().size(1)}));
+      bytes += double(p.value().numel()) * 4;
     }
   const double mv_ms = 1e3 * median_seconds(
                                  [&] {
                                    for (size_t i = 0; i < weights.size(); ++i) torch::mv(weights[i], inputs[i]);
                                  },
                                  20);
-  std::vector<KVCache> caches;
-  net.prime(torch::zeros({1}), {}, caches);
+  std::printf("floor: %zu weight matrices (%.1f MB fp32) by mv: %.2f ms per step, x5 = %.1f ms per frame\n",
+              weights.size(), bytes / 1e6, mv_ms, 5 * mv_ms);
+  nlohmann::json out = {{"mv_floor_ms_per_step", mv_ms}, {"weight_mb", bytes / 1e6}};
   auto token = torch::randn({1, 1, kFeatureDim});
-  for (int i = 0; i < 30; ++i) net.forward_streams(token, {&caches});  // 30 frames of history
-  const double g_ms = 1e3 * median_seconds(
-                                [&] {
-                                  net.forward_streams(token, {&caches});
-                                  for (auto& c : caches) c.used -= 1;  // keep the history at 30 frames
-                                },
-                                20);
+  for (const auto& e : engines) {
+    std::vector<KVCache> caches;
+    e.engine->net().prime(torch::zeros({1}), {}, caches);
+    for (int i = 0; i < 30; ++i) e.engine->step(token, {&caches});  // 30 frames of history
+    const double g_ms = 1e3 * median_seconds(
+                                  [&] {
+                                    e.engine->step(token, {&caches});
+                                    for (auto& c : caches) c.used -= 1;  // keep the history at 30 frames
+                                  },
+                                  20);
+    std::printf("  G on one token, %-10s %.2f ms per step (%.2f x the mv floor)\n", e.name.c_str(), g_ms, g_ms / mv_ms);
+    out["g_one_token_ms_per_step"][e.name] = g_ms;
+  }
+  return out;
+}
+
+// Streaming, batch 1, over T frames (actor: [T,56,3]): per-frame latency by frame index, p50 and
+// p99, for each engine, unguided and with the default sampling (RE-GUID + beta), the default
+// context and crossfade. -> {"<engine>, <sampling>": {frameN_ms, p50_ms, p99_ms}, "none": the fused
+// fp32 unguided row (the peer comparison's)}
+nlohmann::json bench_stream_latency(const std::vector<BenchEngine>& engines, const torch::Tensor& actor,
+                                    double floor_ms_per_frame, const BenchFlags& f) {
+  const int64_t T = actor.size(0);
+  nlohmann::json out;
   std::printf(
-      "floor: %zu weight matrices by mv %.2f ms per step (x5 = %.1f ms per frame); G on one token %.2f ms per step\n",
-      weights.size(), mv_ms, 5 * mv_ms, g_ms);
-  return {{"mv_floor_ms_per_step", mv_ms}, {"g_one_token_ms_per_step", g_ms}};
+      "streaming, 1 session, %lld frames, 5 steps, context %lld frames (the oldest half slides out when full; the "
+      "next context warm beside it), crossfade %lld\n",
+      (long long)T, (long long)engines[0].engine->run().config.train.clip_frames, (long long)StreamOptions{}.fade);
+  std::printf("%-30s %9s %9s %9s %9s %9s %8s %9s\n", "engine, sampling", "frame 10", "frame 60", "frame 150", "p50",
+              "p99", "p99/p50", "p50/floor");
+  GenerateOptions unguided;
+  unguided.guidance.kind = GuidanceKind::None;
+  unguided.guidance.beta = 0;
+  const GenerateOptions standard = generate_options(SamplingSettings{}, false);  // re-guid, beta 0.001
+  for (const auto& e : engines)
+    for (const auto& [sampling, generate] :
+         std::vector<std::pair<std::string, GenerateOptions>>{{"none", unguided}, {"re-guid + beta", standard}}) {
+      StreamOptions o;
+      o.generate = generate;
+      std::vector<std::vector<double>> at(T);
+      std::vector<double> all;
+      for (int r = 0; r < (f.quick ? 2 : 4); ++r) {
+        Reactor reactor(e.engine, o);
+        for (int64_t h = 0; h < T; ++h) {
+          auto t0 = Clock::now();
+          reactor.push(actor[h]);
+          const double ms = 1e3 * since(t0);
+          if (r > 0) {  // the first session warms up
+            at[h].push_back(ms);
+            all.push_back(ms);
+          }
+        }
+      }
+      const std::string row = e.name + ", " + sampling;
+      std::printf("%-30s", row.c_str());
+      for (int64_t h : kStreamMarks) {
+        std::printf(" %6.2f ms", quantile(at[h - 1], 0.5));
+        out[row]["frame" + std::to_string(h) + "_ms"] = quantile(at[h - 1], 0.5);
+      }
+      const double p50 = quantile(all, 0.5), p99 = quantile(all, 0.99);
+      std::printf(" %6.2f ms %6.2f ms %8.2f %9.2f\n", p50, p99, p99 / p50, p50 / floor_ms_per_frame);
+      out[row]["p50_ms"] = p50;
+      out[row]["p99_ms"] = p99;
+      out[row]["p50_over_floor"] = p50 / floor_ms_per_frame;
+    }
+  out["none"] = out["fused fp32, none"];
+  std::printf("\n");
+  return out;
 }
 
 // Streaming without the cache: frames 1..h sampled again at every frame h, unguided (G: the net).
@@ -320,29 +355,37 @@ nlohmann::json bench_stream_naive(const Predictor& G, int64_t max_frames, int re
   return out;
 }
 
-// 16 sessions at once through push_batch, unguided (actor: [T,56,3]). -> {frames_per_s, p50_ms, p99_ms}
-nlohmann::json bench_push_batch(const std::shared_ptr<StreamEngine>& engine, const torch::Tensor& actor,
+// 16 sessions at once through push_batch, unguided, for each engine (actor: [T,56,3]).
+// -> {engine: {frames_per_s, p50_ms, p99_ms}}
+nlohmann::json bench_push_batch(const std::vector<BenchEngine>& engines, const torch::Tensor& actor,
                                 const BenchFlags& f) {
   const int S = 16;
-  std::vector<std::unique_ptr<Reactor>> sessions;
-  std::vector<Reactor*> refs;
-  for (int s = 0; s < S; ++s) {
-    sessions.push_back(std::make_unique<Reactor>(engine, StreamOptions{}));
-    refs.push_back(sessions.back().get());
-  }
   const int64_t frames = f.quick ? 30 : 90;
-  std::vector<double> ms;
-  auto t_all = Clock::now();
-  for (int64_t h = 0; h < frames; ++h) {
-    auto t0 = Clock::now();
-    Reactor::push_batch(refs, actor[h].unsqueeze(0).expand({S, kNumRows, 3}).contiguous());
-    ms.push_back(1e3 * since(t0));
+  std::printf("%d sessions with push_batch, %lld frames each, unguided\n%-12s %12s %12s %12s\n", S, (long long)frames,
+              "engine", "frames/s", "p50 push", "p99 push");
+  nlohmann::json out;
+  for (const auto& e : engines) {
+    std::vector<std::unique_ptr<Reactor>> sessions;
+    std::vector<Reactor*> refs;
+    StreamOptions o;
+    o.generate.guidance.beta = 0;
+    for (int s = 0; s < S; ++s) {
+      sessions.push_back(std::make_unique<Reactor>(e.engine, o));
+      refs.push_back(sessions.back().get());
+    }
+    std::vector<double> ms;
+    auto t_all = Clock::now();
+    for (int64_t h = 0; h < frames; ++h) {
+      auto t0 = Clock::now();
+      Reactor::push_batch(refs, actor[h].unsqueeze(0).expand({S, kNumRows, 3}).contiguous());
+      ms.push_back(1e3 * since(t0));
+    }
+    const double fps = double(S * frames) / since(t_all);
+    std::printf("%-12s %12.0f %9.1f ms %9.1f ms\n", e.name.c_str(), fps, quantile(ms, 0.5), quantile(ms, 0.99));
+    out[e.name] = {{"frames_per_s", fps}, {"p50_ms", quantile(ms, 0.5)}, {"p99_ms", quantile(ms, 0.99)}};
   }
-  const double fps = double(S * frames) / since(t_all);
-  std::printf(
-      "%d sessions with push_batch, %lld frames each, unguided: %.0f frames/s, per push p50 %.1f ms, p99 %.1f ms\n\n",
-      S, (long long)frames, fps, quantile(ms, 0.5), quantile(ms, 0.99));
-  return {{"frames_per_s", fps}, {"p50_ms", quantile(ms, 0.5)}, {"p99_ms", quantile(ms, 0.99)}};
+  std::printf("\n");
+  return out;
 }
 
 // Offline sampling, batch 64 x 60, unguided, at 2, 5, 10 (and with --full 100) steps.
@@ -450,17 +493,20 @@ void run_bench(const BenchFlags& f) {
     return;
   }
   const ARFlowRun run = bench_run(f);
-  auto engine = std::make_shared<StreamEngine>(run);
-  ARFlowNetImpl& net = engine->net();
+  ARFlowNetImpl& net = *run.net;
+  net.eval();
   out["config"] = run.config.name;
   out["parameters"] = net.parameter_count();
   const Predictor G = [&net](const torch::Tensor& x, const torch::Tensor& t) { return net.forward(x, t); };
-  const auto actor = synthetic_actor(kStreamMarks.back());
+  const auto actor = synthetic_actor(300);
+  const auto engines = bench_engines(run);
 
-  out["stream"] = bench_stream_latency(engine, actor, f);
-  out["stream"].update(bench_stream_floor(net));
+  const auto floor = bench_stream_floor(engines);
+  out["stream"] = bench_stream_latency(engines, actor, 5 * floor["mv_floor_ms_per_step"].get<double>(), f);
+  out["stream"].update(floor);
   out["stream"]["naive"] = bench_stream_naive(G, run.config.model.max_frames, reps);
-  out["push_batch16"] = bench_push_batch(engine, actor, f);
+  out["push_batch16"] = bench_push_batch(engines, actor, f);
+  if (f.stream_only) return write_bench_json(f, out);
   out["offline"] = bench_offline(G, net, f, reps, m);
   bench_generation_by_steps(models_by_steps(f, &run), f, reps, out);
   out.update(bench_training_step(run.config, net, reps, m));
@@ -490,6 +536,8 @@ void register_bench_commands(CLI::App& app, Commands& commands) {
                   "the PyTorch peer script (../shared/peers/arflow_ref.py), run when python3-torch is installed");
   sub->add_option("--json", f->json, "also write every number to this JSON file");
   sub->add_flag("--quick", f->quick, "one timed repetition instead of three, fewer frames (a smoke run)");
+  sub->add_flag("--stream-only", f->stream_only,
+                "only the streaming sections: the floor, per-frame latency and the sessions of push_batch");
   sub->add_flag("--full", f->full, "also time 100-step sampling, offline and by steps (minutes with the paper config)");
   commands.push_back({sub, [f] { run_bench(*f); }});
 }

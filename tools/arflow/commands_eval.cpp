@@ -244,9 +244,10 @@ void run_eval(const EvalFlags& f) {
   if (f.per_actor == 1) fail("--per-actor", "needs 2 or more partners of each person to measure their spread (0: off)");
   if (f.per_actor > 0 && (!f.recognizer.empty() || !f.roles.empty()))
     fail("--per-actor", "is measured on the joint descriptors: use it without --recognizer and --roles");
+  if (!f.roles.empty() && f.sampling.weights != "fp32") fail("--weights", "int8 is not available with --roles yet");
   if (!f.roles.empty()) return run_role_eval(f, g, skeleton);
   if (!f.role_classifier.empty()) fail("--role-classifier", "needs --roles auto");
-  auto model = load_model(f.model, f.device);
+  auto model = load_model(f.model, f.device, parse_weight_format(f.sampling.weights));
   fit_sampling_to_model(g, f.sampling, model->config(), f.model);
   if (f.recognizer.empty()) {
     if (!f.features.empty()) fail("--features", "needs --recognizer (the features are the recognizer's)");
@@ -350,13 +351,10 @@ void register_eval_commands(CLI::App& app, Commands& commands) {
     add_seed_flag(sub, f->seed);
     add_skip_bad_flag(sub, f->skip_bad, "--data and --train-data");
     add_smplx_flag(sub, f->smplx, "for the FK of guidance and of the metrics");
-    sub->add_option("--roles", f->roles,
-                    "Tab. B.6 on role-switching sequences (--data roles_test.h5): person A given, its partner "
-                    "generated with the direction of the role classifier's state (auto), or forward / reverse only "
-                    "(the baseline: forward only); --samples = test sequences (default all)")
-        ->check(CLI::IsMember({"auto", "forward", "reverse"}));
-    sub->add_option("--role-classifier", f->role_classifier,
-                    "role classifier run folder (arflow recognizer train --roles), for --roles auto");
+    add_role_flags(sub, f->roles, f->role_classifier,
+                   "Tab. B.6 on role-switching sequences (--data roles_test.h5): person A given, its partner "
+                   "generated with the direction of the role classifier's state (auto), or forward / reverse only "
+                   "(the baseline: forward only); --samples = test sequences (default all)");
     commands.push_back({sub, [f] { run_eval(*f); }});
   }
 }

@@ -154,9 +154,10 @@ void run_sample_with_roles(const SampleFlags& f, const GenerateOptions& options)
 void run_sample(const SampleFlags& f) {
   auto options = generate_options(f.sampling, f.reverse);
   options.skeleton = load_skeleton(f.smplx);
+  if (!f.roles.empty() && f.sampling.weights != "fp32") fail("--weights", "int8 is not available with --roles yet");
   if (!f.roles.empty()) return run_sample_with_roles(f, options);
   if (!f.role_classifier.empty() || !f.roles_out.empty()) fail("--role-classifier", "and --roles-out need --roles");
-  auto model = load_model(f.model, f.device);
+  auto model = load_model(f.model, f.device, parse_weight_format(f.sampling.weights));
   fit_sampling_to_model(options, f.sampling, model->config(), f.model);
   const int classes = model->config().model.num_classes;
   if (classes > 0 && (f.label < 0 || f.label >= classes))
@@ -265,14 +266,10 @@ void register_sample(CLI::App& app, Commands& commands) {
   add_device_flag(sub, f->device);
   add_seed_flag(sub, f->seed, "fixes the random numbers of --beta: same seed, same output");
   add_smplx_flag(sub, f->smplx, "for the FK of guidance");
-  sub->add_option(
-         "--roles", f->roles,
-         "role switching (paper App. B.5): the given person (the pair's channels 0:3) may act or react; auto: a role "
-         "classifier's state picks, per frame, forward (it acts: generate the reaction) or reverse (it reacts: "
-         "generate the action), joined without a jump; forward / reverse: one direction; streamed, so any length")
-      ->check(CLI::IsMember({"auto", "forward", "reverse"}));
-  sub->add_option("--role-classifier", f->role_classifier,
-                  "role classifier run folder (arflow recognizer train --roles), for --roles auto");
+  add_role_flags(sub, f->roles, f->role_classifier,
+                 "the given person (the pair's channels 0:3) may act or react; auto: a role classifier's state picks, "
+                 "per frame, forward (it acts: generate the reaction) or reverse (it reacts: generate the action), "
+                 "joined without a jump; forward / reverse: one direction; streamed, so any length");
   sub->add_option("--roles-out", f->roles_out,
                   "with --roles: also write the direction of each frame, .npy [T] int64 (0 forward, 1 reverse)");
   commands.push_back({sub, [f] { run_sample(*f); }});

@@ -37,6 +37,13 @@ inline void add_seed_flag(CLI::App* sub, uint64_t& seed,
                           const std::string& fixes = "fixes the random numbers: same seed, same output") {
   sub->add_option("--seed", seed, "random seed: " + fixes);
 }
+// --roles auto|forward|reverse (what: how this command uses them) and --role-classifier RC.
+inline void add_role_flags(CLI::App* sub, std::string& roles, std::string& role_classifier, const std::string& what) {
+  sub->add_option("--roles", roles, "role switching (paper App. B.5, docs/roles.md): " + what)
+      ->check(CLI::IsMember({"auto", "forward", "reverse"}));
+  sub->add_option("--role-classifier", role_classifier,
+                  "role classifier run folder (arflow recognizer train --roles), for --roles auto");
+}
 inline void add_skip_bad_flag(CLI::App* sub, bool& skip_bad, const std::string& what = "the dataset") {
   sub->add_flag("--skip-bad", skip_bad, "skip corrupt sequences of " + what + " with a warning instead of failing");
 }
@@ -90,9 +97,15 @@ inline DistributedOptions distributed_or_launch(const DistributedFlags& f) {
 // How a trained model generates: sample, eval and stream. The values and their defaults are the
 // library's SamplingSettings (generate.h); the options tell a default from a given value.
 struct SamplingFlags : SamplingSettings {
+  std::string weights = "fp32";  // --weights (model.h's WeightFormat)
   CLI::Option *guidance_flag = nullptr, *beta_flag = nullptr, *beta_correlation_flag = nullptr;
 };
 inline void add_sampling_flags(CLI::App* sub, SamplingFlags& f) {
+  sub->add_option("--weights", f.weights,
+                  "G's weights: fp32 as trained, or int8: each linear layer rounded per output row (streaming reads "
+                  "the int8 bytes, a quarter of fp32's; offline sampling computes the same rounded model in fp32)")
+      ->check(CLI::IsMember({"fp32", "int8"}))
+      ->capture_default_str();
   sub->add_option("--steps", f.steps, "Euler steps = network evaluations (the paper uses 5)")
       ->check(CLI::Range(1, 1000));
   f.guidance_flag = sub->add_option("--guidance", f.guidance,

@@ -13,6 +13,7 @@
 
 #include "arflow/config.h"
 #include "arflow/guidance.h"
+#include "arflow/model.h"
 #include "arflow/pair_layout.h"
 #include "arflow/sampler.h"
 
@@ -59,8 +60,10 @@ class PartnerModel {
 };
 
 // Loads RUN/config.json + RUN/model.pt (the EMA weights when the run has them) for the method the
-// config names. UserError "<dir>/...: ..." for a missing/corrupt run or an unknown method.
-std::unique_ptr<PartnerModel> load_model(const std::string& dir, const std::string& device = "cpu");
+// config names. UserError "<dir>/...: ..." for a missing/corrupt run or an unknown method. weights:
+// int8 rounds an ARFlow run's weights (use_weight_format, model.h; UserError for a baseline run).
+std::unique_ptr<PartnerModel> load_model(const std::string& dir, const std::string& device = "cpu",
+                                         WeightFormat weights = WeightFormat::Fp32);
 
 // Writes the sampling weights of run `dir` to `out` as a run folder of its own: config.json and
 // model.pt holding the EMA weights (or the weights, for a run without EMA) as its only module, with

@@ -27,6 +27,11 @@ struct KVCache {
   int64_t length() const { return used; }
   // k_new, v_new: [B,H,L,dh]
   void append(const torch::Tensor& k_new, const torch::Tensor& v_new);
+  // Room for `extra` more tokens without reallocating (grows as append does); the storage must
+  // exist (one append done).
+  void reserve(int64_t extra);
+  // A new cache of the first `tokens` tokens of this one, with room for `capacity` in all.
+  KVCache prefix(int64_t tokens, int64_t capacity) const;
   torch::Tensor keys() const { return k.narrow(2, 0, used); }    // [B,H,used,dh]
   torch::Tensor values() const { return v.narrow(2, 0, used); }  // [B,H,used,dh]
   void clear() { used = 0; }
@@ -98,9 +103,10 @@ struct ARFlowNetImpl : torch::nn::Module {
   // undefined, x: [S,L,336] (L may be 0).
   void start_streams(const torch::Tensor& t, const torch::Tensor& labels, const torch::Tensor& x,
                      const std::vector<std::vector<KVCache>*>& streams);
-  // One new frame for each of S independent streams at once (the streaming engine's push_batch):
-  // x_new: [S,1,336]; streams[s] = stream s's per-layer caches of batch 1, primed (z in them), of
-  // any lengths. Linear layers run once for all S rows; attention per stream. -> [S,1,336] heads.
+  // One new token for each of S rows at once (the streaming engine's push_batch): x_new: [S,1,336];
+  // streams[s] = row s's per-layer caches of batch 1, primed (z in them), of any lengths. Linear
+  // layers run once for all S rows; attention per row. Rows may share a stream: they are then that
+  // stream's next tokens in row order (each sees the ones before it). -> [S,1,336] heads.
   Prediction forward_streams(const torch::Tensor& x_new, const std::vector<std::vector<KVCache>*>& streams);
 
   // The token z: timestep embedding (+ label embedding): t: [B], labels: [B] or undefined -> [B,1,d]
@@ -123,5 +129,22 @@ struct ARFlowNetImpl : torch::nn::Module {
   torch::Tensor positions;  // [max_frames+1, d] buffer
 };
 TORCH_MODULE(ARFlowNet);
+
+// How G's weights are held for sampling: as trained (fp32), or the Transformer layers' linear
+// weights rounded to int8 per output row (symmetric: scale = max |w_row| / 127), which the
+// one-token pass of the streaming engine reads as int8 (a quarter of the bytes). The input
+// projection and the heads stay fp32: rounding them too tripled the reaction's change
+// (docs/streaming.md, "Int8 weights").
+enum class WeightFormat { Fp32, Int8 };
+WeightFormat parse_weight_format(const std::string& name);  // "fp32" | "int8"; UserError otherwise
+std::string weight_format_name(WeightFormat format);
+// The int8 rounding of one weight matrix [out,in] -> {int8 [out,in], scale [out] float}; the
+// weight the int8 model computes with is q * scale (row by row).
+std::pair<torch::Tensor, torch::Tensor> quantize_rows(const torch::Tensor& weight);
+// Int8: replaces every linear weight of the Transformer layers (attention and feed-forward) by its
+// int8 rounding q * scale in place, so that offline sampling and every other path compute the int8
+// model's numbers (in fp32 arithmetic); quantize_rows of a rounded weight gives back the same q.
+// Fp32: nothing. The input projection, the heads and the time embedding stay fp32.
+void use_weight_format(ARFlowNetImpl& net, WeightFormat format);
 
 }  // namespace arflow

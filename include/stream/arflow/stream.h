@@ -3,8 +3,10 @@
 // at once, without the future. Contract (docs/streaming.md says why and how it is measured):
 // - exact: up to the first slide of the context (with a fade: its first crossfade frame) the
 //   output equals offline sampling of the same clip (tests: 1e-4), unguided and with RE-GUID;
-// - bounded: a session keeps at most `context` frames; when full, the oldest half slides out and
-//   the rest is re-encoded, crossfading over `fade` frames so the partner does not jump;
+// - bounded: a session keeps at most `context` frames; when full, the oldest half slides out. The
+//   next context (the frames that stay) is kept warm beside the current one from the moment its
+//   first frame arrives, a token per frame in the same weight pass, so a slide costs no extra
+//   frame time; the output crossfades into it over `fade` frames so the partner does not jump;
 // - threads: one StreamEngine (read-only weights) serves sessions on several threads at once; a
 //   Reactor is used by one thread at a time (push_batch: by the calling thread).
 #include <cstdint>
@@ -20,6 +22,8 @@
 #include "arflow/model.h"
 
 namespace arflow {
+
+class TokenPass;  // the fused one-token pass (src/model/token_pass.h)
 
 struct StreamOptions {
   // steps, reverse (given the reaction, generate the action), x0_from_head, skeleton and guidance:
@@ -37,16 +41,31 @@ struct StreamOptions {
 // slope at both ends (the slide's crossfade here, the role switch's in roles.h).
 double crossfade_weight(int64_t k, int64_t n);
 
+// How an engine runs G on the new token of each frame.
+struct EngineOptions {
+  WeightFormat weights = WeightFormat::Fp32;  // int8: the engine's own copy of G, rounded (model.h)
+  // The fused one-token pass (CPU; docs/streaming.md); false: LibTorch ops (forward_streams), the
+  // reference the fused pass is tested and timed against.
+  bool fused = true;
+};
+
 // One loaded model, shared by sessions.
 class StreamEngine {
  public:
-  explicit StreamEngine(ARFlowRun run);
-  static std::shared_ptr<StreamEngine> load(const std::string& dir, const std::string& device = "cpu");
+  explicit StreamEngine(ARFlowRun run, const EngineOptions& options = {});
+  static std::shared_ptr<StreamEngine> load(const std::string& dir, const std::string& device = "cpu",
+                                            const EngineOptions& options = {});
   const ARFlowRun& run() const { return run_; }
   ARFlowNetImpl& net() const { return *run_.net; }
+  const EngineOptions& options() const { return options_; }
+  // G on one new token per row: x [R,1,336], streams[r] row r's per-layer caches (rows of one
+  // stream in order, as forward_streams) -> the heads [R,1,336].
+  Prediction step(const torch::Tensor& x, const std::vector<std::vector<KVCache>*>& streams) const;
 
  private:
   ARFlowRun run_;
+  EngineOptions options_;
+  std::shared_ptr<const TokenPass> pass_;  // the fused pass, or null
 };
 
 class Reactor {
@@ -69,25 +88,25 @@ class Reactor {
   const StreamOptions& options() const { return options_; }
 
  private:
+  struct FrameRows;
+  void before_frame(const torch::Tensor& frame);  // frame [1,56,3]: start, slide, start the next context
   void start(const torch::Tensor& frame);         // frame: [4], the clip frame (pair_layout.h)
-  void before_frame(const torch::Tensor& frame);  // frame [1,56,3]: start, slide, begin the fade
+  void start_next_context();                      // z's keys and values of every step, copied
   void slide();
-  void begin_fade();
+  bool fading() const;         // the next context runs its own pass and the output crossfades into it
   double fade_weight() const;  // the next context's share of this frame's output (0 outside a fade)
   int64_t drop() const;        // frames a slide drops: context/2
-  // Every step's caches from z and the held frames' states from token `first` on.
-  void encode(std::vector<std::vector<KVCache>>& caches, int64_t first);
-  // The N Euler steps of one frame for `sessions` over their current (or, with incoming, their
-  // next) contexts' caches: x_start [S,1,336] -> the final x [S,1,336] and the state at each step
-  // [S,N,336]; each step's token joins those caches. beta's noise: without `rows`, each session
-  // draws its own rows, continuing its beta_noise_ (correlate_in_time), and every draw [S,...] is
-  // appended to `drawn`; with rows [S'] (int64, CPU:
-  // these sessions' rows in that first pass) the draws are replayed, so both passes of a
-  // crossfade see the same noise and the generators advance as without one.
+  int64_t pending() const;     // held frames the next context has not seen yet (0, or 1 after an odd slide)
+  // The N Euler steps of one frame for `sessions`: x_start [S,1,336] -> the output x [S,1,336]
+  // (crossfaded where fading) and each session's state at each step [S,N,336], the token its
+  // caches now hold. Each step is one pass of G over every row: each session's frame against its
+  // current context, and where a next context is warm, the frame (its own trajectory in a fade;
+  // else the current context's state) and any pending held frames against that one. beta's noise:
+  // each session draws its own rows once per step, continuing its beta_noise_ (correlate_in_time);
+  // the draws [S,1,336] per step are appended to `drawn`; a fade's second trajectory sees the same.
   static std::pair<torch::Tensor, torch::Tensor> run_steps(const std::vector<Reactor*>& sessions,
-                                                           const torch::Tensor& x_start, bool incoming,
-                                                           std::vector<torch::Tensor>& drawn,
-                                                           const torch::Tensor& rows = {});
+                                                           const torch::Tensor& x_start,
+                                                           std::vector<torch::Tensor>& drawn);
   torch::Tensor labels() const;  // [1] or undefined
 
   std::shared_ptr<const StreamEngine> engine_;
@@ -96,7 +115,7 @@ class Reactor {
   int64_t context_ = 0, pushed_ = 0, fade_ = 0;
   torch::Tensor frame_;                         // [4] the clip frame of the first frame pushed
   std::vector<std::vector<KVCache>> caches_;    // [step][layer]
-  std::vector<std::vector<KVCache>> incoming_;  // [step][layer] the next context during a fade, else empty
+  std::vector<std::vector<KVCache>> incoming_;  // [step][layer] the next context once warm, else empty
   std::deque<torch::Tensor> tokens_;            // per held frame: its state at every step [N,336]
   at::Generator generator_;
   std::vector<torch::Tensor> beta_noise_;  // [step] the last frame's noise of beta [1,1,336] (beta_correlation)
