@@ -215,7 +215,6 @@ struct Reactor::FrameRows {
     int64_t held;  // index into tokens_ of a pending frame, or -1: this frame (in the current context's state)
   };
   std::vector<Extra> extra;
-  int64_t rows() const { return int64_t(fading.size() + extra.size()); }
 
   explicit FrameRows(const std::vector<Reactor*>& sessions) {
     for (int64_t s = 0; s < int64_t(sessions.size()); ++s) {
@@ -245,8 +244,7 @@ struct Reactor::FrameRows {
       rows.push_back(e.held < 0 ? x.narrow(0, e.session, 1) : r.tokens_[e.held].narrow(0, n, 1).unsqueeze(0));
       streams.push_back(&sessions[e.session]->incoming_[n]);
     }
-    auto all = torch::cat(rows);  // extra rows after the advancing ones; each stream's rows stay in order
-    return all;
+    return torch::cat(rows);  // extra rows after the advancing ones; each stream's rows stay in order
   }
 };
 
@@ -287,7 +285,7 @@ std::pair<torch::Tensor, torch::Tensor> Reactor::run_steps(const std::vector<Rea
   const int64_t advancing = x.size(0);
   for (int n = 0; n < o.steps; ++n) {
     auto p = first.engine_->step(frame_rows.inputs(sessions, n, x, streams), streams);
-    if (frame_rows.rows() > int64_t(frame_rows.fading.size()))  // the extra rows only extend their caches
+    if (!frame_rows.extra.empty())  // the extra rows only extend their caches
       for (auto* head : {&p.x1_hat, &p.x0_hat, &p.v})
         if (head->defined()) *head = head->narrow(0, 0, advancing);
     StepState st;
