@@ -16,6 +16,7 @@ option(ARFLOW_WITH_SYNTH "The synthetic interaction benchmark generator (Eigen3)
 option(ARFLOW_WITH_PNG "PNG pictures (libpng)" ON)
 option(ARFLOW_WITH_GIF "Animated GIFs (giflib)" ON)
 option(ARFLOW_WITH_DISTRIBUTED "Data-parallel training on LibTorch's c10d (Gloo; NCCL with a CUDA LibTorch): needs the gloo headers" ON)
+option(ARFLOW_WITH_SERVE "arflow serve: the reaction service over HTTP and WebSocket (Boost.Beast, header-only, libboost-dev)" ON)
 option(ARFLOW_BUILD_CLI "Build the arflow command line (needs CLI11)" ON)
 option(ARFLOW_WITH_PYTHON "The Python package arflow, build/python/arflow (pybind11, Debian's python3-torch)" ON)
 option(ARFLOW_BUILD_TESTS "Build the GoogleTest suite" ON)
@@ -100,6 +101,16 @@ add_library(arflow INTERFACE)
 target_link_libraries(arflow INTERFACE arflow_train arflow_eval)
 add_library(arflow::arflow ALIAS arflow)
 set(ARFLOW_LAYERS common motion data physics io run model flow train stream eval)
+if(ARFLOW_WITH_SERVE)
+  # The reaction service sits on stream. Beast and Asio are header-only and stay inside its sources
+  # (serve.h does not include them), so a user of the installed library needs no Boost.
+  find_package(Boost 1.70 REQUIRED)
+  arflow_layer(serve stream src/serve/session_options.cpp src/serve/batcher.cpp src/serve/server.cpp)
+  target_link_libraries(arflow_serve PRIVATE $<BUILD_INTERFACE:Boost::boost>)
+  target_compile_definitions(arflow_serve PUBLIC ARFLOW_WITH_SERVE=1)
+  target_link_libraries(arflow INTERFACE arflow_serve)
+  list(APPEND ARFLOW_LAYERS serve)
+endif()
 
 # The HTML viewer's script (three.js + web/src/viewer.js, built by `make web`, checked in) is
 # compiled into the library so that `arflow render --out X.html` needs no files at run time.
@@ -165,7 +176,8 @@ if(ARFLOW_BUILD_CLI)
   add_executable(arflow_cli tools/arflow/main.cpp tools/arflow/commands_motion.cpp
                             tools/arflow/commands_data.cpp tools/arflow/commands_model.cpp
                             tools/arflow/commands_stream.cpp tools/arflow/commands_bench.cpp
-                            tools/arflow/commands_eval.cpp tools/arflow/launcher.cpp)
+                            tools/arflow/commands_eval.cpp tools/arflow/commands_serve.cpp
+                            tools/arflow/launcher.cpp)
   set_target_properties(arflow_cli PROPERTIES OUTPUT_NAME arflow
                         RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   target_link_libraries(arflow_cli PRIVATE arflow CLI11::CLI11 nlohmann_json::nlohmann_json)

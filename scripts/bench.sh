@@ -28,3 +28,7 @@ done
 echo
 echo "== bench/data_parallel.sh"
 "$(dirname "$0")/../bench/data_parallel.sh" "$build"
+# The reaction service under load: N clients at 30 fps on loopback, small and paper configs (docs/serving.md).
+echo
+echo "== bench/serve_load.sh"
+"$(dirname "$0")/../bench/serve_load.sh" "$build"

@@ -24,6 +24,8 @@ PACKAGES=(
   clang libfuzzer-14-dev  # make fuzz: libFuzzer harnesses with ASan + UBSan (fuzz/)
   clang-format            # the format check (scripts/check-format.sh, .clang-format)
   libgloo-dev             # the headers of c10d's Gloo process group (arflow train --nproc; the code is in libtorch)
+  libboost-dev            # arflow serve: Boost.Beast (HTTP, WebSocket) and Asio, header-only
+  python3-websockets python3-pil  # arflow serve's tests and load benchmark (the client; reading screenshots)
 )
 # node + npm for web/ (three.js: the viewer's bundle and the BVH test's reader). The machines
 # ship Node.js 20 and npm; Debian's packages only where they are missing.

@@ -73,6 +73,19 @@ if(TARGET arflow_python AND TARGET arflow_cli AND ARFLOW_WITH_HDF5 AND ARFLOW_WI
                        TIMEOUT ${ARFLOW_TEST_TIMEOUT})
 endif()
 
+# arflow serve through the real binary on loopback (tests/serve/, docs/serving.md): the WebSocket
+# protocol against arflow stream, 16 concurrent sessions, the limits, SIGTERM, and the live page in
+# headless Chromium. Python's websockets (Debian's python3-websockets) is the client.
+if(ARFLOW_WITH_SERVE AND TARGET arflow_cli AND ARFLOW_WITH_HDF5 AND ARFLOW_WITH_SYNTH)
+  if(NOT ARFLOW_PYTHON)
+    set(ARFLOW_PYTHON /usr/bin/python3)
+  endif()
+  add_test(NAME Serve.WebSocket COMMAND ${ARFLOW_PYTHON} -m pytest -q -p no:cacheprovider
+                                        ${CMAKE_CURRENT_SOURCE_DIR}/serve)
+  set_tests_properties(Serve.WebSocket PROPERTIES TIMEOUT ${ARFLOW_TEST_TIMEOUT} ENVIRONMENT
+                       "ARFLOW_BINARY=$<TARGET_FILE:arflow_cli>;ARFLOW_SOURCE_DIR=${PROJECT_SOURCE_DIR};OMP_NUM_THREADS=1")
+endif()
+
 # A C++ user of the installed library (tests/install_consumer/): install into a scratch prefix,
 # find_package(arflow), link arflow::arflow, sample from models/synth-small. In the full build (the
 # package then needs every optional dependency it was built with); not under the sanitizers, whose

@@ -36,6 +36,9 @@ std::string read_file_bytes(const std::string& path) {
 void require_readable(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) fail_open(path, errno);
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))  // opens on Linux, then fails at the first read
+    fail(path, "is a folder, not a file");
 }
 
 bool ends_with(const std::string& text, const std::string& suffix) {

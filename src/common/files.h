@@ -7,7 +7,8 @@ namespace arflow {
 
 // Reads the whole file; UserError "<path>: cannot open (...)" when it is missing or unreadable.
 std::string read_file_bytes(const std::string& path);
-// UserError "<path>: cannot open (...)" unless the file exists and can be read.
+// UserError "<path>: cannot open (...)" unless the file exists and can be read, "<path>: is a folder, not a
+// file" for a folder.
 void require_readable(const std::string& path);
 
 // Whether `text` ends with `suffix` (file extensions: ends_with(path, ".bvh")).

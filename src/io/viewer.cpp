@@ -53,18 +53,51 @@ std::string script_safe(const std::string& json) {
   return out;
 }
 
+nlohmann::json skeleton_data(const std::string& title, double fps) {  // what both pages draw with
+  return {{"title", title},
+          {"fps", fps},
+          {"parents", kParents},
+          {"radii", kCapsuleRadius},
+          {"colors", {{"actor", hex(kActorBlue)}, {"reactor", hex(kReactorGreen)}}},
+          {"arflow", ARFLOW_VERSION}};
+}
+
+// The page: `data` as JSON, then the bundle, which builds the page from it (web/src/main.js).
+std::string page_html(const nlohmann::json& data) {
+  return "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+         "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
+         "<meta name=\"generator\" content=\"arflow " ARFLOW_VERSION
+         "\">\n<title>arflow</title>\n</head>\n<body>\n"
+         "<script type=\"application/json\" id=\"arflow-data\">" +
+         script_safe(data.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)) + "</script>\n<script>\n" +
+         kViewerBundle + "\n</script>\n</body>\n</html>\n";
+}
+
 }  // namespace
+
+std::string live_page_html(const std::vector<LiveActor>& actors, const Skeleton& skeleton,
+                           const LivePageSettings& settings) {
+  auto data = skeleton_data(settings.title, settings.fps);
+  data["live"] = {{"steps", settings.steps}, {"re_guid", settings.re_guid}, {"beta", settings.beta}};
+  auto rest = skeleton.rest_joints.to(torch::kFloat32).contiguous();
+  data["rest"] = std::vector<float>(rest.data_ptr<float>(), rest.data_ptr<float>() + rest.numel());
+  data["actors"] = nlohmann::json::array();
+  for (const auto& actor : actors) {
+    auto person = check_motion(actor.person, actor.name).data;
+    if (person.dim() != 3 || person.size(-1) != 3) fail(actor.name, "a live page's actor is one person [T,56,3]");
+    auto c = person.to(torch::kFloat32).contiguous();
+    data["actors"].push_back({{"name", actor.name},
+                              {"frames", c.size(0)},
+                              {"motion", base64(c.data_ptr<float>(), c.numel() * sizeof(float))}});
+  }
+  return page_html(data);
+}
 
 std::string viewer_html(const std::vector<ViewerMotion>& motions, const Skeleton& skeleton, double fps,
                         const std::string& title) {
   if (motions.empty()) fail("viewer", "no motions to show");
-  nlohmann::json data = {{"title", title},
-                         {"fps", fps},
-                         {"parents", kParents},
-                         {"radii", kCapsuleRadius},
-                         {"colors", {{"actor", hex(kActorBlue)}, {"reactor", hex(kReactorGreen)}}},
-                         {"arflow", ARFLOW_VERSION},
-                         {"samples", nlohmann::json::array()}};
+  auto data = skeleton_data(title, fps);
+  data["samples"] = nlohmann::json::array();
   for (const auto& motion : motions) {
     auto pair = check_motion(motion.pair, motion.name).data;
     if (pair.dim() != 3 || pair.size(-1) != 6) fail(motion.name, "the viewer shows pairs [T,56,6]");
@@ -77,13 +110,7 @@ std::string viewer_html(const std::vector<ViewerMotion>& motions, const Skeleton
          {"reactor", joints_base64(joints.select(1, 1))},
          {"penetrating", std::vector<int>(hits.data_ptr<int>(), hits.data_ptr<int>() + hits.numel())}});
   }
-  return "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
-         "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
-         "<meta name=\"generator\" content=\"arflow " ARFLOW_VERSION
-         "\">\n<title>arflow</title>\n</head>\n<body>\n"
-         "<script type=\"application/json\" id=\"arflow-data\">" +
-         script_safe(data.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)) + "</script>\n<script>\n" +
-         kViewerBundle + "\n</script>\n</body>\n</html>\n";
+  return page_html(data);
 }
 
 void write_viewer(const std::string& path, const std::vector<ViewerMotion>& motions, const Skeleton& skeleton,

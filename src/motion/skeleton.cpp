@@ -108,6 +108,55 @@ torch::Tensor index_tensor(const std::vector<int64_t>& v, const torch::Device& d
   return torch::tensor(v, torch::kLong).to(device);
 }
 
+// Forward kinematics in plain loops, for a few CPU frames that need no gradient (a stream step's
+// 1-16: there the level-by-level version's ~110 small LibTorch ops cost more than the arithmetic).
+// The same products in the same order as forward_kinematics: G_j = G_parent R_j, p_j = p_parent +
+// G_parent offset_j, the pelvis at offset_0 + translation. rotations [N,55,3,3], translation [N,3].
+template <typename T>
+FkResult forward_kinematics_loops(const torch::Tensor& offsets_in, const torch::Tensor& rotations_in,
+                                  const torch::Tensor& translation_in) {
+  auto rotations = rotations_in.contiguous(), translation = translation_in.contiguous(),
+       offsets = offsets_in.contiguous();
+  const int64_t N = translation.numel() / 3;
+  auto joints = torch::empty({N, kNumJoints, 3}, rotations.options());
+  auto global = torch::empty({N, kNumJoints, 3, 3}, rotations.options());
+  const T* R = rotations.data_ptr<T>();
+  const T* tr = translation.data_ptr<T>();
+  const T* off = offsets.data_ptr<T>();
+  T* P = joints.data_ptr<T>();
+  T* G = global.data_ptr<T>();
+  for (int64_t n = 0; n < N; ++n, R += kNumJoints * 9, tr += 3, P += kNumJoints * 3, G += kNumJoints * 9) {
+    for (int k = 0; k < 9; ++k) G[k] = R[k];
+    for (int k = 0; k < 3; ++k) P[k] = tr[k] + off[k];
+    for (int j = 1; j < kNumJoints; ++j) {
+      const T* Gp = G + 9 * kParents[j];
+      const T* Pp = P + 3 * kParents[j];
+      const T* Rj = R + 9 * j;
+      const T* o = off + 3 * j;
+      for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 3; ++c)
+          G[9 * j + 3 * r + c] = Gp[3 * r] * Rj[c] + Gp[3 * r + 1] * Rj[3 + c] + Gp[3 * r + 2] * Rj[6 + c];
+        P[3 * j + r] = Pp[r] + (Gp[3 * r] * o[0] + Gp[3 * r + 1] * o[1] + Gp[3 * r + 2] * o[2]);
+      }
+    }
+  }
+  auto sizes = translation_in.sizes().vec();
+  sizes.pop_back();
+  auto joint_sizes = sizes, global_sizes = sizes;
+  joint_sizes.insert(joint_sizes.end(), {kNumJoints, 3});
+  global_sizes.insert(global_sizes.end(), {kNumJoints, 3, 3});
+  return {joints.view(joint_sizes), global.view(global_sizes)};
+}
+
+// Whether forward_kinematics takes the loops: CPU, float or double, no gradient wanted, few frames.
+bool fk_in_loops(const torch::Tensor& rotations, const torch::Tensor& translation) {
+  constexpr int64_t kMostFrames = 64;
+  const bool grad = torch::GradMode::is_enabled() && (rotations.requires_grad() || translation.requires_grad());
+  const auto type = rotations.scalar_type();
+  return !grad && rotations.device().is_cpu() && translation.device().is_cpu() && translation.scalar_type() == type &&
+         (type == torch::kFloat32 || type == torch::kFloat64) && translation.numel() / 3 <= kMostFrames;
+}
+
 }  // namespace
 
 torch::Tensor Skeleton::offsets(torch::ScalarType dtype) const {
@@ -139,8 +188,12 @@ FkResult forward_kinematics(const Skeleton& skeleton, const torch::Tensor& rotat
       translation.sizes().slice(0, translation.dim() - 1) != rotations.sizes().slice(0, rotations.dim() - 3))
     fail("forward_kinematics", "translation must be [...,3] matching rotations " + c10::str(rotations.sizes()) +
                                    ", got " + c10::str(translation.sizes()));
-  const Levels& L = tree_levels();
   auto offsets = skeleton.offsets(rotations.scalar_type()).to(rotations.device());  // [55,3]
+  if (fk_in_loops(rotations, translation))
+    return rotations.scalar_type() == torch::kFloat64
+               ? forward_kinematics_loops<double>(offsets, rotations, translation)
+               : forward_kinematics_loops<float>(offsets, rotations, translation);
+  const Levels& L = tree_levels();
 
   // Level 0: the pelvis.
   auto R_prev = rotations.narrow(-3, 0, 1);                // [...,1,3,3]

@@ -58,20 +58,27 @@ Capsules body_capsules(const torch::Tensor& joints) {
   return capsules_between(joints, parent, child, radius);
 }
 
+const CapsuleTable& collision_capsule_table() {
+  static const CapsuleTable table = [] {
+    CapsuleTable t;
+    for (int j = 1; j < 25; ++j) {
+      t.from.push_back(kParents[j]);
+      t.to.push_back(j);
+      t.radius.push_back(kCapsuleRadius[j]);
+    }
+    for (const char* side : {"left", "right"}) {
+      t.from.push_back(joint_index(std::string(side) + "_wrist"));
+      t.to.push_back(joint_index(std::string(side) + "_middle1"));
+      t.radius.push_back(0.04f);
+    }
+    return t;
+  }();
+  return table;
+}
+
 Capsules collision_capsules(const torch::Tensor& joints) {
-  std::vector<int64_t> parent, child;
-  std::vector<float> radius;
-  for (int j = 1; j < 25; ++j) {
-    parent.push_back(kParents[j]);
-    child.push_back(j);
-    radius.push_back(kCapsuleRadius[j]);
-  }
-  for (const char* side : {"left", "right"}) {
-    parent.push_back(joint_index(std::string(side) + "_wrist"));
-    child.push_back(joint_index(std::string(side) + "_middle1"));
-    radius.push_back(0.04f);
-  }
-  return capsules_between(joints, parent, child, radius);
+  const auto& t = collision_capsule_table();
+  return capsules_between(joints, t.from, t.to, t.radius);
 }
 
 AxisPoints axis_points(const Capsules& c, int k) {

@@ -345,11 +345,89 @@ void check_pair_joints(const torch::Tensor& joints, const torch::Tensor& other, 
          "two [...,T,55,3] of the same shape, got " + c10::str(joints.sizes()) + " and " + c10::str(other.sizes()));
 }
 
+// The distance between segments p1 -> q1 and p2 -> q2 (3 doubles each): segment_segment_distance's
+// closest points (Ericson 5.1.9), case by case.
+double segment_distance(const double* p1, const double* q1, const double* p2, const double* q2) {
+  constexpr double eps = 1e-24;
+  double d1[3], d2[3], r[3];
+  for (int k = 0; k < 3; ++k) d1[k] = q1[k] - p1[k], d2[k] = q2[k] - p2[k], r[k] = p1[k] - p2[k];
+  auto dot = [](const double* x, const double* y) { return x[0] * y[0] + x[1] * y[1] + x[2] * y[2]; };
+  const double a = dot(d1, d1), e = dot(d2, d2), f = dot(d2, r);
+  double s = 0, t = 0;
+  if (a <= eps && e <= eps) {
+    s = t = 0;
+  } else if (a <= eps) {
+    t = std::clamp(f / e, 0.0, 1.0);
+  } else {
+    const double c = dot(d1, r);
+    if (e <= eps) {
+      s = std::clamp(-c / a, 0.0, 1.0);
+    } else {
+      const double b = dot(d1, d2), denom = a * e - b * b;
+      s = denom > 1e-9 * a * e ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
+      t = (b * s + f) / e;
+      if (t < 0) {
+        t = 0, s = std::clamp(-c / a, 0.0, 1.0);
+      } else if (t > 1) {
+        t = 1, s = std::clamp((b - c) / a, 0.0, 1.0);
+      }
+    }
+  }
+  double gap = 0;
+  for (int k = 0; k < 3; ++k) {
+    const double g = p1[k] + s * d1[k] - p2[k] - t * d2[k];
+    gap += g * g;
+  }
+  return std::sqrt(gap);
+}
+
+// penetration_frames of a few CPU frames in plain loops (a stream step's 1-16: there the tensor
+// version's ~40 small LibTorch ops cost more than the 26 x 26 segment distances). The same test,
+// without the bounding spheres that only prune it. joints, other: [N,55,3] -> frames [N] bool.
+template <typename T>
+torch::Tensor penetration_frames_loops(const torch::Tensor& joints_in, const torch::Tensor& other_in, double reach) {
+  auto joints = joints_in.contiguous(), other = other_in.contiguous();
+  const int64_t N = joints.numel() / (kNumJoints * 3);
+  auto frames = torch::zeros({N}, torch::kBool);
+  bool* hit = frames.data_ptr<bool>();
+  const auto& table = collision_capsule_table();
+  const size_t C = table.from.size();
+  std::vector<double> ends(4 * C * 3);  // per person, per capsule: start, end
+  for (int64_t n = 0; n < N; ++n) {
+    for (int person = 0; person < 2; ++person) {
+      const T* J = (person ? other : joints).template data_ptr<T>() + n * kNumJoints * 3;
+      for (size_t c = 0; c < C; ++c)
+        for (int k = 0; k < 3; ++k) {
+          ends[((2 * person) * C + c) * 3 + k] = J[table.from[c] * 3 + k];
+          ends[((2 * person + 1) * C + c) * 3 + k] = J[table.to[c] * 3 + k];
+        }
+    }
+    const double* mine = ends.data();
+    const double* theirs = ends.data() + 2 * C * 3;
+    for (size_t i = 0; i < C && !hit[n]; ++i)
+      for (size_t j = 0; j < C && !hit[n]; ++j)
+        hit[n] = segment_distance(mine + i * 3, mine + (C + i) * 3, theirs + j * 3, theirs + (C + j) * 3) -
+                     table.radius[i] - table.radius[j] <
+                 reach;
+  }
+  return frames;
+}
+
 }  // namespace
 
 torch::Tensor penetration_frames(const torch::Tensor& joints, const torch::Tensor& other, double zeta) {
   check_pair_joints(joints, other, "penetration_frames");
   torch::NoGradGuard no_grad;
+  constexpr int64_t kMostFramesInLoops = 64;
+  const auto type = joints.scalar_type();
+  if (joints.device().is_cpu() && other.device().is_cpu() && other.scalar_type() == type &&
+      (type == torch::kFloat32 || type == torch::kFloat64) && joints.numel() / (kNumJoints * 3) <= kMostFramesInLoops) {
+    auto sizes = joints.sizes().vec();
+    sizes.resize(sizes.size() - 2);
+    auto frames = type == torch::kFloat64 ? penetration_frames_loops<double>(joints, other, zeta * kPenetrationUnit)
+                                          : penetration_frames_loops<float>(joints, other, zeta * kPenetrationUnit);
+    return frames.reshape(sizes);
+  }
   auto flat = [](const torch::Tensor& x) { return collision_capsules(x.reshape({-1, kNumJoints, 3})); };
   auto frames = torch::zeros({joints.numel() / (kNumJoints * 3)}, torch::dtype(torch::kBool).device(joints.device()));
   auto candidates = reach_candidates(flat(joints), flat(other), zeta * kPenetrationUnit);

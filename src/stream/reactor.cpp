@@ -151,6 +151,13 @@ torch::Tensor Reactor::push(const torch::Tensor& frame) {
   return push_batch({this}, frame.unsqueeze(0))[0];
 }
 
+bool Reactor::batches_with(const Reactor& other) const {
+  return this == &other ||
+         (engine_ == other.engine_ && sampler_.steps == other.sampler_.steps &&
+          sampler_.direction == other.sampler_.direction && sampler_.x0_from_head == other.sampler_.x0_from_head &&
+          describe(options_.generate.guidance) == describe(other.options_.generate.guidance));
+}
+
 torch::Tensor Reactor::push_batch(const std::vector<Reactor*>& sessions, const torch::Tensor& frames_in) {
   const int64_t S = int64_t(sessions.size());
   if (S == 0) fail("stream", "push_batch needs at least one session");
@@ -159,14 +166,9 @@ torch::Tensor Reactor::push_batch(const std::vector<Reactor*>& sessions, const t
          "push_batch takes [S,56,3] for S = " + std::to_string(S) + " sessions, got " + c10::str(frames_in.sizes()));
   if (!torch::isfinite(frames_in).all().item<bool>()) fail("stream", "a frame has a NaN or infinite value");
   Reactor& first = *sessions[0];
-  if (S > 1) {  // one session is always compatible with itself
-    const std::string how = describe(first.options_.generate.guidance);
-    for (auto* r : sessions)
-      if (r->engine_ != first.engine_ || r->sampler_.steps != first.sampler_.steps ||
-          r->sampler_.direction != first.sampler_.direction ||
-          r->sampler_.x0_from_head != first.sampler_.x0_from_head || describe(r->options_.generate.guidance) != how)
-        fail("stream", "push_batch needs sessions of one engine with the same steps, direction and guidance");
-  }
+  for (auto* r : sessions)
+    if (!r->batches_with(first))
+      fail("stream", "push_batch needs sessions of one engine with the same steps, direction and guidance");
   torch::NoGradGuard no_grad;
   const ARFlowRun& run = first.engine_->run();
   auto frames = frames_in.to(run.device, torch::kFloat32).unsqueeze(1);  // [S,1,56,3]

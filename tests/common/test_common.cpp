@@ -29,6 +29,21 @@ TEST(AtomicOutput, FailureLeavesNeitherFinalNorTemporaryFile) {
   EXPECT_THROW(write_npy(dir / "no/such/folder/x.npy", torch::ones({2})), UserError);
 }
 
+// A folder where a file belongs is a clear error: HDF5 opened one and threw an exception that is no
+// std::exception, which ended `arflow data --data DIR` in std::terminate.
+TEST(Files, RequireReadableRefusesAFolderAndAMissingFile) {
+  TempDir dir;
+  try {
+    require_readable(dir.path());
+    FAIL() << "a folder passed";
+  } catch (const UserError& e) {
+    EXPECT_NE(std::string(e.what()).find("is a folder, not a file"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(require_readable(dir / "missing.h5"), UserError);
+  std::ofstream(dir / "file.h5") << "x";
+  EXPECT_NO_THROW(require_readable(dir / "file.h5"));
+}
+
 // The library names the option an error is about as a field, not as a flag (the command line maps
 // fields to flags: tools/arflow/flags.h, and Cli.TrainResumeSampleEndToEnd sees --beta-correlation).
 TEST(Errors, AnOptionsErrorCarriesItsFieldAndAFilesErrorNone) {

@@ -355,6 +355,25 @@ TEST(ForwardKinematics, MatchesPerJointReferenceAndPreservesBoneLengths) {
   EXPECT_LT(max_abs_diff(bones, rest_bones.expand_as(bones)), 1e-12);
 }
 
+// A few frames that need no gradient go through plain loops (a stream step), the rest level by
+// level through LibTorch ops: the two give the same joints and rotations.
+TEST(ForwardKinematics, TheLoopsOfAFewFramesEqualTheLevelByLevelOps) {
+  auto skeleton = Skeleton::default_adult();
+  for (auto type : {torch::kFloat64, torch::kFloat32}) {
+    auto aa = random_axis_angle(5 * kNumJoints, kPi, torch::kFloat64).reshape({5, kNumJoints, 3});
+    auto R = axis_angle_to_matrix(aa).to(type);
+    auto transl = torch::randn({5, 3}, torch::kFloat64).to(type);
+    auto loops = forward_kinematics(skeleton, R, transl);                     // 5 frames, no gradient
+    auto ops = forward_kinematics(skeleton, R.requires_grad_(true), transl);  // a gradient wanted: the ops
+    const double tolerance = type == torch::kFloat64 ? 1e-12 : 1e-5;
+    EXPECT_LT(max_abs_diff(loops.joints, ops.joints.detach()), tolerance);
+    EXPECT_LT(max_abs_diff(loops.global_rotations, ops.global_rotations.detach()), tolerance);
+    EXPECT_FALSE(loops.joints.requires_grad());
+    auto many = forward_kinematics(skeleton, R.detach().repeat({20, 1, 1, 1}), transl.repeat({20, 1}));  // 100: ops
+    EXPECT_LT(max_abs_diff(many.joints.narrow(0, 0, 5), loops.joints), tolerance);
+  }
+}
+
 TEST(ForwardKinematics, GradientMatchesFiniteDifferences) {
   auto skeleton = Skeleton::default_adult();
   auto weights = torch::randn({2, kNumJoints, 3}, torch::kFloat64);

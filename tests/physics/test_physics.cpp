@@ -239,6 +239,24 @@ double dense_penetration_loss(const torch::Tensor& joints, const torch::Tensor& 
 
 }  // namespace
 
+// Up to 64 CPU frames are tested in plain loops (a stream step), more with LibTorch ops: the same
+// frames either way, at distances from deep overlap to out of reach.
+TEST(PenetrationFrames, TheLoopsOfAFewFramesEqualTheTensorOps) {
+  auto a = standing(200, vec(0, 0, 0), 0.3, 3);
+  auto b = standing(200, vec(0, 0, 0), 0.3, 4) +
+           torch::linspace(0, 1.2, 200, torch::kFloat64).view({200, 1, 1}) * vec(1, 0, 0.2);
+  for (auto type : {torch::kFloat64, torch::kFloat32}) {
+    for (double zeta : {0.0, 0.5, 2.0}) {
+      auto ops = penetration_frames(b.to(type), a.to(type), zeta);  // 200 frames
+      ASSERT_TRUE(ops.any().item<bool>() && !ops.all().item<bool>()) << "the test should cross the boundary";
+      for (int64_t first = 0; first < 200; first += 50) {
+        auto loops = penetration_frames(b.narrow(0, first, 50).to(type), a.narrow(0, first, 50).to(type), zeta);
+        EXPECT_TRUE(torch::equal(loops, ops.narrow(0, first, 50))) << "zeta " << zeta << " from frame " << first;
+      }
+    }
+  }
+}
+
 TEST(PenetrationLoss, EqualsADenseFloat64RecomputeAndDependsOnTheOtherPerson) {
   auto a = standing(12, vec(0, 0, 0), 0.3, 7);
   for (double dx : {0.05, 0.25, 0.45, 3.0}) {

@@ -20,5 +20,6 @@ void register_model_commands(CLI::App& app, Commands& commands);   // train, sam
 void register_stream_commands(CLI::App& app, Commands& commands);  // stream
 void register_bench_commands(CLI::App& app, Commands& commands);   // bench
 void register_eval_commands(CLI::App& app, Commands& commands);    // recognizer, eval
+void register_serve_commands(CLI::App& app, Commands& commands);   // serve
 
 }  // namespace arflow::cli

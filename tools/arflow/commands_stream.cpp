@@ -19,13 +19,8 @@ namespace arflow::cli {
 
 namespace {
 
-struct StreamFlags {
-  std::string model, format = "jsonl", device = "cpu", smplx, roles, role_classifier;
-  SamplingFlags sampling;
-  int64_t context = 0, fade = StreamOptions{}.fade;
-  int label = -1;
-  bool reverse = false;
-  uint64_t seed = 0;
+struct StreamFlags : SessionFlags {
+  std::string format = "jsonl", roles, role_classifier;
 };
 
 // Reads the next frame: true with `frame` set, true with `error` set (a bad frame, skipped), or
@@ -130,16 +125,7 @@ void run_stream(const StreamFlags& f) {
   else if (!f.role_classifier.empty())
     fail("--role-classifier", "needs --roles auto");
   StreamOptions o;
-  o.generate = generate_options(f.sampling, f.reverse);
-  o.generate.skeleton = load_skeleton(f.smplx);
-  o.context = f.context;
-  o.fade = f.fade;
-  o.label = f.label;
-  o.seed = f.seed;
-  EngineOptions engine_options;
-  engine_options.weights = parse_weight_format(f.sampling.weights);
-  auto engine = StreamEngine::load(f.model, f.device, engine_options);
-  fit_sampling_to_model(o.generate, f.sampling, engine->run().config, f.model);
+  auto engine = load_session_engine(f, o);
   Responder reactor(f, engine, o);
   const int64_t trained = engine->run().config.train.clip_frames;
   if (reactor.context() > trained)
@@ -186,6 +172,20 @@ void run_stream(const StreamFlags& f) {
 }
 
 }  // namespace
+
+std::shared_ptr<StreamEngine> load_session_engine(const SessionFlags& f, StreamOptions& o) {
+  o.generate = generate_options(f.sampling, f.reverse);
+  o.generate.skeleton = load_skeleton(f.smplx);
+  o.context = f.context;
+  o.fade = f.fade;
+  o.label = f.label;
+  o.seed = f.seed;
+  EngineOptions engine_options;
+  engine_options.weights = parse_weight_format(f.sampling.weights);
+  auto engine = StreamEngine::load(f.model, f.device, engine_options);
+  fit_sampling_to_model(o.generate, f.sampling, engine->run().config, f.model);
+  return engine;
+}
 
 void register_stream_commands(CLI::App& app, Commands& commands) {
   auto f = std::make_shared<StreamFlags>();

@@ -10,6 +10,7 @@
 #include "arflow/distributed.h"
 #include "arflow/errors.h"
 #include "arflow/generate.h"
+#include "arflow/stream.h"
 #include "launcher.h"
 
 namespace arflow::cli {
@@ -142,5 +143,18 @@ inline void add_sampling_flags(CLI::App* sub, SamplingFlags& f) {
 // baseline), said in one line on stderr.
 void fit_sampling_to_model(GenerateOptions& g, const SamplingFlags& f, const Config& model,
                            const std::string& model_dir);
+
+// The flags of a streamed session, which stream and serve share (stream.h's StreamOptions).
+struct SessionFlags {
+  std::string model, device = "cpu", smplx;
+  SamplingFlags sampling;
+  int64_t context = 0, fade = StreamOptions{}.fade;
+  int label = -1;
+  bool reverse = false;
+  uint64_t seed = 0;
+};
+// The model's streaming engine (--weights) and each session's options `o` from the flags, the run's
+// sampling.json filling what they leave (fit_sampling_to_model).
+std::shared_ptr<StreamEngine> load_session_engine(const SessionFlags& f, StreamOptions& o);
 
 }  // namespace arflow::cli

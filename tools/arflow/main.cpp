@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
   arflow::cli::register_stream_commands(app, commands);
   arflow::cli::register_bench_commands(app, commands);
   arflow::cli::register_eval_commands(app, commands);
+  arflow::cli::register_serve_commands(app, commands);
 
   try {
     app.parse(argc, argv);

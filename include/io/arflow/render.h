@@ -69,4 +69,22 @@ std::string viewer_html(const std::vector<ViewerMotion>& motions, const Skeleton
 void write_viewer(const std::string& path, const std::vector<ViewerMotion>& motions, const Skeleton& skeleton,
                   double fps, const std::string& title);
 
+// The live page of `arflow serve` (docs/serving.md), the same bundle as the viewer: pick one of
+// `actors` or drop a .bvh (the page posts it to /bvh), play it at `fps` into /stream and draw the
+// partner as its frames come back, with the round trip's p50 / p99 and a RE-GUID toggle. The page
+// does FK itself, from `skeleton`'s rest joints.
+struct LiveActor {
+  std::string name;      // shown in the actor menu
+  torch::Tensor person;  // [T,56,3] axis-angle, the stream's frames
+};
+struct LivePageSettings {
+  std::string title = "arflow serve";
+  double fps = 30;
+  int steps = 5;        // the page's /stream?steps=
+  bool re_guid = true;  // the toggle's first state
+  double beta = 0;      // /stream?beta=
+};
+std::string live_page_html(const std::vector<LiveActor>& actors, const Skeleton& skeleton,
+                           const LivePageSettings& settings);
+
 }  // namespace arflow

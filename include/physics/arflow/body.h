@@ -4,6 +4,7 @@
 // by the physical metrics (IV/IF: what intersects, physics.h) and, as a coarser body without the
 // fingers, by the penetration loss of guidance. Radii are an adult's, in metres.
 #include <array>
+#include <vector>
 
 #include <torch/torch.h>
 
@@ -29,6 +30,12 @@ Capsules body_capsules(const torch::Tensor& joints);
 // capsule per hand (wrist -> middle finger base, radius 0.04). joints: [...,55,3] -> C = 26.
 // Fingers are 1 cm thin; leaving them out makes the loss 2x cheaper at the cost of fingertips.
 Capsules collision_capsules(const torch::Tensor& joints);
+// collision_capsules as joint pairs: capsule c runs from joint from[c] to joint to[c], radius[c].
+struct CapsuleTable {
+  std::vector<int64_t> from, to;
+  std::vector<float> radius;
+};
+const CapsuleTable& collision_capsule_table();
 
 // k points evenly inside every capsule's axis, at u = (i + 0.5)/k: points [...,C*k,3] (capsule
 // major: capsule c's points are c*k .. c*k+k-1) and their capsule's radius [C*k].

@@ -79,6 +79,9 @@ class Reactor {
   // One frame for each session at once (linear layers on all of them together): frames [S,56,3]
   // -> [S,56,3]. The sessions share one engine and the same steps, direction and guidance.
   static torch::Tensor push_batch(const std::vector<Reactor*>& sessions, const torch::Tensor& frames);
+  // Whether push_batch takes this session and `other` together: one engine, the same steps,
+  // direction and guidance (contexts, fades, seeds and frame counts may differ).
+  bool batches_with(const Reactor& other) const;
   // Forgets every frame (the next push starts a new clip, in a new clip frame) and reseeds.
   void reset();
   int64_t frames() const { return pushed_; }                          // pushed since the start / reset

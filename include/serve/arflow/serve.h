@@ -1,0 +1,54 @@
+#pragma once
+// The reaction service (docs/serving.md): the streaming engine behind HTTP and WebSocket.
+//   GET /health      200, one JSON line: model, step, sessions open
+//   GET /            the live page (ServeOptions::page)
+//   POST /bvh        a .bvh file's text -> {"frames": T, "frame_time": s, "motion": [T][56][3]} (the page's drop)
+//   WS  /stream?...  one session (a Reactor) per connection: each actor frame in, its reaction frame out
+// Sessions whose frames are waiting together go through Reactor::push_batch together, on one
+// compute thread; the network runs on another, so a slow or vanished client delays no one else.
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "arflow/skeleton.h"
+#include "arflow/stream.h"
+
+namespace arflow {
+
+struct ServeOptions {
+  std::string host = "127.0.0.1";                 // the address to listen on; 0.0.0.0 = every interface
+  int port = 8080;                                // 0 = a free port (Server::port() says which)
+  int max_sessions = 64;                          // WebSocket sessions open at once; the next is refused (close 1013)
+  int64_t max_message_bytes = 64 * 1024;          // a bigger WebSocket message closes its session (close 1009)
+  int64_t max_bvh_bytes = 32 << 20;               // the largest POST /bvh body (HTTP 413 above)
+  double idle_timeout_s = 60;                     // a session that sends nothing for this long is closed
+  StreamOptions session;                          // each session's options before its URL's query (session_options)
+  Skeleton skeleton = Skeleton::default_adult();  // for POST /bvh
+  std::string model;                              // what /health names (the run folder)
+  std::string page;                               // GET /'s HTML (live_page_html, render.h)
+};
+
+// The options of one /stream session: `query` is the URL's query ("steps=5&guidance=re-guid&beta=0.001
+// &seed=7&reverse=0&context=60", any subset, in any order) over `defaults`. UserError naming the
+// parameter (its field) for an unknown parameter, a repeated one or a bad value.
+StreamOptions session_options(const std::string& query, const StreamOptions& defaults);
+
+struct ServerState;  // the network and the sessions (src/serve/server.cpp)
+
+class Server {
+ public:
+  // Binds host:port at once; UserError ("host" / "port") when the address cannot be had.
+  Server(std::shared_ptr<const StreamEngine> engine, ServeOptions options);
+  ~Server();
+  int port() const;  // the bound port
+  // Serves until stop(), or with stop_on_signals until SIGINT / SIGTERM: the sessions are sent a
+  // close (1001, going away) and run() returns within a second.
+  void run(bool stop_on_signals);
+  void stop();               // from any thread
+  int64_t sessions() const;  // open now
+
+ private:
+  std::unique_ptr<ServerState> impl_;
+};
+
+}  // namespace arflow

@@ -1,0 +1,115 @@
+#include "batcher.h"
+
+#include <algorithm>
+#include <chrono>
+#include <set>
+
+#include "arflow/errors.h"
+
+namespace arflow {
+
+Batcher::Batcher() : thread_([this] { loop(); }) {}
+
+Batcher::~Batcher() { stop(); }
+
+void Batcher::submit(std::shared_ptr<Reactor> session, torch::Tensor frame, Done done) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (stopping_) return;
+    waiting_.push_back({std::move(session), std::move(frame), std::move(done)});
+  }
+  wake_.notify_one();
+}
+
+void Batcher::stop() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stopping_ = true;
+    waiting_.clear();
+  }
+  wake_.notify_one();
+  if (thread_.joinable()) thread_.join();
+}
+
+int64_t Batcher::batches() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return batches_;
+}
+
+double Batcher::busy_seconds() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return busy_s_;
+}
+
+int64_t Batcher::frames() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return frames_;
+}
+
+std::vector<Batcher::Job> Batcher::take_batch() {
+  std::vector<Job> now, later;
+  std::set<const Reactor*> taken;
+  for (auto& job : waiting_) (taken.insert(job.session.get()).second ? now : later).push_back(std::move(job));
+  waiting_ = std::move(later);
+  return now;
+}
+
+void Batcher::run_alone(Job& job) {
+  try {
+    job.done(job.session->push(job.frame), "");
+  } catch (const UserError& e) {
+    job.done({}, e.field().empty() ? std::string(e.what()) : e.field() + ": " + e.detail());
+  } catch (const std::exception& e) {
+    job.done({}, std::string("internal error: ") + e.what());
+  }
+}
+
+void Batcher::run_group(std::vector<Job>& group) {
+  if (group.size() == 1) return run_alone(group[0]);
+  std::vector<Reactor*> sessions;
+  std::vector<torch::Tensor> frames;
+  for (auto& job : group) {
+    sessions.push_back(job.session.get());
+    frames.push_back(job.frame);
+  }
+  torch::Tensor reactions;  // [S,56,3]
+  try {
+    reactions = Reactor::push_batch(sessions, torch::stack(frames));
+  } catch (const std::exception&) {
+    for (auto& job : group) run_alone(job);  // a failed batch changes no session: find the one that fails
+    return;
+  }
+  for (size_t s = 0; s < group.size(); ++s) group[s].done(reactions[int64_t(s)], "");
+}
+
+void Batcher::loop() {
+  torch::NoGradGuard no_grad;
+  while (true) {
+    std::vector<Job> jobs;
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      wake_.wait(lock, [&] { return stopping_ || !waiting_.empty(); });
+      if (stopping_) return;
+      jobs = take_batch();
+    }
+    // Groups of sessions that can share a push_batch, in order of arrival.
+    std::vector<std::vector<Job>> groups;
+    for (auto& job : jobs) {
+      auto group = std::find_if(groups.begin(), groups.end(),
+                                [&](const auto& g) { return g[0].session->batches_with(*job.session); });
+      if (group != groups.end())
+        group->push_back(std::move(job));
+      else
+        groups.push_back({std::move(job)});
+    }
+    const auto start = std::chrono::steady_clock::now();
+    for (auto& group : groups) run_group(group);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::lock_guard<std::mutex> lock(mutex_);
+    batches_ += int64_t(groups.size());
+    frames_ += int64_t(jobs.size());
+    busy_s_ += seconds;
+  }
+}
+
+}  // namespace arflow

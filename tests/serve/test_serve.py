@@ -1,0 +1,349 @@
+"""arflow serve through the real binary, on loopback (docs/serving.md).
+
+Environment: ARFLOW_BINARY (the arflow program), ARFLOW_SOURCE_DIR (for models/synth-small).
+Each server is started with --port 0 and read back from its first stderr line.
+"""
+import asyncio
+import json
+import math
+import os
+import re
+import shutil
+import signal
+import socket
+import subprocess
+import tempfile
+import time
+import urllib.error
+import urllib.request
+
+import h5py
+import numpy as np
+import pytest
+import websockets
+
+BINARY = os.environ.get("ARFLOW_BINARY", "build/arflow")
+SOURCE = os.environ.get("ARFLOW_SOURCE_DIR", ".")
+MODEL = os.path.join(SOURCE, "models", "synth-small")
+FRAMES = 40
+
+
+class Server:
+    """`arflow serve --model MODEL --port 0 ARGS`, stopped with SIGTERM at the end."""
+
+    def __init__(self, *args):
+        self.log = tempfile.TemporaryFile(mode="w+")
+        self.process = subprocess.Popen([BINARY, "serve", "--model", MODEL, "--port", "0", *args],
+                                        stderr=subprocess.PIPE, text=True)
+        deadline = time.time() + 60
+        self.lines = []
+        while time.time() < deadline:
+            line = self.process.stderr.readline()
+            if not line:
+                raise RuntimeError("arflow serve ended: " + "".join(self.lines))
+            self.lines.append(line)
+            found = re.search(r"on http://127\.0\.0\.1:(\d+)/", line)
+            if found:
+                self.port = int(found.group(1))
+                return
+        raise RuntimeError("arflow serve did not start: " + "".join(self.lines))
+
+    def url(self, query=""):
+        return f"ws://127.0.0.1:{self.port}/stream" + (f"?{query}" if query else "")
+
+    def http(self, path, data=None):
+        """-> (status, body bytes)"""
+        try:
+            with urllib.request.urlopen(f"http://127.0.0.1:{self.port}{path}", data=data, timeout=30) as r:
+                return r.status, r.read()
+        except urllib.error.HTTPError as e:
+            return e.code, e.read()
+
+    def health(self):
+        status, body = self.http("/health")
+        assert status == 200
+        return json.loads(body)
+
+    def stop(self):
+        """SIGTERM -> (exit code, seconds to exit)"""
+        start = time.time()
+        self.process.send_signal(signal.SIGTERM)
+        code = self.process.wait(timeout=10)
+        return code, time.time() - start
+
+    def close(self):
+        if self.process.poll() is None:
+            self.process.kill()
+            self.process.wait()
+
+
+@pytest.fixture(scope="module")
+def actors():
+    """16 synthetic actors [40,56,3], one per scene of the test split."""
+    with tempfile.TemporaryDirectory() as d:
+        subprocess.run([BINARY, "synth", "--out", d, "--train", "1", "--test", "16", "--frames", str(FRAMES)],
+                       check=True, capture_output=True)
+        with h5py.File(os.path.join(d, "synth_test.h5")) as f:
+            return [np.asarray(f[k], dtype=np.float32)[:, :, :3] for k in sorted(f.keys())]
+
+
+@pytest.fixture(scope="module")
+def server():
+    s = Server()
+    yield s
+    s.close()
+
+
+def run(coroutine):
+    return asyncio.run(asyncio.wait_for(coroutine, 120))
+
+
+def lone_stream(actor, *args):
+    """`arflow stream` over the actor's frames (jsonl) -> [T,56,3]"""
+    text = "".join(json.dumps(f.tolist()) + "\n" for f in actor)
+    out = subprocess.run([BINARY, "stream", "--model", MODEL, *args], input=text, capture_output=True, text=True,
+                         check=True)
+    return np.array([json.loads(line) for line in out.stdout.splitlines()], dtype=np.float32)
+
+
+async def session(url, actor, binary=False):
+    """One session: each frame sent, its reply awaited -> [T,56,3]"""
+    out = []
+    async with websockets.connect(url, max_size=None) as ws:
+        for frame in actor:
+            if binary:
+                await ws.send(frame.astype("<f4").tobytes())
+                out.append(np.frombuffer(await ws.recv(), dtype="<f4").reshape(56, 3))
+            else:
+                await ws.send(json.dumps(frame.tolist()))
+                out.append(np.array(json.loads(await ws.recv()), dtype=np.float32))
+    return np.stack(out)
+
+
+async def closed_with(url, send=None):
+    """Connects (sending `send` if given) and waits for the server's close -> (code, reason, messages)"""
+    messages = []
+    async with websockets.connect(url, max_size=None) as ws:
+        if send is not None:
+            await ws.send(send)
+        try:
+            while True:
+                messages.append(await ws.recv())
+        except websockets.ConnectionClosed as e:
+            return e.rcvd.code if e.rcvd else None, e.rcvd.reason if e.rcvd else "", messages
+
+
+def test_health_page_and_http_errors(server):
+    h = server.health()
+    assert h["model"] == MODEL and h["step"] > 0 and h["sessions"] == 0
+    status, page = server.http("/")
+    assert status == 200 and b'id="arflow-data"' in page and b'"live"' in page
+    assert server.http("/nope")[0] == 404
+    assert server.http("/stream")[0] == 426  # a plain GET where a WebSocket belongs
+    assert server.http("/health", data=b"x")[0] == 405
+
+
+def test_stream_equals_arflow_stream_frame_by_frame(server, actors):
+    actor = actors[0]
+    expected = lone_stream(actor, "--seed", "7")  # the run's sampling.json: RE-GUID and beta
+    text = run(session(server.url("seed=7"), actor))
+    np.testing.assert_allclose(text, expected, atol=1e-5)
+    binary = run(session(server.url("seed=7"), actor, binary=True))
+    np.testing.assert_allclose(binary, expected, atol=1e-5)
+    # the query's options are the flags' (unguided, 3 steps, a short context that slides)
+    expected = lone_stream(actor, "--guidance", "none", "--beta", "0", "--steps", "3", "--context", "16")
+    got = run(session(server.url("guidance=none&beta=0&steps=3&context=16"), actor, binary=True))
+    np.testing.assert_allclose(got, expected, atol=1e-5)
+
+
+def test_sixteen_concurrent_sessions_each_equal_their_lone_run(server, actors):
+    query = "seed={}&context=16"
+    lone = [run(session(server.url(query.format(k)), a, binary=True)) for k, a in enumerate(actors)]
+    before = server.health()
+
+    async def together():
+        return await asyncio.gather(*(session(server.url(query.format(k)), a, binary=True)
+                                      for k, a in enumerate(actors)))
+    concurrent = run(together())
+    after = server.health()
+    for k in range(len(actors)):
+        np.testing.assert_allclose(concurrent[k], lone[k], atol=1e-4, err_msg=f"session {k}")
+    frames, batches = after["frames"] - before["frames"], after["batches"] - before["batches"]
+    assert frames == 16 * FRAMES
+    assert batches < frames / 2, f"{frames} frames in {batches} batches: the sessions were not served together"
+
+
+def test_bad_frames_get_an_error_and_the_session_goes_on(server, actors):
+    actor = actors[1]
+    expected = lone_stream(actor[:3], "--seed", "3")
+
+    async def go():
+        replies = []
+        async with websockets.connect(server.url("seed=3")) as ws:
+            await ws.send(json.dumps(actor[0].tolist()))
+            replies.append(np.array(json.loads(await ws.recv())))
+            for bad in ["[1, 2, 3]", "not json", json.dumps([[float("nan")] * 3] * 56).replace("NaN", "1e999"),
+                        b"\x00" * 100, np.full(168, np.inf, "<f4").tobytes()]:
+                await ws.send(bad)
+                reply = json.loads(await ws.recv())
+                assert "error" in reply, reply
+            await ws.send(actor[1].astype("<f4").tobytes())
+            replies.append(np.frombuffer(await ws.recv(), "<f4").reshape(56, 3))
+            await ws.send(json.dumps(actor[2].tolist()))
+            replies.append(np.array(json.loads(await ws.recv())))
+        return np.stack(replies)
+    np.testing.assert_allclose(run(go()), expected, atol=1e-5)
+
+
+def test_bad_options_close_with_their_reason(server):
+    for query, words in [("steps=0", "steps"), ("guidance=traditional", "guidance"), ("beta=2", "beta"),
+                         ("wobble=1", "wobble"), ("context=-1", "context"), ("steps=5&steps=6", "twice")]:
+        code, reason, messages = run(closed_with(server.url(query)))
+        assert code == 1008, query
+        assert words in reason, (query, reason)
+        assert words in json.loads(messages[0])["error"]
+    assert server.health()["sessions"] == 0
+
+
+def test_an_oversized_message_closes_only_its_session(actors):
+    s = Server("--max-message-bytes", "4096")
+    try:
+        async def go():
+            async with websockets.connect(s.url()) as other:
+                code, _, _ = await closed_with(s.url(), send="[" + "0," * 5000 + "0]")
+                await other.send(actors[0][0].astype("<f4").tobytes())
+                return code, len(await other.recv())
+        assert run(go()) == (1009, 672)
+    finally:
+        s.close()
+
+
+def test_a_client_that_drops_mid_stream_leaves_the_others_served(server, actors):
+    expected = lone_stream(actors[2], "--seed", "5")
+
+    async def go():
+        dropped = await websockets.connect(server.url())
+        for frame in actors[3][:5]:
+            await dropped.send(frame.astype("<f4").tobytes())
+        dropped.transport.abort()  # gone without a close, replies unread
+        return await session(server.url("seed=5"), actors[2])
+    np.testing.assert_allclose(run(go()), expected, atol=1e-5)
+    deadline = time.time() + 10
+    while server.health()["sessions"] and time.time() < deadline:
+        time.sleep(0.05)
+    assert server.health()["sessions"] == 0
+
+
+def test_the_session_cap_refuses_the_next_and_frees_on_close():
+    s = Server("--max-sessions", "2")
+    try:
+        async def go():
+            a = await websockets.connect(s.url())
+            b = await websockets.connect(s.url())
+            code, reason, _ = await closed_with(s.url())
+            assert (code, "max-sessions" in reason) == (1013, True), reason
+            assert s.health()["sessions"] == 2
+            await a.close()
+            for _ in range(100):
+                if s.health()["sessions"] == 1:
+                    break
+                await asyncio.sleep(0.05)
+            c = await websockets.connect(s.url())
+            await c.send(np.zeros(168, "<f4").tobytes())
+            assert len(await c.recv()) == 672
+            await b.close()
+            await c.close()
+        run(go())
+    finally:
+        s.close()
+
+
+def test_idle_sessions_are_closed():
+    s = Server("--idle-timeout", "1")
+    try:
+        start = time.time()
+        code, _, _ = run(closed_with(s.url()))
+        assert time.time() - start < 10
+        assert code in (None, 1006, 1001, 1000)  # Beast drops an idle connection
+        assert s.health()["sessions"] == 0
+    finally:
+        s.close()
+
+
+def test_sigterm_closes_the_sessions_and_exits_0_within_a_second():
+    s = Server()
+    try:
+        async def go():
+            ws = await websockets.connect(s.url())
+            await ws.send(np.zeros(168, "<f4").tobytes())
+            await ws.recv()
+            code, seconds = await asyncio.get_running_loop().run_in_executor(None, s.stop)
+            try:
+                await ws.recv()
+            except websockets.ConnectionClosed as e:
+                return code, seconds, e.rcvd.code if e.rcvd else None
+        code, seconds, close_code = run(go())
+        assert code == 0 and seconds < 1.0 and close_code == 1001
+    finally:
+        s.close()
+
+
+def test_loopback_is_the_default_and_refusals_are_clear():
+    bad = subprocess.run([BINARY, "serve", "--model", MODEL, "--host", "not-an-address", "--port", "0"],
+                         capture_output=True, text=True, timeout=60)
+    assert bad.returncode == 2 and "--host" in bad.stderr
+    with socket.socket() as taken:
+        taken.bind(("127.0.0.1", 0))
+        taken.listen()
+        port = taken.getsockname()[1]
+        busy = subprocess.run([BINARY, "serve", "--model", MODEL, "--port", str(port)], capture_output=True,
+                              text=True, timeout=60)
+    assert busy.returncode == 2 and "--port" in busy.stderr and str(port) in busy.stderr
+
+
+def test_bvh_post_returns_the_files_frames(server, actors):
+    with tempfile.TemporaryDirectory() as d:
+        np.save(os.path.join(d, "actor.npy"), actors[4])
+        subprocess.run([BINARY, "export", "--motion", os.path.join(d, "actor.npy"), "--format", "bvh", "--out",
+                        os.path.join(d, "actor.bvh")], check=True, capture_output=True)
+        with open(os.path.join(d, "actor.bvh"), "rb") as f:
+            status, body = server.http("/bvh", data=f.read())
+    assert status == 200
+    reply = json.loads(body)
+    assert reply["frames"] == FRAMES and math.isclose(reply["frame_time"], 1 / 30, rel_tol=1e-6)
+    motion = np.array(reply["motion"], dtype=np.float32).reshape(FRAMES, 56, 3)
+    # BVH stores Euler angles in degrees: the same rotations, so the same FK; compare the translation row exactly
+    np.testing.assert_allclose(motion[:, 55], actors[4][:, 55], atol=1e-4)
+    status, body = server.http("/bvh", data=b"HIERARCHY\nnonsense")
+    assert status == 400 and "error" in json.loads(body)
+
+
+def chromium(url, profile, *what):
+    return subprocess.run(["chromium", "--headless", "--no-sandbox", "--disable-gpu", "--enable-unsafe-swiftshader",
+                           "--no-first-run", "--disable-background-networking", "--disable-component-update",
+                           "--disable-sync", f"--user-data-dir={profile}", "--window-size=800,600",
+                           "--virtual-time-budget=6000", *what, url], capture_output=True, text=True, timeout=120)
+
+
+def test_live_page_in_headless_chromium_shows_both_figures_moving(server):
+    if not shutil.which("chromium"):
+        pytest.skip("chromium is not installed (scripts/setup-deps.sh installs Debian's chromium)")
+    from PIL import Image
+    url = f"http://127.0.0.1:{server.port}/#actor=1&play=1"
+    with tempfile.TemporaryDirectory() as d:
+        dom = chromium(url, os.path.join(d, "profile"), "--dump-dom").stdout
+        stats = re.search(r'<span id="stats"([^>]*)>', dom)
+        assert stats, dom[:600]
+        attrs = dict(re.findall(r'data-([a-z0-9-]+)="([^"]*)"', stats.group(1)))
+        assert int(attrs["sent"]) > 10 and int(attrs["received"]) > 10, attrs
+        assert attrs["p50"] and attrs["p99"], f"the latency readout is empty: {attrs}"
+        assert float(attrs["actor-travel"]) > 0.02 and float(attrs["reactor-travel"]) > 0.02, attrs
+        png = os.path.join(d, "live.png")
+        chromium(url, os.path.join(d, "profile"), f"--screenshot={png}")
+        rgb = np.asarray(Image.open(png).convert("RGB")).astype(int)
+    r, g, b = rgb[..., 0], rgb[..., 1], rgb[..., 2]
+    blue = ((b > r + 60) & (b > g + 40)).sum()  # tests/io's is_blue and is_green
+    green = ((g > r + 50) & (g > b + 30)).sum()
+    assert blue > 1500, f"the actor is not on screen ({blue} blue pixels)"
+    assert green > 1500, f"the reactor is not on screen ({green} green pixels)"
+
