@@ -2,7 +2,8 @@
 # make bench's serve section (docs/serving.md): bench/serve_load.py at the small config (the shipped
 # models/synth-small) and the paper config (a 1-step run of App. G's network: a trained one costs the
 # same per frame, except that RE-GUID's gradient runs only on frames in contact), each with the
-# model's default sampling (RE-GUID + beta) and unguided.
+# model's default sampling (RE-GUID + beta) and unguided. One LibTorch / OpenBLAS thread: the clients
+# run on the same cores (docs/serving.md).
 #   bench/serve_load.sh BUILD [SECONDS_PER_LEVEL] [SOAK_FRAMES]
 set -euo pipefail
 build=${1:-build}
@@ -23,6 +24,6 @@ for config in small paper; do
     echo
     /usr/bin/python3 "$root/bench/serve_load.py" --binary "$build/arflow" --model "$model" \
       --actors "$work/data/synth_test.h5" --label "$config, $sampling sampling" --query "$query" \
-      --seconds "$seconds" --soak-frames "$soak" --json "$build/bench/results/serve_load_${config}_$sampling.json"
+      --seconds "$seconds" --soak-frames "$soak" --threads 1 --json "$build/bench/results/serve_load_${config}_$sampling.json"
   done
 done

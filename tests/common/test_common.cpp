@@ -1,10 +1,13 @@
 // src/common: errors that name their field or file, and files written atomically.
+#include <dlfcn.h>
+
 #include <filesystem>
 #include <fstream>
 
 #include "arflow/errors.h"
 #include "arflow/guidance.h"
 #include "arflow/npy.h"
+#include "allocator.h"
 #include "files.h"
 #include "test_helpers.h"
 
@@ -42,6 +45,17 @@ TEST(Files, RequireReadableRefusesAFolderAndAMissingFile) {
   EXPECT_THROW(require_readable(dir / "missing.h5"), UserError);
   std::ofstream(dir / "file.h5") << "x";
   EXPECT_NO_THROW(require_readable(dir / "file.h5"));
+}
+
+// --threads reaches OpenBLAS's own pool too, where LibTorch runs on OpenBLAS (Debian's).
+TEST(ComputeThreads, SetLibTorchAndOpenBlas) {
+  const int before = torch::get_num_threads();
+  set_compute_threads(1);
+  EXPECT_EQ(torch::get_num_threads(), 1);
+  using GetThreads = int (*)();
+  if (auto blas_threads = reinterpret_cast<GetThreads>(dlsym(RTLD_DEFAULT, "openblas_get_num_threads")))
+    EXPECT_EQ(blas_threads(), 1);
+  set_compute_threads(before);
 }
 
 // The library names the option an error is about as a field, not as a flag (the command line maps

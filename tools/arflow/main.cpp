@@ -20,7 +20,8 @@ int main(int argc, char** argv) {
   app.option_defaults()->always_capture_default();  // --help shows every default
   app.fallthrough();
   int threads = 0;
-  app.add_option("--threads", threads, "intra-op threads for LibTorch (0 = LibTorch's default, the number of cores)")
+  app.add_option("--threads", threads,
+                 "intra-op threads for LibTorch and OpenBLAS (0 = their defaults, the number of cores)")
       ->check(CLI::NonNegativeNumber);
 
   arflow::cli::command_line().assign(argv, argv + argc);
@@ -49,7 +50,7 @@ int main(int argc, char** argv) {
   arflow::install_interrupt_handler();
   arflow::use_steady_allocator();
   try {
-    if (threads > 0) torch::set_num_threads(threads);
+    if (threads > 0) arflow::set_compute_threads(threads);
     for (auto& command : commands)
       if (command.app->parsed()) command.run();
     return 0;
