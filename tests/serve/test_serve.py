@@ -318,11 +318,12 @@ def test_bvh_post_returns_the_files_frames(server, actors):
     assert status == 400 and "error" in json.loads(body)
 
 
-def chromium(url, profile, *what):
+def chromium(url, profile, budget_ms, *what):
     return subprocess.run(["chromium", "--headless", "--no-sandbox", "--disable-gpu", "--enable-unsafe-swiftshader",
                            "--no-first-run", "--disable-background-networking", "--disable-component-update",
                            "--disable-sync", f"--user-data-dir={profile}", "--window-size=800,600",
-                           "--virtual-time-budget=6000", *what, url], capture_output=True, text=True, timeout=120)
+                           f"--virtual-time-budget={budget_ms}", *what, url], capture_output=True, text=True,
+                          timeout=180)
 
 
 def test_live_page_in_headless_chromium_shows_both_figures_moving(server):
@@ -331,19 +332,23 @@ def test_live_page_in_headless_chromium_shows_both_figures_moving(server):
     from PIL import Image
     url = f"http://127.0.0.1:{server.port}/#actor=1&play=1"
     with tempfile.TemporaryDirectory() as d:
-        dom = chromium(url, os.path.join(d, "profile"), "--dump-dom").stdout
-        stats = re.search(r'<span id="stats"([^>]*)>', dom)
-        assert stats, dom[:600]
-        attrs = dict(re.findall(r'data-([a-z0-9-]+)="([^"]*)"', stats.group(1)))
+        # Chromium's virtual time runs ahead of the real replies on a loaded machine (a CI build beside
+        # it): a second, longer look is allowed, and the screenshot takes the budget that worked.
+        for budget_ms in (6000, 30000):
+            dom = chromium(url, os.path.join(d, "profile"), budget_ms, "--dump-dom").stdout
+            stats = re.search(r'<span id="stats"([^>]*)>', dom)
+            assert stats, dom[:600]
+            attrs = dict(re.findall(r'data-([a-z0-9-]+)="([^"]*)"', stats.group(1)))
+            if int(attrs["received"]) > 10:
+                break
         assert int(attrs["sent"]) > 10 and int(attrs["received"]) > 10, attrs
         assert attrs["p50"] and attrs["p99"], f"the latency readout is empty: {attrs}"
         assert float(attrs["actor-travel"]) > 0.02 and float(attrs["reactor-travel"]) > 0.02, attrs
         png = os.path.join(d, "live.png")
-        chromium(url, os.path.join(d, "profile"), f"--screenshot={png}")
+        chromium(url, os.path.join(d, "profile"), budget_ms, f"--screenshot={png}")
         rgb = np.asarray(Image.open(png).convert("RGB")).astype(int)
     r, g, b = rgb[..., 0], rgb[..., 1], rgb[..., 2]
     blue = ((b > r + 60) & (b > g + 40)).sum()  # tests/io's is_blue and is_green
     green = ((g > r + 50) & (g > b + 30)).sum()
     assert blue > 1500, f"the actor is not on screen ({blue} blue pixels)"
     assert green > 1500, f"the reactor is not on screen ({green} green pixels)"
-

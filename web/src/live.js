@@ -93,7 +93,7 @@ export function startLive(data) {
   let ws = null, next = 0, answered = 0, sent = 0, received = 0, sentAt = [], rtts = [];
   const positions = [new Float32Array(J * 3), new Float32Array(J * 3)];
   const travel = [0, 0], lastPelvis = [null, null];
-  let shown = [false, false], framed = false;
+  let shown = [false, false], framed = 0;  // framed: 0 not yet, 1 on the actor, 2 on both
 
   function status(text, error = false) {
     $('status').textContent = text;
@@ -120,9 +120,12 @@ export function startLive(data) {
     lastPelvis[p] = pelvis;
     view.pose(p, positions[p], 0);
     if (!shown[p]) view.show(p, (shown[p] = true));
-    if (!framed && shown[0] && shown[1]) {
+    if (framed < 2 && shown[0] && shown[1]) {  // across the line between the two, once both are there
       view.frameCamera(lastPelvis[0], lastPelvis[1]);
-      framed = true;
+      framed = 2;
+    } else if (!framed) {  // the actor alone until the first reply
+      view.frameCamera(lastPelvis[p], lastPelvis[p]);
+      framed = 1;
     }
   }
 
