@@ -58,7 +58,7 @@ void Batcher::run_alone(Job& job) {
   try {
     job.done(job.session->push(job.frame), "");
   } catch (const UserError& e) {
-    job.done({}, e.field().empty() ? std::string(e.what()) : e.field() + ": " + e.detail());
+    job.done({}, e.what());  // "<field>: <detail>" where it names a field (errors.h)
   } catch (const std::exception& e) {
     job.done({}, std::string("internal error: ") + e.what());
   }

@@ -36,10 +36,6 @@ constexpr size_t kMaxQueuedReplies = 256;  // replies a client has not read yet 
 constexpr auto kHttpTimeout = std::chrono::seconds(30);
 constexpr auto kShutdownGrace = std::chrono::milliseconds(400);
 
-std::string message_of(const UserError& e) {
-  return e.field().empty() ? std::string(e.what()) : e.field() + ": " + e.detail();
-}
-
 std::string error_json(const std::string& message) { return nlohmann::json{{"error", message}}.dump(); }
 
 // The close frame's reason: at most 123 bytes (RFC 6455 5.5), cut at a character boundary.
@@ -125,7 +121,7 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
     try {
       reactor_ = std::make_shared<Reactor>(server_.engine, session_options(query_, server_.options.session));
     } catch (const UserError& e) {
-      return refuse(websocket::close_code::policy_error, message_of(e));
+      return refuse(websocket::close_code::policy_error, e.what());
     }
     ++server_.open;
     counted_ = true;
@@ -153,7 +149,7 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
     try {
       frame = binary ? binary_frame() : parse_json_frame(beast::buffers_to_string(in_.data()));
     } catch (const UserError& e) {
-      error = message_of(e);
+      error = e.what();
     }
     in_.consume(in_.size());
     if (!error.empty()) {
@@ -311,7 +307,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
           nlohmann::json{{"frames", person.size(0)}, {"frame_time", motion.frame_time_s}, {"motion", frames}}.dump(),
           "application/json", keep);
     } catch (const UserError& e) {
-      return reply(http::status::bad_request, error_json(message_of(e)), "application/json", keep);
+      return reply(http::status::bad_request, error_json(e.what()), "application/json", keep);
     }
   }
 
