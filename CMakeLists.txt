@@ -89,6 +89,7 @@ arflow_layer(io physics src/io/render.cpp src/io/gif.cpp src/io/viewer.cpp src/i
 arflow_layer(run io src/run/config.cpp src/run/checkpoint.cpp)
 arflow_layer(model run src/model/decoder.cpp src/model/baseline.cpp src/model/stgcn.cpp src/model/row_ops.cpp
              src/model/token_pass.cpp)
+target_link_libraries(arflow_model PRIVATE mvec)  # glibc's vector erf and exp (row_ops.cpp)
 arflow_layer(flow model src/flow/path.cpp src/flow/sampler.cpp src/flow/guidance.cpp src/flow/generate.cpp
              src/flow/diffusion.cpp)
 arflow_layer(train flow src/train/losses.cpp src/train/trainer.cpp src/train/distributed.cpp

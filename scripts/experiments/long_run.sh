@@ -10,6 +10,7 @@
 # (--recognizer, 200 pairs x REPEATS repeats): the FID and Acc columns, with those of the real pairs
 # and the two trivial baselines; without it those columns stay empty.
 #   scripts/experiments/long_run.sh BUILD DATA_DIR OUT [STEPS=20000] [EVERY=2000] [RECOGNIZER] [REPEATS=2]
+# METHODS (environment, default "arflow regennet") picks which of the two to train, e.g. METHODS=arflow.
 # DATA_DIR holds synth_train.h5 and synth_test.h5 (make demo's: arflow synth --train 2000 --test 200 --seed 0).
 set -euo pipefail
 build=$1 data=$2 out=$3 steps=${4:-20000} every=${5:-2000} recognizer=${6:-} repeats=${7:-2}
@@ -63,11 +64,11 @@ train_and_evaluate() {  # METHOD: its segments, in order
   done
 }
 
-train_and_evaluate arflow &
-arflow_pid=$!
-train_and_evaluate regennet &
-regennet_pid=$!
-wait $arflow_pid
-wait $regennet_pid
+pids=()
+for method in ${METHODS:-arflow regennet}; do
+  train_and_evaluate "$method" &
+  pids+=($!)
+done
+for pid in "${pids[@]}"; do wait "$pid"; done
 /usr/bin/python3 "$(dirname "$0")/plot_long_run.py" "$tsv" "$out/long_run.png"
 echo "long_run: $tsv and $out/long_run.png"

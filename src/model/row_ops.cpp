@@ -4,8 +4,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <vector>
 
 #include "arflow/errors.h"
+
+// glibc's vector math (libmvec, GLIBC 2.35+): erf and exp of 8 floats, AVX2 variants, within 4 ulp.
+extern "C" {
+__attribute__((target("avx2"))) __m256 _ZGVdN8v_erff(__m256 x);
+__attribute__((target("avx2"))) __m256 _ZGVdN8v_expf(__m256 x);
+}
 
 namespace arflow {
 
@@ -35,29 +43,11 @@ __attribute__((target("avx2,fma"))) float dot_avx2(const float* a, const float* 
   return s;
 }
 
-// 8 weights of row o from column i, as floats.
-template <bool Int8>
-__attribute__((target("avx2,fma"))) inline __m256 load8(const void* weight, int64_t index) {
-  if constexpr (Int8) {
-    const auto* q = static_cast<const int8_t*>(weight) + index;
-    return _mm256_cvtepi32_ps(_mm256_cvtepi8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(q))));
-  } else {
-    return _mm256_loadu_ps(static_cast<const float*>(weight) + index);
-  }
-}
-
-template <bool Int8>
-inline float weight_at(const void* weight, int64_t index) {
-  if constexpr (Int8) return float(static_cast<const int8_t*>(weight)[index]);
-  return static_cast<const float*>(weight)[index];
-}
-
-// y[r][o] = sum_i w[o][i] x[r][i] for R rows (the weights read once for all of them). O output
-// rows at a time, each sum split over A accumulators along i, so that R x O x A independent sums
-// hide the FMA latency. R in 1..kRowBlock. Weight rows: fp32 (Int8 = false) or int8 (true,
-// converted to float in registers).
-template <bool Int8, int R, int O, int A>
-__attribute__((target("avx2,fma"))) void rows_avx2(const void* weight, const float* x, int64_t in, int64_t out,
+// y[r][o] = sum_i w[o][i] x[r][i] for R rows (the fp32 weights read once for all of them). O
+// output rows at a time, each sum split over A accumulators along i, so that R x O x A
+// independent sums hide the FMA latency. R in 1..kRowBlock.
+template <int R, int O, int A>
+__attribute__((target("avx2,fma"))) void rows_avx2(const float* weight, const float* x, int64_t in, int64_t out,
                                                    float* y, int64_t y_stride) {
   const int64_t vector_in = in - in % (8 * A);
   int64_t o = 0;
@@ -69,7 +59,7 @@ __attribute__((target("avx2,fma"))) void rows_avx2(const void* weight, const flo
     for (int64_t i = 0; i < vector_in; i += 8 * A)
       for (int a = 0; a < A; ++a) {
         __m256 w[O];
-        for (int k = 0; k < O; ++k) w[k] = load8<Int8>(weight, (o + k) * in + i + 8 * a);
+        for (int k = 0; k < O; ++k) w[k] = _mm256_loadu_ps(weight + (o + k) * in + i + 8 * a);
         for (int r = 0; r < R; ++r) {
           const __m256 xr = _mm256_loadu_ps(x + r * in + i + 8 * a);
           for (int k = 0; k < O; ++k) acc[r][k][a] = _mm256_fmadd_ps(w[k], xr, acc[r][k][a]);
@@ -80,57 +70,199 @@ __attribute__((target("avx2,fma"))) void rows_avx2(const void* weight, const flo
         __m256 total = acc[r][k][0];
         for (int a = 1; a < A; ++a) total = _mm256_add_ps(total, acc[r][k][a]);
         float s = sum8(total);
-        for (int64_t j = vector_in; j < in; ++j) s += weight_at<Int8>(weight, (o + k) * in + j) * x[r * in + j];
+        for (int64_t j = vector_in; j < in; ++j) s += weight[(o + k) * in + j] * x[r * in + j];
         y[r * y_stride + o + k] = s;
       }
   }
   if (o < out)  // the last out % O rows, one at a time
-    rows_avx2<Int8, R, 1, A>(static_cast<const char*>(weight) + o * in * (Int8 ? 1 : 4), x, in, out - o, y + o,
-                             y_stride);
+    rows_avx2<R, 1, A>(weight + o * in, x, in, out - o, y + o, y_stride);
 }
 
-template <bool Int8>
-void rows_plain(const void* weight, const float* x, int64_t rows, int64_t in, int64_t out, float* y) {
+__attribute__((target("avx2,fma"))) float sum8_int(__m256i v) { return sum8(_mm256_cvtepi32_ps(v)); }
+
+// y[r][o] = sum_i q[o][i] x[r][i] in integers for R rows: int8 weights q [out,in] widened to int16
+// in registers, int16 activations x [R,in] (quantize_activations), pairs multiplied and added into
+// int32 lanes by one instruction (vpmaddwd) -- twice the weights per instruction of the float
+// path, and no int-to-float conversion per weight. A accumulators along i. The lanes cannot
+// overflow (activation_levels); their sum is taken in float. -> y as float, unscaled.
+template <int R, int A>
+__attribute__((target("avx2,fma"))) void rows_int16_avx2(const int8_t* q, const int16_t* x, int64_t in, int64_t out,
+                                                         float* y, int64_t y_stride) {
+  const int64_t vector_in = in - in % (16 * A);
+  for (int64_t o = 0; o < out; ++o) {
+    const int8_t* qo = q + o * in;
+    __m256i acc[R][A];
+    for (int r = 0; r < R; ++r)
+      for (int a = 0; a < A; ++a) acc[r][a] = _mm256_setzero_si256();
+    for (int64_t i = 0; i < vector_in; i += 16 * A)
+      for (int a = 0; a < A; ++a) {
+        const __m256i w = _mm256_cvtepi8_epi16(_mm_loadu_si128(reinterpret_cast<const __m128i*>(qo + i + 16 * a)));
+        for (int r = 0; r < R; ++r) {
+          const __m256i xr = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(x + r * in + i + 16 * a));
+          acc[r][a] = _mm256_add_epi32(acc[r][a], _mm256_madd_epi16(w, xr));
+        }
+      }
+    for (int r = 0; r < R; ++r) {
+      float s = 0;
+      for (int a = 0; a < A; ++a) s += sum8_int(acc[r][a]);
+      int64_t tail = 0;
+      for (int64_t j = vector_in; j < in; ++j) tail += int64_t(qo[j]) * x[r * in + j];
+      y[r * y_stride + o] = s + float(tail);
+    }
+  }
+}
+
+void rows_int16_plain(const int8_t* q, const int16_t* x, int64_t rows, int64_t in, int64_t out, float* y) {
+  for (int64_t r = 0; r < rows; ++r)
+    for (int64_t o = 0; o < out; ++o) {
+      int64_t s = 0;
+      for (int64_t i = 0; i < in; ++i) s += int64_t(q[o * in + i]) * x[r * in + i];
+      y[r * out + o] = float(s);
+    }
+}
+
+// y [rows,out] = q [out,in] . x [rows,in] (int8 weights, int16 activations) in blocks of kRowBlock rows, unscaled.
+void rows_product_int16(const int8_t* q, const int16_t* x, int64_t rows, int64_t in, int64_t out, float* y) {
+  if (!has_avx2()) return rows_int16_plain(q, x, rows, in, out, y);
+  for (int64_t r = 0; r < rows; r += kRowBlock) {
+    const int16_t* xr = x + r * in;
+    float* yr = y + r * out;
+    switch (std::min(kRowBlock, rows - r)) {  // A = 2 at one row: the fastest measured on this VM
+      case 1:
+        rows_int16_avx2<1, 2>(q, xr, in, out, yr, out);
+        break;
+      case 2:
+        rows_int16_avx2<2, 1>(q, xr, in, out, yr, out);
+        break;
+      case 3:
+        rows_int16_avx2<3, 1>(q, xr, in, out, yr, out);
+        break;
+      default:
+        rows_int16_avx2<4, 1>(q, xr, in, out, yr, out);
+        break;
+    }
+  }
+}
+
+void rows_plain(const float* weight, const float* x, int64_t rows, int64_t in, int64_t out, float* y) {
   for (int64_t r = 0; r < rows; ++r)
     for (int64_t o = 0; o < out; ++o) {
       float s = 0;
-      for (int64_t i = 0; i < in; ++i) {
-        const float w = Int8 ? float(static_cast<const int8_t*>(weight)[o * in + i])
-                             : static_cast<const float*>(weight)[o * in + i];
-        s += w * x[r * in + i];
-      }
+      for (int64_t i = 0; i < in; ++i) s += weight[o * in + i] * x[r * in + i];
       y[r * out + o] = s;
     }
 }
 
-// y [rows,out] = x [rows,in] W^T without bias or scale, in blocks of kRowBlock rows.
-template <bool Int8>
-void rows_product(const void* weight, const float* x, int64_t rows, int64_t in, int64_t out, float* y) {
-  if (!has_avx2()) return rows_plain<Int8>(weight, x, rows, in, out, y);
+// y [rows,out] = x [rows,in] W^T (fp32) without bias, in blocks of kRowBlock rows.
+void rows_product(const float* weight, const float* x, int64_t rows, int64_t in, int64_t out, float* y) {
+  if (!has_avx2()) return rows_plain(weight, x, rows, in, out, y);
   for (int64_t r = 0; r < rows; r += kRowBlock) {
     const float* xr = x + r * in;
     float* yr = y + r * out;
     // O x A per R: the fastest measured on this VM (docs/streaming.md, "The fused pass").
     switch (std::min(kRowBlock, rows - r)) {
       case 1:
-        Int8 ? rows_avx2<Int8, 1, 4, 1>(weight, xr, in, out, yr, out)
-             : rows_avx2<Int8, 1, 1, 8>(weight, xr, in, out, yr, out);
+        rows_avx2<1, 1, 8>(weight, xr, in, out, yr, out);
         break;
       case 2:
-        Int8 ? rows_avx2<Int8, 2, 4, 1>(weight, xr, in, out, yr, out)
-             : rows_avx2<Int8, 2, 1, 4>(weight, xr, in, out, yr, out);
+        rows_avx2<2, 1, 4>(weight, xr, in, out, yr, out);
         break;
       case 3:
-        rows_avx2<Int8, 3, 1, 2>(weight, xr, in, out, yr, out);
+        rows_avx2<3, 1, 2>(weight, xr, in, out, yr, out);
         break;
       default:
-        rows_avx2<Int8, 4, 1, 2>(weight, xr, in, out, yr, out);
+        rows_avx2<4, 1, 2>(weight, xr, in, out, yr, out);
         break;
     }
   }
 }
 
+// max |x[i]|, NaN if an entry is NaN (max_ps alone would drop it).
+__attribute__((target("avx2,fma"))) float max_abs_avx2(const float* x, int64_t n) {
+  const __m256 sign = _mm256_set1_ps(-0.0f);
+  __m256 top = _mm256_setzero_ps(), nan = _mm256_setzero_ps();
+  int64_t i = 0;
+  for (; i + 8 <= n; i += 8) {
+    const __m256 v = _mm256_loadu_ps(x + i);
+    top = _mm256_max_ps(top, _mm256_andnot_ps(sign, v));
+    nan = _mm256_or_ps(nan, _mm256_cmp_ps(v, v, _CMP_UNORD_Q));
+  }
+  __m128 t = _mm_max_ps(_mm256_castps256_ps128(top), _mm256_extractf128_ps(top, 1));
+  t = _mm_max_ps(t, _mm_movehl_ps(t, t));
+  t = _mm_max_ss(t, _mm_shuffle_ps(t, t, 1));
+  float m = _mm256_movemask_ps(nan) ? std::numeric_limits<float>::quiet_NaN() : _mm_cvtss_f32(t);
+  for (; i < n; ++i) m = std::isnan(x[i]) ? x[i] : std::max(m, std::fabs(x[i]));
+  return m;
+}
+
+// q = x * inverse rounded to the nearest (even) integer, 16 at a time; |x * inverse| <= 32767.
+__attribute__((target("avx2,fma"))) void scale_to_int16_avx2(const float* x, int64_t n, float inverse, int16_t* q) {
+  const __m256 k = _mm256_set1_ps(inverse);
+  int64_t i = 0;
+  for (; i + 16 <= n; i += 16) {
+    const __m256i lo = _mm256_cvtps_epi32(_mm256_mul_ps(_mm256_loadu_ps(x + i), k));
+    const __m256i hi = _mm256_cvtps_epi32(_mm256_mul_ps(_mm256_loadu_ps(x + i + 8), k));
+    // packs works within 128-bit halves: lo0 hi0 lo1 hi1 -> lo0 lo1 hi0 hi1
+    const __m256i packed = _mm256_permute4x64_epi64(_mm256_packs_epi32(lo, hi), 0xD8);
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(q + i), packed);
+  }
+  for (; i < n; ++i) q[i] = int16_t(std::nearbyint(x[i] * inverse));
+}
+
+float gelu_of(float x) { return 0.5f * x * (1.0f + std::erf(x * float(M_SQRT1_2))); }
+
+__attribute__((target("avx2,fma"))) void gelu_avx2(float* x, int64_t n) {
+  const __m256 half = _mm256_set1_ps(0.5f), one = _mm256_set1_ps(1.0f), root_half = _mm256_set1_ps(float(M_SQRT1_2));
+  int64_t i = 0;
+  for (; i + 8 <= n; i += 8) {
+    const __m256 v = _mm256_loadu_ps(x + i);
+    const __m256 phi = _mm256_add_ps(one, _ZGVdN8v_erff(_mm256_mul_ps(v, root_half)));
+    _mm256_storeu_ps(x + i, _mm256_mul_ps(_mm256_mul_ps(half, v), phi));
+  }
+  for (; i < n; ++i) x[i] = gelu_of(x[i]);
+}
+
+// x[j] = exp(x[j] - top), 8 at a time -> their sum.
+__attribute__((target("avx2,fma"))) float exp_shifted_avx2(float* x, int64_t n, float top) {
+  const __m256 shift = _mm256_set1_ps(top);
+  __m256 total = _mm256_setzero_ps();
+  int64_t j = 0;
+  for (; j + 8 <= n; j += 8) {
+    const __m256 e = _ZGVdN8v_expf(_mm256_sub_ps(_mm256_loadu_ps(x + j), shift));
+    _mm256_storeu_ps(x + j, e);
+    total = _mm256_add_ps(total, e);
+  }
+  float s = sum8(total);
+  for (; j < n; ++j) s += (x[j] = std::exp(x[j] - top));
+  return s;
+}
+
 }  // namespace
+
+int activation_levels(int64_t n) {
+  const int64_t per_lane = std::max<int64_t>(1, (n + 7) / 8);  // products summed in one int32 lane
+  return int(std::min<int64_t>(32767, (int64_t(1) << 31) / (127 * per_lane) - 1));
+}
+
+float quantize_activations(const float* x, int64_t n, int levels, int16_t* q) {
+  float top = 0;
+  if (has_avx2()) {
+    top = max_abs_avx2(x, n);
+  } else {
+    for (int64_t i = 0; i < n; ++i) top = std::isnan(x[i]) ? x[i] : std::max(top, std::fabs(x[i]));
+  }
+  if (!(top > 0 && std::isfinite(top))) {  // all zero, or not finite (then the products are NaN)
+    std::fill(q, q + n, int16_t(0));
+    return top == 0 ? 0.0f : std::numeric_limits<float>::quiet_NaN();
+  }
+  const float inverse = float(levels) / top;
+  if (has_avx2()) {
+    scale_to_int16_avx2(x, n, inverse, q);
+  } else {
+    for (int64_t i = 0; i < n; ++i) q[i] = int16_t(std::nearbyint(x[i] * inverse));
+  }
+  return top / float(levels);
+}
 
 RowLinear::RowLinear(const torch::Tensor& weight, const torch::Tensor& bias, WeightFormat format)
     : format_(format), in_(weight.size(1)), out_(weight.size(0)) {
@@ -141,7 +273,7 @@ RowLinear::RowLinear(const torch::Tensor& weight, const torch::Tensor& bias, Wei
     std::tie(weight_, scale_) = quantize_rows(w);
     weight_ = weight_.contiguous();
     scale_ = scale_.contiguous();
-    rounded_ = weight_.to(torch::kFloat32) * scale_.unsqueeze(1);
+    levels_ = activation_levels(in_);
   } else {
     weight_ = w;
   }
@@ -151,20 +283,25 @@ int64_t RowLinear::bytes() const { return weight_.numel() * int64_t(weight_.elem
 
 void RowLinear::apply(const float* x, int64_t rows, float* y) const {
   const float* b = bias_.data_ptr<float>();
-  if (rows > kRowBlock) {  // many rows: sgemm's arithmetic rate wins (int8: on the rounded weights in fp32)
+  if (format_ == WeightFormat::Fp32 && rows > kRowBlock) {  // many rows: sgemm's arithmetic rate wins
     auto yt = torch::from_blob(y, {rows, out_});
-    torch::addmm_out(yt, bias_, torch::from_blob(const_cast<float*>(x), {rows, in_}),
-                     (format_ == WeightFormat::Int8 ? rounded_ : weight_).t());
+    torch::addmm_out(yt, bias_, torch::from_blob(const_cast<float*>(x), {rows, in_}), weight_.t());
     return;
   }
-  if (format_ == WeightFormat::Int8) {
-    rows_product<true>(weight_.data_ptr<int8_t>(), x, rows, in_, out_, y);
+  if (format_ == WeightFormat::Int8) {  // y = scale_w[o] scale_x[r] (q_w . q_x) + b
+    thread_local std::vector<int16_t> xq;
+    thread_local std::vector<float> x_scale;
+    if (int64_t(xq.size()) < rows * in_) xq.resize(size_t(rows * in_));
+    if (int64_t(x_scale.size()) < rows) x_scale.resize(size_t(rows));
+    for (int64_t r = 0; r < rows; ++r)
+      x_scale[r] = quantize_activations(x + r * in_, in_, levels_, xq.data() + r * in_);
+    rows_product_int16(weight_.data_ptr<int8_t>(), xq.data(), rows, in_, out_, y);
     const float* s = scale_.data_ptr<float>();
     for (int64_t r = 0; r < rows; ++r)
-      for (int64_t o = 0; o < out_; ++o) y[r * out_ + o] = y[r * out_ + o] * s[o] + b[o];
+      for (int64_t o = 0; o < out_; ++o) y[r * out_ + o] = y[r * out_ + o] * (s[o] * x_scale[r]) + b[o];
     return;
   }
-  rows_product<false>(weight_.data_ptr<float>(), x, rows, in_, out_, y);
+  rows_product(weight_.data_ptr<float>(), x, rows, in_, out_, y);
   for (int64_t r = 0; r < rows; ++r)
     for (int64_t o = 0; o < out_; ++o) y[r * out_ + o] += b[o];
 }
@@ -189,7 +326,11 @@ void attend_cached(const float* q, const float* keys, const float* values, int64
       top = std::max(top, scores[j]);
     }
     float total = 0;
-    for (int64_t j = 0; j < n; ++j) total += (scores[j] = std::exp(scores[j] - top));
+    if (has_avx2()) {
+      total = exp_shifted_avx2(scores, n, top);
+    } else {
+      for (int64_t j = 0; j < n; ++j) total += (scores[j] = std::exp(scores[j] - top));
+    }
     float* oh = out + h * head_dim;
     std::fill(oh, oh + head_dim, 0.0f);
     for (int64_t j = 0; j < n; ++j) {
@@ -210,7 +351,8 @@ void layer_norm_row(float* x, const float* gamma, const float* beta, int64_t n, 
 }
 
 void gelu(float* x, int64_t n) {
-  for (int64_t i = 0; i < n; ++i) x[i] = 0.5f * x[i] * (1.0f + std::erf(x[i] * float(M_SQRT1_2)));
+  if (has_avx2()) return gelu_avx2(x, n);
+  for (int64_t i = 0; i < n; ++i) x[i] = gelu_of(x[i]);
 }
 
 }  // namespace arflow

@@ -1,6 +1,8 @@
 #include "arflow/pair_layout.h"
 
+#include <array>
 #include <cmath>
+#include <vector>
 
 #include "arflow/errors.h"
 #include "arflow/rotation.h"
@@ -153,6 +155,108 @@ RotationsAndTranslation person_to_rotations(const torch::Tensor& person) {
 torch::Tensor person_joints(const Skeleton& skeleton, const torch::Tensor& person) {
   auto rt = person_to_rotations(person);
   return forward_kinematics(skeleton, rt.rotations, rt.translation).joints;
+}
+
+namespace {
+
+using Vec3 = std::array<double, 3>;
+double dot3(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+Vec3 cross3(const Vec3& a, const Vec3& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+Vec3 axpy(double s, const Vec3& x, const Vec3& y) { return {s * x[0] + y[0], s * x[1] + y[1], s * x[2] + y[2]}; }
+
+// One joint's 6D -> matrix (rotation_6d_to_matrix: rows b1, b2, b3), with what its backward needs.
+struct GramSchmidt {
+  Vec3 a2, b1, b2, b3;
+  double n1 = 0, n2 = 0;  // |a1| and |u| (u = a2 - (b1.a2) b1), each clamped at 1e-8 as the ops do
+  bool clamped1 = false, clamped2 = false;
+
+  explicit GramSchmidt(const double* d6) {
+    const Vec3 a1 = {d6[0], d6[1], d6[2]};
+    a2 = {d6[3], d6[4], d6[5]};
+    const double l1 = std::sqrt(dot3(a1, a1));
+    clamped1 = !(l1 > 1e-8);
+    n1 = clamped1 ? 1e-8 : l1;
+    b1 = axpy(1 / n1, a1, {0, 0, 0});
+    const Vec3 u = axpy(-dot3(b1, a2), b1, a2);
+    const double l2 = std::sqrt(dot3(u, u));
+    clamped2 = !(l2 > 1e-8);
+    n2 = clamped2 ? 1e-8 : l2;
+    b2 = axpy(1 / n2, u, {0, 0, 0});
+    b3 = cross3(b1, b2);
+  }
+  double at(int r, int c) const { return (r == 0 ? b1 : r == 1 ? b2 : b3)[c]; }
+
+  // Row gradients g_r = dL/db_r -> dL/d(6D) into out[6].
+  void backward(Vec3 g1, Vec3 g2, const Vec3& g3, double* out) const {
+    const Vec3 from_b3_1 = cross3(b2, g3), from_b3_2 = cross3(g3, b1);  // b3 = b1 x b2
+    for (int k = 0; k < 3; ++k) g1[k] += from_b3_1[k], g2[k] += from_b3_2[k];
+    const Vec3 gu = clamped2 ? axpy(1 / n2, g2, {0, 0, 0}) : axpy(1 / n2, axpy(-dot3(b2, g2), b2, g2), {0, 0, 0});
+    const Vec3 ga2 = axpy(-dot3(b1, gu), b1, gu);  // u = a2 - (b1.a2) b1
+    g1 = axpy(-dot3(b1, gu), a2, axpy(-dot3(b1, a2), gu, g1));
+    const Vec3 ga1 = clamped1 ? axpy(1 / n1, g1, {0, 0, 0}) : axpy(1 / n1, axpy(-dot3(b1, g1), b1, g1), {0, 0, 0});
+    for (int k = 0; k < 3; ++k) out[k] = ga1[k], out[3 + k] = ga2[k];
+  }
+};
+
+}  // namespace
+
+torch::Tensor feature_joints_vjp(const Skeleton& skeleton, const torch::Tensor& features,
+                                 const torch::Tensor& joints_grad) {
+  if (features.dim() != 3 || features.size(1) != kNumRows || features.size(2) != 6 || joints_grad.dim() != 3 ||
+      joints_grad.size(0) != features.size(0) || joints_grad.size(1) != kNumJoints || joints_grad.size(2) != 3)
+    fail("feature_joints_vjp", "takes features [N,56,6] and joints_grad [N,55,3], got " + c10::str(features.sizes()) +
+                                   " and " + c10::str(joints_grad.sizes()));
+  const auto f = features.detach().to(torch::kCPU, torch::kFloat64).contiguous();
+  const auto gj = joints_grad.detach().to(torch::kCPU, torch::kFloat64).contiguous();
+  const auto offsets = skeleton.offsets(torch::kFloat64).contiguous();
+  const double* off = offsets.data_ptr<double>();
+  const int64_t N = f.size(0);
+  auto out = torch::zeros({N, kNumRows, 6}, torch::kFloat64);
+  std::vector<GramSchmidt> local;
+  std::vector<double> G(kNumJoints * 9), gG(kNumJoints * 9), gP(kNumJoints * 3);
+  for (int64_t n = 0; n < N; ++n) {
+    const double* x = f.data_ptr<double>() + n * kNumRows * 6;
+    double* y = out.data_ptr<double>() + n * kNumRows * 6;
+    local.clear();
+    for (int j = 0; j < kNumJoints; ++j) local.emplace_back(x + 6 * j);
+    // Forward: the world rotations G_j = G_parent R_j (the positions are not needed backwards).
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) G[3 * r + c] = local[0].at(r, c);
+    for (int j = 1; j < kNumJoints; ++j) {
+      const double* Gp = &G[9 * kParents[j]];
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c)
+          G[9 * j + 3 * r + c] =
+              Gp[3 * r] * local[j].at(0, c) + Gp[3 * r + 1] * local[j].at(1, c) + Gp[3 * r + 2] * local[j].at(2, c);
+    }
+    // Backward, children before parents (kParents[j] < j): P_j = P_p + G_p o_j, G_j = G_p R_j.
+    std::copy_n(gj.data_ptr<double>() + n * kNumJoints * 3, kNumJoints * 3, gP.begin());
+    std::fill(gG.begin(), gG.end(), 0.0);
+    for (int j = kNumJoints - 1; j >= 0; --j) {
+      double gR[9];
+      if (j == 0) {
+        std::copy_n(&gG[0], 9, gR);
+      } else {
+        const int p = kParents[j];
+        const double* o = off + 3 * j;
+        const double* Gp = &G[9 * p];
+        const double* gGj = &gG[9 * j];
+        for (int r = 0; r < 3; ++r) {
+          gP[3 * p + r] += gP[3 * j + r];
+          for (int c = 0; c < 3; ++c) {
+            gG[9 * p + 3 * r + c] += gP[3 * j + r] * o[c] + gGj[3 * r] * local[j].at(c, 0) +
+                                     gGj[3 * r + 1] * local[j].at(c, 1) + gGj[3 * r + 2] * local[j].at(c, 2);
+            gR[3 * r + c] = Gp[r] * gGj[c] + Gp[3 + r] * gGj[3 + c] + Gp[6 + r] * gGj[6 + c];
+          }
+        }
+      }
+      local[j].backward({gR[0], gR[1], gR[2]}, {gR[3], gR[4], gR[5]}, {gR[6], gR[7], gR[8]}, y + 6 * j);
+    }
+    for (int k = 0; k < 3; ++k) y[6 * kTranslationRow + k] = gP[k];  // P_0 = translation + o_0
+  }
+  return out.to(features.scalar_type());
 }
 
 torch::Tensor pair_joints(const Skeleton& skeleton, const torch::Tensor& pair) {

@@ -381,6 +381,52 @@ double segment_distance(const double* p1, const double* q1, const double* p2, co
   return std::sqrt(gap);
 }
 
+// Whether penetration_frames and penetration_loss_gradient take their loops: CPU float or double,
+// at most 64 frames (a stream step's 1-16; there the tensor versions' small LibTorch ops cost more
+// than the arithmetic).
+bool few_cpu_frames(const torch::Tensor& joints, const torch::Tensor& other) {
+  constexpr int64_t kMostFramesInLoops = 64;
+  const auto type = joints.scalar_type();
+  return joints.device().is_cpu() && other.device().is_cpu() && other.scalar_type() == type &&
+         (type == torch::kFloat32 || type == torch::kFloat64) &&
+         joints.numel() / (kNumJoints * 3) <= kMostFramesInLoops;
+}
+
+// The collision capsules' ends of two persons' joints (55 x 3 each) as doubles: ends [4C,3] =
+// my starts, my ends, their starts, their ends.
+template <typename T>
+void capsule_ends(const T* mine, const T* theirs, std::vector<double>& ends) {
+  const auto& table = collision_capsule_table();
+  const size_t C = table.from.size();
+  for (int person = 0; person < 2; ++person) {
+    const T* J = person ? theirs : mine;
+    for (size_t c = 0; c < C; ++c)
+      for (int k = 0; k < 3; ++k) {
+        ends[((2 * person) * C + c) * 3 + k] = J[table.from[c] * 3 + k];
+        ends[((2 * person + 1) * C + c) * 3 + k] = J[table.to[c] * 3 + k];
+      }
+  }
+}
+
+// Whether my capsule i and their capsule j come within `reach` metres (capsule_ends' layout).
+bool within_reach(const std::vector<double>& ends, size_t i, size_t j, double reach) {
+  const auto& table = collision_capsule_table();
+  const size_t C = table.from.size();
+  return segment_distance(&ends[i * 3], &ends[(C + i) * 3], &ends[(2 * C + j) * 3], &ends[(3 * C + j) * 3]) -
+             table.radius[i] - table.radius[j] <
+         reach;
+}
+
+// v = p minus its nearest point on segment a -> b (point_segment_distance's, in double) -> |v|^2.
+double point_segment_offset(const double* p, const double* a, const double* b, double* v) {
+  double ab[3], ap[3];
+  for (int k = 0; k < 3; ++k) ab[k] = b[k] - a[k], ap[k] = p[k] - a[k];
+  const double length2 = ab[0] * ab[0] + ab[1] * ab[1] + ab[2] * ab[2];
+  const double u = std::clamp((ap[0] * ab[0] + ap[1] * ab[1] + ap[2] * ab[2]) / std::max(length2, 1e-24), 0.0, 1.0);
+  for (int k = 0; k < 3; ++k) v[k] = ap[k] - u * ab[k];
+  return v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+}
+
 // penetration_frames of a few CPU frames in plain loops (a stream step's 1-16: there the tensor
 // version's ~40 small LibTorch ops cost more than the 26 x 26 segment distances). The same test,
 // without the bounding spheres that only prune it. joints, other: [N,55,3] -> frames [N] bool.
@@ -392,25 +438,66 @@ torch::Tensor penetration_frames_loops(const torch::Tensor& joints_in, const tor
   bool* hit = frames.data_ptr<bool>();
   const auto& table = collision_capsule_table();
   const size_t C = table.from.size();
-  std::vector<double> ends(4 * C * 3);  // per person, per capsule: start, end
+  std::vector<double> ends(4 * C * 3);
   for (int64_t n = 0; n < N; ++n) {
-    for (int person = 0; person < 2; ++person) {
-      const T* J = (person ? other : joints).template data_ptr<T>() + n * kNumJoints * 3;
-      for (size_t c = 0; c < C; ++c)
-        for (int k = 0; k < 3; ++k) {
-          ends[((2 * person) * C + c) * 3 + k] = J[table.from[c] * 3 + k];
-          ends[((2 * person + 1) * C + c) * 3 + k] = J[table.to[c] * 3 + k];
-        }
-    }
-    const double* mine = ends.data();
-    const double* theirs = ends.data() + 2 * C * 3;
+    capsule_ends(joints.template data_ptr<T>() + n * kNumJoints * 3, other.template data_ptr<T>() + n * kNumJoints * 3,
+                 ends);
     for (size_t i = 0; i < C && !hit[n]; ++i)
-      for (size_t j = 0; j < C && !hit[n]; ++j)
-        hit[n] = segment_distance(mine + i * 3, mine + (C + i) * 3, theirs + j * 3, theirs + (C + j) * 3) -
-                     table.radius[i] - table.radius[j] <
-                 reach;
+      for (size_t j = 0; j < C && !hit[n]; ++j) hit[n] = within_reach(ends, i, j, reach);
   }
   return frames;
+}
+
+// The gradient of penetration_loss in `joints` in plain loops, for a few CPU frames (RE-GUID per
+// stream step), in double: the same candidate pairs, nearest capsule per point (the first of
+// equals) and hinge as penetration_loss, the other person fixed. A point's clearance moves along
+// v / |v|, v = the point minus its nearest point on the other's axis, whether or not that nearest
+// point is an end (point_segment_distance). joints, other: [N,55,3] -> [N,55,3].
+template <typename T>
+torch::Tensor penetration_gradient_loops(const torch::Tensor& joints_in, const torch::Tensor& other_in,
+                                         double zeta_body, double zeta_touch) {
+  auto joints = joints_in.contiguous(), other = other_in.contiguous();
+  const int64_t N = joints.numel() / (kNumJoints * 3);
+  auto grad = torch::zeros({N, kNumJoints, 3}, torch::kFloat64);
+  const auto& table = collision_capsule_table();
+  const size_t C = table.from.size();
+  const auto touch_tensor = touch_capsules();
+  const bool* touch = touch_tensor.data_ptr<bool>();
+  const double reach = std::max(zeta_body, zeta_touch) * kPenetrationUnit;
+  const double weight = 1.0 / (kPenetrationUnit * double(kCollisionPoints) * kGuidanceFrames);  // d hinge / d clearance
+  std::vector<double> ends(4 * C * 3);
+  std::vector<char> candidate(C * C);
+  for (int64_t n = 0; n < N; ++n) {
+    capsule_ends(joints.template data_ptr<T>() + n * kNumJoints * 3, other.template data_ptr<T>() + n * kNumJoints * 3,
+                 ends);
+    for (size_t i = 0; i < C; ++i)
+      for (size_t j = 0; j < C; ++j) candidate[i * C + j] = within_reach(ends, i, j, reach);
+    double* g = grad.data_ptr<double>() + n * kNumJoints * 3;
+    for (size_t i = 0; i < C; ++i)
+      for (int k = 0; k < kPointsPerCapsule; ++k) {
+        const double u = (k + 0.5) / kPointsPerCapsule;
+        double p[3];
+        for (int a = 0; a < 3; ++a) p[a] = ends[i * 3 + a] + u * (ends[(C + i) * 3 + a] - ends[i * 3 + a]);
+        double best = std::numeric_limits<double>::infinity(), v[3] = {0, 0, 0}, d2_best = 0;
+        size_t nearest = C;
+        for (size_t j = 0; j < C; ++j) {
+          if (!candidate[i * C + j]) continue;
+          double w[3];
+          const double d2 = point_segment_offset(p, &ends[(2 * C + j) * 3], &ends[(3 * C + j) * 3], w);
+          const double clearance = (d2 > 0 ? std::sqrt(std::max(d2, 1e-24)) : 0.0) - table.radius[j] - table.radius[i];
+          if (clearance < best) best = clearance, nearest = j, d2_best = d2, std::copy_n(w, 3, v);
+        }
+        if (nearest == C || d2_best <= 1e-24) continue;
+        const double zeta = touch[i] || touch[nearest] ? zeta_touch : zeta_body;
+        if (!(zeta - best / kPenetrationUnit > 0)) continue;  // the hinge is flat
+        const double scale = -weight / std::sqrt(d2_best);
+        for (int a = 0; a < 3; ++a) {
+          g[table.from[i] * 3 + a] += (1 - u) * scale * v[a];
+          g[table.to[i] * 3 + a] += u * scale * v[a];
+        }
+      }
+  }
+  return grad.to(joints_in.scalar_type()).view(joints_in.sizes());
 }
 
 }  // namespace
@@ -418,10 +505,8 @@ torch::Tensor penetration_frames_loops(const torch::Tensor& joints_in, const tor
 torch::Tensor penetration_frames(const torch::Tensor& joints, const torch::Tensor& other, double zeta) {
   check_pair_joints(joints, other, "penetration_frames");
   torch::NoGradGuard no_grad;
-  constexpr int64_t kMostFramesInLoops = 64;
   const auto type = joints.scalar_type();
-  if (joints.device().is_cpu() && other.device().is_cpu() && other.scalar_type() == type &&
-      (type == torch::kFloat32 || type == torch::kFloat64) && joints.numel() / (kNumJoints * 3) <= kMostFramesInLoops) {
+  if (few_cpu_frames(joints, other)) {
     auto sizes = joints.sizes().vec();
     sizes.resize(sizes.size() - 2);
     auto frames = type == torch::kFloat64 ? penetration_frames_loops<double>(joints, other, zeta * kPenetrationUnit)
@@ -481,6 +566,23 @@ torch::Tensor penetration_loss(const torch::Tensor& joints, const torch::Tensor&
                                 torch::full_like(clearance.select(-1, 0), zeta_body));  // [K]
   auto hinge = torch::relu(pair_zeta.unsqueeze(-1) - clearance / kPenetrationUnit) * nearest;
   return hinge.sum() / (double(P) * kGuidanceFrames);
+}
+
+torch::Tensor penetration_loss_gradient(const torch::Tensor& joints, const torch::Tensor& other, double zeta_body,
+                                        double zeta_touch) {
+  check_pair_joints(joints, other, "penetration_loss_gradient");
+  if (zeta_touch < 0) zeta_touch = zeta_body;
+  torch::NoGradGuard no_grad;
+  if (few_cpu_frames(joints, other)) {
+    auto flat = [](const torch::Tensor& x) { return x.reshape({-1, kNumJoints, 3}); };
+    auto g = joints.scalar_type() == torch::kFloat64
+                 ? penetration_gradient_loops<double>(flat(joints), flat(other), zeta_body, zeta_touch)
+                 : penetration_gradient_loops<float>(flat(joints), flat(other), zeta_body, zeta_touch);
+    return g.view(joints.sizes());
+  }
+  torch::AutoGradMode with_grad(true);
+  auto j = joints.detach().requires_grad_(true);
+  return torch::autograd::grad({penetration_loss(j, other, zeta_body, zeta_touch)}, {j})[0];
 }
 
 torch::Tensor foot_slide_loss(const torch::Tensor& joints, const torch::Tensor& floor) {

@@ -625,6 +625,35 @@ Result chromium(const std::string& url, const std::string& profile, const std::s
 
 }  // namespace
 
+TEST(Viewer, LivePageForwardKinematicsEqualsOurs) {
+  // The live page draws the server's replies with its own FK (web/src/fk.js) from the page's rest
+  // joints; node runs it on the page's actors, as the page decodes them, against person_joints.
+  if (!have_node_packages()) GTEST_SKIP() << "node or web/node_modules missing: scripts/setup-deps.sh installs them";
+  TempDir dir;
+  auto pair = hug(40);
+  auto skeleton = Skeleton::default_adult();
+  std::vector<LiveActor> actors = {{"actor", pair.narrow(-1, 0, 3)}, {"reactor", pair.narrow(-1, 3, 3)}};
+  write_file_atomic(dir / "live.html", live_page_html(actors, skeleton, LivePageSettings{}));
+  auto node = run_shell("node " + kWeb + "/test/live_page_fk.mjs " + (dir / "live.html") + " " + (dir / "fk.json"));
+  ASSERT_EQ(node.code, 0) << node.output;
+  auto json = nlohmann::json::parse(read_file_bytes(dir / "fk.json"));
+  ASSERT_EQ(json["actors"].size(), 2u);
+  for (int p = 0; p < 2; ++p) {
+    // The page carries float32 frames: our FK of those same floats, in float64.
+    auto ours = person_joints(skeleton, pair.narrow(-1, 3 * p, 3).to(torch::kFloat32).to(torch::kFloat64));
+    const auto& positions = json["actors"][p]["positions"];
+    ASSERT_EQ(positions.size(), size_t(pair.size(0)));
+    double worst = 0;
+    for (int t = 0; t < pair.size(0); ++t)
+      for (int j = 0; j < kNumJoints; ++j)
+        for (int k = 0; k < 3; ++k)
+          worst = std::max(worst, std::abs(positions[t][j][k].get<double>() - ours[t][j][k].item<double>()));
+    EXPECT_LT(worst, 1e-5) << p << ": the page's FK and ours disagree by " << worst << " m";
+    std::printf("person %d: the live page's FK vs ours, %lld frames: max |difference| %.2e m\n", p,
+                (long long)pair.size(0), worst);
+  }
+}
+
 TEST(Viewer, HeadlessChromiumShowsBothFiguresMovingAndPlaying) {
   if (!have("chromium")) GTEST_SKIP() << "chromium is not installed (scripts/setup-deps.sh installs Debian's chromium)";
   TempDir dir;

@@ -129,19 +129,30 @@ TEST(Model, RowsSharingAStreamAreItsNextTokensInOrder) {
 }
 
 namespace {
-// y = W x + b in float64 from the weight's int8 rounding (or the weight itself): x [R,in] -> [R,out]
+// x [R,in] rounded as quantize_activations rounds it, in its float32 steps (so that a value near a
+// half step falls the same way): each row to `levels` steps of its largest entry -> float64.
+torch::Tensor rounded_activations(const torch::Tensor& x, int levels) {
+  auto top = x.abs().amax(1, true);
+  auto q = torch::round(x * (float(levels) / top));
+  return q.to(torch::kFloat64) * (top / float(levels)).to(torch::kFloat64);
+}
+
+// y = W x + b in float64 from the weight's int8 rounding and the activations' int16 rounding, or
+// from the weight and the activations themselves: x [R,in] -> [R,out]
 torch::Tensor reference_product(const torch::Tensor& w, const torch::Tensor& b, const torch::Tensor& x, bool int8) {
   auto weight = w.to(torch::kFloat64);
+  auto input = x.to(torch::kFloat64);
   if (int8) {
     auto [q, scale] = quantize_rows(w);
     weight = q.to(torch::kFloat64) * scale.to(torch::kFloat64).unsqueeze(1);
+    input = rounded_activations(x, activation_levels(x.size(1)));
   }
-  return torch::matmul(x.to(torch::kFloat64), weight.t()) + b.to(torch::kFloat64);
+  return torch::matmul(input, weight.t()) + b.to(torch::kFloat64);
 }
 }  // namespace
 
 TEST(Model, RowLinearEqualsAFloat64ProductForEveryRowCountAndBothFormats) {
-  // 37 x 45: neither a multiple of 8 (the vector tails); 1..9 rows: one block, several, and sgemm's.
+  // 37 x 45: neither a multiple of 8 or 16 (the vector tails); 1..9 rows: one block, several, and sgemm's.
   torch::manual_seed(9);
   auto w = torch::randn({37, 45}), b = torch::randn({37});
   for (auto format : {WeightFormat::Fp32, WeightFormat::Int8}) {
@@ -151,10 +162,76 @@ TEST(Model, RowLinearEqualsAFloat64ProductForEveryRowCountAndBothFormats) {
       auto y = torch::empty({rows, 37});
       linear.apply(x.data_ptr<float>(), rows, y.data_ptr<float>());
       EXPECT_LT(max_abs_diff(y, reference_product(w, b, x, format == WeightFormat::Int8)), 1e-4) << rows;
+      if (format == WeightFormat::Int8) {  // the activations' rounding is seen
+        auto [q, scale] = quantize_rows(w);
+        auto rounded_weight = q.to(torch::kFloat64) * scale.to(torch::kFloat64).unsqueeze(1);
+        EXPECT_GT(max_abs_diff(y, torch::matmul(x.to(torch::kFloat64), rounded_weight.t()) + b.to(torch::kFloat64)),
+                  1e-5);
+      }
     }
   }
   EXPECT_EQ(RowLinear(w, b, WeightFormat::Int8).bytes(), 37 * 45);
   EXPECT_EQ(RowLinear(w, b, WeightFormat::Fp32).bytes(), 4 * 37 * 45);
+}
+
+TEST(Model, Int16ActivationsRoundToTheirRowsLargestEntryAndLongRowsCannotOverflow) {
+  torch::manual_seed(12);
+  auto x = torch::randn({37});
+  std::vector<int16_t> q(37);
+  const float scale = quantize_activations(x.data_ptr<float>(), 37, 32767, q.data());
+  EXPECT_FLOAT_EQ(scale, x.abs().max().item<float>() / 32767);
+  auto expected = torch::round(x.to(torch::kFloat64) / double(scale)).to(torch::kInt64);
+  int64_t largest = 0, off = 0;
+  for (int i = 0; i < 37; ++i) {
+    largest = std::max<int64_t>(largest, std::abs(q[i]));
+    off = std::max<int64_t>(off, std::abs(q[i] - expected[i].item<int64_t>()));
+  }
+  EXPECT_EQ(largest, 32767);
+  EXPECT_LE(off, 0);
+  auto zeros = torch::zeros({20});
+  EXPECT_EQ(quantize_activations(zeros.data_ptr<float>(), 20, 32767, q.data()), 0.0f);
+  EXPECT_EQ(q[3], 0);
+  zeros[17] = std::numeric_limits<float>::quiet_NaN();  // past the vector part: the scalar tail
+  EXPECT_TRUE(std::isnan(quantize_activations(zeros.data_ptr<float>(), 20, 32767, q.data())));
+  zeros[17] = 0;
+  zeros[2] = std::numeric_limits<float>::quiet_NaN();  // in the vector part
+  EXPECT_TRUE(std::isnan(quantize_activations(zeros.data_ptr<float>(), 20, 32767, q.data())));
+  // Every weight and activation at its largest: the total (1024 x 127 x 32767 > 2^31) is not
+  // taken in int32, and a lane's share is; past 4128 entries the levels shrink so that it stays so.
+  EXPECT_EQ(activation_levels(1024), 32767);
+  EXPECT_LT(activation_levels(20000), 32767);
+  for (int64_t n : {1024, 20000}) {
+    EXPECT_LT(127.0 * activation_levels(n) * double((n + 7) / 8), 2147483648.0) << n;
+    RowLinear ones(torch::ones({2, n}), torch::Tensor(), WeightFormat::Int8);
+    auto x1 = torch::ones({1, n});
+    auto y = torch::empty({1, 2});
+    ones.apply(x1.data_ptr<float>(), 1, y.data_ptr<float>());
+    EXPECT_NEAR(y[0][0].item<float>(), double(n), 1e-5 * n) << n;
+  }
+}
+
+TEST(Model, GeluAndCachedAttentionEqualFloat64) {
+  // 1003 values over [-9, 9] (the vector part, the tail, and erf's flat ends) against float64 erf.
+  auto x = torch::linspace(-9, 9, 1003);
+  auto y = x.clone();
+  gelu(y.data_ptr<float>(), y.numel());
+  auto x64 = x.to(torch::kFloat64);
+  EXPECT_LT(max_abs_diff(y, 0.5 * x64 * (1 + torch::erf(x64 / std::sqrt(2.0)))), 2e-6);
+  // One query of 2 heads of 12 against 13 cached tokens of a capacity of 16 (the softmax's vector
+  // part and its tail), scores spread widely enough that exp's range matters.
+  torch::manual_seed(13);
+  const int64_t heads = 2, dh = 12, capacity = 16, n = 13;
+  auto q = torch::randn({heads * dh}) * 3, keys = torch::randn({heads, capacity, dh}),
+       values = torch::randn({heads, capacity, dh});
+  std::vector<float> scores(n);
+  auto out = torch::empty({heads * dh});
+  attend_cached(q.data_ptr<float>(), keys.data_ptr<float>(), values.data_ptr<float>(), heads, dh, capacity, n,
+                scores.data(), out.data_ptr<float>());
+  auto k = keys.narrow(1, 0, n).to(torch::kFloat64), v = values.narrow(1, 0, n).to(torch::kFloat64);
+  auto weights =
+      torch::softmax(torch::matmul(k, q.to(torch::kFloat64).view({heads, dh, 1})) / std::sqrt(double(dh)), 1);
+  auto expected = (weights * v).sum(1).reshape({heads * dh});  // [H,n,1] x [H,n,dh] -> [H*dh]
+  EXPECT_LT(max_abs_diff(out, expected), 1e-5);
 }
 
 TEST(Model, Int8RoundingIsWithinHalfAStepAndRoundingAgainChangesNothing) {

@@ -389,6 +389,32 @@ TEST(ForwardKinematics, GradientMatchesFiniteDifferences) {
   EXPECT_LT(gradient_error(of_translation, transl, 6), 1e-7);
 }
 
+TEST(ForwardKinematics, FeatureJointsVjpEqualsAutogradThroughSixDAndFk) {
+  // Random 6D (neither unit nor orthogonal, as G's outputs), one frame whose first column is
+  // ~0 (the clamp at 1e-8), a random translation, random joint gradients; the default skeleton
+  // and a scaled one (the offsets come from the skeleton).
+  torch::manual_seed(21);
+  auto features = torch::randn({5, kNumRows, 6}, torch::kFloat64);
+  features[2][7].narrow(0, 0, 3).zero_();
+  auto joint_grad = torch::randn({5, kNumJoints, 3}, torch::kFloat64);
+  auto tall = Skeleton::default_adult();
+  tall.rest_joints = tall.rest_joints * 1.1;
+  for (const auto& skeleton : {Skeleton::default_adult(), tall}) {
+    auto x = features.clone().requires_grad_(true);
+    auto rt = features_to_rotations(x);
+    auto joints = forward_kinematics(skeleton, rt.rotations, rt.translation).joints;
+    auto expected = torch::autograd::grad({(joints * joint_grad).sum()}, {x})[0];
+    auto ours = feature_joints_vjp(skeleton, features, joint_grad);
+    EXPECT_LT(max_abs_diff(ours, expected), 1e-9 * expected.abs().max().item<double>());
+    EXPECT_EQ(ours.select(1, kTranslationRow).narrow(-1, 3, 3).abs().max().item<double>(), 0.0);
+    // float32 in, float32 out, the same numbers to float rounding
+    auto ours32 = feature_joints_vjp(skeleton, features.to(torch::kFloat32), joint_grad.to(torch::kFloat32));
+    EXPECT_EQ(ours32.scalar_type(), torch::kFloat32);
+    EXPECT_LT(max_abs_diff(ours32, expected), 1e-4 * expected.abs().max().item<double>());
+  }
+  EXPECT_THROW(feature_joints_vjp(Skeleton::default_adult(), features, joint_grad.narrow(0, 0, 4)), std::exception);
+}
+
 TEST(ForwardKinematics, RejectsMismatchedShapes) {
   auto skeleton = Skeleton::default_adult();
   EXPECT_THROW(forward_kinematics(skeleton, identity_pose({2}).narrow(1, 0, 54), torch::zeros({2, 3})), UserError);

@@ -330,6 +330,34 @@ TEST(PenetrationLoss, ZetaTouchAppliesWhereAForearmOrHandIsInvolved) {
   EXPECT_TRUE(found);
 }
 
+TEST(PenetrationLoss, TheGradientInLoopsEqualsAutograd) {
+  // Up to 64 CPU frames: by hand in loops (a stream step's RE-GUID); more: autograd. Deep overlap
+  // to out of reach, with the paper's one zeta and with zeta_touch 0, float64 and float32.
+  auto a = standing(100, vec(0, 0, 0), 0.3, 7);
+  auto b = standing(100, vec(0, 0, 0), 0.3, 8) +
+           torch::linspace(0, 1.0, 100, torch::kFloat64).view({100, 1, 1}) * vec(1, 0, 0.2);
+  auto autograd = [](const torch::Tensor& mine, const torch::Tensor& theirs, double zeta, double touch) {
+    auto j = mine.clone().requires_grad_(true);
+    return torch::autograd::grad({penetration_loss(j, theirs, zeta, touch)}, {j})[0];
+  };
+  for (double touch : {-1.0, 0.0}) {
+    auto expected = autograd(b, a, 0.5, touch);
+    ASSERT_GT(expected.abs().amax({1, 2}).gt(0).sum().item<int64_t>(), 10) << "frames with a gradient";
+    ASSERT_GT(expected.abs().amax({1, 2}).eq(0).sum().item<int64_t>(), 10) << "frames out of reach";
+    auto many = penetration_loss_gradient(b, a, 0.5, touch);  // 100 frames: autograd
+    EXPECT_LT(max_abs_diff(many, expected), 1e-15);
+    for (int64_t first = 0; first < 100; first += 50) {
+      auto loops = penetration_loss_gradient(b.narrow(0, first, 50), a.narrow(0, first, 50), 0.5, touch);
+      EXPECT_LT(max_abs_diff(loops, expected.narrow(0, first, 50)), 1e-12) << touch << " " << first;
+      auto loops32 = penetration_loss_gradient(b.narrow(0, first, 50).to(torch::kFloat32),
+                                               a.narrow(0, first, 50).to(torch::kFloat32), 0.5, touch);
+      EXPECT_EQ(loops32.scalar_type(), torch::kFloat32);
+      EXPECT_LT(max_abs_diff(loops32, expected.narrow(0, first, 50)), 1e-5) << touch << " " << first;
+    }
+  }
+  EXPECT_THROW(penetration_loss_gradient(b.narrow(0, 0, 3), a.narrow(0, 0, 4), 0.5), std::exception);
+}
+
 TEST(PenetrationLoss, GradientMatchesFiniteDifferencesAndPushesThePersonsApart) {
   auto a = standing(3, vec(0, 0, 0), 0.2, 9);
   auto t = torch::tensor({0.25, 0.0, 0.05}, torch::kFloat64).requires_grad_(true);  // the other's root translation

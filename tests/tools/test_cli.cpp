@@ -285,10 +285,14 @@ TEST(Cli, StreamThroughAPipeEqualsSampleAndSkipsBadFrames) {
   auto int8_bytes = read_file_bytes(dir / "int8.f32");
   ASSERT_EQ(int8_bytes.size(), 30u * 672);
   auto int8_offline = read_npy(dir / "int8.npy").narrow(-1, 3, 3);
-  EXPECT_LT(
-      arflow::testing::motion_diff(torch::from_blob(int8_bytes.data(), {30, 56, 3}, torch::kFloat32), int8_offline),
-      1e-4);
-  EXPECT_GT(arflow::testing::motion_diff(int8_offline, offline), 1e-6);  // int8 really rounded the weights
+  // The stream's products also round the activations to int16 (offline sampling keeps them fp32):
+  // measured 1.0e-3 here, a hundredth of what rounding the weights moves (0.096).
+  const double activations_moved =
+      arflow::testing::motion_diff(torch::from_blob(int8_bytes.data(), {30, 56, 3}, torch::kFloat32), int8_offline);
+  const double weights_moved = arflow::testing::motion_diff(int8_offline, offline);
+  EXPECT_LT(activations_moved, 5e-3);
+  EXPECT_GT(weights_moved, 1e-6);  // int8 really rounded the weights
+  EXPECT_LT(activations_moved, weights_moved / 10) << weights_moved;
   EXPECT_EQ(run("stream --weights int4" + flags).code, 2);
   // The defaults (RE-GUID, beta 0 for determinism): the penetration loss is piecewise (a hinge, the
   // nearest capsule), and its gradient is divided by the feature std, so the 1e-6 difference of

@@ -263,7 +263,7 @@ nlohmann::json bench_stream_floor(const std::vector<BenchEngine>& engines) {
                                  [&] {
                                    for (size_t i = 0; i < weights.size(); ++i) torch::mv(weights[i], inputs[i]);
                                  },
-                                 20);
+                                 200);  // ~0.5 s: a median of 20 moved by 40 % from run to run
   std::printf("floor: %zu weight matrices (%.1f MB fp32) by mv: %.2f ms per step, x5 = %.1f ms per frame\n",
               weights.size(), bytes / 1e6, mv_ms, 5 * mv_ms);
   nlohmann::json out = {{"mv_floor_ms_per_step", mv_ms}, {"weight_mb", bytes / 1e6}};

@@ -63,6 +63,16 @@ RotationsAndTranslation features_to_rotations(const torch::Tensor& features);
 RotationsAndTranslation person_to_rotations(const torch::Tensor& person);
 // World joint positions of one person: axis-angle [...,56,3] -> [...,55,3] (FK on `skeleton`).
 torch::Tensor person_joints(const Skeleton& skeleton, const torch::Tensor& person);
+
+// The joints' vector-Jacobian product through features_to_rotations (6D -> matrices) and
+// forward_kinematics: d/d features of sum(joints_grad * joints(features)), the transpose of the
+// chain rule applied by hand (reverse over the kinematic tree, then through Gram-Schmidt), in
+// plain loops in double. What RE-GUID's gradient needs for a stream step's few frames, where
+// autograd's ~200 small LibTorch ops per call cost more than the arithmetic.
+// features [N,56,6], joints_grad [N,55,3] (CPU, float or double) -> [N,56,6] (row 55: the
+// translation's 3, then 3 zeros).
+torch::Tensor feature_joints_vjp(const Skeleton& skeleton, const torch::Tensor& features,
+                                 const torch::Tensor& joints_grad);
 // World joint positions of both persons, one FK call: pair axis-angle [...,T,56,6] ->
 // [...,T,2,55,3] (actor, reactor).
 torch::Tensor pair_joints(const Skeleton& skeleton, const torch::Tensor& pair);

@@ -80,6 +80,11 @@ constexpr int kCollisionPoints = 26 * kPointsPerCapsule;  // P = 104
 // joints, other: [...,T,55,3] -> scalar
 torch::Tensor penetration_loss(const torch::Tensor& joints, const torch::Tensor& other, double zeta,
                                double zeta_touch = -1);
+// d penetration_loss / d joints (the other person fixed): plain loops in double for at most 64 CPU
+// frames (a stream step's RE-GUID, where autograd's small LibTorch ops cost more than the
+// arithmetic), autograd otherwise. joints, other: [...,T,55,3] -> [...,T,55,3].
+torch::Tensor penetration_loss_gradient(const torch::Tensor& joints, const torch::Tensor& other, double zeta,
+                                        double zeta_touch = -1);
 // The collision capsules that may touch the other person (forearms and hands): [26] bool.
 torch::Tensor touch_capsules();
 
