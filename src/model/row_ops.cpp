@@ -256,6 +256,10 @@ float quantize_activations(const float* x, int64_t n, int levels, int16_t* q) {
     return top == 0 ? 0.0f : std::numeric_limits<float>::quiet_NaN();
   }
   const float inverse = float(levels) / top;
+  if (!std::isfinite(inverse)) {  // a row of tiny (subnormal) entries: zero at int16's resolution
+    std::fill(q, q + n, int16_t(0));
+    return 0.0f;
+  }
   if (has_avx2()) {
     scale_to_int16_avx2(x, n, inverse, q);
   } else {

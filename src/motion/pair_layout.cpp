@@ -210,7 +210,7 @@ torch::Tensor feature_joints_vjp(const Skeleton& skeleton, const torch::Tensor& 
                                    " and " + c10::str(joints_grad.sizes()));
   const auto f = features.detach().to(torch::kCPU, torch::kFloat64).contiguous();
   const auto gj = joints_grad.detach().to(torch::kCPU, torch::kFloat64).contiguous();
-  const auto offsets = skeleton.offsets(torch::kFloat64).contiguous();
+  const auto offsets = skeleton.offsets(torch::kFloat64).to(torch::kCPU).contiguous();
   const double* off = offsets.data_ptr<double>();
   const int64_t N = f.size(0);
   auto out = torch::zeros({N, kNumRows, 6}, torch::kFloat64);
@@ -256,7 +256,7 @@ torch::Tensor feature_joints_vjp(const Skeleton& skeleton, const torch::Tensor& 
     }
     for (int k = 0; k < 3; ++k) y[6 * kTranslationRow + k] = gP[k];  // P_0 = translation + o_0
   }
-  return out.to(features.scalar_type());
+  return out.to(features.options());
 }
 
 torch::Tensor pair_joints(const Skeleton& skeleton, const torch::Tensor& pair) {

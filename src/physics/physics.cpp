@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
 #include "arflow/errors.h"
@@ -417,12 +418,13 @@ bool within_reach(const std::vector<double>& ends, size_t i, size_t j, double re
          reach;
 }
 
-// v = p minus its nearest point on segment a -> b (point_segment_distance's, in double) -> |v|^2.
-double point_segment_offset(const double* p, const double* a, const double* b, double* v) {
+// v = p minus its nearest point on segment a -> b (point_segment_distance's, in double, with its
+// clamp eps of the input's type) -> |v|^2.
+double point_segment_offset(const double* p, const double* a, const double* b, double eps, double* v) {
   double ab[3], ap[3];
   for (int k = 0; k < 3; ++k) ab[k] = b[k] - a[k], ap[k] = p[k] - a[k];
   const double length2 = ab[0] * ab[0] + ab[1] * ab[1] + ab[2] * ab[2];
-  const double u = std::clamp((ap[0] * ab[0] + ap[1] * ab[1] + ap[2] * ab[2]) / std::max(length2, 1e-24), 0.0, 1.0);
+  const double u = std::clamp((ap[0] * ab[0] + ap[1] * ab[1] + ap[2] * ab[2]) / std::max(length2, eps), 0.0, 1.0);
   for (int k = 0; k < 3; ++k) v[k] = ap[k] - u * ab[k];
   return v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
 }
@@ -465,6 +467,7 @@ torch::Tensor penetration_gradient_loops(const torch::Tensor& joints_in, const t
   const bool* touch = touch_tensor.data_ptr<bool>();
   const double reach = std::max(zeta_body, zeta_touch) * kPenetrationUnit;
   const double weight = 1.0 / (kPenetrationUnit * double(kCollisionPoints) * kGuidanceFrames);  // d hinge / d clearance
+  const double eps = std::is_same_v<T, double> ? 1e-24 : 1e-12;  // point_segment_distance's clamp (body.cpp)
   std::vector<double> ends(4 * C * 3);
   std::vector<char> candidate(C * C);
   for (int64_t n = 0; n < N; ++n) {
@@ -483,11 +486,11 @@ torch::Tensor penetration_gradient_loops(const torch::Tensor& joints_in, const t
         for (size_t j = 0; j < C; ++j) {
           if (!candidate[i * C + j]) continue;
           double w[3];
-          const double d2 = point_segment_offset(p, &ends[(2 * C + j) * 3], &ends[(3 * C + j) * 3], w);
-          const double clearance = (d2 > 0 ? std::sqrt(std::max(d2, 1e-24)) : 0.0) - table.radius[j] - table.radius[i];
+          const double d2 = point_segment_offset(p, &ends[(2 * C + j) * 3], &ends[(3 * C + j) * 3], eps, w);
+          const double clearance = (d2 > 0 ? std::sqrt(std::max(d2, eps)) : 0.0) - table.radius[j] - table.radius[i];
           if (clearance < best) best = clearance, nearest = j, d2_best = d2, std::copy_n(w, 3, v);
         }
-        if (nearest == C || d2_best <= 1e-24) continue;
+        if (nearest == C || d2_best <= eps) continue;  // the clamp's (or sqrt's at 0) zero gradient
         const double zeta = touch[i] || touch[nearest] ? zeta_touch : zeta_body;
         if (!(zeta - best / kPenetrationUnit > 0)) continue;  // the hinge is flat
         const double scale = -weight / std::sqrt(d2_best);

@@ -315,6 +315,28 @@ TEST(Guidance, Eq13IsTheGradientStepInRawFeaturesWithFiniteDifferences) {
   }
 }
 
+TEST(Guidance, TheGradientByHandOfAFewFramesEqualsAutogradsOfTheLoss) {
+  // B = 3, T = 6 (18 frames: by hand) against autograd of the same loss; float64 and float32.
+  for (auto dtype : {torch::kFloat64, torch::kFloat32}) {
+    auto s = penetrating_scene(3, 6, dtype);
+    for (double touch : {-1.0, 0.0}) {
+      const GuidanceLoss loss(Skeleton::default_adult(), denormalise(s.x0, s.stats), 0.5, 0, touch);
+      auto raw = denormalise(s.x1, s.stats);
+      auto by_hand = loss.gradient(raw);
+      auto x = raw.detach().to(torch::kFloat64).requires_grad_(true);
+      const GuidanceLoss loss64(Skeleton::default_adult(), denormalise(s.x0, s.stats).to(torch::kFloat64), 0.5, 0,
+                                touch);
+      auto expected = torch::autograd::grad({loss64(x)}, {x})[0];
+      ASSERT_GT(expected.abs().max().item<double>(), 1e-3) << "the scene penetrates";
+      EXPECT_EQ(by_hand.sizes(), raw.sizes());
+      EXPECT_EQ(by_hand.scalar_type(), dtype);
+      EXPECT_LT(max_abs_diff(by_hand, expected),
+                (dtype == torch::kFloat64 ? 1e-10 : 1e-4) * expected.abs().max().item<double>())
+          << touch;
+    }
+  }
+}
+
 TEST(Guidance, Eq14Eq16Eq17AndTheRandomDirection) {
   auto a = rand64({2, 3, 4}), b = rand64({2, 3, 4}), r = rand64({2, 3, 4});
   EXPECT_LT(max_abs_diff(corrected_start(a, b, 0.7), 0.7 * a + 0.3 * b), 1e-15);              // Eq. 14

@@ -191,6 +191,11 @@ TEST(Model, Int16ActivationsRoundToTheirRowsLargestEntryAndLongRowsCannotOverflo
   auto zeros = torch::zeros({20});
   EXPECT_EQ(quantize_activations(zeros.data_ptr<float>(), 20, 32767, q.data()), 0.0f);
   EXPECT_EQ(q[3], 0);
+  auto tiny = torch::full({20}, 1e-40f);  // subnormal: levels / max overflows to inf
+  tiny[5] = -1e-40f;
+  EXPECT_EQ(quantize_activations(tiny.data_ptr<float>(), 20, 32767, q.data()), 0.0f);
+  EXPECT_EQ(q[5], 0);
+  EXPECT_EQ(q[19], 0);
   zeros[17] = std::numeric_limits<float>::quiet_NaN();  // past the vector part: the scalar tail
   EXPECT_TRUE(std::isnan(quantize_activations(zeros.data_ptr<float>(), 20, 32767, q.data())));
   zeros[17] = 0;

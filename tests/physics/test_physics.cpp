@@ -355,6 +355,11 @@ TEST(PenetrationLoss, TheGradientInLoopsEqualsAutograd) {
       EXPECT_LT(max_abs_diff(loops32, expected.narrow(0, first, 50)), 1e-5) << touch << " " << first;
     }
   }
+  // Leading batch dimensions [2,5,55,3] keep their shape and their frames' gradients.
+  auto batched = penetration_loss_gradient(b.narrow(0, 0, 10).view({2, 5, kNumJoints, 3}),
+                                           a.narrow(0, 0, 10).view({2, 5, kNumJoints, 3}), 0.5);
+  EXPECT_EQ(batched.sizes(), (std::vector<int64_t>{2, 5, kNumJoints, 3}));
+  EXPECT_LT(max_abs_diff(batched.view({10, kNumJoints, 3}), autograd(b, a, 0.5, -1).narrow(0, 0, 10)), 1e-12);
   EXPECT_THROW(penetration_loss_gradient(b.narrow(0, 0, 3), a.narrow(0, 0, 4), 0.5), std::exception);
 }
 
