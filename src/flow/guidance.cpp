@@ -77,7 +77,7 @@ torch::Tensor GuidanceLoss::gradient(const torch::Tensor& generated_raw) const {
     return torch::autograd::grad({(*this)(raw)}, {raw})[0];
   }
   const int64_t B = generated_raw.size(0), T = generated_raw.size(1);
-  if (generated_raw.device().is_cpu() && B * T <= kMostFramesByHand) {  // a stream step: by hand, in loops
+  if (generated_raw.device().is_cpu() && B * T <= kMostFramesInLoops) {  // a stream step: by hand, in loops
     torch::NoGradGuard no_grad;
     const auto raw = generated_raw.detach();
     const auto joint_grad = penetration_loss_gradient(joints(raw), known_joints_, zeta_, zeta_touch_);

@@ -150,11 +150,10 @@ FkResult forward_kinematics_loops(const torch::Tensor& offsets_in, const torch::
 
 // Whether forward_kinematics takes the loops: CPU, float or double, no gradient wanted, few frames.
 bool fk_in_loops(const torch::Tensor& rotations, const torch::Tensor& translation) {
-  constexpr int64_t kMostFrames = 64;
   const bool grad = torch::GradMode::is_enabled() && (rotations.requires_grad() || translation.requires_grad());
   const auto type = rotations.scalar_type();
   return !grad && rotations.device().is_cpu() && translation.device().is_cpu() && translation.scalar_type() == type &&
-         (type == torch::kFloat32 || type == torch::kFloat64) && translation.numel() / 3 <= kMostFrames;
+         (type == torch::kFloat32 || type == torch::kFloat64) && translation.numel() / 3 <= kMostFramesInLoops;
 }
 
 }  // namespace

@@ -43,9 +43,9 @@ Capsules capsules_between(const torch::Tensor& joints, const std::vector<int64_t
           torch::tensor(radius).to(joints.options())};
 }
 
-double dot_clamp_eps(torch::ScalarType t) { return t == torch::kFloat64 ? 1e-24 : 1e-12; }
-
 }  // namespace
+
+double dot_clamp_eps(torch::ScalarType t) { return t == torch::kFloat64 ? 1e-24 : 1e-12; }
 
 Capsules body_capsules(const torch::Tensor& joints) {
   std::vector<int64_t> parent, child;

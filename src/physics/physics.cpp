@@ -5,7 +5,6 @@
 #include <cstdint>
 #include <cmath>
 #include <limits>
-#include <type_traits>
 #include <vector>
 
 #include "arflow/errors.h"
@@ -383,10 +382,8 @@ double segment_distance(const double* p1, const double* q1, const double* p2, co
 }
 
 // Whether penetration_frames and penetration_loss_gradient take their loops: CPU float or double,
-// at most 64 frames (a stream step's 1-16; there the tensor versions' small LibTorch ops cost more
-// than the arithmetic).
+// at most kMostFramesInLoops frames.
 bool few_cpu_frames(const torch::Tensor& joints, const torch::Tensor& other) {
-  constexpr int64_t kMostFramesInLoops = 64;
   const auto type = joints.scalar_type();
   return joints.device().is_cpu() && other.device().is_cpu() && other.scalar_type() == type &&
          (type == torch::kFloat32 || type == torch::kFloat64) &&
@@ -467,7 +464,7 @@ torch::Tensor penetration_gradient_loops(const torch::Tensor& joints_in, const t
   const bool* touch = touch_tensor.data_ptr<bool>();
   const double reach = std::max(zeta_body, zeta_touch) * kPenetrationUnit;
   const double weight = 1.0 / (kPenetrationUnit * double(kCollisionPoints) * kGuidanceFrames);  // d hinge / d clearance
-  const double eps = std::is_same_v<T, double> ? 1e-24 : 1e-12;  // point_segment_distance's clamp (body.cpp)
+  const double eps = dot_clamp_eps(joints_in.scalar_type());  // point_segment_distance's clamp
   std::vector<double> ends(4 * C * 3);
   std::vector<char> candidate(C * C);
   for (int64_t n = 0; n < N; ++n) {

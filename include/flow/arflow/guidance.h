@@ -61,10 +61,9 @@ class GuidanceLoss {
   torch::Tensor operator()(const torch::Tensor& generated_raw) const;
   // Its gradient d L / d generated_raw [B,T,336], computed (FK backward included) only on the
   // frames within reach of zeta (penetration_frames; all frames when lambda_foot > 0, whose term
-  // couples neighbours): the others are exactly 0. Up to kMostFramesByHand CPU frames without the
+  // couples neighbours): the others are exactly 0. Up to kMostFramesInLoops CPU frames without the
   // foot term (a stream step): by hand in loops (penetration_loss_gradient, feature_joints_vjp),
   // the same numbers as autograd's to float rounding.
-  static constexpr int64_t kMostFramesByHand = 64;
   torch::Tensor gradient(const torch::Tensor& generated_raw) const;
   // joints of raw features [B,T,336] -> [B,T,55,3]
   torch::Tensor joints(const torch::Tensor& raw) const;

@@ -12,6 +12,10 @@ namespace arflow {
 constexpr int kNumJoints = 55;       // rows 0..54 of a motion frame: joint rotations
 constexpr int kTranslationRow = 55;  // row 55: root translation
 constexpr int kNumRows = 56;
+// The most frames that FK, penetration_frames and RE-GUID's gradient take in plain loops on the
+// CPU (a stream step's 1-16), where their tensor versions' small LibTorch ops cost more than the
+// arithmetic; more frames go through LibTorch ops.
+constexpr int64_t kMostFramesInLoops = 64;
 
 extern const std::array<int, kNumJoints> kParents;             // -1 for the pelvis
 extern const std::array<const char*, kNumJoints> kJointNames;  // "pelvis", "left_hip", ...

@@ -48,6 +48,8 @@ AxisPoints axis_points(const Capsules& capsules, int k);
 // Distance from points to segments a -> b, broadcasting: p, a, b: [...,3] -> [...]. Differentiable
 // (a distance of exactly 0 gets gradient 0).
 torch::Tensor point_segment_distance(const torch::Tensor& p, const torch::Tensor& a, const torch::Tensor& b);
+// The least squared length the distances above divide by (or take the root of), per dtype.
+double dot_clamp_eps(torch::ScalarType t);
 
 // Closest distance between segments p1 -> q1 and p2 -> q2, broadcasting [...,3] -> [...]; either
 // may have length 0 (a point). Not differentiated (metrics only).
