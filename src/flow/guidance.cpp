@@ -72,19 +72,22 @@ torch::Tensor GuidanceLoss::operator()(const torch::Tensor& generated_raw) const
 }
 
 torch::Tensor GuidanceLoss::gradient(const torch::Tensor& generated_raw) const {
-  if (lambda_foot_ > 0) {
-    auto raw = generated_raw.detach().requires_grad_(true);
-    return torch::autograd::grad({(*this)(raw)}, {raw})[0];
-  }
   const int64_t B = generated_raw.size(0), T = generated_raw.size(1);
-  if (generated_raw.device().is_cpu() && B * T <= kMostFramesInLoops) {  // a stream step: by hand, in loops
+  if (lambda_foot_ == 0 && generated_raw.device().is_cpu() && B * T <= kMostFramesInLoops) {  // a stream step: by hand
     torch::NoGradGuard no_grad;
     const auto raw = generated_raw.detach();
     const auto joint_grad = penetration_loss_gradient(joints(raw), known_joints_, zeta_, zeta_touch_);
     return feature_joints_vjp(skeleton_, raw.reshape({B * T, kNumRows, 6}), joint_grad.reshape({B * T, kNumJoints, 3}))
         .view_as(generated_raw);
   }
-  auto flat = generated_raw.detach().reshape({B * T, 1, kFeatureDim});
+  // Autograd, also for a stream, which pushes its frames in LibTorch's inference mode (reactor.cpp):
+  // off here, with copies of the inference tensors, which autograd may not record.
+  c10::InferenceMode autograd_allowed(false);
+  if (lambda_foot_ > 0) {
+    auto raw = generated_raw.detach().clone().requires_grad_(true);
+    return torch::autograd::grad({(*this)(raw)}, {raw})[0];
+  }
+  auto flat = generated_raw.detach().reshape({B * T, 1, kFeatureDim}).clone();
   auto grad = torch::zeros_like(flat);
   torch::Tensor frames;
   {

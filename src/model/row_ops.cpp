@@ -237,6 +237,42 @@ __attribute__((target("avx2,fma"))) float exp_shifted_avx2(float* x, int64_t n, 
   return s;
 }
 
+// Four dot products of q against keys k, k + dh, k + 2dh, k + 3dh (dh % 8 == 0), reduced together.
+__attribute__((target("avx2,fma"))) __m128 four_dots_avx2(const float* q, const float* k, int64_t dh) {
+  __m256 a0 = _mm256_setzero_ps(), a1 = _mm256_setzero_ps(), a2 = _mm256_setzero_ps(), a3 = _mm256_setzero_ps();
+  for (int64_t i = 0; i < dh; i += 8) {
+    const __m256 qi = _mm256_loadu_ps(q + i);
+    a0 = _mm256_fmadd_ps(qi, _mm256_loadu_ps(k + i), a0);
+    a1 = _mm256_fmadd_ps(qi, _mm256_loadu_ps(k + dh + i), a1);
+    a2 = _mm256_fmadd_ps(qi, _mm256_loadu_ps(k + 2 * dh + i), a2);
+    a3 = _mm256_fmadd_ps(qi, _mm256_loadu_ps(k + 3 * dh + i), a3);
+  }
+  const __m256 pairs = _mm256_hadd_ps(_mm256_hadd_ps(a0, a1), _mm256_hadd_ps(a2, a3));  // lanes: 4 sums, twice
+  return _mm_add_ps(_mm256_castps256_ps128(pairs), _mm256_extractf128_ps(pairs, 1));
+}
+
+// One head of attend_cached (dh % 8 == 0): scores four keys at a time, then the softmax-weighted sum
+// of the values, 32 dimensions at a time in registers over all n keys.
+__attribute__((target("avx2,fma"))) void attend_head_avx2(const float* q, const float* k, const float* v, int64_t dh,
+                                                          int64_t n, float scale, float* scores, float* out) {
+  int64_t j = 0;
+  for (; j + 4 <= n; j += 4)
+    _mm_storeu_ps(scores + j, _mm_mul_ps(four_dots_avx2(q, k + j * dh, dh), _mm_set1_ps(scale)));
+  for (; j < n; ++j) scores[j] = dot_avx2(q, k + j * dh, dh) * scale;
+  float top = -INFINITY;
+  for (j = 0; j < n; ++j) top = std::max(top, scores[j]);
+  const __m256 inverse = _mm256_set1_ps(1.0f / exp_shifted_avx2(scores, n, top));
+  for (int64_t i = 0; i < dh; i += 32) {
+    const int64_t blocks = std::min<int64_t>(4, (dh - i) / 8);
+    __m256 acc[4] = {_mm256_setzero_ps(), _mm256_setzero_ps(), _mm256_setzero_ps(), _mm256_setzero_ps()};
+    for (j = 0; j < n; ++j) {
+      const __m256 p = _mm256_set1_ps(scores[j]);
+      for (int64_t b = 0; b < blocks; ++b) acc[b] = _mm256_fmadd_ps(p, _mm256_loadu_ps(v + j * dh + i + 8 * b), acc[b]);
+    }
+    for (int64_t b = 0; b < blocks; ++b) _mm256_storeu_ps(out + i + 8 * b, _mm256_mul_ps(acc[b], inverse));
+  }
+}
+
 }  // namespace
 
 int activation_levels(int64_t n) {
@@ -320,22 +356,23 @@ float dot(const float* a, const float* b, int64_t n) {
 void attend_cached(const float* q, const float* keys, const float* values, int64_t heads, int64_t head_dim,
                    int64_t capacity, int64_t n, float* scores, float* out) {
   const float scale = float(1.0 / std::sqrt(double(head_dim)));
+  const bool vectors = has_avx2() && head_dim % 8 == 0;
   for (int64_t h = 0; h < heads; ++h) {
     const float* qh = q + h * head_dim;
     const float* kh = keys + h * capacity * head_dim;
     const float* vh = values + h * capacity * head_dim;
+    float* oh = out + h * head_dim;
+    if (vectors) {
+      attend_head_avx2(qh, kh, vh, head_dim, n, scale, scores, oh);
+      continue;
+    }
     float top = -INFINITY;
     for (int64_t j = 0; j < n; ++j) {
       scores[j] = dot(qh, kh + j * head_dim, head_dim) * scale;
       top = std::max(top, scores[j]);
     }
     float total = 0;
-    if (has_avx2()) {
-      total = exp_shifted_avx2(scores, n, top);
-    } else {
-      for (int64_t j = 0; j < n; ++j) total += (scores[j] = std::exp(scores[j] - top));
-    }
-    float* oh = out + h * head_dim;
+    for (int64_t j = 0; j < n; ++j) total += (scores[j] = std::exp(scores[j] - top));
     std::fill(oh, oh + head_dim, 0.0f);
     for (int64_t j = 0; j < n; ++j) {
       const float p = scores[j] / total;

@@ -59,7 +59,10 @@ int64_t TokenPass::weight_bytes() const {
 }
 
 // Layer i on scratch.h [rows,d] in place: h = norm1(h + out(attention)); h = norm2(h + ff2(gelu(ff1 h))).
-void TokenPass::run_layer(size_t i, const std::vector<std::vector<KVCache>*>& streams, int64_t rows) const {
+// Every row's k and v go into its cache; only the first `finished` rows get the rest of the layer
+// (the last layer of a row whose heads nobody reads needs nothing past its k and v).
+void TokenPass::run_layer(size_t i, const std::vector<std::vector<KVCache>*>& streams, int64_t rows,
+                          int64_t finished) const {
   const Layer& L = layers_[i];
   const int64_t d = config_.d_model, H = config_.heads, dh = d / H, ff = config_.ff;
   float* h = scratch.h.data();
@@ -76,9 +79,11 @@ void TokenPass::run_layer(size_t i, const std::vector<std::vector<KVCache>*>& st
       std::copy_n(qkv + 2 * d + head * dh, dh, v + (head * capacity + c.used) * dh);
     }
     c.used += 1;
-    attend_cached(qkv, k, v, H, dh, capacity, c.used, scratch.scores.data(), scratch.attended.data() + r * d);
+    if (r < finished)
+      attend_cached(qkv, k, v, H, dh, capacity, c.used, scratch.scores.data(), scratch.attended.data() + r * d);
   }
   float* projected = scratch.projected.data();
+  rows = finished;
   L.out.apply(scratch.attended.data(), rows, projected);
   for (int64_t r = 0; r < rows; ++r) {
     for (int64_t j = 0; j < d; ++j) h[r * d + j] += projected[r * d + j];
@@ -93,10 +98,14 @@ void TokenPass::run_layer(size_t i, const std::vector<std::vector<KVCache>*>& st
   }
 }
 
-Prediction TokenPass::forward(const torch::Tensor& x_new, const std::vector<std::vector<KVCache>*>& streams) const {
+Prediction TokenPass::forward(const torch::Tensor& x_new, const std::vector<std::vector<KVCache>*>& streams,
+                              int64_t with_heads) const {
   const int64_t R = x_new.size(0), d = config_.d_model;
   if (x_new.dim() != 3 || x_new.size(1) != 1 || x_new.size(2) != kFeatureDim || int64_t(streams.size()) != R)
     fail("model", "the token pass takes one frame per row: [R,1,336] and R streams, got " + c10::str(x_new.sizes()));
+  if (with_heads < 0) with_heads = R;
+  if (with_heads > R)
+    fail("model", "the token pass has " + std::to_string(R) + " rows, not " + std::to_string(with_heads));
   int64_t keys = 0;
   std::vector<int64_t> position(static_cast<size_t>(R));  // each row's frame position (forward_streams' rule)
   for (int64_t r = 0; r < R; ++r) {
@@ -117,10 +126,10 @@ Prediction TokenPass::forward(const torch::Tensor& x_new, const std::vector<std:
     const float* p = positions_.data_ptr<float>() + (1 + position[r]) * d;  // position 0 is z's place
     for (int64_t j = 0; j < d; ++j) h[r * d + j] += p[j];
   }
-  for (size_t i = 0; i < layers_.size(); ++i) run_layer(i, streams, R);
+  for (size_t i = 0; i < layers_.size(); ++i) run_layer(i, streams, R, i + 1 == layers_.size() ? with_heads : R);
   auto head = [&](const RowLinear& linear) {
-    auto y = torch::empty({R, 1, kFeatureDim});
-    linear.apply(h, R, y.data_ptr<float>());
+    auto y = torch::empty({with_heads, 1, kFeatureDim});
+    linear.apply(h, with_heads, y.data_ptr<float>());
     return y;
   };
   Prediction p;

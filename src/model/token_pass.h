@@ -20,8 +20,10 @@ class TokenPass {
   TokenPass(const ARFlowNetImpl& net, WeightFormat format);
   // x_new: [R,1,336] one token per row; streams[r]: row r's per-layer caches (batch 1, primed),
   // shared by rows that are one stream's next tokens in row order, as forward_streams.
-  // -> the heads [R,1,336]. Thread-safe (the scratch is per thread).
-  Prediction forward(const torch::Tensor& x_new, const std::vector<std::vector<KVCache>*>& streams) const;
+  // -> the heads of the first `with_heads` rows [with_heads,1,336] (-1: all R); the rows after them
+  // only extend their caches. Thread-safe (the scratch is per thread).
+  Prediction forward(const torch::Tensor& x_new, const std::vector<std::vector<KVCache>*>& streams,
+                     int64_t with_heads = -1) const;
   WeightFormat format() const { return format_; }
   int64_t weight_bytes() const;  // read per token pass
 
@@ -31,7 +33,7 @@ class TokenPass {
     torch::Tensor norm1_w, norm1_b, norm2_w, norm2_b;  // [d] each
     double eps1 = 1e-5, eps2 = 1e-5;
   };
-  void run_layer(size_t i, const std::vector<std::vector<KVCache>*>& streams, int64_t rows) const;
+  void run_layer(size_t i, const std::vector<std::vector<KVCache>*>& streams, int64_t rows, int64_t finished) const;
 
   WeightFormat format_;
   ModelConfig config_;

@@ -158,12 +158,16 @@ bool fk_in_loops(const torch::Tensor& rotations, const torch::Tensor& translatio
 
 }  // namespace
 
-torch::Tensor Skeleton::offsets(torch::ScalarType dtype) const {
-  auto rest_joints = this->rest_joints.to(dtype);
-  auto parents = torch::tensor(std::vector<int64_t>(kParents.begin() + 1, kParents.end()));
-  auto children = rest_joints.index({torch::indexing::Slice(1)});
-  return torch::cat(
-      {rest_joints.index({torch::indexing::Slice(0, 1)}), children - rest_joints.index_select(0, parents)});
+torch::Tensor Skeleton::offsets(torch::ScalarType dtype) const {  // in loops: it runs at every stream step
+  auto rest = rest_joints.to(torch::kCPU, dtype).contiguous();
+  auto out = torch::empty_like(rest);
+  AT_DISPATCH_FLOATING_TYPES_AND2(at::kHalf, at::kBFloat16, rest.scalar_type(), "offsets", [&] {
+    const auto* r = rest.data_ptr<scalar_t>();
+    auto* o = out.data_ptr<scalar_t>();
+    for (int j = 0; j < kNumJoints; ++j)
+      for (int k = 0; k < 3; ++k) o[3 * j + k] = j == 0 ? r[k] : r[3 * j + k] - r[3 * kParents[j] + k];
+  });
+  return out.to(rest_joints.device());
 }
 
 Skeleton Skeleton::default_adult() {

@@ -37,9 +37,14 @@ std::shared_ptr<StreamEngine> StreamEngine::load(const std::string& dir, const s
   return std::make_shared<StreamEngine>(load_arflow_run(dir, device), options);
 }
 
-Prediction StreamEngine::step(const torch::Tensor& x, const std::vector<std::vector<KVCache>*>& streams) const {
-  if (pass_) return pass_->forward(x, streams);
-  return run_.net->forward_streams(x, streams);
+Prediction StreamEngine::step(const torch::Tensor& x, const std::vector<std::vector<KVCache>*>& streams,
+                              int64_t with_heads) const {
+  if (pass_) return pass_->forward(x, streams, with_heads);
+  auto p = run_.net->forward_streams(x, streams);
+  if (with_heads >= 0)
+    for (auto* head : {&p.x1_hat, &p.x0_hat, &p.v})
+      if (head->defined()) *head = head->narrow(0, 0, with_heads);
+  return p;
 }
 
 Reactor::Reactor(std::shared_ptr<const StreamEngine> engine, const StreamOptions& options)
@@ -169,7 +174,10 @@ torch::Tensor Reactor::push_batch(const std::vector<Reactor*>& sessions, const t
   for (auto* r : sessions)
     if (!r->batches_with(first))
       fail("stream", "push_batch needs sessions of one engine with the same steps, direction and guidance");
-  torch::NoGradGuard no_grad;
+  // LibTorch's inference mode: no autograd bookkeeping on a frame's many small ops (RE-GUID's
+  // gradient of a few frames is by hand; its autograd path turns the mode off, guidance.cpp). The
+  // sessions' caches and tokens are inference tensors; the partner returned is not.
+  c10::InferenceMode inference;
   const ARFlowRun& run = first.engine_->run();
   auto frames = frames_in.to(run.device, torch::kFloat32).unsqueeze(1);  // [S,1,56,3]
 
@@ -202,7 +210,8 @@ torch::Tensor Reactor::push_batch(const std::vector<Reactor*>& sessions, const t
     for (const auto& d : drawn) sessions[s]->beta_noise_.push_back(d.narrow(0, s, 1));
   }
   auto partner = features_to_person(denormalise(x, run.stats).reshape({S, 1, kNumRows, 6}), clip_frame);  // [S,1,56,3]
-  return partner.squeeze(1).cpu();
+  c10::InferenceMode outside(false);
+  return partner.squeeze(1).to(torch::kCPU, torch::kFloat32, false, true);  // a copy: a normal tensor
 }
 
 // The rows of one frame's passes of G. The advancing rows (those with a trajectory of their own)
@@ -286,10 +295,8 @@ std::pair<torch::Tensor, torch::Tensor> Reactor::run_steps(const std::vector<Rea
   auto x = x_starts;
   const int64_t advancing = x.size(0);
   for (int n = 0; n < o.steps; ++n) {
-    auto p = first.engine_->step(frame_rows.inputs(sessions, n, x, streams), streams);
-    if (!frame_rows.extra.empty())  // the extra rows only extend their caches
-      for (auto* head : {&p.x1_hat, &p.x0_hat, &p.v})
-        if (head->defined()) *head = head->narrow(0, 0, advancing);
+    // the extra rows only extend their caches
+    auto p = first.engine_->step(frame_rows.inputs(sessions, n, x, streams), streams, advancing);
     StepState st;
     st.step = n;
     std::tie(st.t, st.t_next) = step_times(n, o);

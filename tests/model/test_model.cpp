@@ -222,21 +222,25 @@ TEST(Model, GeluAndCachedAttentionEqualFloat64) {
   gelu(y.data_ptr<float>(), y.numel());
   auto x64 = x.to(torch::kFloat64);
   EXPECT_LT(max_abs_diff(y, 0.5 * x64 * (1 + torch::erf(x64 / std::sqrt(2.0)))), 2e-6);
-  // One query of 2 heads of 12 against 13 cached tokens of a capacity of 16 (the softmax's vector
-  // part and its tail), scores spread widely enough that exp's range matters.
+  // One query of 2 heads against 13 cached tokens of a capacity of 16 (the softmax's vector part and
+  // its tail; the scores four keys at a time and the last one alone), scores spread widely enough
+  // that exp's range matters. Heads of 12 take the plain loops, 40 and 64 the vector path (40: a
+  // block of 32 dimensions and one of 8).
   torch::manual_seed(13);
-  const int64_t heads = 2, dh = 12, capacity = 16, n = 13;
-  auto q = torch::randn({heads * dh}) * 3, keys = torch::randn({heads, capacity, dh}),
-       values = torch::randn({heads, capacity, dh});
-  std::vector<float> scores(n);
-  auto out = torch::empty({heads * dh});
-  attend_cached(q.data_ptr<float>(), keys.data_ptr<float>(), values.data_ptr<float>(), heads, dh, capacity, n,
-                scores.data(), out.data_ptr<float>());
-  auto k = keys.narrow(1, 0, n).to(torch::kFloat64), v = values.narrow(1, 0, n).to(torch::kFloat64);
-  auto weights =
-      torch::softmax(torch::matmul(k, q.to(torch::kFloat64).view({heads, dh, 1})) / std::sqrt(double(dh)), 1);
-  auto expected = (weights * v).sum(1).reshape({heads * dh});  // [H,n,1] x [H,n,dh] -> [H*dh]
-  EXPECT_LT(max_abs_diff(out, expected), 1e-5);
+  for (const int64_t dh : {12, 40, 64}) {
+    const int64_t heads = 2, capacity = 16, n = 13;
+    auto q = torch::randn({heads * dh}) * 3, keys = torch::randn({heads, capacity, dh}),
+         values = torch::randn({heads, capacity, dh});
+    std::vector<float> scores(n);
+    auto out = torch::empty({heads * dh});
+    attend_cached(q.data_ptr<float>(), keys.data_ptr<float>(), values.data_ptr<float>(), heads, dh, capacity, n,
+                  scores.data(), out.data_ptr<float>());
+    auto k = keys.narrow(1, 0, n).to(torch::kFloat64), v = values.narrow(1, 0, n).to(torch::kFloat64);
+    auto weights =
+        torch::softmax(torch::matmul(k, q.to(torch::kFloat64).view({heads, dh, 1})) / std::sqrt(double(dh)), 1);
+    auto expected = (weights * v).sum(1).reshape({heads * dh});  // [H,n,1] x [H,n,dh] -> [H*dh]
+    EXPECT_LT(max_abs_diff(out, expected), 1e-5) << "head_dim " << dh;
+  }
 }
 
 TEST(Model, Int8RoundingIsWithinHalfAStepAndRoundingAgainChangesNothing) {

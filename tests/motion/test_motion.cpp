@@ -1,5 +1,6 @@
 // src/motion: rotations, the SMPL-X skeleton, forward kinematics, the pair layout.
 #include <cmath>
+#include <functional>
 
 #include "arflow/errors.h"
 #include "arflow/motion_file.h"
@@ -126,6 +127,51 @@ TEST(Rotation, GradientsMatchFiniteDifferences) {
   auto w3 = torch::randn({4, 3}, torch::kFloat64);
   auto back_to_aa = [&](const torch::Tensor& x) { return (matrix_to_axis_angle(rotation_6d_to_matrix(x)) * w3).sum(); };
   EXPECT_LT(gradient_error(back_to_aa, axis_angle_to_rotation_6d(aa)), 1e-6);
+}
+
+// Up to the rotations of kMostFramesInLoops frames without a gradient, the conversions take plain
+// loops in double (rotation.cpp); with a gradient wanted, or more rotations, LibTorch's ops. Both
+// give the same numbers, at angles near 0 and pi, for quaternions with w < 0 and for 6D vectors of
+// any length.
+TEST(Rotation, TheLoopsOfAFewFramesEqualTheOps) {
+  torch::manual_seed(31);
+  std::vector<torch::Tensor> parts{random_axis_angle(300, 2 * kPi, torch::kFloat64)};
+  for (double angle : {0.0, 1e-9, 1e-4, 1e-3, kPi - 1e-6, kPi}) {
+    auto axis = torch::randn({20, 3}, torch::kFloat64);
+    parts.push_back(axis / axis.norm(2, -1, true) * angle);
+  }
+  const auto aa = torch::cat(parts);  // [420,3]
+  auto q = matrix_to_quaternion(axis_angle_to_matrix(aa));
+  q.narrow(0, 0, 100).neg_();  // w < 0: the same rotations
+  auto d6 = torch::randn({420, 6}, torch::kFloat64);
+  d6.narrow(0, 0, 10).mul_(1e-9);
+  for (auto type : {torch::kFloat64, torch::kFloat32}) {
+    const double tolerance = type == torch::kFloat64 ? 1e-12 : 1e-6;
+    auto both = [&](const torch::Tensor& x, const std::function<torch::Tensor(const torch::Tensor&)>& f,
+                    const char* what) {
+      auto input = x.to(type);
+      auto loops = f(input);
+      auto ops = f(input.clone().requires_grad_(true)).detach();
+      auto many = f(input.repeat({10, 1}).reshape({-1, input.size(-1)}));  // more than the loops take: ops
+      EXPECT_EQ(loops.scalar_type(), type) << what;
+      EXPECT_LT(max_abs_diff(loops, ops), tolerance) << what;
+      EXPECT_LT(max_abs_diff(many.narrow(0, 0, x.size(0)), loops), tolerance) << what;
+    };
+    both(aa, axis_angle_to_matrix, "axis_angle_to_matrix");
+    both(
+        axis_angle_to_matrix(aa).reshape({-1, 9}),
+        [](const torch::Tensor& m) {
+          return matrix_to_quaternion(m.reshape({-1, 3, 3}));
+        },
+        "matrix_to_quaternion");
+    both(q, quaternion_to_axis_angle, "quaternion_to_axis_angle");
+    both(
+        d6,
+        [](const torch::Tensor& d) {
+          return rotation_6d_to_matrix(d).reshape({-1, 9});
+        },
+        "rotation_6d_to_matrix");
+  }
 }
 
 TEST(Rotation, SlerpTurnsAtConstantSpeedTheShortWayRound) {

@@ -7,6 +7,7 @@
 #include "arflow/generate.h"
 #include "arflow/model.h"
 #include "arflow/pair_layout.h"
+#include "arflow/skeleton.h"
 #include "arflow/stream.h"
 #include "role_annotation.h"
 #include "role_classifier.h"
@@ -128,6 +129,37 @@ TEST(Stream, PushBatchEqualsEachSessionAlone) {
   other.steps = 3;
   Reactor different(engine, with(other));
   EXPECT_THROW(Reactor::push_batch({&ra, &different}, torch::stack({a[0], b[0]})), UserError);
+}
+
+// More rows than RE-GUID's gradient takes in loops (kMostFramesInLoops): the batch goes through
+// autograd, which the stream's inference mode must not break, and equals each session alone (the
+// loops). What push returns is a normal tensor a caller may change in place.
+TEST(Stream, PushBatchOfMoreSessionsThanTheLoopsTakeEqualsEachAlone) {
+  auto engine = std::make_shared<StreamEngine>(tiny_run());
+  const int64_t S = kMostFramesInLoops + 6;
+  std::vector<torch::Tensor> actors = {moving_person(3, 21), moving_person(3, 22)};
+  std::vector<std::unique_ptr<Reactor>> sessions;
+  std::vector<Reactor*> batch;
+  for (int64_t s = 0; s < S; ++s) {
+    sessions.push_back(std::make_unique<Reactor>(engine, with(re_guid())));
+    batch.push_back(sessions.back().get());
+  }
+  std::vector<torch::Tensor> out;
+  for (int64_t h = 0; h < 3; ++h) {
+    std::vector<torch::Tensor> frames;
+    for (int64_t s = 0; s < S; ++s) frames.push_back(actors[s % 2][h]);
+    out.push_back(Reactor::push_batch(batch, torch::stack(frames)));  // [S,56,3]
+  }
+  auto batched = torch::stack(out, 1);  // [S,3,56,3]
+  for (int64_t a = 0; a < 2; ++a) {
+    Reactor alone(engine, with(re_guid()));
+    auto reference = streamed(alone, actors[a]);
+    EXPECT_LT(motion_diff(batched[a], reference), 1e-4) << a;
+    EXPECT_LT(motion_diff(batched[S - 2 + a], reference), 1e-4) << a;
+    EXPECT_FALSE(reference.is_inference());
+  }
+  EXPECT_FALSE(out[0].is_inference());
+  EXPECT_NO_THROW(out[0].add_(1));
 }
 
 TEST(Stream, ResetStartsANewClipAtItsOwnOrigin) {

@@ -59,8 +59,11 @@ class StreamEngine {
   ARFlowNetImpl& net() const { return *run_.net; }
   const EngineOptions& options() const { return options_; }
   // G on one new token per row: x [R,1,336], streams[r] row r's per-layer caches (rows of one
-  // stream in order, as forward_streams) -> the heads [R,1,336].
-  Prediction step(const torch::Tensor& x, const std::vector<std::vector<KVCache>*>& streams) const;
+  // stream in order, as forward_streams) -> the heads of the first `with_heads` rows
+  // [with_heads,1,336] (-1: all R); the later rows only extend their caches (the fused pass skips
+  // what of their last layer and heads nobody reads).
+  Prediction step(const torch::Tensor& x, const std::vector<std::vector<KVCache>*>& streams,
+                  int64_t with_heads = -1) const;
 
  private:
   ARFlowRun run_;
