@@ -30,7 +30,9 @@ add_library(arflow_readers STATIC
   ${ROOT}/src/motion/rotation.cpp ${ROOT}/src/motion/skeleton.cpp ${ROOT}/src/motion/pair_layout.cpp
   ${ROOT}/src/data/npy.cpp ${ROOT}/src/data/npz.cpp ${ROOT}/src/data/dataset.cpp ${ROOT}/src/io/bvh.cpp
   ${ROOT}/src/run/config.cpp ${ROOT}/src/run/checkpoint.cpp ${ROOT}/src/model/decoder.cpp
-  ${ROOT}/src/stream/frames.cpp fuzz_target.cpp)
+  ${ROOT}/src/stream/frames.cpp ${ROOT}/src/serve/session_options.cpp ${ROOT}/src/flow/guidance.cpp
+  ${ROOT}/src/flow/path.cpp ${ROOT}/src/flow/sampler.cpp ${ROOT}/src/physics/physics.cpp ${ROOT}/src/physics/body.cpp
+  fuzz_target.cpp)
 # Every layer's headers, public (include/<layer>/) and internal (src/<layer>/): the harnesses are not layered.
 file(GLOB LAYER_INCLUDES LIST_DIRECTORIES true ${ROOT}/include/* ${ROOT}/src/*)
 target_include_directories(arflow_readers PUBLIC ${LAYER_INCLUDES} ${HDF5_INCLUDE_DIRS})
@@ -40,7 +42,7 @@ target_link_libraries(arflow_readers PUBLIC ${TORCH_LIBRARIES} nlohmann_json::nl
                       ${HDF5_CXX_LIBRARIES} ${HDF5_LIBRARIES})
 target_precompile_headers(arflow_readers PRIVATE <torch/torch.h>)
 
-foreach(name npy npz bvh h5 config checkpoint stream_frame)
+foreach(name npy npz bvh h5 config checkpoint stream_frame session_options)
   add_executable(fuzz_${name} fuzz_${name}.cpp)
   target_link_libraries(fuzz_${name} PRIVATE arflow_readers)
   target_link_options(fuzz_${name} PRIVATE ${SANITIZE} -fsanitize=fuzzer)

@@ -10,7 +10,7 @@ root="$(cd "$(dirname "$0")/.." && pwd)"
 seconds=${1:-${FUZZ_SECONDS:-60}}
 shift || true
 harnesses=("$@")
-[ ${#harnesses[@]} -gt 0 ] || harnesses=(npy npz bvh h5 config checkpoint stream_frame)
+[ ${#harnesses[@]} -gt 0 ] || harnesses=(npy npz bvh h5 config checkpoint stream_frame session_options)
 build="$root/build-fuzz"
 cmake -S "$root/fuzz" -B "$build" -DCMAKE_CXX_COMPILER=clang++ > /dev/null
 cmake --build "$build" -j 2 > "$build/build.log" 2>&1 || { tail -40 "$build/build.log"; exit 1; }
