@@ -83,16 +83,15 @@ void TokenPass::run_layer(size_t i, const std::vector<std::vector<KVCache>*>& st
       attend_cached(qkv, k, v, H, dh, capacity, c.used, scratch.scores.data(), scratch.attended.data() + r * d);
   }
   float* projected = scratch.projected.data();
-  rows = finished;
-  L.out.apply(scratch.attended.data(), rows, projected);
-  for (int64_t r = 0; r < rows; ++r) {
+  L.out.apply(scratch.attended.data(), finished, projected);
+  for (int64_t r = 0; r < finished; ++r) {
     for (int64_t j = 0; j < d; ++j) h[r * d + j] += projected[r * d + j];
     layer_norm_row(h + r * d, L.norm1_w.data_ptr<float>(), L.norm1_b.data_ptr<float>(), d, L.eps1);
   }
-  L.ff1.apply(h, rows, scratch.ff.data());
-  gelu(scratch.ff.data(), rows * ff);
-  L.ff2.apply(scratch.ff.data(), rows, projected);
-  for (int64_t r = 0; r < rows; ++r) {
+  L.ff1.apply(h, finished, scratch.ff.data());
+  gelu(scratch.ff.data(), finished * ff);
+  L.ff2.apply(scratch.ff.data(), finished, projected);
+  for (int64_t r = 0; r < finished; ++r) {
     for (int64_t j = 0; j < d; ++j) h[r * d + j] += projected[r * d + j];
     layer_norm_row(h + r * d, L.norm2_w.data_ptr<float>(), L.norm2_b.data_ptr<float>(), d, L.eps2);
   }
