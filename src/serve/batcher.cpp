@@ -56,11 +56,11 @@ std::vector<Batcher::Job> Batcher::take_batch() {
 
 void Batcher::run_alone(Job& job) {
   try {
-    job.done(job.session->push(job.frame), "");
+    job.reaction = job.session->push(job.frame);
   } catch (const UserError& e) {
-    job.done({}, e.what());  // "<field>: <detail>" where it names a field (errors.h)
+    job.error = e.what();  // "<field>: <detail>" where it names a field (errors.h)
   } catch (const std::exception& e) {
-    job.done({}, std::string("internal error: ") + e.what());
+    job.error = std::string("internal error: ") + e.what();
   }
 }
 
@@ -79,7 +79,7 @@ void Batcher::run_group(std::vector<Job>& group) {
     for (auto& job : group) run_alone(job);  // a failed batch changes no session: find the one that fails
     return;
   }
-  for (size_t s = 0; s < group.size(); ++s) group[s].done(reactions[int64_t(s)], "");
+  for (size_t s = 0; s < group.size(); ++s) group[s].reaction = reactions[int64_t(s)];
 }
 
 void Batcher::loop() {
@@ -105,10 +105,14 @@ void Batcher::loop() {
     const auto start = std::chrono::steady_clock::now();
     for (auto& group : groups) run_group(group);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::lock_guard<std::mutex> lock(mutex_);
-    batches_ += int64_t(groups.size());
-    frames_ += int64_t(jobs.size());
-    busy_s_ += seconds;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      batches_ += int64_t(groups.size());
+      frames_ += int64_t(jobs.size());
+      busy_s_ += seconds;
+    }
+    for (auto& group : groups)
+      for (auto& job : group) job.done(job.reaction, job.error);
   }
 }
 

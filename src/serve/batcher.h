@@ -36,12 +36,16 @@ class Batcher {
     std::shared_ptr<Reactor> session;
     torch::Tensor frame;
     Done done;
+    torch::Tensor reaction;  // [56,3], or undefined and `error`, once the job has run
+    std::string error;
   };
   void loop();
   // The waiting jobs that run now: the first of each session's, the rest stay in `waiting_`.
   std::vector<Job> take_batch();
+  // Fill each job's reaction or error; loop() calls the Dones once the counters include them,
+  // so a client that has its reply sees it in /health.
   static void run_group(std::vector<Job>& group);  // one push_batch; one push each if it fails
-  static void run_alone(Job& job);                 // one push; its error to its Done
+  static void run_alone(Job& job);                 // one push; its error to the job
 
   mutable std::mutex mutex_;
   std::condition_variable wake_;
