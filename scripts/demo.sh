@@ -37,11 +37,13 @@ $arflow eval --model "$shipped" --data "$out/data/synth_test.h5" --train-data "$
   --samples 200 --json "$out/eval_shipped.json" | tee "$out/eval_shipped.txt"
 
 # 2. A short run of our own: 1,000 steps of `small`, with --origin either so that it also runs
-#    backwards (reaction -> action, never reading the actor).
+#    backwards (reaction -> action, never reading the actor); either turns the frame-owner token on.
+#    Not --x0-joint-terms on: with it the forward sampler of an either model drifts off
+#    (docs/results.md, "The frame owner").
 if [ -f "$out/run/model.pt" ]; then
-  $arflow train --data "$out/data/synth_train.h5" --out "$out/run" --config small --origin either --x0-joint-terms on --steps 1000 --resume
+  $arflow train --data "$out/data/synth_train.h5" --out "$out/run" --config small --origin either --steps 1000 --resume
 else
-  $arflow train --data "$out/data/synth_train.h5" --out "$out/run" --config small --origin either --x0-joint-terms on --steps 1000
+  $arflow train --data "$out/data/synth_train.h5" --out "$out/run" --config small --origin either --steps 1000
 fi
 $arflow sample --model "$out/run" --actor "$out/hug_truth.npy" --out "$out/hug_own_run.npy" --steps 5
 $arflow eval --model "$out/run" --data "$out/data/synth_test.h5" --train-data "$out/data/synth_train.h5" \

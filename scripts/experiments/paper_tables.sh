@@ -38,8 +38,9 @@ mkdir -p "$OUT/variants"
 [ -e "$OUT/variants/baseline_online_s1" ] || ln -s "$OUT/long/regennet/step_1000" "$OUT/variants/baseline_online_s1"
 BASELINE_OFFLINE=${BASELINE_OFFLINE:-1} "$B/variant_tables.sh" "$BUILD" "$DATA" "$REC" "$OUT/variants" 1000 200 1 &
 # A reverse-capable model (origin either: a clip starts at the actor's or the reactor's first
-# root), the same recipe otherwise, for the reverse rows and Tab. B.6.
-[ -f "$OUT/either/model.pt" ] || $A train --data "$DATA/synth_train.h5" --out "$OUT/either" --config small --origin either --x0-joint-terms on \
+# root, and the frame-owner token says whose), the same recipe otherwise, for the reverse rows and
+# Tab. B.6. Not --x0-joint-terms on, which breaks an either model's forward sampler (docs/results.md).
+[ -f "$OUT/either/model.pt" ] || $A train --data "$DATA/synth_train.h5" --out "$OUT/either" --config small --origin either \
     --steps 1000 --seed 1 > "$OUT/either.log" 2>&1
 wait
 # Tab. 1 at step 4000 (200 pairs, one repeat; the long run has the two-repeat rows) with the

@@ -5,9 +5,8 @@
 # or reverse), ARFlow forward only, and the conditional diffusion baseline forward only.
 # One LibTorch thread, one process at a time, so the other core stays free.
 #   scripts/experiments/role_table.sh BUILD ARFLOW_RUN BASELINE_RUN RECOGNIZER OUT [TRAIN] [TEST] [CLASSIFIER_STEPS]
-# ARFLOW_RUN needs reverse generation (an x1 run with the x0 head, trained with `--origin either
-# --x0-joint-terms on`; the
-# small preset uses origin actor). RECOGNIZER is the plain benchmark's (scripts/experiments/eval_tables.sh): the segments are 60 frames,
+# ARFLOW_RUN needs reverse generation (an x1 run with the x0 head, trained with `--origin either`,
+# which turns the frame-owner token on; the small preset uses origin actor). RECOGNIZER is the plain benchmark's (scripts/experiments/eval_tables.sh): the segments are 60 frames,
 # its clip length. Defaults: 200 training and 30 test sequences, 600 classifier steps.
 set -eu
 BUILD=$1 RUN=$2 BASE=$3 REC=$4 OUT=$5 TRAIN=${6:-200} TEST=${7:-30} STEPS=${8:-600}

@@ -166,7 +166,7 @@ Batch BatchLoader::make(int64_t b) const {
   const int64_t local = B / options_.shards, first = options_.shard * local;
   std::vector<torch::Tensor> x0(local), x1(local), frames(local);
   auto labels = torch::empty({local}, torch::kLong), lengths = torch::empty({local}, torch::kLong);
-  auto seeds = torch::empty({local}, torch::kLong);
+  auto seeds = torch::empty({local}, torch::kLong), owners = torch::zeros({local}, torch::kLong);
   auto mask = torch::zeros({local, F}, torch::kBool);
   int64_t global_frames = 0, local_frames = 0;
   // Sample i of batch b is item (b*B + i) of the endless stream of epoch permutations. Every shard
@@ -200,12 +200,13 @@ Batch BatchLoader::make(int64_t b) const {
     x1[s] = c.x_1;
     frames[s] = c.frame;
     labels[s] = data_.label(index);
+    owners[s] = origin_from_x1 ? 1 : 0;
     lengths[s] = c.length;
     seeds[s] = static_cast<int64_t>(mix_seeds(options_.seed ^ 0x5EED, static_cast<uint64_t>(item)));
     mask[s].narrow(0, 0, c.length).fill_(true);
     local_frames += c.length;
   }
-  Batch batch{torch::stack(x0), torch::stack(x1), labels, lengths, mask, torch::stack(frames), seeds};
+  Batch batch{torch::stack(x0), torch::stack(x1), labels, lengths, mask, torch::stack(frames), seeds, owners};
   batch.sample_share = double(local) / double(B);
   batch.frame_share = double(local_frames) / double(std::max<int64_t>(global_frames, 1));
   return batch;

@@ -36,8 +36,10 @@ class ARFlowModel : public PartnerModel {
     torch::NoGradGuard no_grad;
     auto net = net_;
     torch::Tensor l = labels.defined() ? labels.to(device_) : labels;
-    Predictor G = [net, l](const torch::Tensor& x_t, const torch::Tensor& t) mutable {
-      return net->forward(x_t, t, l);
+    // The clip frame is the given person's: x_0's forward, x_1's in reverse (embed_z).
+    const int64_t owner = g.reverse ? 1 : 0;
+    Predictor G = [net, l, owner](const torch::Tensor& x_t, const torch::Tensor& t) mutable {
+      return net->forward(x_t, t, l, {}, torch::full({x_t.size(0)}, owner, torch::TensorOptions().dtype(torch::kLong)));
     };
     if (g.wrap_predictor) G = g.wrap_predictor(G);
     SamplerOptions o;
@@ -234,7 +236,7 @@ torch::Tensor generate_partner(const PartnerModel& model, const torch::Tensor& p
   if (T > c.model.max_frames)
     fail("sample", "the motion has " + std::to_string(T) + " frames, the model takes at most " +
                        std::to_string(c.model.max_frames));
-  static bool warned_length = false, warned_origin = false, warned_head = false;
+  static bool warned_length = false, warned_origin = false, warned_head = false, warned_forward = false;
   if (T > c.train.clip_frames && !warned_length) {
     warned_length = true;
     std::cerr << "arflow: warning: the motion has " << T << " frames; the model was trained on clips of "
@@ -250,9 +252,16 @@ torch::Tensor generate_partner(const PartnerModel& model, const torch::Tensor& p
   const bool joint_terms = c.train.lambda_place > 0 || c.train.lambda_vel > 0;
   if (options.reverse && !c.model.predict_v && joint_terms && !c.train.x0_joint_terms && !warned_head) {
     warned_head = true;
-    std::cerr << "arflow: warning: reverse generation reads this model's x0 head, which was trained without the "
-                 "placement term (train.x0_joint_terms false): its actors stand worse than its reactors; train with "
-                 "--x0-joint-terms on for reverse generation (docs/model.md)\n";
+    std::cerr
+        << "arflow: warning: reverse generation reads this model's x0 head, which was trained without the "
+           "placement term (train.x0_joint_terms false): its actors stand worse than its reactors; "
+           "--x0-joint-terms on trains that head with the term, at a cost to forward sampling (docs/results.md)\n";
+  }
+  if (!options.reverse && c.train.origin == "either" && c.train.x0_joint_terms && !warned_forward) {
+    warned_forward = true;
+    std::cerr << "arflow: warning: this origin-either model was trained with --x0-joint-terms on, which makes its "
+                 "forward sampler drift away from the reactor's place with every Euler step (docs/results.md, "
+                 "\"The frame owner\"); for forward generation train with --x0-joint-terms off\n";
   }
   torch::Tensor labels;
   if (c.model.num_classes > 0) labels = torch::full({count}, label, torch::kLong);

@@ -167,6 +167,7 @@ ARFlowNetImpl::ARFlowNetImpl(const ModelConfig& c) : config(c) {
       "time_mlp", torch::nn::Sequential(torch::nn::Linear(d, d), torch::nn::SiLU(), torch::nn::Linear(d, d)));
   if (c.num_classes > 0)  // index num_classes = "no label" (classifier-free dropout)
     label_embedding = register_module("label_embedding", torch::nn::Embedding(c.num_classes + 1, d));
+  if (c.frame_owner_token) frame_owner_embedding = register_module("frame_owner_embedding", torch::nn::Embedding(2, d));
   layers = register_module("layers", torch::nn::ModuleList());
   for (int i = 0; i < c.layers; ++i) layers->push_back(TransformerLayer(d, c.heads, c.ff, c.dropout));
   head = register_module("head", torch::nn::Linear(d, kFeatureDim));
@@ -174,13 +175,21 @@ ARFlowNetImpl::ARFlowNetImpl(const ModelConfig& c) : config(c) {
   positions = register_buffer("positions", sinusoidal_embedding(torch::arange(c.max_frames + 1), d));
 }
 
-torch::Tensor ARFlowNetImpl::embed_z(const torch::Tensor& t, const torch::Tensor& labels) {
+torch::Tensor ARFlowNetImpl::embed_z(const torch::Tensor& t, const torch::Tensor& labels, const torch::Tensor& owners) {
   // The timestep (t scaled to the 1000 training timesteps of App. G) and the optional label.
   auto z = time_mlp->forward(sinusoidal_embedding(t * 1000.0, config.d_model));  // [B,d]
   if (label_embedding) {
     auto l = labels.defined() ? labels.clone() : torch::full({t.size(0)}, -1, torch::kLong);
     l.masked_fill_(l < 0, config.num_classes);
     z = z + label_embedding(l.to(t.device()));
+  }
+  if (frame_owner_embedding) {
+    auto o = owners.defined() ? owners.to(t.device(), torch::kLong)
+                              : torch::zeros({t.size(0)}, t.options().dtype(torch::kLong));
+    if (o.numel() != t.size(0)) fail("model", "one frame owner per row expected");
+    if (o.numel() > 0 && (o.min().item<int64_t>() < 0 || o.max().item<int64_t>() > 1))
+      fail("model", "a frame owner is 0 (x_0's person) or 1 (x_1's)");
+    z = z + frame_owner_embedding(o);
   }
   return z.unsqueeze(1);
 }
@@ -220,11 +229,11 @@ Prediction ARFlowNetImpl::heads(const torch::Tensor& states) {
 }
 
 Prediction ARFlowNetImpl::forward(const torch::Tensor& x_t, const torch::Tensor& t, const torch::Tensor& labels,
-                                  const torch::Tensor& frame_valid) {
+                                  const torch::Tensor& frame_valid, const torch::Tensor& owners) {
   auto frames = embed_frames(x_t, {0});  // [B,T,d]
   const int64_t B = frames.size(0), T = frames.size(1);
-  auto h = torch::cat({embed_z(t, labels), frames}, 1);  // [B,1+T,d]
-  torch::Tensor key_valid;                               // z is always visible, so no query row is fully hidden
+  auto h = torch::cat({embed_z(t, labels, owners), frames}, 1);  // [B,1+T,d]
+  torch::Tensor key_valid;                                       // z is always visible, so no query row is fully hidden
   if (frame_valid.defined())
     key_valid =
         torch::cat({torch::ones({B, 1}, frame_valid.options().dtype(torch::kBool)), frame_valid.to(torch::kBool)}, 1);
@@ -248,24 +257,26 @@ std::vector<CacheRefs> per_layer_refs(const ModelConfig& config, const std::vect
 }
 }  // namespace
 
-void ARFlowNetImpl::prime(const torch::Tensor& t, const torch::Tensor& labels, std::vector<KVCache>& caches) {
+void ARFlowNetImpl::prime(const torch::Tensor& t, const torch::Tensor& labels, std::vector<KVCache>& caches,
+                          const torch::Tensor& owners) {
   for (auto& c : caches) c.clear();
-  run_layers(embed_z(t, labels), {}, per_layer_refs(config, {&caches}, layers->size()));
+  run_layers(embed_z(t, labels, owners), {}, per_layer_refs(config, {&caches}, layers->size()));
 }
 
 void ARFlowNetImpl::start_streams(const torch::Tensor& t, const torch::Tensor& labels, const torch::Tensor& x,
-                                  const std::vector<std::vector<KVCache>*>& streams) {
+                                  const std::vector<std::vector<KVCache>*>& streams, const torch::Tensor& owners) {
   if (x.size(0) != int64_t(streams.size()) || t.size(0) != x.size(0))
     fail("model", "start_streams: one row per stream");
   for (auto* stream : streams)
     for (auto& c : *stream) c.clear();
-  auto h = torch::cat({embed_z(t, labels), embed_frames(x, {0})}, 1);  // [S,1+L,d]
-  run_layers(h, {}, per_layer_refs(config, streams, layers->size()));  // one cache per row: causal within each
+  auto h = torch::cat({embed_z(t, labels, owners), embed_frames(x, {0})}, 1);  // [S,1+L,d]
+  run_layers(h, {}, per_layer_refs(config, streams, layers->size()));          // one cache per row: causal within each
 }
 
 Prediction ARFlowNetImpl::forward_cached(const torch::Tensor& x_new, const torch::Tensor& t,
-                                         const torch::Tensor& labels, std::vector<KVCache>& caches) {
-  if (caches.empty() || caches[0].length() == 0) prime(t, labels, caches);
+                                         const torch::Tensor& labels, std::vector<KVCache>& caches,
+                                         const torch::Tensor& owners) {
+  if (caches.empty() || caches[0].length() == 0) prime(t, labels, caches, owners);
   const int64_t past = caches[0].length();  // tokens seen: z + earlier frames
   auto h = embed_frames(x_new, {past - 1});
   const int64_t T = h.size(1);

@@ -27,6 +27,7 @@ nlohmann::json to_json(const Config& c) {
             {"predict_v", m.predict_v},
             {"x0_head", m.x0_head},
             {"num_classes", m.num_classes},
+            {"frame_owner_token", m.frame_owner_token},
             {"input_variance_floor", m.input_variance_floor}}},
           {"train",
            {{"lr", t.lr},
@@ -127,17 +128,9 @@ Config config_from_json(const nlohmann::json& j, const std::string& where) {
     c.sigma_min = merged["sigma_min"];
     c.normalise = merged["normalise"];
     auto& m = merged["model"];
-    c.model = {m["layers"],
-               m["d_model"],
-               m["heads"],
-               m["ff"],
-               m["dropout"],
-               m["max_frames"],
-               m["causal"],
-               m["predict_v"],
-               m["x0_head"],
-               m["num_classes"],
-               m["input_variance_floor"]};
+    c.model = {
+        m["layers"], m["d_model"],   m["heads"],   m["ff"],          m["dropout"],           m["max_frames"],
+        m["causal"], m["predict_v"], m["x0_head"], m["num_classes"], m["frame_owner_token"], m["input_variance_floor"]};
     auto& t = merged["train"];
     c.train = {
         t["lr"],     t["warmup"],       t["batch"],         t["clip_frames"],    t["grad_clip"],  t["weight_decay"],
@@ -187,6 +180,7 @@ nlohmann::json architecture_of(const Config& c) {
   auto j = to_json(c)["model"];
   j.erase("dropout");
   j.erase("input_variance_floor");  // read from config.json at load; no weight depends on it
+  if (!c.model.frame_owner_token) j.erase("frame_owner_token");  // as saved before the field existed
   j["method"] = c.method;
   j["normalise"] = c.normalise;
   return j;

@@ -114,7 +114,10 @@ void Reactor::start(const torch::Tensor& frame) {
   auto t = torch::tensor(times, torch::TensorOptions().dtype(torch::kFloat32)).to(engine_->run().device);
   auto l = labels();
   if (l.defined()) l = l.expand({N});
-  engine_->net().start_streams(t, l, torch::empty({N, 0, kFeatureDim}, t.options()), streams);
+  // The clip frame is the given person's: x_0's forward, x_1's in reverse (embed_z).
+  auto owners =
+      torch::full({N}, sampler_.direction == Direction::Reverse ? 1 : 0, torch::TensorOptions().dtype(torch::kLong));
+  engine_->net().start_streams(t, l, torch::empty({N, 0, kFeatureDim}, t.options()), streams, owners);
   for (auto& layers : caches_)
     for (auto& c : layers) c.reserve(context_ + 1);
 }

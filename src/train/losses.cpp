@@ -194,7 +194,7 @@ class ARFlowMethod : public TrainingMethod {
                               config_.train.label_dropout,
                           -1);
     }
-    auto p = net.forward(x_t, t, labels, b.mask);  // padding frames are hidden from every token
+    auto p = net.forward(x_t, t, labels, b.mask, b.owners);  // padding frames are hidden from every token
     torch::Tensor fm, x1_hat, x0_hat;
     if (config_.model.predict_v) {
       fm = flow_matching_loss(p.v, target_velocity(x_0, x_1, s), b.mask);

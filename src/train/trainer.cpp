@@ -247,7 +247,7 @@ StepOutcome train_step(Run& r, BatchLoader& loader, const FeatureStats& device_s
                        const std::vector<torch::Tensor>& buffers, CollectiveSeconds& collective) {
   const auto& train = r.o.config.train;
   Batch b = loader.next();
-  for (auto* x : {&b.x_0, &b.x_1, &b.mask, &b.labels}) *x = x->to(r.device);
+  for (auto* x : {&b.x_0, &b.x_1, &b.mask, &b.labels, &b.owners}) *x = x->to(r.device);
   LossTerms terms = r.method.loss(*r.net, b, device_stats);
   StepOutcome s;
   s.lr = train.lr * std::min(1.0, double(r.step + 1) / std::max(1, train.warmup));

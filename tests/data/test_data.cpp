@@ -446,6 +446,31 @@ TEST(Loader, BatchesAreDeterministicResumableAndPrefetchDoesNotChangeThem) {
   EXPECT_FALSE(torch::equal(other.next().x_0, BatchLoader(data, LoaderOptions{23, 40, 3}).next().x_0));
 }
 
+// origin: either: each clip's frame owner (Batch::owners) names the person who starts at the
+// origin, and both owners occur.
+TEST(Loader, OriginEitherMarksWhoseFrameEachClipIsIn) {
+  TempDir dir;
+  write_synth_dataset(dir.path().string(), 16, 3, SynthOptions{});
+  MotionDataset data(read_dataset(dir / "synth_train.h5"));
+  LoaderOptions o;
+  o.batch_size = 16;
+  o.clip_frames = 20;
+  o.origin_either = true;
+  auto b = BatchLoader(data, o).next();
+  ASSERT_EQ(b.owners.sizes(), (std::vector<int64_t>{16}));
+  const int64_t ones = b.owners.sum().item<int64_t>();
+  EXPECT_GT(ones, 0);
+  EXPECT_LT(ones, 16);
+  auto root_at_start = [](const torch::Tensor& x) {  // [B,T,336] -> [B] |first-frame root translation|
+    return x.reshape({x.size(0), x.size(1), 56, 6}).select(1, 0).select(1, 55).narrow(1, 0, 3).abs().amax(1);
+  };
+  auto at_origin_x1 = root_at_start(b.x_1) < 1e-5, at_origin_x0 = root_at_start(b.x_0) < 1e-5;
+  EXPECT_TRUE(torch::equal(at_origin_x1, b.owners == 1));
+  EXPECT_TRUE(torch::equal(at_origin_x0, b.owners == 0));
+  o.origin_either = false;
+  EXPECT_EQ(BatchLoader(data, o).next().owners.sum().item<int64_t>(), 0);
+}
+
 TEST(Loader, StatsAreThoseOfTrainingClipsAndConstantFeaturesAreNotScaled) {
   // Two sequences walking along z, 40 frames, clips of 10: the statistics are the real frames' of
   // the clips the loader makes (origin at each clip's start), not of the whole sequences.

@@ -76,6 +76,39 @@ TEST(Model, KvCachedDecodingEqualsTheFullForward) {
                UserError);  // primed by the online net
 }
 
+// The frame-owner token (origin: either): owner 0 is the default, owner 1 changes the prediction,
+// the incremental paths see it as forward() does, and a model without the token ignores it.
+TEST(Model, TheFrameOwnerTokenChangesZAndReachesEveryPath) {
+  torch::manual_seed(4);
+  auto c = config_preset("tiny").model;
+  c.dropout = 0;
+  c.frame_owner_token = true;
+  ARFlowNet net(c);
+  net->eval();
+  torch::NoGradGuard no_grad;
+  auto x = torch::randn({2, 5, kFeatureDim}), t = torch::tensor({0.3f, 0.7f});
+  auto zeros = torch::zeros({2}, torch::kLong), mixed = torch::tensor({1, 0}, torch::kLong);
+  auto plain = net->forward(x, t).x1_hat, owned = net->forward(x, t, {}, {}, mixed).x1_hat;
+  EXPECT_TRUE(torch::equal(net->forward(x, t, {}, {}, zeros).x1_hat, plain));
+  EXPECT_GT(max_abs_diff(owned[0], plain[0]), 1e-3);  // row 0 is owner 1
+  EXPECT_LT(max_abs_diff(owned[1], plain[1]), 1e-6);
+  std::vector<KVCache> caches;
+  auto cached = net->forward_cached(x, t, {}, caches, mixed).x1_hat;
+  EXPECT_LT(max_abs_diff(cached, owned), 1e-5);
+  std::vector<KVCache> a, b;
+  net->start_streams(t, {}, x, {&a, &b}, mixed);
+  auto next = torch::randn({2, 1, kFeatureDim});
+  auto streamed = net->forward_streams(next, {&a, &b}).x1_hat;
+  auto whole = net->forward(torch::cat({x, next}, 1), t, {}, {}, mixed).x1_hat.narrow(1, 5, 1);
+  EXPECT_LT(max_abs_diff(streamed, whole), 1e-5);
+  EXPECT_THROW(net->forward(x, t, {}, {}, torch::tensor({2, 0}, torch::kLong)), UserError);
+  c.frame_owner_token = false;
+  ARFlowNet without(c);
+  without->eval();
+  EXPECT_TRUE(torch::equal(without->forward(x, t, {}, {}, mixed).x1_hat, without->forward(x, t).x1_hat));
+  EXPECT_EQ(net->parameter_count() - without->parameter_count(), 2 * c.d_model);
+}
+
 TEST(Model, StreamsOfDifferentLengthsBatchedEqualEachStreamAlone) {
   // forward_streams runs one new frame of each of S streams at once (linear layers on all rows,
   // attention per stream against its own cache): each row must equal that stream's full forward.

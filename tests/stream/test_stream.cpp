@@ -28,11 +28,12 @@ namespace {
 // centred on the identity's [1,0,0,0,1,0] as real rotations are (centred on 0, the network's
 // random 6D outputs sit near the decode's singularity, where a 1e-7 rounding difference between
 // batched and one-frame passes becomes 1e-4 in a rotation entry).
-ARFlowRun tiny_run(uint64_t seed = 1, int max_frames = 300) {
+ARFlowRun tiny_run(uint64_t seed = 1, int max_frames = 300, bool frame_owner_token = false) {
   torch::manual_seed(seed);
   ARFlowRun run;
   run.config = config_preset("tiny");
   run.config.model.max_frames = max_frames;
+  run.config.model.frame_owner_token = frame_owner_token;
   run.net = std::make_shared<ARFlowNetImpl>(run.config.model);
   run.net->eval();
   auto mean = torch::zeros({kNumRows, 6});
@@ -94,15 +95,31 @@ TEST(Stream, EqualsOfflineSamplingWithReGuid) {
   EXPECT_GT(motion_diff(s, offline(engine->run(), actor, GenerateOptions{})), 1e-2);
 }
 
+// In reverse, with and without the frame-owner token (which both paths must pass as 1: the test
+// sees the stream's reaction move when the token's row 1 is made row 0's).
 TEST(Stream, EqualsOfflineInReverseForOtherStepCounts) {
-  auto engine = std::make_shared<StreamEngine>(tiny_run(4));
-  auto reactor = moving_person(10, 5);
-  for (int steps : {1, 3}) {
+  for (bool token : {false, true}) {
+    auto engine = std::make_shared<StreamEngine>(tiny_run(4, 300, token));
+    auto reactor = moving_person(10, 5);
+    for (int steps : {1, 3}) {
+      GenerateOptions g;
+      g.reverse = true;
+      g.steps = steps;
+      Reactor r(engine, with(g));
+      EXPECT_LT(motion_diff(streamed(r, reactor), offline(engine->run(), reactor, g)), 1e-4) << steps << token;
+    }
+    if (!token) continue;
     GenerateOptions g;
     g.reverse = true;
-    g.steps = steps;
     Reactor r(engine, with(g));
-    EXPECT_LT(motion_diff(streamed(r, reactor), offline(engine->run(), reactor, g)), 1e-4) << steps;
+    auto with_owner = streamed(r, reactor);
+    {
+      torch::NoGradGuard no_grad;
+      auto& rows = engine->run().net->frame_owner_embedding->weight;
+      rows[1].copy_(rows[0]);
+    }
+    r.reset();
+    EXPECT_GT(motion_diff(streamed(r, reactor), with_owner), 1e-3);
   }
 }
 

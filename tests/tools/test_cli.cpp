@@ -1187,7 +1187,12 @@ TEST(Cli, JointTermFlagsReachTheConfigAndTheLogAndReverseWarnsWithoutThem) {
     ASSERT_EQ(r.code, 0) << r.output;
   };
   train("with", " --lambda-vel 5 --vel-joints root --x0-joint-terms on");
-  train("without", "");
+  train("without", " --frame-owner-token off");
+  auto model_config = [&](const std::string& out) {
+    return nlohmann::json::parse(read_file_bytes(dir / (out + "/config.json")))["model"];
+  };
+  EXPECT_TRUE(model_config("with")["frame_owner_token"].get<bool>());  // on by default with --origin either
+  EXPECT_FALSE(model_config("without")["frame_owner_token"].get<bool>());
   auto config = [&](const std::string& out) {
     return nlohmann::json::parse(read_file_bytes(dir / (out + "/config.json")))["train"];
   };
@@ -1204,12 +1209,15 @@ TEST(Cli, JointTermFlagsReachTheConfigAndTheLogAndReverseWarnsWithoutThem) {
     EXPECT_EQ(log_without.find(term), std::string::npos) << term;
   }
   write_npy(dir / "pair.npy", small_pair(12));
-  auto reverse = [&](const std::string& out) {
-    auto r = run("sample --model " + (dir / out) + " --actor " + (dir / "pair.npy") +
-                 " --reverse --guidance none --beta 0 --steps 2 --out " + (dir / (out + ".npy")));
+  auto sample = [&](const std::string& out, const std::string& direction) {  // -> stderr
+    auto r =
+        run("sample --model " + (dir / out) + " --actor " + (dir / "pair.npy") + direction +
+            " --guidance none --beta 0 --steps 2 --out " + (dir / (out + (direction.empty() ? "_f.npy" : "_r.npy"))));
     EXPECT_EQ(r.code, 0) << r.output;
     return r.output;
   };
-  EXPECT_NE(reverse("without").find("--x0-joint-terms on"), std::string::npos);
-  EXPECT_EQ(reverse("with").find("--x0-joint-terms on"), std::string::npos);
+  EXPECT_NE(sample("without", " --reverse").find("--x0-joint-terms on"), std::string::npos);
+  EXPECT_EQ(sample("with", " --reverse").find("--x0-joint-terms on"), std::string::npos);
+  EXPECT_NE(sample("with", "").find("for forward generation train with --x0-joint-terms off"), std::string::npos);
+  EXPECT_EQ(sample("without", "").find("--x0-joint-terms"), std::string::npos);
 }

@@ -45,7 +45,7 @@ struct TrainFlags {
                          device = "cpu", smplx, origin;
   int64_t steps = 0, batch = 0, save_every = 0;
   double lr = 0, lambda_inter = -1, lambda_place = -1, lambda_vel = -1;
-  std::string x0_joint_terms, vel_joints;
+  std::string x0_joint_terms, vel_joints, frame_owner_token;
   uint64_t seed = 0;
   bool resume = false, skip_nonfinite = false, skip_bad = false, no_x0_head = false;
   DistributedFlags distributed;
@@ -70,6 +70,11 @@ void run_train(const TrainFlags& f) {
   if (!f.x0_joint_terms.empty()) o.config.train.x0_joint_terms = f.x0_joint_terms == "on";
   if (!f.vel_joints.empty()) o.config.train.vel_joints = f.vel_joints;
   if (f.no_x0_head) o.config.model.x0_head = false;
+  // An origin-either model needs to know whose frame a clip is in (docs/model.md): on by default there.
+  if (!f.frame_owner_token.empty())
+    o.config.model.frame_owner_token = f.frame_owner_token == "on";
+  else if (o.config.train.origin == "either" && f.method == "arflow")
+    o.config.model.frame_owner_token = true;
   if (f.condition == "label") {
     o.config.model.num_classes =
         read_dataset_structure(f.data, Flavour::Auto, f.skip_bad).classes.size();  // train() reads the motion
@@ -230,6 +235,12 @@ void register_train(CLI::App& app, Commands& commands) {
                   "(the actor's or the reactor's at random per clip, so that --reverse, which uses the given "
                   "reactor's frame, is in distribution). Default: the config's")
       ->check(CLI::IsMember({"actor", "either"}));
+  sub->add_option("--frame-owner-token", f->frame_owner_token,
+                  "on: a learned embedding of whose first frame the clip frame is (the actor's, or with --origin "
+                  "either the reactor's) joins the token z, so that the network knows which person stands at the "
+                  "origin (docs/model.md; without it an either model's forward sampler can put the reactor on the "
+                  "actor). Default: on with origin either, the config's otherwise")
+      ->check(CLI::IsMember({"on", "off"}));
   sub->add_flag("--no-x0-head", f->no_x0_head,
                 "train x1_hat alone, as the paper (no x0_hat head: no reverse generation for x1-prediction)");
   add_device_flag(sub, f->device);

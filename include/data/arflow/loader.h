@@ -24,6 +24,7 @@ struct Batch {
   // [B] int64: each sample's own random seed, from (loader seed, its position in the stream): the
   // per-sample draws of a loss (t, noise) do not depend on the batch or the rank it is trained in.
   torch::Tensor sample_seeds;
+  torch::Tensor owners;  // [B] int64: whose first frame the clip frame is, 0 = x_0's person's, 1 = x_1's
   // This batch's share of its global batch (1 unless the loader is one shard of it, as a rank of
   // data-parallel training): of the samples, and of the real frames. Scaling a rank's mean loss by
   // its share makes the sum over ranks the mean over the global batch.

@@ -87,30 +87,35 @@ struct ARFlowNetImpl : torch::nn::Module {
   explicit ARFlowNetImpl(const ModelConfig& config);
   // x_t: [B,T,336] (normalised features), t: [B] in [0,1], labels: [B] int64 (-1 = none) or
   // undefined, frame_valid: [B,T] bool (false on padding frames, which no token then attends to)
-  // or undefined. Returns x1_hat (+ x0_hat) or v, each [B,T,336].
+  // or undefined, owners: [B] int64 frame owners (embed_z) or undefined. Returns x1_hat (+ x0_hat)
+  // or v, each [B,T,336].
   Prediction forward(const torch::Tensor& x_t, const torch::Tensor& t, const torch::Tensor& labels = {},
-                     const torch::Tensor& frame_valid = {});
+                     const torch::Tensor& frame_valid = {}, const torch::Tensor& owners = {});
   // Incremental decoding (online models): runs the new frames x_new: [B,Tn,336] against the
   // tokens in `caches` (one per layer; empty on the first call, which also runs z) and appends
   // them. The same numbers as forward() on the whole prefix, frame for frame.
   Prediction forward_cached(const torch::Tensor& x_new, const torch::Tensor& t, const torch::Tensor& labels,
-                            std::vector<KVCache>& caches);
-  // Runs the token z alone into empty per-layer caches (a stream's start): t: [B], labels: [B] or
-  // undefined.
-  void prime(const torch::Tensor& t, const torch::Tensor& labels, std::vector<KVCache>& caches);
+                            std::vector<KVCache>& caches, const torch::Tensor& owners = {});
+  // Runs the token z alone into empty per-layer caches (a stream's start): t: [B], labels and
+  // owners: [B] or undefined.
+  void prime(const torch::Tensor& t, const torch::Tensor& labels, std::vector<KVCache>& caches,
+             const torch::Tensor& owners = {});
   // Starts S streams at once, in one pass: empties streams[s] and runs into it the token z of
-  // t[s] (labels[s]) followed by the frames x[s] at positions 0..L-1. t: [S], labels: [S] or
-  // undefined, x: [S,L,336] (L may be 0).
+  // t[s] (labels[s], owners[s]) followed by the frames x[s] at positions 0..L-1. t: [S], labels
+  // and owners: [S] or undefined, x: [S,L,336] (L may be 0).
   void start_streams(const torch::Tensor& t, const torch::Tensor& labels, const torch::Tensor& x,
-                     const std::vector<std::vector<KVCache>*>& streams);
+                     const std::vector<std::vector<KVCache>*>& streams, const torch::Tensor& owners = {});
   // One new token for each of S rows at once (the streaming engine's push_batch): x_new: [S,1,336];
   // streams[s] = row s's per-layer caches of batch 1, primed (z in them), of any lengths. Linear
   // layers run once for all S rows; attention per row. Rows may share a stream: they are then that
   // stream's next tokens in row order (each sees the ones before it). -> [S,1,336] heads.
   Prediction forward_streams(const torch::Tensor& x_new, const std::vector<std::vector<KVCache>*>& streams);
 
-  // The token z: timestep embedding (+ label embedding): t: [B], labels: [B] or undefined -> [B,1,d]
-  torch::Tensor embed_z(const torch::Tensor& t, const torch::Tensor& labels);
+  // The token z: timestep embedding (+ label embedding) (+ frame-owner embedding): t: [B], labels:
+  // [B] or undefined -> [B,1,d]. owners: [B] int64, whose first frame the clip frame is: 0 = x_0's
+  // person's (forward sampling: the given actor's), 1 = x_1's (reverse: the given reactor's);
+  // undefined = all 0. Only a model with config.frame_owner_token reads it (docs/model.md).
+  torch::Tensor embed_z(const torch::Tensor& t, const torch::Tensor& labels, const torch::Tensor& owners = {});
   // Frame tokens: x_t: [B,T,336] at frame positions first_frame .. first_frame+T-1 -> [B,T,d];
   // first_frames: one for all rows, or one per row.
   torch::Tensor embed_frames(const torch::Tensor& x_t, const std::vector<int64_t>& first_frames);
@@ -124,6 +129,7 @@ struct ARFlowNetImpl : torch::nn::Module {
   torch::nn::Linear input{nullptr};
   torch::nn::Sequential time_mlp{nullptr};
   torch::nn::Embedding label_embedding{nullptr};
+  torch::nn::Embedding frame_owner_embedding{nullptr};  // [2,d], with config.frame_owner_token
   torch::nn::ModuleList layers{nullptr};
   torch::nn::Linear head{nullptr}, head_x0{nullptr};
   torch::Tensor positions;  // [max_frames+1, d] buffer

@@ -18,6 +18,9 @@ struct ModelConfig {
   bool predict_v = false;  // v-prediction (one head) instead of x1 (+ x0) prediction
   bool x0_head = true;     // second head for reverse generation (x1-prediction only)
   int num_classes = 0;     // > 0: the action label joins the token z ("constrained")
+  // A learned embedding of the clip frame's owner (x_0's person or x_1's) joins the token z, so
+  // that an `origin: either` model knows which person stands at the origin (docs/model.md).
+  bool frame_owner_token = false;
   // Recognizer (method stgcn) only: the least variance its input BatchNorm divides by (its eps).
   // 1e-5 is BatchNorm's and ReGenNet's; the recognizer presets use 0.01 (docs/evaluation.md).
   double input_variance_floor = 1e-5;
