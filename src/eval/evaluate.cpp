@@ -291,14 +291,37 @@ struct ScoredRepeat {
   RepeatMetrics metrics;
   torch::Tensor features;
 };
+// The recognition metrics of the recognizer's output on generated pairs (features [N,W], logits
+// [N,C]) against the real pairs' features [N,W].
+RepeatMetrics recognised_metrics(const Recognition& recognised, const torch::Tensor& real_features,
+                                 const torch::Tensor& labels, int64_t classes) {
+  RepeatMetrics g = recognition_metrics(recognised, labels, classes);
+  g.fid = frechet_distance(real_features, recognised.features);
+  return g;
+}
+
 ScoredRepeat score_generated(const Recognizer& recognizer, const torch::Tensor& generated_pairs,
                              const torch::Tensor& real_features, const torch::Tensor& labels, const Skeleton& skeleton,
                              bool reverse) {
   auto recognised = recognizer.run(generated_pairs);
-  RepeatMetrics g = recognition_metrics(recognised, labels, recognizer.num_classes());
-  g.fid = frechet_distance(real_features, recognised.features);
+  RepeatMetrics g = recognised_metrics(recognised, real_features, labels, recognizer.num_classes());
   g.physical = physical_metrics(canonical_joints(skeleton, reverse ? swap_persons(generated_pairs) : generated_pairs));
   return {g, recognised.features};
+}
+
+// A trivial baseline's partner is a function of the known person alone, so its pairs, their
+// recognizer output and their physical metrics are computed once, on every test clip; a repeat
+// draws its rows (the physics, as the Real row's, stays that of the test clips).
+struct FixedRow {
+  Recognition recognised;  // features [n,W], logits [n,C]
+  PhysicalMetrics physical;
+};
+FixedRow score_fixed(const PartnerModel& baseline, const Recognizer& recognizer, const torch::Tensor& pairs,
+                     const GenerateOptions& generate, int64_t batch, const Skeleton& skeleton) {
+  auto generated = generate_pairs(baseline, pairs, {}, generate, batch, [](int64_t) {});
+  const bool reverse = generate.reverse;
+  return {recognizer.run(generated),
+          physical_metrics(canonical_joints(skeleton, reverse ? swap_persons(generated) : generated))};
 }
 
 // features_dir's real.npy, generated.npy [R,N,W] and labels.npy [R,N] (RecognitionEvalOptions).
@@ -355,11 +378,11 @@ RecognitionEvalResult evaluate_recognition(const PartnerModel& model, const Reco
     baselines.push_back(mirrored_partner(model.config(), train_pairs));
     baselines.push_back(mean_partner(model.config(), train_pairs));
   }
-  std::vector<const PartnerModel*> generators{&model};
-  for (const auto& b : baselines) generators.push_back(b.get());
+  std::vector<FixedRow> fixed;  // the baselines', on every test clip
+  for (const auto& b : baselines) fixed.push_back(score_fixed(*b, recognizer, pairs, o.generate, o.batch, skeleton));
 
   std::vector<RepeatMetrics> real_rows;
-  std::vector<std::vector<RepeatMetrics>> generated_rows(generators.size());
+  std::vector<std::vector<RepeatMetrics>> generated_rows(1 + baselines.size());
   std::vector<torch::Tensor> real_features, generated_features, drawn_labels;
   double seconds = 0;
   Progress progress("eval", o.repeats * N);
@@ -377,17 +400,20 @@ RecognitionEvalResult evaluate_recognition(const PartnerModel& model, const Reco
     }
     t.physical = real_physical;
     real_rows.push_back(t);
-    for (size_t m = 0; m < generators.size(); ++m) {
-      const auto started = std::chrono::steady_clock::now();
-      auto generated_pairs =
-          generate_pairs(*generators[m], chosen, conditioned && m == 0 ? chosen_labels : torch::Tensor(), o.generate,
-                         o.batch, [&](int64_t done) {
-                           if (m == 0) progress.update(r * N + done);
-                         });
-      if (m == 0) seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-      auto scored = score_generated(recognizer, generated_pairs, real_r.features, chosen_labels, skeleton, reverse);
-      generated_rows[m].push_back(scored.metrics);
-      if (m == 0) generated_features.push_back(scored.features);
+    const auto started = std::chrono::steady_clock::now();
+    auto generated_pairs =
+        generate_pairs(model, chosen, conditioned ? chosen_labels : torch::Tensor(), o.generate, o.batch,
+                       [&](int64_t done) { progress.update(r * N + done); });
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    auto scored = score_generated(recognizer, generated_pairs, real_r.features, chosen_labels, skeleton, reverse);
+    generated_rows[0].push_back(scored.metrics);
+    generated_features.push_back(scored.features);
+    for (size_t b = 0; b < fixed.size(); ++b) {
+      const Recognition drawn{fixed[b].recognised.features.index_select(0, index),
+                              fixed[b].recognised.logits.index_select(0, index)};
+      RepeatMetrics g = recognised_metrics(drawn, real_r.features, chosen_labels, classes);
+      g.physical = fixed[b].physical;
+      generated_rows[1 + b].push_back(g);
     }
     real_features.push_back(real_r.features);
     drawn_labels.push_back(chosen_labels);
@@ -398,8 +424,9 @@ RecognitionEvalResult evaluate_recognition(const PartnerModel& model, const Reco
   RecognitionEvalResult result = describe_recognition_run(model, recognizer, o, T, n);
   result.ms_per_frame = 1e3 * seconds / std::max(1, o.repeats) / double(N * T);
   result.rows = {summarise("Real", real_rows, train != nullptr)};
-  for (size_t m = 0; m < generators.size(); ++m)
-    result.rows.push_back(summarise(generators[m]->describe(), generated_rows[m], true));
+  result.rows.push_back(summarise(model.describe(), generated_rows[0], true));
+  for (size_t b = 0; b < baselines.size(); ++b)
+    result.rows.push_back(summarise(baselines[b]->describe(), generated_rows[1 + b], true));
   return result;
 }
 

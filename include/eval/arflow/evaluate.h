@@ -115,7 +115,10 @@ struct RecognitionEvalResult {
 // its FID against as many training pairs when `train` is given). IF / IV / skate are
 // physical_metrics of the pairs (skate of the generated person). With `train`, the trivial baselines
 // (mirrored_partner, mean_partner of its pairs) get rows of their own, drawn on the same test clips:
-// the floor under every model. Progress bar; Ctrl-C stops it.
+// the floor under every model. A baseline's partner depends on the known person alone, so it is
+// generated, recognised and measured once on every test clip, and each repeat draws its rows from
+// that (its IF / IV / skate, as the Real row's, are those of the test clips). Progress bar; Ctrl-C
+// stops it.
 // UserError when the recognizer was trained on another class count than the test set.
 RecognitionEvalResult evaluate_recognition(const PartnerModel& model, const Recognizer& recognizer,
                                            const RawDataset& test, const RawDataset* train, const Skeleton& skeleton,
