@@ -401,9 +401,8 @@ RecognitionEvalResult evaluate_recognition(const PartnerModel& model, const Reco
     t.physical = real_physical;
     real_rows.push_back(t);
     const auto started = std::chrono::steady_clock::now();
-    auto generated_pairs =
-        generate_pairs(model, chosen, conditioned ? chosen_labels : torch::Tensor(), o.generate, o.batch,
-                       [&](int64_t done) { progress.update(r * N + done); });
+    auto generated_pairs = generate_pairs(model, chosen, conditioned ? chosen_labels : torch::Tensor(), o.generate,
+                                          o.batch, [&](int64_t done) { progress.update(r * N + done); });
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     auto scored = score_generated(recognizer, generated_pairs, real_r.features, chosen_labels, skeleton, reverse);
     generated_rows[0].push_back(scored.metrics);
