@@ -291,6 +291,12 @@ struct ScoredRepeat {
   RepeatMetrics metrics;
   torch::Tensor features;
 };
+// physical_metrics of pairs [N,T,56,6] (file layout, actor channels first), seen from the known
+// person (with reverse the reactor; skate is then the generated actor's).
+PhysicalMetrics physics_of_pairs(const Skeleton& skeleton, const torch::Tensor& pairs, bool reverse) {
+  return physical_metrics(canonical_joints(skeleton, reverse ? swap_persons(pairs) : pairs));
+}
+
 // The recognition metrics of the recognizer's output on generated pairs (features [N,W], logits
 // [N,C]) against the real pairs' features [N,W].
 RepeatMetrics recognised_metrics(const Recognition& recognised, const torch::Tensor& real_features,
@@ -305,7 +311,7 @@ ScoredRepeat score_generated(const Recognizer& recognizer, const torch::Tensor& 
                              bool reverse) {
   auto recognised = recognizer.run(generated_pairs);
   RepeatMetrics g = recognised_metrics(recognised, real_features, labels, recognizer.num_classes());
-  g.physical = physical_metrics(canonical_joints(skeleton, reverse ? swap_persons(generated_pairs) : generated_pairs));
+  g.physical = physics_of_pairs(skeleton, generated_pairs, reverse);
   return {g, recognised.features};
 }
 
@@ -319,9 +325,7 @@ struct FixedRow {
 FixedRow score_fixed(const PartnerModel& baseline, const Recognizer& recognizer, const torch::Tensor& pairs,
                      const GenerateOptions& generate, int64_t batch, const Skeleton& skeleton) {
   auto generated = generate_pairs(baseline, pairs, {}, generate, batch, [](int64_t) {});
-  const bool reverse = generate.reverse;
-  return {recognizer.run(generated),
-          physical_metrics(canonical_joints(skeleton, reverse ? swap_persons(generated) : generated))};
+  return {recognizer.run(generated), physics_of_pairs(skeleton, generated, generate.reverse)};
 }
 
 // features_dir's real.npy, generated.npy [R,N,W] and labels.npy [R,N] (RecognitionEvalOptions).
@@ -369,7 +373,7 @@ RecognitionEvalResult evaluate_recognition(const PartnerModel& model, const Reco
   Recognition train_real;
   if (train) train_real = recognizer.run(first_pairs(*train, train->sequences.size(), T));
   // The real pairs' physical metrics, seen from the known person (skate: of the other one).
-  const auto real_physical = physical_metrics(canonical_joints(skeleton, reverse ? swap_persons(pairs) : pairs));
+  const auto real_physical = physics_of_pairs(skeleton, pairs, reverse);
 
   // The model, then (with a training set) the two baselines, each on the same drawn clips.
   std::vector<std::unique_ptr<PartnerModel>> baselines;

@@ -187,8 +187,7 @@ torch::Tensor ARFlowNetImpl::embed_z(const torch::Tensor& t, const torch::Tensor
     auto o = owners.defined() ? owners.to(t.device(), torch::kLong)
                               : torch::zeros({t.size(0)}, t.options().dtype(torch::kLong));
     if (o.numel() != t.size(0)) fail("model", "one frame owner per row expected");
-    if (o.numel() > 0 && (o.min().item<int64_t>() < 0 || o.max().item<int64_t>() > 1))
-      fail("model", "a frame owner is 0 (x_0's person) or 1 (x_1's)");
+    if (((o < 0) | (o > 1)).any().item<bool>()) fail("model", "a frame owner is 0 (x_0's person) or 1 (x_1's)");
     z = z + frame_owner_embedding(o);
   }
   return z.unsqueeze(1);
