@@ -226,7 +226,10 @@ TEST_F(DataParallel, TwoProcessesOfHalfTheBatchEqualOneWithTheWholeBatch) {
     const std::string job = std::string(ARFLOW_BINARY) + " train --data " + path("d/synth_train.h5") + " --config " +
                             path("tiny0.json") + " --method " + method + " --out " + path(method + "torchrun") +
                             device();
-    const std::string env = "WORLD_SIZE=2 MASTER_ADDR=127.0.0.1 MASTER_PORT=" + std::to_string(free_port());
+    // OMP_NUM_THREADS=1 as torchrun sets it: two processes of two threads each on two cores drift
+    // further (1.1e-5 measured on an EPYC) than the thread counts of the other runs.
+    const std::string env =
+        "OMP_NUM_THREADS=1 WORLD_SIZE=2 MASTER_ADDR=127.0.0.1 MASTER_PORT=" + std::to_string(free_port());
     auto torchrun = run_shell("RANK=1 " + env + " " + job + " > /dev/null 2>&1 & RANK=0 " + env + " " + job +
                               "; r=$?; wait $!; exit $((r + $?))");
     ASSERT_EQ(torchrun.code, 0) << torchrun.output;

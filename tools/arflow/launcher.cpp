@@ -138,6 +138,8 @@ int launch_workers(int nproc, const std::vector<std::string>& arguments, const D
   bool sent_kill = false;
   Clock::time_point kill_at = Clock::time_point::max();
   const auto grace = std::chrono::milliseconds(static_cast<int64_t>(std::min(options.timeout_s, 10.0) * 1000));
+  // After Ctrl-C, how long the others have to finish their step and save (a hung one is killed).
+  const auto save_deadline = grace + std::chrono::milliseconds(static_cast<int64_t>(options.timeout_s * 1000));
   auto signal_all = [&](int sig) {
     for (int r = 0; r < nproc; ++r)
       if (running[r]) kill(pids[r], sig);
@@ -158,9 +160,13 @@ int launch_workers(int nproc, const std::vector<std::string>& arguments, const D
         failed_code = code;
         failed_signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
       }
-      if (code != 0 && kill_at == Clock::time_point::max()) {  // stop the others: they save nothing half-done
-        signal_all(SIGTERM);
-        kill_at = Clock::now() + grace;
+      // Ctrl-C reached every worker, and each stops after the step they finish together; rank 0 may
+      // still be saving when the others have gone, and a SIGTERM now would be its second signal (it
+      // would leave at once, unsaved). Any other failure stops the others: they save nothing half-done.
+      const bool stopping_for_ctrl_c = code == 130 && forwarded > 0;
+      if (code != 0 && kill_at == Clock::time_point::max()) {
+        if (!stopping_for_ctrl_c) signal_all(SIGTERM);
+        kill_at = Clock::now() + (stopping_for_ctrl_c ? save_deadline : grace);
       }
       continue;
     }
