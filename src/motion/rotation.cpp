@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "arflow/cpu_loops.h"
 #include "arflow/errors.h"
 #include "arflow/skeleton.h"
 
@@ -29,15 +30,11 @@ torch::Tensor sqrt_positive_part(const torch::Tensor& x) {
   return torch::where(positive, torch::sqrt(torch::where(positive, x, torch::ones_like(x))), torch::zeros_like(x));
 }
 
-// Whether a conversion of `x` ([...,item]) takes plain loops: CPU, float or double, no gradient
-// wanted, at most the rotations of kMostFramesInLoops frames (a stream step's frame, where each of
-// LibTorch's ~60 small ops per conversion costs more than the arithmetic). The same numbers as the
-// ops, computed in double (tests: 1e-6 in float, 1e-12 in double).
-bool in_loops(const torch::Tensor& x, int64_t item) {
-  const auto type = x.scalar_type();
-  return x.device().is_cpu() && (type == torch::kFloat32 || type == torch::kFloat64) &&
-         !(torch::GradMode::is_enabled() && x.requires_grad()) && x.numel() / item <= kMostFramesInLoops * kNumRows;
-}
+// Whether a conversion of `x` ([...,item]) takes plain loops: at most the rotations of
+// kMostFramesInLoops frames (each of LibTorch's ~60 small ops per conversion costs more than the
+// arithmetic there). The same numbers as the ops, computed in double (tests: 1e-6 in float, 1e-12
+// in double).
+bool in_loops(const torch::Tensor& x, int64_t item) { return takes_cpu_loops({x}, item * kNumRows, true); }
 
 // x [...,in_shape] -> [...,out_shape] in x's dtype, by f(in, out) on each item's doubles.
 template <class F>

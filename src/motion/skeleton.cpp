@@ -1,5 +1,6 @@
 #include "arflow/skeleton.h"
 
+#include "arflow/cpu_loops.h"
 #include "arflow/errors.h"
 
 namespace arflow {
@@ -148,15 +149,19 @@ FkResult forward_kinematics_loops(const torch::Tensor& offsets_in, const torch::
   return {joints.view(joint_sizes), global.view(global_sizes)};
 }
 
-// Whether forward_kinematics takes the loops: CPU, float or double, no gradient wanted, few frames.
-bool fk_in_loops(const torch::Tensor& rotations, const torch::Tensor& translation) {
-  const bool grad = torch::GradMode::is_enabled() && (rotations.requires_grad() || translation.requires_grad());
-  const auto type = rotations.scalar_type();
-  return !grad && rotations.device().is_cpu() && translation.device().is_cpu() && translation.scalar_type() == type &&
-         (type == torch::kFloat32 || type == torch::kFloat64) && translation.numel() / 3 <= kMostFramesInLoops;
-}
-
 }  // namespace
+
+bool takes_cpu_loops(std::initializer_list<torch::Tensor> tensors, int64_t numbers_per_frame,
+                     bool loops_have_no_backward) {
+  const auto type = tensors.begin()->scalar_type();
+  if (type != torch::kFloat32 && type != torch::kFloat64) return false;
+  if (tensors.begin()->numel() > kMostFramesInLoops * numbers_per_frame) return false;
+  for (const auto& x : tensors) {
+    if (!x.device().is_cpu() || x.scalar_type() != type) return false;
+    if (loops_have_no_backward && torch::GradMode::is_enabled() && x.requires_grad()) return false;
+  }
+  return true;
+}
 
 torch::Tensor Skeleton::offsets(torch::ScalarType dtype) const {  // in loops: it runs at every stream step
   auto rest = rest_joints.to(torch::kCPU, dtype).contiguous();
@@ -192,7 +197,7 @@ FkResult forward_kinematics(const Skeleton& skeleton, const torch::Tensor& rotat
     fail("forward_kinematics", "translation must be [...,3] matching rotations " + c10::str(rotations.sizes()) +
                                    ", got " + c10::str(translation.sizes()));
   auto offsets = skeleton.offsets(rotations.scalar_type()).to(rotations.device());  // [55,3]
-  if (fk_in_loops(rotations, translation))
+  if (takes_cpu_loops({translation, rotations}, 3, true))
     return rotations.scalar_type() == torch::kFloat64
                ? forward_kinematics_loops<double>(offsets, rotations, translation)
                : forward_kinematics_loops<float>(offsets, rotations, translation);

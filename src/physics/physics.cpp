@@ -7,6 +7,7 @@
 #include <limits>
 #include <vector>
 
+#include "arflow/cpu_loops.h"
 #include "arflow/errors.h"
 
 namespace arflow {
@@ -381,13 +382,10 @@ double segment_distance(const double* p1, const double* q1, const double* p2, co
   return std::sqrt(gap);
 }
 
-// Whether penetration_frames and penetration_loss_gradient take their loops: CPU float or double,
-// at most kMostFramesInLoops frames.
+// Whether penetration_frames and penetration_loss_gradient take their loops (both run without
+// autograd: the gradient is the loops' own).
 bool few_cpu_frames(const torch::Tensor& joints, const torch::Tensor& other) {
-  const auto type = joints.scalar_type();
-  return joints.device().is_cpu() && other.device().is_cpu() && other.scalar_type() == type &&
-         (type == torch::kFloat32 || type == torch::kFloat64) &&
-         joints.numel() / (kNumJoints * 3) <= kMostFramesInLoops;
+  return takes_cpu_loops({joints, other}, kNumJoints * 3, false);
 }
 
 // The collision capsules' ends of two persons' joints (55 x 3 each) as doubles: ends [4C,3] =
