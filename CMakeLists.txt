@@ -183,6 +183,11 @@ if(ARFLOW_BUILD_CLI)
                         RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   target_link_libraries(arflow_cli PRIVATE arflow CLI11::CLI11 nlohmann_json::nlohmann_json)
   arflow_reuse_pch(arflow_cli)
+  # Experiment programs that need the library from inside (docs/results.md says what each measured).
+  add_executable(path_error scripts/experiments/path_error.cpp)
+  target_link_libraries(path_error PRIVATE arflow)
+  arflow_reuse_pch(path_error)
+  set_target_properties(path_error PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/experiments)
 endif()
 
 
