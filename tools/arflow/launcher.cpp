@@ -135,7 +135,7 @@ int launch_workers(int nproc, const std::vector<std::string>& arguments, const D
 
   using Clock = std::chrono::steady_clock;
   int alive = nproc, forwarded = 0, failed_rank = -1, failed_code = 0, failed_signal = 0;
-  bool sent_kill = false;
+  bool sent_kill = false, saving_after_ctrl_c = false, killed_after_ctrl_c = false;
   Clock::time_point kill_at = Clock::time_point::max();
   const auto grace = std::chrono::milliseconds(static_cast<int64_t>(std::min(options.timeout_s, 10.0) * 1000));
   // After Ctrl-C, how long the others have to finish their step and save (a hung one is killed).
@@ -166,6 +166,7 @@ int launch_workers(int nproc, const std::vector<std::string>& arguments, const D
       const bool stopping_for_ctrl_c = code == 130 && forwarded > 0;
       if (code != 0 && kill_at == Clock::time_point::max()) {
         if (!stopping_for_ctrl_c) signal_all(SIGTERM);
+        saving_after_ctrl_c = stopping_for_ctrl_c;
         kill_at = Clock::now() + (stopping_for_ctrl_c ? save_deadline : grace);
       }
       continue;
@@ -175,6 +176,14 @@ int launch_workers(int nproc, const std::vector<std::string>& arguments, const D
       ++forwarded;
     }
     if (Clock::now() >= kill_at) {
+      for (int r = 0; saving_after_ctrl_c && r < nproc; ++r)  // what was lost, said once per worker
+        if (running[r]) {
+          std::cerr << "arflow: error: worker rank " << r << " (pid " << pids[r] << ") had not stopped "
+                    << std::chrono::duration_cast<std::chrono::seconds>(save_deadline).count()
+                    << " s after Ctrl-C and was killed" << (r == 0 ? " before it saved this step" : "")
+                    << "; any checkpoint written before is intact (continue with --resume)\n";
+          killed_after_ctrl_c = true;
+        }
       signal_all(SIGKILL);
       sent_kill = true;
       kill_at = Clock::time_point::max() - std::chrono::hours(1);
@@ -184,7 +193,7 @@ int launch_workers(int nproc, const std::vector<std::string>& arguments, const D
   sigaction(SIGINT, &old_int, nullptr);
   sigaction(SIGTERM, &old_term, nullptr);
   if (failed_rank < 0) return 0;
-  if (failed_code == 130 && forwarded > 0) return 130;  // interrupted: rank 0 said where it saved
+  if (failed_code == 130 && forwarded > 0) return killed_after_ctrl_c ? 1 : 130;  // interrupted: rank 0 said where
   return report_failure(failed_rank, pids[failed_rank], failed_code, failed_signal);
 }
 
