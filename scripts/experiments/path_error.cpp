@@ -42,9 +42,8 @@ struct PerStep {
 };
 
 // One pair [T,56,6]: each step's x1_hat MPJPE on the free and the teacher-forced path.
-void measure(const PartnerModel& model, const FeatureStats& stats, double sigma_min, const torch::Tensor& pair,
-             int steps, PerStep& sums) {
-  const Skeleton skeleton = Skeleton::default_adult();
+void measure(const PartnerModel& model, const FeatureStats& stats, double sigma_min, const Skeleton& skeleton,
+             const torch::Tensor& pair, int steps, PerStep& sums) {
   const PairFeatures f = pair_to_features(pair.unsqueeze(0));
   const int64_t T = pair.size(0);
   const auto actor = f.actor.reshape({1, T, kFeatureDim}), reactor = f.reactor.reshape({1, T, kFeatureDim});
@@ -76,14 +75,16 @@ int main(int argc, char** argv) {
   }
   try {
     torch::NoGradGuard no_grad;
-    const auto model = load_model(argv[1]);
-    const ARFlowRun run = load_arflow_run(argv[1]);
+    const ARFlowRun run = load_arflow_run(argv[1]);  // read once: the network for G, the statistics for the paths
+    const auto model = make_arflow_model(run.config, run.net, run.stats, run.step, run.device);
+    const Skeleton skeleton = Skeleton::default_adult();
     const RawDataset data = read_dataset(argv[2]);
     const int pairs = argc > 3 ? std::stoi(argv[3]) : 50, steps = argc > 4 ? std::stoi(argv[4]) : 5;
     PerStep sums{std::vector<double>(steps), std::vector<double>(steps), std::vector<double>(steps),
                  std::vector<double>(steps)};
     const int n = std::min<int>(pairs, static_cast<int>(data.sequences.size()));
-    for (int i = 0; i < n; ++i) measure(*model, run.stats, run.config.sigma_min, data.sequences[i].motion, steps, sums);
+    for (int i = 0; i < n; ++i)
+      measure(*model, run.stats, run.config.sigma_min, skeleton, data.sequences[i].motion, steps, sums);
     std::printf("%s, %d test pairs, %d steps, no guidance, beta 0\n", argv[1], n, steps);
     std::printf("| step | t | x1_hat MPJPE free m | x1_hat MPJPE teacher m | free x_t off the path (RMS) |\n");
     std::printf("|---|---|---|---|---|\n");
