@@ -184,10 +184,19 @@ if(ARFLOW_BUILD_CLI)
   target_link_libraries(arflow_cli PRIVATE arflow CLI11::CLI11 nlohmann_json::nlohmann_json)
   arflow_reuse_pch(arflow_cli)
   # Experiment programs that need the library from inside (docs/results.md says what each measured).
-  add_executable(path_error scripts/experiments/path_error.cpp)
-  target_link_libraries(path_error PRIVATE arflow)
-  arflow_reuse_pch(path_error)
-  set_target_properties(path_error PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/experiments)
+  set(arflow_experiments path_error)
+  if(ARFLOW_WITH_SYNTH)
+    list(APPEND arflow_experiments reaction_floor)  # reads the synthetic benchmark's generator
+  endif()
+  foreach(experiment ${arflow_experiments})
+    add_executable(${experiment} scripts/experiments/${experiment}.cpp)
+    target_link_libraries(${experiment} PRIVATE arflow)
+    arflow_reuse_pch(${experiment})
+    set_target_properties(${experiment} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/experiments)
+  endforeach()
+  if(TARGET reaction_floor)
+    target_link_libraries(reaction_floor PRIVATE Eigen3::Eigen)
+  endif()
 endif()
 
 

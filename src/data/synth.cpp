@@ -698,6 +698,11 @@ Params sample_params(int class_index, uint64_t seed, const SynthOptions& options
   return p;
 }
 
+DatasetEntry dataset_entry(uint64_t dataset_seed, int split, int64_t index) {
+  return {static_cast<int>(index % kNumClasses),
+          Random(dataset_seed * 0x100000001B3ULL + (uint64_t(split) << 40) + uint64_t(index)).next()};
+}
+
 int64_t delay_frames(const Params& p) { return std::llround(p.reaction_time * p.fps); }
 
 namespace {
@@ -827,10 +832,9 @@ void write_synth_dataset(const std::string& dir, int64_t train, int64_t test, co
     sequences.reserve(count);
     for (int64_t i = 0; i < count; ++i) {
       check_interrupted();
-      const int c = static_cast<int>(i % static_cast<int64_t>(classes.size()));
-      const uint64_t seed =
-          synth::Random(options.seed * 0x100000001B3ULL + (uint64_t(split) << 40) + uint64_t(i)).next();
-      auto seq = synth_sequence(c, seed, options);
+      const auto entry = synth::dataset_entry(options.seed, split, i);
+      const int c = entry.class_index;
+      auto seq = synth_sequence(c, entry.seed, options);
       char key[32];
       std::snprintf(key, sizeof key, "N%06lldA%03d", static_cast<long long>(i), c + 1);
       sequences.push_back(

@@ -45,6 +45,14 @@ struct Params {
 
 Params sample_params(int class_index, uint64_t seed, const SynthOptions& options);
 
+// Sequence `index` of a split (0 train, 1 test) of write_synth_dataset's files: its class (round
+// robin) and the seed synth_sequence draws it from.
+struct DatasetEntry {
+  int class_index;
+  uint64_t seed;
+};
+DatasetEntry dataset_entry(uint64_t dataset_seed, int split, int64_t index);
+
 using Joints = std::array<Vec3, kNumJoints>;
 
 // The actor's poses: a function of the parameters only.

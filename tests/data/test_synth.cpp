@@ -2,6 +2,7 @@
 #include <iomanip>
 #include <limits>
 
+#include "arflow/dataset.h"
 #include "arflow/pair_layout.h"
 #include "arflow/rotation.h"
 #include "../src/data/synth_internal.h"
@@ -158,6 +159,28 @@ TEST(SynthDeterminism, SameSeedSameSequenceOtherSeedOtherSequence) {
   EXPECT_EQ(a.motion.sizes(), (std::vector<int64_t>{60, 56, 6}));
   o.frames = 150;
   EXPECT_EQ(synth_sequence(3, 77, o).motion.size(0), 150);
+}
+
+// dataset_entry is what write_synth_dataset draws each file's sequence from (the experiments that
+// redraw a test reactor rely on it): every sequence of both files, and the entries differ.
+TEST(SynthDeterminism, DatasetEntryRegeneratesEachSequenceOfTheFiles) {
+  arflow::testing::TempDir dir;
+  SynthOptions o;
+  o.seed = 5;
+  o.frames = 12;
+  write_synth_dataset(dir.path().string(), 3, 12, o);
+  for (int split = 0; split < 2; ++split) {
+    const auto file = read_dataset(dir / (split == 0 ? "synth_train.h5" : "synth_test.h5"));
+    for (size_t i = 0; i < file.sequences.size(); ++i) {
+      const auto entry = dataset_entry(o.seed, split, int64_t(i));
+      EXPECT_EQ(entry.class_index, file.sequences[i].label) << split << " " << i;
+      EXPECT_TRUE(torch::equal(synth_sequence(entry.class_index, entry.seed, o).motion, file.sequences[i].motion))
+          << split << " " << i;
+    }
+  }
+  EXPECT_NE(dataset_entry(o.seed, 0, 0).seed, dataset_entry(o.seed, 1, 0).seed);
+  EXPECT_NE(dataset_entry(o.seed, 1, 0).seed, dataset_entry(o.seed + 1, 1, 0).seed);
+  EXPECT_EQ(dataset_entry(o.seed, 1, 11).class_index, 1);
 }
 
 TEST(SynthPlausibility, FeetOnTheGroundJointLimitsNoSlidingNoArmThroughTorso) {

@@ -1,0 +1,162 @@
+// What one recorded reaction allows (docs/results.md, "The benchmark's own spread"): how close,
+// by MPJPE, can any model come to the one recorded reaction of a synthetic test actor?
+//
+//   build/experiments/reaction_floor [SEED=7] [TEST=200] [DRAWS=16] [GENERATED_DIR]
+//
+// For each test sequence of `arflow synth --seed SEED --test TEST`, the reactor is drawn again DRAWS
+// times against the same actor motion, with some of its parameters redrawn from the generator's
+// own distributions (sample_params with fresh seeds):
+//   style:     the reactor's response style (no actor gesture reads it);
+//   timing:    its reaction time, its standing pelvis height and its idle-life noise (neither
+//              does any actor motion);
+//   placement: where it stands and faces at the start (distance, lateral offset, facing). The
+//              actor's motion does read these (it looks at the reactor, walks up to it): a causal
+//              model learns them only as the actor's frames show them, so redrawing them
+//              overstates what is hidden, most at the end of a clip.
+// Printed per class and over all, in metres over the reactor's 55 joints and every frame:
+//   sampler: a redrawn reactor against the recorded one (what a generator that samples those
+//            parts perfectly scores);
+//   mean:    the joint-wise mean of the DRAWS redraws against the recorded one (near the best one
+//            deterministic answer per actor can score).
+//   model:   with GENERATED_DIR (a folder of `arflow sample --key KEY --out GENERATED_DIR/KEY.npy`
+//            outputs, KEY the test file's N<index:06d>A<class:03d>), the generated reactor
+//            against the recorded one: what `arflow eval` calls MPJPE, by class.
+// Style and timing are hidden for certain, so their columns are lower bounds for any model; the
+// columns with placement bound what a model that reads nothing of the placement from the actor
+// could score.
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "arflow/errors.h"
+#include "arflow/npy.h"
+#include "arflow/pair_layout.h"
+#include "../../src/data/synth_internal.h"
+
+using namespace arflow;
+using namespace arflow::synth;
+
+namespace {
+
+enum Redraw { kStyle = 1, kTiming = 2, kPlacement = 4 };
+
+// `p` with the parts named by `what` taken from `fresh`.
+Params redrawn(Params p, const Params& fresh, int what) {
+  if (what & kStyle) p.style = fresh.style;
+  if (what & kTiming) {
+    p.reaction_time = fresh.reaction_time;
+    p.reactor_height = fresh.reactor_height;
+    p.noise_seed = fresh.noise_seed;  // the reactor's idle life (the actor is drawn already)
+  }
+  if (what & kPlacement) {
+    p.distance = fresh.distance;
+    p.lateral = fresh.lateral;
+    p.facing = fresh.facing;
+  }
+  return p;
+}
+
+struct Actor {
+  std::vector<Pose> poses;
+  std::vector<Joints> seen;  // what the reactor's delay line reads
+};
+
+// The reactor's joints [T,55,3] (the scene's world frame) against `actor`, drawn with `p`.
+torch::Tensor reactor_joints(const Skeleton& skeleton, const Rig& rig, const Params& p, const Actor& actor) {
+  const auto reactor = generate_reactor(p, rig, actor.seen);
+  return pair_joints(skeleton, to_pair(p, rig, actor.poses, reactor)).select(-3, 1);
+}
+
+// a, b: [T,55,3] -> mean joint distance
+double mpjpe(const torch::Tensor& a, const torch::Tensor& b) { return (a - b).norm(2, -1).mean().item<double>(); }
+
+// The redraw sets, in column order; the last two also get the joint-wise mean's column.
+constexpr int kSets[] = {kStyle, kTiming, kPlacement, kStyle | kTiming, kStyle | kTiming | kPlacement};
+constexpr int kNumSets = 5, kNumColumns = kNumSets + 3;  // + the two means, the model
+using Sums = std::array<double, kNumColumns>;            // summed over pairs
+
+// `generated`: the pair file [T,56,6] of a model's reactor to this actor, or "" (no model column).
+Sums one_pair(const Skeleton& skeleton, const Rig& rig, const DatasetEntry& entry, const SynthOptions& options,
+              int draws, const std::string& generated) {
+  const Params p = sample_params(entry.class_index, entry.seed, options);
+  Actor actor{generate_actor(p, rig), {}};
+  for (const auto& pose : actor.poses) actor.seen.push_back(pose.joints);
+  const auto recorded = reactor_joints(skeleton, rig, p, actor);
+  Random seeds(entry.seed ^ 0x9E3779B97F4A7C15ULL);
+  Sums out{};
+  for (int set = 0; set < kNumSets; ++set) {
+    std::vector<torch::Tensor> all;
+    for (int k = 0; k < draws; ++k) {
+      const auto fresh = sample_params(entry.class_index, seeds.next(), options);
+      const auto joints = reactor_joints(skeleton, rig, redrawn(p, fresh, kSets[set]), actor);
+      out[set] += mpjpe(joints, recorded) / draws;
+      all.push_back(joints);
+    }
+    if (set >= kNumSets - 2) out[set + 2] = mpjpe(torch::stack(all).mean(0), recorded);
+  }
+  if (!generated.empty())
+    out[kNumColumns - 1] = mpjpe(pair_joints(skeleton, read_npy(generated)).select(-3, 1), recorded);
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    const uint64_t seed = argc > 1 ? std::stoull(argv[1]) : 7;
+    const int64_t count = argc > 2 ? std::stoll(argv[2]) : 200;
+    const int draws = argc > 3 ? std::stoi(argv[3]) : 16;
+    const std::string generated_dir = argc > 4 ? argv[4] : "";
+    if (count < 1 || draws < 1) fail("reaction_floor", "TEST and DRAWS must be at least 1");
+    torch::NoGradGuard no_grad;
+    SynthOptions options;
+    options.seed = seed;
+    const Skeleton skeleton = Skeleton::default_adult();
+    const Rig rig(skeleton);
+    const auto& names = synth_class_names();
+    std::vector<Sums> sums(names.size() + 1, Sums{});
+    std::vector<int64_t> pairs(names.size() + 1, 0);
+    std::vector<double> model_per_pair;  // for the interval of the model's mean
+    for (int64_t i = 0; i < count; ++i) {
+      const auto entry = dataset_entry(seed, 1, i);
+      char key[32];
+      std::snprintf(key, sizeof key, "N%06lldA%03d", static_cast<long long>(i), entry.class_index + 1);
+      const Sums s = one_pair(skeleton, rig, entry, options, draws,
+                              generated_dir.empty() ? "" : generated_dir + "/" + key + ".npy");
+      for (size_t row : {size_t(entry.class_index), names.size()}) {
+        for (int m = 0; m < kNumColumns; ++m) sums[row][m] += s[m];
+        ++pairs[row];
+      }
+      if (!generated_dir.empty()) model_per_pair.push_back(s[kNumColumns - 1]);
+    }
+    std::printf(
+        "synth --seed %llu, the first %lld test sequences, %d redraws each; reactor MPJPE against the "
+        "recorded reaction, m\n",
+        static_cast<unsigned long long>(seed), static_cast<long long>(count), draws);
+    std::printf(
+        "| class | pairs | style: sampler | timing: sampler | placement: sampler | style + timing: sampler | "
+        "all three: sampler | style + timing: mean | all three: mean |%s\n",
+        generated_dir.empty() ? "" : " model |");
+    std::printf("|---|---|---|---|---|---|---|---|---|%s\n", generated_dir.empty() ? "" : "---|");
+    for (size_t row = 0; row <= names.size(); ++row) {
+      if (pairs[row] == 0) continue;
+      const double n = static_cast<double>(pairs[row]);
+      std::printf("| %s | %lld |", row < names.size() ? names[row].c_str() : "all", static_cast<long long>(pairs[row]));
+      for (int m = 0; m < kNumColumns - (generated_dir.empty() ? 1 : 0); ++m) std::printf(" %.3f |", sums[row][m] / n);
+      std::printf("\n");
+    }
+    if (!model_per_pair.empty()) {
+      const auto v = torch::tensor(model_per_pair, torch::kFloat64);
+      std::printf("model: MPJPE %.3f m, 95%% interval of the mean over these test actors +- %.3f (1.96 sd / sqrt(n))\n",
+                  v.mean().item<double>(),
+                  1.96 * v.std().item<double>() / std::sqrt(static_cast<double>(model_per_pair.size())));
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "reaction_floor: " << e.what() << "\n";
+    return 2;
+  }
+  return 0;
+}
