@@ -30,9 +30,7 @@ namespace {
 
 // Reactor joints [T,55,3] of features x [1,T,336] in the clip frame (normalised by `stats`).
 torch::Tensor joints_of(const torch::Tensor& x, const FeatureStats& stats, const Skeleton& skeleton) {
-  auto features = denormalise(x, stats).view({-1, kNumRows, 6});
-  auto rt = features_to_rotations(features);
-  return forward_kinematics(skeleton, rt.rotations, rt.translation).joints;
+  return feature_joints(skeleton, denormalise(x, stats)).joints.squeeze(0);
 }
 
 double mpjpe(const torch::Tensor& a, const torch::Tensor& b) { return (a - b).norm(2, -1).mean().item<double>(); }

@@ -59,10 +59,7 @@ GuidanceLoss::GuidanceLoss(const Skeleton& skeleton, const torch::Tensor& known_
   floor_ = foot_floor(known_joints_, true);
 }
 
-torch::Tensor GuidanceLoss::joints(const torch::Tensor& raw) const {
-  auto rt = features_to_rotations(raw.reshape({raw.size(0), raw.size(1), kNumRows, 6}));
-  return forward_kinematics(skeleton_, rt.rotations, rt.translation).joints;
-}
+torch::Tensor GuidanceLoss::joints(const torch::Tensor& raw) const { return feature_joints(skeleton_, raw).joints; }
 
 torch::Tensor GuidanceLoss::operator()(const torch::Tensor& generated_raw) const {
   auto j = joints(generated_raw);

@@ -157,6 +157,16 @@ torch::Tensor person_joints(const Skeleton& skeleton, const torch::Tensor& perso
   return forward_kinematics(skeleton, rt.rotations, rt.translation).joints;
 }
 
+FeatureJoints feature_joints(const Skeleton& skeleton, const torch::Tensor& features) {
+  if (features.dim() < 1 || features.size(-1) != kFeatureDim)
+    fail("feature_joints", "expected [...,336], got " + c10::str(features.sizes()));
+  auto shape = features.sizes().vec();
+  shape.back() = kNumRows;
+  shape.push_back(6);
+  auto rt = features_to_rotations(features.reshape(shape));
+  return {forward_kinematics(skeleton, rt.rotations, rt.translation).joints, rt};
+}
+
 namespace {
 
 using Vec3 = std::array<double, 3>;

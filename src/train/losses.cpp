@@ -36,16 +36,6 @@ torch::Tensor safe_norm(const torch::Tensor& v, double eps) { return (v.pow(2).s
 
 namespace {
 
-// FK joints of one person in the clip frame: features [B,T,336] -> [B,T,55,3]; also its rotations.
-struct PersonJoints {
-  torch::Tensor joints;
-  RotationsAndTranslation rt;
-};
-PersonJoints person_joints_of(const Skeleton& skeleton, const torch::Tensor& features) {
-  auto rt = features_to_rotations(features.reshape({features.size(0), features.size(1), kNumRows, 6}));
-  return {forward_kinematics(skeleton, rt.rotations, rt.translation).joints, rt};
-}
-
 // What L_inter reads of one person: features [B,T,336] ->
 struct InteractionState {
   torch::Tensor joints;       // [B,T,55,3] FK joints relative to the person's own pelvis
@@ -53,7 +43,7 @@ struct InteractionState {
   torch::Tensor translation;  // [B,T,3] root translation
 };
 InteractionState interaction_state(const Skeleton& skeleton, const torch::Tensor& features) {
-  const auto p = person_joints_of(skeleton, features);
+  const auto p = feature_joints(skeleton, features);
   return {p.joints - p.joints.narrow(-2, 0, 1), p.rt.rotations.select(-3, 0), p.rt.translation};
 }
 
@@ -129,13 +119,12 @@ torch::Tensor joint_velocity(const torch::Tensor& truth_joints, const torch::Ten
 
 torch::Tensor placement_loss(const Skeleton& skeleton, const torch::Tensor& x_1, const torch::Tensor& x1_hat,
                              const torch::Tensor& mask) {
-  return joint_placement(person_joints_of(skeleton, x_1).joints, person_joints_of(skeleton, x1_hat).joints, mask);
+  return joint_placement(feature_joints(skeleton, x_1).joints, feature_joints(skeleton, x1_hat).joints, mask);
 }
 
 torch::Tensor velocity_loss(const Skeleton& skeleton, const torch::Tensor& x, const torch::Tensor& x_hat,
                             const torch::Tensor& mask, bool root_only) {
-  return joint_velocity(person_joints_of(skeleton, x).joints, person_joints_of(skeleton, x_hat).joints, mask,
-                        root_only);
+  return joint_velocity(feature_joints(skeleton, x).joints, feature_joints(skeleton, x_hat).joints, mask, root_only);
 }
 
 namespace {
@@ -148,8 +137,7 @@ constexpr uint64_t kTimeStream = 1, kLabelDropStream = 2, kNoiseStream = 3;
 void add_joint_terms(LossTerms& out, const Skeleton& skeleton, const TrainConfig& c, const torch::Tensor& truth,
                      const torch::Tensor& predicted, const torch::Tensor& mask, const std::string& suffix) {
   if (c.lambda_place <= 0 && c.lambda_vel <= 0) return;
-  const auto joints = person_joints_of(skeleton, truth).joints,
-             joints_hat = person_joints_of(skeleton, predicted).joints;
+  const auto joints = feature_joints(skeleton, truth).joints, joints_hat = feature_joints(skeleton, predicted).joints;
   auto add = [&](double weight, const char* name, const torch::Tensor& term) {
     out.total = out.total + weight * term;
     out.parts.push_back({name + suffix, term});

@@ -199,6 +199,22 @@ TEST(PairLayout, PairJointsIsBothPersonsJointsInOneCall) {
   EXPECT_LT(max_abs_diff(joints.select(2, 1), person_joints(skeleton, pair.narrow(-1, 3, 3))), 1e-12);
 }
 
+// feature_joints reads flattened features as person_joints reads axis-angle: the world features
+// (the zero frame) of a person give that person's joints, with its rotations and translation.
+TEST(PairLayout, FeatureJointsOfWorldFeaturesArePersonJoints) {
+  torch::manual_seed(7);
+  auto person = torch::randn({2, 3, kNumRows, 3}, torch::kFloat64) * 0.5;  // [B,T,56,3]
+  auto skeleton = Skeleton::default_adult();
+  const auto zero_frame = translation_frame(torch::zeros({2, 3}, torch::kFloat64));
+  const auto flat = person_to_features(person, zero_frame).reshape({2, 3, kFeatureDim});
+  const auto got = feature_joints(skeleton, flat);
+  ASSERT_EQ(got.joints.sizes(), (std::vector<int64_t>{2, 3, kNumJoints, 3}));
+  EXPECT_LT(max_abs_diff(got.joints, person_joints(skeleton, person)), 1e-10);
+  EXPECT_LT(max_abs_diff(got.rt.translation, person.select(-2, kTranslationRow)), 1e-12);
+  EXPECT_LT(max_abs_diff(got.rt.rotations.select(-3, 4), axis_angle_to_matrix(person.select(-2, 4))), 1e-12);
+  EXPECT_THROW(feature_joints(skeleton, flat.narrow(-1, 0, 335)), std::exception);
+}
+
 TEST(PairLayout, ResampleMotionKeepsConstantSpeedMotionExact) {
   // one person at 24 fps: the left elbow turns at 0.48 rad/s about x, the root walks 1.2 m/s in z
   const int64_t T = 25;

@@ -63,6 +63,14 @@ RotationsAndTranslation features_to_rotations(const torch::Tensor& features);
 RotationsAndTranslation person_to_rotations(const torch::Tensor& person);
 // World joint positions of one person: axis-angle [...,56,3] -> [...,55,3] (FK on `skeleton`).
 torch::Tensor person_joints(const Skeleton& skeleton, const torch::Tensor& person);
+// The same from one person's model features, flattened per frame (what the network reads and
+// writes): features [...,336] -> its joints, in the features' frame, and the rotations and
+// translation decoded on the way.
+struct FeatureJoints {
+  torch::Tensor joints;        // [...,55,3]
+  RotationsAndTranslation rt;  // rotations [...,55,3,3], translation [...,3]
+};
+FeatureJoints feature_joints(const Skeleton& skeleton, const torch::Tensor& features);
 
 // The joints' vector-Jacobian product through features_to_rotations (6D -> matrices) and
 // forward_kinematics: d/d features of sum(joints_grad * joints(features)), the transpose of the
