@@ -122,10 +122,8 @@ int main(int argc, char** argv) {
     std::vector<double> model_per_pair;  // for the interval of the model's mean
     for (int64_t i = 0; i < count; ++i) {
       const auto entry = dataset_entry(seed, 1, i);
-      char key[32];
-      std::snprintf(key, sizeof key, "N%06lldA%03d", static_cast<long long>(i), entry.class_index + 1);
       const Sums s = one_pair(skeleton, rig, entry, options, draws,
-                              generated_dir.empty() ? "" : generated_dir + "/" + key + ".npy");
+                              generated_dir.empty() ? "" : generated_dir + "/" + entry.key + ".npy");
       for (size_t row : {size_t(entry.class_index), names.size()}) {
         for (int m = 0; m < kNumColumns; ++m) sums[row][m] += s[m];
         ++pairs[row];

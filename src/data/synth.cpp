@@ -4,6 +4,7 @@
 // reactor frame depends only on what the actor did before it. See docs/synthetic_benchmark.md.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 
 #include "arflow/errors.h"
@@ -699,8 +700,10 @@ Params sample_params(int class_index, uint64_t seed, const SynthOptions& options
 }
 
 DatasetEntry dataset_entry(uint64_t dataset_seed, int split, int64_t index) {
-  return {static_cast<int>(index % kNumClasses),
-          Random(dataset_seed * 0x100000001B3ULL + (uint64_t(split) << 40) + uint64_t(index)).next()};
+  const int c = static_cast<int>(index % kNumClasses);
+  char key[32];
+  std::snprintf(key, sizeof key, "N%06lldA%03d", static_cast<long long>(index), c + 1);
+  return {c, Random(dataset_seed * 0x100000001B3ULL + (uint64_t(split) << 40) + uint64_t(index)).next(), key};
 }
 
 int64_t delay_frames(const Params& p) { return std::llround(p.reaction_time * p.fps); }
@@ -808,7 +811,6 @@ SynthSequence synth_sequence(int class_index, uint64_t seed, const SynthOptions&
 
 }  // namespace arflow
 
-#include <cstdio>
 #include <filesystem>
 
 #include "arflow/dataset.h"
@@ -833,14 +835,11 @@ void write_synth_dataset(const std::string& dir, int64_t train, int64_t test, co
     for (int64_t i = 0; i < count; ++i) {
       check_interrupted();
       const auto entry = synth::dataset_entry(options.seed, split, i);
-      const int c = entry.class_index;
-      auto seq = synth_sequence(c, entry.seed, options);
-      char key[32];
-      std::snprintf(key, sizeof key, "N%06lldA%03d", static_cast<long long>(i), c + 1);
+      auto seq = synth_sequence(entry.class_index, entry.seed, options);
       sequences.push_back(
-          {key,
+          {entry.key,
            seq.motion,
-           c,
+           entry.class_index,
            {{"style", double(seq.style)}, {"reaction_time_s", seq.reaction_time}, {"distance_m", seq.distance}}});
       progress.update(++done);
     }

@@ -1,6 +1,7 @@
 #pragma once
 // Internals of the synthetic benchmark, exposed for tests (causality, plausibility).
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "synth.h"
@@ -46,10 +47,11 @@ struct Params {
 Params sample_params(int class_index, uint64_t seed, const SynthOptions& options);
 
 // Sequence `index` of a split (0 train, 1 test) of write_synth_dataset's files: its class (round
-// robin) and the seed synth_sequence draws it from.
+// robin), the seed synth_sequence draws it from and its key in the file.
 struct DatasetEntry {
   int class_index;
   uint64_t seed;
+  std::string key;  // N<index:06d>A<class + 1:03d>
 };
 DatasetEntry dataset_entry(uint64_t dataset_seed, int split, int64_t index);
 

@@ -174,6 +174,7 @@ TEST(SynthDeterminism, DatasetEntryRegeneratesEachSequenceOfTheFiles) {
     for (size_t i = 0; i < file.sequences.size(); ++i) {
       const auto entry = dataset_entry(o.seed, split, int64_t(i));
       EXPECT_EQ(entry.class_index, file.sequences[i].label) << split << " " << i;
+      EXPECT_EQ(entry.key, file.sequences[i].key);
       EXPECT_TRUE(torch::equal(synth_sequence(entry.class_index, entry.seed, o).motion, file.sequences[i].motion))
           << split << " " << i;
     }
