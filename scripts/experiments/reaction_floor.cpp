@@ -1,14 +1,14 @@
-// What one recorded reaction allows (docs/results.md, "The benchmark's own spread"): how close,
+// What one recorded reaction allows (docs/results.md, "What one recorded reaction allows"): how close,
 // by MPJPE, can any model come to the one recorded reaction of a synthetic test actor?
 //
 //   build/experiments/reaction_floor [SEED=7] [TEST=200] [DRAWS=16] [GENERATED_DIR]
 //
-// For each test sequence of `arflow synth --seed SEED --test TEST`, the reactor is drawn again DRAWS
-// times against the same actor motion, with some of its parameters redrawn from the generator's
-// own distributions (sample_params with fresh seeds):
+// For each test sequence of `arflow synth --seed SEED --test TEST` (the default 60 frames at 30 fps), the reactor is
+// drawn again DRAWS times against the same actor motion, with some of its parameters redrawn from the generator's own
+// distributions (sample_params with fresh seeds):
 //   style:     the reactor's response style (no actor gesture reads it);
-//   timing:    its reaction time, its standing pelvis height and its idle-life noise (neither
-//              does any actor motion);
+//   timing:    its reaction time, its standing pelvis height and its idle-life noise (no actor
+//              motion reads them);
 //   placement: where it stands and faces at the start (distance, lateral offset, facing). The
 //              actor's motion does read these (it looks at the reactor, walks up to it): a causal
 //              model learns them only as the actor's frames show them, so redrawing them
@@ -16,14 +16,17 @@
 // Printed per class and over all, in metres over the reactor's 55 joints and every frame:
 //   sampler: a redrawn reactor against the recorded one (what a generator that samples those
 //            parts perfectly scores);
-//   mean:    the joint-wise mean of the DRAWS redraws against the recorded one (near the best one
-//            deterministic answer per actor can score).
+//   mean:    the joint-wise mean of the DRAWS redraws against the recorded one: what one fixed
+//            answer per actor scores, an estimate from above of the best such answer (16 draws;
+//            the joint-wise mean is not quite what minimises a mean distance).
 //   model:   with GENERATED_DIR (a folder of `arflow sample --key KEY --out GENERATED_DIR/KEY.npy`
 //            outputs, KEY the test file's N<index:06d>A<class:03d>), the generated reactor
 //            against the recorded one: what `arflow eval` calls MPJPE, by class.
-// Style and timing are hidden for certain, so their columns are lower bounds for any model; the
-// columns with placement bound what a model that reads nothing of the placement from the actor
-// could score.
+// Style and timing are hidden for certain: their sampler columns bound from below what a model that
+// samples them as the benchmark does can score (a model with one fixed answer: the mean column).
+// The contact depth is not redrawn, though handshake and high five hide it from the actor, so
+// these are a little low there. The columns with placement are what a model that reads nothing
+// of the placement from the actor would score.
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -97,20 +100,39 @@ Sums one_pair(const Skeleton& skeleton, const Rig& rig, const DatasetEntry& entr
     }
     if (set >= kNumSets - 2) out[set + 2] = mpjpe(torch::stack(all).mean(0), recorded);
   }
-  if (!generated.empty())
-    out[kNumColumns - 1] = mpjpe(pair_joints(skeleton, read_npy(generated)).select(-3, 1), recorded);
+  if (!generated.empty()) {
+    const auto pair = read_npy(generated);
+    if (pair.dim() != 3 || pair.size(0) != recorded.size(0))
+      fail(generated, "expected the generated pair [" + std::to_string(recorded.size(0)) + ",56,6] of " + entry.key +
+                          ", got " + c10::str(pair.sizes()));
+    out[kNumColumns - 1] = mpjpe(pair_joints(skeleton, pair).select(-3, 1), recorded);
+  }
   return out;
+}
+
+// argv[i] as a whole number >= lowest, or `otherwise` when absent.
+int64_t whole_argument(int argc, char** argv, int i, const char* name, int64_t otherwise, int64_t lowest) {
+  if (argc <= i) return otherwise;
+  size_t used = 0;
+  int64_t v = 0;
+  try {
+    v = std::stoll(argv[i], &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || argv[i][used] != 0 || v < lowest)
+    fail(name, "must be a whole number >= " + std::to_string(lowest) + ", got '" + std::string(argv[i]) + "'");
+  return v;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   try {
-    const uint64_t seed = argc > 1 ? std::stoull(argv[1]) : 7;
-    const int64_t count = argc > 2 ? std::stoll(argv[2]) : 200;
-    const int draws = argc > 3 ? std::stoi(argv[3]) : 16;
+    const auto seed = static_cast<uint64_t>(whole_argument(argc, argv, 1, "SEED", 7, 0));
+    const int64_t count = whole_argument(argc, argv, 2, "TEST", 200, 1);
+    const int draws = static_cast<int>(whole_argument(argc, argv, 3, "DRAWS", 16, 1));
     const std::string generated_dir = argc > 4 ? argv[4] : "";
-    if (count < 1 || draws < 1) fail("reaction_floor", "TEST and DRAWS must be at least 1");
     torch::NoGradGuard no_grad;
     SynthOptions options;
     options.seed = seed;

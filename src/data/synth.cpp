@@ -700,6 +700,9 @@ Params sample_params(int class_index, uint64_t seed, const SynthOptions& options
 }
 
 DatasetEntry dataset_entry(uint64_t dataset_seed, int split, int64_t index) {
+  if ((split != 0 && split != 1) || index < 0)
+    fail("synth", "dataset_entry: split must be 0 or 1 and index at least 0, got " + std::to_string(split) + ", " +
+                      std::to_string(index));
   const int c = static_cast<int>(index % kNumClasses);
   char key[32];
   std::snprintf(key, sizeof key, "N%06lldA%03d", static_cast<long long>(index), c + 1);

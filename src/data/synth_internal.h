@@ -1,5 +1,6 @@
 #pragma once
-// Internals of the synthetic benchmark, exposed for tests (causality, plausibility).
+// Internals of the synthetic benchmark, exposed for tests (causality, plausibility) and for the
+// experiments that redraw parts of a sequence (scripts/experiments/reaction_floor.cpp).
 #include <cstdint>
 #include <string>
 #include <vector>
