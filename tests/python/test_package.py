@@ -55,7 +55,7 @@ def actor(data):
 def test_load_reads_the_runs_config_and_step(model):
     assert model.config["method"] == "arflow"
     assert model.config["model"]["d_model"] == 192
-    assert model.step == 4000  # models/README.md
+    assert model.step == 22000  # models/README.md
     assert "synth-small" in repr(model)
 
 
