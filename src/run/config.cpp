@@ -46,7 +46,9 @@ nlohmann::json to_json(const Config& c) {
             {"lambda_place", t.lambda_place},
             {"lambda_vel", t.lambda_vel},
             {"x0_joint_terms", t.x0_joint_terms},
-            {"vel_joints", t.vel_joints}}}};
+            {"vel_joints", t.vel_joints},
+            {"lr_decay_from", t.lr_decay_from},
+            {"lr_final", t.lr_final}}}};
 }
 
 namespace {
@@ -81,6 +83,8 @@ void check_sizes(const Config& c, const std::string& where) {
   in("train.steps", c.train.steps, 0, 1e12);
   in("train.lambda_place", c.train.lambda_place, 0, 1e6);
   in("train.lambda_vel", c.train.lambda_vel, 0, 1e9);
+  in("train.lr_decay_from", c.train.lr_decay_from, -1, 1e12);
+  in("train.lr_final", c.train.lr_final, 0, 1);
 }
 
 // A field's new value, of the type of its default: whole numbers within int for int fields (a
@@ -133,9 +137,10 @@ Config config_from_json(const nlohmann::json& j, const std::string& where) {
         m["causal"], m["predict_v"], m["x0_head"], m["num_classes"], m["frame_owner_token"], m["input_variance_floor"]};
     auto& t = merged["train"];
     c.train = {
-        t["lr"],     t["warmup"],       t["batch"],         t["clip_frames"],    t["grad_clip"],  t["weight_decay"],
-        t["ema"],    t["lambda_inter"], t["label_dropout"], t["log_every"],      t["save_every"], t["steps"],
-        t["origin"], t["lambda_place"], t["lambda_vel"],    t["x0_joint_terms"], t["vel_joints"]};
+        t["lr"],      t["warmup"],       t["batch"],         t["clip_frames"],    t["grad_clip"],  t["weight_decay"],
+        t["ema"],     t["lambda_inter"], t["label_dropout"], t["log_every"],      t["save_every"], t["steps"],
+        t["origin"],  t["lambda_place"], t["lambda_vel"],    t["x0_joint_terms"], t["vel_joints"], t["lr_decay_from"],
+        t["lr_final"]};
     if (c.train.origin != "actor" && c.train.origin != "either") fail(where, "train.origin must be actor or either");
     if (c.train.vel_joints != "all" && c.train.vel_joints != "root")
       fail(where, "train.vel_joints must be all or root");

@@ -250,7 +250,7 @@ StepOutcome train_step(Run& r, BatchLoader& loader, const FeatureStats& device_s
   for (auto* x : {&b.x_0, &b.x_1, &b.mask, &b.labels, &b.owners}) *x = x->to(r.device);
   LossTerms terms = r.method.loss(*r.net, b, device_stats);
   StepOutcome s;
-  s.lr = train.lr * std::min(1.0, double(r.step + 1) / std::max(1, train.warmup));
+  s.lr = learning_rate(train, r.step);
   for (auto& group : r.optimizer->param_groups()) static_cast<torch::optim::AdamWOptions&>(group.options()).lr(s.lr);
   r.optimizer->zero_grad();
   s.loss = terms.total.item<double>();
@@ -316,6 +316,15 @@ LoaderOptions loader_options(const Run& r) {
 }
 
 }  // namespace
+
+double learning_rate(const TrainConfig& train, int64_t step) {
+  const double warm = std::min(1.0, double(step + 1) / std::max(1, train.warmup));
+  if (train.lr_decay_from < 0 || step < train.lr_decay_from) return train.lr * warm;
+  const double span = std::max(1, train.steps - train.lr_decay_from);
+  const double done = std::min(1.0, double(step - train.lr_decay_from) / span);
+  const double kPi = 3.14159265358979323846;
+  return train.lr * warm * (train.lr_final + (1 - train.lr_final) * 0.5 * (1 + std::cos(kPi * done)));
+}
 
 bool train_with(const TrainingMethod& method, const TrainOptions& o) {
   const Config& config = o.config;

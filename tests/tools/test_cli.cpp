@@ -1186,7 +1186,7 @@ TEST(Cli, JointTermFlagsReachTheConfigAndTheLogAndReverseWarnsWithoutThem) {
                  " --config tiny --steps 10 --origin either --lambda-place 1" + flags);
     ASSERT_EQ(r.code, 0) << r.output;
   };
-  train("with", " --lambda-vel 5 --vel-joints root --x0-joint-terms on");
+  train("with", " --lambda-vel 5 --vel-joints root --x0-joint-terms on --lr-decay-from 5 --lr-final 0.5");
   train("without", " --frame-owner-token off");
   auto model_config = [&](const std::string& out) {
     return nlohmann::json::parse(read_file_bytes(dir / (out + "/config.json")))["model"];
@@ -1202,6 +1202,13 @@ TEST(Cli, JointTermFlagsReachTheConfigAndTheLogAndReverseWarnsWithoutThem) {
   EXPECT_FALSE(config("without")["x0_joint_terms"].get<bool>());
   EXPECT_EQ(config("with")["vel_joints"].get<std::string>(), "root");
   EXPECT_EQ(config("without")["vel_joints"].get<std::string>(), "all");
+  EXPECT_EQ(config("with")["lr_decay_from"].get<int>(), 5);
+  EXPECT_EQ(config("with")["lr_final"].get<double>(), 0.5);
+  EXPECT_EQ(config("without")["lr_decay_from"].get<int>(), -1);  // the preset's: constant
+  const auto bad = run("train --data " + (dir / "d/synth_train.h5") + " --out " + (dir / "bad") +
+                       " --config tiny --steps 10 --lr-final 2");
+  EXPECT_NE(bad.code, 0);
+  EXPECT_NE(bad.output.find("--lr-final"), std::string::npos) << bad.output;
   const auto log_with = read_file_bytes(dir / "with/log.jsonl"),
              log_without = read_file_bytes(dir / "without/log.jsonl");
   for (const char* term : {"\"l_vel\"", "\"l_place_x0\"", "\"l_vel_x0\""}) {

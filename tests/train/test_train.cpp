@@ -1,6 +1,7 @@
 // src/train: the losses (Eq. 5, 6 and ours), the training loop, checkpoints and resume, the
 // data-parallel pieces, and a short run's quality.
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -409,6 +410,34 @@ TEST(TrainingFeatures, WarmUpRaisesTheLearningRateLinearly) {
   const std::vector<double> expected = {0.25e-3, 0.5e-3, 0.75e-3, 1e-3, 1e-3, 1e-3};
   ASSERT_EQ(lr.size(), expected.size());
   for (size_t k = 0; k < lr.size(); ++k) EXPECT_NEAR(lr[k], expected[k], 1e-15) << "step " << k + 1;
+}
+
+TEST(TrainingFeatures, TheCosineDecayFallsFromItsStepToTheFinalShare) {
+  // lr 1e-3, decay from step 2 (0-based) of 6 to 0.1 of the peak: 1e-3 (0.1 + 0.9 (1 + cos(pi p)) / 2)
+  // at p = 0, 1/4, 1/2, 3/4, written out from a separate (Python) computation.
+  TempDir dir;
+  const auto run = feature_run(dir, "decay", 6, [](Config& c) {
+    c.train.warmup = 1;
+    c.train.lr_decay_from = 2;
+    c.train.lr_final = 0.1;
+  });
+  const auto lr = logged(run, "lr");
+  const std::vector<double> expected = {1e-3, 1e-3, 1e-3, 8.681980515339464e-4, 5.5e-4, 2.3180194846605365e-4};
+  ASSERT_EQ(lr.size(), expected.size());
+  for (size_t k = 0; k < lr.size(); ++k) EXPECT_NEAR(lr[k], expected[k], 1e-15) << "step " << k + 1;
+  EXPECT_EQ(read_run_config(run).train.lr_decay_from, 2);  // kept in config.json
+  // A run resumed at step 20 with a decay from there to 30 starts at the peak and ends near 0.
+  TrainConfig resumed;
+  resumed.lr = 4e-4;
+  resumed.warmup = 100;
+  resumed.steps = 30;
+  resumed.lr_decay_from = 20;
+  EXPECT_NEAR(learning_rate(resumed, 19), 4e-4 * 20 / 100, 1e-18);  // still warming up: 20 of 100 steps
+  resumed.warmup = 1;
+  EXPECT_DOUBLE_EQ(learning_rate(resumed, 20), 4e-4);
+  EXPECT_NEAR(learning_rate(resumed, 29), 4e-4 * 0.5 * (1 + std::cos(M_PI * 0.9)), 1e-18);
+  resumed.lr_decay_from = -1;
+  EXPECT_DOUBLE_EQ(learning_rate(resumed, 29), 4e-4);  // off: constant
 }
 
 TEST(TrainingFeatures, WeightDecayAndEmaAfterOneStepAreTheirClosedForms) {

@@ -44,6 +44,8 @@ struct TrainFlags {
   std::string data, out, config = "small", method = "arflow", setting = "online", prediction = "x1", condition = "none",
                          device = "cpu", smplx, origin;
   int64_t steps = 0, batch = 0, save_every = 0;
+  int64_t lr_decay_from = -2;
+  double lr_final = -1;
   double lr = 0, lambda_inter = -1, lambda_place = -1, lambda_vel = -1;
   std::string x0_joint_terms, vel_joints, frame_owner_token;
   uint64_t seed = 0;
@@ -63,6 +65,8 @@ void run_train(const TrainFlags& f) {
   if (f.batch > 0) o.config.train.batch = static_cast<int>(f.batch);
   if (f.save_every > 0) o.config.train.save_every = static_cast<int>(f.save_every);
   if (f.lr > 0) o.config.train.lr = f.lr;
+  if (f.lr_decay_from >= -1) o.config.train.lr_decay_from = static_cast<int>(f.lr_decay_from);
+  if (f.lr_final >= 0) o.config.train.lr_final = f.lr_final;
   if (!f.origin.empty()) o.config.train.origin = f.origin;
   if (f.lambda_inter >= 0) o.config.train.lambda_inter = f.lambda_inter;
   if (f.lambda_place >= 0) o.config.train.lambda_place = f.lambda_place;
@@ -204,6 +208,15 @@ void register_train(CLI::App& app, Commands& commands) {
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--lr", f->lr, "peak learning rate, AdamW with linear warm-up (0 = the config's)")
       ->check(CLI::NonNegativeNumber);
+  sub->add_option("--lr-decay-from", f->lr_decay_from,
+                  "from this step on, the learning rate falls along a half cosine to --lr-final x the peak at "
+                  "--steps (-1: constant to the end; not given (shown as -2): the config's, constant in the presets). "
+                  "With --resume, the decay can start where the run stopped")
+      ->check(CLI::Range(int64_t{-1}, int64_t{2147483647}));
+  sub->add_option("--lr-final", f->lr_final,
+                  "the learning rate at --steps as a share of the peak, with --lr-decay-from (not given (shown as "
+                  "-1): the config's, 0)")
+      ->check(CLI::Range(0.0, 1.0));
   sub->add_option("--lambda-inter", f->lambda_inter,
                   "weight of the interaction loss L_inter (Eq. 6; the paper's 1). Not given (shown as -1): the "
                   "config's (small 0, paper 1)")

@@ -53,6 +53,10 @@ struct TrainConfig {
   // The joints the velocity term sees: "all" 55, or "root" (the pelvis alone, where the generated
   // person's jitter starts: docs/model.md).
   std::string vel_joints = "all";
+  // The learning-rate schedule after warm-up (train.h learning_rate): constant at `lr` up to step
+  // lr_decay_from, then a half cosine down to lr * lr_final at step `steps`. -1: constant to the end.
+  int lr_decay_from = -1;
+  double lr_final = 0.0;
 };
 
 struct Config {

@@ -66,6 +66,12 @@ enum class Draw { Uniform, Normal };
 torch::Tensor per_sample_random(const torch::Tensor& seeds, uint64_t stream, at::IntArrayRef tail, Draw draw,
                                 const torch::Device& device);
 
+// The learning rate of optimisation step `step` (0-based): a linear warm-up to train.lr over
+// train.warmup steps, constant, then from step train.lr_decay_from (when >= 0) a half cosine down to
+// train.lr * train.lr_final at step train.steps: lr_final + (1 - lr_final) (1 + cos(pi p)) / 2 of
+// lr, p the share of the decay done. Not the paper's (App. G gives no schedule: docs/model.md).
+double learning_rate(const TrainConfig& train, int64_t step);
+
 // What one training step of a method gives the loop.
 struct LossTerms {
   torch::Tensor total;                                       // 0-dim, differentiable
