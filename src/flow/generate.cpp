@@ -87,10 +87,33 @@ std::pair<Net, CheckpointInfo> load_weights(const std::string& dir, const Config
   return {info.loaded.size() == 2 ? ema : net, info};
 }
 
-// The sampling weights of a run as a run folder of its own (pack_run).
+// The floating-point tensors of a network: its parameters and buffers (not integer counters).
+std::vector<torch::Tensor> float_tensors(torch::nn::Module& net) {
+  std::vector<torch::Tensor> out;
+  for (auto& p : net.parameters()) out.push_back(p);
+  for (auto& b : net.buffers())
+    if (b.is_floating_point()) out.push_back(b);
+  return out;
+}
+
+// The sampling weights of runs `dirs` as a run folder of its own (pack_run): one run's, or the mean
+// of several runs' of `config`'s architecture and normalisation, element by element; the step is
+// the latest of theirs. UserError naming the run whose normalisation differs from the first's.
 template <class Net>
-void pack_weights(const std::string& dir, const std::string& out, const Config& config) {
-  auto [net, info] = load_weights<Net>(dir, config);
+void pack_weights(const std::vector<std::string>& dirs, const std::string& out, const Config& config) {
+  auto [net, info] = load_weights<Net>(dirs[0], config);
+  torch::NoGradGuard no_grad;
+  auto mean = float_tensors(*net.ptr());
+  for (size_t i = 1; i < dirs.size(); ++i) {
+    auto [other, other_info] = load_weights<Net>(dirs[i], config);
+    if (!torch::equal(other_info.stats.mean, info.stats.mean) || !torch::equal(other_info.stats.std, info.stats.std))
+      fail(dirs[i], "has other normalisation statistics than " + dirs[0] +
+                        " (another training set): only checkpoints of one run can be averaged");
+    const auto add = float_tensors(*other.ptr());
+    for (size_t k = 0; k < mean.size(); ++k) mean[k].add_(add[k]);
+    info.step = std::max(info.step, other_info.step);
+  }
+  for (auto& t : mean) t.div_(double(dirs.size()));
   save_checkpoint(out + "/model.pt", config, {{"model", net.ptr().get()}}, nullptr, info.stats, info.step);
 }
 
@@ -118,21 +141,27 @@ ARFlowRun load_arflow_run(const std::string& dir, const std::string& device) {
   return run;
 }
 
-void pack_run(const std::string& dir, const std::string& out) {
-  const Config config = generator_config(dir);
-  if (std::filesystem::absolute(dir).lexically_normal() == std::filesystem::absolute(out).lexically_normal())
-    fail(out, "the packed run must go to another folder than the run");
+void pack_run(const std::vector<std::string>& dirs, const std::string& out) {
+  if (dirs.empty()) fail_field("model", "give at least one run to pack");
+  const Config config = generator_config(dirs[0]);
+  for (const auto& dir : dirs) {
+    if (std::filesystem::absolute(dir).lexically_normal() == std::filesystem::absolute(out).lexically_normal())
+      fail(out, "the packed run must go to another folder than the run");
+    if (architecture_of(generator_config(dir)) != architecture_of(config))
+      fail(dir + "/config.json", "has another architecture than " + dirs[0] + ": they cannot be averaged");
+  }
   std::error_code ec;
   std::filesystem::create_directories(out, ec);
   if (ec) fail(out, "cannot create the folder: " + ec.message());
   if (config.method == "regennet")
-    pack_weights<RegenNet>(dir, out, config);
+    pack_weights<RegenNet>(dirs, out, config);
   else
-    pack_weights<ARFlowNet>(dir, out, config);
+    pack_weights<ARFlowNet>(dirs, out, config);
   write_file_atomic(out + "/config.json", to_json(config).dump(2) + "\n");
   // The sampling defaults of a model folder (the CLI reads them) travel with its weights.
-  if (std::filesystem::is_regular_file(dir + "/sampling.json"))
-    write_file_atomic(out + "/sampling.json", read_file_bytes(dir + "/sampling.json"));
+  const std::string& last = dirs.back();
+  if (std::filesystem::is_regular_file(last + "/sampling.json"))
+    write_file_atomic(out + "/sampling.json", read_file_bytes(last + "/sampling.json"));
 }
 
 GenerateOptions generate_options(const SamplingSettings& s, bool reverse) {

@@ -967,6 +967,15 @@ TEST(Cli, BaselineTrainsSamplesAndRefusesReverseAndGuidance) {
             0);
   EXPECT_EQ(max_abs_diff(read_npy(dir / "p.npy"), read_npy(dir / "d.npy")), 0.0);
   EXPECT_EQ(run("pack --model " + runp + " --out " + runp).code, 2);
+  // Several --model: the mean of their weights; of a run and its own packed copy, the same weights.
+  auto mean = run("pack --model " + runp + " --model " + (dir / "packed") + " --out " + (dir / "mean"));
+  ASSERT_EQ(mean.code, 0) << mean.output;
+  EXPECT_NE(mean.output.find("the mean of 2 runs' weights"), std::string::npos) << mean.output;
+  ASSERT_EQ(run("sample --model " + (dir / "mean") + " --actor " + (dir / "pair.npy") + " --out " + (dir / "m.npy") +
+                " --seed 3")
+                .code,
+            0);
+  EXPECT_EQ(max_abs_diff(read_npy(dir / "m.npy"), read_npy(dir / "d.npy")), 0.0);
   auto steps = run("sample --model " + runp + " --actor " + (dir / "pair.npy") + " --out " + (dir / "g.npy") +
                    " --guidance none --beta 0 --steps 999");
   EXPECT_EQ(steps.code, 2);

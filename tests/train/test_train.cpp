@@ -440,6 +440,40 @@ TEST(TrainingFeatures, TheCosineDecayFallsFromItsStepToTheFinalShare) {
   EXPECT_DOUBLE_EQ(learning_rate(resumed, 29), 4e-4);  // off: constant
 }
 
+TEST(TrainingFeatures, PackingSeveralCheckpointsWritesTheMeanOfTheirWeights) {
+  TempDir dir;
+  const auto a = feature_run(dir, "a", 3, [](Config&) {});
+  const auto b = feature_run(dir, "b", 6, [](Config&) {});  // the same data and architecture, other weights
+  pack_run({a, b}, dir / "mean");
+  const auto ema_a = module_of(a, "ema"), ema_b = module_of(b, "ema"), mean = module_of(dir / "mean", "model");
+  ASSERT_EQ(mean.size(), ema_a.size());
+  double moved = 0;
+  for (size_t k = 0; k < mean.size(); ++k) {
+    moved = std::max(moved, max_abs_diff(ema_a[k], ema_b[k]));
+    EXPECT_LT(max_abs_diff(mean[k], (ema_a[k].to(torch::kFloat64) + ema_b[k].to(torch::kFloat64)) / 2), 1e-7) << k;
+  }
+  EXPECT_GT(moved, 1e-4);               // the two differ, so the mean is not either of them
+  EXPECT_EQ(run_weights(b).second, 6);  // b's step, the later one, is the mean's
+  EXPECT_EQ(load_arflow_run(dir / "mean").step, 6);
+  // Another training set (other normalisation statistics), or another architecture: refused.
+  SynthOptions so;
+  so.frames = 20;
+  so.seed = 3;
+  write_synth_dataset(dir / "other", 8, 2, so);
+  const auto c = feature_run(
+      dir, "c", 3, [](Config&) {}, dir / "other/synth_train.h5");
+  auto refused = [&](const std::string& other, const std::string& why) {
+    try {
+      pack_run({a, other}, dir / "bad");
+      ADD_FAILURE() << "packed " << other << " with " << a;
+    } catch (const UserError& e) {
+      EXPECT_NE(std::string(e.what()).find(why), std::string::npos) << e.what();
+    }
+  };
+  refused(c, "normalisation");
+  refused(feature_run(dir, "d", 3, [](Config& config) { config.model.ff = 48; }), "architecture");
+}
+
 TEST(TrainingFeatures, WeightDecayAndEmaAfterOneStepAreTheirClosedForms) {
   // AdamW (decoupled): w1 = w0 (1 - lr wd) - lr u, with u the same Adam step in both runs (same
   // gradient at w0), so w1(wd) - w1(0) = -lr wd w0 exactly. EMA: decay (1 + 1) / (10 + 1) after

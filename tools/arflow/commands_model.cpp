@@ -299,22 +299,30 @@ void register_sample(CLI::App& app, Commands& commands) {
   commands.push_back({sub, [f] { run_sample(*f); }});
 }
 
-// arflow pack: a run's EMA weights as a run folder of its own (pack_run).
+// arflow pack: a run's EMA weights (or the mean of several checkpoints') as a run folder of its own (pack_run).
 void register_pack(CLI::App& app, Commands& commands) {
   struct PackFlags {
-    std::string model, out;
+    std::vector<std::string> models;
+    std::string out;
   };
   auto f = std::make_shared<PackFlags>();
   auto* sub = app.add_subcommand("pack",
                                  "Write a trained run's sampling weights (EMA) as a small run folder of its own, "
                                  "without the optimizer state (how models/ is made)");
-  sub->add_option("--model", f->model, "run folder written by arflow train")->required();
+  sub->add_option("--model", f->models,
+                  "run folder written by arflow train or arflow pack; give it several times (checkpoints of one "
+                  "training run) to write the mean of their weights, element by element")
+      ->required();
   sub->add_option("--out", f->out, "the new run folder: config.json and model.pt (created; must differ from --model)")
       ->required();
   commands.push_back({sub, [f] {
-                        pack_run(f->model, f->out);
+                        pack_run(f->models, f->out);
                         std::cerr << "arflow: wrote " << f->out << "/config.json and model.pt ("
-                                  << std::filesystem::file_size(f->out + "/model.pt") << " bytes)\n";
+                                  << std::filesystem::file_size(f->out + "/model.pt") << " bytes"
+                                  << (f->models.size() > 1
+                                          ? ", the mean of " + std::to_string(f->models.size()) + " runs' weights"
+                                          : std::string())
+                                  << ")\n";
                       }});
 }
 

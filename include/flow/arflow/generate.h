@@ -68,8 +68,11 @@ std::unique_ptr<PartnerModel> load_model(const std::string& dir, const std::stri
 // Writes the sampling weights of run `dir` to `out` as a run folder of its own: config.json and
 // model.pt holding the EMA weights (or the weights, for a run without EMA) as its only module, with
 // the statistics and step, and no optimizer state: what sample, eval, stream and render need, in a
-// quarter of a training checkpoint (models/ ships such folders). UserError for a bad run or folder.
-void pack_run(const std::string& dir, const std::string& out);
+// quarter of a training checkpoint (models/ ships such folders). Several runs (checkpoints of one
+// training run, e.g. its step_N folders): the mean of their sampling weights (checkpoint averaging),
+// the latest step and the last one's sampling.json. UserError for a bad run or folder, runs of
+// other architectures or of other normalisation statistics.
+void pack_run(const std::vector<std::string>& dirs, const std::string& out);
 
 // A run folder's own sampling defaults, RUN/sampling.json, e.g. {"beta": 0.05, "comment": "..."}:
 // the values its model card was measured with (models/README.md). Keys: beta, beta_correlation,
