@@ -1195,7 +1195,8 @@ TEST(Cli, JointTermFlagsReachTheConfigAndTheLogAndReverseWarnsWithoutThem) {
                  " --config tiny --steps 10 --origin either --lambda-place 1" + flags);
     ASSERT_EQ(r.code, 0) << r.output;
   };
-  train("with", " --lambda-vel 5 --vel-joints root --x0-joint-terms on --lr-decay-from 5 --lr-final 0.5");
+  train("with", " --lambda-vel 5 --vel-joints root --x0-joint-terms on");
+  train("decay", " --lr-decay-from 5 --lr-final 0.5");
   train("without", " --frame-owner-token off");
   auto model_config = [&](const std::string& out) {
     return nlohmann::json::parse(read_file_bytes(dir / (out + "/config.json")))["model"];
@@ -1211,9 +1212,30 @@ TEST(Cli, JointTermFlagsReachTheConfigAndTheLogAndReverseWarnsWithoutThem) {
   EXPECT_FALSE(config("without")["x0_joint_terms"].get<bool>());
   EXPECT_EQ(config("with")["vel_joints"].get<std::string>(), "root");
   EXPECT_EQ(config("without")["vel_joints"].get<std::string>(), "all");
-  EXPECT_EQ(config("with")["lr_decay_from"].get<int>(), 5);
-  EXPECT_EQ(config("with")["lr_final"].get<double>(), 0.5);
+  EXPECT_EQ(config("decay")["lr_decay_from"].get<int>(), 5);
+  EXPECT_EQ(config("decay")["lr_final"].get<double>(), 0.5);
   EXPECT_EQ(config("without")["lr_decay_from"].get<int>(), -1);  // the preset's: constant
+  // Resumed without the flags, the run keeps its schedule; with --lr-decay-from -1 it turns it off.
+  auto resumed = run("train --data " + (dir / "d/synth_train.h5") + " --out " + (dir / "decay") +
+                     " --config tiny --steps 15 --origin either --lambda-place 1 --resume");
+  ASSERT_EQ(resumed.code, 0) << resumed.output;
+  EXPECT_EQ(config("decay")["lr_decay_from"].get<int>(), 5);
+  EXPECT_EQ(config("decay")["lr_final"].get<double>(), 0.5);
+  const auto last_lr = [&](const std::string& out) {
+    std::ifstream log(dir / (out + "/log.jsonl"));
+    std::string line, last;
+    while (std::getline(log, line)) last = line;
+    return nlohmann::json::parse(last)["lr"].get<double>();
+  };
+  // Step 15 (logged, tiny logs every 5): 1e-3 (0.5 + 0.25 (1 + cos(0.9 pi))) = 0.512e-3; 1e-3 if the
+  // schedule were lost.
+  EXPECT_NEAR(last_lr("decay"), 0.5122358709262116e-3, 1e-12);
+  ASSERT_EQ(run("train --data " + (dir / "d/synth_train.h5") + " --out " + (dir / "decay") +
+                " --config tiny --steps 20 --origin either --lambda-place 1 --resume --lr-decay-from -1")
+                .code,
+            0);
+  EXPECT_EQ(config("decay")["lr_decay_from"].get<int>(), -1);
+  EXPECT_DOUBLE_EQ(last_lr("decay"), 1e-3);
   const auto bad = run("train --data " + (dir / "d/synth_train.h5") + " --out " + (dir / "bad") +
                        " --config tiny --steps 10 --lr-final 2");
   EXPECT_NE(bad.code, 0);

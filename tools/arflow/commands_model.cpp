@@ -65,6 +65,13 @@ void run_train(const TrainFlags& f) {
   if (f.batch > 0) o.config.train.batch = static_cast<int>(f.batch);
   if (f.save_every > 0) o.config.train.save_every = static_cast<int>(f.save_every);
   if (f.lr > 0) o.config.train.lr = f.lr;
+  // The schedule a resumed run was given goes on unless the flags change it (else a decaying run
+  // would jump back to the peak rate).
+  if (f.resume && std::filesystem::is_regular_file(f.out + "/config.json")) {
+    const TrainConfig before = read_run_config(f.out).train;
+    o.config.train.lr_decay_from = before.lr_decay_from;
+    o.config.train.lr_final = before.lr_final;
+  }
   if (f.lr_decay_from >= -1) o.config.train.lr_decay_from = static_cast<int>(f.lr_decay_from);
   if (f.lr_final >= 0) o.config.train.lr_final = f.lr_final;
   if (!f.origin.empty()) o.config.train.origin = f.origin;
@@ -208,14 +215,15 @@ void register_train(CLI::App& app, Commands& commands) {
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--lr", f->lr, "peak learning rate, AdamW with linear warm-up (0 = the config's)")
       ->check(CLI::NonNegativeNumber);
-  sub->add_option("--lr-decay-from", f->lr_decay_from,
-                  "from this step on, the learning rate falls along a half cosine to --lr-final x the peak at "
-                  "--steps (-1: constant to the end; not given (shown as -2): the config's, constant in the presets). "
-                  "With --resume, the decay can start where the run stopped")
+  sub->add_option(
+         "--lr-decay-from", f->lr_decay_from,
+         "from this step on, the learning rate falls along a half cosine to --lr-final x the peak at "
+         "--steps (-1: constant to the end; not given (shown as -2): the config's, constant in the presets, or "
+         "with --resume the run's own). With --resume, the decay can start where the run stopped")
       ->check(CLI::Range(int64_t{-1}, int64_t{2147483647}));
   sub->add_option("--lr-final", f->lr_final,
                   "the learning rate at --steps as a share of the peak, with --lr-decay-from (not given (shown as "
-                  "-1): the config's, 0)")
+                  "-1): the config's, 0, or with --resume the run's own)")
       ->check(CLI::Range(0.0, 1.0));
   sub->add_option("--lambda-inter", f->lambda_inter,
                   "weight of the interaction loss L_inter (Eq. 6; the paper's 1). Not given (shown as -1): the "
