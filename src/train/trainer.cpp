@@ -322,8 +322,7 @@ double learning_rate(const TrainConfig& train, int64_t step) {
   if (train.lr_decay_from < 0 || step < train.lr_decay_from) return train.lr * warm;
   const double span = std::max(1, train.steps - train.lr_decay_from);
   const double done = std::min(1.0, double(step - train.lr_decay_from) / span);
-  const double kPi = 3.14159265358979323846;
-  return train.lr * warm * (train.lr_final + (1 - train.lr_final) * 0.5 * (1 + std::cos(kPi * done)));
+  return train.lr * warm * (train.lr_final + (1 - train.lr_final) * 0.5 * (1 + std::cos(M_PI * done)));
 }
 
 bool train_with(const TrainingMethod& method, const TrainOptions& o) {
