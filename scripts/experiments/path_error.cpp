@@ -20,6 +20,7 @@
 
 #include "arflow/dataset.h"
 #include "arflow/errors.h"
+#include "arflow/metrics.h"
 #include "arflow/flow.h"
 #include "arflow/generate.h"
 #include "arflow/pair_layout.h"
@@ -32,8 +33,6 @@ namespace {
 torch::Tensor joints_of(const torch::Tensor& x, const FeatureStats& stats, const Skeleton& skeleton) {
   return feature_joints(skeleton, denormalise(x, stats)).joints.squeeze(0);
 }
-
-double mpjpe(const torch::Tensor& a, const torch::Tensor& b) { return (a - b).norm(2, -1).mean().item<double>(); }
 
 struct PerStep {
   std::vector<double> t, free_error, teacher_error, off_path;
@@ -54,7 +53,7 @@ void measure(const PartnerModel& model, const FeatureStats& stats, double sigma_
     g.guidance.kind = GuidanceKind::None;
     g.guidance.beta = 0;
     g.hook = [&](StepState& s) {
-      const double e = mpjpe(joints_of(s.x1_hat.detach(), stats, skeleton), true_joints);
+      const double e = mean_joint_error(joints_of(s.x1_hat.detach(), stats, skeleton), true_joints);
       (teacher ? sums.teacher_error : sums.free_error)[s.step] += e;
       sums.t[s.step] = s.t;
       if (!teacher) sums.off_path[s.step] += (s.x_t - on_path(s.t)).pow(2).mean().sqrt().item<double>();

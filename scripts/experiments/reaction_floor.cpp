@@ -35,6 +35,7 @@
 #include <vector>
 
 #include "arflow/errors.h"
+#include "arflow/metrics.h"
 #include "arflow/npy.h"
 #include "arflow/pair_layout.h"
 #include "../../src/data/synth_internal.h"
@@ -74,7 +75,6 @@ torch::Tensor reactor_joints(const Skeleton& skeleton, const Rig& rig, const Par
 }
 
 // a, b: [T,55,3] -> mean joint distance
-double mpjpe(const torch::Tensor& a, const torch::Tensor& b) { return (a - b).norm(2, -1).mean().item<double>(); }
 
 // The redraw sets, in column order; the last two also get the joint-wise mean's column.
 constexpr int kSets[] = {kStyle, kTiming, kPlacement, kStyle | kTiming, kStyle | kTiming | kPlacement};
@@ -95,17 +95,17 @@ Sums one_pair(const Skeleton& skeleton, const Rig& rig, const DatasetEntry& entr
     for (int k = 0; k < draws; ++k) {
       const auto fresh = sample_params(entry.class_index, seeds.next(), options);
       const auto joints = reactor_joints(skeleton, rig, redrawn(p, fresh, kSets[set]), actor);
-      out[set] += mpjpe(joints, recorded) / draws;
+      out[set] += mean_joint_error(joints, recorded) / draws;
       all.push_back(joints);
     }
-    if (set >= kNumSets - 2) out[set + 2] = mpjpe(torch::stack(all).mean(0), recorded);
+    if (set >= kNumSets - 2) out[set + 2] = mean_joint_error(torch::stack(all).mean(0), recorded);
   }
   if (!generated.empty()) {
     const auto pair = read_npy(generated);
     if (pair.dim() != 3 || pair.size(0) != recorded.size(0))
       fail(generated, "expected the generated pair [" + std::to_string(recorded.size(0)) + ",56,6] of " + entry.key +
                           ", got " + c10::str(pair.sizes()));
-    out[kNumColumns - 1] = mpjpe(pair_joints(skeleton, pair).select(-3, 1), recorded);
+    out[kNumColumns - 1] = mean_joint_error(pair_joints(skeleton, pair).select(-3, 1), recorded);
   }
   return out;
 }

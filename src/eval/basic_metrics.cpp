@@ -46,8 +46,12 @@ std::vector<bool> contact_classes(const std::vector<std::string>& classes) {
   return out;
 }
 
+double mean_joint_error(const torch::Tensor& a, const torch::Tensor& b) {
+  return (a - b).norm(2, -1).mean().item<double>();
+}
+
 double reactor_mpjpe(const torch::Tensor& a, const torch::Tensor& b) {
-  return (a.select(1, 1) - b.select(1, 1)).norm(2, -1).mean().item<double>();
+  return mean_joint_error(a.select(1, 1), b.select(1, 1));
 }
 
 torch::Tensor reaction_descriptor(const torch::Tensor& joints) {

@@ -155,6 +155,19 @@ TEST(Diversity, DrawsPairsWithReplacement) {
   EXPECT_NEAR(d, 0.5, 0.03);
 }
 
+// MPJPE against a hand computation: one joint of four moved by a 3-4-5 triangle (5 m) gives 1.25 m;
+// the reactor's error reads person 1 alone, so moving the actor changes nothing.
+TEST(JointError, IsTheMeanDistanceOfMatchingJointsAndTheReactorsReadsPerson1) {
+  auto a = torch::zeros({2, 2, 3}, torch::kFloat64), b = a.clone();
+  b[1][0] = torch::tensor({3.0, 4.0, 0.0}, torch::kFloat64);
+  EXPECT_DOUBLE_EQ(mean_joint_error(a, b), 1.25);
+  auto pair_a = torch::zeros({1, 2, 2, kNumJoints, 3}, torch::kFloat64), pair_b = pair_a.clone();
+  pair_b[0][0].fill_(7.0);  // the actor moved: no reactor error
+  EXPECT_DOUBLE_EQ(reactor_mpjpe(pair_a, pair_b), 0.0);
+  pair_b[0][1].select(-1, 2).fill_(0.5);  // the reactor 0.5 m along z
+  EXPECT_DOUBLE_EQ(reactor_mpjpe(pair_a, pair_b), 0.5);
+}
+
 // A hand within 6 cm of the other person's joints in one frame is contact; 7 cm is not; a hand of
 // either person counts, and so does any joint of the other; a foot does not count as a hand.
 TEST(HandContact, IsAHandWithinReachOfTheOtherPersonInSomeFrame) {

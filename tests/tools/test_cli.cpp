@@ -834,6 +834,13 @@ TEST(Cli, RecognizerTrainsAndEvalPrintsThePaperTable) {
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("108362 parameters"), std::string::npos) << r.output;  // width 16, 10 classes
   EXPECT_NE(r.output.find("held-out accuracy on " + test), std::string::npos) << r.output;
+  // Resumed with --steps alone, it trains on with its own config (before, --config defaulted to paper
+  // and the resume was refused).
+  auto more = run("recognizer train --data " + train + " --out " + rec + " --steps 8 --resume");
+  ASSERT_EQ(more.code, 0) << more.output;
+  const auto rec_config = nlohmann::json::parse(read_file_bytes(rec + "/config.json"));
+  EXPECT_EQ(rec_config["name"], "tiny");
+  EXPECT_EQ(rec_config["train"]["steps"].get<int>(), 8);
   ASSERT_EQ(run("train --data " + train + " --out " + model + " --config tiny --steps 4").code, 0);
   auto e = run("eval --model " + model + " --data " + test + " --recognizer " + rec + " --train-data " + train +
                " --samples 12 --repeats 2 --json " + (dir / "e.json") + " --features " + (dir / "f"));
@@ -1236,6 +1243,21 @@ TEST(Cli, JointTermFlagsReachTheConfigAndTheLogAndReverseWarnsWithoutThem) {
             0);
   EXPECT_EQ(config("decay")["lr_decay_from"].get<int>(), -1);
   EXPECT_DOUBLE_EQ(last_lr("decay"), 1e-3);
+  // Resumed with no flag but --steps, a run trains on as it was started: its losses, origin and preset
+  // from config.json (before, the preset's defaults replaced them: lambda_vel 0, origin actor).
+  const auto before = nlohmann::json::parse(read_file_bytes(dir / "with/config.json"));
+  const auto plain =
+      run("train --data " + (dir / "d/synth_train.h5") + " --out " + (dir / "with") + " --steps 15 --resume");
+  ASSERT_EQ(plain.code, 0) << plain.output;
+  auto after = nlohmann::json::parse(read_file_bytes(dir / "with/config.json"));
+  EXPECT_EQ(after["train"]["steps"].get<int>(), 15);
+  after["train"]["steps"] = before["train"]["steps"];
+  EXPECT_EQ(after, before) << after.dump(2);
+  std::ifstream with_log(dir / "with/log.jsonl");
+  std::string line, last_with;
+  while (std::getline(with_log, line)) last_with = line;
+  EXPECT_EQ(nlohmann::json::parse(last_with)["step"].get<int>(), 15);
+  EXPECT_NE(last_with.find("\"l_vel_x0\""), std::string::npos) << last_with;
   const auto bad = run("train --data " + (dir / "d/synth_train.h5") + " --out " + (dir / "bad") +
                        " --config tiny --steps 10 --lr-final 2");
   EXPECT_NE(bad.code, 0);

@@ -26,7 +26,7 @@ namespace arflow::cli {
 namespace {
 
 struct RecognizerFlags {
-  std::string data, test, out, config = "paper", device = "cpu";
+  std::string data, test, out, config, device = "cpu";  // config: empty when not given (paper, or a resumed run's)
   int64_t steps = 0, batch = 0, save_every = 0, window = 20, hold = 5;
   double lr = 0;
   uint64_t seed = 0;
@@ -77,7 +77,20 @@ void run_recognizer_train(const RecognizerFlags& f) {
   TrainOptions o;
   o.distributed = distributed_or_launch(f.distributed);
   if (f.roles && o.distributed.world_size > 1) fail("--roles", "trains in one process (no --nproc)");
-  o.config = recognizer_preset(f.config);
+  // A resumed run trains on with its own config.json (the --lr, --batch it was started with need not
+  // be given again); a --config given there is checked against the run's model.
+  o.config = recognizer_preset(f.config.empty() ? "paper" : f.config);
+  if (f.resume && std::filesystem::is_regular_file(f.out + "/config.json")) {
+    const Config run = read_run_config(f.out);
+    if (run.method != o.config.method)
+      fail(f.out + "/config.json",
+           "is a generator run (method " + run.method + "), not a recognizer: continue it with arflow train --resume");
+    o.config.train = run.train;
+    if (f.config.empty()) {
+      o.config.name = run.name;
+      o.config.model = run.model;
+    }
+  }
   o.data = f.data;
   if (f.roles)
     o.data = write_role_windows(f, o.config);
@@ -285,9 +298,11 @@ void register_eval_commands(CLI::App& app, Commands& commands) {
     sub->add_option("--data", f->data, "training dataset .h5 (labels from its keys)")->required();
     sub->add_option("--out", f->out, "run folder: config.json, model.pt, log.jsonl, loss.html")->required();
     sub->add_option("--test", f->test, "test dataset .h5: its accuracy is printed at the end (held out)");
-    sub->add_option("--config", f->config,
-                    "tiny (tests), small (width 64, CPU budgets), paper (ReGenNet's: width 256, AdamW lr 1e-4, batch "
-                    "64), or a JSON file");
+    sub->add_option(
+        "--config", f->config,
+        "tiny (tests), small (width 64, CPU budgets), paper (ReGenNet's: width 256, AdamW lr 1e-4, batch "
+        "64; the default), or a JSON file; with --resume not needed (the run's config.json), and if given it "
+        "must have the run's architecture");
     sub->add_option("--steps", f->steps, "training steps (0 = the config's)")->check(CLI::NonNegativeNumber);
     sub->add_option("--batch", f->batch, "batch size (0 = the config's)")->check(CLI::NonNegativeNumber);
     sub->add_option("--lr", f->lr, "learning rate, AdamW (0 = the config's)")->check(CLI::NonNegativeNumber);
@@ -295,7 +310,9 @@ void register_eval_commands(CLI::App& app, Commands& commands) {
         ->check(CLI::NonNegativeNumber);
     add_device_flag(sub, f->device);
     add_seed_flag(sub, f->seed, "fixes initialisation and data order");
-    sub->add_flag("--resume", f->resume, "continue OUT/model.pt exactly where it stopped (same config)");
+    sub->add_flag("--resume", f->resume,
+                  "continue OUT/model.pt exactly where it stopped, with OUT/config.json's settings (the flags it "
+                  "was started with need not be given again); a flag given changes its setting");
     add_skip_bad_flag(sub, f->skip_bad, "--data and --test");
     auto* roles =
         sub->add_flag("--roles", f->roles,

@@ -41,8 +41,8 @@ void fit_sampling_to_model(GenerateOptions& g, const SamplingFlags& f, const Con
 namespace {
 
 struct TrainFlags {
-  std::string data, out, config = "small", method = "arflow", setting = "online", prediction = "x1", condition = "none",
-                         device = "cpu", smplx, origin;
+  // config, method, setting, prediction, condition: empty when not given (a resumed run keeps its own).
+  std::string data, out, config, method, setting, prediction, condition, device = "cpu", smplx, origin;
   int64_t steps = 0, batch = 0, save_every = 0;
   int64_t lr_decay_from = -2;
   double lr_final = -1;
@@ -53,43 +53,63 @@ struct TrainFlags {
   DistributedFlags distributed;
 };
 
+// The model part of a preset named on a resumed run's command line, with the fields the flags set
+// taken from the run: what prepare_run_folder checks against the run's own.
+ModelConfig preset_model_like_run(const std::string& preset, const ModelConfig& run) {
+  ModelConfig m = config_preset(preset).model;
+  m.causal = run.causal;
+  m.predict_v = run.predict_v;
+  m.x0_head = run.x0_head;
+  m.num_classes = run.num_classes;
+  m.frame_owner_token = run.frame_owner_token;
+  return m;
+}
+
+// The config a run trains with. A fresh run: the preset (--config, small when not given) and the
+// flags given. A resumed run: its own config.json, so that what it was started with goes on (loss
+// weights, origin, batch, schedule: the flags it was started with need not be given again), and the
+// flags given; a --config given there is checked against the run's model.
+Config train_config(const TrainFlags& f) {
+  const bool resumed = f.resume && std::filesystem::is_regular_file(f.out + "/config.json");
+  Config c = resumed ? read_run_config(f.out) : config_preset(f.config.empty() ? "small" : f.config);
+  if (resumed && c.method == "stgcn")
+    fail(f.out + "/config.json", "is a recognizer run: continue it with arflow recognizer train --resume");
+  if (resumed && !f.config.empty()) c.model = preset_model_like_run(f.config, c.model);
+  if (!resumed || !f.method.empty()) c.method = f.method.empty() ? "arflow" : f.method;
+  if (!resumed || !f.setting.empty()) c.model.causal = f.setting != "offline";
+  if (!resumed || !f.prediction.empty()) c.model.predict_v = f.prediction == "v";
+  if (f.steps > 0) c.train.steps = static_cast<int>(f.steps);
+  if (f.batch > 0) c.train.batch = static_cast<int>(f.batch);
+  if (f.save_every > 0) c.train.save_every = static_cast<int>(f.save_every);
+  if (f.lr > 0) c.train.lr = f.lr;
+  if (f.lr_decay_from >= -1) c.train.lr_decay_from = static_cast<int>(f.lr_decay_from);
+  if (f.lr_final >= 0) c.train.lr_final = f.lr_final;
+  if (!f.origin.empty()) c.train.origin = f.origin;
+  if (f.lambda_inter >= 0) c.train.lambda_inter = f.lambda_inter;
+  if (f.lambda_place >= 0) c.train.lambda_place = f.lambda_place;
+  if (f.lambda_vel >= 0) c.train.lambda_vel = f.lambda_vel;
+  if (!f.x0_joint_terms.empty()) c.train.x0_joint_terms = f.x0_joint_terms == "on";
+  if (!f.vel_joints.empty()) c.train.vel_joints = f.vel_joints;
+  if (f.no_x0_head) c.model.x0_head = false;
+  // An origin-either model needs to know whose frame a clip is in (docs/model.md): on by default there.
+  if (!f.frame_owner_token.empty())
+    c.model.frame_owner_token = f.frame_owner_token == "on";
+  else if (!resumed && c.train.origin == "either" && c.method == "arflow")
+    c.model.frame_owner_token = true;
+  if (f.condition == "label") {
+    c.model.num_classes =
+        read_dataset_structure(f.data, Flavour::Auto, f.skip_bad).classes.size();  // train() reads the motion
+  } else if (f.condition == "none") {
+    c.model.num_classes = 0;
+  }
+  return c;
+}
+
 void run_train(const TrainFlags& f) {
   TrainOptions o;
   o.distributed = distributed_or_launch(f.distributed);
   const bool root = o.distributed.rank == 0;
-  o.config = config_preset(f.config);
-  o.config.method = f.method;
-  o.config.model.causal = f.setting == "online";
-  o.config.model.predict_v = f.prediction == "v";
-  if (f.steps > 0) o.config.train.steps = static_cast<int>(f.steps);
-  if (f.batch > 0) o.config.train.batch = static_cast<int>(f.batch);
-  if (f.save_every > 0) o.config.train.save_every = static_cast<int>(f.save_every);
-  if (f.lr > 0) o.config.train.lr = f.lr;
-  // The schedule a resumed run was given goes on unless the flags change it (else a decaying run
-  // would jump back to the peak rate).
-  if (f.resume && std::filesystem::is_regular_file(f.out + "/config.json")) {
-    const TrainConfig before = read_run_config(f.out).train;
-    o.config.train.lr_decay_from = before.lr_decay_from;
-    o.config.train.lr_final = before.lr_final;
-  }
-  if (f.lr_decay_from >= -1) o.config.train.lr_decay_from = static_cast<int>(f.lr_decay_from);
-  if (f.lr_final >= 0) o.config.train.lr_final = f.lr_final;
-  if (!f.origin.empty()) o.config.train.origin = f.origin;
-  if (f.lambda_inter >= 0) o.config.train.lambda_inter = f.lambda_inter;
-  if (f.lambda_place >= 0) o.config.train.lambda_place = f.lambda_place;
-  if (f.lambda_vel >= 0) o.config.train.lambda_vel = f.lambda_vel;
-  if (!f.x0_joint_terms.empty()) o.config.train.x0_joint_terms = f.x0_joint_terms == "on";
-  if (!f.vel_joints.empty()) o.config.train.vel_joints = f.vel_joints;
-  if (f.no_x0_head) o.config.model.x0_head = false;
-  // An origin-either model needs to know whose frame a clip is in (docs/model.md): on by default there.
-  if (!f.frame_owner_token.empty())
-    o.config.model.frame_owner_token = f.frame_owner_token == "on";
-  else if (o.config.train.origin == "either" && f.method == "arflow")
-    o.config.model.frame_owner_token = true;
-  if (f.condition == "label") {
-    o.config.model.num_classes =
-        read_dataset_structure(f.data, Flavour::Auto, f.skip_bad).classes.size();  // train() reads the motion
-  }
+  o.config = train_config(f);
   o.data = f.data;
   o.out = f.out;
   o.resume = f.resume;
@@ -98,16 +118,18 @@ void run_train(const TrainFlags& f) {
   o.skip_nonfinite = f.skip_nonfinite;
   o.skip_bad = f.skip_bad;
   o.smplx = f.smplx;
-  const bool baseline = f.method == "regennet";
-  if (baseline && f.prediction != "x1")
+  const bool baseline = o.config.method == "regennet";
+  if (baseline && o.config.model.predict_v)
     fail("--prediction", "the regennet baseline predicts the clean reactor (x0 of its diffusion)");
   const int64_t parameters =
       baseline ? RegenNet(o.config.model)->parameter_count() : ARFlowNet(o.config.model)->parameter_count();
   if (root)
     std::cerr << "arflow: training " << (baseline ? "the regennet baseline " : "") << o.config.name << " ("
               << parameters << " parameters, " << (o.config.model.causal ? "online" : "offline") << ", "
-              << (baseline ? "diffusion, x0" : f.prediction) << "-prediction) on " << f.data << " for "
-              << o.config.train.steps << " steps -> " << f.out << "\n";
+              << (baseline                   ? "diffusion, x0"
+                  : o.config.model.predict_v ? "v"
+                                             : "x1")
+              << "-prediction) on " << f.data << " for " << o.config.train.steps << " steps -> " << f.out << "\n";
   if (train(o) && root) std::cerr << "arflow: wrote " << f.out << "/model.pt, log.jsonl, loss.html\n";
 }
 
@@ -198,16 +220,23 @@ void register_train(CLI::App& app, Commands& commands) {
                   "run folder: config.json, model.pt (latest, atomically replaced), log.jsonl, loss.html")
       ->required();
   sub->add_option("--config", f->config,
-                  "tiny (tests), small (make demo), paper (8 layers, d=512: App. G), or a JSON file");
-  sub->add_option("--method", f->method,
-                  "arflow, or regennet: the ReGenNet-style conditional diffusion baseline (same trainer, data and "
-                  "budget; the recognizer trains with arflow recognizer train)")
+                  "tiny (tests), small (make demo; the default), paper (8 layers, d=512: App. G), or a JSON file; with "
+                  "--resume not needed (the run's config.json), and if given it must have the run's architecture");
+  sub->add_option(
+         "--method", f->method,
+         "arflow, or regennet: the ReGenNet-style conditional diffusion baseline (same trainer, data and "
+         "budget; the recognizer trains with arflow recognizer train). Default arflow, with --resume the run's")
       ->check(CLI::IsMember({"arflow", "regennet"}));
-  sub->add_option("--setting", f->setting, "online: causal mask, a frame sees only the past; offline: full attention")
+  sub->add_option("--setting", f->setting,
+                  "online (the default): causal mask, a frame sees only the past; offline: full attention. With "
+                  "--resume: the run's")
       ->check(CLI::IsMember({"online", "offline"}));
-  sub->add_option("--prediction", f->prediction, "x1: G predicts the clean reaction (and x0); v: the velocity")
+  sub->add_option("--prediction", f->prediction,
+                  "x1 (the default): G predicts the clean reaction (and x0); v: the velocity. With --resume: the run's")
       ->check(CLI::IsMember({"x1", "v"}));
-  sub->add_option("--condition", f->condition, "none (unconstrained), or label: the action label joins the token z")
+  sub->add_option(
+         "--condition", f->condition,
+         "none (unconstrained; the default), or label: the action label joins the token z. With --resume: the run's")
       ->check(CLI::IsMember({"none", "label"}));
   sub->add_option("--steps", f->steps, "training steps (0 = the config's)")->check(CLI::NonNegativeNumber);
   sub->add_option("--batch", f->batch,
@@ -266,7 +295,9 @@ void register_train(CLI::App& app, Commands& commands) {
                 "train x1_hat alone, as the paper (no x0_hat head: no reverse generation for x1-prediction)");
   add_device_flag(sub, f->device);
   add_seed_flag(sub, f->seed, "fixes initialisation, data order and timesteps");
-  sub->add_flag("--resume", f->resume, "continue RUN/model.pt exactly where it stopped (same config)");
+  sub->add_flag("--resume", f->resume,
+                "continue RUN/model.pt exactly where it stopped, with RUN/config.json's settings (the flags it was "
+                "started with need not be given again); a flag given changes its setting, except the architecture's");
   sub->add_flag("--skip-nonfinite", f->skip_nonfinite,
                 "skip a step whose loss or gradient is NaN/Inf instead of stopping");
   add_skip_bad_flag(sub, f->skip_bad, "--data");

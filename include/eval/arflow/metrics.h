@@ -13,6 +13,9 @@ namespace arflow {
 // under the actor's pelvis, actor facing +z): [N,2,T,55,3] float64.
 torch::Tensor canonical_joints(const Skeleton& skeleton, const torch::Tensor& pairs);
 
+// Mean Euclidean distance between matching joints (MPJPE), metres: a, b: [..., 3], one shape.
+double mean_joint_error(const torch::Tensor& a, const torch::Tensor& b);
+
 // Mean per-joint position error of the reactor (person 1), metres: a, b: [N,2,T,55,3].
 double reactor_mpjpe(const torch::Tensor& a, const torch::Tensor& b);
 
