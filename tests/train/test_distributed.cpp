@@ -255,7 +255,7 @@ TEST_F(DataParallel, ResumesWithAnotherProcessCount) {
     const std::string out = "resumed" + std::to_string(first.size());
     auto a = train(out, "--steps 10 " + first);
     ASSERT_EQ(a.code, 0) << a.output;
-    auto b = train(out, "--resume " + then);
+    auto b = train(out, "--resume --steps 20 " + then);  // without --steps: the run's own 10
     ASSERT_EQ(b.code, 0) << b.output;
     EXPECT_LT(weights_diff(path("whole"), path(out)), 1e-5) << first << " then " << then;
     std::ifstream log(path(out) + "/log.jsonl");

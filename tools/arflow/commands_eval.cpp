@@ -303,7 +303,8 @@ void register_eval_commands(CLI::App& app, Commands& commands) {
         "tiny (tests), small (width 64, CPU budgets), paper (ReGenNet's: width 256, AdamW lr 1e-4, batch "
         "64; the default), or a JSON file; with --resume not needed (the run's config.json), and if given it "
         "must have the run's architecture");
-    sub->add_option("--steps", f->steps, "training steps (0 = the config's)")->check(CLI::NonNegativeNumber);
+    sub->add_option("--steps", f->steps, "training steps (0 = the config's; with --resume the run's own end)")
+        ->check(CLI::NonNegativeNumber);
     sub->add_option("--batch", f->batch, "batch size (0 = the config's)")->check(CLI::NonNegativeNumber);
     sub->add_option("--lr", f->lr, "learning rate, AdamW (0 = the config's)")->check(CLI::NonNegativeNumber);
     sub->add_option("--save-every", f->save_every, "checkpoint every N steps (0 = the config's)")

@@ -238,7 +238,8 @@ void register_train(CLI::App& app, Commands& commands) {
          "--condition", f->condition,
          "none (unconstrained; the default), or label: the action label joins the token z. With --resume: the run's")
       ->check(CLI::IsMember({"none", "label"}));
-  sub->add_option("--steps", f->steps, "training steps (0 = the config's)")->check(CLI::NonNegativeNumber);
+  sub->add_option("--steps", f->steps, "training steps (0 = the config's; with --resume the run's own end)")
+      ->check(CLI::NonNegativeNumber);
   sub->add_option("--batch", f->batch,
                   "batch size (0 = the config's); with several processes the global batch, split evenly")
       ->check(CLI::NonNegativeNumber);
