@@ -369,23 +369,31 @@ TEST_F(DataParallel, ARunKilledAtRandomMomentsResumesToTheUninterruptedWeights) 
   // One process, dropout on (the tiny preset): kill -9 at several moments, each time --resume from
   // whatever checkpoint is there (or start again if none is yet), then finish.
   const std::string common =
-      "train --data " + path("d/synth_train.h5") + " --config tiny --steps 40 --save-every 5 --out ";
+      "train --data " + path("d/synth_train.h5") + " --config tiny --steps 200 --save-every 5 --out ";
+  const auto start = std::chrono::steady_clock::now();
   ASSERT_EQ(run(common + path("uninterrupted")).code, 0);
+  // Kill moments as shares of the uninterrupted run's time, so that a faster machine still kills
+  // runs before they end (fixed moments of 0.3-1.8 s in a 40-step run killed one run of four on a
+  // fast day). At 0.2-0.4 of it each run is killed with most of its steps left, after its start.
+  const double whole = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::mt19937 rng(7);
-  std::uniform_real_distribution<double> moment(0.3, 1.8);  // seconds after the start
-  int killed = 0;
+  std::uniform_real_distribution<double> moment(0.2 * whole, 0.4 * whole);  // seconds after the start
+  int killed = 0, killed_resumed = 0;
   for (int attempt = 0; attempt < 4; ++attempt) {
     const bool resume = std::filesystem::exists(path("killed9/model.pt"));
     const pid_t pid = spawn(common + path("killed9") + (resume ? " --resume" : ""), path("killed9.log"));
     std::this_thread::sleep_for(std::chrono::duration<double>(moment(rng)));
     kill(pid, SIGKILL);
     const int code = wait_for_exit(pid, 60);
-    if (code == 128 + SIGKILL)
+    if (code == 128 + SIGKILL) {
       ++killed;
-    else
+      killed_resumed += resume;
+    } else {
       EXPECT_EQ(code, 0) << read_file_bytes(path("killed9.log"));
+    }
   }
   EXPECT_GE(killed, 2) << "the runs ended before the kills: nothing was tested";
+  EXPECT_GE(killed_resumed, 1) << "no resumed run was killed: the resume of a killed resume was not tested";
   auto last = run(common + path("killed9") + (std::filesystem::exists(path("killed9/model.pt")) ? " --resume" : ""));
   ASSERT_EQ(last.code, 0) << last.output;
   EXPECT_EQ(weights_diff(path("uninterrupted"), path("killed9")), 0.0);
@@ -394,7 +402,9 @@ TEST_F(DataParallel, ARunKilledAtRandomMomentsResumesToTheUninterruptedWeights) 
   std::ifstream log(path("killed9") + "/log.jsonl");  // every step logged once, in order
   std::vector<int> steps;
   for (std::string line; std::getline(log, line);) steps.push_back(nlohmann::json::parse(line)["step"].get<int>());
-  EXPECT_EQ(steps, (std::vector<int>{5, 10, 15, 20, 25, 30, 35, 40}));
+  std::vector<int> every_fifth;
+  for (int step = 5; step <= 200; step += 5) every_fifth.push_back(step);
+  EXPECT_EQ(steps, every_fifth);
 }
 
 TEST(KilledWriters, TheirTemporariesAreRemovedAndLiveWritersAreLeftAlone) {
