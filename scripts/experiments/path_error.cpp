@@ -20,9 +20,9 @@
 
 #include "arflow/dataset.h"
 #include "arflow/errors.h"
-#include "arflow/metrics.h"
 #include "arflow/flow.h"
 #include "arflow/generate.h"
+#include "arflow/metrics.h"
 #include "arflow/pair_layout.h"
 
 using namespace arflow;

@@ -74,8 +74,6 @@ torch::Tensor reactor_joints(const Skeleton& skeleton, const Rig& rig, const Par
   return pair_joints(skeleton, to_pair(p, rig, actor.poses, reactor)).select(-3, 1);
 }
 
-// a, b: [T,55,3] -> mean joint distance
-
 // The redraw sets, in column order; the last two also get the joint-wise mean's column.
 constexpr int kSets[] = {kStyle, kTiming, kPlacement, kStyle | kTiming, kStyle | kTiming | kPlacement};
 constexpr int kNumSets = 5, kNumColumns = kNumSets + 3;  // + the two means, the model

@@ -842,6 +842,18 @@ TEST(Cli, RecognizerTrainsAndEvalPrintsThePaperTable) {
   EXPECT_EQ(rec_config["name"], "tiny");
   EXPECT_EQ(rec_config["train"]["steps"].get<int>(), 8);
   ASSERT_EQ(run("train --data " + train + " --out " + model + " --config tiny --steps 4").code, 0);
+  // A resume of the other kind of run is refused in one line, naming the command that continues it.
+  const auto generator_on_recognizer = run("train --data " + train + " --out " + rec + " --steps 9 --resume");
+  EXPECT_EQ(generator_on_recognizer.code, 2) << generator_on_recognizer.output;
+  EXPECT_NE(generator_on_recognizer.output.find("is a recognizer run: continue it with arflow recognizer train"),
+            std::string::npos)
+      << generator_on_recognizer.output;
+  const auto recognizer_on_generator =
+      run("recognizer train --data " + train + " --out " + model + " --steps 9 --resume");
+  EXPECT_EQ(recognizer_on_generator.code, 2) << recognizer_on_generator.output;
+  EXPECT_NE(recognizer_on_generator.output.find("not a recognizer: continue it with arflow train --resume"),
+            std::string::npos)
+      << recognizer_on_generator.output;
   auto e = run("eval --model " + model + " --data " + test + " --recognizer " + rec + " --train-data " + train +
                " --samples 12 --repeats 2 --json " + (dir / "e.json") + " --features " + (dir / "f"));
   ASSERT_EQ(e.code, 0) << e.output;

@@ -80,15 +80,11 @@ void run_recognizer_train(const RecognizerFlags& f) {
   // A resumed run trains on with its own config.json (the --lr, --batch it was started with need not
   // be given again); a --config given there is checked against the run's model.
   o.config = recognizer_preset(f.config.empty() ? "paper" : f.config);
-  if (f.resume && std::filesystem::is_regular_file(f.out + "/config.json")) {
-    const Config run = read_run_config(f.out);
-    if (run.method != o.config.method)
-      fail(f.out + "/config.json",
-           "is a generator run (method " + run.method + "), not a recognizer: continue it with arflow train --resume");
-    o.config.train = run.train;
+  if (const auto run = config_to_resume(f.out, f.resume, true)) {
+    o.config.train = run->train;
     if (f.config.empty()) {
-      o.config.name = run.name;
-      o.config.model = run.model;
+      o.config.name = run->name;
+      o.config.model = run->model;
     }
   }
   o.data = f.data;

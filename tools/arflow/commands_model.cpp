@@ -70,10 +70,9 @@ ModelConfig preset_model_like_run(const std::string& preset, const ModelConfig& 
 // weights, origin, batch, schedule: the flags it was started with need not be given again), and the
 // flags given; a --config given there is checked against the run's model.
 Config train_config(const TrainFlags& f) {
-  const bool resumed = f.resume && std::filesystem::is_regular_file(f.out + "/config.json");
-  Config c = resumed ? read_run_config(f.out) : config_preset(f.config.empty() ? "small" : f.config);
-  if (resumed && c.method == "stgcn")
-    fail(f.out + "/config.json", "is a recognizer run: continue it with arflow recognizer train --resume");
+  const auto run = config_to_resume(f.out, f.resume, false);
+  const bool resumed = run.has_value();
+  Config c = resumed ? *run : config_preset(f.config.empty() ? "small" : f.config);
   if (resumed && !f.config.empty()) c.model = preset_model_like_run(f.config, c.model);
   if (!resumed || !f.method.empty()) c.method = f.method.empty() ? "arflow" : f.method;
   if (!resumed || !f.setting.empty()) c.model.causal = f.setting != "offline";

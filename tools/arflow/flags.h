@@ -1,12 +1,14 @@
 #pragma once
 // Flag groups that several subcommands share, declared once.
 #include <algorithm>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 
+#include "arflow/checkpoint.h"
 #include "arflow/distributed.h"
 #include "arflow/errors.h"
 #include "arflow/generate.h"
@@ -93,6 +95,19 @@ inline DistributedOptions distributed_or_launch(const DistributedFlags& f) {
     argv.push_back(all[i]);
   }
   throw ExitWith(launch_workers(f.nproc, argv, options), "");
+}
+
+// The config.json of the run that --resume continues in `out`: none for a fresh run (no --resume, or
+// no run there yet). UserError for a run of the other kind: a recognizer given to `train`, or a
+// generator given to `recognizer train`.
+inline std::optional<Config> config_to_resume(const std::string& out, bool resume, bool recognizer) {
+  if (!resume || !std::filesystem::is_regular_file(out + "/config.json")) return std::nullopt;
+  Config run = read_run_config(out);
+  if ((run.method == "stgcn") != recognizer)
+    fail(out + "/config.json", recognizer ? "is a generator run (method " + run.method +
+                                                "), not a recognizer: continue it with arflow train --resume"
+                                          : "is a recognizer run: continue it with arflow recognizer train --resume");
+  return run;
 }
 
 // How a trained model generates: sample, eval and stream. The values and their defaults are the
