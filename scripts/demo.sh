@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # make demo: synthesise the benchmark; draw reactions with the shipped model (models/synth-small,
 # trained for models/README.md's steps) within a minute of the build; then train a short run of
-# our own (1,000 steps of `small`, about 6 minutes on 2 cores) to show training, and evaluate both
-# against two trivial baselines. Ends by writing demo/out/viewer.html (every generated reaction next
-# to the real one) and a GIF. Sampling uses RE-GUID (the default: lambda_pene 2, zeta 0.5, w 0.7,
-# beta 0.001, or what the model folder's sampling.json says: models/synth-small samples with beta
-# 0.05, its noise correlated 0.97 from frame to frame); the evaluation prints the intersection frequency / volume next to the real data's.
+# our own (2,000 steps of `small` in two processes, about 6 minutes on 2 cores) to show training,
+# and evaluate both against two trivial baselines. Ends by writing demo/out/viewer.html (every
+# generated reaction next to the real one) and a GIF. Sampling uses RE-GUID (the default:
+# lambda_pene 2, zeta 0.5, w 0.7, beta 0.001, or what the model folder's sampling.json says:
+# models/synth-small samples with beta 0.02, its noise correlated 0.97 from frame to frame); the
+# evaluation prints the intersection frequency / volume next to the real data's.
 set -euo pipefail
 build=${1:-build}
 out=demo/out
@@ -36,15 +37,17 @@ echo
 $arflow eval --model "$shipped" --data "$out/data/synth_test.h5" --train-data "$out/data/synth_train.h5" \
   --samples 200 --json "$out/eval_shipped.json" | tee "$out/eval_shipped.txt"
 
-# 2. A short run of our own: 1,000 steps of `small`, with --origin either so that it also runs
+# 2. A short run of our own: 2,000 steps of `small`, with --origin either so that it also runs
 #    backwards (reaction -> action, never reading the actor); either turns the frame-owner token on.
+#    2,000 steps, not 1,000: at 1,000 the online model has not learnt the reverse direction yet and
+#    its actors lose to the mean partner (docs/results.md, "The reverse direction at the demo's
+#    budget"). Two processes of one thread each (--nproc 2) train about twice as fast as one here.
 #    Not --x0-joint-terms on: with it the forward sampler of an either model drifts off
 #    (docs/results.md, "The frame owner").
-if [ -f "$out/run/model.pt" ]; then
-  $arflow train --data "$out/data/synth_train.h5" --out "$out/run" --config small --origin either --steps 1000 --resume
-else
-  $arflow train --data "$out/data/synth_train.h5" --out "$out/run" --config small --origin either --steps 1000
-fi
+resume=()
+[ -f "$out/run/model.pt" ] && resume=(--resume)
+$arflow train --data "$out/data/synth_train.h5" --out "$out/run" --config small --origin either --steps 2000 \
+  --nproc 2 "${resume[@]}"
 $arflow sample --model "$out/run" --actor "$out/hug_truth.npy" --out "$out/hug_own_run.npy" --steps 5
 $arflow eval --model "$out/run" --data "$out/data/synth_test.h5" --train-data "$out/data/synth_train.h5" \
   --samples 200 --json "$out/eval.json" | tee "$out/eval.txt"
@@ -62,7 +65,7 @@ echo "demo took $(( $(date +%s) - start )) s after the build."
 physical() { awk -v row="$2" '$1 == row { n = NF; print "IF " $(n-4) " %, IV " $(n-3) " cm3, contact " $n ; exit }' "$1"; }
 echo "body intersection (200 test actors): real $(physical "$out/eval_shipped.txt" real)"
 echo "  models/synth-small with RE-GUID: $(physical "$out/eval_shipped.txt" arflow)"
-echo "  the demo's own 1,000-step run, unguided: $(physical "$out/eval_unguided.txt" arflow)   RE-GUID: $(physical "$out/eval.txt" arflow)"
+echo "  the demo's own 2,000-step run, unguided: $(physical "$out/eval_unguided.txt" arflow)   RE-GUID: $(physical "$out/eval.txt" arflow)"
 echo "outputs in $out/: data/ (benchmark), *_truth/_generated .npy + .png (models/synth-small; actor blue, reactor green),"
 echo "  hug_generated.gif, hug_generated_smplx.npz (SMPL-X parameters), hug_generated_{actor,reactor}.bvh (Blender: File > Import > BVH),"
 echo "  eval_shipped.json (models/synth-small, RE-GUID); run/ (the demo's own model: model.pt, log.jsonl, loss.html),"

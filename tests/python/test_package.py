@@ -74,7 +74,7 @@ def test_sample_equals_the_command_line_for_numpy_and_torch(model, actor, tmp_pa
     assert (as_tensor.numpy() - expected).__abs__().max() <= 1e-5
     # the actor is carried through; the seed decides the random numbers
     assert np.array_equal(got[..., :3], np.broadcast_to(actor, got[..., :3].shape))
-    if options.get("beta", 0.05) > 0:
+    if options.get("beta", 0.02) > 0:
         assert np.abs(model.sample(actor, count=3, seed=12, **options) - got).max() > 1e-3
 
 
