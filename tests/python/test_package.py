@@ -74,7 +74,9 @@ def test_sample_equals_the_command_line_for_numpy_and_torch(model, actor, tmp_pa
     assert (as_tensor.numpy() - expected).__abs__().max() <= 1e-5
     # the actor is carried through; the seed decides the random numbers
     assert np.array_equal(got[..., :3], np.broadcast_to(actor, got[..., :3].shape))
-    if options.get("beta", 0.02) > 0:
+    with open(os.path.join(SHIPPED, "sampling.json")) as f:
+        shipped_beta = json.load(f)["beta"]  # what sample() takes where no beta is given
+    if options.get("beta", shipped_beta) > 0:
         assert np.abs(model.sample(actor, count=3, seed=12, **options) - got).max() > 1e-3
 
 
