@@ -34,11 +34,16 @@ for h in "${harnesses[@]}"; do
   null=0
   asan_h5=""
   if [ "$h" = h5 ]; then limits=(-malloc_limit_mb=1000000000); null=1; asan_h5=":max_allocation_size_mb=64"; fi
+  # Readers whose limits sit past libFuzzer's default input size (4 KB from a small corpus): a BVH's
+  # frame cap and the lazy tokenizer, an npy version-2 header of hundreds of KB (the old regex's
+  # stack overflow). The others keep libFuzzer's default.
+  max_len=()
+  case "$h" in bvh | npy) max_len=(-max_len=262144) ;; esac
   log="$build/$h.log"
   started=$(date +%s)
   set +e
   (cd "$build/findings" && ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=$null:suppressions="$root/fuzz/asan.supp$asan_h5" LSAN_OPTIONS=suppressions="$root/fuzz/lsan.supp" \
-     "$build/fuzz_$h" "${dict[@]}" -max_total_time="$seconds" -timeout=1 -rss_limit_mb=2048 "${limits[@]}" \
+     "$build/fuzz_$h" "${dict[@]}" "${max_len[@]}" -max_total_time="$seconds" -timeout=1 -rss_limit_mb=2048 "${limits[@]}" \
      -seed="${FUZZ_SEED:-0}" -runs="${FUZZ_RUNS:--1}" -print_final_stats=1 -artifact_prefix="$build/findings/$h-" "$work" "$root/fuzz/corpus/$h" > "$log" 2>&1)
   rc=$?
   set -e

@@ -8,6 +8,7 @@
 
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -191,9 +192,14 @@ class PyReactor {
     o.label = label;
     reactor_ = std::make_unique<Reactor>(std::move(engine), o);
   }
+  // The GIL is released while a frame runs, so two Python threads could push into one session at
+  // once: each session's lock makes them take turns (taken with the GIL released: no deadlock).
   torch::Tensor push(const torch::Tensor& frame) {
     auto f = checked_motion(frame, "frame", {2}, {3});
-    return compute([&] { return reactor_->push(f); });
+    return compute([&] {
+      std::lock_guard<std::mutex> lock(mutex_);
+      return reactor_->push(f);
+    });
   }
   static torch::Tensor push_batch(const std::vector<PyReactor*>& sessions, const torch::Tensor& frames) {
     auto f = checked_motion(frames, "frames", {3}, {3});
@@ -202,14 +208,26 @@ class PyReactor {
                  "has " + std::to_string(f.size(0)) + " frames for " + std::to_string(sessions.size()) + " sessions");
     std::vector<Reactor*> reactors;
     for (auto* s : sessions) reactors.push_back(s->reactor_.get());
-    return compute([&] { return Reactor::push_batch(reactors, f); });
+    std::vector<PyReactor*> ordered(sessions);  // locked in one order by every caller: no deadlock
+    std::sort(ordered.begin(), ordered.end());
+    ordered.erase(std::unique(ordered.begin(), ordered.end()), ordered.end());  // a repeat: push_batch refuses it
+    return compute([&] {
+      std::vector<std::unique_lock<std::mutex>> locks;
+      for (auto* s : ordered) locks.emplace_back(s->mutex_);
+      return Reactor::push_batch(reactors, f);
+    });
   }
-  void reset() { reactor_->reset(); }
+  void reset() {
+    py::gil_scoped_release release;
+    std::lock_guard<std::mutex> lock(mutex_);
+    reactor_->reset();
+  }
   int64_t frames() const { return reactor_->frames(); }
   int64_t context() const { return reactor_->context(); }
 
  private:
   std::unique_ptr<Reactor> reactor_;
+  std::mutex mutex_;
 };
 
 // Joints of a person [T,56,3] ([...,T,55,3]) or a pair [...,T,56,6] ([...,T,2,55,3]), as `arflow fk`.

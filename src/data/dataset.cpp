@@ -127,6 +127,9 @@ const RawSequence& find_sequence(const RawDataset& data, const std::string& key)
 namespace {
 
 constexpr hsize_t kMaxSequenceFrames = 100000;
+// All of a file's sequences together: 2M frames are 2.7 GB as float32 [T,56,6] (18 hours at 30 fps;
+// ReGenNet's NTU120 set is under 1M), so a file of many capped sequences still cannot exhaust memory.
+hsize_t max_total_frames = 2000000;  // set_hdf5_total_frames_cap
 
 // Once per process, before our first HDF5 call: HDF5's error stack is not printed (we report its
 // failures as one line).
@@ -210,6 +213,12 @@ torch::Tensor read_sequence(const H5::DataSet& ds, const std::string& where, boo
   if ((layout == H5D_COMPACT || layout == H5D_CONTIGUOUS) && stored < needed)
     fail(where, "stores " + std::to_string(stored) + " bytes of the " + std::to_string(needed) +
                     " its shape needs (nothing written, or a truncated or corrupt file)");
+  // A chunked dataset's chunks are allocated as they are written; one never written reads as the
+  // fill value (zeros: a motion that looks real), so every chunk must be there.
+  H5D_space_status_t allocation = H5D_SPACE_STATUS_ERROR;
+  if (layout == H5D_CHUNKED &&
+      (H5Dget_space_status(ds.getId(), &allocation) < 0 || allocation != H5D_SPACE_STATUS_ALLOCATED))
+    fail(where, "is chunked and some of its chunks were never written (they would read as fill values)");
   if (!with_motion) return {};
   auto motion = torch::empty({static_cast<int64_t>(dims[0]), kNumRows, 6});
   ds.read(motion.data_ptr<float>(), H5::PredType::NATIVE_FLOAT);
@@ -268,6 +277,7 @@ RawDataset read_hdf5(const std::string& path, Flavour flavour, bool skip_bad, bo
     if (out.flavour == Flavour::Chi3d) out.classes = chi3d_class_names();
     if (out.flavour == Flavour::Synth && out.classes.empty())
       fail(path, "synth flavour needs the root attribute 'classes'");
+    hsize_t total_frames = 0;
     for (const auto& key : keys) {
       const std::string where = path + "[" + key + "]";
       try {
@@ -275,11 +285,17 @@ RawDataset read_hdf5(const std::string& path, Flavour flavour, bool skip_bad, bo
         RawSequence seq{
             key, read_sequence(ds, where, with_motion), label_from_key(key, out.flavour, out.classes, path), {}};
         seq.attributes = read_number_attributes(ds);
+        hsize_t dims[3];
+        ds.getSpace().getSimpleExtentDims(dims);  // [T,56,6], checked by read_sequence
+        total_frames += dims[0];
         out.sequences.push_back(std::move(seq));
       } catch (const UserError& e) {
         if (!skip_bad) throw;
         warn_skipping_once(e.what());
       }
+      if (total_frames > max_total_frames)  // not skippable: the file as a whole is over the cap
+        fail(path, "holds more than " + std::to_string(max_total_frames) + " frames in all (" +
+                       std::to_string(out.sequences.size()) + " sequences read so far): split it into several files");
     }
   } catch (const H5::Exception& e) {
     fail(path, "corrupt HDF5 file (" + e.getDetailMsg() + ")");
@@ -325,6 +341,8 @@ void probe_in_child(const std::string& path, Flavour flavour) {
 }  // namespace
 
 void set_hdf5_probe(bool enabled) { hdf5_probe = enabled; }
+
+void set_hdf5_total_frames_cap(uint64_t frames) { max_total_frames = frames; }
 
 namespace {
 
@@ -383,6 +401,7 @@ RawDataset read_dataset_structure(const std::string& path, Flavour flavour, bool
   return read_dataset(path, flavour, skip_bad);
 }
 void set_hdf5_probe(bool) {}
+void set_hdf5_total_frames_cap(uint64_t) {}
 void write_dataset(const std::string& path, const std::vector<std::string>&, const std::vector<RawSequence>&) {
   fail(path, "this arflow was built without HDF5 support (ARFLOW_WITH_HDF5=OFF)");
 }

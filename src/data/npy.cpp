@@ -1,8 +1,8 @@
 #include "arflow/npy.h"
 
+#include <cctype>
 #include <cstring>
 #include <limits>
-#include <regex>
 
 #include "arflow/errors.h"
 #include "files.h"
@@ -47,6 +47,53 @@ struct Header {
   size_t data_offset = 0;
 };
 
+// The text after `'key':` in a header's dict (spaces skipped), or "" when the key is absent.
+// Scanned by hand, not with std::regex: libstdc++'s regex recurses once per character matched, so
+// a long header (v2 allows 4 GB) overflowed the stack.
+std::string dict_value(const std::string& text, const std::string& key) {
+  const std::string quoted = "'" + key + "'";
+  const size_t at = text.find(quoted);
+  if (at == std::string::npos) return "";
+  size_t i = at + quoted.size();
+  while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i]))) ++i;
+  if (i >= text.size() || text[i] != ':') return "";
+  ++i;
+  while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i]))) ++i;
+  return text.substr(i);
+}
+
+// numpy writes "", "5," or "5, 56, 6" (Python 2 numpy "5L, 6L") inside the shape's parentheses:
+// whole numbers separated by commas, one trailing comma allowed.
+std::vector<int64_t> shape_dims(const std::string& dims, const std::string& where) {
+  auto malformed = [&] {
+    fail(where, "malformed .npy header (shape is not a tuple of whole numbers): (" + dims.substr(0, 200) + ")");
+  };
+  std::vector<int64_t> shape;
+  size_t i = 0;
+  auto skip_space = [&] {
+    while (i < dims.size() && std::isspace(static_cast<unsigned char>(dims[i]))) ++i;
+  };
+  skip_space();
+  while (i < dims.size()) {
+    const size_t from = i;
+    while (i < dims.size() && std::isdigit(static_cast<unsigned char>(dims[i]))) ++i;
+    const std::string digits = dims.substr(from, i - from);
+    if (digits.empty()) malformed();
+    if (digits.size() > 18)
+      fail(where, "shape dimension " + digits.substr(0, 24) + (digits.size() > 24 ? "..." : "") + " is too large");
+    shape.push_back(std::stoll(digits));  // < 10^18: fits int64
+    if (shape.size() > 64) fail(where, "the shape has more than 64 dimensions (numpy's most)");
+    if (i < dims.size() && dims[i] == 'L') ++i;
+    skip_space();
+    if (i < dims.size()) {
+      if (dims[i] != ',') malformed();
+      ++i;
+      skip_space();
+    }
+  }
+  return shape;
+}
+
 Header parse_header(const std::string& bytes, const std::string& where) {
   if (bytes.size() < kMagicLen + 4 || bytes.compare(0, kMagicLen, kMagic, kMagicLen) != 0)
     fail(where, "not a .npy file (no NUMPY magic)");
@@ -67,28 +114,18 @@ Header parse_header(const std::string& bytes, const std::string& where) {
   const std::string text = bytes.substr(prefix, header_len);
   Header h;
   h.data_offset = prefix + header_len;
-  std::smatch m;
-  if (!std::regex_search(text, m, std::regex(R"('descr'\s*:\s*'([^']*)')")))
-    fail(where, "malformed .npy header (no descr): " + text);
-  h.descr = m[1];
-  if (!std::regex_search(text, m, std::regex(R"('fortran_order'\s*:\s*(True|False))")))
+  const std::string descr = dict_value(text, "descr"), order = dict_value(text, "fortran_order"),
+                    shape = dict_value(text, "shape");
+  if (descr.size() < 2 || descr[0] != '\'' || descr.find('\'', 1) == std::string::npos)
+    fail(where, "malformed .npy header (no descr): " + text.substr(0, 200));
+  h.descr = descr.substr(1, descr.find('\'', 1) - 1);
+  if (order.compare(0, 4, "True") != 0 && order.compare(0, 5, "False") != 0)
     fail(where, "malformed .npy header (no fortran_order)");
-  h.fortran_order = m[1] == "True";
-  if (!std::regex_search(text, m, std::regex(R"('shape'\s*:\s*\(([^)]*)\))")))
+  h.fortran_order = order.compare(0, 4, "True") == 0;
+  if (shape.empty() || shape[0] != '(' || shape.find(')') == std::string::npos)
     fail(where, "malformed .npy header (no shape)");
-  const std::string dims = m[1];
-  // numpy writes "()", "(5,)" or "(5, 56, 6)" (Python 2 numpy "(5L, 6L)"): whole numbers and commas.
-  static const std::regex tuple(R"(\s*(\d+L?\s*,\s*)*(\d+L?\s*,?\s*)?)");
-  if (!std::regex_match(dims, tuple))
-    fail(where, "malformed .npy header (shape is not a tuple of whole numbers): (" + dims + ")");
-  static const std::regex number(R"(\d+)");
-  std::sregex_iterator it(dims.begin(), dims.end(), number), end;
-  for (; it != end; ++it) {
-    const std::string digits = it->str();
-    if (digits.size() > 18)
-      fail(where, "shape dimension " + digits.substr(0, 24) + (digits.size() > 24 ? "..." : "") + " is too large");
-    h.shape.push_back(std::stoll(digits));  // < 10^18: fits int64
-  }
+  const std::string dims = shape.substr(1, shape.find(')') - 1);
+  h.shape = shape_dims(dims, where);
   return h;
 }
 
@@ -100,7 +137,8 @@ void byteswap(char* data, size_t count, int size) {
 
 torch::Tensor parse_npy(const std::string& bytes, const std::string& where) {
   Header h = parse_header(bytes, where);
-  if (h.descr.size() < 3) fail(where, "unsupported dtype '" + h.descr + "'");
+  if (h.descr.size() < 3 || h.descr.find_first_not_of("0123456789", 2) != std::string::npos)
+    fail(where, "unsupported dtype '" + h.descr.substr(0, 40) + (h.descr.size() > 40 ? "...'" : "'"));
   const char order = h.descr[0];
   const char kind = h.descr[1];
   const int size = std::atoi(h.descr.c_str() + 2);

@@ -132,51 +132,78 @@ void write_bvh(const std::string& path, const torch::Tensor& person, const Skele
 
 namespace {
 
-// The text as whitespace-separated tokens with their line numbers.
-struct Tokens {
-  std::vector<std::pair<std::string, int>> items;
-  size_t next = 0;
-  std::string where;
+// The text's whitespace-separated tokens, read one at a time from the text (no copy of the whole
+// file as tokens: a 32 MiB body of one-character numbers would be 16M strings), with the line of each.
+class Tokens {
+ public:
+  Tokens(const std::string& text, std::string where) : text_(text), where_(std::move(where)) {}
 
-  [[noreturn]] void error(const std::string& what) const {
-    const int line = items.empty() ? 0 : items[std::min(next, items.size() - 1)].second;
-    fail(where + ":" + std::to_string(line), what);
+  [[noreturn]] void error(const std::string& what) {
+    if (!done()) peek();  // the line of the token that is wrong
+    fail(where_ + ":" + std::to_string(token_line_), what);
   }
-  bool done() const { return next >= items.size(); }
-  const std::string& peek() const {
-    if (done()) error("unexpected end of file");
-    return items[next].first;
+  bool done() {
+    skip_space();
+    return at_ >= text_.size();
+  }
+  const std::string& peek() {
+    if (!peeked_) {
+      if (done()) {
+        token_line_ = line_;
+        fail(where_ + ":" + std::to_string(line_), "unexpected end of file");
+      }
+      const size_t from = at_;
+      while (at_ < text_.size() && !is_space(text_[at_])) ++at_;
+      token_.assign(text_, from, at_ - from);
+      token_line_ = line_;
+      peeked_ = true;
+    }
+    return token_;
   }
   std::string take() {
-    const std::string& t = peek();
-    ++next;
+    std::string t = peek();
+    peeked_ = false;
     return t;
   }
   void expect(const std::string& token) {
     if (peek() != token) error("expected '" + token + "', found '" + peek() + "'");
-    ++next;
+    peeked_ = false;
   }
   double number() {
     const std::string& t = peek();
     char* end = nullptr;
     const double v = std::strtod(t.c_str(), &end);
     if (end != t.c_str() + t.size() || !std::isfinite(v)) error("expected a number, found '" + t + "'");
-    ++next;
+    peeked_ = false;
     return v;
   }
-};
-
-Tokens tokenize(const std::string& text, const std::string& where) {
-  Tokens tokens;
-  tokens.where = where;
-  std::istringstream lines(text);
-  std::string line, token;
-  for (int number = 1; std::getline(lines, line); ++number) {
-    std::istringstream words(line);
-    while (words >> token) tokens.items.emplace_back(token, number);
+  // The tokens left, counted without reading them as tokens (a peeked one included).
+  size_t remaining() const {
+    size_t count = peeked_ ? 1 : 0;
+    bool in_token = false;
+    for (size_t i = at_; i < text_.size(); ++i) {
+      const bool space = is_space(text_[i]);
+      if (!space && !in_token) ++count;
+      in_token = !space;
+    }
+    return count;
   }
-  return tokens;
-}
+
+ private:
+  static bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f'; }
+  void skip_space() {
+    if (peeked_) return;
+    for (; at_ < text_.size() && is_space(text_[at_]); ++at_)
+      if (text_[at_] == '\n') ++line_;
+  }
+
+  const std::string& text_;
+  std::string where_;
+  size_t at_ = 0;
+  int line_ = 1, token_line_ = 1;
+  std::string token_;
+  bool peeked_ = false;
+};
 
 struct BvhJoint {
   std::string name;
@@ -212,17 +239,18 @@ void parse_joint(Tokens& tok, int parent, std::vector<BvhJoint>& joints, int& va
   const int index = int(joints.size());
   joints.push_back(joint);
   while (tok.peek() != "}") {
-    const std::string keyword = tok.take();
+    const std::string keyword = tok.peek();
     if (keyword == "JOINT") {
+      tok.take();
       parse_joint(tok, index, joints, values, depth + 1);
     } else if (keyword == "End") {
+      tok.take();
       tok.expect("Site");
       tok.expect("{");
       tok.expect("OFFSET");
       for (int i = 0; i < 3; ++i) tok.number();
       tok.expect("}");
     } else {
-      --tok.next;
       tok.error("expected JOINT, End Site or '}', found '" + keyword + "'");
     }
   }
@@ -311,8 +339,8 @@ double offset_scale(const std::vector<BvhJoint>& joints, const std::vector<int>&
 
 }  // namespace
 
-BvhMotion parse_bvh(const std::string& text, const std::string& where, const Skeleton& skeleton) {
-  Tokens tok = tokenize(text, where);
+BvhMotion parse_bvh(const std::string& text, const std::string& where, const Skeleton& skeleton, int64_t max_frames) {
+  Tokens tok(text, where);
   if (tok.done() || tok.peek() != "HIERARCHY") fail(where, "not a BVH file (it does not start with HIERARCHY)");
   tok.take();
   tok.expect("ROOT");
@@ -325,12 +353,14 @@ BvhMotion parse_bvh(const std::string& text, const std::string& where, const Ske
   const std::string frames_text = tok.peek();
   const double frames = tok.number();
   if (frames < 1 || frames != std::floor(frames)) tok.error("Frames: needs a whole number >= 1");
+  if (frames > double(max_frames))  // before anything is allocated for them
+    tok.error("Frames: " + frames_text + " is more than the " + std::to_string(max_frames) + " frames allowed");
   tok.expect("Frame");
   tok.expect("Time:");
   const double frame_time = tok.number();
   if (!(frame_time >= 1e-4 && frame_time <= 1))
     tok.error("Frame Time must be 0.0001 to 1 seconds (1 to 10,000 fps), found " + std::to_string(frame_time));
-  const size_t present = tok.items.size() - tok.next;
+  const size_t present = tok.remaining();
   if (frames * values_per_frame != double(present))  // in double: a huge Frames: cannot wrap around
     fail(where, "MOTION has " + std::to_string(present) + " values, " + frames_text + " frames x " +
                     std::to_string(values_per_frame) + " channels need " + std::to_string(frames * values_per_frame));
@@ -373,8 +403,8 @@ BvhMotion parse_bvh(const std::string& text, const std::string& where, const Ske
   return {result, frame_time};
 }
 
-BvhMotion read_bvh(const std::string& path, const Skeleton& skeleton) {
-  return parse_bvh(read_file_bytes(path), path, skeleton);
+BvhMotion read_bvh(const std::string& path, const Skeleton& skeleton, int64_t max_frames) {
+  return parse_bvh(read_file_bytes(path), path, skeleton, max_frames);
 }
 
 }  // namespace arflow

@@ -1,5 +1,10 @@
 #include "arflow/checkpoint.h"
 
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
 #include "arflow/errors.h"
 #include "arflow/npz.h"
 #include "arflow/pair_layout.h"
@@ -56,6 +61,41 @@ void save_checkpoint(const std::string& path, const Config& config, const std::v
   out.commit();
 }
 
+namespace {
+
+// Every tensor of `module` as the config built it: name -> (shape, dtype).
+std::map<std::string, std::pair<std::vector<int64_t>, c10::ScalarType>> tensor_layout(const torch::nn::Module& module) {
+  std::map<std::string, std::pair<std::vector<int64_t>, c10::ScalarType>> layout;
+  for (const auto& p : module.named_parameters()) layout[p.key()] = {p.value().sizes().vec(), p.value().scalar_type()};
+  for (const auto& b : module.named_buffers()) layout[b.key()] = {b.value().sizes().vec(), b.value().scalar_type()};
+  return layout;
+}
+
+// module.load(part), then each tensor checked against the shape and dtype the config gave it:
+// LibTorch's load takes the file's tensors as they are, and the fused one-token pass sizes its
+// buffers from the config but writes by the weights' shapes (a crafted file corrupted the heap).
+// On a mismatch the module is put back as it was and the file is a UserError.
+void load_checked(torch::nn::Module& module, torch::serialize::InputArchive& part, const std::string& what) {
+  const auto expected = tensor_layout(module);
+  std::vector<torch::Tensor> before;
+  for (const auto& t : module.parameters()) before.push_back(t.detach().clone());
+  module.load(part);
+  const auto loaded = tensor_layout(module);
+  for (const auto& [name, layout] : expected) {
+    const auto found = loaded.find(name);
+    if (found != loaded.end() && found->second == layout) continue;
+    torch::NoGradGuard no_grad;
+    auto params = module.parameters();
+    for (size_t i = 0; i < params.size(); ++i) params[i].set_(before[i]);
+    fail(what, "tensor '" + name + "' is " +
+                   (found == loaded.end() ? std::string("missing") : c10::str(c10::IntArrayRef(found->second.first))) +
+                   " where the run's config.json makes it " + c10::str(c10::IntArrayRef(layout.first)) +
+                   " float: a corrupt or crafted checkpoint");
+  }
+}
+
+}  // namespace
+
 CheckpointInfo load_checkpoint(const std::string& path, const Config& config, const std::vector<NamedModule>& modules,
                                torch::optim::Optimizer* optimizer, bool restore_rng) {
   require_readable(path);
@@ -85,7 +125,7 @@ CheckpointInfo load_checkpoint(const std::string& path, const Config& config, co
         if (m.required) fail(path, "has no '" + m.name + "' weights");
         continue;
       }
-      m.module->load(part);
+      load_checked(*m.module, part, path + " '" + m.name + "'");
       info.loaded.push_back(m.name);
     }
     if (optimizer) {

@@ -102,17 +102,24 @@ void Batcher::loop() {
       else
         groups.push_back({std::move(job)});
     }
-    const auto start = std::chrono::steady_clock::now();
-    for (auto& group : groups) run_group(group);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      batches_ += int64_t(groups.size());
-      frames_ += int64_t(jobs.size());
-      busy_s_ += seconds;
-    }
-    for (auto& group : groups)
+    // Fairness: the cheapest groups (fewest Euler steps a frame) run first, and each group's
+    // replies go out as soon as it is done. So a frame of a light session waits for at most the
+    // batch already running when it came, then for no heavier group (docs/serving.md states the bound).
+    std::stable_sort(groups.begin(), groups.end(), [](const auto& a, const auto& b) {
+      return a[0].session->options().generate.steps < b[0].session->options().generate.steps;
+    });
+    for (auto& group : groups) {
+      const auto start = std::chrono::steady_clock::now();
+      run_group(group);
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        ++batches_;
+        frames_ += int64_t(group.size());
+        busy_s_ += seconds;
+      }
       for (auto& job : group) job.done(job.reaction, job.error);
+    }
   }
 }
 

@@ -159,6 +159,11 @@ torch::Tensor Reactor::push(const torch::Tensor& frame) {
   return push_batch({this}, frame.unsqueeze(0))[0];
 }
 
+int64_t Reactor::cache_bytes() const {
+  const auto& m = engine_->run().config.model;
+  return int64_t(2) * sampler_.steps * m.layers * 2 * (context_ + 1) * m.d_model * int64_t(sizeof(float));
+}
+
 bool Reactor::batches_with(const Reactor& other) const {
   return this == &other ||
          (engine_ == other.engine_ && sampler_.steps == other.sampler_.steps &&
@@ -174,6 +179,11 @@ torch::Tensor Reactor::push_batch(const std::vector<Reactor*>& sessions, const t
          "push_batch takes [S,56,3] for S = " + std::to_string(S) + " sessions, got " + c10::str(frames_in.sizes()));
   if (!torch::isfinite(frames_in).all().item<bool>()) fail("stream", "a frame has a NaN or infinite value");
   Reactor& first = *sessions[0];
+  for (int64_t s = 0; s < S; ++s)
+    for (int64_t o = 0; o < s; ++o)
+      if (sessions[s] == sessions[o])
+        fail("stream", "push_batch lists session " + std::to_string(o) + " again as session " + std::to_string(s) +
+                           ": a session takes one frame at a time");
   for (auto* r : sessions)
     if (!r->batches_with(first))
       fail("stream", "push_batch needs sessions of one engine with the same steps, direction and guidance");
@@ -198,10 +208,17 @@ torch::Tensor Reactor::push_batch(const std::vector<Reactor*>& sessions, const t
     for (auto* contexts : {&r->caches_, &r->incoming_})
       for (auto& layers : *contexts)
         for (auto& c : layers) used.emplace_back(&c, c.used);
-  torch::Tensor x, held;
+  torch::Tensor x, held, partner;
   std::vector<torch::Tensor> drawn;  // beta's noise of this frame [S,1,336] per step
   try {
     std::tie(x, held) = run_steps(sessions, x_start, drawn);  // [S,1,336], [S,N,336]
+    // [S,1,56,3]; a non-finite reaction (a frame far outside what the model saw) is not kept:
+    // its tokens would poison every later frame of the session.
+    partner = features_to_person(denormalise(x, run.stats).reshape({S, 1, kNumRows, 6}), clip_frame);
+    if (!torch::isfinite(partner).all().item<bool>() || !torch::isfinite(held).all().item<bool>())
+      fail("stream",
+           "the reaction to this frame is not finite (a frame far outside what the model saw?); "
+           "the session is as it was before it");
   } catch (...) {
     for (auto& [cache, n] : used) cache->used = n;
     throw;
@@ -212,7 +229,6 @@ torch::Tensor Reactor::push_batch(const std::vector<Reactor*>& sessions, const t
     sessions[s]->beta_noise_.clear();  // what the next frame's noise continues
     for (const auto& d : drawn) sessions[s]->beta_noise_.push_back(d.narrow(0, s, 1));
   }
-  auto partner = features_to_person(denormalise(x, run.stats).reshape({S, 1, kNumRows, 6}), clip_frame);  // [S,1,56,3]
   c10::InferenceMode outside(false);
   return partner.squeeze(1).to(torch::kCPU, torch::kFloat32, false, true);  // a copy: a normal tensor
 }

@@ -7,9 +7,11 @@
 #include "arflow/npz.h"
 #include "arflow/rotation.h"
 #include "files.h"
+#include "hdf5_probe.h"
 #include "test_helpers.h"
 
 using namespace arflow;
+using arflow::testing::expect_user_error;
 using arflow::testing::max_abs_diff;
 using arflow::testing::TempDir;
 using arflow::testing::turn_scene;
@@ -35,16 +37,6 @@ std::vector<Expected> byte_exact_fixtures() {
 }
 
 bool have_numpy() { return std::system("/usr/bin/python3 -c 'import numpy' >/dev/null 2>&1") == 0; }
-
-std::string expect_user_error(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const UserError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no UserError";
-  return "";
-}
 
 }  // namespace
 
@@ -125,6 +117,30 @@ TEST(Npy, BadFilesGiveUserErrorsNamingTheFile) {
             }).find("too large"),
             std::string::npos);
   EXPECT_EQ(parse_npy(with_shape("(0, 56, 6)"), "empty.npy").sizes(), (std::vector<int64_t>{0, 56, 6}));
+}
+
+// A version-2 header may be 4 GB. The header was matched with std::regex, which recursed once per
+// character: a 200 KB descr or shape overflowed the stack (a SEGV, not an error).
+TEST(Npy, HugeHeadersAreScannedWithoutRecursion) {
+  auto v2 = [](const std::string& dict) {  // magic, version 2.0, 4-byte length, the dict, 8 bytes of data
+    std::string header = dict;
+    header.append(63 - (12 + header.size()) % 64, ' ');
+    header += '\n';
+    std::string bytes = std::string("\x93NUMPY\x02\x00", 8);
+    for (int i = 0; i < 4; ++i) bytes += char((header.size() >> (8 * i)) & 0xff);
+    return bytes + header + std::string(8, '\0');
+  };
+  const std::string long_descr =
+      "{'descr': '<f4" + std::string(200000, 'x') + "', 'fortran_order': False, 'shape': (2,), }";
+  EXPECT_NE(expect_user_error([&] { parse_npy(v2(long_descr), "descr.npy"); }).find("unsupported dtype"),
+            std::string::npos);
+  std::string ones;
+  for (int i = 0; i < 100000; ++i) ones += "1, ";
+  const std::string long_shape = "{'descr': '<f4', 'fortran_order': False, 'shape': (" + ones + "), }";
+  EXPECT_NE(expect_user_error([&] { parse_npy(v2(long_shape), "shape.npy"); }).find("dimensions"), std::string::npos);
+  const std::string spaces =
+      "{'descr': '<f4', 'fortran_order': False, 'shape': (2," + std::string(200000, ' ') + "), }";
+  EXPECT_EQ(parse_npy(v2(spaces), "spaces.npy").sizes(), (std::vector<int64_t>{2}));
 }
 
 TEST(Npz, ReadsNumpySavezStoredAndCompressed) {
@@ -327,7 +343,15 @@ TEST(Dataset, BadFilesNameTheFileAndKey) {
     file.createAttribute("classes", H5::PredType::NATIVE_DOUBLE, H5::DataSpace(H5S_SCALAR))
         .write(H5::PredType::NATIVE_DOUBLE, &one);
   }
+  {  // chunked, created and never written: every chunk would read as the fill value (zeros)
+    H5::H5File file(dir / "chunked_unwritten.h5", H5F_ACC_TRUNC);
+    const hsize_t dims[3] = {4, kNumRows, 6}, chunk[3] = {2, kNumRows, 6};
+    H5::DSetCreatPropList chunked;
+    chunked.setChunk(3, chunk);
+    file.createDataSet("S001A050", H5::PredType::NATIVE_FLOAT, H5::DataSpace(3, dims), chunked);
+  }
   const std::vector<std::pair<std::string, std::string>> cases = {
+      {"chunked_unwritten.h5", "chunked_unwritten.h5[S001A050]: is chunked and some of its chunks were never written"},
       {"missing.h5", "missing.h5: cannot open"},
       {"text.h5", "text.h5: not an HDF5 file"},
       {"rank.h5", "rank.h5[S001A050]: rank 2, expected [T,56,6]"},
@@ -359,6 +383,24 @@ TEST(Dataset, BadFilesNameTheFileAndKey) {
   ASSERT_EQ(kept.sequences.size(), 1u);
   EXPECT_EQ(kept.sequences[0].key, "S001A051");
   EXPECT_THROW(read_dataset(dir / "rank.h5", Flavour::Auto, true), UserError);  // nothing left
+}
+
+// All sequences together are capped (each is capped alone too), --skip-bad or not, and the structure
+// read sees it before any motion is read. The cap is lowered here: the real one is 2M frames.
+TEST(Dataset, TheFileAsAWholeIsCapped) {
+  TempDir dir;
+  write_raw_h5(dir / "three.h5",
+               {{"S001A050", small_motion(4)}, {"S001A051", small_motion(4)}, {"S001A052", small_motion(4)}});
+  set_hdf5_total_frames_cap(10);
+  const auto what = expect_user_error([&] { read_dataset(dir / "three.h5"); });
+  const auto skipping = expect_user_error([&] { read_dataset(dir / "three.h5", Flavour::Auto, true); });
+  const auto structure = expect_user_error([&] { read_dataset_structure(dir / "three.h5"); });
+  set_hdf5_total_frames_cap(12);
+  const auto at_the_cap = read_dataset(dir / "three.h5").sequences.size();
+  set_hdf5_total_frames_cap(2000000);
+  for (const auto& w : {what, skipping, structure})
+    EXPECT_NE(w.find("three.h5: holds more than 10 frames in all (3 sequences read so far)"), std::string::npos) << w;
+  EXPECT_EQ(at_the_cap, 3u);
 }
 
 TEST(Loader, ClipsOffsetByTheActorsFirstFramePadAndMask) {

@@ -208,7 +208,8 @@ TEST(Bvh, OtherSkeletonsAndBrokenFilesAreUserErrorsNamingTheFile) {
   EXPECT_NE(
       message(replaced("Frame Time: 0.03333333", "Frame Time: 33.333")).find("Frame Time must be 0.0001 to 1 seconds"),
       std::string::npos);
-  EXPECT_NE(message(replaced("Frames: 3", "Frames: 2305843009213693952")).find("MOTION has"), std::string::npos);
+  EXPECT_NE(message(replaced("Frames: 3", "Frames: 2305843009213693952")).find("frames allowed"), std::string::npos);
+  EXPECT_NE(message(replaced("Frames: 3", "Frames: 4")).find("MOTION has"), std::string::npos);
   EXPECT_NE(message(replaced("Zrotation Xrotation Yrotation", "Zrotation Xrotation Zrotation")).find("listed twice"),
             std::string::npos);
   std::string deep = "HIERARCHY\nROOT pelvis\n{\nOFFSET 0 0 0\nCHANNELS 3 Xposition Yposition Zposition\n";

@@ -129,6 +129,32 @@ def test_reactor_push_frame_by_frame_equals_the_command_lines_stream(model, acto
     assert np.abs(both[:, 0] - got[:8]).max() <= 1e-4 and np.abs(both[:, 1] - got[:8]).max() <= 1e-4
 
 
+def test_a_reactor_used_from_two_threads_takes_turns_and_a_repeat_in_a_batch_is_refused(model, actor):
+    # The GIL is released while a frame runs: two threads pushing into one session raced on its
+    # caches. Each session now has a lock, so the pushes take turns: all frames are counted, every
+    # reply is finite, and the session goes on as one that got the same frames in some order.
+    r = model.reactor(seed=1)
+    replies, errors = [], []
+
+    def pusher(frames):
+        try:
+            for f in frames:
+                replies.append(r.push(f))
+        except Exception as e:  # noqa: BLE001 (the test reports whatever a race raises)
+            errors.append(e)
+    threads = [threading.Thread(target=pusher, args=(actor[k::2],)) for k in range(2)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert not errors, errors
+    assert r.frames == len(actor) and len(replies) == len(actor)
+    assert all(np.isfinite(x).all() for x in replies)
+    with pytest.raises(ValueError, match="again"):
+        arflow.Reactor.push_batch([r, r], np.stack([actor[0], actor[0]]))
+    assert r.frames == len(actor)
+
+
 def test_int8_weights_equal_the_command_lines_and_stay_near_fp32(model, actor):
     lines = "".join(json.dumps(frame.tolist()) + "\n" for frame in actor)
     out = cli("stream", "--model", SHIPPED, "--weights", "int8", "--seed", 4, stdin=lines.encode())

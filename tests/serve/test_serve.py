@@ -4,10 +4,12 @@ Environment: ARFLOW_BINARY (the arflow program), ARFLOW_SOURCE_DIR (for models/s
 Each server is started with --port 0 and read back from its first stderr line.
 """
 import asyncio
+import base64
 import json
 import math
 import os
 import re
+import resource
 import shutil
 import signal
 import socket
@@ -31,10 +33,10 @@ FRAMES = 40
 class Server:
     """`arflow serve --model MODEL --port 0 ARGS`, stopped with SIGTERM at the end."""
 
-    def __init__(self, *args):
+    def __init__(self, *args, preexec_fn=None):
         self.log = tempfile.TemporaryFile(mode="w+")
         self.process = subprocess.Popen([BINARY, "serve", "--model", MODEL, "--port", "0", *args],
-                                        stderr=subprocess.PIPE, text=True)
+                                        stderr=subprocess.PIPE, text=True, preexec_fn=preexec_fn)
         deadline = time.time() + 60
         self.lines = []
         while time.time() < deadline:
@@ -234,6 +236,20 @@ def test_a_client_that_drops_mid_stream_leaves_the_others_served(server, actors)
     assert server.health()["sessions"] == 0
 
 
+async def closing_one_frees_its_slot(s, a, b):
+    """With sessions a and b open at a cap: closing a lets a new session in, which is served."""
+    await a.close()
+    for _ in range(100):
+        if s.health()["sessions"] == 1:
+            break
+        await asyncio.sleep(0.05)
+    c = await websockets.connect(s.url())
+    await c.send(np.zeros(168, "<f4").tobytes())
+    assert len(await c.recv()) == 672
+    await b.close()
+    await c.close()
+
+
 def test_the_session_cap_refuses_the_next_and_frees_on_close():
     s = Server("--max-sessions", "2")
     try:
@@ -243,16 +259,7 @@ def test_the_session_cap_refuses_the_next_and_frees_on_close():
             code, reason, _ = await closed_with(s.url())
             assert (code, "max-sessions" in reason) == (1013, True), reason
             assert s.health()["sessions"] == 2
-            await a.close()
-            for _ in range(100):
-                if s.health()["sessions"] == 1:
-                    break
-                await asyncio.sleep(0.05)
-            c = await websockets.connect(s.url())
-            await c.send(np.zeros(168, "<f4").tobytes())
-            assert len(await c.recv()) == 672
-            await b.close()
-            await c.close()
+            await closing_one_frees_its_slot(s, a, b)
         run(go())
     finally:
         s.close()
@@ -352,3 +359,231 @@ def test_live_page_in_headless_chromium_shows_both_figures_moving(server):
     green = ((g > r + 50) & (g > b + 30)).sum()
     assert blue > 1500, f"the actor is not on screen ({blue} blue pixels)"
     assert green > 1500, f"the reactor is not on screen ({green} green pixels)"
+
+
+# ---------------------------------------------------------------- a hostile world (docs/serving.md, "Threat model")
+
+def raw(port, request, timeout=10):
+    """`request` bytes on a plain socket -> everything the server sends back until it closes."""
+    with socket.create_connection(("127.0.0.1", port), timeout=timeout) as c:
+        c.sendall(request)
+        c.shutdown(socket.SHUT_WR)
+        reply = b""
+        while chunk := c.recv(65536):
+            reply += chunk
+        return reply
+
+
+def status_of(reply):
+    """An HTTP reply's status code and its JSON body (which must be valid UTF-8 JSON)."""
+    head, _, body = reply.partition(b"\r\n\r\n")
+    return int(head.split(b" ")[1]), json.loads(body.decode("utf-8"))
+
+
+def get(port, path="/health", **headers):
+    headers.setdefault("Host", f"127.0.0.1:{port}")
+    lines = "".join(f"{k}: {v}\r\n" for k, v in headers.items())
+    return raw(port, f"GET {path} HTTP/1.1\r\n{lines}Connection: close\r\n\r\n".encode("latin-1"))
+
+
+def test_invalid_utf8_anywhere_is_answered_and_never_ends_the_server(server):
+    # One byte ended the server: nlohmann's dump threw on invalid UTF-8 and nothing caught it.
+    port = server.port
+    host = f"Host: 127.0.0.1:{port}\r\n".encode()
+    code, body = status_of(raw(port, b"GET /\xff HTTP/1.1\r\n" + host + b"\r\n"))
+    assert code == 404 and "no such page" in body["error"]
+    code, body = status_of(raw(port, b"GET /\xc3\x28?\xff=\xfe HTTP/1.1\r\n" + host + b"\r\n"))
+    assert code == 404
+    code, body = status_of(raw(port, b"GET /health HTTP/1.1\r\nHost: \xff\xfe\r\n\r\n"))
+    assert code == 403 and "Host" in body["error"]
+    status, body = server.http("/bvh", data=b"HIERARCHY\nROOT \xff\xfe\n{\nOFFSET 0 0 0\nCHANNELS 1 \xff\n")
+    assert status == 400 and "error" in json.loads(body.decode("utf-8"))
+    for query in ["%FF=1", "steps=%FF", "guidance=%C3%28"]:  # the session's options: refused, reason valid UTF-8
+        code, reason, messages = run(closed_with(server.url(query)))
+        assert code == 1008, query
+        json.loads(messages[0])
+    assert server.process.poll() is None
+    assert server.health()["sessions"] == 0
+
+
+def test_origin_and_host_are_checked_on_every_request_and_upgrade(server):
+    port = server.port
+    assert status_of(get(port))[0] == 200
+    assert status_of(get(port, Origin=f"http://127.0.0.1:{port}"))[0] == 200  # its own page
+    assert status_of(get(port, Host=f"localhost:{port}"))[0] == 200
+    code, body = status_of(get(port, Origin="http://evil.example"))
+    assert code == 403 and "--allow-origin" in body["error"]
+    code, body = status_of(get(port, Host=f"evil.example:{port}"))  # DNS rebinding: a page's name, our address
+    assert code == 403 and "--allow-host" in body["error"]
+    assert status_of(get(port, "/", Origin="null"))[0] == 403  # a file:// page
+
+    async def upgrade(origin):
+        try:
+            async with websockets.connect(server.url(), origin=origin) as ws:
+                await ws.send(np.zeros(168, "<f4").tobytes())
+                return len(await ws.recv())
+        except websockets.InvalidStatusCode as e:
+            return e.status_code
+    assert run(upgrade(f"http://127.0.0.1:{port}")) == 672
+    assert run(upgrade("http://evil.example")) == 403
+    s = Server("--allow-origin", "http://evil.example", "--allow-host", "evil.example")
+    try:
+        assert status_of(get(s.port, Origin="http://evil.example", Host=f"evil.example:{s.port}"))[0] == 200
+        assert status_of(get(s.port, Origin="http://other.example"))[0] == 403
+    finally:
+        s.close()
+
+
+def test_a_sessions_steps_and_memory_are_capped():
+    # small: a default session's caches are 2 x 5 steps x 4 layers x 2 x 61 tokens x 192 floats = 3.6 MiB
+    s = Server("--max-steps", "8", "--session-memory-mb", "8", "--memory-mb", "8")
+    try:
+        async def go():
+            code, reason, _ = await closed_with(s.url("steps=9"))
+            assert code == 1008 and "max-steps" in reason, reason
+            code, reason, _ = await closed_with(s.url("context=1000"))  # 61 MiB of caches
+            assert code == 1008 and "session-memory-mb" in reason, reason
+            a = await websockets.connect(s.url())
+            b = await websockets.connect(s.url("steps=5"))
+            code, reason, _ = await closed_with(s.url())  # 3 x 3.6 MiB > 8
+            assert code == 1013 and "memory-mb" in reason, reason
+            await closing_one_frees_its_slot(s, a, b)
+        run(go())
+    finally:
+        s.close()
+
+
+def test_bvh_bodies_and_frames_are_capped(actors):
+    s = Server("--max-bvh-frames", "10", "--max-bvh-bytes", "300000")
+    try:
+        with tempfile.TemporaryDirectory() as d:
+            np.save(os.path.join(d, "actor.npy"), actors[4])
+            subprocess.run([BINARY, "export", "--motion", os.path.join(d, "actor.npy"), "--format", "bvh", "--out",
+                            os.path.join(d, "actor.bvh")], check=True, capture_output=True)
+            with open(os.path.join(d, "actor.bvh"), "rb") as f:
+                text = f.read()
+        assert len(text) < 300000
+        status, body = s.http("/bvh", data=text)  # 40 frames
+        assert status == 400 and "10 frames allowed" in json.loads(body)["error"]
+        status, body = s.http("/bvh", data=b"0" * 300001)
+        assert status == 413
+        # the frame count is checked before any value is read: a claim of a billion frames costs nothing
+        huge = text.replace(b"Frames: 40", b"Frames: 1000000000")
+        assert s.http("/bvh", data=huge)[0] == 400
+        code, _ = status_of(raw(s.port, b"POST /health HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Length: 100000\r\n\r\n"))
+        assert code == 413  # only /bvh takes a large body
+        assert s.health()["sessions"] == 0
+    finally:
+        s.close()
+
+
+def ws_connect_raw(port, receive_buffer):
+    """A WebSocket handshake by hand on a socket with a small receive buffer -> the socket."""
+    c = socket.socket()
+    c.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, receive_buffer)
+    c.settimeout(30)
+    c.connect(("127.0.0.1", port))
+    key = base64.b64encode(os.urandom(16)).decode()
+    c.sendall(f"GET /stream HTTP/1.1\r\nHost: 127.0.0.1:{port}\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n"
+              f"Sec-WebSocket-Key: {key}\r\nSec-WebSocket-Version: 13\r\n\r\n".encode())
+    head = b""
+    while b"\r\n\r\n" not in head:
+        head += c.recv(1)
+    assert b" 101 " in head, head
+    return c
+
+
+def ws_message(payload, opcode):
+    """One masked client frame (RFC 6455 5.2)."""
+    mask = os.urandom(4)
+    n = len(payload)
+    head = bytes([0x80 | opcode]) + (bytes([0x80 | n]) if n < 126 else bytes([0x80 | 126]) + n.to_bytes(2, "big"))
+    return head + mask + bytes(b ^ mask[i % 4] for i, b in enumerate(payload))
+
+
+def test_a_client_that_never_reads_is_closed_after_the_write_timeout(actors):
+    # Its window fills, the server's write waits for ever, and the session was never freed.
+    s = Server("--write-timeout", "1")
+    try:
+        c = ws_connect_raw(s.port, 4096)
+        c.settimeout(5)
+        frame = ws_message(json.dumps(actors[0][0].tolist()).encode(), 1)  # text: 3-4 KB replies
+        try:  # 3000 replies are 8-10 MB: more than the kernel's send buffer (4 MB at most) can hold
+            for _ in range(3000):
+                c.sendall(frame)
+        except OSError:
+            pass  # the server closed it, or stopped reading, while we sent
+        deadline = time.time() + 20
+        while s.health()["sessions"] and time.time() < deadline:
+            time.sleep(0.1)
+        assert s.health()["sessions"] == 0
+        c.close()
+    finally:
+        s.close()
+
+
+def test_http_connections_are_capped_and_accept_backs_off_without_file_descriptors():
+    s = Server("--max-connections", "4")
+    try:
+        idle = [socket.create_connection(("127.0.0.1", s.port)) for _ in range(4)]
+        time.sleep(0.3)
+        with socket.create_connection(("127.0.0.1", s.port), timeout=5) as extra:
+            assert extra.recv(1) == b""  # closed unread
+        for c in idle:
+            c.close()
+        time.sleep(0.3)
+        assert s.health()["sessions"] == 0
+    finally:
+        s.close()
+    # Out of descriptors, accept() fails at once, every time: it was retried at once, a busy loop.
+    probe = Server()
+    used = len(os.listdir(f"/proc/{probe.process.pid}/fd"))
+    probe.close()
+    limit = used + 12
+
+    def few_files():
+        resource.setrlimit(resource.RLIMIT_NOFILE, (limit, limit))
+    s = Server(preexec_fn=few_files)
+    try:
+        held = [socket.create_connection(("127.0.0.1", s.port)) for _ in range(40)]
+        time.sleep(0.5)
+
+        def cpu_seconds():
+            with open(f"/proc/{s.process.pid}/stat") as f:
+                fields = f.read().rsplit(")", 1)[1].split()
+            return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+        before = cpu_seconds()
+        time.sleep(2)
+        spent = cpu_seconds() - before
+        assert spent < 0.5, f"{spent:.2f} s of CPU in 2 s idle: accept() spins on EMFILE"
+        for c in held:
+            c.close()
+        deadline = time.time() + 40  # the connections it did accept end at the HTTP timeout at the latest
+        while time.time() < deadline:
+            try:
+                if s.health()["sessions"] == 0:
+                    break
+            except (OSError, AssertionError):
+                time.sleep(0.2)
+        assert s.health()["sessions"] == 0
+    finally:
+        s.close()
+
+
+def test_sigterm_while_the_model_loads_stops_it_cleanly():
+    p = subprocess.Popen([BINARY, "serve", "--model", MODEL, "--port", "0"], stderr=subprocess.PIPE, text=True)
+    try:
+        deadline = time.time() + 60
+        while time.time() < deadline:  # SIGTERM caught (SigCgt bit 15), then sent
+            with open(f"/proc/{p.pid}/status") as f:
+                caught = int(re.search(r"SigCgt:\s*([0-9a-f]+)", f.read()).group(1), 16)
+            if caught & (1 << (signal.SIGTERM - 1)):
+                break
+            time.sleep(0.001)
+        p.send_signal(signal.SIGTERM)
+        err = p.communicate(timeout=60)[1]
+        assert p.returncode == 0, err
+        assert "on http://" not in err and "stopped before serving" in err, err
+    finally:
+        if p.poll() is None:
+            p.kill()

@@ -16,6 +16,7 @@
 #include "test_helpers.h"
 
 using namespace arflow;
+using arflow::testing::expect_user_error;
 using arflow::testing::max_abs_diff;
 using arflow::testing::motion_diff;
 using arflow::testing::moving_person;
@@ -419,6 +420,39 @@ TEST(Stream, RefusesWhatItCannotDoAndBadFramesLeaveTheSessionUnchanged) {
     out.push_back(r.push(actor[h]));
   }
   EXPECT_LT(motion_diff(torch::stack(out), offline(engine->run(), actor, GenerateOptions{})), 1e-4);
+}
+
+// A session listed twice in one batch would run its frame twice against the same caches; a frame
+// so far out that the reaction overflows would leave its non-finite tokens in the caches for every
+// later frame (the server sent them as invalid JSON). Both are errors that change no session.
+TEST(Stream, PushBatchRefusesARepeatAndKeepsNoNonFiniteReaction) {
+  auto engine = std::make_shared<StreamEngine>(tiny_run());
+  auto actor = moving_person(4, 21);
+  Reactor r(engine, with(GenerateOptions{})), other(engine, with(GenerateOptions{}));
+  r.push(actor[0]);
+  EXPECT_NE(expect_user_error([&] {
+              Reactor::push_batch({&r, &r}, torch::stack({actor[1], actor[1]}));
+            }).find("again"),
+            std::string::npos);
+  EXPECT_EQ(r.frames(), 1);
+  auto far = actor[1].clone();
+  far[kTranslationRow].fill_(3e38f);  // finite float32, far past anything the model saw
+  std::string what;
+  try {
+    auto reply = r.push(far);
+    EXPECT_TRUE(torch::isfinite(reply).all().item<bool>()) << "a non-finite reaction was returned";
+  } catch (const UserError& e) {
+    what = e.what();
+  }
+  EXPECT_NE(what.find("not finite"), std::string::npos) << what;
+  EXPECT_EQ(r.frames(), 1);
+  // The session goes on as if the far frame had never come.
+  std::vector<torch::Tensor> out = {other.push(actor[0])};
+  for (int64_t h = 1; h < 4; ++h) {
+    auto mine = r.push(actor[h]);
+    out.push_back(other.push(actor[h]));
+    EXPECT_LT(max_abs_diff(mine, out.back()), 1e-5) << "frame " << h;
+  }
 }
 
 TEST(StreamFrames, JsonNestedAndFlatAndRoundTrip) {

@@ -22,6 +22,7 @@
 #include "test_helpers.h"
 
 using namespace arflow;
+using arflow::testing::expect_user_error;
 using arflow::testing::max_abs_diff;
 using arflow::testing::TempDir;
 
@@ -261,6 +262,41 @@ std::pair<ARFlowNet, int64_t> run_weights(const std::string& dir) {
   ARFlowNet net(c.model);
   auto info = load_checkpoint(dir + "/model.pt", c, {{"ema", net.ptr().get()}}, nullptr, false);
   return {net, info.step};
+}
+
+// LibTorch's Module::load takes each tensor as the file has it, shape and dtype; the fused one-token
+// pass sizes its buffers by the config and wrote past them for a crafted model.pt (a heap overflow).
+// Now every tensor is checked against the config's model, and a mismatch changes nothing. (A float64
+// tensor of the right shape is read into the float32 parameter: that one is safe.)
+TEST(Checkpoint, TensorsOfAnotherShapeThanTheConfigsAreRefused) {
+  TempDir dir;
+  const Config c = config_preset("tiny");
+  torch::manual_seed(3);
+  ARFlowNet net(c.model);
+  const FeatureStats stats{torch::zeros({kFeatureDim}), torch::ones({kFeatureDim})};
+  save_checkpoint(dir / "good.pt", c, {{"model", net.ptr().get()}}, nullptr, stats, 1);
+  auto params = net->named_parameters();
+  const std::string name = params.keys()[params.size() / 2];
+  const auto shape = params[name].sizes().vec();
+  {
+    torch::NoGradGuard no_grad;
+    params[name].set_(torch::zeros({2, 3}));
+    save_checkpoint(dir / "shape.pt", c, {{"model", net.ptr().get()}}, nullptr, stats, 1);
+    params[name].set_(torch::zeros({shape[0] + 1}));
+    save_checkpoint(dir / "length.pt", c, {{"model", net.ptr().get()}}, nullptr, stats, 1);
+  }
+  ARFlowNet fresh(c.model);
+  load_checkpoint(dir / "good.pt", c, {{"model", fresh.ptr().get()}}, nullptr, false);
+  const auto kept = fresh->named_parameters()[name].clone();
+  for (const std::string file : {"shape.pt", "length.pt"}) {
+    const auto what = expect_user_error([&] {
+      load_checkpoint(dir / file, c, {{"model", fresh.ptr().get()}}, nullptr, false);
+    });
+    EXPECT_NE(what.find("tensor '" + name + "'"), std::string::npos) << file << ": " << what;
+    EXPECT_NE(what.find("where the run's config.json makes it"), std::string::npos) << what;
+    EXPECT_EQ(fresh->named_parameters()[name].sizes().vec(), shape) << file;
+    EXPECT_TRUE(torch::equal(fresh->named_parameters()[name], kept)) << file << ": the module was changed";
+  }
 }
 
 TEST(Training, ResumeContinuesExactlyAndCheckpointsAreChecked) {

@@ -25,9 +25,11 @@ namespace {
 struct ServeFlags : SessionFlags {
   std::string host = "127.0.0.1";
   std::vector<std::string> actors;
-  int port = 8080, max_sessions = 64;
-  int64_t max_message_bytes = 64 * 1024;
-  double idle_timeout_s = 60;
+  int port = 8080, max_sessions = 64, max_steps = 20, max_connections = 128;
+  int64_t max_message_bytes = 64 * 1024, max_bvh_bytes = 32 << 20, max_bvh_frames = 20000;
+  int64_t session_memory_mb = 256, memory_mb = 4096;
+  double idle_timeout_s = 60, write_timeout_s = 10;
+  std::vector<std::string> allow_origins, allow_hosts;
 };
 
 // The page's actors: the known person of each --actors file, else one synthetic benchmark scene of
@@ -56,12 +58,23 @@ std::vector<LiveActor> page_actors(const ServeFlags& f, const Skeleton& skeleton
 bool loopback(const std::string& host) { return host == "127.0.0.1" || host == "::1" || host == "localhost"; }
 
 void run_serve(const ServeFlags& f) {
+  hold_stop_signals();  // Ctrl-C or SIGTERM while the model loads: stop, not die
   ServeOptions o;
   o.host = f.host == "localhost" ? "127.0.0.1" : f.host;
   o.port = f.port;
   o.max_sessions = f.max_sessions;
   o.max_message_bytes = f.max_message_bytes;
+  o.max_bvh_bytes = f.max_bvh_bytes;
+  o.max_bvh_frames = f.max_bvh_frames;
   o.idle_timeout_s = f.idle_timeout_s;
+  o.write_timeout_s = f.write_timeout_s;
+  o.max_steps = f.max_steps;
+  o.session_memory_bytes = f.session_memory_mb << 20;
+  o.memory_bytes = f.memory_mb << 20;
+  o.max_connections = f.max_connections;
+  o.allow_origins = f.allow_origins;
+  o.allow_hosts = f.allow_hosts;
+  o.log = [](const std::string& line) { std::cerr << "arflow: serve: " << line << std::endl; };
   o.model = f.model;
   auto engine = load_session_engine(f, o.session);
   o.skeleton = o.session.generate.skeleton;
@@ -72,6 +85,10 @@ void run_serve(const ServeFlags& f) {
   page.beta = o.session.generate.guidance.beta;
   o.page = live_page_html(page_actors(f, o.skeleton), o.skeleton, page);
   Server server(engine, o);
+  if (stop_signal_held()) {
+    std::cerr << "arflow: stopped before serving (a signal came while the model loaded)\n";
+    return;
+  }
   if (!loopback(o.host))
     std::cerr << "arflow: warning: --host " << o.host
               << " serves every network this address reaches, with no authentication and no encryption "
@@ -89,6 +106,12 @@ void run_serve(const ServeFlags& f) {
 }
 #endif
 
+// A numeric flag with its range, its default shown in --help.
+template <class T, class Bound>
+void add_bounded(CLI::App* sub, const std::string& flag, T& value, const std::string& help, Bound lo, Bound hi) {
+  sub->add_option(flag, value, help)->check(CLI::Range(lo, hi))->capture_default_str();
+}
+
 }  // namespace
 
 void register_serve_commands(CLI::App& app, Commands& commands) {
@@ -102,27 +125,55 @@ void register_serve_commands(CLI::App& app, Commands& commands) {
       "optional over this command's flags. Each message is one frame of the known person: text as a line of arflow "
       "stream --format jsonl, or binary as 168 little-endian float32; the reply is the partner's frame in the same "
       "form, or {\"error\": ...} for a bad frame (the session goes on). A bad parameter closes the connection with "
-      "code 1008 and the reason; a full server with 1013; a message over --max-message-bytes with 1009.");
+      "code 1008 and the reason; a full server with 1013; a message over --max-message-bytes with 1009. "
+      "A request from a page of another origin, or naming another host, gets 403 (--allow-origin, --allow-host); "
+      "the caps and what each defends are in docs/serving.md (Threat model).");
   sub->add_option("--model", f->model, "run folder written by arflow train (an online model)")->required();
   sub->add_option("--host", f->host,
                   "address to listen on: 127.0.0.1 (this machine only), ::1, or e.g. 0.0.0.0 = every interface, "
                   "which anyone who can reach the machine may use (no authentication, no TLS)")
       ->capture_default_str();
-  sub->add_option("--port", f->port, "TCP port (0 = a free one, printed on stderr)")
-      ->check(CLI::Range(0, 65535))
-      ->capture_default_str();
-  sub->add_option("--max-sessions", f->max_sessions,
-                  "WebSocket sessions open at once; the next connection is closed with 1013 (try again later)")
-      ->check(CLI::Range(1, 100000))
-      ->capture_default_str();
-  sub->add_option("--max-message-bytes", f->max_message_bytes,
-                  "the largest WebSocket message; a bigger one closes its session with 1009 (a JSON frame is about "
-                  "2-4 KB, a binary one 672 bytes)")
-      ->check(CLI::Range(int64_t(672), int64_t(1) << 30))
-      ->capture_default_str();
+  add_bounded(sub, "--port", f->port, "TCP port (0 = a free one, printed on stderr)", 0, 65535);
+  add_bounded(sub, "--max-sessions", f->max_sessions,
+              "WebSocket sessions open at once; the next connection is closed with 1013 (try again later)", 1, 100000);
+  add_bounded(sub, "--max-message-bytes", f->max_message_bytes,
+              "the largest WebSocket message; a bigger one closes its session with 1009 (a JSON frame is about "
+              "2-4 KB, a binary one 672 bytes)",
+              int64_t(672), int64_t(1) << 30);
   sub->add_option("--idle-timeout", f->idle_timeout_s, "seconds a session may send nothing before the server closes it")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  sub->add_option("--write-timeout", f->write_timeout_s,
+                  "seconds a reply may wait for a client that does not read it before the server closes the connection")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  add_bounded(sub, "--max-steps", f->max_steps,
+              "the most Euler steps a session may ask for (?steps=): each step is one pass of the network per "
+              "frame on the one compute thread; more is refused with 1008",
+              1, 1000);
+  add_bounded(sub, "--session-memory-mb", f->session_memory_mb,
+              "the most MiB of key/value caches one session may need (steps x context, docs/serving.md); more is "
+              "refused with 1008",
+              int64_t(1), int64_t(1) << 20);
+  add_bounded(sub, "--memory-mb", f->memory_mb,
+              "the most MiB of key/value caches all sessions together may need; a session past it is refused with "
+              "1013 (try again later)",
+              int64_t(1), int64_t(1) << 24);
+  add_bounded(sub, "--max-bvh-bytes", f->max_bvh_bytes, "the largest POST /bvh body (HTTP 413 above)", int64_t(1),
+              int64_t(1) << 30);
+  add_bounded(sub, "--max-bvh-frames", f->max_bvh_frames,
+              "the most frames a POST /bvh file may declare (HTTP 400 above; 20000 is 11 minutes at 30 fps)",
+              int64_t(1), int64_t(1) << 24);
+  add_bounded(sub, "--max-connections", f->max_connections,
+              "HTTP connections open at once (WebSocket sessions are counted by --max-sessions); more are "
+              "closed unread",
+              1, 100000);
+  sub->add_option("--allow-origin", f->allow_origins,
+                  "web origins (e.g. http://localhost:3000) whose pages may use this server, besides its own page "
+                  "and programs that send no Origin; * allows any page on the web. Others get 403");
+  sub->add_option("--allow-host", f->allow_hosts,
+                  "Host header names this server answers to (defends against DNS rebinding); default: localhost, "
+                  "127.0.0.1 and [::1] when --host is a loopback address, any name otherwise; * allows any");
   sub->add_option("--actors", f->actors,
                   "motion files whose known person the live page offers (default: one synthetic benchmark scene of "
                   "each class)");

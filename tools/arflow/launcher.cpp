@@ -75,6 +75,7 @@ pid_t start_worker(const std::string& exe, std::vector<std::string> arguments,
     execve(exe.c_str(), args.data(), envp.data());
     _exit(127);
   }
+  setpgid(pid, pid);  // here too: the group exists before the launcher may signal it
   return pid;
 }
 
@@ -140,13 +141,25 @@ int launch_workers(int nproc, const std::vector<std::string>& arguments, const D
   const auto grace = std::chrono::milliseconds(static_cast<int64_t>(std::min(options.timeout_s, 10.0) * 1000));
   // After Ctrl-C, how long the others have to finish their step and save (a hung one is killed).
   const auto save_deadline = grace + std::chrono::milliseconds(static_cast<int64_t>(options.timeout_s * 1000));
+  // Each worker leads its own process group (setpgid in the child, and here, whichever runs first):
+  // a signal goes to the group, so whatever a worker started stops with it.
   auto signal_all = [&](int sig) {
     for (int r = 0; r < nproc; ++r)
-      if (running[r]) kill(pids[r], sig);
+      if (running[r] && kill(-pids[r], sig) != 0) kill(pids[r], sig);
+  };
+  // Reaps our own workers only: waitpid(-1) would also reap children that the process (a Python
+  // host, a test harness) started itself and waits for.
+  auto reap_one = [&](int& status) -> pid_t {
+    for (int r = 0; r < nproc; ++r)
+      if (running[r]) {
+        const pid_t pid = waitpid(pids[r], &status, WNOHANG);
+        if (pid > 0) return pid;
+      }
+    return 0;
   };
   while (alive > 0) {
     int status = 0;
-    const pid_t pid = waitpid(-1, &status, WNOHANG);
+    const pid_t pid = reap_one(status);
     if (pid > 0) {
       const int r = static_cast<int>(std::find(pids.begin(), pids.end(), pid) - pids.begin());
       if (r >= nproc) continue;

@@ -14,6 +14,7 @@
 // point as ours do (within 30 degrees) and whose bone lengths are ours in metres or in centimetres
 // (detected, scaled). Root world position = root OFFSET + position channels (as three.js's
 // BVHLoader reads it). Anything else is a UserError naming the file (and the line or joint).
+#include <cstdint>
 #include <string>
 
 #include <torch/torch.h>
@@ -39,9 +40,16 @@ struct BvhMotion {
   torch::Tensor person;  // [T,56,3] float32, ReGenNet layout (translation relative to `skeleton`)
   double frame_time_s;   // the file's Frame Time
 };
+// The most frames a BVH may declare unless the caller says otherwise: 200,000 frames (28 minutes at
+// 120 Hz). The values are read into [T, channels] float64 (SMPL-X's 333 channels: 2.7 KB a frame),
+// so the cap bounds what a file's `Frames:` line can make us allocate (about 530 MB).
+constexpr int64_t kMaxBvhFrames = 200000;
 // Parses BVH text (`where` names it in messages); the translation row is the root's world position
-// minus `skeleton`'s rest pelvis, as SMPL-X's transl.
-BvhMotion parse_bvh(const std::string& text, const std::string& where, const Skeleton& skeleton);
-BvhMotion read_bvh(const std::string& path, const Skeleton& skeleton);
+// minus `skeleton`'s rest pelvis, as SMPL-X's transl. A file declaring more than max_frames frames
+// is a UserError before anything is allocated for them. Memory: the values, never a copy of the
+// text's tokens; no recursion deeper than the hierarchy's 64-joint limit.
+BvhMotion parse_bvh(const std::string& text, const std::string& where, const Skeleton& skeleton,
+                    int64_t max_frames = kMaxBvhFrames);
+BvhMotion read_bvh(const std::string& path, const Skeleton& skeleton, int64_t max_frames = kMaxBvhFrames);
 
 }  // namespace arflow

@@ -80,7 +80,9 @@ class Reactor {
   // non-finite value (the session is unchanged then).
   torch::Tensor push(const torch::Tensor& frame);
   // One frame for each session at once (linear layers on all of them together): frames [S,56,3]
-  // -> [S,56,3]. The sessions share one engine and the same steps, direction and guidance.
+  // -> [S,56,3]. The sessions share one engine and the same steps, direction and guidance, and
+  // each is listed once. A reaction that comes out non-finite is an error ("stream: ...") and
+  // keeps no token of the frame in any session.
   static torch::Tensor push_batch(const std::vector<Reactor*>& sessions, const torch::Tensor& frames);
   // Whether push_batch takes this session and `other` together: one engine, the same steps,
   // direction and guidance (contexts, fades, seeds and frame counts may differ).
@@ -92,6 +94,9 @@ class Reactor {
   int64_t context() const { return context_; }
   int64_t fade() const { return fade_; }  // options().fade, at most context/2 - 1
   const StreamOptions& options() const { return options_; }
+  // The bytes its key/value caches reach once the context is full and the next one is warm beside
+  // it: 2 contexts x steps x layers x 2 (keys, values) x (context + 1 tokens) x d_model floats.
+  int64_t cache_bytes() const;
 
  private:
   struct FrameRows;
