@@ -23,10 +23,19 @@ option(ARFLOW_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ARFLOW_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(ARFLOW_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer (gcc or clang; make test-asan)" OFF)
 
+option(ARFLOW_TSAN "Build everything with ThreadSanitizer (make test-tsan: the server's and the streaming engine's threads)" OFF)
+
 if(ARFLOW_SANITIZE)
   set(ARFLOW_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_compile_options(${ARFLOW_SANITIZE_FLAGS})
   add_link_options(${ARFLOW_SANITIZE_FLAGS})
+endif()
+if(ARFLOW_TSAN)
+  if(ARFLOW_SANITIZE)
+    message(FATAL_ERROR "ARFLOW_TSAN and ARFLOW_SANITIZE cannot be combined (ThreadSanitizer excludes ASan)")
+  endif()
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 find_program(CCACHE_PROGRAM ccache)
@@ -84,7 +93,7 @@ arflow_layer(motion common src/motion/rotation.cpp src/motion/skeleton.cpp src/m
 arflow_layer(data motion src/data/npy.cpp src/data/npz.cpp src/data/dataset.cpp src/data/loader.cpp
              src/data/role_annotation.cpp)
 arflow_layer(physics data src/physics/body.cpp src/physics/physics.cpp)
-arflow_layer(io physics src/io/render.cpp src/io/gif.cpp src/io/viewer.cpp src/io/bvh.cpp src/io/motion_file.cpp
+arflow_layer(io physics src/io/render.cpp src/io/gif.cpp src/io/viewer.cpp src/io/bvh.cpp src/io/retarget.cpp src/io/motion_file.cpp
              ${CMAKE_CURRENT_BINARY_DIR}/generated/viewer_bundle.cpp)
 arflow_layer(run io src/run/config.cpp src/run/checkpoint.cpp)
 arflow_layer(model run src/model/decoder.cpp src/model/baseline.cpp src/model/stgcn.cpp src/model/row_ops.cpp

@@ -1,9 +1,9 @@
-# arflow: make demo | make test | make build | make bench | make fuzz | make test-asan | make web | make format   (see README.md)
+# arflow: make demo | make test | make build | make bench | make fuzz | make test-asan | make test-tsan | make web | make format   (see README.md)
 BUILD_DIR ?= build
 JOBS ?= 2
 CMAKE_FLAGS ?=
 
-.PHONY: deps configure build test test-asan demo bench fuzz web format check-format clean
+.PHONY: deps configure build test test-asan test-tsan demo bench fuzz web format check-format clean
 FUZZ_SECONDS ?= 60
 
 deps:
@@ -49,6 +49,20 @@ test-asan: deps
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/fuzz/lsan.supp:print_suppressions=0 \
 	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  ctest --output-on-failure --no-tests=error -j $(JOBS)
+
+# The tests of the threads that share a session, a model or a server (the server's network, compute
+# and parser threads; the streaming engine's batches; 16 concurrent pipes) with ThreadSanitizer (gcc), in
+# its own build folder. LibTorch is not instrumented: one intra-op thread (OMP_NUM_THREADS=1), so
+# its own pool makes no reports that are not ours. The Python module is not built (a TSan module needs
+# libtsan preloaded into python3); the serve tests drive the instrumented binary. docs/reliability.md
+# has the record.
+TSAN_DIR ?= build-tsan
+test-tsan: deps
+	@cmake -S . -B $(TSAN_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DARFLOW_BUILD_BENCH=OFF -DARFLOW_TEST_TIMEOUT=900 \
+	  -DARFLOW_TSAN=ON -DARFLOW_WITH_PYTHON=OFF > /dev/null
+	@cmake --build $(TSAN_DIR) -j $(JOBS) --target arflow_cli test_stream
+	cd $(TSAN_DIR) && TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 OMP_NUM_THREADS=1 \
+	  ctest --output-on-failure --no-tests=error -j $(JOBS) -R "^(Serve\.|Stream\.PushBatch|Cli\.SixteenConcurrent)"
 
 # Rebuild the viewer bundle (web/dist/viewer.bundle.js, checked in) after editing web/src/.
 web: deps

@@ -21,6 +21,7 @@ import socket
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 
 import h5py
@@ -31,15 +32,18 @@ FPS = 30.0
 
 
 def start_server(binary, model, log):
+    """-> the process and its port; its standard error is read into `log` (a list of lines) from
+    then on, so that a server that logs a lot never blocks on a full pipe."""
     process = subprocess.Popen([binary, "--threads", "1", "serve", "--model", model, "--port", "0"],
                                stderr=subprocess.PIPE, text=True)
     while True:
         line = process.stderr.readline()
         if not line:
             sys.exit("arflow serve ended before serving")
-        log.write(line)
+        log.append(line)
         found = re.search(r"on http://127\.0\.0\.1:(\d+)/", line)
         if found:
+            threading.Thread(target=lambda: log.extend(process.stderr), daemon=True).start()
             return process, int(found.group(1))
 
 
@@ -191,6 +195,22 @@ async def soak(args, port, process):
     return rtts, errors, rss, dict(counts)
 
 
+def table(record):
+    """The record as docs/serving.md's table: the well-behaved sessions, then what the hostile clients did."""
+    rss = record["rss_mib"]
+    rows = [f"Model `{record['model']}`, {record['date']}, {record['seconds']:.0f} s, one LibTorch thread, the clients "
+            "on the same 2 cores (bench/serve_hostile_soak.py; data: docs/data/serve_hostile_soak.json).", "",
+            "| well-behaved sessions | frames | p50 ms | p99 ms | max ms | errors | RSS MiB (first, last, max) "
+            "| server alive | exit after SIGTERM |",
+            "|---|---|---|---|---|---|---|---|---|",
+            f"| {record['sessions']} at 30 fps | {record['frames']:,} | {record['p50_ms']} | {record['p99_ms']} | "
+            f"{record['max_ms']} | {record['session_errors']} | {rss[0]:.0f}, {rss[-1]:.0f}, {max(rss):.0f} | "
+            f"{'yes' if record['server_alive'] else 'NO'} | {record['exit_code_after_sigterm']} |", "",
+            "| hostile client | attempts |", "|---|---|"]
+    rows += [f"| {kind} | {count:,} |" for kind, count in sorted(record["hostile"].items())]
+    return "\n".join(rows)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--binary", default="build/arflow", help="the arflow program")
@@ -198,14 +218,20 @@ def main():
     parser.add_argument("--seconds", type=float, default=600, help="how long the soak runs (the record: 600)")
     parser.add_argument("--seed", type=int, default=1, help="the hostile clients' random seed")
     parser.add_argument("--out", help="write the record here as JSON")
+    parser.add_argument("--table", metavar="RECORD.json",
+                        help="print the markdown table of a committed record (docs/serving.md's) and run nothing")
     args = parser.parse_args()
-    log = tempfile.TemporaryFile(mode="w+")
+    if args.table:
+        with open(args.table) as f:
+            print(table(json.load(f)))
+        return 0
+    log = []
     process, port = start_server(args.binary, args.model, log)
     rtts, errors, rss, counts = asyncio.run(soak(args, port, process))
     alive = process.poll() is None
     process.terminate()
-    _, tail = process.communicate(timeout=30)
-    logged = tail.count("arflow: serve:")
+    process.wait(timeout=30)
+    logged = sum("arflow: serve:" in line for line in log)
     record = {
         "date": time.strftime("%Y-%m-%d"), "seconds": args.seconds, "model": args.model, "sessions": 8,
         "frames": len(rtts), "p50_ms": round(percentile(rtts, 50), 2), "p99_ms": round(percentile(rtts, 99), 2),
@@ -217,11 +243,7 @@ def main():
         with open(args.out, "w") as f:
             json.dump(record, f, indent=1, sort_keys=True)
             f.write("\n")
-    print(f"| well-behaved | frames | p50 ms | p99 ms | max ms | errors | RSS MiB (min-max) | alive |")
-    print("|---|---|---|---|---|---|---|---|")
-    print(f"| 8 at 30 fps | {record['frames']} | {record['p50_ms']} | {record['p99_ms']} | {record['max_ms']} | "
-          f"{record['session_errors']} | {min(rss):.0f}-{max(rss):.0f} | {alive} |")
-    print("hostile acts:", json.dumps(counts, sort_keys=True))
+    print(table(record))
     return 0 if alive and record["p99_ms"] < 1000 / FPS and not errors else 1
 
 

@@ -28,7 +28,7 @@ set(SANITIZE -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-o
 add_library(arflow_readers STATIC
   ${ROOT}/src/common/errors.cpp ${ROOT}/src/common/files.cpp ${ROOT}/src/common/json_file.cpp
   ${ROOT}/src/motion/rotation.cpp ${ROOT}/src/motion/skeleton.cpp ${ROOT}/src/motion/pair_layout.cpp
-  ${ROOT}/src/data/npy.cpp ${ROOT}/src/data/npz.cpp ${ROOT}/src/data/dataset.cpp ${ROOT}/src/io/bvh.cpp
+  ${ROOT}/src/data/npy.cpp ${ROOT}/src/data/npz.cpp ${ROOT}/src/data/dataset.cpp ${ROOT}/src/io/bvh.cpp ${ROOT}/src/io/retarget.cpp
   ${ROOT}/src/run/config.cpp ${ROOT}/src/run/checkpoint.cpp ${ROOT}/src/model/decoder.cpp
   ${ROOT}/src/stream/frames.cpp ${ROOT}/src/serve/session_options.cpp ${ROOT}/src/flow/guidance.cpp
   ${ROOT}/src/flow/path.cpp ${ROOT}/src/flow/sampler.cpp ${ROOT}/src/physics/physics.cpp ${ROOT}/src/physics/body.cpp
@@ -41,6 +41,23 @@ target_compile_options(arflow_readers PUBLIC ${SANITIZE} -fsanitize=fuzzer-no-li
 target_link_libraries(arflow_readers PUBLIC ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json PkgConfig::LIBZIP
                       ${HDF5_CXX_LIBRARIES} ${HDF5_LIBRARIES})
 target_precompile_headers(arflow_readers PRIVATE <torch/torch.h>)
+
+# The server harness runs the real service: the model, the streaming engine and the server over the readers.
+find_package(Boost 1.70 REQUIRED)
+add_library(arflow_service STATIC
+  ${ROOT}/src/common/progress.cpp ${ROOT}/src/common/allocator.cpp ${ROOT}/src/model/baseline.cpp
+  ${ROOT}/src/model/row_ops.cpp ${ROOT}/src/model/token_pass.cpp ${ROOT}/src/model/stgcn.cpp
+  ${ROOT}/src/flow/generate.cpp ${ROOT}/src/flow/diffusion.cpp ${ROOT}/src/io/motion_file.cpp
+  ${ROOT}/src/data/loader.cpp ${ROOT}/src/data/role_annotation.cpp
+  ${ROOT}/src/stream/reactor.cpp ${ROOT}/src/serve/batcher.cpp ${ROOT}/src/serve/server.cpp)
+target_include_directories(arflow_service PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/generated/arflow/version.h "#pragma once\n#define ARFLOW_VERSION \"fuzz\"\n")
+target_link_libraries(arflow_service PUBLIC arflow_readers Boost::boost mvec)
+target_precompile_headers(arflow_service REUSE_FROM arflow_readers)
+add_executable(fuzz_serve fuzz_serve.cpp)
+target_link_libraries(fuzz_serve PRIVATE arflow_service)
+target_link_options(fuzz_serve PRIVATE ${SANITIZE} -fsanitize=fuzzer)
+target_precompile_headers(fuzz_serve REUSE_FROM arflow_readers)
 
 foreach(name npy npz bvh h5 config checkpoint stream_frame session_options)
   add_executable(fuzz_${name} fuzz_${name}.cpp)

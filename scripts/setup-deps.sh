@@ -23,6 +23,7 @@ PACKAGES=(
   chromium                # tests open the HTML viewer in headless Chromium and take screenshots
   clang libfuzzer-14-dev  # make fuzz: libFuzzer harnesses with ASan + UBSan (fuzz/)
   clang-format            # the format check (scripts/check-format.sh, .clang-format)
+  assimp-testmodels       # real motion capture: two CMU clips (BVH) for the retargeting tests (CMU: no restriction on use)
   libgloo-dev             # the headers of c10d's Gloo process group (arflow train --nproc; the code is in libtorch)
   libboost-dev            # arflow serve: Boost.Beast (HTTP, WebSocket) and Asio, header-only
   python3-websockets python3-pil  # arflow serve's tests and load benchmark (the client; reading screenshots)

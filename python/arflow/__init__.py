@@ -201,9 +201,10 @@ def read_h5(path, skip_bad=False):
 
 
 def read_bvh(path, smplx=None, return_fps=False):
-    """A BVH of one person on the SMPL-X skeleton (arflow export --format bvh, or edited in
-    Blender) -> person [T,56,3] (numpy), and its frame rate with return_fps=True. The frames are
-    the file's own, not resampled to 30 fps."""
+    """A BVH of one person -> person [T,56,3] (numpy), and its frame rate with return_fps=True.
+    A file on the SMPL-X skeleton (arflow export --format bvh, or edited in Blender) is read as it
+    is, at its own frame rate; any other skeleton (CMU, Mixamo, Biovision, SMPL names) is
+    retargeted to SMPL-X at 30 fps, as `arflow retarget` does (docs/io.md)."""
     person, fps = _arflow.read_bvh(str(path), _path(smplx))
     return (person.numpy(), fps) if return_fps else person.numpy()
 

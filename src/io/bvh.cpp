@@ -9,6 +9,7 @@
 
 #include "arflow/errors.h"
 #include "arflow/pair_layout.h"
+#include "arflow/retarget.h"
 #include "arflow/rotation.h"
 #include "files.h"
 
@@ -205,14 +206,6 @@ class Tokens {
   bool peeked_ = false;
 };
 
-struct BvhJoint {
-  std::string name;
-  int parent;  // index into the file's joint list, -1 for the root
-  double offset[3];
-  std::vector<std::string> channels;  // e.g. Xposition, Zrotation
-  int first_value;                    // index of its first channel within a frame's values
-};
-
 constexpr int kMaxDepth = 64;  // SMPL-X is 15 deep; a limit keeps a hostile file from exhausting the stack
 
 void parse_joint(Tokens& tok, int parent, std::vector<BvhJoint>& joints, int& values, int depth) {
@@ -339,14 +332,14 @@ double offset_scale(const std::vector<BvhJoint>& joints, const std::vector<int>&
 
 }  // namespace
 
-BvhMotion parse_bvh(const std::string& text, const std::string& where, const Skeleton& skeleton, int64_t max_frames) {
+BvhClip parse_bvh_clip(const std::string& text, const std::string& where, int64_t max_frames) {
   Tokens tok(text, where);
   if (tok.done() || tok.peek() != "HIERARCHY") fail(where, "not a BVH file (it does not start with HIERARCHY)");
   tok.take();
   tok.expect("ROOT");
-  std::vector<BvhJoint> joints;
+  BvhClip clip;
   int values_per_frame = 0;
-  parse_joint(tok, -1, joints, values_per_frame, 0);
+  parse_joint(tok, -1, clip.joints, values_per_frame, 0);
   if (values_per_frame == 0) fail(where, "has no channels: no motion to read");
   tok.expect("MOTION");
   tok.expect("Frames:");
@@ -357,19 +350,44 @@ BvhMotion parse_bvh(const std::string& text, const std::string& where, const Ske
     tok.error("Frames: " + frames_text + " is more than the " + std::to_string(max_frames) + " frames allowed");
   tok.expect("Frame");
   tok.expect("Time:");
-  const double frame_time = tok.number();
-  if (!(frame_time >= 1e-4 && frame_time <= 1))
-    tok.error("Frame Time must be 0.0001 to 1 seconds (1 to 10,000 fps), found " + std::to_string(frame_time));
+  clip.frame_time_s = tok.number();
+  if (!(clip.frame_time_s >= 1e-4 && clip.frame_time_s <= 1))
+    tok.error("Frame Time must be 0.0001 to 1 seconds (1 to 10,000 fps), found " + std::to_string(clip.frame_time_s));
   const size_t present = tok.remaining();
-  if (frames * values_per_frame != double(present))  // in double: a huge Frames: cannot wrap around
+  const double needed = frames * values_per_frame;  // in double: a huge Frames: cannot wrap around
+  if (double(present) < needed)
     fail(where, "MOTION has " + std::to_string(present) + " values, " + frames_text + " frames x " +
-                    std::to_string(values_per_frame) + " channels need " + std::to_string(frames * values_per_frame));
+                    std::to_string(values_per_frame) + " channels need " + std::to_string(int64_t(needed)));
+  // More values than the header declares (a real export's extra frame line): three.js's BVHLoader
+  // and Blender's importer read the declared frames and go on; so do we, and say so.
+  if (double(present) > needed)
+    clip.warnings.push_back(where + ": MOTION has " + std::to_string(present - size_t(needed)) + " values after the " +
+                            frames_text + " declared frames (" +
+                            std::to_string(double(present - size_t(needed)) / values_per_frame) +
+                            " frames' worth): ignored, as three.js and Blender ignore them");
   const int64_t T = int64_t(frames);
-  auto values = torch::empty({T, values_per_frame}, torch::kFloat64);
-  auto v = values.accessor<double, 2>();
+  clip.values = torch::empty({T, values_per_frame}, torch::kFloat64);
+  auto v = clip.values.accessor<double, 2>();
   for (int64_t t = 0; t < T; ++t)
     for (int i = 0; i < values_per_frame; ++i) v[t][i] = tok.number();
+  return clip;
+}
 
+bool is_smplx_skeleton(const BvhClip& clip) {
+  if (clip.joints.size() != size_t(kNumJoints)) return false;
+  for (const auto& j : clip.joints)
+    if (j.name == "pelvis") return true;
+  return false;
+}
+
+namespace {
+
+// An SMPL-X skeleton's clip, joint by joint by name (the header's "What we read").
+BvhMotion smplx_motion(const BvhClip& clip, const std::string& where, const Skeleton& skeleton) {
+  const auto& joints = clip.joints;
+  const auto& values = clip.values;
+  const int64_t T = values.size(0);
+  const double frame_time = clip.frame_time_s;
   const auto file_index = match_smplx(joints, where);
   const double scale = offset_scale(joints, file_index, skeleton, where);
   check_static_positions(joints, file_index, values, where);
@@ -400,7 +418,54 @@ BvhMotion parse_bvh(const std::string& text, const std::string& where, const Ske
   }
   auto result = person.to(torch::kFloat32);
   check_motion(result, where);
-  return {result, frame_time};
+  return {result, frame_time, clip.warnings, ""};
+}
+
+}  // namespace
+
+BvhPose bvh_forward_kinematics(const BvhClip& clip) {
+  const int64_t T = clip.values.size(0), J = int64_t(clip.joints.size());
+  auto positions = torch::zeros({T, J, 3}, torch::kFloat64), rotations = torch::zeros({T, J, 3, 3}, torch::kFloat64);
+  auto rest = torch::zeros({J, 3}, torch::kFloat64);
+  for (int64_t j = 0; j < J; ++j) {
+    const BvhJoint& joint = clip.joints[size_t(j)];
+    auto offset = torch::tensor({joint.offset[0], joint.offset[1], joint.offset[2]}, torch::kFloat64);
+    auto translation = offset.expand({T, 3}).clone();  // OFFSET + position channels [T,3]
+    auto angles = torch::zeros({T, 3}, torch::kFloat64);
+    std::string order;
+    for (size_t i = 0; i < joint.channels.size(); ++i) {
+      auto column = clip.values.select(1, joint.first_value + int(i));
+      const char axis = joint.channels[i][0];
+      if (joint.channels[i].find("rotation") != std::string::npos) {
+        angles.select(1, int(order.size())).copy_(column);
+        order += axis;
+      } else {
+        translation.select(1, axis - 'X').add_(column);
+      }
+    }
+    for (char axis : {'X', 'Y', 'Z'})
+      if (order.size() < 3 && order.find(axis) == std::string::npos) order += axis;
+    auto local = rotation_from_euler(angles, order);  // [T,3,3]
+    if (joint.parent < 0) {
+      positions.select(1, j).copy_(translation);
+      rotations.select(1, j).copy_(local);
+      rest.select(0, j).copy_(offset);
+    } else {
+      auto parent_rotation = rotations.select(1, joint.parent);  // [T,3,3]
+      positions.select(1, j).copy_(positions.select(1, joint.parent) +
+                                   torch::matmul(parent_rotation, translation.unsqueeze(-1)).squeeze(-1));
+      rotations.select(1, j).copy_(torch::matmul(parent_rotation, local));
+      rest.select(0, j).copy_(rest.select(0, joint.parent) + offset);
+    }
+  }
+  return {positions, rotations, rest};
+}
+
+BvhMotion parse_bvh(const std::string& text, const std::string& where, const Skeleton& skeleton, int64_t max_frames) {
+  const BvhClip clip = parse_bvh_clip(text, where, max_frames);
+  if (is_smplx_skeleton(clip)) return smplx_motion(clip, where, skeleton);
+  auto retargeted = retarget_bvh(clip, skeleton, {}, where);
+  return {retargeted.person, 1.0 / retargeted.report.fps_out, clip.warnings, retargeted.report.describe()};
 }
 
 BvhMotion read_bvh(const std::string& path, const Skeleton& skeleton, int64_t max_frames) {

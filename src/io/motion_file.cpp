@@ -1,5 +1,7 @@
 #include "arflow/motion_file.h"
 
+#include <iostream>
+
 #include "arflow/bvh.h"
 #include "arflow/errors.h"
 #include "arflow/npy.h"
@@ -11,7 +13,8 @@ namespace arflow {
 CheckedMotion read_motion_file(const std::string& path, const Skeleton& skeleton) {
   if (!ends_with(path, ".bvh")) return check_motion(read_npy(path), path);
   auto motion = read_bvh(path, skeleton);
-  return {motion.person, MotionKind::Person, 1.0 / motion.frame_time_s};
+  for (const auto& w : motion.warnings) std::cerr << "arflow: warning: " << w << "\n";
+  return {motion.person, MotionKind::Person, 1.0 / motion.frame_time_s, motion.detected};
 }
 
 Skeleton read_smplx_skeleton(const std::string& path) {

@@ -19,6 +19,7 @@
 #include "arflow/npz.h"
 #include "arflow/pair_layout.h"
 #include "arflow/render.h"
+#include "arflow/retarget.h"
 #include "arflow/rotation.h"
 #include "files.h"
 #include "synth.h"
@@ -703,4 +704,215 @@ TEST(Viewer, HeadlessChromiumShowsBothFiguresMovingAndPlaying) {
     if (shown > 1) break;
   }
   EXPECT_GT(shown, 1) << "playback did not advance: " << counter;
+}
+
+// ---------------------------------------------------------------- real motion capture (retarget.h)
+
+namespace {
+
+const std::string kCmu = "/usr/share/assimp/models/BVH/";  // Debian's assimp-testmodels: two CMU clips
+bool have_cmu() { return std::filesystem::exists(kCmu + "01_01.bvh") && std::filesystem::exists(kCmu + "01_03.bvh"); }
+
+// three.js's BVHLoader + AnimationMixer on a file: names [J] and world positions [T,J,3] (file units).
+std::pair<std::vector<std::string>, torch::Tensor> three_js_positions(const std::string& bvh, const std::string& json) {
+  auto node = run_shell("node " + kWeb + "/test/bvh_world_positions.mjs " + bvh + " " + json);
+  EXPECT_EQ(node.code, 0) << node.output;
+  auto j = nlohmann::json::parse(read_file_bytes(json));
+  std::vector<std::string> names = j["names"].get<std::vector<std::string>>();
+  auto flat = j["positions"].get<std::vector<std::vector<std::vector<double>>>>();
+  auto positions = torch::empty({int64_t(flat.size()), int64_t(names.size()), 3}, torch::kFloat64);
+  auto p = positions.accessor<double, 3>();
+  for (size_t t = 0; t < flat.size(); ++t)
+    for (size_t i = 0; i < names.size(); ++i)
+      for (int k = 0; k < 3; ++k) p[int64_t(t)][int64_t(i)][k] = flat[t][i][size_t(k)];
+  return {names, positions};
+}
+
+}  // namespace
+
+TEST(Retarget, BothCmuClipsAreReadWithTheirConventionUnitAxesRateGroundAndScale) {
+  if (!have_cmu()) GTEST_SKIP() << "assimp-testmodels is missing: scripts/setup-deps.sh installs it";
+  const auto skeleton = Skeleton::default_adult();
+  const auto rest = skeleton.rest_joints.to(torch::kFloat64);
+  for (const auto& [file, frames_in, frames_out] :
+       std::vector<std::tuple<std::string, int64_t, int64_t>>{{"01_01.bvh", 2752, 688}, {"01_03.bvh", 4511, 1128}}) {
+    const auto motion = read_bvh(kCmu + file, skeleton);
+    ASSERT_EQ(motion.person.size(0), frames_out) << file;
+    EXPECT_TRUE(torch::isfinite(motion.person).all().item<bool>()) << file;
+    EXPECT_NEAR(motion.frame_time_s, 1.0 / 30, 1e-12);
+    for (const std::string& words : std::vector<std::string>{
+             "CMU (cgspeed) joint names, 22 joints placed", "unit CMU units", "up +y", "facing +z",
+             std::to_string(frames_in) + " frames at 120 fps -> " + std::to_string(frames_out) + " at 30 fps"})
+      EXPECT_NE(motion.detected.find(words), std::string::npos) << file << ": " << motion.detected;
+    auto joints = person_joints(skeleton, motion.person.to(torch::kFloat64));  // [T,55,3]
+    // Ground: the lowest foot joint of each frame; in most frames a foot is down, at SMPL-X's own height
+    // of that joint over the soles (within 3 cm).
+    auto feet = joints.index_select(1, torch::tensor({7, 8, 10, 11})).select(-1, 1);  // ankles, toes [T,4]
+    const double rest_low = rest.index_select(0, torch::tensor({7, 8, 10, 11})).select(-1, 1).min().item<double>();
+    auto lowest = std::get<0>(feet.min(1));  // [T]
+    const double least = lowest.min().item<double>();
+    EXPECT_NEAR(least, rest_low, 0.03) << file;  // frame by frame against the source: the next test
+    // Scale: frame 0 is the T-pose CMU's clips start with; its pelvis stands where SMPL-X's does (5 %).
+    const double pelvis = joints[0][0][1].item<double>() - (lowest[0].item<double>() - rest_low);
+    EXPECT_NEAR(pelvis / rest[0][1].item<double>(), 1.0, 0.05) << file << ": pelvis height " << pelvis << " m";
+    std::printf("%s: %lld frames, lowest foot joint %.3f m (rest %.3f), frame-0 pelvis %.3f m (rest %.3f)\n",
+                file.c_str(), (long long)frames_out, least, rest_low, pelvis, rest[0][1].item<double>());
+  }
+}
+
+// The bound: each placed bone is fitted exactly (its rest correction turns SMPL-X's bone onto the
+// source's, then both turn with the same world rotation), output frame k is source frame 4k (120 ->
+// 30 fps, no interpolation), and what is left is float32: three.js's matrices and our stored
+// axis-angles (about 1e-6 rad). 0.5 degrees leaves room for neither to be wrong by more.
+TEST(Retarget, PlacedBonesPointWhereThreeJsBvhLoaderPutsTheSourceBonesOnBothCmuClips) {
+  if (!have_cmu()) GTEST_SKIP() << "assimp-testmodels is missing: scripts/setup-deps.sh installs it";
+  if (!have_node_packages()) GTEST_SKIP() << "node or web/node_modules missing: scripts/setup-deps.sh installs them";
+  TempDir dir;
+  const auto skeleton = Skeleton::default_adult();
+  // SMPL-X bone (parent, child) and the CMU joints at its two ends.
+  const std::vector<std::array<std::string, 4>> bones = {{"left_hip", "left_knee", "LeftUpLeg", "LeftLeg"},
+                                                         {"left_knee", "left_ankle", "LeftLeg", "LeftFoot"},
+                                                         {"left_ankle", "left_foot", "LeftFoot", "LeftToeBase"},
+                                                         {"right_hip", "right_knee", "RightUpLeg", "RightLeg"},
+                                                         {"right_knee", "right_ankle", "RightLeg", "RightFoot"},
+                                                         {"right_ankle", "right_foot", "RightFoot", "RightToeBase"},
+                                                         {"spine2", "spine3", "Spine", "Spine1"},
+                                                         {"spine3", "neck", "Spine1", "Neck1"},
+                                                         {"neck", "head", "Neck1", "Head"},
+                                                         {"left_collar", "left_shoulder", "LeftShoulder", "LeftArm"},
+                                                         {"left_shoulder", "left_elbow", "LeftArm", "LeftForeArm"},
+                                                         {"left_elbow", "left_wrist", "LeftForeArm", "LeftHand"},
+                                                         {"right_shoulder", "right_elbow", "RightArm", "RightForeArm"},
+                                                         {"right_elbow", "right_wrist", "RightForeArm", "RightHand"}};
+  for (const std::string file : {"01_01.bvh", "01_03.bvh"}) {
+    const auto clip = parse_bvh_clip(read_file_bytes(kCmu + file), file);
+    const auto [names, three] = three_js_positions(kCmu + file, dir / (file + ".json"));
+    ASSERT_EQ(three.size(0), clip.values.size(0));
+    // 1. Our reading of the file's own skeleton is three.js's.
+    const auto ours = bvh_forward_kinematics(clip).positions;  // [T,J,3]
+    std::map<std::string, int> index;
+    for (size_t i = 0; i < clip.joints.size(); ++i) index[clip.joints[i].name] = int(i);
+    double worst_position = 0;
+    for (size_t i = 0; i < names.size(); ++i)
+      worst_position =
+          std::max(worst_position, max_abs_diff(three.select(1, int64_t(i)), ours.select(1, index.at(names[i]))));
+    EXPECT_LT(worst_position, 1e-3) << file << ": our BVH forward kinematics and three.js's disagree (file units)";
+    // 2. The retargeted SMPL-X bones point along the source bones, every output frame.
+    const auto person = read_bvh(kCmu + file, skeleton).person.to(torch::kFloat64);
+    const auto joints = person_joints(skeleton, person);  // [T',55,3]
+    std::map<std::string, int> three_index;
+    for (size_t i = 0; i < names.size(); ++i) three_index[names[i]] = int(i);
+    const auto frames = torch::arange(joints.size(0), torch::kLong) * 4;
+    double worst_degrees = 0;
+    std::string worst_bone;
+    for (const auto& [a, b, sa, sb] : bones) {
+      auto ours_dir = joints.select(1, joint_index(b)) -
+                      joints.select(1, joint_index(a));  // [T',3], SMPL-X axes (= CMU's: +y up, +z forward)
+      auto theirs = three.index_select(0, frames);
+      auto their_dir = theirs.select(1, three_index.at(sb)) - theirs.select(1, three_index.at(sa));
+      auto cosine = (ours_dir * their_dir).sum(-1) / (ours_dir.norm(2, -1) * their_dir.norm(2, -1));
+      const double degrees = (cosine.clamp(-1, 1).acos().max() * 180 / M_PI).item<double>();
+      if (degrees > worst_degrees) worst_degrees = degrees, worst_bone = a + "->" + b;
+    }
+    EXPECT_LT(worst_degrees, 0.5) << file << ": " << worst_bone;
+    // 3. Feet on the ground: in every frame where the source stands (its lowest foot joint within
+    // 5 cm of its floor), ours is as high over our floor, within 3 cm. (In the air they differ by up
+    // to 4 cm: SMPL-X's thigh, shin and foot are not the subject's in proportion, only in sum.)
+    const double scale = retarget_bvh(clip, skeleton, {}, file).report.metres_per_unit;
+    auto source_feet =
+        three.index_select(0, frames)
+            .index_select(1, torch::tensor({three_index.at("LeftFoot"), three_index.at("RightFoot"),
+                                            three_index.at("LeftToeBase"), three_index.at("RightToeBase")}))
+            .select(-1, 1);
+    auto source_low = std::get<0>(source_feet.min(1)) * scale;                                               // [T']
+    auto our_low = std::get<0>(joints.index_select(1, torch::tensor({7, 8, 10, 11})).select(-1, 1).min(1));  // [T']
+    const double rest_low =
+        skeleton.rest_joints.index_select(0, torch::tensor({7, 8, 10, 11})).select(-1, 1).min().item<double>();
+    auto source_up = source_low - source_low.min(), our_up = our_low - rest_low;  // over each one's floor
+    auto standing = source_up < 0.05;
+    const double ground = (our_up - source_up).abs().masked_select(standing).max().item<double>();
+    const double airborne = (our_up - source_up).abs().max().item<double>();
+    std::printf("%s: %.0f %% of the frames stand; lowest foot vs the source's: %.3f m apart standing, %.3f m at most\n",
+                file.c_str(), 100 * standing.to(torch::kFloat64).mean().item<double>(), ground, airborne);
+    EXPECT_LT(ground, 0.03) << file << ": the feet leave the ground the source stands on, by " << ground << " m";
+    std::printf(
+        "%s: our FK vs three.js, max |difference| %.2e units; %lld frames x %zu bones, worst %.4f degrees (%s); "
+        "lowest foot over the floor vs the source's: at most %.3f m apart\n",
+        file.c_str(), worst_position, (long long)joints.size(0), bones.size(), worst_degrees, worst_bone.c_str(),
+        ground);
+  }
+}
+
+TEST(Retarget, MapsExtraFramesAndUnknownSkeletonsAreClear) {
+  if (!have_cmu()) GTEST_SKIP() << "assimp-testmodels is missing: scripts/setup-deps.sh installs it";
+  TempDir dir;
+  const std::string text = read_file_bytes(kCmu + "01_01.bvh");
+  // An extra frame line after the declared frames: read, with a warning (three.js and Blender read on).
+  const std::string last_line = text.substr(text.rfind('\n', text.size() - 2) + 1);
+  const auto longer = parse_bvh_clip(text + last_line, "longer.bvh");
+  EXPECT_EQ(longer.values.size(0), 2752);
+  ASSERT_EQ(longer.warnings.size(), 1u);
+  EXPECT_NE(longer.warnings[0].find("ignored"), std::string::npos) << longer.warnings[0];
+  // A skeleton whose names it does not know: refused naming the joints it could not place; a map places them.
+  std::string renamed = text;
+  for (const std::string side : {"Left", "Right"}) {
+    const std::string from = "JOINT " + side + "UpLeg", to = "JOINT " + side + "Thigh";
+    renamed.replace(renamed.find(from), from.size(), to);
+  }
+  write_file_atomic(dir / "renamed.bvh", renamed);
+  const std::string what =
+      arflow::testing::expect_user_error([&] { read_bvh(dir / "renamed.bvh", Skeleton::default_adult()); });
+  EXPECT_NE(what.find("cannot place the SMPL-X joints left_hip, right_hip"), std::string::npos) << what;
+  write_file_atomic(dir / "map.json", R"({"left_hip": "LeftThigh", "right_hip": "RightThigh"})");
+  auto mapped =
+      run("retarget --in " + (dir / "renamed.bvh") + " --map " + (dir / "map.json") + " --out " + (dir / "mapped.npy"));
+  ASSERT_EQ(mapped.code, 0) << mapped.output;
+  EXPECT_NE(mapped.output.find("CMU (cgspeed) + the given map joint names, 22 joints placed"), std::string::npos)
+      << mapped.output;
+  EXPECT_LT(max_abs_diff(read_npy(dir / "mapped.npy"), read_bvh(kCmu + "01_01.bvh", Skeleton::default_adult()).person),
+            1e-6);
+  // Bad maps and bad files: one line, exit 2.
+  write_file_atomic(dir / "bad_map.json", R"({"left_thumb9": "LeftThigh"})");
+  write_file_atomic(dir / "three.bvh",
+                    "HIERARCHY\nROOT Hips\n{\nOFFSET 0 0 0\nCHANNELS 3 Xposition Yposition "
+                    "Zposition\nJOINT A\n{\nOFFSET 0 1 0\nCHANNELS 1 Zrotation\nEnd Site\n{\nOFFSET "
+                    "0 1 0\n}\n}\n}\nMOTION\nFrames: 1\nFrame Time: 0.0333\n0 0 0 0\n");
+  for (const auto& [args, words] : std::vector<std::pair<std::string, std::string>>{
+           {"retarget --in " + (dir / "renamed.bvh") + " --map " + (dir / "bad_map.json") + " --out " + (dir / "x.npy"),
+            "'left_thumb9' is not an SMPL-X joint"},
+           {"retarget --in " + (dir / "three.bvh") + " --out " + (dir / "x.npy"), "cannot place the SMPL-X joints"},
+           {"info --motion " + (dir / "three.bvh"), "cannot place the SMPL-X joints"}}) {
+    auto r = run(args);
+    EXPECT_EQ(r.code, 2) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find(words), std::string::npos) << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  }
+  auto info = run("info --motion " + (kCmu + "01_01.bvh"));
+  EXPECT_NE(info.output.find("retargeted to SMPL-X: CMU (cgspeed)"), std::string::npos) << info.output;
+}
+
+// The whole of 01_03 (1128 frames at 30 fps) through `arflow stream` with the shipped model.
+TEST(Retarget, ALongRealClipStreamsWithoutNanAndThePartnerStaysNear) {
+  if (!have_cmu()) GTEST_SKIP() << "assimp-testmodels is missing: scripts/setup-deps.sh installs it";
+  if (!have("python3")) GTEST_SKIP() << "python3 is missing";
+  TempDir dir;
+  ASSERT_EQ(run("retarget --in " + kCmu + "01_03.bvh --out " + (dir / "actor.npy")).code, 0);
+  const std::string model = std::string(ARFLOW_SOURCE_DIR) + "/models/synth-small";
+  auto r = run_shell("(/usr/bin/python3 -c \"import numpy, sys; numpy.load('" + (dir / "actor.npy") +
+                     "').astype('<f4').tofile(sys.stdout.buffer)\" | " + ARFLOW_BINARY +
+                     " --threads 1 stream --model " + model + " --format f32 > " + (dir / "partner.f32") + ")");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const std::string bytes = read_file_bytes(dir / "partner.f32");
+  ASSERT_EQ(bytes.size(), size_t(1128 * 168 * 4));
+  auto partner = torch::from_blob(const_cast<char*>(bytes.data()), {1128, 56, 3}, torch::kFloat32).clone();
+  EXPECT_TRUE(torch::isfinite(partner).all().item<bool>());
+  auto actor = read_npy(dir / "actor.npy");
+  auto ground = torch::tensor({0, 2});
+  auto distance =
+      (actor.select(1, 55).index_select(1, ground) - partner.select(1, 55).index_select(1, ground)).norm(2, 1);
+  const double lo = distance.min().item<double>(), hi = distance.max().item<double>();
+  std::printf("01_03 streamed: partner's distance to the actor %.2f..%.2f m (median %.2f)\n", lo, hi,
+              distance.median().item<double>());
+  EXPECT_GT(lo, 0.3);  // measured 0.82..2.82 m
+  EXPECT_LT(hi, 4.0);
 }

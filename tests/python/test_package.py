@@ -211,6 +211,28 @@ def test_bvh_round_trip_and_the_command_lines_bvh(actor, tmp_path):
     assert (tmp_path / "cli.bvh").read_text() == (tmp_path / "a.bvh").read_text()
 
 
+CMU = "/usr/share/assimp/models/BVH/01_03.bvh"  # Debian's assimp-testmodels (scripts/setup-deps.sh)
+
+
+def test_a_real_cmu_clip_is_retargeted_and_a_reactor_answers_all_of_it(model):
+    person, fps = arflow.read_bvh(CMU, return_fps=True)
+    assert fps == pytest.approx(30.0) and person.shape == (1128, 56, 3)
+    expected = np.load(_retargeted_by_the_cli())
+    assert np.abs(person - expected).max() == 0  # the one reader behind both
+    r = model.reactor(seed=2)
+    partner = np.stack([r.push(frame) for frame in person])
+    assert np.isfinite(partner).all() and r.frames == 1128
+    distance = np.linalg.norm(person[:, 55, [0, 2]] - partner[:, 55, [0, 2]], axis=1)
+    assert 0.3 < distance.min() and distance.max() < 4.0, (distance.min(), distance.max())
+
+
+def _retargeted_by_the_cli():
+    import tempfile
+    out = os.path.join(tempfile.mkdtemp(), "cmu.npy")
+    cli("retarget", "--in", CMU, "--out", out)
+    return out
+
+
 def test_physics_metrics_see_two_bodies_in_one_place(actor):
     apart = np.concatenate([actor, actor.copy()], -1)
     apart[:, 55, 3] += 3.0  # the copy 3 m to the side

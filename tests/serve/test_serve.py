@@ -14,6 +14,7 @@ import shutil
 import signal
 import socket
 import subprocess
+import sys
 import tempfile
 import time
 import urllib.error
@@ -325,6 +326,21 @@ def test_bvh_post_returns_the_files_frames(server, actors):
     assert status == 400 and "error" in json.loads(body)
 
 
+def test_a_real_cmu_clip_posted_as_bvh_is_retargeted_and_streams_to_its_end(server):
+    with open("/usr/share/assimp/models/BVH/01_03.bvh", "rb") as f:  # Debian's assimp-testmodels
+        status, body = server.http("/bvh", data=f.read())
+    assert status == 200, body[:300]
+    reply = json.loads(body)
+    assert reply["frames"] == 1128 and math.isclose(reply["frame_time"], 1 / 30)
+    actor = np.array(reply["motion"], dtype=np.float32).reshape(1128, 56, 3)
+    before = server.health()
+    partner = run(session(server.url("seed=1"), actor, binary=True))
+    assert np.isfinite(partner).all()
+    distance = np.linalg.norm(actor[:, 55, [0, 2]] - partner[:, 55, [0, 2]], axis=1)
+    assert 0.3 < distance.min() and distance.max() < 4.0, (distance.min(), distance.max())
+    assert server.health()["frames"] - before["frames"] == 1128
+
+
 def chromium(url, profile, budget_ms, *what):
     return subprocess.run(["chromium", "--headless", "--no-sandbox", "--disable-gpu", "--enable-unsafe-swiftshader",
                            "--no-first-run", "--disable-background-networking", "--disable-component-update",
@@ -587,3 +603,11 @@ def test_sigterm_while_the_model_loads_stops_it_cleanly():
     finally:
         if p.poll() is None:
             p.kill()
+
+
+def test_the_soak_table_in_docs_is_the_one_its_committed_record_makes():
+    table = subprocess.run([sys.executable, os.path.join(SOURCE, "bench", "serve_hostile_soak.py"), "--table",
+                            os.path.join(SOURCE, "docs", "data", "serve_hostile_soak.json")],
+                           check=True, capture_output=True, text=True).stdout.strip()
+    with open(os.path.join(SOURCE, "docs", "serving.md")) as f:
+        assert table in f.read(), "docs/serving.md's soak table is not what its record makes: regenerate it"

@@ -316,7 +316,8 @@ void register_sample(CLI::App& app, Commands& commands) {
          "--actor", f->actor,
          "the known person, at most the model's max_frames long (frames past its training clip length use untrained "
          "positions: a warning says so): pair .npy [T,56,6] (its actor is used), person .npy [T,56,3], a BVH of one "
-         "person on the SMPL-X skeleton (arflow export --format bvh, or edited in Blender), or .h5 with --key")
+         "person (SMPL-X joint names are read as they are; CMU, Mixamo, Biovision or SMPL names are retargeted to "
+         "SMPL-X at 30 fps, as arflow retarget does), or .h5 with --key")
       ->required();
   sub->add_option("--key", f->key, "sequence key in an .h5 --actor");
   sub->add_option("--out", f->out, "output .npy: pair [T,56,6], or [K,T,56,6] with --count K")->required();

@@ -12,6 +12,7 @@
 #include "arflow/npz.h"
 #include "arflow/pair_layout.h"
 #include "arflow/render.h"
+#include "arflow/retarget.h"
 #include "arflow/skeleton.h"
 #include "commands.h"
 #include "files.h"
@@ -39,6 +40,24 @@ std::vector<std::pair<std::string, torch::Tensor>> persons_of(const CheckedMotio
   return {{"actor", m.data.narrow(-1, 0, 3)}, {"reactor", m.data.narrow(-1, 3, 3)}};
 }
 
+struct RetargetFlags {
+  std::string in, out, map, smplx;
+  double fps = 30;
+};
+
+void run_retarget(const RetargetFlags& f) {
+  const auto skeleton = load_skeleton(f.smplx);
+  RetargetOptions options;
+  options.fps = f.fps;
+  if (!f.map.empty()) options.map = read_retarget_map(f.map);
+  const BvhClip clip = parse_bvh_clip(read_file_bytes(f.in), f.in);
+  for (const auto& w : clip.warnings) std::cerr << "arflow: warning: " << w << "\n";
+  const auto result = retarget_bvh(clip, skeleton, options, f.in);
+  write_npy(f.out, result.person);
+  std::cerr << "arflow: " << f.in << ": " << result.report.describe() << "\n";
+  std::cerr << "arflow: wrote " << f.out << " " << c10::str(result.person.sizes()) << "\n";
+}
+
 void run_info(const std::string& path, double fps_flag, bool as_json, const std::string& smplx) {
   auto skeleton = load_skeleton(smplx);
   auto motion = read_motion_file(path, skeleton);
@@ -50,6 +69,7 @@ void run_info(const std::string& path, double fps_flag, bool as_json, const std:
                         {"shape", d.sizes().vec()},
                         {"frames", frames},
                         {"seconds", frames / fps}};
+  if (!motion.detected.empty()) out["retargeted"] = motion.detected;
   for (const auto& [name, person] : persons_of(motion)) {
     auto joints = person_joints(skeleton, person);  // [...,T,55,3]
     auto pelvis = joints.select(-2, 0);             // [...,T,3]
@@ -71,6 +91,7 @@ void run_info(const std::string& path, double fps_flag, bool as_json, const std:
   }
   std::printf("%s: %s, shape %s, %lld frames (%.2f s at %g fps)\n", path.c_str(), kind_name(motion.kind),
               c10::str(d.sizes()).c_str(), (long long)frames, frames / fps, fps);
+  if (!motion.detected.empty()) std::printf("  %s\n", motion.detected.c_str());
   for (const auto& [name, person] : persons_of(motion)) {
     const auto& p = out[name];
     std::printf("  %-8s lowest joint %.3f m, pelvis height %.3f..%.3f m, root path %.2f m, max joint speed %.2f m/s\n",
@@ -208,13 +229,16 @@ void register_motion_commands(CLI::App& app, Commands& commands) {
     commands.push_back({sub, [=] { run_render(*f); }});
   }
   {
-    auto* sub = app.add_subcommand("info", "Check a motion .npy file and print its shape and simple statistics");
+    auto* sub = app.add_subcommand("info",
+                                   "Check a motion file (.npy, or a .bvh of any skeleton) and print its shape, simple "
+                                   "statistics and, for a retargeted BVH, what was detected");
     auto path = std::make_shared<std::string>();
     auto fps = std::make_shared<double>(0.0);
     auto json = std::make_shared<bool>(false);
     auto smplx = std::make_shared<std::string>();
     sub->add_option("--motion", *path,
-                    "motion file: pair [T,56,6], samples [K,T,56,6] or one person [T,56,3] (.npy), or one person .bvh")
+                    "motion file: pair [T,56,6], samples [K,T,56,6] or one person [T,56,3] (.npy), or one person .bvh "
+                    "(any skeleton: retargeted to SMPL-X, see arflow retarget)")
         ->required();
     sub->add_option("--fps", *fps, "frame rate of the motion, for seconds and speeds (default: a .bvh's own, else 30)")
         ->check(CLI::PositiveNumber);
@@ -223,12 +247,30 @@ void register_motion_commands(CLI::App& app, Commands& commands) {
     commands.push_back({sub, [=] { run_info(*path, *fps, *json, *smplx); }});
   }
   {
+    auto* sub = app.add_subcommand(
+        "retarget",
+        "Turn anyone's BVH (CMU, Mixamo, Biovision, SMPL names, or your own with --map) into one SMPL-X person .npy "
+        "[T,56,3] at the model's frame rate (docs/io.md, Real motion capture)");
+    auto f = std::make_shared<RetargetFlags>();
+    sub->add_option("--in", f->in, "the .bvh file")->required();
+    sub->add_option("--out", f->out, "output .npy: one person [T,56,3], SMPL-X axis-angle + translation")->required();
+    sub->add_option("--map", f->map,
+                    "JSON {\"smplx_joint\": \"file joint\", ...} over the detected convention's names, for a skeleton "
+                    "arflow does not know (joint names: docs/io.md)");
+    sub->add_option("--fps", f->fps, "the output's frame rate (the models are trained at 30)")
+        ->check(CLI::Range(1.0, 1000.0))
+        ->capture_default_str();
+    add_smplx_flag(sub, f->smplx);
+    commands.push_back({sub, [=] { run_retarget(*f); }});
+  }
+  {
     auto* sub = app.add_subcommand("fk", "Forward kinematics: write world joint positions of a motion file");
     auto path = std::make_shared<std::string>();
     auto out = std::make_shared<std::string>();
     auto smplx = std::make_shared<std::string>();
     sub->add_option("--motion", *path,
-                    "motion file: pair [T,56,6], samples [K,T,56,6] or one person [T,56,3] (.npy), or one person .bvh")
+                    "motion file: pair [T,56,6], samples [K,T,56,6] or one person [T,56,3] (.npy), or one person .bvh "
+                    "(any skeleton: retargeted to SMPL-X, see arflow retarget)")
         ->required();
     sub->add_option("--out", *out,
                     "output .npy: [T,2,55,3] for a pair (actor, reactor), [K,T,2,55,3] for samples, [T,55,3] for one "

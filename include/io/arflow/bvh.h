@@ -16,6 +16,7 @@
 // BVHLoader reads it). Anything else is a UserError naming the file (and the line or joint).
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include <torch/torch.h>
 
@@ -36,16 +37,50 @@ std::string bvh_text(const torch::Tensor& person, const Skeleton& skeleton, doub
 // bvh_text written atomically to `path`.
 void write_bvh(const std::string& path, const torch::Tensor& person, const Skeleton& skeleton, double fps);
 
-struct BvhMotion {
-  torch::Tensor person;  // [T,56,3] float32, ReGenNet layout (translation relative to `skeleton`)
-  double frame_time_s;   // the file's Frame Time
-};
 // The most frames a BVH may declare unless the caller says otherwise: 200,000 frames (28 minutes at
 // 120 Hz). The values are read into [T, channels] float64 (SMPL-X's 333 channels: 2.7 KB a frame),
 // so the cap bounds what a file's `Frames:` line can make us allocate (about 530 MB).
 constexpr int64_t kMaxBvhFrames = 200000;
-// Parses BVH text (`where` names it in messages); the translation row is the root's world position
-// minus `skeleton`'s rest pelvis, as SMPL-X's transl. A file declaring more than max_frames frames
+
+struct BvhMotion {
+  torch::Tensor person;               // [T,56,3] float32, ReGenNet layout (translation relative to `skeleton`)
+  double frame_time_s;                // the file's Frame Time, or the resampled one of a retargeted clip
+  std::vector<std::string> warnings;  // what was read leniently, one line each ("<where>: ...")
+  std::string detected;               // a retargeted clip: what was detected (retarget.h), else ""
+};
+
+// Any BVH as it is written: the hierarchy and the channel values, before any interpretation.
+struct BvhJoint {
+  std::string name;
+  int parent;  // index into the file's joint list, -1 for the root (parents come before children)
+  double offset[3];
+  std::vector<std::string> channels;  // e.g. Xposition, Zrotation
+  int first_value;                    // index of its first channel within a frame's values
+};
+struct BvhClip {
+  std::vector<BvhJoint> joints;
+  torch::Tensor values;  // [T, channels] float64, the MOTION block
+  double frame_time_s = 0;
+  std::vector<std::string> warnings;  // what was read leniently (values past the declared frames)
+};
+// The file's hierarchy and values, any skeleton; UserError naming `where` and the line. Values past
+// the declared `Frames:` are ignored with a warning, as three.js's BVHLoader and Blender's importer
+// ignore them; fewer values than declared are an error.
+BvhClip parse_bvh_clip(const std::string& text, const std::string& where, int64_t max_frames = kMaxBvhFrames);
+bool is_smplx_skeleton(const BvhClip& clip);  // 55 joints, one named pelvis: read by name, not retargeted
+
+// The clip's forward kinematics as three.js's BVHLoader plays it: a joint's local transform is its
+// OFFSET plus its position channels, then its rotation channels applied in the file's order; world
+// positions [T,J,3] in the file's units and axes, world rotations [T,J,3,3]; rest_positions [J,3]
+// (every channel 0).
+struct BvhPose {
+  torch::Tensor positions, rotations, rest_positions;
+};
+BvhPose bvh_forward_kinematics(const BvhClip& clip);
+// Parses BVH text (`where` names it in messages) into one SMPL-X person: an SMPL-X skeleton by its
+// joint names (above); any other (CMU, Mixamo, Biovision, SMPL names, or `map`) retargeted to
+// SMPL-X at 30 fps (retarget.h). The translation row is the root's world position minus
+// `skeleton`'s rest pelvis, as SMPL-X's transl. A file declaring more than max_frames frames
 // is a UserError before anything is allocated for them. Memory: the values, never a copy of the
 // text's tokens; no recursion deeper than the hierarchy's 64-joint limit.
 BvhMotion parse_bvh(const std::string& text, const std::string& where, const Skeleton& skeleton,

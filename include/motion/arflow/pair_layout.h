@@ -100,7 +100,8 @@ enum class MotionKind { Pair, PairSamples, Person };
 struct CheckedMotion {
   torch::Tensor data;
   MotionKind kind;
-  double fps = 0;  // the frame rate the file states (BVH's Frame Time); 0 where it states none (.npy)
+  double fps = 0;        // the frame rate the file states (BVH's Frame Time); 0 where it states none (.npy)
+  std::string detected;  // a BVH retargeted to SMPL-X: what was detected (retarget.h), else ""
 };
 CheckedMotion check_motion(const torch::Tensor& motion, const std::string& where);
 
