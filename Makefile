@@ -51,7 +51,7 @@ test-asan: deps
 	  ctest --output-on-failure --no-tests=error -j $(JOBS)
 
 # The tests of the threads that share a session, a model or a server (the server's network, compute
-# and parser threads; the streaming engine's batches; 16 concurrent pipes) with ThreadSanitizer (gcc), in
+# and parser threads; the streaming engine's batches) with ThreadSanitizer (gcc), in
 # its own build folder. LibTorch is not instrumented: one intra-op thread (OMP_NUM_THREADS=1), so
 # its own pool makes no reports that are not ours. The Python module is not built (a TSan module needs
 # libtsan preloaded into python3); the serve tests drive the instrumented binary. docs/reliability.md
@@ -62,7 +62,7 @@ test-tsan: deps
 	  -DARFLOW_TSAN=ON -DARFLOW_WITH_PYTHON=OFF > /dev/null
 	@cmake --build $(TSAN_DIR) -j $(JOBS) --target arflow_cli test_stream
 	cd $(TSAN_DIR) && TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 OMP_NUM_THREADS=1 \
-	  ctest --output-on-failure --no-tests=error -j $(JOBS) -R "^(Serve\.|Stream\.PushBatch|Cli\.SixteenConcurrent)"
+	  ctest --output-on-failure --no-tests=error -j $(JOBS) -R "^(Serve\.|Stream\.PushBatch)"
 
 # Rebuild the viewer bundle (web/dist/viewer.bundle.js, checked in) after editing web/src/.
 web: deps

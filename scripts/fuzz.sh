@@ -10,7 +10,7 @@ root="$(cd "$(dirname "$0")/.." && pwd)"
 seconds=${1:-${FUZZ_SECONDS:-60}}
 shift || true
 harnesses=("$@")
-[ ${#harnesses[@]} -gt 0 ] || harnesses=(npy npz bvh h5 config checkpoint stream_frame session_options)
+[ ${#harnesses[@]} -gt 0 ] || harnesses=(npy npz bvh h5 config checkpoint stream_frame session_options serve)
 build="$root/build-fuzz"
 cmake -S "$root/fuzz" -B "$build" -DCMAKE_CXX_COMPILER=clang++ > /dev/null
 cmake --build "$build" -j 2 > "$build/build.log" 2>&1 || { tail -40 "$build/build.log"; exit 1; }
@@ -39,6 +39,11 @@ for h in "${harnesses[@]}"; do
   # stack overflow). The others keep libFuzzer's default.
   max_len=()
   case "$h" in bvh | npy) max_len=(-max_len=262144) ;; esac
+  # The server harness: its network and compute threads allocate across inputs, so libFuzzer's
+  # per-input leak check (run whenever an input's mallocs and frees differ) would stop the world to
+  # scan the heap after nearly every input: 90 inputs/s instead of 2,400. LeakSanitizer still checks
+  # the whole process at exit.
+  [ "$h" = serve ] && max_len+=(-detect_leaks=0)
   log="$build/$h.log"
   started=$(date +%s)
   set +e

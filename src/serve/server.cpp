@@ -584,6 +584,8 @@ void ServerState::accept() {
       beast::error_code ignored;
       socket.close(ignored);  // at the cap: closed unread (--max-connections)
     } else {
+      beast::error_code ignored;  // replies are small and wanted at once: no Nagle delay behind the last one
+      socket.set_option(tcp::no_delay(true), ignored);
       std::make_shared<HttpSession>(std::move(socket), *this)->read();
     }
     accept();
