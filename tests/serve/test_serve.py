@@ -296,6 +296,28 @@ def test_sigterm_closes_the_sessions_and_exits_0_within_a_second():
         s.close()
 
 
+def test_the_heaviest_session_allowed_still_lets_sigterm_exit_within_a_second():
+    # A session asking 1000 Euler steps made each frame a 1000-pass batch, and SIGTERM waited for the
+    # batch running (well past the documented second). --max-steps (20) refuses it; the heaviest
+    # session allowed streams, and SIGTERM during its frames still exits 0 within a second.
+    s = Server()
+    try:
+        async def go():
+            code, reason, _ = await closed_with(s.url("steps=1000&context=1000"))
+            assert code == 1008 and "max-steps" in reason, (code, reason)
+            ws = await websockets.connect(s.url("steps=20&context=1000"))
+            for _ in range(3):
+                await ws.send(np.zeros(168, "<f4").tobytes())
+                await ws.recv()
+            for _ in range(20):  # frames queued, so a batch is running when the signal comes
+                await ws.send(np.zeros(168, "<f4").tobytes())
+            return await asyncio.get_running_loop().run_in_executor(None, s.stop)
+        code, seconds = run(go())
+        assert code == 0 and seconds < 1.0, (code, seconds)
+    finally:
+        s.close()
+
+
 def test_loopback_is_the_default_and_refusals_are_clear():
     bad = subprocess.run([BINARY, "serve", "--model", MODEL, "--host", "not-an-address", "--port", "0"],
                          capture_output=True, text=True, timeout=60)
