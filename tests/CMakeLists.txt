@@ -52,6 +52,9 @@ if(ARFLOW_WITH_DISTRIBUTED AND ARFLOW_BUILD_CLI AND ARFLOW_WITH_HDF5 AND ARFLOW_
   # c10d in one process (two ranks on threads), then --nproc / torchrun launches of the binary
   arflow_test(train/test_distributed)
   add_dependencies(test_distributed arflow_cli)
+  # The --nproc launcher itself (tools/arflow/launcher.cpp), driven in-process by its own tests.
+  target_sources(test_distributed PRIVATE ${PROJECT_SOURCE_DIR}/tools/arflow/launcher.cpp)
+  target_include_directories(test_distributed PRIVATE ${PROJECT_SOURCE_DIR}/tools/arflow)
 endif()
 if(ARFLOW_WITH_GIF AND ARFLOW_WITH_PNG AND ARFLOW_BUILD_CLI AND ARFLOW_WITH_SYNTH AND ARFLOW_WITH_HDF5 AND ARFLOW_WITH_NPZ)
   # src/io: BVH, GIF, render and the viewer (node and headless Chromium checks)

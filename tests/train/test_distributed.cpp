@@ -19,6 +19,7 @@
 #include "arflow/model.h"
 #include "baseline.h"
 #include "files.h"
+#include "launcher.h"
 #include "test_helpers.h"
 
 using namespace arflow;
@@ -421,4 +422,71 @@ TEST(KilledWriters, TheirTemporariesAreRemovedAndLiveWritersAreLeftAlone) {
   EXPECT_FALSE(std::filesystem::exists(dead_temp));
   for (const auto& p : {live_temp, own_temp, dir / "model.pt", dir / "notes.tmp-x1"})
     EXPECT_TRUE(std::filesystem::exists(p)) << p;
+}
+
+// ---------------------------------------------------------------- the --nproc launcher, in-process
+
+// The workers of the launcher test below: this test binary run again by launch_workers with this
+// test's filter. In a normal run (no RANK, no ARFLOW_TEST_LAUNCHER) it does nothing.
+TEST(Launcher, WorkerBody) {
+  const char* rank = std::getenv("RANK");
+  const char* mode = std::getenv("ARFLOW_TEST_LAUNCHER");
+  if (!rank || !mode) return;
+  if (std::string(mode) == "sleep") {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+    std::_Exit(0);
+  }
+  if (std::string(rank) == "1") {  // fails once rank 0 has started its child
+    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+    std::_Exit(5);  // not kPeerLostExit (3), which the launcher reads as a consequence
+  }
+  const pid_t child = fork();  // something rank 0 started: a grandchild of the launcher
+  if (child == 0) {
+    execl("/bin/sleep", "sleep", "60", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  std::ofstream(std::getenv("ARFLOW_TEST_LAUNCHER_PID")) << child << "\n";
+  std::this_thread::sleep_for(std::chrono::seconds(60));
+  std::_Exit(0);
+}
+
+// The launcher reaped any child of its process (waitpid(-1)), so a caller's own child could vanish;
+// and it signalled its workers alone, so what a worker had started outlived it. Both are fixed:
+// it reaps only its workers and signals each worker's process group.
+TEST(Launcher, ReapsOnlyItsWorkersAndStopsWhatTheyStarted) {
+  TempDir dir;
+  const std::vector<std::string> worker = {"test_distributed", "--gtest_filter=Launcher.WorkerBody"};
+  DistributedOptions options;
+  options.timeout_s = 5;
+  const pid_t own = fork();  // the caller's child, ending while the launcher waits for its worker
+  if (own == 0) {
+    usleep(200000);
+    _exit(7);
+  }
+  setenv("ARFLOW_TEST_LAUNCHER", "sleep", 1);
+  EXPECT_EQ(cli::launch_workers(1, worker, options), 0);
+  int status = 0;
+  EXPECT_EQ(waitpid(own, &status, 0), own) << "the launcher reaped a child that is not its worker";
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 7);
+
+  const std::string pid_file = dir / "grandchild.pid";
+  setenv("ARFLOW_TEST_LAUNCHER", "group", 1);
+  setenv("ARFLOW_TEST_LAUNCHER_PID", pid_file.c_str(), 1);
+  EXPECT_EQ(cli::launch_workers(2, worker, options), 5);  // rank 1 fails: rank 0 is stopped
+  unsetenv("ARFLOW_TEST_LAUNCHER");
+  unsetenv("ARFLOW_TEST_LAUNCHER_PID");
+  pid_t grandchild = 0;
+  std::ifstream(pid_file) >> grandchild;
+  ASSERT_GT(grandchild, 0) << "rank 0 did not start its child";
+  auto gone = [&] {  // no such process, or a zombie waiting for init
+    if (kill(grandchild, 0) != 0) return true;
+    std::ifstream stat("/proc/" + std::to_string(grandchild) + "/stat");
+    std::string pid, name, state;
+    stat >> pid >> name >> state;
+    return state == "Z";
+  };
+  for (int i = 0; i < 100 && !gone(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  const bool stopped = gone();
+  if (!stopped) kill(grandchild, SIGKILL);
+  EXPECT_TRUE(stopped) << "rank 0's child outlived it: the launcher signals workers, not their process groups";
 }
