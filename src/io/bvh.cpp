@@ -206,6 +206,28 @@ class Tokens {
   bool peeked_ = false;
 };
 
+// One joint's channels at every frame: its local rotation [T,3,3] (the rotation channels in the
+// file's order; axes it does not rotate about: angle 0) and its position channels [T,3] (0 where it
+// has none). values: [T, channels], the MOTION block.
+std::pair<torch::Tensor, torch::Tensor> joint_channels(const BvhJoint& joint, const torch::Tensor& values) {
+  const int64_t T = values.size(0);
+  auto angles = torch::zeros({T, 3}, torch::kFloat64), position = torch::zeros({T, 3}, torch::kFloat64);
+  std::string order;
+  for (size_t i = 0; i < joint.channels.size(); ++i) {
+    const char axis = joint.channels[i][0];
+    auto column = values.select(1, joint.first_value + int(i));
+    if (joint.channels[i].find("rotation") != std::string::npos) {
+      angles.select(1, int(order.size())).copy_(column);
+      order += axis;
+    } else {
+      position.select(1, axis - 'X').copy_(column);
+    }
+  }
+  for (char axis : {'X', 'Y', 'Z'})
+    if (order.size() < 3 && order.find(axis) == std::string::npos) order += axis;
+  return {rotation_from_euler(angles, order), position};
+}
+
 constexpr int kMaxDepth = 64;  // SMPL-X is 15 deep; a limit keeps a hostile file from exhausting the stack
 
 void parse_joint(Tokens& tok, int parent, std::vector<BvhJoint>& joints, int& values, int depth) {
@@ -394,22 +416,8 @@ BvhMotion smplx_motion(const BvhClip& clip, const std::string& where, const Skel
   auto person = torch::zeros({T, kNumRows, 3}, torch::kFloat64);
   for (int j = 0; j < kNumJoints; ++j) {
     const BvhJoint& joint = joints[file_index[j]];
-    auto angles = torch::zeros({T, 3}, torch::kFloat64);
-    auto position = torch::zeros({T, 3}, torch::kFloat64);
-    std::string order;
-    for (size_t i = 0; i < joint.channels.size(); ++i) {
-      const char axis = joint.channels[i][0];
-      auto column = values.select(1, joint.first_value + int(i));
-      if (joint.channels[i].find("rotation") != std::string::npos) {
-        angles.select(1, int(order.size())).copy_(column);
-        order += axis;
-      } else if (j == 0) {  // below the root they are static (checked) and ignored
-        position.select(1, axis - 'X').copy_(column);
-      }
-    }
-    for (char axis : {'X', 'Y', 'Z'})  // axes a joint does not rotate about: angle 0, any place
-      if (order.size() < 3 && order.find(axis) == std::string::npos) order += axis;
-    person.select(1, j).copy_(matrix_to_axis_angle(rotation_from_euler(angles, order)));
+    const auto [rotation, position] = joint_channels(joint, values);  // below the root: static (checked), ignored
+    person.select(1, j).copy_(matrix_to_axis_angle(rotation));
     if (j == 0) {
       auto root_offset = torch::tensor({joint.offset[0], joint.offset[1], joint.offset[2]}, torch::kFloat64);
       person.select(1, kTranslationRow)
@@ -430,22 +438,8 @@ BvhPose bvh_forward_kinematics(const BvhClip& clip) {
   for (int64_t j = 0; j < J; ++j) {
     const BvhJoint& joint = clip.joints[size_t(j)];
     auto offset = torch::tensor({joint.offset[0], joint.offset[1], joint.offset[2]}, torch::kFloat64);
-    auto translation = offset.expand({T, 3}).clone();  // OFFSET + position channels [T,3]
-    auto angles = torch::zeros({T, 3}, torch::kFloat64);
-    std::string order;
-    for (size_t i = 0; i < joint.channels.size(); ++i) {
-      auto column = clip.values.select(1, joint.first_value + int(i));
-      const char axis = joint.channels[i][0];
-      if (joint.channels[i].find("rotation") != std::string::npos) {
-        angles.select(1, int(order.size())).copy_(column);
-        order += axis;
-      } else {
-        translation.select(1, axis - 'X').add_(column);
-      }
-    }
-    for (char axis : {'X', 'Y', 'Z'})
-      if (order.size() < 3 && order.find(axis) == std::string::npos) order += axis;
-    auto local = rotation_from_euler(angles, order);  // [T,3,3]
+    const auto [local, position] = joint_channels(joint, clip.values);  // [T,3,3], [T,3]
+    auto translation = position + offset;                               // OFFSET + position channels
     if (joint.parent < 0) {
       positions.select(1, j).copy_(translation);
       rotations.select(1, j).copy_(local);

@@ -78,11 +78,11 @@ struct BvhPose {
 };
 BvhPose bvh_forward_kinematics(const BvhClip& clip);
 // Parses BVH text (`where` names it in messages) into one SMPL-X person: an SMPL-X skeleton by its
-// joint names (above); any other (CMU, Mixamo, Biovision, SMPL names, or `map`) retargeted to
-// SMPL-X at 30 fps (retarget.h). The translation row is the root's world position minus
-// `skeleton`'s rest pelvis, as SMPL-X's transl. A file declaring more than max_frames frames
-// is a UserError before anything is allocated for them. Memory: the values, never a copy of the
-// text's tokens; no recursion deeper than the hierarchy's 64-joint limit.
+// joint names (above); any other (CMU, Mixamo, Biovision or SMPL names) retargeted to SMPL-X at
+// 30 fps (retarget.h; retarget_bvh takes a map for other names). The translation row is the
+// root's world position minus `skeleton`'s rest pelvis, as SMPL-X's transl. A file declaring more
+// than max_frames frames is a UserError before anything is allocated for them. Memory: the values,
+// never a copy of the text's tokens; no recursion deeper than the hierarchy's 64-joint limit.
 BvhMotion parse_bvh(const std::string& text, const std::string& where, const Skeleton& skeleton,
                     int64_t max_frames = kMaxBvhFrames);
 BvhMotion read_bvh(const std::string& path, const Skeleton& skeleton, int64_t max_frames = kMaxBvhFrames);
