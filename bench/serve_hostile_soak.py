@@ -28,6 +28,9 @@ import h5py
 import numpy as np
 import websockets
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from serve_load import rss_mib  # noqa: E402 (the load benchmark's reader of /proc/PID/status)
+
 FPS = 30.0
 
 
@@ -45,14 +48,6 @@ def start_server(binary, model, log):
         if found:
             threading.Thread(target=lambda: log.extend(process.stderr), daemon=True).start()
             return process, int(found.group(1))
-
-
-def rss_mib(pid):
-    with open(f"/proc/{pid}/status") as f:
-        for line in f:
-            if line.startswith("VmRSS:"):
-                return int(line.split()[1]) / 1024.0
-    return float("nan")
 
 
 async def good_session(url, actor, until, rtts, errors):
