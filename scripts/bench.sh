@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# make bench: runs every benchmark program and prints its table. Record results by hand in
-# docs/benchmarks.md (date, machine, config). JSON copies go to BUILD/bench/results/.
+# make bench: runs every benchmark program and prints its table, and the regression guard of the
+# ratios to the PyTorch peer (below). Record results in docs/benchmarks.md (date, machine, config).
+# JSON copies go to BUILD/bench/results/.
 set -euo pipefail
 build=${1:-build}
 mkdir -p "$build/bench/results"
@@ -12,10 +13,15 @@ echo "date: $(date -u +%Y-%m-%dT%H:%MZ)   OPENBLAS_CORETYPE=${OPENBLAS_CORETYPE:
 # LibTorch threads.
 peer="$(dirname "$0")/../../shared/peers/arflow_ref.py"
 [ -f "$peer" ] || peer=""
+# The regression guard (scripts/bench_guard.py): each ratio to the peer against its record in
+# bench/records/peer_ratios.json; make bench fails at the end when one got worse by more than 10 %.
+# Record a run with scripts/bench_guard.py RESULT.json --update beside its docs/benchmarks.md entry.
+guard_failed=0
 for threads in 1 2; do
   echo
   echo "== arflow --threads $threads bench --config paper"
   "$build/arflow" --threads "$threads" bench --config paper ${peer:+--peer "$peer"} --json "$build/bench/results/arflow_bench_t$threads.json"
+  "$(dirname "$0")/bench_guard.py" "$build/bench/results/arflow_bench_t$threads.json" || guard_failed=1
 done
 for program in "$build"/bench/bench_*; do
   [ -x "$program" ] || continue
@@ -32,3 +38,7 @@ echo "== bench/data_parallel.sh"
 echo
 echo "== bench/serve_load.sh"
 "$(dirname "$0")/../bench/serve_load.sh" "$build"
+if [ "$guard_failed" = 1 ]; then
+  echo "make bench: a ratio to the peer got worse than its record by more than 10 % (the bench guard above)" >&2
+  exit 1
+fi

@@ -89,6 +89,12 @@ if(ARFLOW_WITH_SERVE AND TARGET arflow_cli AND ARFLOW_WITH_HDF5 AND ARFLOW_WITH_
                        "ARFLOW_BINARY=$<TARGET_FILE:arflow_cli>;ARFLOW_SOURCE_DIR=${PROJECT_SOURCE_DIR};OMP_NUM_THREADS=1")
 endif()
 
+# Every marked table in docs/ is what scripts/tables.py makes from its committed data (docs/data/);
+# make bench's regression guard (scripts/bench_guard.py) flags a ratio worse than its record.
+add_test(NAME Docs.TablesAreTheirData COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/tables.py --check)
+add_test(NAME Scripts.BenchGuardAndTables COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider
+                                                  ${CMAKE_CURRENT_SOURCE_DIR}/scripts)
+
 # A C++ user of the installed library (tests/install_consumer/): install into a scratch prefix,
 # find_package(arflow), link arflow::arflow, sample from models/synth-small. In the full build (the
 # package then needs every optional dependency it was built with); not under the sanitizers, whose

@@ -250,21 +250,27 @@ def benchmark_pair(action, seed=0, frames=60):
 
 
 def evaluate(model, test_h5, recognizer=None, train_h5=None, samples=0, repeats=20, seed=0, reverse=False,
-             skip_bad=False, steps=5, guidance=None, lambda_pene=2.0, zeta=0.5, zeta_touch=0.0, w=0.7,
+             skip_bad=False, reference_h5=None, alone_recognizer=None, halves=200, steps=5, guidance=None, lambda_pene=2.0, zeta=0.5, zeta_touch=0.0, w=0.7,
              lambda_foot=0.0, beta=None, beta_correlation=None, x0_from="eq11"):
     """Evaluates a model as `arflow eval --json` does, and returns the same object as a dict.
 
     With recognizer (an `arflow recognizer train` folder) it runs the paper's protocol: FID, Acc,
     Div and MModality with IF, IV and skate, over `repeats` seeds of `samples` pairs (default
-    1000). train_h5 adds the Real row's FID and the two trivial baselines. Without a recognizer
-    it measures joint errors and a Frechet distance on joint descriptors against the two trivial
-    baselines, on the first `samples` test sequences (default 200). That needs train_h5.
+    1000). train_h5 adds the two trivial baselines and is the reference every row's FID is taken
+    against unless reference_h5 (a real set sharing no person with the test set) is given;
+    alone_recognizer (`recognizer train --sees reactor`, or actor with reverse) adds the accuracy
+    of the generated person alone. Without a recognizer it measures joint errors and a Frechet
+    distance on joint descriptors against the two trivial baselines, on the first `samples` test
+    sequences (default 200). That needs train_h5. Each metric also gets the 95 % bounds over
+    `halves` random halves of the test persons ("persons95"; docs/evaluation.md).
     """
     request = _sampling(steps, guidance, lambda_pene, zeta, zeta_touch, w, lambda_foot, beta, beta_correlation,
                         x0_from)
-    text = _arflow.evaluate(model._native, str(test_h5), None if recognizer is None else str(recognizer),
-                            None if train_h5 is None else str(train_h5), request, reverse, samples, repeats, seed,
-                            skip_bad)
+    def path(p):
+        return None if p is None else str(p)
+
+    text = _arflow.evaluate(model._native, str(test_h5), path(recognizer), path(train_h5), path(reference_h5),
+                            path(alone_recognizer), request, reverse, samples, repeats, halves, seed, skip_bad)
     return _json.loads(text)
 
 

@@ -292,28 +292,39 @@ void export_npz(const std::string& path, const torch::Tensor& motion, const std:
 // `arflow eval --json`'s object, as a JSON string: recognizer-free (needs train) or the paper's
 // protocol (with a recognizer).
 std::string evaluate(const Model& model, const std::string& test, const std::optional<std::string>& recognizer,
-                     const std::optional<std::string>& train, const SamplingRequest& request, bool reverse, int samples,
-                     int repeats, uint64_t seed, bool skip_bad) {
+                     const std::optional<std::string>& train, const std::optional<std::string>& reference,
+                     const std::optional<std::string>& alone_recognizer, const SamplingRequest& request, bool reverse,
+                     int samples, int repeats, int halves, uint64_t seed, bool skip_bad) {
   const auto options = resolve(request, reverse, model.partner_model().config(), model.dir(), model.skeleton());
   if (!recognizer && !train)
     fail_field("train", "is needed without a recognizer (the reference distribution and the baselines)");
   if (samples < 0) fail_field("samples", "must be 0 (the default) or more");
   if (repeats < 1) fail_field("repeats", "must be 1 or more");
+  if (halves < 0) fail_field("halves", "must be 0 (none) or more");
+  if (alone_recognizer && !recognizer) fail_field("alone_recognizer", "needs recognizer (the paper's protocol)");
   return compute([&] {
     const auto test_data = read_dataset(test, Flavour::Auto, skip_bad);
-    std::unique_ptr<RawDataset> train_data;
+    std::unique_ptr<RawDataset> train_data, reference_data;
     if (train) train_data = std::make_unique<RawDataset>(read_dataset(*train, Flavour::Auto, skip_bad));
+    if (reference) reference_data = std::make_unique<RawDataset>(read_dataset(*reference, Flavour::Auto, skip_bad));
     if (!recognizer) {
       EvalOptions o;
       if (samples > 0) o.samples = samples;  // else EvalOptions' default
       o.generate = options;
       o.seed = seed;
+      o.halves = halves;
+      o.reference_set = reference_data.get();
       return to_json(evaluate_generation(model.partner_model(), test_data, *train_data, model.skeleton(), o)).dump();
     }
     const auto r = Recognizer::load(*recognizer);
+    std::optional<Recognizer> alone;
+    if (alone_recognizer) alone = Recognizer::load(*alone_recognizer);
     RecognitionEvalOptions o;
     if (samples > 0) o.samples = samples;  // else RecognitionEvalOptions' default
     o.repeats = repeats;
+    o.halves = halves;
+    o.reference = reference_data.get();
+    o.alone_recognizer = alone ? &*alone : nullptr;
     o.seed = seed;
     o.generate = options;
     return to_json(evaluate_recognition(model.partner_model(), r, test_data, train_data.get(), model.skeleton(), o))
@@ -413,6 +424,6 @@ PYBIND11_MODULE(_arflow, m) {
   m.def("benchmark_classes", &synth_class_names);
 #endif
   m.def("evaluate", &evaluate, py::arg("model"), py::arg("test"), py::arg("recognizer"), py::arg("train"),
-        py::arg("sampling"), py::arg("reverse"), py::arg("samples"), py::arg("repeats"), py::arg("seed"),
-        py::arg("skip_bad"));
+        py::arg("reference"), py::arg("alone_recognizer"), py::arg("sampling"), py::arg("reverse"), py::arg("samples"),
+        py::arg("repeats"), py::arg("halves"), py::arg("seed"), py::arg("skip_bad"));
 }

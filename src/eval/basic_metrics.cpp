@@ -54,6 +54,10 @@ double reactor_mpjpe(const torch::Tensor& a, const torch::Tensor& b) {
   return mean_joint_error(a.select(1, 1), b.select(1, 1));
 }
 
+torch::Tensor reactor_errors(const torch::Tensor& a, const torch::Tensor& b) {
+  return (a.select(1, 1) - b.select(1, 1)).norm(2, -1).flatten(1).mean(1).to(torch::kFloat64);  // [N]
+}
+
 torch::Tensor reaction_descriptor(const torch::Tensor& joints) {
   const int64_t T = joints.size(2);
   auto frames = torch::linspace(0, T - 1, 8).round().to(torch::kLong);
@@ -132,6 +136,31 @@ double frechet_distance(const torch::Tensor& a_in, const torch::Tensor& b_in) {
   auto root_a = symmetric_sqrt(S_a);
   auto cross = symmetric_sqrt(torch::matmul(root_a, torch::matmul(S_b, root_a)));
   return ((mu_a - mu_b).pow(2).sum() + torch::trace(S_a + S_b - 2 * cross)).item<double>();
+}
+
+torch::Tensor half_of_persons(const torch::Tensor& person_of_row, int64_t persons, at::Generator& g) {
+  if (persons < 2) fail("half_of_persons", "needs at least two persons");
+  auto chosen = torch::zeros({persons}, torch::kBool);  // [persons]
+  chosen.index_fill_(0, torch::randperm(persons, g, torch::kLong).narrow(0, 0, persons / 2), true);
+  return chosen.index_select(0, person_of_row).nonzero().squeeze(1);  // [M]
+}
+
+void percentile_bounds(std::vector<double> statistics, double estimate, Interval& interval) {
+  interval.halves = statistics;
+  statistics.erase(std::remove_if(statistics.begin(), statistics.end(), [](double v) { return std::isnan(v); }),
+                   statistics.end());
+  if (statistics.empty()) return;
+  std::sort(statistics.begin(), statistics.end());
+  double mean = 0;
+  for (double v : statistics) mean += v / double(statistics.size());
+  const double bias = std::isnan(estimate) ? 0 : mean - estimate;
+  auto at = [&](double q) {  // numpy.percentile's "linear": position q (n - 1)
+    const double position = q * double(statistics.size() - 1);
+    const size_t below = size_t(std::floor(position)), above = std::min(below + 1, statistics.size() - 1);
+    return statistics[below] + (position - double(below)) * (statistics[above] - statistics[below]);
+  };
+  interval.lo = std::max(0.0, at(0.025) - bias);  // every metric of the tables is >= 0
+  interval.hi = at(0.975) - bias;
 }
 
 }  // namespace arflow

@@ -14,7 +14,7 @@ Recognizer Recognizer::load(const std::string& dir, const std::string& device) {
     fail(dir + "/config.json",
          "is a '" + r.config_.method + "' run, not a recognizer (train one with arflow recognizer train)");
   r.device_ = parse_device(device);
-  r.net_ = STGCN(r.config_.model.num_classes, r.config_.model.d_model, r.config_.model.input_variance_floor).ptr();
+  r.net_ = make_stgcn(r.config_.model).ptr();
   auto info = load_checkpoint(dir + "/model.pt", r.config_, {{"model", r.net_.get()}}, nullptr, false);
   r.step_ = info.step;
   r.net_->to(r.device_);

@@ -80,7 +80,8 @@ torch::Tensor STGCNBlockImpl::forward(const torch::Tensor& x, const torch::Tenso
   return torch::relu(h);
 }
 
-STGCNImpl::STGCNImpl(int64_t num_classes, int64_t width, double input_variance_floor) {
+STGCNImpl::STGCNImpl(int64_t num_classes, int64_t width, double input_variance_floor, int blanked_person)
+    : blanked(blanked_person) {
   if (num_classes < 1 || width < 4 || width % 4 != 0)
     fail("stgcn", "needs at least 1 class and a width divisible by 4, got " + std::to_string(num_classes) +
                       " classes, width " + std::to_string(width));
@@ -113,7 +114,8 @@ Recognition STGCNImpl::forward(const torch::Tensor& x_0, const torch::Tensor& x_
   if (x_0.sizes() != x_1.sizes() || x_0.dim() != 3 || x_0.size(2) != kFeatureDim)
     fail("stgcn",
          "expects two [N,T,336] feature tensors, got " + c10::str(x_0.sizes()) + " and " + c10::str(x_1.sizes()));
-  auto x = torch::stack({x_0, x_1}, 1).view({N, kPersons, T, V, C});
+  auto blank = [&](const torch::Tensor& x, int person) { return blanked == person ? torch::zeros_like(x) : x; };
+  auto x = torch::stack({blank(x_0, 0), blank(x_1, 1)}, 1).view({N, kPersons, T, V, C});
   x = x.permute({0, 1, 3, 4, 2}).reshape({N, kPersons * V * C, T});  // BN channel = (person, node, channel)
   x = data_bn->forward(x).view({N, kPersons, V, C, T}).permute({0, 1, 3, 4, 2}).reshape({N * kPersons, C, T, V});
   for (size_t i = 0; i < blocks->size(); ++i)
@@ -127,6 +129,11 @@ int64_t STGCNImpl::parameter_count() const {
   int64_t n = 0;
   for (const auto& p : parameters()) n += p.numel();
   return n;
+}
+
+STGCN make_stgcn(const ModelConfig& m) {
+  const int blanked = m.sees == "actor" ? 1 : m.sees == "reactor" ? 0 : -1;  // the person it does not see
+  return STGCN(m.num_classes, m.d_model, m.input_variance_floor, blanked);
 }
 
 }  // namespace arflow

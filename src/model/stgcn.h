@@ -8,6 +8,7 @@
 
 #include <torch/torch.h>
 
+#include "arflow/config.h"
 #include "arflow/prediction.h"
 
 namespace arflow {
@@ -42,10 +43,13 @@ TORCH_MODULE(STGCNBlock);
 // residual; a learnable edge importance [3,56,56] per block; average pooling over time and nodes,
 // the mean over the 2 persons, a 1x1 classifier. ReGenNet's width is 256 (config paper).
 struct STGCNImpl : torch::nn::Module {
-  STGCNImpl(int64_t num_classes, int64_t width, double input_variance_floor = 1e-5);
+  // blanked: the person (0 actor, 1 reactor) whose features are replaced by zeros, so that the
+  // class is read from the other alone; -1 none (ReGenNet's).
+  STGCNImpl(int64_t num_classes, int64_t width, double input_variance_floor = 1e-5, int blanked = -1);
   // x_0, x_1: [N,T,336] features of the actor and the reactor (6D rotations, translation row
   // [t - origin, 0,0,0] with the origin the actor's first-frame root translation), any T >= 1.
   Recognition forward(const torch::Tensor& x_0, const torch::Tensor& x_1);
+  int blanked = -1;
   int64_t parameter_count() const;
   torch::nn::BatchNorm1d data_bn{nullptr};
   torch::nn::ModuleList blocks{nullptr};
@@ -54,5 +58,8 @@ struct STGCNImpl : torch::nn::Module {
   torch::Tensor graph;  // [3,56,56] buffer
 };
 TORCH_MODULE(STGCN);
+
+// The recognizer a config describes (model.num_classes, d_model, input_variance_floor, sees).
+STGCN make_stgcn(const ModelConfig& model);
 
 }  // namespace arflow

@@ -296,27 +296,49 @@ torch::Tensor joint_acceleration(const torch::Tensor& joints) {
 
 }  // namespace
 
-PhysicalMetrics physical_metrics(const torch::Tensor& joints_in) {
+PhysicalSums physical_sums(const torch::Tensor& joints_in) {
   if (joints_in.dim() != 5 || joints_in.size(1) != 2 || joints_in.size(3) != kNumJoints || joints_in.size(4) != 3)
     fail("physical_metrics", "joints must be [N,2,T,55,3], got " + c10::str(joints_in.sizes()));
   torch::NoGradGuard no_grad;
   auto joints = joints_in.to(torch::kCPU, torch::kFloat64);
+  const int64_t N = joints.size(0), T = joints.size(2);
   auto known = joints.select(1, 0), other = joints.select(1, 1);  // [N,T,55,3]
+  auto zeros = [&] { return torch::zeros({N}, torch::kFloat64); };
+  PhysicalSums s{zeros(), zeros(), zeros(), zeros(), zeros(), zeros(), T};
+  if (N * T == 0) return s;
   auto a = body_capsules(known.reshape({-1, kNumJoints, 3})), b = body_capsules(other.reshape({-1, kNumJoints, 3}));
-  PhysicalMetrics m;
-  m.frames = a.start.size(0);
-  if (m.frames == 0) return m;
   const auto both = intersect(a, b);
-  m.iv_cm3 = both.volume.mean().item<double>() * 1e6;
-  m.if_percent = both.intersects.to(torch::kFloat64).mean().item<double>() * 100;
-  if (joints.size(2) > 1) {
-    auto steps = foot_steps(other, foot_floor(known));
-    const auto contacts = steps.both.sum().item<int64_t>();
-    if (contacts > 0) m.skate_cm = (steps.move.norm(2, -1) * steps.both).sum().item<double>() / double(contacts) * 100;
+  s.volume_m3 = both.volume.reshape({N, T}).sum(1);
+  s.intersecting = both.intersects.reshape({N, T}).to(torch::kFloat64).sum(1);
+  if (T > 1) {
+    auto steps = foot_steps(other, foot_floor(known));  // move [N,T-1,4,3], both [N,T-1,4]
+    s.contacts = steps.both.to(torch::kFloat64).sum({1, 2});
+    s.slide_m = (steps.move.norm(2, -1) * steps.both).sum({1, 2});
   }
-  if (joints.size(2) > 2) m.jitter_mm = joint_acceleration(other).norm(2, -1).mean().item<double>() * 1000;
+  if (T > 2) {
+    auto accel = joint_acceleration(other).norm(2, -1);  // [N,T-2,55]
+    s.acceleration_m = accel.sum({1, 2});
+    s.accelerations = torch::full({N}, double(accel.size(1) * accel.size(2)), torch::kFloat64);
+  }
+  return s;
+}
+
+PhysicalMetrics physical_metrics(const PhysicalSums& s, const torch::Tensor& rows) {
+  auto total = [&](const torch::Tensor& x) {
+    return (rows.defined() ? x.index_select(0, rows) : x).sum().item<double>();
+  };
+  PhysicalMetrics m;
+  m.frames = (rows.defined() ? rows.size(0) : s.volume_m3.size(0)) * s.frames_each;
+  if (m.frames == 0) return m;
+  m.iv_cm3 = total(s.volume_m3) / double(m.frames) * 1e6;
+  m.if_percent = total(s.intersecting) / double(m.frames) * 100;
+  const double contacts = total(s.contacts), accelerations = total(s.accelerations);
+  if (contacts > 0) m.skate_cm = total(s.slide_m) / contacts * 100;
+  if (accelerations > 0) m.jitter_mm = total(s.acceleration_m) / accelerations * 1000;
   return m;
 }
+
+PhysicalMetrics physical_metrics(const torch::Tensor& joints) { return physical_metrics(physical_sums(joints)); }
 
 namespace {
 

@@ -28,7 +28,8 @@ nlohmann::json to_json(const Config& c) {
             {"x0_head", m.x0_head},
             {"num_classes", m.num_classes},
             {"frame_owner_token", m.frame_owner_token},
-            {"input_variance_floor", m.input_variance_floor}}},
+            {"input_variance_floor", m.input_variance_floor},
+            {"sees", m.sees}}},
           {"train",
            {{"lr", t.lr},
             {"warmup", t.warmup},
@@ -134,7 +135,8 @@ Config config_from_json(const nlohmann::json& j, const std::string& where) {
     auto& m = merged["model"];
     c.model = {
         m["layers"], m["d_model"],   m["heads"],   m["ff"],          m["dropout"],           m["max_frames"],
-        m["causal"], m["predict_v"], m["x0_head"], m["num_classes"], m["frame_owner_token"], m["input_variance_floor"]};
+        m["causal"], m["predict_v"], m["x0_head"], m["num_classes"], m["frame_owner_token"], m["input_variance_floor"],
+        m["sees"]};
     auto& t = merged["train"];
     c.train = {
         t["lr"],      t["warmup"],       t["batch"],         t["clip_frames"],    t["grad_clip"],  t["weight_decay"],
@@ -142,6 +144,9 @@ Config config_from_json(const nlohmann::json& j, const std::string& where) {
         t["origin"],  t["lambda_place"], t["lambda_vel"],    t["x0_joint_terms"], t["vel_joints"], t["lr_decay_from"],
         t["lr_final"]};
     if (c.train.origin != "actor" && c.train.origin != "either") fail(where, "train.origin must be actor or either");
+    if (c.model.sees != "pair" && c.model.sees != "actor" && c.model.sees != "reactor")
+      fail(where, "model.sees must be pair, actor or reactor");
+    if (c.model.sees != "pair" && c.method != "stgcn") fail(where, "model.sees is a recognizer's (method stgcn)");
     if (c.train.vel_joints != "all" && c.train.vel_joints != "root")
       fail(where, "train.vel_joints must be all or root");
     check_sizes(c, where);
@@ -186,6 +191,7 @@ nlohmann::json architecture_of(const Config& c) {
   j.erase("dropout");
   j.erase("input_variance_floor");  // read from config.json at load; no weight depends on it
   if (!c.model.frame_owner_token) j.erase("frame_owner_token");  // as saved before the field existed
+  if (c.model.sees == "pair") j.erase("sees");                   // likewise
   j["method"] = c.method;
   j["normalise"] = c.normalise;
   return j;

@@ -52,10 +52,7 @@ namespace {
 class RecognizerMethod : public TrainingMethod {
  public:
   explicit RecognizerMethod(Config config) : config_(std::move(config)) {}
-  std::shared_ptr<torch::nn::Module> make_network() const override {
-    const auto& m = config_.model;
-    return STGCN(m.num_classes, m.d_model, m.input_variance_floor).ptr();
-  }
+  std::shared_ptr<torch::nn::Module> make_network() const override { return make_stgcn(config_.model).ptr(); }
   // Cross-entropy of the class of each clip pair (x_0 the actor, x_1 the reactor, raw features).
   LossTerms loss(torch::nn::Module& module, const Batch& b, const FeatureStats&) const override {
     auto out = static_cast<STGCNImpl&>(module).forward(b.x_0, b.x_1);

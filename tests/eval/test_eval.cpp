@@ -1,5 +1,6 @@
 // src/eval: the Fréchet distance against closed forms, the recognizer metrics, the evaluator's sanity
 // with a trained recognizer, and the role classifier's measures.
+#include <ATen/CPUGeneratorImpl.h>
 #include <set>
 
 #include "arflow/errors.h"
@@ -194,6 +195,85 @@ TEST(Accuracy, CountsArgmaxHits) {
   EXPECT_DOUBLE_EQ(recognition_accuracy(logits, torch::tensor({1, 0, 0, 1})), 0.5);
   EXPECT_DOUBLE_EQ(recognition_accuracy(logits, torch::tensor({1, 0, 1, 0})), 1.0);
   EXPECT_THROW(recognition_accuracy(logits, torch::tensor({1, 0})), UserError);
+}
+
+// A half-sample draws persons, not rows: half of them (floor), each once, each with every row
+// that was generated from it; a person with no rows brings none.
+TEST(Halves, DrawHalfThePersonsWithAllTheirRows) {
+  auto generator = at::make_generator<at::CPUGeneratorImpl>(3);
+  const auto person_of_row = torch::tensor({0, 1, 2, 0, 1, 2, 0, 1, 2, 3}, torch::kLong);  // person 3: one row
+  std::set<std::vector<int64_t>> seen;
+  for (int draw = 0; draw < 50; ++draw) {
+    auto rows = half_of_persons(person_of_row, 5, generator);  // person 4 has no row
+    auto times = torch::bincount(person_of_row.index_select(0, rows), {}, 5);
+    std::vector<int64_t> persons;
+    for (int p = 0; p < 5; ++p)
+      if (times[p].item<int64_t>() > 0) persons.push_back(p);
+    for (int p = 0; p < 3; ++p) EXPECT_TRUE(times[p].item<int64_t>() % 3 == 0) << "person " << p;
+    EXPECT_LE(persons.size(), 2u);  // 2 of the 5 persons (person 4 brings no row)
+    EXPECT_EQ(std::get<0>(torch::unique_consecutive(rows)).size(0), rows.size(0));  // no row twice
+    seen.insert(persons);
+  }
+  EXPECT_GE(seen.size(), 5u);  // different halves
+  EXPECT_EQ(half_of_persons(torch::arange(7, torch::kLong), 7, generator).size(0), 3);
+  EXPECT_THROW(half_of_persons(torch::zeros({3}, torch::kLong), 1, generator), UserError);
+}
+
+// For a mean, the half-samples' spread is the standard error of the mean of all the persons
+// (half the persons double the variance, the finite-population correction halves it).
+TEST(Halves, TheSpreadOfAMeanIsItsStandardError) {
+  torch::manual_seed(8);
+  const int64_t n = 400;
+  auto values = torch::randn({n}, torch::kFloat64) * 3 + 1;
+  auto generator = at::make_generator<at::CPUGeneratorImpl>(2);
+  std::vector<double> means;
+  for (int b = 0; b < 2000; ++b)
+    means.push_back(values.index_select(0, half_of_persons(torch::arange(n), n, generator)).mean().item<double>());
+  const double standard_error = values.std().item<double>() / std::sqrt(double(n));
+  const double spread = torch::tensor(means, torch::kFloat64).std().item<double>();
+  EXPECT_NEAR(spread / standard_error, 1.0, 0.08);
+}
+
+// The bounds are numpy.percentile's 2.5 / 97.5 of the statistics, moved by estimate - their mean.
+TEST(Halves, BoundsArePercentilesAroundTheEstimate) {
+  std::vector<double> statistics;
+  for (int i = 0; i <= 100; ++i) statistics.push_back(i);  // mean 50
+  statistics.push_back(std::nan(""));                      // dropped
+  Interval unbiased;
+  percentile_bounds(statistics, 50, unbiased);
+  EXPECT_NEAR(unbiased.lo, 2.5, 1e-12);  // numpy.percentile(range(101), 2.5) = 2.5
+  EXPECT_NEAR(unbiased.hi, 97.5, 1e-12);
+  Interval biased;  // the estimate sits 10 below the resamples' mean: the bounds move down by 10
+  percentile_bounds(statistics, 40, biased);
+  EXPECT_EQ(biased.lo, 0.0);  // -7.5: below 0, which no metric of the tables reaches
+  EXPECT_NEAR(biased.hi, 87.5, 1e-12);
+  Interval none;
+  percentile_bounds({std::nan("")}, 1, none);
+  EXPECT_TRUE(std::isnan(none.lo));
+  // numpy.percentile([1, 2, 4], 2.5) = 1.05: position 0.05 between 1 and 2.
+  Interval three;
+  percentile_bounds({4, 1, 2}, 7.0 / 3, three);
+  EXPECT_NEAR(three.lo, 1.05, 1e-12);
+  EXPECT_NEAR(three.hi, 3.9, 1e-12);
+}
+
+// The bounds of a Fréchet distance follow the spread of the persons: persons whose features vary
+// more give wider bounds.
+TEST(Halves, FrechetBoundsWidenWithThePersonsSpread) {
+  torch::manual_seed(5);
+  auto reference = torch::randn({400, 3}, torch::kFloat64);
+  auto width = [&](double spread) {
+    auto features = torch::randn({60, 3}, torch::kFloat64) * spread;
+    auto generator = at::make_generator<at::CPUGeneratorImpl>(1);
+    std::vector<double> statistics;
+    for (int b = 0; b < 200; ++b)
+      statistics.push_back(
+          frechet_distance(reference, features.index_select(0, half_of_persons(torch::arange(60), 60, generator))));
+    Interval i;
+    percentile_bounds(statistics, frechet_distance(reference, features), i);
+    return i.hi - i.lo;
+  };
+  EXPECT_GT(width(3.0), 4 * width(1.0));
 }
 
 TEST(Interval, IsTheNormalIntervalOfTheMeanAndReGenNetsVarianceBand) {

@@ -479,6 +479,33 @@ TEST(Recognizer, ParameterCountIsFixedByWidthAndClasses) {
   EXPECT_THROW(STGCN(10, 30), UserError);
 }
 
+// A recognizer that sees the reactor alone (model.sees reactor) gives the same output whatever the
+// actor does, and follows the reactor; the pair recognizer follows both.
+TEST(Recognizer, OneThatSeesTheReactorAloneIgnoresTheActor) {
+  torch::manual_seed(4);
+  ModelConfig m;
+  m.num_classes = 3;
+  m.d_model = 16;
+  m.input_variance_floor = 0.01;
+  m.sees = "reactor";
+  auto alone = make_stgcn(m);
+  m.sees = "pair";
+  auto pair = make_stgcn(m);
+  alone->eval();
+  pair->eval();
+  torch::NoGradGuard no_grad;
+  auto actor = torch::randn({2, 9, kFeatureDim}), other_actor = torch::randn({2, 9, kFeatureDim});
+  auto reactor = torch::randn({2, 9, kFeatureDim}), other_reactor = torch::randn({2, 9, kFeatureDim});
+  EXPECT_TRUE(torch::equal(alone->forward(actor, reactor).logits, alone->forward(other_actor, reactor).logits));
+  EXPECT_FALSE(torch::allclose(alone->forward(actor, reactor).logits, alone->forward(actor, other_reactor).logits));
+  EXPECT_FALSE(torch::allclose(pair->forward(actor, reactor).logits, pair->forward(other_actor, reactor).logits));
+  m.sees = "actor";
+  auto actor_alone = make_stgcn(m);
+  actor_alone->eval();
+  EXPECT_TRUE(
+      torch::equal(actor_alone->forward(actor, reactor).logits, actor_alone->forward(actor, other_reactor).logits));
+}
+
 TEST(Recognizer, GraphConvolutionEqualsOneConvolutionThenTheContraction) {
   // The block runs the 3 subsets one at a time; ReGenNet runs one conv to 3 x out channels and
   // einsum('nkctv,kvw->nctw'). Same weights, same numbers.

@@ -223,6 +223,33 @@ TEST(PhysicalMetrics, JitterIsZeroForUniformMotionAndFourTimesAnAlternatingOffse
             physical_metrics(torch::stack({a, glide}).unsqueeze(0)).jitter_mm);
 }
 
+// The per-sequence sums give, for any resample of the sequences (repeats included), the metrics of
+// those sequences stacked and measured anew.
+TEST(PhysicalMetrics, SumsOfASubsetAreTheMetricsOfThatSubset) {
+  const int64_t T = 7;
+  auto a = standing(T, vec(0, 0, 0), 0.0), far = standing(T, vec(3, 0, 0), 0.0);
+  auto near = standing(T, vec(0.3, 0, 0.05), 0.0);
+  auto glide = far + torch::arange(T, torch::kFloat64).view({T, 1, 1}) * vec(0.01, 0, 0);
+  auto sign = torch::tensor({1.0, -1.0, 1.0, -1.0, 1.0, -1.0, 1.0}, torch::kFloat64).view({T, 1, 1});
+  auto shaking = near + sign * vec(0, 0, 0.002);
+  auto pairs = torch::stack({torch::stack({a, far}), torch::stack({a, near}), torch::stack({a, glide}),
+                             torch::stack({a, shaking})});  // [4,2,T,55,3]
+  const auto sums = physical_sums(pairs);
+  for (const auto& rows : {std::vector<int64_t>{0, 1, 2, 3}, std::vector<int64_t>{1, 1, 3}, std::vector<int64_t>{2},
+                           std::vector<int64_t>{0, 2, 2, 2}}) {
+    auto index = torch::tensor(rows, torch::kLong);
+    const auto subset = physical_metrics(sums, index), direct = physical_metrics(pairs.index_select(0, index));
+    EXPECT_NEAR(subset.if_percent, direct.if_percent, 1e-9);
+    EXPECT_NEAR(subset.iv_cm3, direct.iv_cm3, 1e-6);
+    EXPECT_NEAR(subset.skate_cm, direct.skate_cm, 1e-9);
+    EXPECT_NEAR(subset.jitter_mm, direct.jitter_mm, 1e-9);
+    EXPECT_EQ(subset.frames, direct.frames);
+  }
+  // The subsets differ where their sequences do (the shaking pair alone has jitter 8 mm).
+  EXPECT_GT(physical_metrics(sums, torch::tensor({3}, torch::kLong)).jitter_mm, 7.9);
+  EXPECT_EQ(physical_metrics(sums, torch::tensor({0}, torch::kLong)).jitter_mm, 0.0);
+}
+
 // ---------------------------------------------------------------- guidance losses
 
 namespace {

@@ -609,6 +609,16 @@ TEST(Cli, TrainResumeSampleEndToEnd) {
   EXPECT_EQ(j["rows"].size(), 4u);
   for (const char* column : {"if_percent", "iv_cm3", "skate_cm", "diversity", "contact_share"})
     EXPECT_TRUE(j["rows"][1].contains(column)) << column;
+  // Half-samples of the test persons: the real row's MPJPE (0 for every person) has a point as
+  // its bounds; a model's bounds hold its MPJPE (a mean, so the bias shift is about 0).
+  EXPECT_EQ(j["rows"][0]["persons95"]["mpjpe_m"], nlohmann::json::array({0.0, 0.0}));
+  const auto model_bounds = j["rows"][1]["persons95"]["mpjpe_m"];
+  ASSERT_TRUE(model_bounds.is_array()) << j["rows"][1].dump();
+  EXPECT_LT(model_bounds[0].get<double>(), model_bounds[1].get<double>());
+  EXPECT_LE(model_bounds[0].get<double>(), j["rows"][1]["mpjpe_m"].get<double>() + 1e-9);
+  EXPECT_GE(model_bounds[1].get<double>(), j["rows"][1]["mpjpe_m"].get<double>() - 1e-9);
+  EXPECT_TRUE(j["rows"][1]["persons95"]["frechet"].is_array());
+  EXPECT_NE(evr.output.find("intervals over halves of the test persons"), std::string::npos) << evr.output;
   EXPECT_NE(j["guidance"].get<std::string>().find("re-guid lambda_pene=2"), std::string::npos);
   EXPECT_NE(evr.output.find("IF %"), std::string::npos) << evr.output;
   // Guidance through the binary: RE-GUID (the default) with beta 0.05 gives K different reactions
@@ -854,43 +864,87 @@ TEST(Cli, RecognizerTrainsAndEvalPrintsThePaperTable) {
   EXPECT_NE(recognizer_on_generator.output.find("not a recognizer: continue it with arflow train --resume"),
             std::string::npos)
       << recognizer_on_generator.output;
+  // The recognizer of the generated person alone: a pair recognizer is refused in its place, and
+  // one that sees the actor is refused for forward generation (the reactor is generated).
+  const std::string alone = dir / "alone", actor_alone = dir / "actor_alone";
+  ASSERT_EQ(
+      run("recognizer train --data " + train + " --out " + alone + " --config tiny --steps 4 --sees reactor").code, 0);
+  ASSERT_EQ(
+      run("recognizer train --data " + train + " --out " + actor_alone + " --config tiny --steps 2 --sees actor").code,
+      0);
+  EXPECT_EQ(nlohmann::json::parse(read_file_bytes(alone + "/config.json"))["model"]["sees"], "reactor");
+  for (const std::string& wrong : {rec, actor_alone}) {
+    auto refused = run("eval --model " + model + " --data " + test + " --recognizer " + rec + " --alone-recognizer " +
+                       wrong + " --samples 4 --repeats 1");
+    EXPECT_EQ(refused.code, 2) << refused.output;
+    EXPECT_NE(refused.output.find("--alone-recognizer: sees '"), std::string::npos) << refused.output;
+  }
   auto e = run("eval --model " + model + " --data " + test + " --recognizer " + rec + " --train-data " + train +
-               " --samples 12 --repeats 2 --json " + (dir / "e.json") + " --features " + (dir / "f"));
+               " --alone-recognizer " + alone + " --samples 12 --repeats 2 --halves 40 --json " + (dir / "e.json") +
+               " --features " + (dir / "f"));
   ASSERT_EQ(e.code, 0) << e.output;
-  for (const char* column : {"FID", "Acc", "Div", "MModality", "IF %", "IV cm3", "Skate cm", "Real"})
+  for (const char* column : {"FID", "FID paired", "Acc alone", "Div", "MModality", "IF %", "IV cm3", "Skate cm", "Real",
+                             "halves of the test persons"})
     EXPECT_NE(e.output.find(column), std::string::npos) << column << "\n" << e.output;
   auto j = nlohmann::json::parse(read_file_bytes(dir / "e.json"));
   ASSERT_EQ(j["rows"].size(), 4u);  // Real, the model, the two trivial baselines (a training set is given)
   EXPECT_EQ(j["rows"][2]["name"], "baseline: mirrored known person");
   EXPECT_EQ(j["rows"][3]["name"], "baseline: mean partner");
-  for (const char* metric : {"fid", "accuracy", "diversity", "multimodality", "if", "iv", "skate"})
+  for (const char* metric :
+       {"fid", "fid_paired", "accuracy", "accuracy_alone", "diversity", "multimodality", "if", "iv", "skate"})
     for (const char* part : {"mean", "ci95", "regennet_pm"})
       EXPECT_TRUE(j["rows"][1][metric][part].is_number()) << metric << " " << part;
+  // Every row, Real's included, has the FID against the one reference and the bounds of the
+  // half-samples of the persons; Real has no paired FID (it is the truth the others are paired with).
+  for (size_t row = 0; row < 4; ++row) {
+    EXPECT_TRUE(j["rows"][row]["fid"]["mean"].is_number()) << row;
+    EXPECT_TRUE(j["rows"][row]["accuracy_alone"]["mean"].is_number()) << row;
+    const auto bounds = j["rows"][row]["fid"]["persons95"];
+    ASSERT_TRUE(bounds.is_array()) << row;
+    EXPECT_LE(bounds[0].get<double>(), bounds[1].get<double>()) << row;
+  }
+  EXPECT_TRUE(j["rows"][0]["fid_paired"].is_null());
+  EXPECT_EQ(j["reference"], train);
+  EXPECT_EQ(j["halves"], 40);
   EXPECT_EQ(j["repeats"], 2);
   EXPECT_EQ(j["samples"], 12);
-  // The features written are the ones FID was computed from: recompute repeat 0's FID from them.
+  // The features written are the ones the FIDs were computed from: recompute both from them.
   auto real = read_npy(dir / "f/real.npy"), generated = read_npy(dir / "f/generated.npy");
+  auto reference = read_npy(dir / "f/reference.npy").to(torch::kFloat64);
   ASSERT_EQ(real.sizes(), (std::vector<int64_t>{2, 12, 16}));
+  ASSERT_EQ(reference.sizes(), (std::vector<int64_t>{24, 16}));  // every training pair
   ASSERT_EQ(read_npy(dir / "f/labels.npy").sizes(), (std::vector<int64_t>{2, 12}));
-  std::vector<double> fids;
-  for (int i = 0; i < 2; ++i) {
-    auto a = real[i].to(torch::kFloat64), b = generated[i].to(torch::kFloat64);
+  auto fid = [](const torch::Tensor& a, const torch::Tensor& b) {
     auto ca = torch::cov(a.t()), cb = torch::cov(b.t());       // unbiased, as np.cov
     auto eig = torch::linalg::eigvals(torch::matmul(ca, cb));  // tr sqrt(ca cb) from the eigenvalues of ca cb
     const double tr_root = torch::real(eig).clamp_min(0).sqrt().sum().item<double>();
-    fids.push_back(((a.mean(0) - b.mean(0)).pow(2).sum() + ca.trace() + cb.trace()).item<double>() - 2 * tr_root);
+    return ((a.mean(0) - b.mean(0)).pow(2).sum() + ca.trace() + cb.trace()).item<double>() - 2 * tr_root;
+  };
+  std::vector<double> paired, against_reference;
+  for (int i = 0; i < 2; ++i) {
+    auto b = generated[i].to(torch::kFloat64);
+    paired.push_back(fid(real[i].to(torch::kFloat64), b));
+    against_reference.push_back(fid(reference, b));
   }
-  EXPECT_NEAR(j["rows"][1]["fid"]["mean"].get<double>(), (fids[0] + fids[1]) / 2,
-              1e-3 * std::max(1.0, std::abs(fids[0])));
+  EXPECT_NEAR(j["rows"][1]["fid_paired"]["mean"].get<double>(), (paired[0] + paired[1]) / 2,
+              1e-3 * std::max(1.0, std::abs(paired[0])));
+  EXPECT_NEAR(j["rows"][1]["fid"]["mean"].get<double>(), (against_reference[0] + against_reference[1]) / 2,
+              1e-3 * std::max(1.0, std::abs(against_reference[0])));
   // The Real row depends on the seed alone: a deterministic generation (beta 0 draws no noise from
   // the generator diversity's pairs come from; the default 0.001 does) leaves it as it was, and
   // changes the generated row.
   auto deterministic = run("eval --model " + model + " --data " + test + " --recognizer " + rec + " --train-data " +
-                           train + " --samples 12 --repeats 2 --beta 0 --json " + (dir / "e2.json"));
+                           train + " --samples 12 --repeats 2 --halves 40 --beta 0 --json " + (dir / "e2.json"));
   ASSERT_EQ(deterministic.code, 0) << deterministic.output;
   auto j2 = nlohmann::json::parse(read_file_bytes(dir / "e2.json"));
   for (const char* metric : {"fid", "accuracy", "diversity", "multimodality"})
     EXPECT_EQ(j2["rows"][0][metric]["mean"].get<double>(), j["rows"][0][metric]["mean"].get<double>()) << metric;
+  EXPECT_TRUE(j2["rows"][1]["accuracy_alone"].is_null());  // no --alone-recognizer
+  // Both runs drew the same halves of the persons (one seed, one test set): Real's statistics half
+  // by half are the same, so two runs' rows can be compared half by half (scripts/tables.py).
+  ASSERT_EQ(j["rows"][0]["fid"]["halves"].size(), 40u);
+  EXPECT_EQ(j2["rows"][0]["fid"]["halves"], j["rows"][0]["fid"]["halves"]);
+  EXPECT_NE(j2["rows"][1]["fid"]["halves"], j["rows"][1]["fid"]["halves"]);
   EXPECT_NE(j2["rows"][1]["diversity"]["mean"].get<double>(), j["rows"][1]["diversity"]["mean"].get<double>());
 }
 

@@ -27,6 +27,7 @@ namespace {
 
 struct RecognizerFlags {
   std::string data, test, out, config, device = "cpu";  // config: empty when not given (paper, or a resumed run's)
+  std::string sees;                                     // empty: the config's (pair)
   int64_t steps = 0, batch = 0, save_every = 0, window = 20, hold = 5;
   double lr = 0;
   uint64_t seed = 0;
@@ -97,18 +98,25 @@ void run_recognizer_train(const RecognizerFlags& f) {
   if (f.batch > 0) o.config.train.batch = static_cast<int>(f.batch);
   if (f.save_every > 0) o.config.train.save_every = static_cast<int>(f.save_every);
   if (f.lr > 0) o.config.train.lr = f.lr;
+  if (!f.sees.empty()) {
+    if (f.resume && f.sees != o.config.model.sees)
+      fail("--sees", "the run reads '" + o.config.model.sees + "'; a resumed run keeps what it sees");
+    if (f.roles && f.sees != "pair") fail("--sees", "the role classifier reads one person's windows already");
+    o.config.model.sees = f.sees;
+  }
   o.out = f.out;
   o.resume = f.resume;
   o.device = f.device;
   o.seed = f.seed;
   o.skip_bad = f.skip_bad;
   if (!f.test.empty()) require_readable(f.test);  // before training, not after
-  const STGCN probe(o.config.model.num_classes, o.config.model.d_model);
+  const STGCN probe = make_stgcn(o.config.model);
   if (o.distributed.rank == 0)
     std::cerr << "arflow: training the ST-GCN recognizer " << o.config.name << " (" << probe->parameter_count()
               << " parameters, width " << o.config.model.d_model << ", " << o.config.model.num_classes << " classes, "
-              << o.config.train.clip_frames << "-frame clips) on " << f.data << " for " << o.config.train.steps
-              << " steps -> " << f.out << (f.roles ? " (role classifier)" : "") << "\n";
+              << o.config.train.clip_frames << "-frame clips, sees " << o.config.model.sees << ") on " << f.data
+              << " for " << o.config.train.steps << " steps -> " << f.out << (f.roles ? " (role classifier)" : "")
+              << "\n";
   const bool trained = train(o);
   if (o.distributed.rank != 0) return;  // rank 0 reports the held-out accuracy
   if (trained) std::cerr << "arflow: wrote " << f.out << "/model.pt, log.jsonl, loss.html\n";
@@ -133,12 +141,20 @@ void run_recognizer_train(const RecognizerFlags& f) {
 
 struct EvalFlags {
   std::string model, data, train_data, recognizer, json, features, device = "cpu", smplx, roles, role_classifier;
+  std::string reference, alone_recognizer;
   SamplingFlags sampling;
-  int samples = 0, repeats = 20, per_actor = 0;
+  int samples = 0, repeats = 20, per_actor = 0, halves = 200;
   bool reverse = false;
   uint64_t seed = 0;
   bool skip_bad = false;
 };
+
+// --json: the table as JSON, with the model folder it was given (the tables of docs/ name it).
+void write_eval_json(const EvalFlags& f, nlohmann::json j) {
+  if (f.json.empty()) return;
+  j["model_folder"] = f.model;
+  write_file_atomic(f.json, j.dump(1) + "\n");
+}
 
 std::string cell(const Interval& i, int decimals) {
   char text[64];
@@ -146,25 +162,49 @@ std::string cell(const Interval& i, int decimals) {
   return text;
 }
 
-// The paper's table (Tab. 1 layout): Real first, then the model.
+std::string bounds(const Interval& i, int decimals) {
+  if (std::isnan(i.lo)) return "-";
+  char text[64];
+  std::snprintf(text, sizeof text, "[%.*f, %.*f]", decimals, i.lo, decimals, i.hi);
+  return text;
+}
+
+// The paper's table (Tab. 1 layout): Real first, then the model, then the baselines; then each
+// row's bounds over half-samples of the test persons.
 void print_recognition(const RecognitionEvalResult& r, const std::string& model_dir) {
   std::printf(
       "%lld pairs x %d repeats from %lld test sequences, %lld frames, %d sampling steps, %s, model %s (step %lld)\n"
-      "sampling: %s; recognizer: %s (step %lld); generation %.3f ms per frame (batched)\n"
+      "sampling: %s; recognizer: %s%s%s; generation %.3f ms per frame (batched)\n"
+      "FID: against the reference %s (%lld real pairs, no person of the test set); FID paired: ReGenNet's, "
+      "against the real pairs of the same clips\n"
       "± is the 95%% interval of the mean over the repeats\n",
       (long long)r.samples, r.repeats, (long long)r.test_sequences, (long long)r.frames, r.steps,
       r.reverse ? "reverse: generated actors" : "forward: generated reactors", model_dir.c_str(),
-      (long long)r.model_step, r.guidance.c_str(), r.recognizer.c_str(), (long long)r.recognizer_step, r.ms_per_frame);
-  std::printf("%-40s %18s %16s %16s %16s %14s %16s %14s %14s\n", "", "FID", "Acc", "Div", "MModality", "IF %", "IV cm3",
-              "Skate cm", "Jitter mm");
+      (long long)r.model_step, r.guidance.c_str(), r.recognizer.c_str(),
+      r.alone_recognizer.empty() ? "" : "; alone: ", r.alone_recognizer.c_str(), r.ms_per_frame,
+      r.reference.empty() ? "(none: give --reference or --train-data)" : r.reference.c_str(),
+      (long long)r.reference_sequences);
+  auto optional = [](bool present, const Interval& i, int decimals) { return present ? cell(i, decimals) : "-"; };
+  std::printf("%-40s %18s %18s %16s %16s %16s %16s %14s %16s %14s %14s\n", "", "FID", "FID paired", "Acc", "Acc alone",
+              "Div", "MModality", "IF %", "IV cm3", "Skate cm", "Jitter mm");
   for (const auto& row : r.rows)
-    std::printf("%-40s %18s %16s %16s %16s %14s %16s %14s %14s\n", row.name.c_str(),
-                row.has_fid ? cell(row.fid, 3).c_str() : "-", cell(row.accuracy, 3).c_str(),
+    std::printf("%-40s %18s %18s %16s %16s %16s %16s %14s %16s %14s %14s\n", row.name.c_str(),
+                optional(row.has_fid, row.fid, 3).c_str(), optional(row.has_fid_paired, row.fid_paired, 3).c_str(),
+                cell(row.accuracy, 3).c_str(), optional(row.has_accuracy_alone, row.accuracy_alone, 3).c_str(),
                 cell(row.diversity, 3).c_str(), cell(row.multimodality, 3).c_str(), cell(row.if_percent, 2).c_str(),
                 cell(row.iv_cm3, 1).c_str(), cell(row.skate_cm, 3).c_str(), cell(row.jitter_mm, 2).c_str());
   std::printf(
-      "Jitter: the mean length of a joint's acceleration (second difference over adjacent frames) of the "
-      "generated person, mm/frame^2\n");
+      "Acc alone: the class recognised from the generated person alone (--alone-recognizer); Jitter: the mean length "
+      "of a joint's acceleration (second difference over adjacent frames) of the generated person, mm/frame^2\n");
+  if (r.halves == 0) return;
+  std::printf("95%% intervals over halves of the test persons (%d half-samples, the repeats in turn):\n", r.halves);
+  std::printf("%-40s %18s %18s %16s %16s %16s %16s %16s %16s\n", "", "FID", "FID paired", "Acc", "Acc alone", "IF %",
+              "IV cm3", "Skate cm", "Jitter mm");
+  for (const auto& row : r.rows)
+    std::printf("%-40s %18s %18s %16s %16s %16s %16s %16s %16s\n", row.name.c_str(), bounds(row.fid, 3).c_str(),
+                bounds(row.fid_paired, 3).c_str(), bounds(row.accuracy, 3).c_str(),
+                bounds(row.accuracy_alone, 3).c_str(), bounds(row.if_percent, 2).c_str(), bounds(row.iv_cm3, 1).c_str(),
+                bounds(row.skate_cm, 3).c_str(), bounds(row.jitter_mm, 2).c_str());
 }
 
 void run_recognizer_free(const EvalFlags& f, const PartnerModel& model, const GenerateOptions& g,
@@ -176,6 +216,12 @@ void run_recognizer_free(const EvalFlags& f, const PartnerModel& model, const Ge
   o.generate = g;
   o.per_actor = f.per_actor;
   o.seed = f.seed;
+  o.halves = f.halves;
+  std::unique_ptr<RawDataset> reference;
+  if (!f.reference.empty()) {
+    reference = std::make_unique<RawDataset>(read_dataset(f.reference, Flavour::Auto, f.skip_bad));
+    o.reference_set = reference.get();
+  }
   auto r = evaluate_generation(model, read_dataset(f.data, Flavour::Auto, f.skip_bad),
                                read_dataset(f.train_data, Flavour::Auto, f.skip_bad), skeleton, o);
   std::printf(
@@ -197,11 +243,26 @@ void run_recognizer_free(const EvalFlags& f, const PartnerModel& model, const Ge
       "Contact: the share of the contact classes' pairs (push, handshake, hug, high five, hand over) where a hand "
       "comes within 6 cm of the other person's joints; Jitter: the mean length of a joint's acceleration (second "
       "difference over adjacent frames) of the generated person, mm/frame^2\n");
+  if (r.halves > 0) {
+    std::printf("95%% intervals over halves of the test persons (%d half-samples; Frechet against %s):\n", r.halves,
+                r.reference.c_str());
+    std::printf("%-44s %18s %18s %16s %18s %16s %16s %16s\n", "", "MPJPE m", "Frechet", "IF %", "IV cm3", "Skate cm",
+                "Jitter mm", "Contact");
+    for (const auto& row : r.rows) {
+      auto b = [&](const char* key, int decimals) {
+        const auto found = row.persons95.find(key);
+        return found == row.persons95.end() ? std::string("-") : bounds(found->second, decimals);
+      };
+      std::printf("%-44s %18s %18s %16s %18s %16s %16s %16s\n", row.name.c_str(), b("mpjpe_m", 4).c_str(),
+                  b("frechet", 4).c_str(), b("if_percent", 2).c_str(), b("iv_cm3", 2).c_str(), b("skate_cm", 3).c_str(),
+                  b("jitter_mm", 2).c_str(), b("contact_share", 3).c_str());
+    }
+  }
   if (r.per_actor >= 2)
     std::printf(
         "per-actor diversity (%d %s of each of the %lld known persons, mean descriptor distance within each): %.4f\n",
         r.per_actor, f.reverse ? "actions" : "reactions", (long long)r.sequences, r.per_actor_diversity);
-  if (!f.json.empty()) write_file_atomic(f.json, to_json(r).dump(1) + "\n");
+  write_eval_json(f, to_json(r));
 }
 
 // Tab. B.6 (--roles): Real, then the model, on role-switching sequences.
@@ -243,7 +304,7 @@ void run_role_eval(const EvalFlags& f, GenerateOptions g, const Skeleton& skelet
                 row.diversity, row.multimodality, row.physical.if_percent, row.physical.iv_cm3, row.physical.skate_cm,
                 row.boundary_step_m, row.other_step_m);
   }
-  if (!f.json.empty()) write_file_atomic(f.json, to_json(r).dump(1) + "\n");
+  write_eval_json(f, to_json(r));
 }
 
 void run_eval(const EvalFlags& f) {
@@ -269,13 +330,23 @@ void run_eval(const EvalFlags& f) {
   o.seed = f.seed;
   o.generate = g;
   o.features_dir = f.features;
+  o.halves = f.halves;
+  std::unique_ptr<Recognizer> alone;
+  if (!f.alone_recognizer.empty()) {
+    alone = std::make_unique<Recognizer>(Recognizer::load(f.alone_recognizer, f.device));
+    o.alone_recognizer = alone.get();
+  }
   const auto test = read_dataset(f.data, Flavour::Auto, f.skip_bad);
-  std::unique_ptr<RawDataset> train;
+  std::unique_ptr<RawDataset> train, reference;
   if (!f.train_data.empty())
     train = std::make_unique<RawDataset>(read_dataset(f.train_data, Flavour::Auto, f.skip_bad));
+  if (!f.reference.empty()) {
+    reference = std::make_unique<RawDataset>(read_dataset(f.reference, Flavour::Auto, f.skip_bad));
+    o.reference = reference.get();
+  }
   auto r = evaluate_recognition(*model, recognizer, test, train.get(), skeleton, o);
   print_recognition(r, f.model);
-  if (!f.json.empty()) write_file_atomic(f.json, to_json(r).dump(1) + "\n");
+  write_eval_json(f, to_json(r));
   if (!f.features.empty())
     std::cerr << "arflow: wrote " << f.features << "/real.npy, generated.npy [repeats,pairs,"
               << recognizer.config().model.d_model << "] and labels.npy\n";
@@ -325,6 +396,11 @@ void register_eval_commands(CLI::App& app, Commands& commands) {
                     "debounce; 1 = none)")
         ->check(CLI::Range(1, 1000))
         ->needs(roles);
+    sub->add_option("--sees", f->sees,
+                    "which persons the recognizer reads: pair (both, ReGenNet's; the default), or actor / reactor "
+                    "alone, the other person's features replaced by zeros; eval --alone-recognizer takes a reactor "
+                    "one (an actor one with --reverse) for the accuracy of the generated person alone")
+        ->check(CLI::IsMember({"pair", "actor", "reactor"}));
     add_distributed_flags(sub, f->distributed);
     commands.push_back({sub, [f] { run_recognizer_train(*f); }});
   }
@@ -339,9 +415,20 @@ void register_eval_commands(CLI::App& app, Commands& commands) {
     sub->add_option("--recognizer", f->recognizer,
                     "recognizer run folder (arflow recognizer train), trained on the same classes");
     sub->add_option("--train-data", f->train_data,
-                    "training dataset .h5: with --recognizer, the Real row's FID (test vs training pairs) and the rows "
-                    "of the two trivial baselines (mirrored known person, mean partner); without, the reference "
-                    "distribution and the baselines (required)");
+                    "training dataset .h5: the rows of the two trivial baselines (mirrored known person, mean "
+                    "partner) and, without --reference, the reference every row's FID (Frechet without "
+                    "--recognizer) is taken against; required without --recognizer");
+    sub->add_option("--reference", f->reference,
+                    "real dataset .h5 that shares no person with --data (e.g. a development split of another seed): "
+                    "the one reference every row's FID / Frechet is taken against, Real's included (default: "
+                    "--train-data)");
+    sub->add_option("--alone-recognizer", f->alone_recognizer,
+                    "with --recognizer: a recognizer that sees the generated person alone (recognizer train --sees "
+                    "reactor; --sees actor with --reverse): the Acc alone column, whose ceiling is Real's");
+    sub->add_option("--halves", f->halves,
+                    "random halves of the test persons (delete-half jackknife) for the 95% intervals that cover which "
+                    "persons were drawn as well as the sampler's noise (0: none; docs/evaluation.md)")
+        ->check(CLI::Range(0, 100000));
     sub->add_option("--samples", f->samples,
                     "pairs generated per repeat (default 1000 with --recognizer; without: test sequences, the first N, "
                     "default 200)")

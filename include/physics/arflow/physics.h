@@ -61,6 +61,22 @@ struct PhysicalMetrics {
 // floor of person 1's feet is person 0's (foot_floor of the known person: both stand on one floor).
 PhysicalMetrics physical_metrics(const torch::Tensor& joints);
 
+// The per-sequence sums behind PhysicalMetrics, so that the metrics of any subset or resample of
+// the sequences (the bootstrap over persons of evaluate.h) are ratios of sums. Each [N] float64.
+struct PhysicalSums {
+  torch::Tensor volume_m3;       // intersection volume summed over the sequence's frames
+  torch::Tensor intersecting;    // frames whose bodies intersect
+  torch::Tensor slide_m;         // horizontal foot moves in contact, summed
+  torch::Tensor contacts;        // foot joints in contact in two adjacent frames
+  torch::Tensor acceleration_m;  // lengths of person 1's joint accelerations, summed
+  torch::Tensor accelerations;   // how many
+  int64_t frames_each = 0;       // T
+};
+PhysicalSums physical_sums(const torch::Tensor& joints);  // joints as physical_metrics'
+// The metrics of the sequences `rows` ([M] int64, repeats allowed) of `sums`; undefined rows: all.
+// physical_metrics(j) == physical_metrics(physical_sums(j)).
+PhysicalMetrics physical_metrics(const PhysicalSums& sums, const torch::Tensor& rows = {});
+
 // ---------------------------------------------------------------- guidance losses
 
 constexpr double kPenetrationUnit = 0.1;  // m: the length unit of L_pene (so zeta = 0.5 is 5 cm)

@@ -24,6 +24,10 @@ struct ModelConfig {
   // Recognizer (method stgcn) only: the least variance its input BatchNorm divides by (its eps).
   // 1e-5 is BatchNorm's and ReGenNet's; the recognizer presets use 0.01 (docs/evaluation.md).
   double input_variance_floor = 1e-5;
+  // Recognizer only: which persons it reads. "pair" (both; ReGenNet's), or "actor" / "reactor"
+  // alone, the other person's features replaced by zeros: the accuracy of a generated person
+  // alone (docs/evaluation.md, "Acc alone").
+  std::string sees = "pair";
 };
 
 struct TrainConfig {

@@ -1,0 +1,194 @@
+#!/usr/bin/env python3
+"""The tables of docs/ that come from committed data, made from it.
+
+A table in a markdown file sits between two markers that name it:
+
+    <!-- table: NAME -->
+    | ... the table ... |
+    <!-- /table -->
+
+NAME is one of TABLES below: a renderer and the data files under docs/data/ it reads. Each table
+says which model (folder and step) and which set made it, from the data itself.
+
+    scripts/tables.py --check     exit 1 and name every table whose markdown differs from its data
+    scripts/tables.py --write     rewrite every marked table from its data
+    scripts/tables.py --show NAME print one table
+
+A test (tests/CMakeLists.txt: Docs.TablesAreTheirData) runs --check, so that a table cannot drift
+from its data, nor a label from the model that made it.
+"""
+import argparse
+import glob
+import json
+import os
+import re
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+MARKER = re.compile(r"<!-- table: (?P<name>[\w.-]+) -->\n(?P<body>.*?)<!-- /table -->", re.S)
+
+
+def load(path):
+    with open(os.path.join(ROOT, path)) as f:
+        return json.load(f)
+
+
+def interval(m, decimals, bounds=True):
+    """mean ± the repeats' interval, then the halves' bounds over persons when there are any."""
+    if m is None:
+        return "-"
+    text = f"{m['mean']:.{decimals}f} ± {m['ci95']:.{decimals}f}"
+    if bounds and m.get("persons95"):
+        lo, hi = m["persons95"]
+        text += f" [{lo:.{decimals}f}, {hi:.{decimals}f}]"
+    return text
+
+
+def percentile(values, q):
+    """numpy.percentile's linear interpolation, q in [0, 1]."""
+    values = sorted(values)
+    position = q * (len(values) - 1)
+    below = int(position)
+    above = min(below + 1, len(values) - 1)
+    return values[below] + (position - below) * (values[above] - values[below])
+
+
+def paired_difference(a, b, decimals):
+    """b - a of two metrics scored on the same halves (one run's rows, or runs with the same seed, test
+    set, samples and repeats): the estimate and the 95 % bounds of the half-by-half differences."""
+    if not a or not b or not a.get("halves") or not b.get("halves") or len(a["halves"]) != len(b["halves"]):
+        return "-"
+    diffs = [y - x for x, y in zip(a["halves"], b["halves"]) if x is not None and y is not None]
+    if not diffs:
+        return "-"
+    estimate, centre = b["mean"] - a["mean"], sum(diffs) / len(diffs)
+    lo, hi = (estimate + percentile(diffs, q) - centre for q in (0.025, 0.975))
+    verdict = "" if lo <= 0 <= hi else " **"
+    return f"{estimate:+.{decimals}f} [{lo:+.{decimals}f}, {hi:+.{decimals}f}]{verdict}"
+
+
+def set_name(path):
+    """The named set (docs/evaluation.md) a data path belongs to: its folder's name."""
+    return os.path.basename(os.path.dirname(path)) + "/" + os.path.basename(path)
+
+
+def recognition(files):
+    """Rows of `arflow eval --recognizer` JSON files: Real and the baselines from the first file, each
+    file's model row, with the halves' bounds in brackets."""
+    runs = [load(f) for f in files]
+    first = runs[0]
+    head = ("| row | sampling | FID [halves] | FID paired | Acc | Acc alone [halves] | IF % | IV cm³ | skate cm | "
+            "jitter mm |\n|---|---|---|---|---|---|---|---|---|---|\n")
+
+    def line(row, sampling):
+        return (f"| {row['name']} | {sampling} | {interval(row['fid'], 3)} | {interval(row['fid_paired'], 3, False)} | "
+                f"{interval(row['accuracy'], 3, False)} | {interval(row['accuracy_alone'], 3)} | "
+                f"{interval(row['if'], 2, False)} | {interval(row['iv'], 1, False)} | "
+                f"{interval(row['skate'], 3)} | {interval(row['jitter'], 2)} |\n")
+
+    def sampling(run):
+        return f"{run['steps']} steps, {run['guidance']}"
+
+    def model_row(run):
+        return dict(run["rows"][1], name=f"{run.get('model_folder', run['model'])} (step {run['model_step']})")
+
+    body = line(first["rows"][0], "-")
+    for run in runs:
+        body += line(model_row(run), sampling(run))
+    for row in first["rows"][2:]:
+        body += line(row, "-")
+    # Differences scored half by half on the same halves: each row against Real, then each model
+    # row against the first; ** where the interval excludes 0.
+    real = first["rows"][0]
+    rows = [dict(model_row(run), name=f"{model_row(run)['name']}, {sampling(run)}") for run in runs] + first["rows"][2:]
+    body += ("\n| paired difference (halves) | FID | Acc alone | skate cm | jitter mm |\n|---|---|---|---|---|\n")
+    for row in rows:
+        body += (f"| {row['name']} − Real | {paired_difference(real['fid'], row['fid'], 3)} | "
+                 f"{paired_difference(real['accuracy_alone'], row['accuracy_alone'], 3)} | "
+                 f"{paired_difference(real['skate'], row['skate'], 3)} | "
+                 f"{paired_difference(real['jitter'], row['jitter'], 2)} |\n")
+    for run in runs[1:]:
+        a, b = model_row(runs[0]), model_row(run)
+        body += (f"| {b['name']}, {sampling(run)} − {sampling(runs[0])} | {paired_difference(a['fid'], b['fid'], 3)} | "
+                 f"{paired_difference(a['accuracy_alone'], b['accuracy_alone'], 3)} | "
+                 f"{paired_difference(a['skate'], b['skate'], 3)} | {paired_difference(a['jitter'], b['jitter'], 2)} |\n")
+    sets = sorted({(set_name(r["test"]), set_name(r["reference"]), r["test_sequences"], r["samples"], r["repeats"],
+                    r["halves"], r["recognizer"], r["alone_recognizer"]) for r in runs})
+    caption = "".join(
+        f"\nTest set {t} ({n} persons; {s} pairs × {k} repeats), reference {ref}, halves {h}; recognizer {rec}; "
+        f"alone: {alone or 'none'}. ± over the repeats; [bounds] over halves of the persons; ** a paired "
+        f"difference whose interval excludes 0.\n"
+        for t, ref, n, s, k, h, rec, alone in sets)
+    return head + body + caption
+
+
+def heldout_reads(files):
+    """The ledger of held-out readings (docs/data/heldout_reads.tsv)."""
+    with open(os.path.join(ROOT, files[0])) as f:
+        rows = [line.rstrip("\n").split("\t") for line in f if line.strip()]
+    head, rows = rows[0], rows[1:]
+    out = "| " + " | ".join(head) + " |\n|" + "---|" * len(head) + "\n"
+    return out + "".join("| " + " | ".join(r) + " |\n" for r in rows)
+
+
+TABLES = {
+    "dev-shipped": (recognition, ["docs/data/eval/dev_shipped_default.json", "docs/data/eval/dev_shipped_none.json"]),
+    "dev-guidance-steps": (recognition, ["docs/data/eval/dev_steps_5.json", "docs/data/eval/dev_steps_10_scaled.json",
+                                         "docs/data/eval/dev_steps_100_scaled.json",
+                                         "docs/data/eval/dev_steps_10_whole.json",
+                                         "docs/data/eval/dev_steps_100_whole.json"]),
+    "heldout-reads": (heldout_reads, ["docs/data/heldout_reads.tsv"]),
+}
+
+
+def render(name):
+    renderer, files = TABLES[name]
+    return renderer(files)
+
+
+def marked_tables():
+    """(markdown file, table name, its text there) for every marker under docs/ and models/."""
+    for path in sorted(glob.glob(os.path.join(ROOT, "docs", "*.md")) + glob.glob(os.path.join(ROOT, "models", "*.md"))):
+        with open(path) as f:
+            for m in MARKER.finditer(f.read()):
+                yield path, m.group("name"), m.group("body")
+
+
+def main():
+    global ROOT
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    group = parser.add_mutually_exclusive_group(required=True)
+    group.add_argument("--check", action="store_true", help="fail if a marked table differs from its data")
+    group.add_argument("--write", action="store_true", help="rewrite every marked table from its data")
+    group.add_argument("--show", metavar="NAME", choices=sorted(TABLES), help="print one table")
+    parser.add_argument("--root", help="the checkout whose docs/ and docs/data/ are read (default: this one)")
+    args = parser.parse_args()
+    if args.root:
+        ROOT = os.path.abspath(args.root)
+    if args.show:
+        print(render(args.show), end="")
+        return 0
+    stale = []
+    for path, name, body in marked_tables():
+        if name not in TABLES:
+            stale.append(f"{os.path.relpath(path, ROOT)}: unknown table '{name}' (scripts/tables.py TABLES)")
+        elif body != render(name):
+            stale.append(f"{os.path.relpath(path, ROOT)}: table '{name}' is not what its data makes")
+    if args.write:
+        for path in {p for p, _, _ in marked_tables()}:
+            with open(path) as f:
+                text = f.read()
+            text = MARKER.sub(lambda m: f"<!-- table: {m.group('name')} -->\n{render(m.group('name'))}<!-- /table -->"
+                              if m.group("name") in TABLES else m.group(0), text)
+            with open(path, "w") as f:
+                f.write(text)
+        return 0
+    for line in stale:
+        print(line, file=sys.stderr)
+    if stale:
+        print("regenerate with scripts/tables.py --write (from the committed data under docs/data/)", file=sys.stderr)
+    return 1 if stale else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,74 @@
+"""The scripts that guard docs/ and make bench: scripts/bench_guard.py and scripts/tables.py."""
+import json
+import os
+import subprocess
+import sys
+
+SOURCE = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+GUARD = os.path.join(SOURCE, "scripts", "bench_guard.py")
+
+
+def bench_result(train_s, peer_train_s, offline_s=7.0, peer_offline_s=7.0):
+    return {"threads": 1, "config": "paper", "train_step_s": train_s, "offline": {"5": {"s": offline_s}},
+            "stream": {"none": {"frame10_ms": 5.0}},
+            "peer": {"train_b32_T60_step_s": peer_train_s, "offline_b64_T60_5steps_s": peer_offline_s,
+                     "stream_naive_ms_frame10": 10.0}}
+
+
+def guard(tmp_path, result, *flags):
+    path = tmp_path / "result.json"
+    path.write_text(json.dumps(result))
+    return subprocess.run([sys.executable, GUARD, str(path), "--record", str(tmp_path / "record.json"), *flags],
+                          capture_output=True, text=True)
+
+
+def test_the_guard_fails_on_a_ratio_worse_than_its_record_by_more_than_ten_percent(tmp_path):
+    first = guard(tmp_path, bench_result(2.0, 1.0), "--update")  # the record: training 2.0, offline 1.0
+    assert first.returncode == 0, first.stdout + first.stderr
+    assert json.loads((tmp_path / "record.json").read_text())["threads 1"]["ratios"]["training step 32x60"] == 2.0
+    same = guard(tmp_path, bench_result(2.1, 1.0))  # 5 % worse: within the tolerance
+    assert same.returncode == 0, same.stdout
+    assert "+5.0 %" in same.stdout
+    worse = guard(tmp_path, bench_result(2.4, 1.0))  # 20 % worse
+    assert worse.returncode == 1
+    assert "WORSE" in worse.stdout and "training step 32x60" in worse.stdout.splitlines()[-1]
+    # A slower machine slows both sides: the ratio, and so the verdict, stays.
+    slower = guard(tmp_path, bench_result(4.0, 2.0, 14.0, 14.0))
+    assert slower.returncode == 0, slower.stdout
+    better = guard(tmp_path, bench_result(1.0, 1.0))
+    assert better.returncode == 0 and "-50.0 %" in better.stdout
+
+
+def test_the_guard_has_nothing_to_compare_without_the_peer(tmp_path):
+    result = bench_result(2.0, 1.0)
+    del result["peer"]
+    out = guard(tmp_path, result)
+    assert out.returncode == 0 and "no peer" in out.stdout
+
+
+def test_the_committed_record_reads(tmp_path):
+    out = subprocess.run([sys.executable, GUARD, str(tmp_path / "missing.json")], capture_output=True, text=True)
+    assert out.returncode != 0  # a missing result is an error, not a pass
+    record = json.load(open(os.path.join(SOURCE, "bench", "records", "peer_ratios.json")))
+    assert record["threads 1"]["ratios"]["training step 32x60"] > 0
+
+
+def test_a_stale_table_is_found(tmp_path):
+    """tables.py --check passes on this checkout, and fails where a marked table differs from its data."""
+    tables = os.path.join(SOURCE, "scripts", "tables.py")
+    here = subprocess.run([sys.executable, tables, "--check"], capture_output=True, text=True)
+    assert here.returncode == 0, here.stderr
+    (tmp_path / "docs" / "data").mkdir(parents=True)
+    (tmp_path / "docs" / "data" / "heldout_reads.tsv").write_text("date\tset\tmodel\twhat\n2026-12-25\theld\tm\tx\n")
+    shown = subprocess.run([sys.executable, tables, "--root", str(tmp_path), "--show", "heldout-reads"],
+                           capture_output=True, text=True)
+    assert shown.returncode == 0 and shown.stdout.startswith("| date | set | model | what |"), shown.stderr
+    doc = tmp_path / "docs" / "x.md"
+    doc.write_text("text\n<!-- table: heldout-reads -->\n" + shown.stdout + "<!-- /table -->\n")
+    check = [sys.executable, tables, "--root", str(tmp_path), "--check"]
+    assert subprocess.run(check, capture_output=True).returncode == 0
+    doc.write_text(doc.read_text().replace("2026-12-25", "2026-12-24"))  # a stale label
+    stale = subprocess.run(check, capture_output=True, text=True)
+    assert stale.returncode == 1 and "docs/x.md: table 'heldout-reads'" in stale.stderr
+    assert subprocess.run([sys.executable, tables, "--root", str(tmp_path), "--write"]).returncode == 0
+    assert subprocess.run(check, capture_output=True).returncode == 0 and "2026-12-25" in doc.read_text()
