@@ -89,6 +89,10 @@ def recognition(files):
     def sampling(run):
         return f"{run['steps']} steps, {run['guidance']}"
 
+    def short(run):  # the steps and what its guidance has that the first run's has not
+        extra = [word for word in run["guidance"].split() if word not in first["guidance"].split()]
+        return f"{run['steps']} steps" + (f" ({' '.join(extra)})" if extra else "")
+
     def model_row(run):
         return dict(run["rows"][1], name=f"{run.get('model_folder', run['model'])} (step {run['model_step']})")
 
@@ -100,8 +104,9 @@ def recognition(files):
     # Differences scored half by half on the same halves: each row against Real, then each model
     # row against the first; ** where the interval excludes 0.
     real = first["rows"][0]
-    rows = [dict(model_row(run), name=f"{model_row(run)['name']}, {sampling(run)}") for run in runs] + first["rows"][2:]
-    body += ("\n| paired difference (halves) | FID | Acc alone | skate cm | jitter mm |\n|---|---|---|---|---|\n")
+    rows = [dict(model_row(run), name=f"{model_row(run)['name']}, {short(run)}") for run in runs] + first["rows"][2:]
+    body += (f"\n| paired difference (halves; sampling: {sampling(first)}) | FID | Acc alone | skate cm | jitter mm |\n"
+             "|---|---|---|---|---|\n")
     for row in rows:
         body += (f"| {row['name']} − Real | {paired_difference(real['fid'], row['fid'], 3)} | "
                  f"{paired_difference(real['accuracy_alone'], row['accuracy_alone'], 3)} | "
@@ -109,7 +114,7 @@ def recognition(files):
                  f"{paired_difference(real['jitter'], row['jitter'], 2)} |\n")
     for run in runs[1:]:
         a, b = model_row(runs[0]), model_row(run)
-        body += (f"| {b['name']}, {sampling(run)} − {sampling(runs[0])} | {paired_difference(a['fid'], b['fid'], 3)} | "
+        body += (f"| {short(run)} − {short(runs[0])} | {paired_difference(a['fid'], b['fid'], 3)} | "
                  f"{paired_difference(a['accuracy_alone'], b['accuracy_alone'], 3)} | "
                  f"{paired_difference(a['skate'], b['skate'], 3)} | {paired_difference(a['jitter'], b['jitter'], 2)} |\n")
     sets = sorted({(set_name(r["test"]), set_name(r["reference"]), r["test_sequences"], r["samples"], r["repeats"],
@@ -136,7 +141,8 @@ TABLES = {
     "dev-guidance-steps": (recognition, ["docs/data/eval/dev_steps_5.json", "docs/data/eval/dev_steps_10_scaled.json",
                                          "docs/data/eval/dev_steps_100_scaled.json",
                                          "docs/data/eval/dev_steps_10_whole.json",
-                                         "docs/data/eval/dev_steps_100_whole.json"]),
+                                         "docs/data/eval/dev_steps_100_whole.json",
+                                         "docs/data/eval/dev_steps_100_scaled_beta0.json"]),
     "heldout-reads": (heldout_reads, ["docs/data/heldout_reads.tsv"]),
 }
 

@@ -179,6 +179,7 @@ GenerateOptions generate_options(const SamplingSettings& s, bool reverse) {
   g.guidance.lambda_foot = s.lambda_foot;
   g.guidance.beta = s.beta;
   g.guidance.beta_correlation = s.beta_correlation;
+  g.guidance.scale_by_step = s.guidance_per_step_scaled;
   check_guidance(g.guidance);
   return g;
 }

@@ -34,6 +34,7 @@ std::string describe(const GuidanceOptions& o) {
   }
   out += " beta=" + num(o.beta);
   if (o.beta > 0 && o.beta_correlation > 0) out += " beta_correlation=" + num(o.beta_correlation);
+  if (!o.scale_by_step && o.active()) out += " per_step=whole";  // the paper's Alg. 2 (step_correction)
   return out;
 }
 
@@ -137,8 +138,8 @@ Ends ends_of(StepState& s, Direction direction) {
 }
 
 // Eq. 16-17 (or their mirror) from the step's endpoints.
-torch::Tensor stochastic_next(const StepState& s, Direction direction, const GuidanceOptions& o, double sigma_min) {
-  const double beta = o.beta;
+torch::Tensor stochastic_next(const StepState& s, Direction direction, const GuidanceOptions& o, double beta,
+                              double sigma_min) {
   if (direction == Direction::Forward) {
     auto d_mix =
         mixed_direction(s.x0_hat, s.x1_hat, random_direction(s.x0_hat - s.x1_hat, o.noise, o.beta_correlation), beta);
@@ -150,6 +151,14 @@ torch::Tensor stochastic_next(const StepState& s, Direction direction, const Gui
 }
 
 }  // namespace
+
+StepCorrection step_correction(const GuidanceOptions& o, double dt) {
+  if (!o.scale_by_step) return {o.lambda_pene, o.w, o.beta};
+  constexpr double kPaperStep = 1.0 / 5;  // the step of the paper's 5-step sampling (App. G)
+  double share = dt / kPaperStep;
+  if (std::abs(share - 1) < 1e-9) share = 1;  // a 5-step grid's (n+1)/5 - n/5 is 0.2 up to rounding
+  return {o.lambda_pene * share, std::pow(o.w, share), std::min(1.0, o.beta * std::sqrt(share))};
+}
 
 GuidanceParts make_guidance(const GuidanceOptions& o, const Skeleton& skeleton, const FeatureStats& stats,
                             const SamplerOptions& sampler, const torch::Tensor& x_start) {
@@ -183,18 +192,19 @@ GuidanceParts make_guidance(const GuidanceOptions& o, const Skeleton& skeleton, 
   }
 
   parts.hook = [o, pushes, loss, stats, direction, sigma_min, through_g](StepState& s) {
+    const auto c = step_correction(o, std::abs(s.t_next - s.t));
     if (o.kind == GuidanceKind::ReGuid) {
       auto e = ends_of(s, direction);
-      if (pushes) e.generated = guided_endpoint(e.generated, *loss, stats, o.lambda_pene);  // Eq. 13
-      e.known = corrected_start(e.known, s.x_start, o.w);                                   // Eq. 14
+      if (pushes) e.generated = guided_endpoint(e.generated, *loss, stats, c.lambda_pene);  // Eq. 13
+      e.known = corrected_start(e.known, s.x_start, c.w);                                   // Eq. 14
     }
-    if (o.beta > 0) s.x_next = stochastic_next(s, direction, o, sigma_min);  // Eq. 16-17
+    if (o.beta > 0) s.x_next = stochastic_next(s, direction, o, c.beta, sigma_min);  // Eq. 16-17
     if (o.kind == GuidanceKind::Traditional && pushes) {
       auto next =
           s.x_next.defined() ? s.x_next : reproject(s.x1_hat, s.x0_hat, s.t_next, sigma_min);  // Eq. 9 as Eq. 12
       // raw x -= lambda grad_raw L, on normalised features: the normalised gradient over std^2
       auto std2 = stats.std.to(next.device()).pow(2);
-      s.x_next = next - o.lambda_pene * *through_g / std2;
+      s.x_next = next - c.lambda_pene * *through_g / std2;
     }
   };
   return parts;

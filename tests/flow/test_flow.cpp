@@ -420,6 +420,44 @@ TEST(Guidance, StochasticSamplingIsSeededAndGivesDifferentReactions) {
   EXPECT_GT(spread(run(1, 0.2)), spread(first));
 }
 
+// Each step's share of the 5-step correction: the paper's values at a 5-step grid; over any grid
+// the pushes sum to 5 lambda, the pulls multiply to w^5, and the random shares add in variance to
+// 5 beta^2; whole (the paper's Alg. 2) at every step when scale_by_step is off.
+TEST(Guidance, StepCorrectionsAddToTheFiveStepTotalAtAnyStepCount) {
+  GuidanceOptions o;
+  o.lambda_pene = 2;
+  o.w = 0.7;
+  o.beta = 0.05;
+  const auto five = step_correction(o, 0.2);
+  EXPECT_DOUBLE_EQ(five.lambda_pene, 2);
+  EXPECT_DOUBLE_EQ(five.w, 0.7);
+  EXPECT_DOUBLE_EQ(five.beta, 0.05);
+  for (int steps : {5, 10, 100}) {
+    double pushes = 0, pulls = 1, variance = 0;
+    const auto grid = time_grid(steps);
+    for (int n = 0; n < steps; ++n) {
+      const auto c = step_correction(o, grid[n + 1] - grid[n]);
+      pushes += c.lambda_pene;
+      pulls *= c.w;
+      variance += c.beta * c.beta;
+    }
+    EXPECT_NEAR(pushes, 5 * 2.0, 1e-9) << steps;
+    EXPECT_NEAR(pulls, std::pow(0.7, 5), 1e-9) << steps;
+    EXPECT_NEAR(variance, 5 * 0.05 * 0.05, 1e-12) << steps;
+  }
+  EXPECT_DOUBLE_EQ(step_correction(o, 0.01).lambda_pene, 0.1);
+  o.beta = 0.9;
+  EXPECT_DOUBLE_EQ(step_correction(o, 1.0).beta, 1.0);  // a share of the direction: at most all of it
+  o.scale_by_step = false;
+  const auto whole = step_correction(o, 0.01);
+  EXPECT_DOUBLE_EQ(whole.lambda_pene, 2);
+  EXPECT_DOUBLE_EQ(whole.w, 0.7);
+  EXPECT_DOUBLE_EQ(whole.beta, 0.9);
+  EXPECT_NE(describe(o).find("per_step=whole"), std::string::npos);
+  o.scale_by_step = true;
+  EXPECT_EQ(describe(o).find("per_step"), std::string::npos);
+}
+
 TEST(Guidance, OutOfRangeValuesAreUserErrors) {
   for (auto bad : {guidance(GuidanceKind::ReGuid, -1), guidance(GuidanceKind::ReGuid, 2, 1.5),
                    guidance(GuidanceKind::ReGuid, 2, 0.7, -0.1), guidance(GuidanceKind::ReGuid, 2, 0.7, 1.01),

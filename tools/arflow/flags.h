@@ -2,6 +2,7 @@
 // Flag groups that several subcommands share, declared once.
 #include <algorithm>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -149,6 +150,14 @@ inline void add_sampling_flags(CLI::App* sub, SamplingFlags& f) {
                       "ours, not the paper's: correlation of --beta's random direction from one frame to the next, in "
                       "[0,1]; 0 = a fresh direction every frame (white noise, which shakes the generated person); 0.97 "
                       "keeps the diversity and not the shake (docs/model.md)");
+  sub->add_option("--guidance-per-step", f.guidance_per_step_scaled,
+                  "ours, not the paper's: scaled (the default) gives each Euler step its share of a 5-step "
+                  "sampling's correction (the push times step/0.2, w to the power step/0.2, beta times "
+                  "sqrt(step/0.2)), so that more --steps do not push harder; whole applies them at every step, as the "
+                  "paper's Alg. 2 does (docs/physics.md)")
+      ->transform(
+          CLI::CheckedTransformer(std::map<std::string, bool>{{"scaled", true}, {"whole", false}}, CLI::ignore_case))
+      ->default_str("scaled");
   sub->add_option("--x0-from", f.x0_from,
                   "forward x1-prediction: x0_hat by Eq. 11 (eq11, the paper's) or from the model's x0 head (head)")
       ->check(CLI::IsMember({"eq11", "head"}));

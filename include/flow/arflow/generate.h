@@ -39,6 +39,7 @@ struct SamplingSettings {
   int steps = 5;
   std::string guidance = "re-guid", x0_from = "eq11";
   double lambda_pene = 2, zeta = 0.5, zeta_touch = 0, w = 0.7, lambda_foot = 0, beta = 0.001, beta_correlation = 0;
+  bool guidance_per_step_scaled = true;  // GuidanceOptions::scale_by_step
 };
 struct GenerateOptions;
 // The options for generate_partner; UserError naming the field for a value out of range.

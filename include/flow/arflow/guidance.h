@@ -40,8 +40,24 @@ struct GuidanceOptions {
   // global generator, through correlate_in_time (the streaming engine gives each session its own
   // seeded generator and keeps each session's last frame of noise).
   std::function<torch::Tensor(const torch::Tensor& like)> noise;
+  // Ours (issue #49): each step applies its share of a 5-step sampling's correction
+  // (step_correction), so that 5, 10 and 100 steps push, pull and mix by one total. false: every
+  // step applies lambda_pene, w and beta whole, as Alg. 2 does, and more steps compound them.
+  bool scale_by_step = true;
   bool active() const { return kind != GuidanceKind::None || beta > 0; }
 };
+
+// The correction one step of size dt = |t_next - t| applies (ours; docs/physics.md, "Guidance at
+// any step count"). Alg. 2 applies Eq. 13's push, Eq. 14's pull toward the true start and Eq. 16's
+// random share whole at every step, so their total grows with the step count. Scaled, a step of
+// s = dt / 0.2 (its share of one step of the paper's 5) pushes by lambda s (the pushes add),
+// keeps w^s of the predicted start (the pulls multiply: after 1 / dt steps w^5, as after 5), and
+// mixes by beta sqrt(s), at most 1 (independent random shares add in variance). At 5 steps s = 1:
+// the paper's values. options.scale_by_step false: the values whole.
+struct StepCorrection {
+  double lambda_pene, w, beta;
+};
+StepCorrection step_correction(const GuidanceOptions& options, double dt);
 
 // "none" | "re-guid" | "traditional"; UserError otherwise.
 GuidanceKind parse_guidance(const std::string& name);
