@@ -102,6 +102,11 @@ torch::Tensor generate_all(const PartnerModel& model, const torch::Tensor& pairs
 
 namespace {
 
+// Rows `rows` ([M] int64, repeats allowed) of x [N,...]; undefined rows: all of x.
+torch::Tensor rows_of(const torch::Tensor& x, const torch::Tensor& rows) {
+  return rows.defined() ? x.index_select(0, rows) : x;
+}
+
 // Per-sequence values of one row of evaluate_generation: what its metrics are means or ratios of.
 struct JointRows {
   torch::Tensor errors;      // [N] reactor_errors against the truth
@@ -119,7 +124,7 @@ JointRows joint_rows(const torch::Tensor& joints, const torch::Tensor& truth) {
 // also the diversity (random pairs from torch's global generator; the half-samples skip it).
 EvalRow measure_rows(const std::string& name, const JointRows& d, const torch::Tensor& rows, const torch::Tensor& ref,
                      const torch::Tensor& touching, bool spread) {
-  auto pick = [&](const torch::Tensor& x) { return rows.defined() ? x.index_select(0, rows) : x; };
+  auto pick = [&](const torch::Tensor& x) { return rows_of(x, rows); };
   const auto descriptor = pick(d.descriptor), touches = pick(touching);
   EvalRow out;
   out.name = name;
@@ -323,7 +328,7 @@ struct RepeatTruth {
 // multimodality, whose random pairs come from torch's global generator (the half-samples skip them).
 RepeatMetrics score_rows(const DrawnRows& d, const torch::Tensor& rows, const RepeatTruth& truth, bool paired,
                          bool spread) {
-  auto pick = [&](const torch::Tensor& x) { return rows.defined() ? x.index_select(0, rows) : x; };
+  auto pick = [&](const torch::Tensor& x) { return rows_of(x, rows); };
   const auto features = pick(d.recognised.features), labels = pick(truth.labels);
   RepeatMetrics m;
   if (truth.reference.defined()) m.fid = frechet_distance(truth.reference, features);
