@@ -127,6 +127,42 @@ def recognition(files):
     return head + body + caption
 
 
+def generation(files):
+    """Rows of recognizer-free `arflow eval` JSON files (joint errors, the Frechet distance on joint
+    descriptors, the physical metrics): Real from the first file, each file's model row with its
+    sampling, then each model row against the first file's, half by half."""
+    runs = [load(f) for f in files]
+    first = runs[0]
+    columns = [("mpjpe_m", "MPJPE m", 4), ("frechet", "Fréchet", 3), ("diversity", "Div.", 2), ("if_percent", "IF %", 1),
+               ("iv_cm3", "IV cm³", 0), ("skate_cm", "skate cm", 3), ("jitter_mm", "jitter mm", 2),
+               ("contact_share", "contact", 3)]
+
+    def cell(row, key, decimals):
+        bounds = row.get("persons95", {}).get(key)
+        text = f"{row[key]:.{decimals}f}"
+        return text + (f" [{bounds[0]:.{decimals}f}, {bounds[1]:.{decimals}f}]" if bounds else "")
+
+    def name(run):
+        folder = os.path.basename(run.get("model_folder", run["model"]).rstrip("/"))
+        return f"{folder} (step {run['model_step']}), {run['steps']} steps, {run['guidance']}"
+
+    body = "| row | " + " | ".join(c[1] for c in columns) + " |\n|---|" + "---|" * len(columns) + "\n"
+    body += "| " + first["rows"][0]["name"] + " | " + " | ".join(cell(first["rows"][0], k, d) for k, _, d in columns) + " |\n"
+    for run in runs:
+        body += "| " + name(run) + " | " + " | ".join(cell(run["rows"][1], k, d) for k, _, d in columns) + " |\n"
+    body += "\n| paired difference (halves) | " + " | ".join(c[1] for c in columns) + " |\n|---|" + "---|" * len(columns) + "\n"
+    a = first["rows"][1]
+    for run in runs[1:]:
+        b = run["rows"][1]
+        pair = [paired_difference({"mean": a[k], "halves": a["halves"].get(k)}, {"mean": b[k], "halves": b["halves"].get(k)},
+                                  d) for k, _, d in columns]
+        body += f"| {name(run)} − first row's model | " + " | ".join(pair) + " |\n"
+    sets = sorted({(set_name(r["test"]), set_name(r["reference"]), r["sequences"], r["halves"]) for r in runs})
+    caption = "".join(f"\nTest set {t} (the first {n} persons), Fréchet against {ref}, halves {h}; [bounds] over halves "
+                      f"of the persons; ** a paired difference whose interval excludes 0.\n" for t, ref, n, h in sets)
+    return body + caption
+
+
 def heldout_reads(files):
     """The ledger of held-out readings (docs/data/heldout_reads.tsv)."""
     with open(os.path.join(ROOT, files[0])) as f:
@@ -136,6 +172,11 @@ def heldout_reads(files):
     return out + "".join("| " + " | ".join(r) + " |\n" for r in rows)
 
 
+# The fine-tunes of scripts/experiments/smooth_and_grounded.sh: the control first, then the shipped
+# model it started from and each loss term.
+MOTION_TERM_RUNS = ("ft_ctrl", "shipped_s0", "ft_acc5", "ft_plant5", "ft_acc5_plant5", "ft_acc5_t6", "ft_plant5_t6",
+                    "ft_both5_t6")
+
 TABLES = {
     "dev-shipped": (recognition, ["docs/data/eval/dev_shipped_default.json", "docs/data/eval/dev_shipped_none.json"]),
     "dev-guidance-steps": (recognition, ["docs/data/eval/dev_steps_5.json", "docs/data/eval/dev_steps_10_scaled.json",
@@ -144,6 +185,13 @@ TABLES = {
                                          "docs/data/eval/dev_steps_100_whole.json",
                                          "docs/data/eval/dev_steps_100_scaled_beta0.json"]),
     "heldout-reads": (heldout_reads, ["docs/data/heldout_reads.tsv"]),
+    "dev200-smoothing": (generation, [f"docs/data/eval/dev200/shipped_s{s}_default.json"
+                                      for s in ("0", "0.5", "0.6", "0.65", "0.7")]),
+    "dev200-smoothing-b0": (generation, [f"docs/data/eval/dev200/shipped_s{s}_b0.json"
+                                         for s in ("0", "0.5", "0.6", "0.65", "0.7")]),
+    "dev200-motion-terms": (generation, [f"docs/data/eval/dev200/{n}_default.json" for n in MOTION_TERM_RUNS]),
+    "dev200-motion-terms-b0": (generation, [f"docs/data/eval/dev200/{n}_b0.json" for n in MOTION_TERM_RUNS]),
+    "dev-smoothing": (recognition, ["docs/data/eval/dev_shipped_default.json", "docs/data/eval/dev_smoothing07.json"]),
 }
 
 

@@ -95,7 +95,8 @@ struct SamplingRequest {
 };
 SamplingRequest sampling_request(int steps, const std::optional<std::string>& guidance, double lambda_pene, double zeta,
                                  double zeta_touch, double w, double lambda_foot, std::optional<double> beta,
-                                 std::optional<double> beta_correlation, const std::string& x0_from) {
+                                 std::optional<double> beta_correlation, const std::string& x0_from,
+                                 std::optional<double> smoothing) {
   SamplingRequest r;
   auto& s = r.settings;
   s.steps = steps;
@@ -104,7 +105,8 @@ SamplingRequest sampling_request(int steps, const std::optional<std::string>& gu
   if (beta) s.beta = *beta;
   if (beta_correlation) s.beta_correlation = *beta_correlation;
   s.x0_from = x0_from;
-  r.given = {guidance.has_value(), beta.has_value(), beta_correlation.has_value()};
+  if (smoothing) s.smoothing = *smoothing;
+  r.given = {guidance.has_value(), beta.has_value(), beta_correlation.has_value(), smoothing.has_value()};
   return r;
 }
 GenerateOptions resolve(const SamplingRequest& r, bool reverse, const Config& run, const std::string& dir,
@@ -118,7 +120,7 @@ GenerateOptions resolve(const SamplingRequest& r, bool reverse, const Config& ru
 #define SAMPLING_ARGS                                                                                          \
   py::arg("steps") = 5, py::arg("guidance") = py::none(), py::arg("lambda_pene") = 2.0, py::arg("zeta") = 0.5, \
   py::arg("zeta_touch") = 0.0, py::arg("w") = 0.7, py::arg("lambda_foot") = 0.0, py::arg("beta") = py::none(), \
-  py::arg("beta_correlation") = py::none(), py::arg("x0_from") = "eq11"
+  py::arg("beta_correlation") = py::none(), py::arg("x0_from") = "eq11", py::arg("smoothing") = py::none()
 
 // A loaded run folder: the partner model, and the streaming engine once a reactor asks for it.
 class Model {
@@ -366,7 +368,8 @@ py::dict default_sampling() {
   return py::dict(py::arg("steps") = s.steps, py::arg("guidance") = s.guidance, py::arg("lambda_pene") = s.lambda_pene,
                   py::arg("zeta") = s.zeta, py::arg("zeta_touch") = s.zeta_touch, py::arg("w") = s.w,
                   py::arg("lambda_foot") = s.lambda_foot, py::arg("beta") = s.beta,
-                  py::arg("beta_correlation") = s.beta_correlation, py::arg("x0_from") = s.x0_from);
+                  py::arg("beta_correlation") = s.beta_correlation, py::arg("x0_from") = s.x0_from,
+                  py::arg("smoothing") = s.smoothing);
 }
 
 }  // namespace

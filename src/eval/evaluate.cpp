@@ -169,10 +169,11 @@ EvalResult evaluate_generation(const PartnerModel& model, const RawDataset& test
   auto generated_pairs = generate_all(model, test_pairs, o);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   auto generated = canonical_joints(skeleton, generated_pairs);
-  // The trivial baselines (mirrored_partner, mean_partner), seen as the model is.
+  // The trivial baselines (mirrored_partner, mean_partner), seen as the model is (not smoothed).
   auto baseline_joints = [&](const PartnerModel& baseline) {
     auto known = test_pairs.narrow(-1, 0, 3).contiguous();
-    return canonical_joints(skeleton, torch::cat({known, generate_partners(baseline, known, o.generate)}, -1));
+    return canonical_joints(skeleton,
+                            torch::cat({known, generate_partners(baseline, known, unsmoothed(o.generate))}, -1));
   };
   auto mirror = baseline_joints(*mirrored_partner(model.config(), train_pairs));
   auto mean = baseline_joints(*mean_partner(model.config(), train_pairs));
@@ -192,7 +193,7 @@ EvalResult evaluate_generation(const PartnerModel& model, const RawDataset& test
   r.model = model.describe();
   r.model_step = model.step();
   r.generate_seconds = seconds;
-  r.guidance = describe(o.generate.guidance);
+  r.guidance = describe_sampling(o.generate);
   r.reference = reference_set.path;
   r.test = test.path;
   r.halves = N >= 4 ? o.halves : 0;  // a half of fewer than 2 persons has no covariance
@@ -493,7 +494,7 @@ RecognitionEvalResult describe_recognition_run(const PartnerModel& model, const 
   result.reverse = o.generate.reverse;
   result.model = model.describe();
   result.model_step = model.step();
-  result.guidance = describe(o.generate.guidance);
+  result.guidance = describe_sampling(o.generate);
   auto name = [](const Recognizer& r) {
     return "stgcn " + r.config().name + " (width " + std::to_string(r.config().model.d_model) + ", sees " +
            r.config().model.sees + ", step " + std::to_string(r.step()) + ")";
@@ -533,7 +534,8 @@ RecognitionEvalResult evaluate_recognition(const PartnerModel& model, const Reco
                                                  mean_partner(model.config(), train_pairs)};
     for (const auto& b : baselines) {
       fixed_names.push_back(b->describe());
-      fixed.push_back(recognise_rows(recognizers, generate_pairs(*b, pairs, {}, o.generate, o.batch, [](int64_t) {}),
+      fixed.push_back(recognise_rows(recognizers,
+                                     generate_pairs(*b, pairs, {}, unsmoothed(o.generate), o.batch, [](int64_t) {}),
                                      skeleton, reverse));
     }
   }

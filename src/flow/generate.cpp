@@ -164,6 +164,32 @@ void pack_run(const std::vector<std::string>& dirs, const std::string& out) {
     write_file_atomic(out + "/sampling.json", read_file_bytes(last + "/sampling.json"));
 }
 
+torch::Tensor smooth_in_time(const torch::Tensor& features, double s, const torch::Tensor& previous) {
+  if (!(s >= 0 && s < 1)) fail_field("smoothing", "must be in [0, 1), got " + std::to_string(s));
+  if (s == 0 || features.size(1) == 0) return features;
+  std::vector<torch::Tensor> frames;
+  frames.reserve(features.size(1));
+  torch::Tensor y = previous;  // [B,F]
+  for (int64_t i = 0; i < features.size(1); ++i) {
+    const auto x = features.select(1, i);
+    y = y.defined() ? s * y + (1 - s) * x : x;
+    frames.push_back(y);
+  }
+  return torch::stack(frames, 1);
+}
+
+std::string describe_sampling(const GenerateOptions& options) {
+  std::ostringstream out;
+  out << describe(options.guidance);
+  if (options.smoothing > 0) out << " smoothing=" << options.smoothing;
+  return out.str();
+}
+
+GenerateOptions unsmoothed(GenerateOptions options) {
+  options.smoothing = 0;
+  return options;
+}
+
 GenerateOptions generate_options(const SamplingSettings& s, bool reverse) {
   if (s.steps < 1 || s.steps > 1000) fail_field("steps", "must be in [1, 1000]");
   if (s.x0_from != "eq11" && s.x0_from != "head") fail_field("x0_from", "is eq11 or head, not '" + s.x0_from + "'");
@@ -180,6 +206,9 @@ GenerateOptions generate_options(const SamplingSettings& s, bool reverse) {
   g.guidance.beta = s.beta;
   g.guidance.beta_correlation = s.beta_correlation;
   g.guidance.scale_by_step = s.guidance_per_step_scaled;
+  if (!(s.smoothing >= 0 && s.smoothing < 1))
+    fail_field("smoothing", "must be in [0, 1) (0 = off), got " + std::to_string(s.smoothing));
+  g.smoothing = s.smoothing;
   check_guidance(g.guidance);
   return g;
 }
@@ -195,13 +224,17 @@ ModelSamplingDefaults read_model_sampling_defaults(const std::string& dir) {
       d.beta = value.get<double>();
     else if (key == "beta_correlation" && value.is_number())
       d.beta_correlation = value.get<double>();
+    else if (key == "smoothing" && value.is_number())
+      d.smoothing = value.get<double>();
     else if (key == "guidance" && value.is_string())
       d.guidance = value.get<std::string>();
-    else if (key == "beta" || key == "beta_correlation" || key == "guidance")
-      fail(path, "'" + key + "' has the wrong type (beta, beta_correlation: a number, guidance: a string)");
+    else if (key == "beta" || key == "beta_correlation" || key == "smoothing" || key == "guidance")
+      fail(path, "'" + key + "' has the wrong type (beta, beta_correlation, smoothing: a number, guidance: a string)");
     else if (key != "comment")
-      fail(path, "unknown key '" + key + "' (known: beta, beta_correlation, guidance, comment)");
+      fail(path, "unknown key '" + key + "' (known: beta, beta_correlation, smoothing, guidance, comment)");
   }
+  if (d.smoothing && !(*d.smoothing >= 0 && *d.smoothing < 1))
+    fail(path, "smoothing must be in [0, 1), got " + std::to_string(*d.smoothing));
   if (d.guidance) {
     try {
       parse_guidance(*d.guidance);
@@ -229,6 +262,7 @@ SamplingFit fit_sampling_to_run(GenerateOptions& g, const GivenSampling& given, 
   };
   take(own.beta, given.beta, g.guidance.beta, "beta");
   take(own.beta_correlation, given.beta_correlation, g.guidance.beta_correlation, "beta_correlation");
+  take(own.smoothing, given.smoothing, g.smoothing, "smoothing");
   if (!fit.taken.empty()) {
     try {
       check_guidance(g.guidance);
@@ -304,7 +338,8 @@ torch::Tensor generate_partners(const PartnerModel& model, const torch::Tensor& 
   const int64_t B = persons.size(0), T = persons.size(1);
   auto frame = clip_frame_of(persons);  // [B,4]
   auto known = person_to_features(persons, frame).reshape({B, T, kFeatureDim});
-  auto generated = model.generate(known, labels, options).reshape({B, T, kNumRows, 6});
+  auto generated =
+      smooth_in_time(model.generate(known, labels, options), options.smoothing).reshape({B, T, kNumRows, 6});
   return features_to_person(generated, frame);
 }
 

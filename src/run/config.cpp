@@ -49,7 +49,10 @@ nlohmann::json to_json(const Config& c) {
             {"x0_joint_terms", t.x0_joint_terms},
             {"vel_joints", t.vel_joints},
             {"lr_decay_from", t.lr_decay_from},
-            {"lr_final", t.lr_final}}}};
+            {"lr_final", t.lr_final},
+            {"lambda_acc", t.lambda_acc},
+            {"lambda_plant", t.lambda_plant},
+            {"motion_terms_from", t.motion_terms_from}}}};
 }
 
 namespace {
@@ -84,6 +87,9 @@ void check_sizes(const Config& c, const std::string& where) {
   in("train.steps", c.train.steps, 0, 1e12);
   in("train.lambda_place", c.train.lambda_place, 0, 1e6);
   in("train.lambda_vel", c.train.lambda_vel, 0, 1e9);
+  in("train.lambda_acc", c.train.lambda_acc, 0, 1e9);
+  in("train.lambda_plant", c.train.lambda_plant, 0, 1e9);
+  in("train.motion_terms_from", c.train.motion_terms_from, 0, 1);
   in("train.lr_decay_from", c.train.lr_decay_from, -1, 1e12);
   in("train.lr_final", c.train.lr_final, 0, 1);
 }
@@ -138,11 +144,28 @@ Config config_from_json(const nlohmann::json& j, const std::string& where) {
         m["causal"], m["predict_v"], m["x0_head"], m["num_classes"], m["frame_owner_token"], m["input_variance_floor"],
         m["sees"]};
     auto& t = merged["train"];
-    c.train = {
-        t["lr"],      t["warmup"],       t["batch"],         t["clip_frames"],    t["grad_clip"],  t["weight_decay"],
-        t["ema"],     t["lambda_inter"], t["label_dropout"], t["log_every"],      t["save_every"], t["steps"],
-        t["origin"],  t["lambda_place"], t["lambda_vel"],    t["x0_joint_terms"], t["vel_joints"], t["lr_decay_from"],
-        t["lr_final"]};
+    c.train = {t["lr"],
+               t["warmup"],
+               t["batch"],
+               t["clip_frames"],
+               t["grad_clip"],
+               t["weight_decay"],
+               t["ema"],
+               t["lambda_inter"],
+               t["label_dropout"],
+               t["log_every"],
+               t["save_every"],
+               t["steps"],
+               t["origin"],
+               t["lambda_place"],
+               t["lambda_vel"],
+               t["x0_joint_terms"],
+               t["vel_joints"],
+               t["lr_decay_from"],
+               t["lr_final"],
+               t["lambda_acc"],
+               t["lambda_plant"],
+               t["motion_terms_from"]};
     if (c.train.origin != "actor" && c.train.origin != "either") fail(where, "train.origin must be actor or either");
     if (c.model.sees != "pair" && c.model.sees != "actor" && c.model.sees != "reactor")
       fail(where, "model.sees must be pair, actor or reactor");

@@ -86,6 +86,10 @@ StreamOptions session_options(const std::string& query, const StreamOptions& def
       o.generate.guidance.beta = number(key, value);
       if (o.generate.guidance.beta < 0 || o.generate.guidance.beta > 1)
         fail_field(key, "must be in [0,1], got '" + value + "'");
+    } else if (key == "smoothing") {
+      o.generate.smoothing = number(key, value);
+      if (!(o.generate.smoothing >= 0 && o.generate.smoothing < 1))
+        fail_field(key, "must be in [0,1), got '" + value + "'");
     } else if (key == "seed") {
       o.seed = uint64_t(integer(key, value, 0, 9007199254740992.0));  // 2^53: every seed JavaScript can write
     } else if (key == "reverse") {
@@ -95,7 +99,7 @@ StreamOptions session_options(const std::string& query, const StreamOptions& def
     } else if (key == "fade") {
       o.fade = integer(key, value, 0, 1e9);
     } else {
-      fail_field(key, "is not a parameter of /stream (steps, guidance, beta, seed, reverse, context, fade)");
+      fail_field(key, "is not a parameter of /stream (steps, guidance, beta, smoothing, seed, reverse, context, fade)");
     }
   }
   return o;

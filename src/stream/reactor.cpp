@@ -73,6 +73,8 @@ Reactor::Reactor(std::shared_ptr<const StreamEngine> engine, const StreamOptions
   sampler_.x0_from_head = g.x0_from_head;
   if (options_.fade < 0)
     fail_field("fade", "must be 0 (a hard slide) or more frames, got " + std::to_string(options_.fade));
+  if (!(g.smoothing >= 0 && g.smoothing < 1))
+    fail_field("smoothing", "must be in [0, 1) (0 = off), got " + std::to_string(g.smoothing));
   fade_ = std::min<int64_t>(options_.fade, drop() - 1);  // so that after a slide the next fade starts on a later frame
   reset();
 }
@@ -85,6 +87,7 @@ void Reactor::reset() {
   frame_ = torch::Tensor();
   generator_ = at::make_generator<at::CPUGeneratorImpl>(options_.seed);
   beta_noise_.clear();
+  smoothed_ = torch::Tensor();
 }
 
 torch::Tensor Reactor::labels() const {
@@ -209,12 +212,18 @@ torch::Tensor Reactor::push_batch(const std::vector<Reactor*>& sessions, const t
       for (auto& layers : *contexts)
         for (auto& c : layers) used.emplace_back(&c, c.used);
   torch::Tensor x, held, partner;
-  std::vector<torch::Tensor> drawn;  // beta's noise of this frame [S,1,336] per step
+  std::vector<torch::Tensor> smoothed;  // per session its output features [1,1,336]
+  std::vector<torch::Tensor> drawn;     // beta's noise of this frame [S,1,336] per step
   try {
     std::tie(x, held) = run_steps(sessions, x_start, drawn);  // [S,1,336], [S,N,336]
+    const auto features = denormalise(x, run.stats);          // [S,1,336]
+    for (int64_t s = 0; s < S; ++s) {  // each session continues its own smoothing (smooth_in_time)
+      const Reactor& r = *sessions[s];
+      smoothed.push_back(smooth_in_time(features.narrow(0, s, 1), r.options_.generate.smoothing, r.smoothed_));
+    }
     // [S,1,56,3]; a non-finite reaction (a frame far outside what the model saw) is not kept:
     // its tokens would poison every later frame of the session.
-    partner = features_to_person(denormalise(x, run.stats).reshape({S, 1, kNumRows, 6}), clip_frame);
+    partner = features_to_person(torch::cat(smoothed).reshape({S, 1, kNumRows, 6}), clip_frame);
     if (!torch::isfinite(partner).all().item<bool>() || !torch::isfinite(held).all().item<bool>())
       fail("stream",
            "the reaction to this frame is not finite (a frame far outside what the model saw?); "
@@ -228,6 +237,7 @@ torch::Tensor Reactor::push_batch(const std::vector<Reactor*>& sessions, const t
     ++sessions[s]->pushed_;
     sessions[s]->beta_noise_.clear();  // what the next frame's noise continues
     for (const auto& d : drawn) sessions[s]->beta_noise_.push_back(d.narrow(0, s, 1));
+    if (sessions[s]->options_.generate.smoothing > 0) sessions[s]->smoothed_ = smoothed[s].select(1, 0);  // [1,336]
   }
   c10::InferenceMode outside(false);
   return partner.squeeze(1).to(torch::kCPU, torch::kFloat32, false, true);  // a copy: a normal tensor

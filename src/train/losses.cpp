@@ -3,6 +3,7 @@
 #include "arflow/flow.h"
 #include "arflow/model.h"
 #include "arflow/pair_layout.h"
+#include "arflow/physics.h"
 #include "arflow/train.h"
 #include "baseline.h"
 #include "diffusion.h"
@@ -97,22 +98,57 @@ torch::Tensor joint_placement(const torch::Tensor& truth, const torch::Tensor& p
   return 3 * masked_mse(truth, predicted, mask);
 }
 
-// The move into frame i is frame i's (frame 0 has none), and only a move between two real frames
-// counts; the mean is per real frame, as every other term's, so that shards weighted by their frame
-// shares sum to the whole batch's loss (data-parallel training).
-// truth, predicted: [B,T,55,3]; root_only: the pelvis' moves alone (TrainConfig::vel_joints "root").
-torch::Tensor joint_velocity(const torch::Tensor& truth_joints, const torch::Tensor& predicted_joints,
-                             const torch::Tensor& mask, bool root_only) {
+// The d-th difference along time of frame i (d = 1: the move into it, d = 2: its acceleration) is
+// frame i's (the first d frames have none), and only a difference over d + 1 real frames counts;
+// the mean is per real frame, as every other term's, so that shards weighted by their frame shares
+// sum to the whole batch's loss (data-parallel training).
+// truth, predicted: [B,T,55,3]; root_only: the pelvis alone (TrainConfig::vel_joints "root");
+// scored: [B] 1 for the samples the term scores, 0 for the others (their frames still count in the
+// mean's denominator; undefined: all).
+torch::Tensor joint_difference(const torch::Tensor& truth_joints, const torch::Tensor& predicted_joints,
+                               const torch::Tensor& mask, int order, bool root_only, const torch::Tensor& scored = {}) {
   auto seen = [root_only](const torch::Tensor& j) { return root_only ? j.narrow(2, 0, 1) : j; };  // [B,T,J,3]
-  const auto truth = seen(truth_joints), predicted = seen(predicted_joints);
+  auto truth = seen(truth_joints), predicted = seen(predicted_joints);
   const int64_t T = truth.size(1);
-  if (T < 2) return (predicted * 0).sum();
-  auto step = [T](const torch::Tensor& j) { return j.narrow(1, 1, T - 1) - j.narrow(1, 0, T - 1); };
+  if (T <= order) return (predicted * 0).sum();
   auto real = mask.to(torch::kBool);
-  auto both = real.narrow(1, 1, T - 1) & real.narrow(1, 0, T - 1);  // [B,T-1]
-  auto error = (step(predicted) - step(truth)) * both.to(predicted.dtype()).unsqueeze(-1).unsqueeze(-1);
-  auto per_frame = torch::cat({torch::zeros_like(error.narrow(1, 0, 1)), error}, 1);  // [B,T,J,3]
-  return 3 * masked_mse(per_frame, torch::zeros_like(per_frame), mask);
+  for (int d = 0; d < order; ++d) {  // after d + 1 rounds: [B,T-d-1,...], frame i + d + 1's difference
+    const int64_t n = truth.size(1) - 1;
+    auto step = [n](const torch::Tensor& j) { return j.narrow(1, 1, n) - j.narrow(1, 0, n); };
+    truth = step(truth);
+    predicted = step(predicted);
+    real = real.narrow(1, 1, n) & real.narrow(1, 0, n);  // all of its frames real
+  }
+  auto counted = real.to(predicted.dtype());  // [B,T-order]
+  if (scored.defined()) counted = counted * scored.to(counted.dtype()).unsqueeze(-1);
+  auto error = (predicted - truth) * counted.unsqueeze(-1).unsqueeze(-1);
+  auto per_frame = torch::cat({torch::zeros_like(error.narrow(1, 0, 1)).expand({-1, order, -1, -1}), error}, 1);
+  return 3 * masked_mse(per_frame, torch::zeros_like(per_frame), mask);  // [B,T,J,3] -> mean per real frame
+}
+
+// The horizontal moves of the predicted person's foot joints where the true person plants that
+// foot (in contact, physics.h foot_contacts, in both frames of the move): squared, m^2, summed over
+// the four foot joints and averaged per real frame (MDM's foot-contact term, with the contacts the
+// skate metric uses). The floor is the true person's lowest foot height over its real frames.
+// truth, predicted: [B,T,55,3]; scored as joint_difference's.
+torch::Tensor planted_slide(const torch::Tensor& truth_joints, const torch::Tensor& predicted_joints,
+                            const torch::Tensor& mask, const torch::Tensor& scored = {}) {
+  const int64_t T = truth_joints.size(1);
+  if (T < 2) return (predicted_joints * 0).sum();
+  const auto feet = torch::tensor(std::vector<int64_t>(kFootJoints, kFootJoints + 4)).to(truth_joints.device());
+  auto real = mask.to(torch::kBool);                              // [B,T]
+  auto truth_feet = truth_joints.detach().index_select(2, feet);  // [B,T,4,3]
+  auto height = truth_feet.select(-1, 1).masked_fill(~real.unsqueeze(-1), 1e9);
+  auto floor = std::get<0>(height.min(1, true));                                    // [B,1,4]
+  auto planted = foot_contacts(truth_joints.detach(), floor) & real.unsqueeze(-1);  // [B,T,4]
+  auto both = planted.narrow(1, 1, T - 1) & planted.narrow(1, 0, T - 1);            // [B,T-1,4]
+  auto foot = predicted_joints.index_select(2, feet);
+  auto move = (foot.narrow(1, 1, T - 1) - foot.narrow(1, 0, T - 1)) *
+              torch::tensor({1.0, 0.0, 1.0}, foot.options());          // [B,T-1,4,3], horizontal
+  auto slide = (move.pow(2).sum(-1) * both.to(move.dtype())).sum(-1);  // [B,T-1]
+  if (scored.defined()) slide = slide * scored.to(slide.dtype()).unsqueeze(-1);
+  auto m = mask.to(slide.dtype());
+  return slide.sum() / m.sum().clamp_min(1);
 }
 
 }  // namespace
@@ -124,7 +160,18 @@ torch::Tensor placement_loss(const Skeleton& skeleton, const torch::Tensor& x_1,
 
 torch::Tensor velocity_loss(const Skeleton& skeleton, const torch::Tensor& x, const torch::Tensor& x_hat,
                             const torch::Tensor& mask, bool root_only) {
-  return joint_velocity(feature_joints(skeleton, x).joints, feature_joints(skeleton, x_hat).joints, mask, root_only);
+  return joint_difference(feature_joints(skeleton, x).joints, feature_joints(skeleton, x_hat).joints, mask, 1,
+                          root_only);
+}
+
+torch::Tensor acceleration_loss(const Skeleton& skeleton, const torch::Tensor& x, const torch::Tensor& x_hat,
+                                const torch::Tensor& mask) {
+  return joint_difference(feature_joints(skeleton, x).joints, feature_joints(skeleton, x_hat).joints, mask, 2, false);
+}
+
+torch::Tensor planted_foot_loss(const Skeleton& skeleton, const torch::Tensor& x, const torch::Tensor& x_hat,
+                                const torch::Tensor& mask) {
+  return planted_slide(feature_joints(skeleton, x).joints, feature_joints(skeleton, x_hat).joints, mask);
 }
 
 namespace {
@@ -132,27 +179,37 @@ namespace {
 // The streams of per_sample_random a loss draws from.
 constexpr uint64_t kTimeStream = 1, kLabelDropStream = 2, kNoiseStream = 3;
 
-// out.total += lambda_place L_place + lambda_vel L_vel of a predicted person against the true one
-// (raw features [B,T,336]), logged as l_place<suffix>, l_vel<suffix>; nothing for weights of 0.
+// out.total += lambda_place L_place + lambda_vel L_vel + lambda_acc L_acc + lambda_plant L_plant of a
+// predicted person against the true one (raw features [B,T,336]), logged as l_place<suffix>,
+// l_vel<suffix>, l_acc<suffix>, l_plant<suffix>; nothing for weights of 0. certainty: [B] how much
+// of the predicted person the sample's input shows (t for x1_hat, 1 - t for x0_hat; undefined: all):
+// L_acc and L_plant score the samples whose certainty is at least train.motion_terms_from.
 void add_joint_terms(LossTerms& out, const Skeleton& skeleton, const TrainConfig& c, const torch::Tensor& truth,
-                     const torch::Tensor& predicted, const torch::Tensor& mask, const std::string& suffix) {
-  if (c.lambda_place <= 0 && c.lambda_vel <= 0) return;
+                     const torch::Tensor& predicted, const torch::Tensor& mask, const std::string& suffix,
+                     const torch::Tensor& certainty) {
+  if (c.lambda_place <= 0 && c.lambda_vel <= 0 && c.lambda_acc <= 0 && c.lambda_plant <= 0) return;
   const auto joints = feature_joints(skeleton, truth).joints, joints_hat = feature_joints(skeleton, predicted).joints;
   auto add = [&](double weight, const char* name, const torch::Tensor& term) {
     out.total = out.total + weight * term;
     out.parts.push_back({name + suffix, term});
   };
   if (c.lambda_place > 0) add(c.lambda_place, "l_place", joint_placement(joints, joints_hat, mask));
-  if (c.lambda_vel > 0) add(c.lambda_vel, "l_vel", joint_velocity(joints, joints_hat, mask, c.vel_joints == "root"));
+  if (c.lambda_vel > 0)
+    add(c.lambda_vel, "l_vel", joint_difference(joints, joints_hat, mask, 1, c.vel_joints == "root"));
+  torch::Tensor scored;  // [B] or undefined: all
+  if (certainty.defined() && c.motion_terms_from > 0) scored = certainty >= c.motion_terms_from;
+  if (c.lambda_acc > 0) add(c.lambda_acc, "l_acc", joint_difference(joints, joints_hat, mask, 2, false, scored));
+  if (c.lambda_plant > 0) add(c.lambda_plant, "l_plant", planted_slide(joints, joints_hat, mask, scored));
 }
 
 // out.total += the joint terms of the predicted reactor x1_hat (and of the predicted actor x0_hat,
 // where the model has the x0 head: reverse generation reads it) + lambda_inter L_inter (Eq. 6) of
 // x1_hat: raw features [B,T,336] (x0_hat undefined without the head), with their terms logged.
 void add_interaction_loss(LossTerms& out, const Skeleton& skeleton, const TrainConfig& c, const Batch& b,
-                          const torch::Tensor& x1_hat, const torch::Tensor& x0_hat = {}) {
-  add_joint_terms(out, skeleton, c, b.x_1, x1_hat, b.mask, "");
-  if (x0_hat.defined() && c.x0_joint_terms) add_joint_terms(out, skeleton, c, b.x_0, x0_hat, b.mask, "_x0");
+                          const torch::Tensor& x1_hat, const torch::Tensor& x0_hat = {}, const torch::Tensor& t = {}) {
+  add_joint_terms(out, skeleton, c, b.x_1, x1_hat, b.mask, "", t);
+  if (x0_hat.defined() && c.x0_joint_terms)
+    add_joint_terms(out, skeleton, c, b.x_0, x0_hat, b.mask, "_x0", t.defined() ? 1 - t : t);
   const double lambda_inter = c.lambda_inter;
   if (lambda_inter <= 0) return;
   auto inter = interaction_loss(skeleton, b.x_0, b.x_1, x1_hat, b.mask);
@@ -194,7 +251,7 @@ class ARFlowMethod : public TrainingMethod {
       if (p.x0_hat.defined()) x0_hat = denormalise(p.x0_hat, stats);
     }
     LossTerms out{fm, {{"l_fm", fm}}};
-    add_interaction_loss(out, skeleton_, config_.train, b, denormalise(x1_hat, stats), x0_hat);
+    add_interaction_loss(out, skeleton_, config_.train, b, denormalise(x1_hat, stats), x0_hat, t);
     return out;
   }
 

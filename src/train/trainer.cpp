@@ -115,6 +115,9 @@ void prepare_run_folder(const TrainOptions& o) {
   if (const int stale = remove_stale_temporaries(o.out))  // a killed run's half-written checkpoint
     std::cerr << "arflow: removed " << stale << " temporary file" << (stale > 1 ? "s" : "") << " a killed run left in "
               << o.out << "\n";
+  if (o.resume && !o.init_from.empty())
+    fail_field("init_from",
+               "a resumed run goes on from its own checkpoint: resume it or start from another run, not both");
   if (o.resume) {
     if (!fs::exists(model_path)) fail(model_path, "--resume: no checkpoint to resume from");
     if (architecture_of(read_run_config(o.out)) != architecture_of(o.config))
@@ -123,6 +126,8 @@ void prepare_run_folder(const TrainOptions& o) {
     fail(model_path, "already exists: use --resume to continue this run, or another --out");
   }
   write_file_atomic(o.out + "/config.json", to_json(o.config).dump(2) + "\n");
+  if (!o.init_from.empty() && architecture_of(read_run_config(o.init_from)) != architecture_of(o.config))
+    fail(o.init_from + "/config.json", "has another architecture than this run's config: it cannot start it");
 }
 
 // Data parallel: runs `prepare` on rank 0 alone and tells every rank whether it worked (a refused
@@ -182,6 +187,21 @@ void make_networks(Run& r) {
   if (train.ema > 0) r.modules.push_back({"ema", r.ema.get()});
 }
 
+// --init-from: the sampling weights of run init_from (its EMA's when it has them) into r.net, its
+// statistics returned, and RUN/init_from.json saying where they came from.
+FeatureStats load_initial_weights(Run& r) {
+  const std::string& dir = r.o.init_from;
+  auto ema = r.method.make_network();
+  auto info = load_checkpoint(dir + "/model.pt", read_run_config(dir),
+                              {{"model", r.net.get()}, {"ema", ema.get(), false}}, nullptr, false);
+  if (info.loaded.size() == 2) copy_parameters(*ema, *r.net);
+  write_file_atomic(r.o.out + "/init_from.json",
+                    nlohmann::json{{"run", dir}, {"step", info.step}, {"weights", info.loaded.back()}}.dump(2) + "\n");
+  std::cerr << "arflow: starting from the " << info.loaded.back() << " weights of " << dir << " (step " << info.step
+            << ")\n";
+  return info.stats;
+}
+
 // The checkpoint's state when resuming (every rank from rank 0's file: a copy for ranks that may
 // not see its run folder), else a fresh start: the training clips' statistics, and the same
 // initial weights on every rank.
@@ -197,7 +217,10 @@ void restore_or_initialise(Run& r, const MotionDataset& data, const LoaderOption
     r.stats = info.stats;
     return;
   }
-  if (r.o.config.normalise && r.root) r.stats = training_clip_stats(data, lo);
+  if (!r.o.init_from.empty() && r.root)
+    r.stats = load_initial_weights(r);
+  else if (r.o.config.normalise && r.root)
+    r.stats = training_clip_stats(data, lo);
   if (r.comm) {
     r.comm->broadcast(r.stats.mean);
     r.comm->broadcast(r.stats.std);

@@ -458,6 +458,40 @@ TEST(Guidance, StepCorrectionsAddToTheFiveStepTotalAtAnyStepCount) {
   EXPECT_EQ(describe(o).find("per_step"), std::string::npos);
 }
 
+// smooth_in_time against the sum it is: y_i = (1-s) sum_{k<=i} s^(i-k) x_k + s^(i+1) y_{-1}, with
+// y_{-1} = x_0 when no previous frame is given; white noise of variance v keeps (1-s)/(1+s) v.
+TEST(Smoothing, IsTheCausalExponentialSumAndTakesTheNoisesShare) {
+  torch::manual_seed(13);
+  const double s = 0.7;
+  auto x = torch::randn({2, 9, 5}, torch::kFloat64);
+  auto previous = torch::randn({2, 5}, torch::kFloat64);
+  auto by_sum = [&](const torch::Tensor& start) {
+    std::vector<torch::Tensor> frames;
+    for (int64_t i = 0; i < x.size(1); ++i) {
+      auto y = std::pow(s, i + 1) * start;
+      for (int64_t k = 0; k <= i; ++k) y = y + (1 - s) * std::pow(s, i - k) * x.select(1, k);
+      frames.push_back(y);
+    }
+    return torch::stack(frames, 1);
+  };
+  EXPECT_LT(max_abs_diff(smooth_in_time(x, s, previous), by_sum(previous)), 1e-12);
+  EXPECT_LT(max_abs_diff(smooth_in_time(x, s), by_sum(x.select(1, 0))), 1e-12);
+  EXPECT_EQ(max_abs_diff(smooth_in_time(x, 0), x), 0.0);
+  // Frame by frame, each call continuing the last output: the same as all at once.
+  torch::Tensor last;
+  std::vector<torch::Tensor> one_by_one;
+  for (int64_t i = 0; i < x.size(1); ++i) {
+    one_by_one.push_back(smooth_in_time(x.narrow(1, i, 1), s, last));
+    last = one_by_one.back().select(1, 0);
+  }
+  EXPECT_LT(max_abs_diff(torch::cat(one_by_one, 1), smooth_in_time(x, s)), 1e-12);
+  auto noise = torch::randn({1, 20000, 1}, torch::kFloat64);
+  const double kept = smooth_in_time(noise, s).narrow(1, 100, 19900).var().item<double>();
+  EXPECT_NEAR(kept, (1 - s) / (1 + s), 0.02);
+  EXPECT_THROW(smooth_in_time(x, 1), UserError);
+  EXPECT_THROW(smooth_in_time(x, -0.1), UserError);
+}
+
 TEST(Guidance, OutOfRangeValuesAreUserErrors) {
   for (auto bad : {guidance(GuidanceKind::ReGuid, -1), guidance(GuidanceKind::ReGuid, 2, 1.5),
                    guidance(GuidanceKind::ReGuid, 2, 0.7, -0.1), guidance(GuidanceKind::ReGuid, 2, 0.7, 1.01),

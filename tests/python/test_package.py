@@ -129,6 +129,19 @@ def test_reactor_push_frame_by_frame_equals_the_command_lines_stream(model, acto
     assert np.abs(both[:, 0] - got[:8]).max() <= 1e-4 and np.abs(both[:, 1] - got[:8]).max() <= 1e-4
 
 
+def test_smoothing_is_the_folders_default_a_keyword_wins_and_the_reactor_smooths_as_sample(model, actor):
+    by_folder = model.sample(actor, seed=2)  # sampling.json: smoothing 0.7
+    assert np.abs(model.sample(actor, seed=2, smoothing=0.7) - by_folder).max() == 0
+    plain = model.sample(actor, seed=2, smoothing=0)
+    assert np.abs(plain - by_folder).max() > 1e-3
+    r = model.reactor(seed=2, beta=0, guidance="none", smoothing=0.5)
+    got = np.stack([r.push(frame) for frame in actor])
+    expected = model.sample(actor, seed=2, beta=0, guidance="none", smoothing=0.5)[..., 3:]
+    assert np.abs(got - expected).max() <= 1e-4
+    with pytest.raises(ValueError, match="smoothing"):
+        model.sample(actor, smoothing=1.0)
+
+
 def test_a_reactor_used_from_two_threads_takes_turns_and_a_repeat_in_a_batch_is_refused(model, actor):
     # The GIL is released while a frame runs: two threads pushing into one session raced on its
     # caches. Each session now has a lock, so the pushes take turns: all frames are counted, every

@@ -200,7 +200,7 @@ def test_bad_frames_get_an_error_and_the_session_goes_on(server, actors):
 
 def test_bad_options_close_with_their_reason(server):
     for query, words in [("steps=0", "steps"), ("guidance=traditional", "guidance"), ("beta=2", "beta"),
-                         ("wobble=1", "wobble"), ("context=-1", "context"), ("steps=5&steps=6", "twice")]:
+                         ("smoothing=1", "smoothing"), ("wobble=1", "wobble"), ("context=-1", "context"), ("steps=5&steps=6", "twice")]:
         code, reason, messages = run(closed_with(server.url(query)))
         assert code == 1008, query
         assert words in reason, (query, reason)

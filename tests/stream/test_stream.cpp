@@ -375,6 +375,37 @@ TEST(Stream, CorrelatedBetaContinuesEachSessionsNoiseAndResetRestartsIt) {
   EXPECT_LT(motion_diff(torch::stack(rows), sb), 1e-4);
 }
 
+// --smoothing: the stream smooths each session's output frames as offline sampling does (one
+// frame after another, from the first), beside another session in one batch too, and reset starts
+// it again; the smoothed partner differs from the plain one and shakes less.
+TEST(Stream, SmoothingEqualsOfflineFrameByFrameAndContinuesEachSession) {
+  auto engine = std::make_shared<StreamEngine>(tiny_run());
+  auto actor = moving_person(16, 12);
+  GenerateOptions smooth = re_guid();
+  smooth.smoothing = 0.6;
+  Reactor r(engine, with(smooth));
+  auto s = streamed(r, actor);
+  const auto offline_smooth = offline(engine->run(), actor, smooth);
+  EXPECT_LT(motion_diff(s, offline_smooth), 1e-4);
+  const auto plain = offline(engine->run(), actor, re_guid());
+  EXPECT_GT(motion_diff(offline_smooth, plain), 1e-3);
+  auto second = [](const torch::Tensor& m) {  // the root translation's acceleration, [T-2,3]
+    auto t = m.select(1, kTranslationRow);
+    return (t.narrow(0, 2, t.size(0) - 2) - 2 * t.narrow(0, 1, t.size(0) - 2) + t.narrow(0, 0, t.size(0) - 2));
+  };
+  EXPECT_LT(second(offline_smooth).norm().item<double>(), second(plain).norm().item<double>());
+  r.reset();
+  EXPECT_LT(motion_diff(streamed(r, actor), s), 1e-6);
+  Reactor other(engine, with(re_guid()));
+  r.reset();
+  std::vector<torch::Tensor> rows;
+  for (int h = 0; h < 16; ++h) rows.push_back(Reactor::push_batch({&other, &r}, torch::stack({actor[h], actor[h]}))[1]);
+  EXPECT_LT(motion_diff(torch::stack(rows), s), 1e-4);
+  GenerateOptions bad;
+  bad.smoothing = 1;
+  EXPECT_THROW(Reactor(engine, with(bad)), UserError);
+}
+
 TEST(Stream, BetaIsSeededPerSession) {
   auto engine = std::make_shared<StreamEngine>(tiny_run());
   auto actor = moving_person(6, 11);

@@ -184,6 +184,67 @@ TEST(Losses, VelocityLossSeesJitterAndNotAConstantOffset) {
   EXPECT_NEAR(velocity_loss(skeleton, x1, x1_hat, mask, true).item<double>(), p2.sum().item<double>() / 4, 1e-9);
 }
 
+// L_acc: 0 for a prediction off by a constant shift or drifting at a steady speed (L_vel sees the
+// drift); for one whose root translation alternates by +-d, (4d)^2 per second difference, 3 of them
+// over 5 real frames: 9.6 d^2; a padded frame takes no part. And a float64 recompute from FK.
+TEST(Losses, AccelerationLossSeesShakeAndNotSteadyMotion) {
+  torch::manual_seed(10);
+  const int64_t T = 6;
+  const auto skeleton = Skeleton::default_adult();
+  auto x1 = random_person(T, 0.2, 0.8);
+  auto mask = torch::tensor({true, true, true, true, true, false}).reshape({1, T});
+  auto with_offset = [&](const torch::Tensor& offsets) {  // [T] metres along x added to the root translation
+    auto y = x1.clone().reshape({1, T, kNumRows, 6});
+    y.select(2, kTranslationRow).select(-1, 0).add_(offsets.to(y.dtype()));
+    return y.reshape({1, T, kFeatureDim});
+  };
+  auto drifting = with_offset(torch::arange(T, torch::kFloat64) * 0.03 + 0.5);
+  EXPECT_LT(acceleration_loss(skeleton, x1, drifting, mask).item<double>(), 1e-18);
+  EXPECT_GT(velocity_loss(skeleton, x1, drifting, mask).item<double>(), 1e-4);
+  const double d = 0.01;
+  auto shaking = with_offset(torch::tensor({d, -d, d, -d, d, 3.0}));  // the padded last frame far off
+  EXPECT_NEAR(acceleration_loss(skeleton, x1, shaking, mask).item<double>(), 9.6 * d * d, 1e-9);
+  auto x1_hat = random_person(T, -0.1, 1.1);
+  auto joints = [&](const torch::Tensor& x) {
+    return person_joints(
+        skeleton, features_to_person(x.reshape({T, kNumRows, 6}), torch::zeros({kClipFrameDim}, torch::kFloat64)));
+  };
+  auto second = [](const torch::Tensor& j) {
+    return j.narrow(0, 2, T - 2) - 2 * j.narrow(0, 1, T - 2) + j.narrow(0, 0, T - 2);
+  };
+  auto a2 = (second(joints(x1)) - second(joints(x1_hat))).pow(2).sum(-1).narrow(0, 0, 3);  // over real frames
+  EXPECT_NEAR(acceleration_loss(skeleton, x1, x1_hat, mask).item<double>(), a2.sum().item<double>() / (5 * kNumJoints),
+              1e-9);
+}
+
+// L_plant: a foot the true person keeps on the ground must not slide. A person that stands still
+// has every foot joint at its floor, in contact: a prediction sliding s per frame along x costs
+// 4 joints x s^2 per move, 3 moves over 4 real frames: 3 s^2. Lifted out of contact (the true
+// person 0.5 m up in frames 2 and 3), only the move 0 -> 1 counts; a vertical move never does.
+TEST(Losses, PlantedFootLossCostsSlidingWhereTheTruthPlantsItsFeet) {
+  const int64_t T = 5;
+  const auto skeleton = Skeleton::default_adult();
+  torch::manual_seed(11);
+  auto pose = random_person(1, 0.2, 0.8);
+  auto still = pose.expand({1, T, kFeatureDim}).clone();
+  auto mask = torch::tensor({true, true, true, true, false}).reshape({1, T});
+  auto moved = [&](const torch::Tensor& from, int axis, const torch::Tensor& offsets) {  // [T] m on the root
+    auto y = from.clone().reshape({1, T, kNumRows, 6});
+    y.select(2, kTranslationRow).select(-1, axis).add_(offsets.to(y.dtype()));
+    return y.reshape({1, T, kFeatureDim});
+  };
+  const double s = 0.02;
+  auto sliding =
+      moved(still, 0, torch::arange(T, torch::kFloat64) * s + torch::tensor({0., 0., 0., 0., 5.}, torch::kFloat64));
+  EXPECT_NEAR(planted_foot_loss(skeleton, still, sliding, mask).item<double>(), 3 * s * s, 1e-12);
+  EXPECT_LT(planted_foot_loss(skeleton, still, still, mask).item<double>(), 1e-20);
+  EXPECT_LT(
+      planted_foot_loss(skeleton, still, moved(still, 1, torch::arange(T, torch::kFloat64) * s), mask).item<double>(),
+      1e-20);
+  auto jumping = moved(still, 1, torch::tensor({0.0, 0.0, 0.5, 0.5, 0.0}));
+  EXPECT_NEAR(planted_foot_loss(skeleton, jumping, sliding, mask).item<double>(), 4 * s * s / 4, 1e-12);
+}
+
 TEST(Losses, InteractionLossGradientMatchesFiniteDifferencesAndIsFiniteAtZeroAndPi) {
   torch::manual_seed(5);
   const int64_t T = 3;
@@ -254,6 +315,13 @@ TrainOptions tiny_run(const std::string& data, const std::string& out, int steps
   o.seed = 7;
   return o;
 }
+// 20 training pairs of 30 frames in dir: its synth_train.h5.
+std::string small_train_set(const TempDir& dir) {
+  SynthOptions so;
+  so.frames = 30;
+  write_synth_dataset(dir.path().string(), 20, 4, so);
+  return dir / "synth_train.h5";
+}
 }  // namespace
 
 // The weights a run's checkpoint holds (its EMA) and its step.
@@ -301,10 +369,7 @@ TEST(Checkpoint, TensorsOfAnotherShapeThanTheConfigsAreRefused) {
 
 TEST(Training, ResumeContinuesExactlyAndCheckpointsAreChecked) {
   TempDir dir;
-  SynthOptions so;
-  so.frames = 30;
-  write_synth_dataset(dir.path().string(), 20, 4, so);
-  const std::string data = dir / "synth_train.h5";
+  const std::string data = small_train_set(dir);
   EXPECT_TRUE(train(tiny_run(data, dir / "straight", 20)));
   train(tiny_run(data, dir / "resumed", 10));
   auto again = tiny_run(data, dir / "resumed", 20);
@@ -344,6 +409,49 @@ TEST(Training, ResumeContinuesExactlyAndCheckpointsAreChecked) {
   EXPECT_THROW(load_model(dir / "straight"), UserError);
   write_file_atomic(dir / "resumed/model.pt", "garbage");
   EXPECT_THROW(load_model(dir / "resumed"), UserError);
+}
+
+// --init-from: a fresh run that starts from another run's sampling weights (its EMA) and
+// statistics, counts its steps from 0 and says where it came from; not with --resume, not across
+// architectures.
+TEST(Training, InitFromStartsFromAnotherRunsWeights) {
+  TempDir dir;
+  const std::string data = small_train_set(dir);
+  train(tiny_run(data, dir / "first", 10));
+  auto tuned = tiny_run(data, dir / "tuned", 1);
+  tuned.config.train.lr = 1e-12;  // one step that moves nothing measurable
+  tuned.config.train.ema = 0;     // model.pt's weights are the trained ones
+  tuned.init_from = dir / "first";
+  EXPECT_TRUE(train(tuned));
+  const auto source = run_weights(dir / "first").first->parameters();
+  const Config c = read_run_config(dir / "tuned");
+  ARFlowNet net(c.model);
+  auto info = load_checkpoint(dir / "tuned/model.pt", c, {{"model", net.ptr().get()}}, nullptr, false);
+  EXPECT_EQ(info.step, 1);
+  auto first_info = load_checkpoint(dir / "first/model.pt", read_run_config(dir / "first"),
+                                    {{"ema", ARFlowNet(c.model).ptr().get()}}, nullptr, false);
+  EXPECT_TRUE(torch::equal(info.stats.mean, first_info.stats.mean));
+  double worst = 0;
+  const auto got = net->parameters();
+  for (size_t i = 0; i < got.size(); ++i) worst = std::max(worst, max_abs_diff(got[i], source[i]));
+  EXPECT_LT(worst, 1e-6);
+  auto fresh = tiny_run(data, dir / "fresh", 1);  // without it the weights are a new initialisation
+  fresh.seed = 8;
+  train(fresh);
+  ARFlowNet other(c.model);
+  load_checkpoint(dir / "fresh/model.pt", c, {{"model", other.ptr().get()}}, nullptr, false);
+  EXPECT_GT(max_abs_diff(other->parameters()[0], source[0]), 1e-3);
+  const auto record = nlohmann::json::parse(read_file_bytes(dir / "tuned/init_from.json"));
+  EXPECT_EQ(record["step"].get<int64_t>(), 10);
+  EXPECT_EQ(record["weights"].get<std::string>(), "ema");
+  auto both = tiny_run(data, dir / "tuned", 2);
+  both.resume = true;
+  both.init_from = dir / "first";
+  EXPECT_NE(expect_user_error([&] { train(both); }).find("not both"), std::string::npos);
+  auto wider = tiny_run(data, dir / "wider", 1);
+  wider.config.model.d_model = 48;
+  wider.init_from = dir / "first";
+  EXPECT_NE(expect_user_error([&] { train(wider); }).find("another architecture"), std::string::npos);
 }
 
 TEST(Training, NonFiniteLossStopsNamingTheStepAndKeepsTheLastGoodCheckpoint) {
@@ -695,6 +803,8 @@ TEST(DataParallelLoader, ShareWeightedShardLossesSumToTheGlobalLoss) {
     config.train.lambda_inter = c.joint_terms ? 0 : 1;
     config.train.lambda_place = c.joint_terms ? 1 : 0;
     config.train.lambda_vel = c.joint_terms ? 100 : 0;
+    config.train.lambda_acc = c.joint_terms ? 100 : 0;
+    config.train.lambda_plant = c.joint_terms ? 10 : 0;
     config.train.x0_joint_terms = c.joint_terms;
     const FeatureStats stats{torch::zeros({kFeatureDim}), torch::ones({kFeatureDim})};
     auto m = c.method == "arflow" ? make_arflow_method(config, Skeleton::default_adult())
@@ -710,7 +820,9 @@ TEST(DataParallelLoader, ShareWeightedShardLossesSumToTheGlobalLoss) {
     if (c.joint_terms) {  // all four are there: the x0 head's are what reverse generation reads
       std::set<std::string> names;
       for (const auto& part : terms.parts) names.insert(part.first);
-      for (const char* name : {"l_place", "l_vel", "l_place_x0", "l_vel_x0"}) EXPECT_EQ(names.count(name), 1u) << name;
+      for (const char* name :
+           {"l_place", "l_vel", "l_acc", "l_plant", "l_place_x0", "l_vel_x0", "l_acc_x0", "l_plant_x0"})
+        EXPECT_EQ(names.count(name), 1u) << name;
       continue;
     }
     const double unweighted =

@@ -27,7 +27,7 @@ namespace arflow::cli {
 void fit_sampling_to_model(GenerateOptions& g, const SamplingFlags& f, const Config& model,
                            const std::string& model_dir) {
   const GivenSampling given{f.guidance_flag->count() > 0, f.beta_flag->count() > 0,
-                            f.beta_correlation_flag->count() > 0};
+                            f.beta_correlation_flag->count() > 0, f.smoothing_flag->count() > 0};
   const auto fit = fit_sampling_to_run(g, given, model, model_dir);
   if (fit.source == SamplingFit::Source::RunFile) {
     std::cerr << "arflow: sampling as " << model_dir << "/sampling.json says:";
@@ -46,8 +46,9 @@ struct TrainFlags {
   int64_t steps = 0, batch = 0, save_every = 0;
   int64_t lr_decay_from = -2;
   double lr_final = -1;
-  double lr = 0, lambda_inter = -1, lambda_place = -1, lambda_vel = -1;
-  std::string x0_joint_terms, vel_joints, frame_owner_token;
+  double lr = 0, lambda_inter = -1, lambda_place = -1, lambda_vel = -1, lambda_acc = -1, lambda_plant = -1,
+         motion_terms_from = -1;
+  std::string x0_joint_terms, vel_joints, frame_owner_token, init_from;
   uint64_t seed = 0;
   bool resume = false, skip_nonfinite = false, skip_bad = false, no_x0_head = false;
   DistributedFlags distributed;
@@ -87,6 +88,9 @@ Config train_config(const TrainFlags& f) {
   if (f.lambda_inter >= 0) c.train.lambda_inter = f.lambda_inter;
   if (f.lambda_place >= 0) c.train.lambda_place = f.lambda_place;
   if (f.lambda_vel >= 0) c.train.lambda_vel = f.lambda_vel;
+  if (f.lambda_acc >= 0) c.train.lambda_acc = f.lambda_acc;
+  if (f.lambda_plant >= 0) c.train.lambda_plant = f.lambda_plant;
+  if (f.motion_terms_from >= 0) c.train.motion_terms_from = f.motion_terms_from;
   if (!f.x0_joint_terms.empty()) c.train.x0_joint_terms = f.x0_joint_terms == "on";
   if (!f.vel_joints.empty()) c.train.vel_joints = f.vel_joints;
   if (f.no_x0_head) c.model.x0_head = false;
@@ -112,6 +116,7 @@ void run_train(const TrainFlags& f) {
   o.data = f.data;
   o.out = f.out;
   o.resume = f.resume;
+  o.init_from = f.init_from;
   o.device = f.device;
   o.seed = f.seed;
   o.skip_nonfinite = f.skip_nonfinite;
@@ -269,6 +274,26 @@ void register_train(CLI::App& app, Commands& commands) {
          "of the predicted and the true reactor's FK joints: it penalises jitter, which the per-frame losses do not "
          "see (docs/model.md; 0 = off). Not given (shown as -1): the config's")
       ->check(CLI::NonNegativeNumber);
+  sub->add_option("--lambda-acc", f->lambda_acc,
+                  "weight of our acceleration loss, the mean squared difference in (m/frame^2)^2 between the second "
+                  "differences of the predicted and the true reactor's FK joints: it costs the frame-to-frame shake "
+                  "and not a slow offset (docs/model.md; 0 = off). Not given (shown as -1): the config's")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--lambda-plant", f->lambda_plant,
+                  "weight of our planted-foot loss (MDM's foot-contact loss), the squared horizontal move in m^2 of "
+                  "the predicted reactor's foot joints where the true reactor has that foot on the ground: it costs "
+                  "foot skate (docs/model.md; 0 = off). Not given (shown as -1): the config's")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--motion-terms-from", f->motion_terms_from,
+                  "--lambda-acc's and --lambda-plant's terms score only the samples whose flow time t is at least "
+                  "this (1 - t for the x0 head's): near t = 0 the predicted reactor is a mean over the reactions "
+                  "the actor allows (docs/model.md; 0 = every sample). Not given (shown as -1): the config's")
+      ->check(CLI::Range(-1.0, 1.0));
+  sub->add_option("--init-from", f->init_from,
+                  "fine-tune: start this fresh run from the sampling weights (the EMA's) and normalisation "
+                  "statistics of run folder DIR, which must have this run's architecture; the steps count from 0 "
+                  "and the optimizer starts anew (recorded in RUN/init_from.json). Not with --resume")
+      ->check(CLI::ExistingDirectory);
   sub->add_option("--x0-joint-terms", f->x0_joint_terms,
                   "on: the placement and velocity losses also on the x0 head's predicted actor, which --reverse "
                   "reads (docs/model.md); off: on the reactor alone. Default: the config's")

@@ -98,7 +98,7 @@ void run_serve(const ServeFlags& f) {
   std::fprintf(stderr,
                "arflow: serving %s (%d Euler steps, %s) on http://%s/ : live page /, sessions ws://%s/stream, "
                "health /health; up to %d sessions; Ctrl-C or SIGTERM stops\n",
-               f.model.c_str(), o.session.generate.steps, describe(o.session.generate.guidance).c_str(), at.c_str(),
+               f.model.c_str(), o.session.generate.steps, describe_sampling(o.session.generate).c_str(), at.c_str(),
                at.c_str(), o.max_sessions);
   std::fflush(stderr);
   server.run(true);

@@ -138,7 +138,7 @@ void run_stream(const StreamFlags& f) {
                            : f.reverse ? "actions to reaction"
                                        : "reactions to actor";
   std::cerr << "arflow: streaming " << what << " frames (" << o.generate.steps << " Euler steps, "
-            << describe(o.generate.guidance) << ", context " << reactor.context() << " frames, crossfade "
+            << describe_sampling(o.generate) << ", context " << reactor.context() << " frames, crossfade "
             << reactor.fade() << " frames before each slide, " << f.format << "); end the input to stop\n";
   const bool f32 = f.format == "f32";
   FrameReader reader(f32);

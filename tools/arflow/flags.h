@@ -115,7 +115,8 @@ inline std::optional<Config> config_to_resume(const std::string& out, bool resum
 // library's SamplingSettings (generate.h); the options tell a default from a given value.
 struct SamplingFlags : SamplingSettings {
   std::string weights = "fp32";  // --weights (model.h's WeightFormat)
-  CLI::Option *guidance_flag = nullptr, *beta_flag = nullptr, *beta_correlation_flag = nullptr;
+  CLI::Option *guidance_flag = nullptr, *beta_flag = nullptr, *beta_correlation_flag = nullptr,
+              *smoothing_flag = nullptr;
 };
 inline void add_sampling_flags(CLI::App* sub, SamplingFlags& f) {
   sub->add_option("--weights", f.weights,
@@ -150,6 +151,13 @@ inline void add_sampling_flags(CLI::App* sub, SamplingFlags& f) {
                       "ours, not the paper's: correlation of --beta's random direction from one frame to the next, in "
                       "[0,1]; 0 = a fresh direction every frame (white noise, which shakes the generated person); 0.97 "
                       "keeps the diversity and not the shake (docs/model.md)");
+  f.smoothing_flag =
+      sub->add_option("--smoothing", f.smoothing,
+                      "ours, not the paper's: each output frame is S x the previous output frame + (1 - S) x the "
+                      "network's, in [0,1) (0 = off): a causal smoothing that takes the generated person's "
+                      "frame-to-frame shake, at a delay of S/(1-S) frames on steady motion; it needs no future "
+                      "frame, so stream and serve give sample's frames (docs/model.md)")
+          ->check(CLI::Range(0.0, 0.999));
   sub->add_option("--guidance-per-step", f.guidance_per_step_scaled,
                   "ours, not the paper's: scaled (the default) gives each Euler step its share of a 5-step "
                   "sampling's correction (the push times step/0.2, w to the power step/0.2, beta times "
@@ -162,7 +170,7 @@ inline void add_sampling_flags(CLI::App* sub, SamplingFlags& f) {
                   "forward x1-prediction: x0_hat by Eq. 11 (eq11, the paper's) or from the model's x0 head (head)")
       ->check(CLI::IsMember({"eq11", "head"}));
 }
-// The defaults a model asks for, where --guidance / --beta / --beta-correlation were not given
+// The defaults a model asks for, where --guidance / --beta / --beta-correlation / --smoothing were not given
 // (fit_sampling_to_run, generate.h: the run's sampling.json, or none and 0 for the diffusion
 // baseline), said in one line on stderr.
 void fit_sampling_to_model(GenerateOptions& g, const SamplingFlags& f, const Config& model,

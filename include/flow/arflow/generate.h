@@ -23,7 +23,8 @@ struct GenerateOptions {
   int steps = 5;         // network evaluations (sampler.h)
   bool reverse = false;  // given the reaction, generate the action
   bool x0_from_head = false;
-  GuidanceOptions guidance;                       // RE-GUID / traditional guidance / stochastic sampling (guidance.h)
+  GuidanceOptions guidance;  // RE-GUID / traditional guidance / stochastic sampling (guidance.h)
+  double smoothing = 0;      // ours: the causal exponential smoothing of the generated person (smooth_in_time); 0 = off
   Skeleton skeleton = Skeleton::default_adult();  // the FK of guidance's losses
   StepHook hook;                                  // any other edit of a step, run after guidance's (sampler.h)
   // Wraps G before sampling (traditional guidance differentiates through G: its wrapper turns
@@ -40,10 +41,26 @@ struct SamplingSettings {
   std::string guidance = "re-guid", x0_from = "eq11";
   double lambda_pene = 2, zeta = 0.5, zeta_touch = 0, w = 0.7, lambda_foot = 0, beta = 0.001, beta_correlation = 0;
   bool guidance_per_step_scaled = true;  // GuidanceOptions::scale_by_step
+  double smoothing = 0;                  // GenerateOptions::smoothing
 };
 struct GenerateOptions;
 // The options for generate_partner; UserError naming the field for a value out of range.
 GenerateOptions generate_options(const SamplingSettings& s, bool reverse);
+
+// Ours, not the paper's (docs/model.md, "Smoothing in time"): the generated person's features
+// smoothed causally along time, y_i = s y_{i-1} + (1 - s) x_i, from y_0 = x_0, or from the
+// previous output frame `previous` (a stream's, which continues it). Each output frame reads only
+// the frames up to its own, so a stream gives offline sampling's output frame by frame. Rotations
+// are smoothed as their 6D features (features_to_person makes them rotations again), the root
+// translation in metres, in the clip frame. On steady motion the output trails by s / (1 - s)
+// frames; frame-to-frame noise of variance v leaves (1 - s) / (1 + s) v.
+// features: [B,T,F], s in [0,1), previous: [B,F] or undefined -> [B,T,F].
+torch::Tensor smooth_in_time(const torch::Tensor& features, double s, const torch::Tensor& previous = {});
+
+// describe(guidance) and, where smoothing is on, " smoothing=S" (for tables).
+std::string describe_sampling(const GenerateOptions& options);
+// The options without smoothing (what the trivial baselines of an evaluation are generated with).
+GenerateOptions unsmoothed(GenerateOptions options);
 
 // A trained generator of one person of a pair given the other.
 class PartnerModel {
@@ -77,17 +94,18 @@ void pack_run(const std::vector<std::string>& dirs, const std::string& out);
 
 // A run folder's own sampling defaults, RUN/sampling.json, e.g. {"beta": 0.05, "comment": "..."}:
 // the values its model card was measured with (models/README.md). Keys: beta, beta_correlation,
-// guidance (a parse_guidance name), comment; all unset when the file is absent; UserError naming
+// smoothing, guidance (a parse_guidance name), comment; all unset when the file is absent; UserError naming
 // the file for a bad one. The command line and the Python module use them where the user gave none.
 struct ModelSamplingDefaults {
-  std::optional<double> beta, beta_correlation;
+  std::optional<double> beta, beta_correlation, smoothing;
   std::optional<std::string> guidance;
 };
 ModelSamplingDefaults read_model_sampling_defaults(const std::string& dir);
 
-// Which of guidance, beta and beta_correlation the caller set itself (a flag, a keyword argument).
+// Which of guidance, beta, beta_correlation and smoothing the caller set itself (a flag, a keyword
+// argument).
 struct GivenSampling {
-  bool guidance = false, beta = false, beta_correlation = false;
+  bool guidance = false, beta = false, beta_correlation = false, smoothing = false;
 };
 // What fit_sampling_to_run changed: from the run's sampling.json (each (field, value) taken, e.g.
 // ("beta", "0.05")), or, for a diffusion-baseline run, guidance none and beta 0.

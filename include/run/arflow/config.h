@@ -61,6 +61,12 @@ struct TrainConfig {
   // lr_decay_from, then a half cosine down to lr * lr_final at step `steps`. -1: constant to the end.
   int lr_decay_from = -1;
   double lr_final = 0.0;
+  double lambda_acc = 0.0;    // weight of our joint acceleration term (train.h acceleration_loss; not the paper's)
+  double lambda_plant = 0.0;  // weight of our planted-foot term (train.h planted_foot_loss; not the paper's)
+  // L_acc and L_plant score only the ARFlow samples whose input shows at least this much of the
+  // predicted person: t >= motion_terms_from for x1_hat (1 - t for x0_hat). 0: every sample. Near
+  // t = 0, x1_hat is a mean over the reactions the actor allows, whose feet and shake no one sees.
+  double motion_terms_from = 0.0;
 };
 
 struct Config {

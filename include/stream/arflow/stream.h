@@ -130,6 +130,7 @@ class Reactor {
   std::deque<torch::Tensor> tokens_;            // per held frame: its state at every step [N,336]
   at::Generator generator_;
   std::vector<torch::Tensor> beta_noise_;  // [step] the last frame's noise of beta [1,1,336] (beta_correlation)
+  torch::Tensor smoothed_;                 // [1,336] the last output frame's features (smoothing), or undefined
 };
 
 // The frame formats of `arflow stream`. A JSON frame is 56x3 numbers, nested [[x,y,z],...] or flat

@@ -54,6 +54,22 @@ torch::Tensor placement_loss(const Skeleton& skeleton, const torch::Tensor& x_1,
 torch::Tensor velocity_loss(const Skeleton& skeleton, const torch::Tensor& x, const torch::Tensor& x_hat,
                             const torch::Tensor& mask, bool root_only = false);
 
+// Our acceleration term (not in the paper; docs/model.md): as velocity_loss on the second
+// differences, (m/frame^2)^2, of all 55 joints, over three adjacent real frames. Blind to a
+// constant or steadily moving offset, it costs only the frame-to-frame shake (jitter) that the
+// per-frame terms do not see. x, x_hat: raw features [B,T,336]; mask [B,T]. 0 for T < 3.
+torch::Tensor acceleration_loss(const Skeleton& skeleton, const torch::Tensor& x, const torch::Tensor& x_hat,
+                                const torch::Tensor& mask);
+
+// Our planted-foot term (not in the paper; MDM's foot-contact loss, docs/model.md): the squared
+// horizontal moves, m^2, of the predicted person's four foot joints (physics.h kFootJoints) between
+// two real frames where the true person has that joint in contact in both (physics.h
+// foot_contacts, its floor the true person's lowest foot height over the real frames), summed over
+// the joints and averaged per real frame: a foot the data plants must not slide. x, x_hat: raw
+// features [B,T,336]; mask [B,T]. 0 for T < 2.
+torch::Tensor planted_foot_loss(const Skeleton& skeleton, const torch::Tensor& x, const torch::Tensor& x_hat,
+                                const torch::Tensor& mask);
+
 // |v| over the last dim with a finite gradient at v = 0 (sqrt(|v|^2 + eps^2) - eps; error < eps).
 torch::Tensor safe_norm(const torch::Tensor& v, double eps = 1e-8);
 
@@ -109,6 +125,10 @@ struct TrainOptions {
   std::string out;   // run folder
   Config config;
   bool resume = false;
+  // Fine-tuning: a run folder whose sampling weights (its EMA's when it has them) and normalisation
+  // statistics this fresh run starts from; the architecture must be this config's. The step counts
+  // from 0 and the optimizer starts anew. Written to RUN/init_from.json. Empty: a fresh start.
+  std::string init_from;
   std::string device = "cpu";
   uint64_t seed = 0;
   bool skip_nonfinite = false;

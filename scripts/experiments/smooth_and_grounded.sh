@@ -1,0 +1,41 @@
+#!/bin/sh
+# Issue #49 item 3 (smooth and grounded), the dev set's first 200 actors, recognizer-free
+# (docs/results.md, "Smooth and grounded"): the shipped model with --smoothing S, and 1000-step
+# fine-tunes of it (--init-from) with the acceleration and planted-foot terms against a control.
+#   scripts/experiments/smooth_and_grounded.sh BUILD SETS RUNS OUT
+# SETS: eval_sets.sh's folder (demo = the training set, dev = seed 101); RUNS: a folder for the
+# fine-tunes (resumable: a finished run is kept); OUT: the JSON files, one per row and sampling
+# (NAME_default.json: the folder's sampling; NAME_b0.json: --guidance none --beta 0).
+# About 4 minutes per fine-tune with two processes and 2 minutes per evaluation on 2 cores.
+set -eu
+BUILD=$1 SETS=$2 RUNS=$3 OUT=$4
+ROOT=$(cd "$(dirname "$0")/../.." && pwd)
+A="$BUILD/arflow"
+mkdir -p "$RUNS" "$OUT"
+score() {  # name model [flags]: both samplings of one row
+  name=$1 model=$2
+  shift 2
+  for mode in default b0; do
+    [ -f "$OUT/${name}_$mode.json" ] && continue
+    extra=""
+    [ "$mode" = b0 ] && extra="--guidance none --beta 0"
+    $A --threads 1 eval --model "$model" --data "$SETS/dev/synth_test.h5" --train-data "$SETS/demo/synth_train.h5" \
+      --reference "$SETS/dev/synth_train.h5" --samples 200 --halves 200 $extra "$@" --json "$OUT/${name}_$mode.json"
+  done
+}
+tune() {  # name [train flags]: 1000 steps from the shipped model, seed 5
+  name=$1
+  shift
+  [ -f "$RUNS/$name/model.pt" ] || $A train --data "$SETS/demo/synth_train.h5" --out "$RUNS/$name" \
+    --init-from "$ROOT/models/synth-small" --steps 1000 --seed 5 --nproc 2 "$@"
+  cp "$ROOT/models/synth-small/sampling.json" "$RUNS/$name/"  # the shipped model's sampling
+  score "$name" "$RUNS/$name" --smoothing 0
+}
+for s in 0 0.5 0.6 0.65 0.7; do score "shipped_s$s" "$ROOT/models/synth-small" --smoothing "$s"; done
+tune ft_ctrl
+tune ft_acc5 --lambda-acc 5
+tune ft_plant5 --lambda-plant 5
+tune ft_acc5_plant5 --lambda-acc 5 --lambda-plant 5
+tune ft_acc5_t6 --lambda-acc 5 --motion-terms-from 0.6
+tune ft_plant5_t6 --lambda-plant 5 --motion-terms-from 0.6
+tune ft_both5_t6 --lambda-acc 5 --lambda-plant 5 --motion-terms-from 0.6
