@@ -192,6 +192,7 @@ TABLES = {
     "dev200-motion-terms": (generation, [f"docs/data/eval/dev200/{n}_default.json" for n in MOTION_TERM_RUNS]),
     "dev200-motion-terms-b0": (generation, [f"docs/data/eval/dev200/{n}_b0.json" for n in MOTION_TERM_RUNS]),
     "dev-smoothing": (recognition, ["docs/data/eval/dev_shipped_default.json", "docs/data/eval/dev_smoothing07.json"]),
+    "held-smoothing": (recognition, ["docs/data/eval/held_smoothing0.json", "docs/data/eval/held_smoothing07.json"]),
 }
 
 
