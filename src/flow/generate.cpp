@@ -164,8 +164,12 @@ void pack_run(const std::vector<std::string>& dirs, const std::string& out) {
     write_file_atomic(out + "/sampling.json", read_file_bytes(last + "/sampling.json"));
 }
 
+void check_smoothing(double s) {
+  if (!(s >= 0 && s < 1)) fail_field("smoothing", "must be in [0, 1) (0 = off), got " + std::to_string(s));
+}
+
 torch::Tensor smooth_in_time(const torch::Tensor& features, double s, const torch::Tensor& previous) {
-  if (!(s >= 0 && s < 1)) fail_field("smoothing", "must be in [0, 1), got " + std::to_string(s));
+  check_smoothing(s);
   if (s == 0 || features.size(1) == 0) return features;
   std::vector<torch::Tensor> frames;
   frames.reserve(features.size(1));
@@ -206,8 +210,7 @@ GenerateOptions generate_options(const SamplingSettings& s, bool reverse) {
   g.guidance.beta = s.beta;
   g.guidance.beta_correlation = s.beta_correlation;
   g.guidance.scale_by_step = s.guidance_per_step_scaled;
-  if (!(s.smoothing >= 0 && s.smoothing < 1))
-    fail_field("smoothing", "must be in [0, 1) (0 = off), got " + std::to_string(s.smoothing));
+  check_smoothing(s.smoothing);
   g.smoothing = s.smoothing;
   check_guidance(g.guidance);
   return g;
@@ -233,8 +236,6 @@ ModelSamplingDefaults read_model_sampling_defaults(const std::string& dir) {
     else if (key != "comment")
       fail(path, "unknown key '" + key + "' (known: beta, beta_correlation, smoothing, guidance, comment)");
   }
-  if (d.smoothing && !(*d.smoothing >= 0 && *d.smoothing < 1))
-    fail(path, "smoothing must be in [0, 1), got " + std::to_string(*d.smoothing));
   if (d.guidance) {
     try {
       parse_guidance(*d.guidance);
@@ -266,6 +267,7 @@ SamplingFit fit_sampling_to_run(GenerateOptions& g, const GivenSampling& given, 
   if (!fit.taken.empty()) {
     try {
       check_guidance(g.guidance);
+      check_smoothing(g.smoothing);
     } catch (const UserError& e) {
       fail(dir + "/sampling.json", e.what());
     }

@@ -260,8 +260,9 @@ torch::Tensor foot_joints(const torch::Tensor& joints) {
 
 }  // namespace
 
-torch::Tensor foot_floor(const torch::Tensor& joints, bool causal) {
+torch::Tensor foot_floor(const torch::Tensor& joints, bool causal, const torch::Tensor& real) {
   auto height = foot_joints(joints).select(-1, 1);  // [...,T,4]
+  if (real.defined()) height = height.masked_fill(~real.to(torch::kBool).unsqueeze(-1), 1e9);
   if (causal) return std::get<0>(height.cummin(-2));
   return std::get<0>(height.min(-2, true));
 }
@@ -271,22 +272,17 @@ torch::Tensor foot_contacts(const torch::Tensor& joints, const torch::Tensor& fl
   return height < floor + kFootContactHeight;
 }
 
-namespace {
-
-// Horizontal moves of the foot joints between adjacent frames and whether the joint is in contact
-// at both: joints [...,T,55,3] -> move [...,T-1,4,3] (y = 0), both [...,T-1,4] bool.
-struct FootSteps {
-  torch::Tensor move, both;
-};
-FootSteps foot_steps(const torch::Tensor& joints, const torch::Tensor& floor) {
+FootSteps foot_steps(const torch::Tensor& joints, const torch::Tensor& floor, const torch::Tensor& planted_by) {
   const int64_t T = joints.size(-3);
   auto feet = foot_joints(joints);
-  auto contact = foot_contacts(joints.detach(), floor);
+  auto contact = foot_contacts((planted_by.defined() ? planted_by : joints).detach(), floor);
   auto both = contact.narrow(-2, 1, T - 1) & contact.narrow(-2, 0, T - 1);
   auto move =
       (feet.narrow(-3, 1, T - 1) - feet.narrow(-3, 0, T - 1)) * torch::tensor({1.0, 0.0, 1.0}, joints.options());
   return {move, both};
 }
+
+namespace {
 
 // Second differences of joint positions along time: [...,T,55,3] -> [...,T-2,55,3].
 torch::Tensor joint_acceleration(const torch::Tensor& joints) {

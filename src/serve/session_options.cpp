@@ -5,6 +5,7 @@
 #include <map>
 
 #include "arflow/errors.h"
+#include "arflow/generate.h"
 #include "arflow/guidance.h"
 #include "arflow/serve.h"
 
@@ -88,8 +89,7 @@ StreamOptions session_options(const std::string& query, const StreamOptions& def
         fail_field(key, "must be in [0,1], got '" + value + "'");
     } else if (key == "smoothing") {
       o.generate.smoothing = number(key, value);
-      if (!(o.generate.smoothing >= 0 && o.generate.smoothing < 1))
-        fail_field(key, "must be in [0,1), got '" + value + "'");
+      check_smoothing(o.generate.smoothing);
     } else if (key == "seed") {
       o.seed = uint64_t(integer(key, value, 0, 9007199254740992.0));  // 2^53: every seed JavaScript can write
     } else if (key == "reverse") {

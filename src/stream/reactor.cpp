@@ -73,8 +73,7 @@ Reactor::Reactor(std::shared_ptr<const StreamEngine> engine, const StreamOptions
   sampler_.x0_from_head = g.x0_from_head;
   if (options_.fade < 0)
     fail_field("fade", "must be 0 (a hard slide) or more frames, got " + std::to_string(options_.fade));
-  if (!(g.smoothing >= 0 && g.smoothing < 1))
-    fail_field("smoothing", "must be in [0, 1) (0 = off), got " + std::to_string(g.smoothing));
+  check_smoothing(g.smoothing);
   fade_ = std::min<int64_t>(options_.fade, drop() - 1);  // so that after a slide the next fade starts on a later frame
   reset();
 }

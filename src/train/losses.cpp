@@ -135,17 +135,11 @@ torch::Tensor planted_slide(const torch::Tensor& truth_joints, const torch::Tens
                             const torch::Tensor& mask, const torch::Tensor& scored = {}) {
   const int64_t T = truth_joints.size(1);
   if (T < 2) return (predicted_joints * 0).sum();
-  const auto feet = torch::tensor(std::vector<int64_t>(kFootJoints, kFootJoints + 4)).to(truth_joints.device());
-  auto real = mask.to(torch::kBool);                              // [B,T]
-  auto truth_feet = truth_joints.detach().index_select(2, feet);  // [B,T,4,3]
-  auto height = truth_feet.select(-1, 1).masked_fill(~real.unsqueeze(-1), 1e9);
-  auto floor = std::get<0>(height.min(1, true));                                    // [B,1,4]
-  auto planted = foot_contacts(truth_joints.detach(), floor) & real.unsqueeze(-1);  // [B,T,4]
-  auto both = planted.narrow(1, 1, T - 1) & planted.narrow(1, 0, T - 1);            // [B,T-1,4]
-  auto foot = predicted_joints.index_select(2, feet);
-  auto move = (foot.narrow(1, 1, T - 1) - foot.narrow(1, 0, T - 1)) *
-              torch::tensor({1.0, 0.0, 1.0}, foot.options());          // [B,T-1,4,3], horizontal
-  auto slide = (move.pow(2).sum(-1) * both.to(move.dtype())).sum(-1);  // [B,T-1]
+  auto real = mask.to(torch::kBool);  // [B,T]
+  const auto truth = truth_joints.detach();
+  auto steps = foot_steps(predicted_joints, foot_floor(truth, false, real), truth);  // [B,T-1,4,3], [B,T-1,4]
+  auto both = steps.both & (real.narrow(1, 1, T - 1) & real.narrow(1, 0, T - 1)).unsqueeze(-1);
+  auto slide = (steps.move.pow(2).sum(-1) * both.to(steps.move.dtype())).sum(-1);  // [B,T-1]
   if (scored.defined()) slide = slide * scored.to(slide.dtype()).unsqueeze(-1);
   auto m = mask.to(slide.dtype());
   return slide.sum() / m.sum().clamp_min(1);

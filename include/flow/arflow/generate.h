@@ -56,6 +56,8 @@ GenerateOptions generate_options(const SamplingSettings& s, bool reverse);
 // frames; frame-to-frame noise of variance v leaves (1 - s) / (1 + s) v.
 // features: [B,T,F], s in [0,1), previous: [B,F] or undefined -> [B,T,F].
 torch::Tensor smooth_in_time(const torch::Tensor& features, double s, const torch::Tensor& previous = {});
+// UserError "smoothing: must be in [0, 1) ..." for a value smooth_in_time does not take.
+void check_smoothing(double s);
 
 // describe(guidance) and, where smoothing is on, " smoothing=S" (for tables).
 std::string describe_sampling(const GenerateOptions& options);

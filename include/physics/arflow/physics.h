@@ -39,11 +39,21 @@ Intersection intersect(const Capsules& a, const Capsules& b, double resolution =
 // stands at some point; a joint in contact is near the lowest it gets). Over the whole clip
 // (metrics): [...,1,4]; causal (guidance, so that frame h never depends on later frames): the
 // lowest up to each frame, [...,T,4]. joints: [...,T,55,3]; columns in kFootJoints order.
-torch::Tensor foot_floor(const torch::Tensor& joints, bool causal = false);
+// real: [...,T] bool, the frames that count (padding does not stand on the floor); undefined: all.
+torch::Tensor foot_floor(const torch::Tensor& joints, bool causal = false, const torch::Tensor& real = {});
 
 // Foot joints in ground contact: within kFootContactHeight of their floor. joints: [...,T,55,3],
 // floor: [...,1,4] or [...,T,4] (foot_floor) -> [...,T,4] bool.
 torch::Tensor foot_contacts(const torch::Tensor& joints, const torch::Tensor& floor);
+
+// The horizontal moves of a person's foot joints between adjacent frames, and whether the joint is
+// in contact (foot_contacts on `floor`) in both frames, of `planted_by` (another person's joints,
+// e.g. the true one a prediction is scored against) or, undefined, of the person itself:
+// joints [...,T,55,3] -> move [...,T-1,4,3] (y = 0), both [...,T-1,4] bool.
+struct FootSteps {
+  torch::Tensor move, both;
+};
+FootSteps foot_steps(const torch::Tensor& joints, const torch::Tensor& floor, const torch::Tensor& planted_by = {});
 
 struct PhysicalMetrics {
   double iv_cm3 = 0;      // Eq. 25: intersection volume per frame, cm³, averaged over frames and samples
