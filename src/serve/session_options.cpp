@@ -5,7 +5,6 @@
 #include <map>
 
 #include "arflow/errors.h"
-#include "arflow/generate.h"
 #include "arflow/guidance.h"
 #include "arflow/serve.h"
 
@@ -88,8 +87,10 @@ StreamOptions session_options(const std::string& query, const StreamOptions& def
       if (o.generate.guidance.beta < 0 || o.generate.guidance.beta > 1)
         fail_field(key, "must be in [0,1], got '" + value + "'");
     } else if (key == "smoothing") {
+      // check_smoothing's range (generate.h), written here: the fuzzed readers do not link generate.cpp.
       o.generate.smoothing = number(key, value);
-      check_smoothing(o.generate.smoothing);
+      if (!(o.generate.smoothing >= 0 && o.generate.smoothing < 1))
+        fail_field(key, "must be in [0,1), got '" + value + "'");
     } else if (key == "seed") {
       o.seed = uint64_t(integer(key, value, 0, 9007199254740992.0));  // 2^53: every seed JavaScript can write
     } else if (key == "reverse") {
