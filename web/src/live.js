@@ -5,7 +5,7 @@
 //
 // URL hash parameters (for links and the browser test): #actor=K&play=0|1&guidance=re-guid|none
 // window.arflowLive exposes { ready, sent(), received(), latency() }; #stats carries the same
-// numbers as data-* attributes, and how far each figure has moved (metres of pelvis path).
+// numbers as data-* attributes, and how far each figure has moved (metres its mean joint has travelled).
 import { makeFk } from './fk.js';
 import { baseStyle, createScene, escapeHtml, floats, legendHtml } from './scene.js';
 
@@ -16,6 +16,14 @@ function percentile(values, q) {
   if (!values.length) return NaN;
   const sorted = [...values].sort((a, b) => a - b);
   return sorted[Math.min(sorted.length - 1, Math.round(q * (sorted.length - 1)))];
+}
+
+// The mean over joints of how far each moved between two poses ([J*3] world positions, metres); 0 for the first.
+function meanJointStep(before, after) {
+  if (!before) return 0;
+  let sum = 0;
+  for (let j = 0; j < after.length; j += 3) sum += Math.hypot(after[j] - before[j], after[j + 1] - before[j + 1], after[j + 2] - before[j + 2]);
+  return sum / (after.length / 3);
 }
 
 export function startLive(data) {
@@ -60,7 +68,8 @@ export function startLive(data) {
   // next: the clip's frame to send; answered: the session's replies; sent / received: all sessions'
   let ws = null, next = 0, answered = 0, sent = 0, received = 0, sentAt = [], rtts = [];
   const positions = [new Float32Array(J * 3), new Float32Array(J * 3)];
-  const travel = [0, 0], lastPelvis = [null, null];
+  // travel: each person's summed frame-to-frame movement of the mean joint (metres), the test's "moving"
+  const travel = [0, 0], lastPelvis = [null, null], lastPositions = [null, null];
   let shown = [false, false], framed = 0;  // framed: 0 not yet, 1 on the actor, 2 on both
 
   function status(text, error = false) {
@@ -84,7 +93,8 @@ export function startLive(data) {
   function place(p, frame, at) {
     fk(frame, at, positions[p]);
     const pelvis = [positions[p][0], positions[p][1], positions[p][2]];
-    if (lastPelvis[p]) travel[p] += Math.hypot(...pelvis.map((x, i) => x - lastPelvis[p][i]));
+    travel[p] += meanJointStep(lastPositions[p], positions[p]);
+    lastPositions[p] = Float32Array.from(positions[p]);
     lastPelvis[p] = pelvis;
     view.pose(p, positions[p], 0);
     if (!shown[p]) view.show(p, (shown[p] = true));
