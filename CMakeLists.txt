@@ -92,7 +92,7 @@ target_precompile_headers(arflow_common PRIVATE <torch/torch.h>)
 arflow_layer(motion common src/motion/rotation.cpp src/motion/skeleton.cpp src/motion/pair_layout.cpp)
 arflow_layer(data motion src/data/npy.cpp src/data/npz.cpp src/data/dataset.cpp src/data/loader.cpp
              src/data/role_annotation.cpp)
-arflow_layer(physics data src/physics/body.cpp src/physics/physics.cpp)
+arflow_layer(physics data src/physics/body.cpp src/physics/physics.cpp src/physics/foot_lock.cpp)
 arflow_layer(io physics src/io/render.cpp src/io/gif.cpp src/io/viewer.cpp src/io/bvh.cpp src/io/retarget.cpp src/io/motion_file.cpp
              ${CMAKE_CURRENT_BINARY_DIR}/generated/viewer_bundle.cpp)
 arflow_layer(run io src/run/config.cpp src/run/checkpoint.cpp)

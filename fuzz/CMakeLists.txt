@@ -49,7 +49,8 @@ add_library(arflow_service STATIC
   ${ROOT}/src/model/row_ops.cpp ${ROOT}/src/model/token_pass.cpp ${ROOT}/src/model/stgcn.cpp
   ${ROOT}/src/flow/generate.cpp ${ROOT}/src/flow/diffusion.cpp ${ROOT}/src/io/motion_file.cpp
   ${ROOT}/src/data/loader.cpp ${ROOT}/src/data/role_annotation.cpp
-  ${ROOT}/src/stream/reactor.cpp ${ROOT}/src/serve/batcher.cpp ${ROOT}/src/serve/server.cpp)
+  ${ROOT}/src/stream/reactor.cpp ${ROOT}/src/serve/batcher.cpp ${ROOT}/src/serve/server.cpp
+  ${ROOT}/src/physics/foot_lock.cpp)
 target_include_directories(arflow_service PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/generated/arflow/version.h "#pragma once\n#define ARFLOW_VERSION \"fuzz\"\n")
 target_link_libraries(arflow_service PUBLIC arflow_readers Boost::boost mvec)

@@ -193,6 +193,12 @@ TABLES = {
     "dev200-motion-terms-b0": (generation, [f"docs/data/eval/dev200/{n}_b0.json" for n in MOTION_TERM_RUNS]),
     "dev-smoothing": (recognition, ["docs/data/eval/dev_shipped_default.json", "docs/data/eval/dev_smoothing07.json"]),
     "held-smoothing": (recognition, ["docs/data/eval/held_smoothing0.json", "docs/data/eval/held_smoothing07.json"]),
+    "dev200-foot-lock": (generation, ["docs/data/eval/dev200/shipped_s0.7_default.json",
+                                      "docs/data/eval/dev200/shipped_s0.7_lock_default.json",
+                                      "docs/data/eval/dev200/shipped_s0.7_b0.json",
+                                      "docs/data/eval/dev200/shipped_s0.7_lock_b0.json"]),
+    "dev-foot-lock": (recognition, ["docs/data/eval/dev_smoothing07.json", "docs/data/eval/dev_footlock.json"]),
+    "held-foot-lock": (recognition, ["docs/data/eval/held_smoothing07.json", "docs/data/eval/held_footlock.json"]),
 }
 
 

@@ -58,10 +58,11 @@ def _path(p):
 
 
 def _sampling(steps, guidance, lambda_pene, zeta, zeta_touch, w, lambda_foot, beta, beta_correlation, x0_from,
-              smoothing=None):
+              smoothing=None, foot_lock=None):
     return _arflow.SamplingRequest(steps=steps, guidance=guidance, lambda_pene=lambda_pene, zeta=zeta,
                                    zeta_touch=zeta_touch, w=w, lambda_foot=lambda_foot, beta=beta,
-                                   beta_correlation=beta_correlation, x0_from=x0_from, smoothing=smoothing)
+                                   beta_correlation=beta_correlation, x0_from=x0_from, smoothing=smoothing,
+                                   foot_lock=foot_lock)
 
 
 _SAMPLING_DOC = """
@@ -75,7 +76,9 @@ _SAMPLING_DOC = """
         x0_from: "eq11" (the paper's) or "head" (the model's x0 head).
         smoothing: ours, in [0, 1): each output frame is smoothing x the previous one + (1 -
             smoothing) x the network's (causal; a delay of s/(1-s) frames on steady motion).
-        guidance, beta, beta_correlation and smoothing left as None take the run's own defaults (its
+        foot_lock: ours, True or False: hold a foot where it stands while it touches the floor, by
+            bending that leg (two-bone IK; causal, docs/physics.md).
+        guidance, beta, beta_correlation, smoothing and foot_lock left as None take the run's own defaults (its
         sampling.json, as `arflow sample` does), and otherwise the library's (default_sampling()).
 """
 
@@ -136,7 +139,7 @@ class Model:
 
     def sample(self, actor, steps=5, guidance=None, lambda_pene=2.0, zeta=0.5, zeta_touch=0.0, w=0.7,
                lambda_foot=0.0, beta=None, beta_correlation=None, x0_from="eq11", count=1, reverse=False, seed=0,
-               label=-1, smoothing=None):
+               label=-1, smoothing=None, foot_lock=None):
         """Generates the reaction to an actor, or with reverse=True the action that led to a
         reaction, exactly as `arflow sample` does with the same options and seed.
 
@@ -150,12 +153,12 @@ class Model:
         """
         t, as_numpy = _tensor(actor, "actor")
         request = _sampling(steps, guidance, lambda_pene, zeta, zeta_touch, w, lambda_foot, beta, beta_correlation,
-                            x0_from, smoothing)
+                            x0_from, smoothing, foot_lock)
         return _back(self._native.sample(t, request, count, reverse, seed, label), as_numpy)
 
     def reactor(self, steps=5, guidance=None, lambda_pene=2.0, zeta=0.5, zeta_touch=0.0, w=0.7, beta=None,
                 beta_correlation=None, x0_from="eq11", reverse=False, context=0, fade=10, seed=0, label=-1,
-                smoothing=None):
+                smoothing=None, foot_lock=None):
         """A streaming session on this model (ARFlow runs only), as `arflow stream`.
 
         context: the most frames kept (0: the run's training clip length). fade: the frames of
@@ -163,7 +166,7 @@ class Model:
         Traditional guidance and the foot-slide term need the future and are refused.
         """
         request = _sampling(steps, guidance, lambda_pene, zeta, zeta_touch, w, 0.0, beta, beta_correlation, x0_from,
-                            smoothing)
+                            smoothing, foot_lock)
         return Reactor(_arflow.Reactor(self._native, request, reverse, context, fade, seed, label))
 
 
@@ -256,7 +259,7 @@ def benchmark_pair(action, seed=0, frames=60):
 
 def evaluate(model, test_h5, recognizer=None, train_h5=None, samples=0, repeats=20, seed=0, reverse=False,
              skip_bad=False, reference_h5=None, alone_recognizer=None, halves=200, steps=5, guidance=None, lambda_pene=2.0, zeta=0.5, zeta_touch=0.0, w=0.7,
-             lambda_foot=0.0, beta=None, beta_correlation=None, x0_from="eq11", smoothing=None):
+             lambda_foot=0.0, beta=None, beta_correlation=None, x0_from="eq11", smoothing=None, foot_lock=None):
     """Evaluates a model as `arflow eval --json` does, and returns the same object as a dict.
 
     With recognizer (an `arflow recognizer train` folder) it runs the paper's protocol: FID, Acc,
@@ -270,7 +273,7 @@ def evaluate(model, test_h5, recognizer=None, train_h5=None, samples=0, repeats=
     `halves` random halves of the test persons ("persons95"; docs/evaluation.md).
     """
     request = _sampling(steps, guidance, lambda_pene, zeta, zeta_touch, w, lambda_foot, beta, beta_correlation,
-                        x0_from, smoothing)
+                        x0_from, smoothing, foot_lock)
     def path(p):
         return None if p is None else str(p)
 

@@ -96,7 +96,7 @@ struct SamplingRequest {
 SamplingRequest sampling_request(int steps, const std::optional<std::string>& guidance, double lambda_pene, double zeta,
                                  double zeta_touch, double w, double lambda_foot, std::optional<double> beta,
                                  std::optional<double> beta_correlation, const std::string& x0_from,
-                                 std::optional<double> smoothing) {
+                                 std::optional<double> smoothing, std::optional<bool> foot_lock) {
   SamplingRequest r;
   auto& s = r.settings;
   s.steps = steps;
@@ -106,7 +106,9 @@ SamplingRequest sampling_request(int steps, const std::optional<std::string>& gu
   if (beta_correlation) s.beta_correlation = *beta_correlation;
   s.x0_from = x0_from;
   if (smoothing) s.smoothing = *smoothing;
-  r.given = {guidance.has_value(), beta.has_value(), beta_correlation.has_value(), smoothing.has_value()};
+  if (foot_lock) s.foot_lock = *foot_lock;
+  r.given = {guidance.has_value(), beta.has_value(), beta_correlation.has_value(), smoothing.has_value(),
+             foot_lock.has_value()};
   return r;
 }
 GenerateOptions resolve(const SamplingRequest& r, bool reverse, const Config& run, const std::string& dir,
@@ -120,7 +122,8 @@ GenerateOptions resolve(const SamplingRequest& r, bool reverse, const Config& ru
 #define SAMPLING_ARGS                                                                                          \
   py::arg("steps") = 5, py::arg("guidance") = py::none(), py::arg("lambda_pene") = 2.0, py::arg("zeta") = 0.5, \
   py::arg("zeta_touch") = 0.0, py::arg("w") = 0.7, py::arg("lambda_foot") = 0.0, py::arg("beta") = py::none(), \
-  py::arg("beta_correlation") = py::none(), py::arg("x0_from") = "eq11", py::arg("smoothing") = py::none()
+  py::arg("beta_correlation") = py::none(), py::arg("x0_from") = "eq11", py::arg("smoothing") = py::none(),    \
+  py::arg("foot_lock") = py::none()
 
 // A loaded run folder: the partner model, and the streaming engine once a reactor asks for it.
 class Model {
@@ -369,7 +372,7 @@ py::dict default_sampling() {
                   py::arg("zeta") = s.zeta, py::arg("zeta_touch") = s.zeta_touch, py::arg("w") = s.w,
                   py::arg("lambda_foot") = s.lambda_foot, py::arg("beta") = s.beta,
                   py::arg("beta_correlation") = s.beta_correlation, py::arg("x0_from") = s.x0_from,
-                  py::arg("smoothing") = s.smoothing);
+                  py::arg("smoothing") = s.smoothing, py::arg("foot_lock") = s.foot_lock);
 }
 
 }  // namespace

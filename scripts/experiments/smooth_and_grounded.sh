@@ -1,6 +1,7 @@
 #!/bin/sh
 # Issue #49 item 3 (smooth and grounded), the dev set's first 200 actors, recognizer-free
-# (docs/results.md, "Smooth and grounded"): the shipped model with --smoothing S, and 1000-step
+# (docs/results.md, "Smooth and grounded"): the shipped model with --smoothing S (without the foot
+# lock its sampling.json has asked for since; then with it), and 1000-step
 # fine-tunes of it (--init-from) with the acceleration and planted-foot terms against a control.
 #   scripts/experiments/smooth_and_grounded.sh BUILD SETS RUNS OUT
 # SETS: eval_sets.sh's folder (demo = the training set, dev = seed 101); RUNS: a folder for the
@@ -29,9 +30,12 @@ tune() {  # name [train flags]: 1000 steps from the shipped model, seed 5
   [ -f "$RUNS/$name/model.pt" ] || $A train --data "$SETS/demo/synth_train.h5" --out "$RUNS/$name" \
     --init-from "$ROOT/models/synth-small" --steps 1000 --seed 5 --nproc 2 "$@"
   cp "$ROOT/models/synth-small/sampling.json" "$RUNS/$name/"  # the shipped model's sampling
-  score "$name" "$RUNS/$name" --smoothing 0
+  score "$name" "$RUNS/$name" --smoothing 0 --foot-lock off
 }
-for s in 0 0.5 0.6 0.65 0.7; do score "shipped_s$s" "$ROOT/models/synth-small" --smoothing "$s"; done
+for s in 0 0.5 0.6 0.65 0.7; do score "shipped_s$s" "$ROOT/models/synth-small" --smoothing "$s" --foot-lock off; done
+# The foot lock at S 0.7 (docs/physics.md). shipped_s0.7_lock_reach012_default.json was made so from a
+# build with kFootLockReach = 0.12 (foot_lock.h), the one other hold limit tried.
+score shipped_s0.7_lock "$ROOT/models/synth-small" --smoothing 0.7 --foot-lock on
 tune ft_ctrl
 tune ft_acc5 --lambda-acc 5
 tune ft_plant5 --lambda-plant 5

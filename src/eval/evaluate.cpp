@@ -173,7 +173,7 @@ EvalResult evaluate_generation(const PartnerModel& model, const RawDataset& test
   auto baseline_joints = [&](const PartnerModel& baseline) {
     auto known = test_pairs.narrow(-1, 0, 3).contiguous();
     return canonical_joints(skeleton,
-                            torch::cat({known, generate_partners(baseline, known, unsmoothed(o.generate))}, -1));
+                            torch::cat({known, generate_partners(baseline, known, unprocessed(o.generate))}, -1));
   };
   auto mirror = baseline_joints(*mirrored_partner(model.config(), train_pairs));
   auto mean = baseline_joints(*mean_partner(model.config(), train_pairs));
@@ -535,7 +535,7 @@ RecognitionEvalResult evaluate_recognition(const PartnerModel& model, const Reco
     for (const auto& b : baselines) {
       fixed_names.push_back(b->describe());
       fixed.push_back(recognise_rows(recognizers,
-                                     generate_pairs(*b, pairs, {}, unsmoothed(o.generate), o.batch, [](int64_t) {}),
+                                     generate_pairs(*b, pairs, {}, unprocessed(o.generate), o.batch, [](int64_t) {}),
                                      skeleton, reverse));
     }
   }

@@ -6,6 +6,7 @@
 
 #include "arflow/checkpoint.h"
 #include "arflow/errors.h"
+#include "arflow/foot_lock.h"
 #include "arflow/model.h"
 #include "baseline.h"
 #include "diffusion.h"
@@ -186,11 +187,13 @@ std::string describe_sampling(const GenerateOptions& options) {
   std::ostringstream out;
   out << describe(options.guidance);
   if (options.smoothing > 0) out << " smoothing=" << options.smoothing;
+  if (options.foot_lock) out << " foot-lock";
   return out.str();
 }
 
-GenerateOptions unsmoothed(GenerateOptions options) {
+GenerateOptions unprocessed(GenerateOptions options) {
   options.smoothing = 0;
+  options.foot_lock = false;
   return options;
 }
 
@@ -212,6 +215,7 @@ GenerateOptions generate_options(const SamplingSettings& s, bool reverse) {
   g.guidance.scale_by_step = s.guidance_per_step_scaled;
   check_smoothing(s.smoothing);
   g.smoothing = s.smoothing;
+  g.foot_lock = s.foot_lock;
   check_guidance(g.guidance);
   return g;
 }
@@ -229,12 +233,18 @@ ModelSamplingDefaults read_model_sampling_defaults(const std::string& dir) {
       d.beta_correlation = value.get<double>();
     else if (key == "smoothing" && value.is_number())
       d.smoothing = value.get<double>();
+    else if (key == "foot_lock" && value.is_boolean())
+      d.foot_lock = value.get<bool>();
     else if (key == "guidance" && value.is_string())
       d.guidance = value.get<std::string>();
-    else if (key == "beta" || key == "beta_correlation" || key == "smoothing" || key == "guidance")
-      fail(path, "'" + key + "' has the wrong type (beta, beta_correlation, smoothing: a number, guidance: a string)");
+    else if (key == "beta" || key == "beta_correlation" || key == "smoothing" || key == "foot_lock" ||
+             key == "guidance")
+      fail(path,
+           "'" + key +
+               "' has the wrong type (beta, beta_correlation, smoothing: a number, foot_lock: true or false, guidance: "
+               "a string)");
     else if (key != "comment")
-      fail(path, "unknown key '" + key + "' (known: beta, beta_correlation, smoothing, guidance, comment)");
+      fail(path, "unknown key '" + key + "' (known: beta, beta_correlation, smoothing, foot_lock, guidance, comment)");
   }
   if (d.guidance) {
     try {
@@ -264,6 +274,10 @@ SamplingFit fit_sampling_to_run(GenerateOptions& g, const GivenSampling& given, 
   take(own.beta, given.beta, g.guidance.beta, "beta");
   take(own.beta_correlation, given.beta_correlation, g.guidance.beta_correlation, "beta_correlation");
   take(own.smoothing, given.smoothing, g.smoothing, "smoothing");
+  if (own.foot_lock && !given.foot_lock) {
+    g.foot_lock = *own.foot_lock;
+    fit.taken.push_back({"foot_lock", g.foot_lock ? "on" : "off"});  // the flag's words
+  }
   if (!fit.taken.empty()) {
     try {
       check_guidance(g.guidance);
@@ -342,7 +356,10 @@ torch::Tensor generate_partners(const PartnerModel& model, const torch::Tensor& 
   auto known = person_to_features(persons, frame).reshape({B, T, kFeatureDim});
   auto generated =
       smooth_in_time(model.generate(known, labels, options), options.smoothing).reshape({B, T, kNumRows, 6});
-  return features_to_person(generated, frame);
+  auto partners = features_to_person(generated, frame);  // [B,T,56,3]
+  if (!options.foot_lock) return partners;
+  FootLockState fresh;
+  return lock_feet(options.skeleton, partners, persons, fresh);
 }
 
 }  // namespace arflow

@@ -91,6 +91,8 @@ StreamOptions session_options(const std::string& query, const StreamOptions& def
       o.generate.smoothing = number(key, value);
       if (!(o.generate.smoothing >= 0 && o.generate.smoothing < 1))
         fail_field(key, "must be in [0,1), got '" + value + "'");
+    } else if (key == "foot_lock") {
+      o.generate.foot_lock = flag(key, value);
     } else if (key == "seed") {
       o.seed = uint64_t(integer(key, value, 0, 9007199254740992.0));  // 2^53: every seed JavaScript can write
     } else if (key == "reverse") {
@@ -100,7 +102,9 @@ StreamOptions session_options(const std::string& query, const StreamOptions& def
     } else if (key == "fade") {
       o.fade = integer(key, value, 0, 1e9);
     } else {
-      fail_field(key, "is not a parameter of /stream (steps, guidance, beta, smoothing, seed, reverse, context, fade)");
+      fail_field(
+          key,
+          "is not a parameter of /stream (steps, guidance, beta, smoothing, foot_lock, seed, reverse, context, fade)");
     }
   }
   return o;

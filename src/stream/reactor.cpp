@@ -87,6 +87,7 @@ void Reactor::reset() {
   generator_ = at::make_generator<at::CPUGeneratorImpl>(options_.seed);
   beta_noise_.clear();
   smoothed_ = torch::Tensor();
+  foot_lock_ = FootLockState();
 }
 
 torch::Tensor Reactor::labels() const {
@@ -212,6 +213,7 @@ torch::Tensor Reactor::push_batch(const std::vector<Reactor*>& sessions, const t
         for (auto& c : layers) used.emplace_back(&c, c.used);
   torch::Tensor x, held, partner;
   std::vector<torch::Tensor> smoothed;  // per session its output features [1,1,336]
+  std::vector<FootLockState> locked;    // per session its foot lock after this frame
   std::vector<torch::Tensor> drawn;     // beta's noise of this frame [S,1,336] per step
   try {
     std::tie(x, held) = run_steps(sessions, x_start, drawn);  // [S,1,336], [S,N,336]
@@ -223,6 +225,13 @@ torch::Tensor Reactor::push_batch(const std::vector<Reactor*>& sessions, const t
     // [S,1,56,3]; a non-finite reaction (a frame far outside what the model saw) is not kept:
     // its tokens would poison every later frame of the session.
     partner = features_to_person(torch::cat(smoothed).reshape({S, 1, kNumRows, 6}), clip_frame);
+    for (int64_t s = 0; s < S; ++s) {  // each session holds its own feet (lock_feet), kept only if the frame is
+      const Reactor& r = *sessions[s];
+      locked.push_back(r.foot_lock_);
+      if (r.options_.generate.foot_lock)
+        partner[s].copy_(
+            lock_feet(r.options_.generate.skeleton, partner.narrow(0, s, 1), frames.narrow(0, s, 1), locked.back())[0]);
+    }
     if (!torch::isfinite(partner).all().item<bool>() || !torch::isfinite(held).all().item<bool>())
       fail("stream",
            "the reaction to this frame is not finite (a frame far outside what the model saw?); "
@@ -237,6 +246,7 @@ torch::Tensor Reactor::push_batch(const std::vector<Reactor*>& sessions, const t
     sessions[s]->beta_noise_.clear();  // what the next frame's noise continues
     for (const auto& d : drawn) sessions[s]->beta_noise_.push_back(d.narrow(0, s, 1));
     if (sessions[s]->options_.generate.smoothing > 0) sessions[s]->smoothed_ = smoothed[s].select(1, 0);  // [1,336]
+    sessions[s]->foot_lock_ = locked[s];
   }
   c10::InferenceMode outside(false);
   return partner.squeeze(1).to(torch::kCPU, torch::kFloat32, false, true);  // a copy: a normal tensor

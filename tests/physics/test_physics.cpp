@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "arflow/body.h"
+#include "arflow/foot_lock.h"
 #include "arflow/pair_layout.h"
 #include "arflow/physics.h"
 #include "test_helpers.h"
@@ -484,4 +485,108 @@ TEST(Body, PenetrationIsZeroApartAndTheOverlapWhenMovedTogether) {
   const double apart = (offset - offset.dot(axis) * axis).norm().item<double>();
   EXPECT_NEAR(penetration_depth(a, b).item<float>(), 0.24 - apart, 1e-4);
   EXPECT_NEAR(penetration_depth(b, a).item<float>(), 0.24 - apart, 1e-4);
+}
+
+// ---------------------------------------------------------------- the foot lock (foot_lock.h)
+
+namespace {
+
+// A person with both knees bent (so that a held foot is within the leg's reach), lowered until its
+// ankles are 1 cm above the rest pose's (the floor of a known person standing in the rest pose),
+// whose root slides `per_frame` m along x each frame: [T,56,3] float64.
+torch::Tensor crouching_slide(int64_t T, double per_frame) {
+  auto frame = torch::zeros({kNumRows, 3}, torch::kFloat64);
+  for (int side = 0; side < 2; ++side) {
+    frame[1 + side][0] = -0.5;  // hips flexed
+    frame[4 + side][0] = 1.0;   // knees bent
+    frame[7 + side][0] = -0.5;  // ankles back level
+  }
+  const auto skeleton = Skeleton::default_adult();
+  const double rest = person_joints(skeleton, torch::zeros({kNumRows, 3}, torch::kFloat64))[7][1].item<double>();
+  const double bent = person_joints(skeleton, frame)[7][1].item<double>();
+  frame[kTranslationRow][1] = rest - bent + 0.01;
+  auto person = frame.unsqueeze(0).repeat({T, 1, 1});
+  person.select(1, kTranslationRow).select(1, 0).copy_(torch::arange(T, torch::kFloat64) * per_frame);
+  return person;
+}
+
+// Joints of persons [B,T,56,3] -> [B,T,55,3].
+torch::Tensor joints_of(const torch::Tensor& persons) { return person_joints(Skeleton::default_adult(), persons); }
+
+torch::Tensor locked(const torch::Tensor& person, const torch::Tensor& known) {
+  FootLockState fresh;
+  return lock_feet(Skeleton::default_adult(), person.unsqueeze(0), known.unsqueeze(0), fresh)[0];
+}
+
+// Horizontal distance of each foot joint from its place in frame 0: [T,55,3] -> [T,4].
+torch::Tensor foot_drift(const torch::Tensor& joints) {
+  auto feet = joints.index_select(1, torch::tensor({7, 8, 10, 11}));
+  auto d = feet - feet.narrow(0, 0, 1);
+  return d.select(-1, 0).hypot(d.select(-1, 2));
+}
+
+}  // namespace
+
+TEST(FootLock, APlantedFootStaysWhereItStoodAndOnlyTheLegsChange) {
+  const int64_t T = 20;
+  const auto person = crouching_slide(T, 0.01), known = torch::zeros({T, kNumRows, 3}, torch::kFloat64);
+  const auto out = locked(person, known);
+  // The feet of FK's joints of the output (not the lock's own bookkeeping) stay put; the input's slide.
+  const auto joints = joints_of(out), before = joints_of(person);
+  EXPECT_GT(foot_drift(before).max().item<double>(), 0.18);
+  EXPECT_LT(foot_drift(joints).max().item<double>(), 1e-6);
+  // Root, spine, arms and head as given, bit for bit; the ankles keep their world orientation.
+  for (int64_t row = 0; row < kNumRows; ++row)
+    if (row != 1 && row != 2 && row != 4 && row != 5 && row != 7 && row != 8)
+      EXPECT_TRUE(torch::equal(out.select(1, row), person.select(1, row))) << "row " << row;
+  auto world = [](const torch::Tensor& p) {
+    auto parts = person_to_rotations(p);
+    return forward_kinematics(Skeleton::default_adult(), parts.rotations, parts.translation).global_rotations;
+  };
+  EXPECT_LT(max_abs_diff(world(out).index_select(1, torch::tensor({7, 8, 10, 11})),
+                         world(person).index_select(1, torch::tensor({7, 8, 10, 11}))),
+            1e-9);
+  // The skate metric sees the fix: pairs [1,2,T,55,3] with the known person standing still.
+  auto pair = [&](const torch::Tensor& j) { return torch::stack({joints_of(known), j}).unsqueeze(0); };
+  EXPECT_GT(physical_metrics(pair(before)).skate_cm, 0.9);
+  EXPECT_LT(physical_metrics(pair(joints)).skate_cm, 1e-4);
+}
+
+TEST(FootLock, AHoldMovesAFootAtMostItsReachAndFadesWhenTheFootLifts) {
+  const int64_t T = 40, lift = 30;
+  auto person = crouching_slide(T, 0.015);
+  const auto known = torch::zeros({T, kNumRows, 3}, torch::kFloat64);
+  const auto out = locked(person, known);
+  auto moved = (joints_of(out) - joints_of(person)).select(1, 7).norm(2, -1);  // [T] the left ankle
+  EXPECT_LE(moved.max().item<double>(), kFootLockReach + 1e-9);
+  EXPECT_NEAR(moved[lift - 1].item<double>(), kFootLockReach, 1e-6);  // 29 frames x 1.5 cm asked, 25 cm given
+  // Lifted 20 cm from frame `lift` on (no contact): the offset fades by kFootLockRelease a frame.
+  person.narrow(0, lift, T - lift).select(1, kTranslationRow).select(1, 1).add_(0.2);
+  const auto lifted = (joints_of(locked(person, known)) - joints_of(person)).select(1, 7).norm(2, -1);
+  for (int64_t t = lift; t < lift + 4; ++t)
+    EXPECT_NEAR(lifted[t].item<double>(), kFootLockRelease * lifted[t - 1].item<double>(), 1e-6) << "frame " << t;
+}
+
+TEST(FootLock, FrameByFrameEqualsTheWholeClipAndAFootInTheAirIsLeftAlone) {
+  const int64_t T = 24;
+  torch::manual_seed(3);
+  auto person = crouching_slide(T, 0.008);
+  person.narrow(1, 0, kNumJoints).add_(torch::randn({T, kNumJoints, 3}, torch::kFloat64) * 0.03);
+  const auto known = torch::zeros({T, kNumRows, 3}, torch::kFloat64);
+  const auto whole = locked(person, known);
+  FootLockState state;
+  std::vector<torch::Tensor> frames;
+  for (int64_t t = 0; t < T; ++t) {
+    const auto before = state.offset.defined() ? state.offset.clone() : torch::Tensor();
+    const auto held = state.offset;
+    frames.push_back(lock_feet(Skeleton::default_adult(), person.narrow(0, t, 1).unsqueeze(0),
+                               known.narrow(0, t, 1).unsqueeze(0), state)[0]);
+    if (held.defined()) EXPECT_TRUE(torch::equal(held, before)) << "the old state was written at frame " << t;
+  }
+  EXPECT_LT(max_abs_diff(torch::cat(frames), whole), 1e-9);
+  EXPECT_GT(max_abs_diff(whole, person), 1e-3);  // it did hold something
+  // Half a metre up, nothing is in contact: returned as given.
+  auto flying = person.clone();
+  flying.select(1, kTranslationRow).select(1, 1).add_(0.5);
+  EXPECT_TRUE(torch::equal(locked(flying, known), flying));
 }

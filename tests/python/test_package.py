@@ -142,6 +142,16 @@ def test_smoothing_is_the_folders_default_a_keyword_wins_and_the_reactor_smooths
         model.sample(actor, smoothing=1.0)
 
 
+def test_foot_lock_is_the_folders_default_a_keyword_wins_and_the_reactor_holds_feet_as_sample(model, actor):
+    by_folder = model.sample(actor, seed=2)  # sampling.json: foot_lock true
+    assert np.abs(model.sample(actor, seed=2, foot_lock=True) - by_folder).max() == 0
+    assert np.abs(model.sample(actor, seed=2, foot_lock=False) - by_folder).max() > 1e-3
+    r = model.reactor(seed=2, beta=0, guidance="none", foot_lock=True)
+    got = np.stack([r.push(frame) for frame in actor])
+    expected = model.sample(actor, seed=2, beta=0, guidance="none", foot_lock=True)[..., 3:]
+    assert np.abs(got - expected).max() <= 1e-4
+
+
 def test_a_reactor_used_from_two_threads_takes_turns_and_a_repeat_in_a_batch_is_refused(model, actor):
     # The GIL is released while a frame runs: two threads pushing into one session raced on its
     # caches. Each session now has a lock, so the pushes take turns: all frames are counted, every

@@ -157,6 +157,10 @@ def test_stream_equals_arflow_stream_frame_by_frame(server, actors):
     expected = lone_stream(actor, "--guidance", "none", "--beta", "0", "--steps", "3", "--context", "16")
     got = run(session(server.url("guidance=none&beta=0&steps=3&context=16"), actor, binary=True))
     np.testing.assert_allclose(got, expected, atol=1e-5)
+    # the folder holds feet (sampling.json: foot_lock true); foot_lock=0 is --foot-lock off
+    unlocked = lone_stream(actor, "--seed", "7", "--foot-lock", "off")
+    assert np.abs(unlocked - lone_stream(actor, "--seed", "7")).max() > 1e-3
+    np.testing.assert_allclose(run(session(server.url("seed=7&foot_lock=0"), actor, binary=True)), unlocked, atol=1e-5)
 
 
 def test_sixteen_concurrent_sessions_each_equal_their_lone_run(server, actors):
@@ -200,7 +204,7 @@ def test_bad_frames_get_an_error_and_the_session_goes_on(server, actors):
 
 def test_bad_options_close_with_their_reason(server):
     for query, words in [("steps=0", "steps"), ("guidance=traditional", "guidance"), ("beta=2", "beta"),
-                         ("smoothing=1", "smoothing"), ("wobble=1", "wobble"), ("context=-1", "context"), ("steps=5&steps=6", "twice")]:
+                         ("smoothing=1", "smoothing"), ("foot_lock=yes", "foot_lock"), ("wobble=1", "wobble"), ("context=-1", "context"), ("steps=5&steps=6", "twice")]:
         code, reason, messages = run(closed_with(server.url(query)))
         assert code == 1008, query
         assert words in reason, (query, reason)

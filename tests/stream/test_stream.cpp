@@ -406,6 +406,28 @@ TEST(Stream, SmoothingEqualsOfflineFrameByFrameAndContinuesEachSession) {
   EXPECT_THROW(Reactor(engine, with(bad)), UserError);
 }
 
+// --foot-lock: each session holds its own feet as offline sampling does (lock_feet's state carried
+// from frame to frame), alone and in a batch beside a session without it, and reset forgets them.
+TEST(Stream, FootLockEqualsOfflineFrameByFrameAndContinuesEachSession) {
+  auto engine = std::make_shared<StreamEngine>(tiny_run());
+  auto actor = moving_person(16, 12);
+  GenerateOptions lock = re_guid();
+  lock.smoothing = 0.5;
+  lock.foot_lock = true;
+  Reactor r(engine, with(lock));
+  auto s = streamed(r, actor);
+  const auto offline_lock = offline(engine->run(), actor, lock);
+  EXPECT_LT(motion_diff(s, offline_lock), 1e-4);
+  GenerateOptions unlocked = lock;
+  unlocked.foot_lock = false;
+  EXPECT_GT(motion_diff(offline_lock, offline(engine->run(), actor, unlocked)), 1e-3);  // it held a foot
+  Reactor other(engine, with(unlocked));
+  r.reset();
+  std::vector<torch::Tensor> rows;
+  for (int h = 0; h < 16; ++h) rows.push_back(Reactor::push_batch({&other, &r}, torch::stack({actor[h], actor[h]}))[1]);
+  EXPECT_LT(motion_diff(torch::stack(rows), s), 1e-4);
+}
+
 TEST(Stream, BetaIsSeededPerSession) {
   auto engine = std::make_shared<StreamEngine>(tiny_run());
   auto actor = moving_person(6, 11);

@@ -1208,12 +1208,12 @@ TEST(Cli, TheShippedModelAndRecognizerGiveTheReadmesOneLineEvaluation) {
   EXPECT_GE(j["rows"][0]["accuracy"]["mean"].get<double>(), 0.8);  // the shipped recognizer knows the real pairs
 }
 
-// The shipped model at its folder's sampling (sampling.json: smoothing 0.7 since 2026-12-25) on 20
-// actors it was neither trained nor chosen on: its reactors shake at most 2.5x the real ones and
-// their feet slide at most 0.65 cm a frame. Without the smoothing (--smoothing 0) the same run
-// gives 17.7 mm/frame^2 against the real 3.55 (5x) and 0.835 cm, and fails both; with it 6.1 and
-// 0.50 (ARFLOW_QUALITY_FLAGS=" --smoothing 0" appends the flags to the eval: seen failing so).
-// The skate bound guards today's progress, not issue #49's target (3x real: 0.08 cm here).
+// The shipped model at its folder's sampling (sampling.json: smoothing 0.7 and the foot lock since
+// 2026-12-25) on 20 actors it was neither trained nor chosen on: its reactors shake at most 2.5x
+// the real ones and their feet slide at most 3x the real ones' (issue #49's target). Without the
+// smoothing (--smoothing 0) the same run gave 17.7 mm/frame^2 against the real 3.55 (5x) and
+// 0.835 cm; with it and without the lock (--foot-lock off) 0.50 cm against a bound of 0.076, and
+// fails (ARFLOW_QUALITY_FLAGS=" --foot-lock off" appends the flags to the eval: seen failing so).
 TEST(Cli, TheShippedModelsReactorsShakeAndSlideLessThanBefore) {
   TempDir dir;
   ASSERT_EQ(run("synth --out " + (dir / "d") + " --train 20 --test 20 --seed 11").code, 0);
@@ -1226,7 +1226,7 @@ TEST(Cli, TheShippedModelsReactorsShakeAndSlideLessThanBefore) {
   const auto& real = j["rows"][0];
   const auto& model = j["rows"][1];
   EXPECT_LE(model["jitter_mm"].get<double>(), 2.5 * real["jitter_mm"].get<double>()) << e.output;
-  EXPECT_LE(model["skate_cm"].get<double>(), 0.65) << e.output;
+  EXPECT_LE(model["skate_cm"].get<double>(), 3 * real["skate_cm"].get<double>()) << e.output;  // the foot lock
   EXPECT_LE(model["mpjpe_m"].get<double>(), 0.20) << e.output;  // and it still stands where reactors stand
 }
 
@@ -1259,26 +1259,27 @@ TEST(Cli, AModelFoldersSamplingJsonSetsTheDefaultsAndAGivenFlagWins) {
   EXPECT_EQ(max_abs_diff(by_file, by_flag), 0.0);
   EXPECT_GT(max_abs_diff(by_file, by_default), 1e-4);
   EXPECT_EQ(max_abs_diff(overridden, by_default), 0.0);
-  // beta_correlation and smoothing likewise: the file's value equals the flag's, and differs from
-  // the folder without it (white noise; no smoothing).
-  for (const auto& [key, flag] : std::vector<std::pair<std::string, std::string>>{
-           {"beta_correlation", "--beta-correlation 0.97"}, {"smoothing", "--smoothing 0.7"}}) {
-    write_file_atomic(own + "/sampling.json",
-                      "{\"beta\": 0.05, \"" + key + "\": " + flag.substr(flag.find(' ') + 1) + "}\n");
+  // beta_correlation, smoothing and foot_lock likewise: the file's value equals the flag's, and
+  // differs from the folder without it (white noise; no smoothing; feet not held).
+  for (const auto& [key, value, flag] : std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"beta_correlation", "0.97", "--beta-correlation 0.97"},
+           {"smoothing", "0.7", "--smoothing 0.7"},
+           {"foot_lock", "true", "--foot-lock on"}}) {
+    write_file_atomic(own + "/sampling.json", "{\"beta\": 0.05, \"" + key + "\": " + value + "}\n");
     auto [with_file, said_with] = sample(own, "", key + "_file.npy");
     EXPECT_NE(said_with.find("--beta 0.05 " + flag), std::string::npos) << said_with;
     auto [with_flag, unused4] = sample(plain, " --beta 0.05 " + flag, key + "_flag.npy");
     EXPECT_EQ(max_abs_diff(with_file, with_flag), 0.0) << key;
     EXPECT_GT(max_abs_diff(with_file, by_file), 1e-4) << key;
   }
-  auto [unsmoothed, unused6] = sample(own, " --smoothing 0", "unsmoothed.npy");  // the flag wins over the file's 0.7
-  EXPECT_EQ(max_abs_diff(unsmoothed, by_file), 0.0);
+  auto [unlocked, unused5] = sample(own, " --foot-lock off", "unlocked.npy");  // the flag wins over the file's true
+  EXPECT_EQ(max_abs_diff(unlocked, by_file), 0.0);
   write_file_atomic(own + "/sampling.json", "{\"beta\": 0.05, \"comment\": \"measured in models/README.md\"}\n");
   ASSERT_EQ(run("pack --model " + own + " --out " + (dir / "packed")).code, 0);
   EXPECT_EQ(read_file_bytes(dir / "packed/sampling.json"), read_file_bytes(own + "/sampling.json"));
   for (const std::string bad :
        {"{\"beta\": 2}", "{\"bta\": 0.05}", "{\"beta_correlation\": 1.5}", "{\"beta_correlation\": \"high\"}",
-        "{\"smoothing\": 1}", "{\"guidance\": \"sideways\"}", "[0.05]", "{"}) {
+        "{\"smoothing\": 1}", "{\"foot_lock\": 1}", "{\"guidance\": \"sideways\"}", "[0.05]", "{"}) {
     write_file_atomic(own + "/sampling.json", bad);
     auto r = run("sample --model " + own + " --actor " + (dir / "pair.npy") + " --steps 2 --out " + (dir / "bad.npy"));
     EXPECT_EQ(r.code, 2) << bad << "\n" << r.output;

@@ -27,7 +27,8 @@ namespace arflow::cli {
 void fit_sampling_to_model(GenerateOptions& g, const SamplingFlags& f, const Config& model,
                            const std::string& model_dir) {
   const GivenSampling given{f.guidance_flag->count() > 0, f.beta_flag->count() > 0,
-                            f.beta_correlation_flag->count() > 0, f.smoothing_flag->count() > 0};
+                            f.beta_correlation_flag->count() > 0, f.smoothing_flag->count() > 0,
+                            f.foot_lock_flag->count() > 0};
   const auto fit = fit_sampling_to_run(g, given, model, model_dir);
   if (fit.source == SamplingFit::Source::RunFile) {
     std::cerr << "arflow: sampling as " << model_dir << "/sampling.json says:";

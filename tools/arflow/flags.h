@@ -116,7 +116,7 @@ inline std::optional<Config> config_to_resume(const std::string& out, bool resum
 struct SamplingFlags : SamplingSettings {
   std::string weights = "fp32";  // --weights (model.h's WeightFormat)
   CLI::Option *guidance_flag = nullptr, *beta_flag = nullptr, *beta_correlation_flag = nullptr,
-              *smoothing_flag = nullptr;
+              *smoothing_flag = nullptr, *foot_lock_flag = nullptr;
 };
 inline void add_sampling_flags(CLI::App* sub, SamplingFlags& f) {
   sub->add_option("--weights", f.weights,
@@ -158,6 +158,16 @@ inline void add_sampling_flags(CLI::App* sub, SamplingFlags& f) {
                       "frame-to-frame shake, at a delay of S/(1-S) frames on steady motion; it needs no future "
                       "frame, so stream and serve give sample's frames (docs/model.md)")
           ->check(CLI::Range(0.0, 0.999));
+  f.foot_lock_flag =
+      sub->add_option("--foot-lock", f.foot_lock,
+                      "ours, not the paper's: on holds a generated foot where it stands while it touches the floor "
+                      "(the known person's) in two frames running, and bends that leg's hip and knee to reach it "
+                      "(two-bone IK; the root and the rest of the body stay where the network put them); a hold "
+                      "moves a foot at most 0.25 m, and fades over a few frames when the foot lifts. Causal, like "
+                      "--smoothing: stream and serve give sample's frames (docs/physics.md)")
+          ->transform(
+              CLI::CheckedTransformer(std::map<std::string, bool>{{"on", true}, {"off", false}}, CLI::ignore_case))
+          ->default_str("off");
   sub->add_option("--guidance-per-step", f.guidance_per_step_scaled,
                   "ours, not the paper's: scaled (the default) gives each Euler step its share of a 5-step "
                   "sampling's correction (the push times step/0.2, w to the power step/0.2, beta times "
@@ -170,7 +180,8 @@ inline void add_sampling_flags(CLI::App* sub, SamplingFlags& f) {
                   "forward x1-prediction: x0_hat by Eq. 11 (eq11, the paper's) or from the model's x0 head (head)")
       ->check(CLI::IsMember({"eq11", "head"}));
 }
-// The defaults a model asks for, where --guidance / --beta / --beta-correlation / --smoothing were not given
+// The defaults a model asks for, where --guidance / --beta / --beta-correlation / --smoothing / --foot-lock were
+// not given
 // (fit_sampling_to_run, generate.h: the run's sampling.json, or none and 0 for the diffusion
 // baseline), said in one line on stderr.
 void fit_sampling_to_model(GenerateOptions& g, const SamplingFlags& f, const Config& model,

@@ -25,6 +25,7 @@ struct GenerateOptions {
   bool x0_from_head = false;
   GuidanceOptions guidance;  // RE-GUID / traditional guidance / stochastic sampling (guidance.h)
   double smoothing = 0;      // ours: the causal exponential smoothing of the generated person (smooth_in_time); 0 = off
+  bool foot_lock = false;    // ours: hold planted feet by leg IK after smoothing (lock_feet, foot_lock.h)
   Skeleton skeleton = Skeleton::default_adult();  // the FK of guidance's losses
   StepHook hook;                                  // any other edit of a step, run after guidance's (sampler.h)
   // Wraps G before sampling (traditional guidance differentiates through G: its wrapper turns
@@ -42,6 +43,7 @@ struct SamplingSettings {
   double lambda_pene = 2, zeta = 0.5, zeta_touch = 0, w = 0.7, lambda_foot = 0, beta = 0.001, beta_correlation = 0;
   bool guidance_per_step_scaled = true;  // GuidanceOptions::scale_by_step
   double smoothing = 0;                  // GenerateOptions::smoothing
+  bool foot_lock = false;                // GenerateOptions::foot_lock
 };
 struct GenerateOptions;
 // The options for generate_partner; UserError naming the field for a value out of range.
@@ -59,10 +61,11 @@ torch::Tensor smooth_in_time(const torch::Tensor& features, double s, const torc
 // UserError "smoothing: must be in [0, 1) ..." for a value smooth_in_time does not take.
 void check_smoothing(double s);
 
-// describe(guidance) and, where smoothing is on, " smoothing=S" (for tables).
+// describe(guidance) and, where they are on, " smoothing=S" and " foot-lock" (for tables).
 std::string describe_sampling(const GenerateOptions& options);
-// The options without smoothing (what the trivial baselines of an evaluation are generated with).
-GenerateOptions unsmoothed(GenerateOptions options);
+// The options without smoothing or foot lock, the fixes after sampling (what the trivial baselines
+// of an evaluation are generated with).
+GenerateOptions unprocessed(GenerateOptions options);
 
 // A trained generator of one person of a pair given the other.
 class PartnerModel {
@@ -96,18 +99,19 @@ void pack_run(const std::vector<std::string>& dirs, const std::string& out);
 
 // A run folder's own sampling defaults, RUN/sampling.json, e.g. {"beta": 0.05, "comment": "..."}:
 // the values its model card was measured with (models/README.md). Keys: beta, beta_correlation,
-// smoothing, guidance (a parse_guidance name), comment; all unset when the file is absent; UserError naming
-// the file for a bad one. The command line and the Python module use them where the user gave none.
+// smoothing, foot_lock (true/false), guidance (a parse_guidance name), comment; all unset when the file is absent;
+// UserError naming the file for a bad one. The command line and the Python module use them where the user gave none.
 struct ModelSamplingDefaults {
   std::optional<double> beta, beta_correlation, smoothing;
+  std::optional<bool> foot_lock;
   std::optional<std::string> guidance;
 };
 ModelSamplingDefaults read_model_sampling_defaults(const std::string& dir);
 
-// Which of guidance, beta, beta_correlation and smoothing the caller set itself (a flag, a keyword
+// Which of guidance, beta, beta_correlation, smoothing and foot_lock the caller set itself (a flag, a keyword
 // argument).
 struct GivenSampling {
-  bool guidance = false, beta = false, beta_correlation = false, smoothing = false;
+  bool guidance = false, beta = false, beta_correlation = false, smoothing = false, foot_lock = false;
 };
 // What fit_sampling_to_run changed: from the run's sampling.json (each (field, value) taken, e.g.
 // ("beta", "0.05")), or, for a diffusion-baseline run, guidance none and beta 0.

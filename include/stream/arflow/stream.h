@@ -18,6 +18,7 @@
 
 #include <torch/torch.h>
 
+#include "arflow/foot_lock.h"
 #include "arflow/generate.h"
 #include "arflow/model.h"
 
@@ -131,6 +132,7 @@ class Reactor {
   at::Generator generator_;
   std::vector<torch::Tensor> beta_noise_;  // [step] the last frame's noise of beta [1,1,336] (beta_correlation)
   torch::Tensor smoothed_;                 // [1,336] the last output frame's features (smoothing), or undefined
+  FootLockState foot_lock_;                // the foot lock's (foot_lock.h), empty before the first frame
 };
 
 // The frame formats of `arflow stream`. A JSON frame is 56x3 numbers, nested [[x,y,z],...] or flat
