@@ -103,8 +103,12 @@ torch::Tensor attend(const torch::Tensor& q, const torch::Tensor& k, const torch
 
 torch::Tensor SelfAttentionImpl::forward(const torch::Tensor& x, const torch::Tensor& mask, const CacheRefs& caches) {
   const int64_t B = x.size(0), L = x.size(1);
-  auto qkv = project(in_proj, x).reshape({B, L, 3, heads, head_dim}).permute({2, 0, 3, 1, 4});  // [3,B,H,L,dh]
-  auto q = qkv[0], k = qkv[1], v = qkv[2];
+  // Unbound where the projection lays them out, then transposed: the backward stacks the three
+  // gradients into the projection's layout in one copy. (Indexing a [3,B,H,L,dh] permute, as
+  // before, filled a zero tensor of all three per index and added to it, and then copied the
+  // permute back: a sixth of a paper-config training step.)
+  auto qkv = project(in_proj, x).view({B, L, 3, heads, head_dim}).unbind(2);                // 3 x [B,L,H,dh]
+  auto q = qkv[0].transpose(1, 2), k = qkv[1].transpose(1, 2), v = qkv[2].transpose(1, 2);  // [B,H,L,dh]
   torch::Tensor out;
   if (caches.size() <= 1) {  // no cache, or one for the whole batch
     if (!caches.empty()) {
