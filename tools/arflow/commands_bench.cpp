@@ -138,8 +138,12 @@ nlohmann::json run_peer(const std::string& path, bool quick) {
       break;
     }
   if (python.empty()) return nullptr;
-  const std::string command =
-      python + " '" + path + "' --threads " + std::to_string(torch::get_num_threads()) + (quick ? " --quick" : "");
+  // The peer's BLAS gets our thread count too: torch.set_num_threads does not reach OpenBLAS's own
+  // pool (allocator.h), so a peer told --threads 1 ran its products on every core, against our one
+  // (set_compute_threads), from 2026-12-21 on (docs/benchmarks.md, 2026-12-25).
+  const std::string threads = std::to_string(torch::get_num_threads());
+  const std::string command = "OPENBLAS_NUM_THREADS=" + threads + " OMP_NUM_THREADS=" + threads + " " + python + " '" +
+                              path + "' --threads " + threads + (quick ? " --quick" : "");
   std::cerr << "arflow: bench: running the peer: " << command << "\n";
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return nullptr;
