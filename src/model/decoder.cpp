@@ -1,7 +1,10 @@
 #include "arflow/model.h"
 
+#include <ATen/CPUGeneratorImpl.h>
+
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 
 #include "arflow/errors.h"
 #include "arflow/pair_layout.h"
@@ -141,6 +144,37 @@ torch::Tensor SelfAttentionImpl::cross(const torch::Tensor& x, const torch::Tens
   return project(out_proj, out.transpose(1, 2).reshape({B, L, d}));
 }
 
+namespace {
+uint64_t splitmix64(uint64_t x) {
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+}  // namespace
+
+torch::Tensor hashed_dropout(const torch::Tensor& x, double p, bool training) {
+  if (!training || p <= 0) return x;
+  if (!x.device().is_cpu() || x.scalar_type() != torch::kFloat32 || p >= 1) return torch::dropout(x, p, true);
+  uint64_t seed;
+  {
+    auto generator = at::detail::getDefaultCPUGenerator();
+    std::lock_guard<std::mutex> lock(generator.mutex());
+    seed = generator.get<at::CPUGeneratorImpl>()->random64();
+  }
+  auto mask = torch::empty(x.sizes(), x.options().requires_grad(false));
+  float* m = mask.data_ptr<float>();
+  const int64_t n = mask.numel();
+  const uint64_t threshold = uint64_t(p * 4294967296.0);  // a 32-bit draw below it drops the element
+  const float keep = float(1 / (1 - p));
+  for (int64_t i = 0; i < n; i += 2) {  // two 32-bit draws per hash
+    const uint64_t h = splitmix64(seed + uint64_t(i));
+    m[i] = (h & 0xFFFFFFFFull) >= threshold ? keep : 0.0f;
+    if (i + 1 < n) m[i + 1] = (h >> 32) >= threshold ? keep : 0.0f;
+  }
+  return x * mask;
+}
+
 TransformerLayerImpl::TransformerLayerImpl(int64_t d, int64_t heads, int64_t ff, double dropout, bool with_cross) {
   attention = register_module("attention", SelfAttention(d, heads));
   if (with_cross) {
@@ -156,12 +190,13 @@ TransformerLayerImpl::TransformerLayerImpl(int64_t d, int64_t heads, int64_t ff,
 
 torch::Tensor TransformerLayerImpl::forward(const torch::Tensor& x, const torch::Tensor& mask, const CacheRefs& caches,
                                             const torch::Tensor& memory) {
-  auto h = norm1(x + drop(attention(x, mask, caches)));
+  auto dropped = [this](const torch::Tensor& y) { return hashed_dropout(y, drop->options.p(), drop->is_training()); };
+  auto h = norm1(x + dropped(attention(x, mask, caches)));
   if (cross_attention) {
     if (!memory.defined()) fail("model", "a layer with cross-attention needs its memory");
-    h = norm_cross(h + drop(cross_attention->cross(h, memory)));
+    h = norm_cross(h + dropped(cross_attention->cross(h, memory)));
   }
-  return norm2(h + drop(project(ff2, drop(F::gelu(project(ff1, h))))));
+  return norm2(h + dropped(project(ff2, dropped(F::gelu(project(ff1, h))))));
 }
 
 ARFlowNetImpl::ARFlowNetImpl(const ModelConfig& c) : config(c) {

@@ -566,3 +566,29 @@ TEST(Recognizer, TheInputVarianceFloorBoundsWhatAChannelThatNeverMovesCanDo) {
   };
   EXPECT_GT(change(regennet), 10 * change(ours));
 }
+
+// hashed_dropout (model.h): the share dropped is p, the kept are scaled by 1/(1 - p), the mask is
+// the gradient, torch::manual_seed reproduces it, and outside training it is the identity.
+TEST(Dropout, HashedDropsTheShareItIsGivenReproduciblyAndItsGradientIsTheMask) {
+  const double p = 0.1;
+  auto x = torch::rand({1000, 1003}) + 0.5;  // no zeros of its own; an odd count
+  torch::manual_seed(5);
+  auto y = hashed_dropout(x, p, true);
+  const double dropped = (y == 0).to(torch::kFloat64).mean().item<double>();
+  EXPECT_NEAR(dropped, p, 0.002);  // 1e6 draws: 3 standard errors are 0.001
+  auto kept = y != 0;
+  EXPECT_LT((y.masked_select(kept) - x.masked_select(kept) / (1 - p)).abs().max().item<float>(), 1e-6);
+  torch::manual_seed(5);
+  EXPECT_TRUE(torch::equal(hashed_dropout(x, p, true), y));
+  EXPECT_FALSE(torch::equal(hashed_dropout(x, p, true), y));  // the generator moved on
+  // Each row's pattern differs from the next (no period in the hash along the tensor).
+  EXPECT_FALSE(torch::equal(y[0] == 0, y[1] == 0));
+  auto leaf = x.clone().requires_grad_(true);
+  torch::manual_seed(6);
+  auto z = hashed_dropout(leaf, p, true);
+  z.sum().backward();
+  EXPECT_TRUE(torch::equal(leaf.grad() == 0, z == 0));
+  EXPECT_LT((leaf.grad().masked_select(z != 0) - 1 / (1 - p)).abs().max().item<float>(), 1e-6);
+  EXPECT_TRUE(hashed_dropout(x, p, false).is_same(x));
+  EXPECT_TRUE(hashed_dropout(x, 0, true).is_same(x));
+}

@@ -67,6 +67,15 @@ struct SelfAttentionImpl : torch::nn::Module {
 TORCH_MODULE(SelfAttention);
 
 // Post-norm Transformer layer (as PyTorch's TransformerEncoderLayer and ReGenNet): GELU FFN. With
+// Dropout whose mask comes from a counter-based hash (splitmix64 of a seed and each element's
+// index) instead of one draw of LibTorch's generator per element, which Debian's LibTorch makes
+// serially (a tenth of a paper-config training step, docs/benchmarks.md). The seed is one draw of
+// LibTorch's default CPU generator, so torch::manual_seed and a checkpoint's saved generator make it
+// reproducible. Each element is zeroed with probability p and the others scaled by 1/(1 - p);
+// identity when not training or p = 0; other devices and dtypes take torch::dropout.
+// x: any shape -> the same shape; differentiable (the mask is a constant factor).
+torch::Tensor hashed_dropout(const torch::Tensor& x, double p, bool training);
+
 // cross_attention (PyTorch's TransformerDecoderLayer, the diffusion baseline's): self-attention,
 // then cross-attention to a memory, then the FFN, each followed by its residual and LayerNorm.
 struct TransformerLayerImpl : torch::nn::Module {
@@ -77,7 +86,7 @@ struct TransformerLayerImpl : torch::nn::Module {
   SelfAttention attention{nullptr}, cross_attention{nullptr};
   torch::nn::Linear ff1{nullptr}, ff2{nullptr};
   torch::nn::LayerNorm norm1{nullptr}, norm2{nullptr}, norm_cross{nullptr};
-  torch::nn::Dropout drop{nullptr};
+  torch::nn::Dropout drop{nullptr};  // its p and training flag; applied by hashed_dropout
 };
 TORCH_MODULE(TransformerLayer);
 
