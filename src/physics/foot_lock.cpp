@@ -70,20 +70,32 @@ struct Bent {
   Vec ankle;  // where the ankle ends up (the target, or the nearest point of the leg's reach)
 };
 
-// Two-bone IK: the hip's and knee's world rotations that put the ankle at `target`, bending in the
-// plane of the hip, the target and the old knee (the knee keeps pointing where it did); a target
-// out of reach is brought to the nearest reachable point on the hip-target line.
+// Unit vector along v, or `otherwise` where v has no length.
+Vec unit(const Vec& v, const Vec& otherwise) {
+  const double n = norm(v);
+  return n > 1e-9 ? (1 / n) * v : otherwise;
+}
+
+// Two-bone IK: the hip's and knee's world rotations that put the ankle at `target`. The knee bends
+// to the side it bent to in G's pose (its offset from G's hip-ankle line; a straight leg: the hip's
+// forward axis, where a knee points), so a hold never bends a knee backwards. A target out of
+// reach is brought to the nearest reachable point on the hip-target line (a foot held further
+// than the leg reaches rises toward the hip, at most kFootLockReach). A bone of no length (a
+// degenerate skeleton) leaves the leg as it is.
 Bent reach(const Leg& leg, const Vec& target) {
   const double thigh = norm(leg.knee - leg.hip), shin = norm(leg.ankle - leg.knee);
-  Vec to = target - leg.hip;
-  double d = norm(to);
-  const double nearest = std::abs(thigh - shin) + 1e-4, farthest = (thigh + shin) * (1 - 1e-4);
-  Vec u = d > 1e-9 ? (1 / d) * to : (1 / norm(leg.ankle - leg.hip)) * (leg.ankle - leg.hip);
-  d = std::clamp(d, nearest, farthest);
+  if (thigh < 1e-6 || shin < 1e-6) return {leg.hip_r, leg.knee_r, leg.ankle};
+  const Vec along = unit(leg.ankle - leg.hip, rotate(leg.hip_r, {0, -1, 0}));  // G's hip-ankle line
+  const Vec u = unit(target - leg.hip, along);
+  const double nearest = std::abs(thigh - shin) + 1e-4, farthest = std::max(nearest, (thigh + shin) * (1 - 1e-4));
+  const double d = std::clamp(norm(target - leg.hip), nearest, farthest);
   const Vec ankle = leg.hip + d * u;
-  Vec bend = (leg.knee - leg.hip) - dot(leg.knee - leg.hip, u) * u;  // the knee's side of the hip-target line
-  if (norm(bend) < 1e-9) bend = cross(u, rotate(leg.hip_r, {1, 0, 0}));
-  bend = (1 / norm(bend)) * bend;
+  const Vec forward = rotate(leg.hip_r, {0, 0, 1});
+  Vec side = (leg.knee - leg.hip) - dot(leg.knee - leg.hip, along) * along;  // G's knee off G's line
+  if (norm(side) < 5e-3) side = forward;                                     // straight within 5 mm: G's side is noise
+  side = side - dot(side, u) * u;                                            // the same side, off the new line
+  if (norm(side) < 1e-9) side = cross(u, rotate(leg.hip_r, {1, 0, 0}));
+  const Vec bend = unit(side, unit(cross(u, {1, 0, 0}), {0, 0, 1}));
   const double cos_a = std::clamp((thigh * thigh + d * d - shin * shin) / (2 * thigh * d), -1.0, 1.0);
   const Vec knee = leg.hip + thigh * (cos_a * u + std::sqrt(1 - cos_a * cos_a) * bend);
   const Mat turn_hip = rotation_between((1 / thigh) * (leg.knee - leg.hip), (1 / thigh) * (knee - leg.hip));
@@ -179,8 +191,10 @@ torch::Tensor lock_feet(const Skeleton& skeleton, const torch::Tensor& person, c
       }
       for (int c = 0; c < 4; ++c) contact[b][c] = now[c];
     }
-  state = next;
-  if (!moved.any().item<bool>()) return person;
+  if (!moved.any().item<bool>()) {
+    state = next;
+    return person;
+  }
   const auto axis_angles = matrix_to_axis_angle(locals).to(person.dtype());  // [B,T,2,3,3]
   auto out = person.clone();
   for (int f = 0; f < 2; ++f) {
@@ -191,6 +205,7 @@ torch::Tensor lock_feet(const Skeleton& skeleton, const torch::Tensor& person, c
       row.copy_(torch::where(where, axis_angles.select(2, f).select(2, k).to(person.device()), row));
     }
   }
+  state = next;  // only now: a throw above leaves the caller's state as it was
   return out;
 }
 

@@ -567,6 +567,28 @@ TEST(FootLock, AHoldMovesAFootAtMostItsReachAndFadesWhenTheFootLifts) {
     EXPECT_NEAR(lifted[t].item<double>(), kFootLockRelease * lifted[t - 1].item<double>(), 1e-6) << "frame " << t;
 }
 
+// A straight leg (G's knee on its hip-ankle line) bends forward when a hold shortens it, never
+// backwards (the knee's side is taken from G's leg, not from the new hip-target line): both legs
+// trail 15 degrees, straight, and the root moves back, so the held feet come under the body.
+TEST(FootLock, AStraightLegHeldUnderTheBodyBendsItsKneeForward) {
+  const int64_t T = 12;
+  auto person = torch::zeros({T, kNumRows, 3}, torch::kFloat64);
+  for (int hip : {1, 2}) person.select(1, hip).select(1, 0).fill_(0.26);  // thighs turned back, feet behind
+  person.select(1, kTranslationRow).select(1, 2).copy_(torch::arange(T, torch::kFloat64) * -0.01);
+  const auto known = torch::zeros({T, kNumRows, 3}, torch::kFloat64);
+  const auto out = locked(person, known);
+  const auto j = joints_of(out);
+  for (int side = 0; side < 2; ++side) {
+    auto hip = j.select(1, 1 + side), knee = j.select(1, 4 + side), ankle = j.select(1, 7 + side);
+    auto line = (ankle - hip) / (ankle - hip).norm(2, -1, true);
+    auto off = (knee - hip) - ((knee - hip) * line).sum(-1, true) * line;  // [T,3] the knee off the line
+    const double last = off[T - 1][2].item<double>();                      // +z: the way the person faces
+    EXPECT_GT(last, 0.01) << "side " << side;                              // bent, and forward
+    EXPECT_GE(off.select(1, 2).min().item<double>(), -1e-9) << "side " << side;
+  }
+  EXPECT_LT(foot_drift(j).max().item<double>(), 1e-6);
+}
+
 TEST(FootLock, FrameByFrameEqualsTheWholeClipAndAFootInTheAirIsLeftAlone) {
   const int64_t T = 24;
   torch::manual_seed(3);
