@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <iostream>
 #include <sstream>
+#include <type_traits>
 
 #include "arflow/checkpoint.h"
 #include "arflow/errors.h"
@@ -264,20 +265,21 @@ SamplingFit fit_sampling_to_run(GenerateOptions& g, const GivenSampling& given, 
     g.guidance.kind = parse_guidance(*own.guidance);  // read_model_sampling_defaults checked the name
     fit.taken.push_back({"guidance", *own.guidance});
   }
-  auto take = [&](const std::optional<double>& value, bool was_given, double& to, const std::string& field) {
+  // value: optional<double> or optional<bool> (said in the flag's words, on / off)
+  auto take = [&](const auto& value, bool was_given, auto& to, const std::string& field) {
     if (!value || was_given) return;
     to = *value;
     std::ostringstream text;
-    text << *value;
+    if constexpr (std::is_same_v<std::decay_t<decltype(*value)>, bool>)
+      text << (*value ? "on" : "off");
+    else
+      text << *value;
     fit.taken.push_back({field, text.str()});
   };
   take(own.beta, given.beta, g.guidance.beta, "beta");
   take(own.beta_correlation, given.beta_correlation, g.guidance.beta_correlation, "beta_correlation");
   take(own.smoothing, given.smoothing, g.smoothing, "smoothing");
-  if (own.foot_lock && !given.foot_lock) {
-    g.foot_lock = *own.foot_lock;
-    fit.taken.push_back({"foot_lock", g.foot_lock ? "on" : "off"});  // the flag's words
-  }
+  take(own.foot_lock, given.foot_lock, g.foot_lock, "foot_lock");
   if (!fit.taken.empty()) {
     try {
       check_guidance(g.guidance);

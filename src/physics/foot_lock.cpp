@@ -121,23 +121,21 @@ torch::Tensor lock_feet(const Skeleton& skeleton, const torch::Tensor& person, c
   const auto person64 = person.to(torch::kCPU, torch::kFloat64);
   const auto parts = person_to_rotations(person64);
   const auto fk = forward_kinematics(bones, parts.rotations, parts.translation);
-  const auto known_heights = person_joints(bones, known.to(torch::kCPU, torch::kFloat64))
-                                 .index_select(-2, torch::tensor({7, 8, 10, 11}))
-                                 .select(-1, 1)
-                                 .contiguous();  // [B,T,4]
-  // The next state is a new one (the caller's tensors are not written: a stream keeps its last state
-  // when a frame fails after this).
   const bool first = !state.floor.defined();
   TORCH_CHECK(first || state.floor.size(0) == B, "lock_feet: the state holds ", state.floor.size(0), " sequences, not ",
               B);
-  FootLockState next{first ? torch::full({B, 4}, 1e9, cpu) : state.floor.clone(),
-                     first ? torch::zeros({B, 4, 3}, cpu) : state.feet.clone(),
+  // The metrics' floor and contacts (physics.h), causal and continued from the state's floor.
+  auto floor = foot_floor(person_joints(bones, known.to(torch::kCPU, torch::kFloat64)), true);  // [B,T,4]
+  if (!first) floor = torch::minimum(floor, state.floor.unsqueeze(1));
+  const auto in_contact = foot_contacts(fk.joints, floor).contiguous();  // [B,T,4]
+  // The next state is a new one (the caller's tensors are not written: a stream keeps its last state
+  // when a frame fails after this).
+  FootLockState next{floor.select(1, T - 1).clone(), first ? torch::zeros({B, 4, 3}, cpu) : state.feet.clone(),
                      first ? torch::zeros({B, 4}, torch::kBool) : state.contact.clone(),
                      first ? torch::zeros({B, 2, 3}, cpu) : state.offset.clone()};
   auto joints = fk.joints.accessor<double, 4>();           // [B,T,55,3]
   auto world = fk.global_rotations.accessor<double, 5>();  // [B,T,55,3,3]
-  auto heights = known_heights.accessor<double, 3>();      // [B,T,4]
-  auto floor = next.floor.accessor<double, 2>();
+  auto touches = in_contact.accessor<bool, 3>();           // [B,T,4]
   auto feet = next.feet.accessor<double, 3>();
   auto contact = next.contact.accessor<bool, 2>();
   auto offset = next.offset.accessor<double, 3>();
@@ -156,10 +154,7 @@ torch::Tensor lock_feet(const Skeleton& skeleton, const torch::Tensor& person, c
   for (int64_t b = 0; b < B; ++b)
     for (int64_t t = 0; t < T; ++t) {
       std::array<bool, 4> now{};
-      for (int c = 0; c < 4; ++c) {
-        floor[b][c] = std::min(floor[b][c], heights[b][t][c]);
-        now[c] = joints[b][t][kFootJoints[c]][1] < floor[b][c] + kFootContactHeight;
-      }
+      for (int c = 0; c < 4; ++c) now[c] = touches[b][t][c];
       for (int f = 0; f < 2; ++f) {
         Vec hold{0, 0, 0}, before{offset[b][f][0], offset[b][f][1], offset[b][f][2]};
         int held = 0;
