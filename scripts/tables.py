@@ -83,8 +83,8 @@ def recognition(files):
     def line(row, sampling):
         return (f"| {row['name']} | {sampling} | {interval(row['fid'], 3)} | {interval(row['fid_paired'], 3, False)} | "
                 f"{interval(row['accuracy'], 3, False)} | {interval(row['accuracy_alone'], 3)} | "
-                f"{interval(row['if'], 2, False)} | {interval(row['iv'], 1, False)} | "
-                f"{interval(row['skate'], 3)} | {interval(row['jitter'], 2)} |\n")
+                f"{interval(row['if_percent'], 2, False)} | {interval(row['iv_cm3'], 1, False)} | "
+                f"{interval(row['skate_cm'], 3)} | {interval(row['jitter_mm'], 2)} |\n")
 
     def sampling(run):
         return f"{run['steps']} steps, {run['guidance']}"
@@ -110,13 +110,13 @@ def recognition(files):
     for row in rows:
         body += (f"| {row['name']} − Real | {paired_difference(real['fid'], row['fid'], 3)} | "
                  f"{paired_difference(real['accuracy_alone'], row['accuracy_alone'], 3)} | "
-                 f"{paired_difference(real['skate'], row['skate'], 3)} | "
-                 f"{paired_difference(real['jitter'], row['jitter'], 2)} |\n")
+                 f"{paired_difference(real['skate_cm'], row['skate_cm'], 3)} | "
+                 f"{paired_difference(real['jitter_mm'], row['jitter_mm'], 2)} |\n")
     for run in runs[1:]:
         a, b = model_row(runs[0]), model_row(run)
         body += (f"| {short(run)} − {short(runs[0])} | {paired_difference(a['fid'], b['fid'], 3)} | "
                  f"{paired_difference(a['accuracy_alone'], b['accuracy_alone'], 3)} | "
-                 f"{paired_difference(a['skate'], b['skate'], 3)} | {paired_difference(a['jitter'], b['jitter'], 2)} |\n")
+                 f"{paired_difference(a['skate_cm'], b['skate_cm'], 3)} | {paired_difference(a['jitter_mm'], b['jitter_mm'], 2)} |\n")
     sets = sorted({(set_name(r["test"]), set_name(r["reference"]), r["test_sequences"], r["samples"], r["repeats"],
                     r["halves"], r["recognizer"], r["alone_recognizer"]) for r in runs})
     caption = "".join(
@@ -136,8 +136,14 @@ def generation(files):
     columns = [("mpjpe_m", "MPJPE m", 4), ("frechet", "Fréchet", 3), ("diversity", "Div.", 2), ("if_percent", "IF %", 1),
                ("iv_cm3", "IV cm³", 0), ("skate_cm", "skate cm", 3), ("jitter_mm", "jitter mm", 2),
                ("contact_share", "contact", 3)]
+    if any(run.get("per_actor", 0) >= 2 for run in runs):  # eval --per-actor K: the model's spread per actor
+        columns.append(("per_actor_spread", f"spread per actor (K {max(r.get('per_actor', 0) for r in runs)})", 3))
+        for run in runs:
+            run["rows"][1]["per_actor_spread"] = run["per_actor_diversity"] if run.get("per_actor", 0) >= 2 else None
 
     def cell(row, key, decimals):
+        if row.get(key) is None:
+            return "-"
         bounds = row.get("persons95", {}).get(key)
         text = f"{row[key]:.{decimals}f}"
         return text + (f" [{bounds[0]:.{decimals}f}, {bounds[1]:.{decimals}f}]" if bounds else "")
@@ -177,6 +183,10 @@ def heldout_reads(files):
 MOTION_TERM_RUNS = ("ft_ctrl", "shipped_s0", "ft_acc5", "ft_plant5", "ft_acc5_plant5", "ft_acc5_t6", "ft_plant5_t6",
                     "ft_both5_t6")
 
+# scripts/experiments/bridge.sh: the straight-path control first, then the shipped model it started
+# from and the bridge fine-tune, each with 5 partners per actor.
+BRIDGE_RUNS = ("ft_bridge_ctrl", "shipped_pa5", "ft_bridge1", "ft_bridge03", "ft_bridge03r995")
+
 TABLES = {
     "dev-shipped": (recognition, ["docs/data/eval/dev_shipped_default.json", "docs/data/eval/dev_shipped_none.json"]),
     "dev-guidance-steps": (recognition, ["docs/data/eval/dev_steps_5.json", "docs/data/eval/dev_steps_10_scaled.json",
@@ -197,6 +207,8 @@ TABLES = {
                                       "docs/data/eval/dev200/shipped_s0.7_lock_default.json",
                                       "docs/data/eval/dev200/shipped_s0.7_b0.json",
                                       "docs/data/eval/dev200/shipped_s0.7_lock_b0.json"]),
+    "dev200-bridge": (generation, [f"docs/data/eval/dev200/{n}_default.json" for n in BRIDGE_RUNS]),
+    "dev200-bridge-b0": (generation, [f"docs/data/eval/dev200/{n}_b0.json" for n in BRIDGE_RUNS]),
     "dev-foot-lock": (recognition, ["docs/data/eval/dev_smoothing07.json", "docs/data/eval/dev_footlock.json"]),
     "held-foot-lock": (recognition, ["docs/data/eval/held_smoothing07.json", "docs/data/eval/held_footlock.json"]),
 }

@@ -51,7 +51,7 @@ lines = ["| method | FID | Acc | Div | MModality | IF % | IV cm³ | Skate cm | m
 for label, row, r in rows:
     ms = "" if r is None or label.startswith("Real") else f"{r['ms_per_frame']:.3f}"
     lines.append(f"| {label} | {cell(row['fid'])} | {cell(row['accuracy'])} | {cell(row['diversity'])} | {cell(row['multimodality'])} | "
-                 f"{cell(row['if'], 2)} | {cell(row['iv'], 1)} | {cell(row['skate'], 3)} | {ms} |")
+                 f"{cell(row['if_percent'], 2)} | {cell(row['iv_cm3'], 1)} | {cell(row['skate_cm'], 3)} | {ms} |")
 lines.append("")
 lines.append(f"{first['samples']} pairs x {first['repeats']} repeats from {first['test_sequences']} test sequences, "
              f"{first['frames']} frames, {first['steps']} steps; recognizer {first['recognizer']} (step {first['recognizer_step']}); "

@@ -10,7 +10,10 @@
 # (--recognizer, 200 pairs x REPEATS repeats): the FID and Acc columns, with those of the real pairs
 # and the two trivial baselines; without it those columns stay empty.
 #   scripts/experiments/long_run.sh BUILD DATA_DIR OUT [STEPS=20000] [EVERY=2000] [RECOGNIZER] [REPEATS=2]
-# METHODS (environment, default "arflow regennet") picks which of the two to train, e.g. METHODS=arflow.
+# METHODS (environment, default "arflow regennet") picks which of the two to train, e.g. METHODS=arflow;
+# ARFLOW_FLAGS: more train flags for ARFlow's run when it starts (e.g. "--bridge-noise 1
+# --bridge-correlation 0.97"; a resumed run keeps its config); SCORE=0 trains and packs the
+# checkpoints without scoring them (scored later, e.g. on the named sets by eval_sets.sh).
 # DATA_DIR holds synth_train.h5 and synth_test.h5 (make demo's: arflow synth --train 2000 --test 200 --seed 0).
 set -euo pipefail
 build=$1 data=$2 out=$3 steps=${4:-20000} every=${5:-2000} recognizer=${6:-} repeats=${7:-2}
@@ -43,14 +46,17 @@ train_and_evaluate() {  # METHOD: its segments, in order
     local kept="$out/$method/step_$s"
     if [ ! -f "$kept/model.pt" ]; then
       if [ $first = 1 ]; then
-        $arflow train --data "$data/synth_train.h5" --out "$run" --config small --method "$method" --steps "$s" --seed 1 >> "$out/$method.log" 2>&1
+        local fresh=()
+        # shellcheck disable=SC2206  # ARFLOW_FLAGS is a list of flags
+        [ "$method" = arflow ] && fresh=(${ARFLOW_FLAGS:-})
+        $arflow train --data "$data/synth_train.h5" --out "$run" --config small --method "$method" --steps "$s" --seed 1 "${fresh[@]}" >> "$out/$method.log" 2>&1
         first=0
       else
         $arflow train --data "$data/synth_train.h5" --out "$run" --config small --method "$method" --steps "$s" --seed 1 --resume >> "$out/$method.log" 2>&1
       fi
       $arflow pack --model "$run" --out "$kept" >> "$out/$method.log" 2>&1
     fi
-    if ! grep -q "^$method	$s	" "$tsv"; then
+    if [ "${SCORE:-1}" != 0 ] && ! grep -q "^$method	$s	" "$tsv"; then
       $arflow eval --model "$kept" --data "$data/synth_test.h5" --train-data "$data/synth_train.h5" --samples 200 \
         --json "$kept/eval.json" >> "$out/$method.log" 2>&1
       scored=()
@@ -70,5 +76,6 @@ for method in ${METHODS:-arflow regennet}; do
   pids+=($!)
 done
 for pid in "${pids[@]}"; do wait "$pid"; done
+[ "${SCORE:-1}" = 0 ] && { echo "long_run: checkpoints in $out/<method>/step_<N>, not scored (SCORE=0)"; exit 0; }
 /usr/bin/python3 "$(dirname "$0")/plot_long_run.py" "$tsv" "$out/long_run.png"
 echo "long_run: $tsv and $out/long_run.png"

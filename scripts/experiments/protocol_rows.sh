@@ -25,7 +25,7 @@ print("| method | FID | Acc | Div | MModality | IF % | IV cm³ | Skate cm |")
 print("|---|---|---|---|---|---|---|---|")
 for label, row in rows:
     print(f"| {label} | {cell(row['fid'])} | {cell(row['accuracy'])} | {cell(row['diversity'])} | "
-          f"{cell(row['multimodality'])} | {cell(row['if'], 2)} | {cell(row['iv'], 1)} | {cell(row['skate'], 3)} |")
+          f"{cell(row['multimodality'])} | {cell(row['if_percent'], 2)} | {cell(row['iv_cm3'], 1)} | {cell(row['skate_cm'], 3)} |")
 r = runs[0]
 print(f"\n{r['samples']} pairs x {r['repeats']} repeats from {r['test_sequences']} test sequences; recognizer "
       f"{r['recognizer']} (step {r['recognizer_step']}); ± = 95% interval of the mean over the repeats.")

@@ -19,6 +19,10 @@
 //   mean:    the joint-wise mean of the DRAWS redraws against the recorded one: what one fixed
 //            answer per actor scores, an estimate from above of the best such answer (16 draws;
 //            the joint-wise mean is not quite what minimises a mean distance).
+//   spread:  the real spread per actor for the style + timing and the all-three redraws: eval
+//            --per-actor's measure (per_actor_diversity of reaction_descriptor in the actor's
+//            clip frame) over the DRAWS redraws of each actor, what a model's "spread per actor"
+//            is to be read against (the first bounds it from below, the second from above);
 //   model:   with GENERATED_DIR (a folder of `arflow sample --key KEY --out GENERATED_DIR/KEY.npy`
 //            outputs, KEY the test file's N<index:06d>A<class:03d>), the generated reactor
 //            against the recorded one: what `arflow eval` calls MPJPE, by class.
@@ -68,15 +72,18 @@ struct Actor {
   std::vector<Joints> seen;  // what the reactor's delay line reads
 };
 
-// The reactor's joints [T,55,3] (the scene's world frame) against `actor`, drawn with `p`.
-torch::Tensor reactor_joints(const Skeleton& skeleton, const Rig& rig, const Params& p, const Actor& actor) {
-  const auto reactor = generate_reactor(p, rig, actor.seen);
-  return pair_joints(skeleton, to_pair(p, rig, actor.poses, reactor)).select(-3, 1);
+// The pair [T,56,6] of `actor` and the reactor drawn against it with `p`.
+torch::Tensor drawn_pair(const Rig& rig, const Params& p, const Actor& actor) {
+  return to_pair(p, rig, actor.poses, generate_reactor(p, rig, actor.seen));
+}
+// Its reactor's joints [T,55,3] (the scene's world frame).
+torch::Tensor reactor_of(const Skeleton& skeleton, const torch::Tensor& pair) {
+  return pair_joints(skeleton, pair).select(-3, 1);
 }
 
 // The redraw sets, in column order; the last two also get the joint-wise mean's column.
 constexpr int kSets[] = {kStyle, kTiming, kPlacement, kStyle | kTiming, kStyle | kTiming | kPlacement};
-constexpr int kNumSets = 5, kNumColumns = kNumSets + 3;  // + the two means, the model
+constexpr int kNumSets = 5, kNumColumns = kNumSets + 5;  // + the two means, the two spreads, the model
 using Sums = std::array<double, kNumColumns>;            // summed over pairs
 
 // `generated`: the pair file [T,56,6] of a model's reactor to this actor, or "" (no model column).
@@ -85,18 +92,25 @@ Sums one_pair(const Skeleton& skeleton, const Rig& rig, const DatasetEntry& entr
   const Params p = sample_params(entry.class_index, entry.seed, options);
   Actor actor{generate_actor(p, rig), {}};
   for (const auto& pose : actor.poses) actor.seen.push_back(pose.joints);
-  const auto recorded = reactor_joints(skeleton, rig, p, actor);
+  const auto recorded = reactor_of(skeleton, drawn_pair(rig, p, actor));
   Random seeds(entry.seed ^ 0x9E3779B97F4A7C15ULL);
   Sums out{};
   for (int set = 0; set < kNumSets; ++set) {
-    std::vector<torch::Tensor> all;
+    std::vector<torch::Tensor> all, pairs;
     for (int k = 0; k < draws; ++k) {
       const auto fresh = sample_params(entry.class_index, seeds.next(), options);
-      const auto joints = reactor_joints(skeleton, rig, redrawn(p, fresh, kSets[set]), actor);
+      pairs.push_back(drawn_pair(rig, redrawn(p, fresh, kSets[set]), actor));
+      const auto joints = reactor_of(skeleton, pairs.back());
       out[set] += mean_joint_error(joints, recorded) / draws;
       all.push_back(joints);
     }
-    if (set >= kNumSets - 2) out[set + 2] = mean_joint_error(torch::stack(all).mean(0), recorded);
+    if (set >= kNumSets - 2) {
+      out[set + 2] = mean_joint_error(torch::stack(all).mean(0), recorded);
+      if (draws >= 2) {  // [1,DRAWS,288]: eval --per-actor's measure
+        const auto descriptors = reaction_descriptor(canonical_joints(skeleton, torch::stack(pairs)));
+        out[set + 4] = per_actor_diversity(descriptors.unsqueeze(0));
+      }
+    }
   }
   if (!generated.empty()) {
     const auto pair = read_npy(generated);
@@ -156,9 +170,10 @@ int main(int argc, char** argv) {
         static_cast<unsigned long long>(seed), static_cast<long long>(count), draws);
     std::printf(
         "| class | pairs | style: sampler | timing: sampler | placement: sampler | style + timing: sampler | "
-        "all three: sampler | style + timing: mean | all three: mean |%s\n",
+        "all three: sampler | style + timing: mean | all three: mean | style + timing: spread | all three: spread "
+        "|%s\n",
         generated_dir.empty() ? "" : " model |");
-    std::printf("|---|---|---|---|---|---|---|---|---|%s\n", generated_dir.empty() ? "" : "---|");
+    std::printf("|---|---|---|---|---|---|---|---|---|---|---|%s\n", generated_dir.empty() ? "" : "---|");
     for (size_t row = 0; row <= names.size(); ++row) {
       if (pairs[row] == 0) continue;
       const double n = static_cast<double>(pairs[row]);

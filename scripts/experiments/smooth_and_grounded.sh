@@ -11,35 +11,19 @@
 set -eu
 BUILD=$1 SETS=$2 RUNS=$3 OUT=$4
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
-A="$BUILD/arflow"
-mkdir -p "$RUNS" "$OUT"
-score() {  # name model [flags]: both samplings of one row
-  name=$1 model=$2
-  shift 2
-  for mode in default b0; do
-    [ -f "$OUT/${name}_$mode.json" ] && continue
-    extra=""
-    [ "$mode" = b0 ] && extra="--guidance none --beta 0"
-    $A --threads 1 eval --model "$model" --data "$SETS/dev/synth_test.h5" --train-data "$SETS/demo/synth_train.h5" \
-      --reference "$SETS/dev/synth_train.h5" --samples 200 --halves 200 $extra "$@" --json "$OUT/${name}_$mode.json"
-  done
-}
-tune() {  # name [train flags]: 1000 steps from the shipped model, seed 5
-  name=$1
-  shift
-  [ -f "$RUNS/$name/model.pt" ] || $A train --data "$SETS/demo/synth_train.h5" --out "$RUNS/$name" \
-    --init-from "$ROOT/models/synth-small" --steps 1000 --seed 5 --nproc 2 "$@"
-  cp "$ROOT/models/synth-small/sampling.json" "$RUNS/$name/"  # the shipped model's sampling
-  score "$name" "$RUNS/$name" --smoothing 0 --foot-lock off
+. "$ROOT/scripts/experiments/dev200_lib.sh"
+tune_and_score() {  # name [train flags]
+  tune "$@"
+  score "$1" "$RUNS/$1" --smoothing 0 --foot-lock off
 }
 for s in 0 0.5 0.6 0.65 0.7; do score "shipped_s$s" "$ROOT/models/synth-small" --smoothing "$s" --foot-lock off; done
 # The foot lock at S 0.7 (docs/physics.md). shipped_s0.7_lock_reach012_default.json was made so from a
 # build with kFootLockReach = 0.12 (foot_lock.h), the one other hold limit tried.
 score shipped_s0.7_lock "$ROOT/models/synth-small" --smoothing 0.7 --foot-lock on
-tune ft_ctrl
-tune ft_acc5 --lambda-acc 5
-tune ft_plant5 --lambda-plant 5
-tune ft_acc5_plant5 --lambda-acc 5 --lambda-plant 5
-tune ft_acc5_t6 --lambda-acc 5 --motion-terms-from 0.6
-tune ft_plant5_t6 --lambda-plant 5 --motion-terms-from 0.6
-tune ft_both5_t6 --lambda-acc 5 --lambda-plant 5 --motion-terms-from 0.6
+tune_and_score ft_ctrl
+tune_and_score ft_acc5 --lambda-acc 5
+tune_and_score ft_plant5 --lambda-plant 5
+tune_and_score ft_acc5_plant5 --lambda-acc 5 --lambda-plant 5
+tune_and_score ft_acc5_t6 --lambda-acc 5 --motion-terms-from 0.6
+tune_and_score ft_plant5_t6 --lambda-plant 5 --motion-terms-from 0.6
+tune_and_score ft_both5_t6 --lambda-acc 5 --lambda-plant 5 --motion-terms-from 0.6

@@ -43,7 +43,7 @@ def row(label, names):
     runs = [r for r in (load(n) for n in names) if r]
     if not runs: return None
     cells = []
-    for key, d in (("fid", 1), ("accuracy", 3), ("diversity", 2), ("multimodality", 2), ("if", 2), ("iv", 1), ("skate", 3)):
+    for key, d in (("fid", 1), ("accuracy", 3), ("diversity", 2), ("multimodality", 2), ("if_percent", 2), ("iv_cm3", 1), ("skate_cm", 3)):
         v = [r["rows"][1][key]["mean"] for r in runs]
         cells.append(f"{statistics.mean(v):.{d}f}" + (f" ({min(v):.{d}f}..{max(v):.{d}f})" if len(v) > 1 else ""))
     ms = statistics.mean(r["ms_per_frame"] for r in runs)
@@ -56,7 +56,7 @@ lines = [f"small preset, {steps} training steps at batch 32 per model; {first['s
          f"recognizer {first['recognizer']}; several seeds: mean (min..max) over the training seeds.", ""]
 lines += ["Tab. B.2 (offline vs online)", ""] + head
 lines.append(f"| Real (test) | | {real['fid']['mean']:.1f} | {real['accuracy']['mean']:.3f} | {real['diversity']['mean']:.2f} | {real['multimodality']['mean']:.2f} | "
-             f"{real['if']['mean']:.2f} | {real['iv']['mean']:.1f} | {real['skate']['mean']:.3f} | |")
+             f"{real['if_percent']['mean']:.2f} | {real['iv_cm3']['mean']:.1f} | {real['skate_cm']['mean']:.3f} | |")
 for label, base in (("baseline online", "baseline_online"), ("baseline offline", "baseline_offline")):
     r = row(label, [f"{base}_s{seeds[0]}.none"]); lines += [r] if r else []
 for setting in ("online", "offline"):

@@ -620,10 +620,10 @@ nlohmann::json to_json(const RecognitionEvalResult& r) {
                     {"accuracy_alone", interval(row.accuracy_alone, row.has_accuracy_alone)},
                     {"diversity", interval(row.diversity, true)},
                     {"multimodality", interval(row.multimodality, true)},
-                    {"if", interval(row.if_percent, true)},
-                    {"iv", interval(row.iv_cm3, true)},
-                    {"skate", interval(row.skate_cm, true)},
-                    {"jitter", interval(row.jitter_mm, true)}});
+                    {"if_percent", interval(row.if_percent, true)},
+                    {"iv_cm3", interval(row.iv_cm3, true)},
+                    {"skate_cm", interval(row.skate_cm, true)},
+                    {"jitter_mm", interval(row.jitter_mm, true)}});
   return {{"samples", r.samples},
           {"repeats", r.repeats},
           {"halves", r.halves},
@@ -641,7 +641,6 @@ nlohmann::json to_json(const RecognitionEvalResult& r) {
           {"recognizer_step", r.recognizer_step},
           {"alone_recognizer", r.alone_recognizer},
           {"ms_per_frame", r.ms_per_frame},
-          {"units", {{"if", "% of frames"}, {"iv", "cm^3 per frame"}, {"skate", "cm"}, {"jitter", "mm/frame^2"}}},
           {"rows", rows}};
 }
 

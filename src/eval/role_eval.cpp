@@ -176,10 +176,10 @@ nlohmann::json to_json(const RoleEvalResult& r) {
                         {"accuracy", row.accuracy},
                         {"diversity", row.diversity},
                         {"multimodality", row.multimodality},
-                        {"if", row.physical.if_percent},
-                        {"iv", row.physical.iv_cm3},
-                        {"skate", row.physical.skate_cm},
-                        {"jitter", row.physical.jitter_mm},
+                        {"if_percent", row.physical.if_percent},
+                        {"iv_cm3", row.physical.iv_cm3},
+                        {"skate_cm", row.physical.skate_cm},
+                        {"jitter_mm", row.physical.jitter_mm},
                         {"boundary_step_m", row.boundary_step_m},
                         {"other_step_m", row.other_step_m}};
     j["fid"] = row.has_fid ? nlohmann::json(row.fid) : nlohmann::json(nullptr);

@@ -49,6 +49,8 @@ class ARFlowModel : public PartnerModel {
     o.prediction = config_.model.predict_v ? PredictionType::V : PredictionType::X1;
     o.direction = g.reverse ? Direction::Reverse : Direction::Forward;
     o.sigma_min = config_.sigma_min;
+    o.bridge = config_.bridge_noise;
+    o.bridge_correlation = config_.bridge_correlation;
     o.x0_from_head = g.x0_from_head;
     auto x_start = normalise(known.to(device_), stats_);
     o.hook = g.hook;

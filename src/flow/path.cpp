@@ -1,5 +1,8 @@
 #include "arflow/flow.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "arflow/errors.h"
 
 namespace arflow {
@@ -15,6 +18,18 @@ torch::Tensor interpolate(const torch::Tensor& x_0, const torch::Tensor& x_1, co
                           double sigma_min) {
   auto T = expand_time(t, x_1);
   return T * x_1 + (1 - (1 - sigma_min) * T) * x_0;  // Eq. 4
+}
+
+torch::Tensor bridge_interpolate(const torch::Tensor& x_0, const torch::Tensor& x_1, const torch::Tensor& t,
+                                 double sigma_min, double gamma, const torch::Tensor& z) {
+  if (gamma == 0) return interpolate(x_0, x_1, t, sigma_min);
+  auto T = expand_time(t, x_1);
+  return interpolate(x_0, x_1, t, sigma_min) + gamma * (T * (1 - T)).sqrt() * z;  // Eq. 4 + the bridge's noise
+}
+
+double bridge_step_std(double gamma, double r, double r_next) {
+  if (gamma == 0 || r <= 0) return 0;
+  return gamma * std::sqrt(std::max(0.0, (r - r_next) * r_next / r));  // the Brownian bridge's posterior
 }
 
 torch::Tensor target_velocity(const torch::Tensor& x_0, const torch::Tensor& x_1, double sigma_min) {

@@ -1,6 +1,7 @@
 #include "arflow/sampler.h"
 
 #include "arflow/errors.h"
+#include "arflow/guidance.h"  // correlate_in_time
 
 namespace arflow {
 
@@ -35,8 +36,18 @@ torch::Tensor advance(const Prediction& p, StepState& s, const SamplerOptions& o
     torch::AutoGradMode enable_grad(true);
     o.hook(s);
   }
-  if (s.x_next.defined()) return s.x_next.detach();
-  return reproject(s.x1_hat.detach(), s.x0_hat.detach(), s.t_next, o.sigma_min);  // Eq. 12
+  auto next = s.x_next.defined() ? s.x_next.detach()
+                                 : reproject(s.x1_hat.detach(), s.x0_hat.detach(), s.t_next, o.sigma_min);  // Eq. 12
+  return next + bridge_noise(next, s, o);
+}
+
+torch::Tensor bridge_noise(const torch::Tensor& like, const StepState& s, const SamplerOptions& o) {
+  const bool forward = o.direction == Direction::Forward;
+  const double std = bridge_step_std(o.bridge, forward ? 1 - s.t : s.t, forward ? 1 - s.t_next : s.t_next);
+  if (std == 0) return torch::zeros_like(like);  // no bridge, or the last step: nothing drawn
+  auto z = o.bridge_noise ? o.bridge_noise(like)
+                          : correlate_in_time(torch::randn(like.sizes(), torch::kFloat32), o.bridge_correlation);
+  return std * z.to(like.options());
 }
 
 torch::Tensor sample(const Predictor& G, const torch::Tensor& x_start, const SamplerOptions& o) {

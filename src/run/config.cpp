@@ -15,6 +15,8 @@ nlohmann::json to_json(const Config& c) {
   return {{"name", c.name},
           {"method", c.method},
           {"sigma_min", c.sigma_min},
+          {"bridge_noise", c.bridge_noise},
+          {"bridge_correlation", c.bridge_correlation},
           {"normalise", c.normalise},
           {"model",
            {{"layers", m.layers},
@@ -137,6 +139,8 @@ Config config_from_json(const nlohmann::json& j, const std::string& where) {
     c.name = merged["name"];
     c.method = merged["method"];
     c.sigma_min = merged["sigma_min"];
+    c.bridge_noise = merged["bridge_noise"];
+    c.bridge_correlation = merged["bridge_correlation"];
     c.normalise = merged["normalise"];
     auto& m = merged["model"];
     c.model = {
@@ -176,6 +180,11 @@ Config config_from_json(const nlohmann::json& j, const std::string& where) {
     if (c.method != "arflow" && c.method != "regennet" && c.method != "stgcn")
       fail(where, "method must be arflow, regennet or stgcn");
     if (!(c.sigma_min > 0 && c.sigma_min < 1)) fail(where, "sigma_min must be in (0, 1)");
+    if (!(c.bridge_noise >= 0 && c.bridge_noise <= 10)) fail(where, "bridge_noise must be in [0, 10]");
+    if (!(c.bridge_correlation >= 0 && c.bridge_correlation < 1)) fail(where, "bridge_correlation must be in [0, 1)");
+    if (c.bridge_noise > 0 && c.method != "arflow") fail(where, "bridge_noise is ARFlow's path (method arflow)");
+    if (c.bridge_noise > 0 && c.model.predict_v)
+      fail(where, "bridge_noise needs x1-prediction: the bridge's velocity target is not implemented");
     return c;
   } catch (const nlohmann::json::exception& e) {
     fail(where, std::string("bad config value: ") + e.what());

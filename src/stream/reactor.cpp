@@ -70,6 +70,8 @@ Reactor::Reactor(std::shared_ptr<const StreamEngine> engine, const StreamOptions
   sampler_.prediction = c.model.predict_v ? PredictionType::V : PredictionType::X1;
   sampler_.direction = g.reverse ? Direction::Reverse : Direction::Forward;
   sampler_.sigma_min = c.sigma_min;
+  sampler_.bridge = c.bridge_noise;
+  sampler_.bridge_correlation = c.bridge_correlation;
   sampler_.x0_from_head = g.x0_from_head;
   if (options_.fade < 0)
     fail_field("fade", "must be 0 (a hard slide) or more frames, got " + std::to_string(options_.fade));
@@ -85,7 +87,7 @@ void Reactor::reset() {
   incoming_.clear();
   frame_ = torch::Tensor();
   generator_ = at::make_generator<at::CPUGeneratorImpl>(options_.seed);
-  beta_noise_.clear();
+  noise_.clear();
   smoothed_ = torch::Tensor();
   foot_lock_ = FootLockState();
 }
@@ -214,7 +216,7 @@ torch::Tensor Reactor::push_batch(const std::vector<Reactor*>& sessions, const t
   torch::Tensor x, held, partner;
   std::vector<torch::Tensor> smoothed;  // per session its output features [1,1,336]
   std::vector<FootLockState> locked;    // per session its foot lock after this frame
-  std::vector<torch::Tensor> drawn;     // beta's noise of this frame [S,1,336] per step
+  std::vector<torch::Tensor> drawn;     // beta's and the bridge's noise of this frame [S,1,336], in draw order
   try {
     std::tie(x, held) = run_steps(sessions, x_start, drawn);  // [S,1,336], [S,N,336]
     const auto features = denormalise(x, run.stats);          // [S,1,336]
@@ -243,8 +245,8 @@ torch::Tensor Reactor::push_batch(const std::vector<Reactor*>& sessions, const t
   for (int64_t s = 0; s < S; ++s) {
     sessions[s]->tokens_.push_back(held[s].clone());
     ++sessions[s]->pushed_;
-    sessions[s]->beta_noise_.clear();  // what the next frame's noise continues
-    for (const auto& d : drawn) sessions[s]->beta_noise_.push_back(d.narrow(0, s, 1));
+    sessions[s]->noise_.clear();  // what the next frame's noise continues
+    for (const auto& d : drawn) sessions[s]->noise_.push_back(d.narrow(0, s, 1));
     if (sessions[s]->options_.generate.smoothing > 0) sessions[s]->smoothed_ = smoothed[s].select(1, 0);  // [1,336]
     sessions[s]->foot_lock_ = locked[s];
   }
@@ -311,19 +313,25 @@ std::pair<torch::Tensor, torch::Tensor> Reactor::run_steps(const std::vector<Rea
   };
   SamplerOptions o = first.sampler_;
   GuidanceOptions guidance = first.options_.generate.guidance;
-  guidance.noise = [&](const torch::Tensor& like) {
-    std::vector<torch::Tensor> per_session;  // each session draws its own row
-    auto row_sizes = like.sizes().vec();
-    row_sizes[0] = 1;
-    const size_t draw = drawn.size();
-    for (auto* r : sessions) {
-      const auto previous = draw < r->beta_noise_.size() ? r->beta_noise_[draw] : torch::Tensor();
-      per_session.push_back(correlate_in_time(torch::randn(row_sizes, r->generator_, torch::kFloat32),
-                                              guidance.beta_correlation, previous));
-    }
-    drawn.push_back(torch::cat(per_session));
-    return both(drawn.back());
+  // beta's and the bridge's draws, in the order a frame makes them: each continues its own draw of
+  // the session's last frame (noise_), so that both stay correlated from frame to frame.
+  auto session_noise = [&](double rho) {
+    return [&, rho](const torch::Tensor& like) {
+      std::vector<torch::Tensor> per_session;  // each session draws its own row
+      auto row_sizes = like.sizes().vec();
+      row_sizes[0] = 1;
+      const size_t draw = drawn.size();
+      for (auto* r : sessions) {
+        const auto previous = draw < r->noise_.size() ? r->noise_[draw] : torch::Tensor();
+        per_session.push_back(
+            correlate_in_time(torch::randn(row_sizes, r->generator_, torch::kFloat32), rho, previous));
+      }
+      drawn.push_back(torch::cat(per_session));
+      return both(drawn.back());
+    };
   };
+  guidance.noise = session_noise(guidance.beta_correlation);
+  o.bridge_noise = session_noise(o.bridge_correlation);
   const auto x_starts = both(x_start);  // [S+F,1,336]
   if (guidance.active())
     o.hook = make_guidance(guidance, first.options_.generate.skeleton, run.stats, o, x_starts).hook;

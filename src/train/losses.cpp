@@ -1,6 +1,7 @@
 // ARFlow's losses (Eq. 5, 6) and the ARFlow training method the loop runs.
 #include "arflow/errors.h"
 #include "arflow/flow.h"
+#include "arflow/guidance.h"  // correlate_in_time
 #include "arflow/model.h"
 #include "arflow/pair_layout.h"
 #include "arflow/physics.h"
@@ -171,7 +172,7 @@ torch::Tensor planted_foot_loss(const Skeleton& skeleton, const torch::Tensor& x
 namespace {
 
 // The streams of per_sample_random a loss draws from.
-constexpr uint64_t kTimeStream = 1, kLabelDropStream = 2, kNoiseStream = 3;
+constexpr uint64_t kTimeStream = 1, kLabelDropStream = 2, kNoiseStream = 3, kBridgeStream = 4;
 
 // out.total += lambda_place L_place + lambda_vel L_vel + lambda_acc L_acc + lambda_plant L_plant of a
 // predicted person against the true one (raw features [B,T,336]), logged as l_place<suffix>,
@@ -225,7 +226,13 @@ class ARFlowMethod : public TrainingMethod {
     const double s = config_.sigma_min;
     auto x_0 = normalise(b.x_0, stats), x_1 = normalise(b.x_1, stats);
     auto t = per_sample_random(b.sample_seeds, kTimeStream, {}, Draw::Uniform, x_0.device());
-    auto x_t = interpolate(x_0, x_1, t, s);  // Eq. 4
+    torch::Tensor z;  // [B,T,D] the bridge's noise, correlated along time (undefined without a bridge)
+    if (config_.bridge_noise > 0)
+      z = correlate_in_time(
+              per_sample_random(b.sample_seeds, kBridgeStream, {x_1.size(1), x_1.size(2)}, Draw::Normal, torch::kCPU),
+              config_.bridge_correlation)
+              .to(x_1.device());
+    auto x_t = bridge_interpolate(x_0, x_1, t, s, config_.bridge_noise, z);  // Eq. 4 (+ the bridge's noise)
     torch::Tensor labels;
     if (config_.model.num_classes > 0) {
       labels = b.labels.clone();

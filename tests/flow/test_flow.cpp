@@ -1,6 +1,8 @@
 // src/flow: the probability path, its conversions (Eq. 4, 7/21, 8, 9/24, 11, 12, 19, 23), samplers
 // and guidance (Alg. 1-2, Eq. 13-17).
 #include <cmath>
+#include <functional>
+#include <tuple>
 
 #include "arflow/config.h"
 #include "arflow/errors.h"
@@ -31,6 +33,30 @@ torch::Tensor sample_forward(const Predictor& G, const torch::Tensor& x, int ste
 }
 torch::Tensor sample_reverse(const Predictor& G, const torch::Tensor& x, int steps, PredictionType type) {
   return sample(G, x, options(steps, type, Direction::Reverse));
+}
+// A small MLP G(x_t, t) -> x1_hat trained with Eq. 5 on 1-D samples: `draw()` gives a batch
+// (x_t [512,1,1], x_1 [512,1,1], t [512]); Adam at 1e-2, then 1e-3 from anneal_at on (the regression
+// target is noisy). Returned as the sampler's Predictor (x1_hat only).
+Predictor trained_mlp(int steps, int anneal_at,
+                      const std::function<std::tuple<torch::Tensor, torch::Tensor, torch::Tensor>()>& draw) {
+  torch::nn::Sequential G(torch::nn::Linear(2, 64), torch::nn::SiLU(), torch::nn::Linear(64, 64), torch::nn::SiLU(),
+                          torch::nn::Linear(64, 1));
+  torch::optim::Adam opt(G->parameters(), 1e-2);
+  auto in = [](const torch::Tensor& x, const torch::Tensor& t) {
+    return torch::cat({x.reshape({x.size(0), 1}), t.reshape({x.size(0), 1})}, 1);
+  };
+  for (int step = 0; step < steps; ++step) {
+    if (step == anneal_at)
+      for (auto& group : opt.param_groups()) static_cast<torch::optim::AdamOptions&>(group.options()).lr(1e-3);
+    auto [xt, x1, t] = draw();
+    auto loss = (G->forward(in(xt, t)).reshape({512, 1, 1}) - x1).pow(2).mean();
+    opt.zero_grad();
+    loss.backward();
+    opt.step();
+  }
+  return [G, in](const torch::Tensor& x, const torch::Tensor& t) mutable {
+    return Prediction{G->forward(in(x, t)).reshape(x.sizes()), {}, {}};
+  };
 }
 }  // namespace
 
@@ -97,24 +123,10 @@ TEST(FlowSampler, OracleReproducesTheTargetForAnyStepCount) {
 TEST(FlowSampler, TrainedOnGaussianToGaussianMatchesTheTargetMoments) {
   // x_0 ~ N(0, 1) -> x_1 ~ N(3, 0.5^2), independent coupling; G: a small MLP trained with Eq. 5.
   torch::manual_seed(0);
-  torch::nn::Sequential G(torch::nn::Linear(2, 64), torch::nn::SiLU(), torch::nn::Linear(64, 64), torch::nn::SiLU(),
-                          torch::nn::Linear(64, 1));
-  torch::optim::Adam opt(G->parameters(), 1e-2);
-  for (int step = 0; step < 4000; ++step) {
-    if (step == 2500)  // anneal: the regression target is noisy
-      for (auto& g : opt.param_groups()) static_cast<torch::optim::AdamOptions&>(g.options()).lr(1e-3);
+  Predictor predictor = trained_mlp(4000, 2500, [] {
     auto x0 = torch::randn({512, 1, 1}), x1 = 3 + 0.5 * torch::randn({512, 1, 1}), t = torch::rand({512});
-    auto xt = interpolate(x0, x1, t, kSigma);
-    auto pred = G->forward(torch::cat({xt.reshape({512, 1}), t.reshape({512, 1})}, 1)).reshape({512, 1, 1});
-    auto loss = (pred - x1).pow(2).mean();
-    opt.zero_grad();
-    loss.backward();
-    opt.step();
-  }
-  Predictor predictor = [&](const torch::Tensor& x, const torch::Tensor& t) {
-    auto in = torch::cat({x.reshape({x.size(0), 1}), t.reshape({x.size(0), 1})}, 1);
-    return Prediction{G->forward(in).reshape(x.sizes()), {}, {}};
-  };
+    return std::make_tuple(interpolate(x0, x1, t, kSigma), x1, t);
+  });
   auto out = sample_forward(predictor, torch::randn({4000, 1, 1}), 20, PredictionType::X1);
   EXPECT_NEAR(out.mean().item<double>(), 3.0, 0.06);
   // The same sampler with the exact posterior mean E[x_1 | x_t] (closed form for Gaussians) as G.
@@ -142,6 +154,93 @@ TEST(FlowSampler, TrainedOnGaussianToGaussianMatchesTheTargetMoments) {
   EXPECT_NEAR(intercept, 3.0, 0.001);  // and keep the mean
   // The trained network matches the same sampler bias, within what 4000 training steps reach.
   EXPECT_NEAR(out.std().item<double>() / 0.465, 1.0, 0.1);
+}
+
+TEST(BridgePath, EndpointsAreExactAndTheNoiseIsGammaSqrtTOneMinusT) {
+  auto x0 = rand64({3, 5, 4}), x1 = rand64({3, 5, 4}), z = rand64({3, 5, 4});
+  auto t = torch::tensor({0.0, 0.25, 1.0}, torch::kFloat64);
+  EXPECT_EQ(max_abs_diff(bridge_interpolate(x0, x1, t, kSigma, 0, z), interpolate(x0, x1, t, kSigma)), 0);
+  auto xt = bridge_interpolate(x0, x1, t, kSigma, 1.5, z);
+  EXPECT_LT(max_abs_diff(xt[0], x0[0]), 1e-15);                   // t = 0: the actor, exact
+  EXPECT_LT(max_abs_diff(xt[2], x1[2] + kSigma * x0[2]), 1e-15);  // t = 1: the reactor (+ sigma_min x_0)
+  EXPECT_LT(max_abs_diff(xt[1], 0.25 * x1[1] + (1 - (1 - kSigma) * 0.25) * x0[1] + 1.5 * std::sqrt(0.1875) * z[1]),
+            1e-14);
+}
+
+TEST(BridgePath, EachPosteriorStepKeepsTheMarginalVarianceGammaSquaredTOneMinusT) {
+  // A state at t with variance g^2 t (1 - t) around the path, carried by Eq. 12 with Eq. 11's x0_hat
+  // (scale (1 - t') / (1 - t)), plus the step's own noise, has variance g^2 t' (1 - t') at t'.
+  const double g = 0.8;
+  for (auto [t, t2] : std::vector<std::pair<double, double>>{{0.0, 0.2}, {0.2, 0.4}, {0.6, 0.8}, {0.3, 0.9}}) {
+    const double carried = g * g * t * (1 - t) * std::pow((1 - t2) / (1 - t), 2),
+                 own = bridge_step_std(g, 1 - t, 1 - t2);
+    EXPECT_NEAR(carried + own * own, g * g * t2 * (1 - t2), 1e-12) << t << " " << t2;
+  }
+  EXPECT_EQ(bridge_step_std(g, 0.2, 0.0), 0);  // the step onto the generated endpoint adds nothing
+  EXPECT_EQ(bridge_step_std(0, 0.6, 0.4), 0);  // no bridge: the paper's path
+  EXPECT_NEAR(bridge_step_std(g, 0.6, 0.4), g * std::sqrt(0.2 * 0.4 / 0.6), 1e-15);
+}
+
+TEST(BridgePath, TheSamplerWandersOnTheWayAndEndsOnTheEndpointBothWays) {
+  auto x0 = rand64({3, 7, 5}), x1 = rand64({3, 7, 5});
+  Predictor oracle = [&](const torch::Tensor&, const torch::Tensor&) { return Prediction{x1, x0, {}}; };
+  for (auto direction : {Direction::Forward, Direction::Reverse}) {
+    SamplerOptions o = options(5, PredictionType::X1, direction);
+    o.bridge = 0.8;
+    double wandered = 0;
+    o.hook = [&](StepState& s) {  // the state at each inner time is off the straight path
+      if (s.step > 0)
+        wandered = std::max(wandered, max_abs_diff(s.x_t, interpolate(x0, x1, torch::tensor(s.t), kSigma)));
+    };
+    const bool forward = direction == Direction::Forward;
+    auto out = sample(oracle, forward ? x0 : x1 + kSigma * x0, o);
+    EXPECT_GT(wandered, 0.1);
+    // Forward: x1 + sigma_min x0_hat, whose noise is sigma_min's share; reverse: x0 exactly.
+    EXPECT_LT(max_abs_diff(out, forward ? x1 + kSigma * x0 : x0), forward ? 1e-3 : 1e-12);
+  }
+}
+
+TEST(BridgePath, FromOneActorTheSamplerDrawsTheSpreadOfItsReactionsAndTrainingLearnsIt) {
+  // One actor x_0 = 0 and its reactions x_1 ~ N(3, 0.5^2). The straight path's sampler is a function
+  // of x_0: one reaction. The bridge's draws a spread: with the exact posterior mean
+  // E[x_1 | x_t] = 3 + k (x_t - 3 t), k = 0.25 / (0.25 t + g^2 (1 - t)), every step is affine in x
+  // plus Gaussian noise, so the output's mean and variance follow by a scalar recursion.
+  const double g = 1.0, sd = 0.5;
+  const int steps = 20;
+  auto k_of = [&](double t) { return sd * sd / (sd * sd * t + g * g * (1 - t)); };
+  Predictor exact = [&](const torch::Tensor& x, const torch::Tensor& t) {
+    const double tt = t[0].item<double>();
+    return Prediction{3 + k_of(tt) * (x - 3 * tt), {}, {}};
+  };
+  SamplerOptions o = options(steps, PredictionType::X1);
+  const auto start = torch::zeros({20000, 1, 1}, torch::kFloat64);
+  torch::manual_seed(3);
+  EXPECT_LT(sample(exact, start, o).std().item<double>(), 1e-12);  // no bridge: one reaction
+  o.bridge = g;
+  const auto out = sample(exact, start, o);
+  double mean = 0, var = 0;  // x ~ N(mean, var)
+  const auto grid = time_grid(steps);
+  for (int n = 0; n < steps; ++n) {
+    const double t = grid[n], t2 = grid[n + 1], a = 1 - (1 - kSigma) * t, a2 = 1 - (1 - kSigma) * t2, k = k_of(t);
+    // x1_hat = k x + 3 (1 - k t); x0_hat (Eq. 11) = (x - t x1_hat) / a; next = t2 x1_hat + a2 x0_hat
+    const double c = t2 * k + a2 * (1 - t * k) / a, d = 3 * (1 - k * t) * (t2 - a2 * t / a);
+    const double own = bridge_step_std(g, 1 - t, 1 - t2);
+    mean = c * mean + d;
+    var = c * c * var + own * own;
+  }
+  EXPECT_NEAR(out.mean().item<double>(), mean, 0.02);
+  EXPECT_NEAR(out.std().item<double>(), std::sqrt(var), 0.02);
+  EXPECT_GT(std::sqrt(var), 0.4);  // most of the reactions' spread of 0.5
+
+  // A small network trained on the bridge (Eq. 5 on bridge_interpolate) learns it.
+  torch::manual_seed(0);
+  Predictor trained = trained_mlp(3000, 2000, [&] {
+    auto x0 = torch::zeros({512, 1, 1}), x1 = 3 + sd * torch::randn({512, 1, 1}), t = torch::rand({512});
+    return std::make_tuple(bridge_interpolate(x0, x1, t, kSigma, g, torch::randn({512, 1, 1})), x1, t);
+  });
+  const auto learnt = sample(trained, torch::zeros({4000, 1, 1}), o);
+  EXPECT_NEAR(learnt.mean().item<double>(), 3.0, 0.06);
+  EXPECT_NEAR(learnt.std().item<double>() / std::sqrt(var), 1.0, 0.1);
 }
 
 TEST(FlowSampler, X0FromVelocityIsExactAtEveryTime) {

@@ -448,6 +448,34 @@ TEST(Stream, BetaIsSeededPerSession) {
   EXPECT_LT(motion_diff(torch::stack(batched_a), sa), 1e-4);  // batched rows: gemm instead of gemv
 }
 
+// A bridge model (config bridge_noise) draws the bridge's noise per session, beside beta's: seeded,
+// continued from frame to frame (reset restarts it), the same batched as alone; it varies the
+// reaction where the same weights without the bridge give one.
+TEST(Stream, TheBridgesNoiseIsSeededPerSessionBesideBetasAndBatchesAsAlone) {
+  auto run = tiny_run();
+  run.config.bridge_noise = 0.5;
+  run.config.bridge_correlation = 0.9;
+  auto engine = std::make_shared<StreamEngine>(run);
+  auto plain = std::make_shared<StreamEngine>(tiny_run());  // the same weights, the straight path
+  auto actor = moving_person(8, 11);
+  GenerateOptions g;
+  g.guidance.beta = 0.1;
+  g.guidance.beta_correlation = 0.9;
+  Reactor a(engine, with(g, 0, 7)), b(engine, with(g, 0, 7)), c(engine, with(g, 0, 8)), p(plain, with(g, 0, 7));
+  auto sa = streamed(a, actor), sb = streamed(b, actor), sc = streamed(c, actor), sp = streamed(p, actor);
+  EXPECT_TRUE(torch::isfinite(sa).all().item<bool>());
+  EXPECT_EQ(max_abs_diff(sa, sb), 0.0);
+  EXPECT_GT(motion_diff(sa, sc), 1e-4);
+  EXPECT_GT(motion_diff(sa, sp), 1e-4);
+  a.reset();
+  EXPECT_EQ(max_abs_diff(streamed(a, actor), sa), 0.0);
+  a.reset();
+  c.reset();
+  std::vector<torch::Tensor> batched;
+  for (int h = 0; h < 8; ++h) batched.push_back(Reactor::push_batch({&c, &a}, torch::stack({actor[h], actor[h]}))[1]);
+  EXPECT_LT(motion_diff(torch::stack(batched), sa), 1e-4);
+}
+
 TEST(Stream, RefusesWhatItCannotDoAndBadFramesLeaveTheSessionUnchanged) {
   auto engine = std::make_shared<StreamEngine>(tiny_run());
   GenerateOptions traditional;

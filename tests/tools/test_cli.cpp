@@ -4,8 +4,9 @@
 
 #include <cerrno>
 #include <chrono>
-#include <cstring>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -169,12 +170,31 @@ TEST(Cli, ExportNpzHoldsSmplxParameterArrays) {
 
 TEST(Cli, BenchPrintsEveryTableAndWritesItsNumbers) {
   TempDir dir;
-  auto r = run("--threads 1 bench --config tiny --quick --json " + (dir / "bench.json"));
+  // A stand-in for the PyTorch peer that writes down the threads it was given: its BLAS must get
+  // bench's one thread too (OpenBLAS's pool ignores torch.set_num_threads; docs/benchmarks.md).
+  const std::string peer = dir / "peer.py";
+  std::ofstream(peer) << "import json, os, sys\n"
+                         "seen = {k: os.environ.get(k) for k in ('OPENBLAS_NUM_THREADS', 'OMP_NUM_THREADS')}\n"
+                         "seen['argv'] = sys.argv[1:]\n"
+                         "open(sys.argv[0] + '.seen', 'w').write(json.dumps(seen))\n"
+                         "print(json.dumps({'torch': 'stand-in', 'params': 1}))\n";
+  const bool has_torch = std::system("python3 -c 'import torch' > /dev/null 2>&1") == 0 ||
+                         std::system("/usr/bin/python3 -c 'import torch' > /dev/null 2>&1") == 0;
+  auto r = run("--threads 1 bench --config tiny --quick --peer " + peer + " --json " + (dir / "bench.json"));
   ASSERT_EQ(r.code, 0) << r.output;
-  for (const char* line : {"ceilings: sgemm", "streaming, 1 session", "floor:", "16 sessions with push_batch",
-                           "offline sampling, batch 64 x 60", "generation by steps (Tab. 3)",
-                           "training step, batch 32 x 60", "peer: not run (no --peer)"})
+  for (const char* line :
+       {"ceilings: sgemm", "streaming, 1 session", "floor:", "16 sessions with push_batch",
+        "offline sampling, batch 64 x 60", "generation by steps (Tab. 3)", "training step, batch 32 x 60"})
     EXPECT_NE(r.output.find(line), std::string::npos) << line << "\n" << r.output;
+  if (has_torch) {
+    EXPECT_NE(r.output.find("peer (" + peer + ", torch stand-in"), std::string::npos) << r.output;
+    auto seen = nlohmann::json::parse(read_file_bytes(peer + ".seen"));
+    EXPECT_EQ(seen["OPENBLAS_NUM_THREADS"], "1");
+    EXPECT_EQ(seen["OMP_NUM_THREADS"], "1");
+    EXPECT_EQ(seen["argv"], nlohmann::json::parse(R"(["--threads", "1", "--quick"])"));
+  } else {
+    EXPECT_NE(r.output.find("peer: not run"), std::string::npos) << r.output;
+  }
   auto j = nlohmann::json::parse(read_file_bytes(dir / "bench.json"));
   for (const char* key : {"sgemm_gflops", "copy_gbs", "train_step_s"}) EXPECT_GT(j[key].get<double>(), 0) << key;
   for (const char* engine : {"ops fp32", "fused fp32", "fused int8"}) {
@@ -890,8 +910,8 @@ TEST(Cli, RecognizerTrainsAndEvalPrintsThePaperTable) {
   ASSERT_EQ(j["rows"].size(), 4u);  // Real, the model, the two trivial baselines (a training set is given)
   EXPECT_EQ(j["rows"][2]["name"], "baseline: mirrored known person");
   EXPECT_EQ(j["rows"][3]["name"], "baseline: mean partner");
-  for (const char* metric :
-       {"fid", "fid_paired", "accuracy", "accuracy_alone", "diversity", "multimodality", "if", "iv", "skate"})
+  for (const char* metric : {"fid", "fid_paired", "accuracy", "accuracy_alone", "diversity", "multimodality",
+                             "if_percent", "iv_cm3", "skate_cm", "jitter_mm"})
     for (const char* part : {"mean", "ci95", "regennet_pm"})
       EXPECT_TRUE(j["rows"][1][metric][part].is_number()) << metric << " " << part;
   // Every row, Real's included, has the FID against the one reference and the bounds of the
@@ -1167,7 +1187,7 @@ TEST(Cli, RoleSwitchingDataClassifierSampleAndEval) {
                 " --train-data " + roles_train + " --guidance none --beta 0 --json " + (dir / "eb.json"));
   ASSERT_EQ(eb.code, 0) << eb.output;
   auto jb = nlohmann::json::parse(read_file_bytes(dir / "eb.json"));
-  for (const char* metric : {"fid", "accuracy", "diversity", "multimodality", "iv"})
+  for (const char* metric : {"fid", "accuracy", "diversity", "multimodality", "iv_cm3"})
     EXPECT_EQ(jb["rows"][0][metric].get<double>(), j["rows"][0][metric].get<double>()) << metric;
   // Refusals: one line, exit 2.
   for (const std::string& bad :

@@ -789,14 +789,15 @@ TEST(DataParallelLoader, PerSampleDrawsDoNotDependOnTheBatch) {
 TEST(DataParallelLoader, ShareWeightedShardLossesSumToTheGlobalLoss) {
   // Eq. 5 + 6 for ARFlow and the baseline's loss, and ARFlow's joint terms (placement and velocity
   // of both heads): the masked means of two shards weighted by their frame shares are the mean
-  // over the whole batch, with the same per-sample t and noise.
+  // over the whole batch, with the same per-sample t and noise (the bridge's too).
   const auto data = uneven_dataset();
   struct Case {
     std::string method;
-    bool joint_terms;
+    bool joint_terms, bridge = false;
   };
-  for (const Case& c : {Case{"arflow", false}, Case{"regennet", false}, Case{"arflow", true}}) {
-    SCOPED_TRACE(c.method + (c.joint_terms ? " with the joint terms" : ""));
+  for (const Case& c :
+       {Case{"arflow", false}, Case{"regennet", false}, Case{"arflow", true}, Case{"arflow", false, true}}) {
+    SCOPED_TRACE(c.method + (c.joint_terms ? " with the joint terms" : "") + (c.bridge ? " on the bridge" : ""));
     Config config = config_preset("tiny");
     config.model.dropout = 0;
     config.method = c.method;
@@ -806,6 +807,8 @@ TEST(DataParallelLoader, ShareWeightedShardLossesSumToTheGlobalLoss) {
     config.train.lambda_acc = c.joint_terms ? 100 : 0;
     config.train.lambda_plant = c.joint_terms ? 10 : 0;
     config.train.x0_joint_terms = c.joint_terms;
+    config.bridge_noise = c.bridge ? 1 : 0;
+    config.bridge_correlation = c.bridge ? 0.9 : 0;
     const FeatureStats stats{torch::zeros({kFeatureDim}), torch::ones({kFeatureDim})};
     auto m = c.method == "arflow" ? make_arflow_method(config, Skeleton::default_adult())
                                   : make_regennet_method(config, Skeleton::default_adult());
@@ -817,6 +820,15 @@ TEST(DataParallelLoader, ShareWeightedShardLossesSumToTheGlobalLoss) {
     const double summed = m->loss(*net, first, stats).total.item<double>() * first.frame_share +
                           m->loss(*net, second, stats).total.item<double>() * second.frame_share;
     EXPECT_NEAR(summed, global, 1e-5 * global);
+    if (c.bridge) {  // the bridge's noise reaches the network's input: the same batch scores otherwise
+      Config straight = config;
+      straight.bridge_noise = 0;
+      const double plain =
+          make_arflow_method(straight, Skeleton::default_adult())->loss(*net, whole, stats).total.item<double>();
+      EXPECT_GT(std::abs(plain - global), 1e-3 * plain);
+      EXPECT_EQ(m->loss(*net, whole, stats).total.item<double>(), global);  // drawn per sample: the same again
+      continue;
+    }
     if (c.joint_terms) {  // all four are there: the x0 head's are what reverse generation reads
       std::set<std::string> names;
       for (const auto& part : terms.parts) names.insert(part.first);

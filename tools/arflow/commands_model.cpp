@@ -48,7 +48,7 @@ struct TrainFlags {
   int64_t lr_decay_from = -2;
   double lr_final = -1;
   double lr = 0, lambda_inter = -1, lambda_place = -1, lambda_vel = -1, lambda_acc = -1, lambda_plant = -1,
-         motion_terms_from = -1;
+         motion_terms_from = -1, bridge_noise = -1, bridge_correlation = -1;
   std::string x0_joint_terms, vel_joints, frame_owner_token, init_from;
   uint64_t seed = 0;
   bool resume = false, skip_nonfinite = false, skip_bad = false, no_x0_head = false;
@@ -92,6 +92,8 @@ Config train_config(const TrainFlags& f) {
   if (f.lambda_acc >= 0) c.train.lambda_acc = f.lambda_acc;
   if (f.lambda_plant >= 0) c.train.lambda_plant = f.lambda_plant;
   if (f.motion_terms_from >= 0) c.train.motion_terms_from = f.motion_terms_from;
+  if (f.bridge_noise >= 0) c.bridge_noise = f.bridge_noise;
+  if (f.bridge_correlation >= 0) c.bridge_correlation = f.bridge_correlation;
   if (!f.x0_joint_terms.empty()) c.train.x0_joint_terms = f.x0_joint_terms == "on";
   if (!f.vel_joints.empty()) c.train.vel_joints = f.vel_joints;
   if (f.no_x0_head) c.model.x0_head = false;
@@ -134,7 +136,8 @@ void run_train(const TrainFlags& f) {
               << (baseline                   ? "diffusion, x0"
                   : o.config.model.predict_v ? "v"
                                              : "x1")
-              << "-prediction) on " << f.data << " for " << o.config.train.steps << " steps -> " << f.out << "\n";
+              << "-prediction" << (o.config.bridge_noise > 0 ? ", bridge path" : "") << ") on " << f.data << " for "
+              << o.config.train.steps << " steps -> " << f.out << "\n";
   if (train(o) && root) std::cerr << "arflow: wrote " << f.out << "/model.pt, log.jsonl, loss.html\n";
 }
 
@@ -290,6 +293,16 @@ void register_train(CLI::App& app, Commands& commands) {
                   "this (1 - t for the x0 head's): near t = 0 the predicted reactor is a mean over the reactions "
                   "the actor allows (docs/model.md; 0 = every sample). Not given (shown as -1): the config's")
       ->check(CLI::Range(-1.0, 1.0));
+  sub->add_option("--bridge-noise", f->bridge_noise,
+                  "ours, not the paper's: the flow from actor to reactor carries a Brownian bridge's noise, "
+                  "GAMMA sqrt(t (1 - t)) in normalised feature units, in training and in sampling alike, so that the "
+                  "network learns a spread of reactions per actor (docs/model.md, 'The bridge path'; 0 = the paper's "
+                  "straight path, x1-prediction only). Not given (shown as -1): the config's (0)")
+      ->check(CLI::Range(-1.0, 10.0));
+  sub->add_option("--bridge-correlation", f->bridge_correlation,
+                  "ours: the correlation of --bridge-noise's noise from one frame to the next, in [0, 1), so that "
+                  "the spread varies the reaction and does not shake it. Not given (shown as -1): the config's (0)")
+      ->check(CLI::Range(-1.0, 0.999));
   sub->add_option("--init-from", f->init_from,
                   "fine-tune: start this fresh run from the sampling weights (the EMA's) and normalisation "
                   "statistics of run folder DIR, which must have this run's architecture; the steps count from 0 "

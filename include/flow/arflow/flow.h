@@ -15,6 +15,18 @@ torch::Tensor expand_time(const torch::Tensor& t, const torch::Tensor& like);
 
 // Eq. 4 / 18: x_t = t x_1 + (1 - (1 - sigma_min) t) x_0
 torch::Tensor interpolate(const torch::Tensor& x_0, const torch::Tensor& x_1, const torch::Tensor& t, double sigma_min);
+// The bridge path (ours, issue #49 item 2; not the paper's): Eq. 4 plus a Brownian bridge's
+// noise, x_t = Eq. 4 + gamma sqrt(t (1 - t)) z with z [B,T,D] standard normal (correlated along
+// time as the run asks). Both endpoints stay exact (the actor at t = 0, the reactor at t = 1), so
+// the same network runs both ways; training sees the spread that sampling's bridge_step_std adds.
+// gamma = 0: Eq. 4.
+torch::Tensor bridge_interpolate(const torch::Tensor& x_0, const torch::Tensor& x_1, const torch::Tensor& t,
+                                 double sigma_min, double gamma, const torch::Tensor& z);
+// The bridge's posterior step (ours): from remaining flow time r to the generated endpoint (1 - t
+// forward, t reverse) to r_next < r, the state given x_t and the endpoint is Gaussian with the mean
+// of Eq. 9 (the reprojection of Eq. 12 with Eq. 11's x0_hat) and this standard deviation:
+// gamma sqrt((r - r_next) r_next / r). Adding it keeps every step's marginal at gamma^2 t (1 - t).
+double bridge_step_std(double gamma, double r, double r_next);
 // Eq. 19: the conditional velocity u = x_1 - (1 - sigma_min) x_0 (the v-prediction target)
 torch::Tensor target_velocity(const torch::Tensor& x_0, const torch::Tensor& x_1, double sigma_min);
 // Eq. 7 / 21: v = (x1_hat - (1 - sigma_min) x_t) / (1 - (1 - sigma_min) t)

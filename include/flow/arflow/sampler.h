@@ -42,6 +42,13 @@ struct SamplerOptions {
   // Forward x1-prediction: x0_hat from Eq. 11 (the paper's, default) or from G's x0 head.
   bool x0_from_head = false;
   StepHook hook;  // optional
+  // The bridge path (ours, flow.h bridge_interpolate: the run's bridge_noise and bridge_correlation):
+  // each step adds bridge_step_std times standard normals correlated along time; 0: the paper's
+  // straight path. The noise: a CPU float tensor shaped like its argument, already correlated
+  // (the streaming engine's per-session draw); unset, torch's global generator through
+  // correlate_in_time.
+  double bridge = 0, bridge_correlation = 0;
+  std::function<torch::Tensor(const torch::Tensor& like)> bridge_noise;
 };
 
 // The two endpoints implied by G's prediction at (x_t, t), [B,T,D] each:
@@ -56,8 +63,13 @@ std::pair<double, double> step_times(int n, const SamplerOptions& o);
 
 // One step from G's prediction p at s.x_t, s (step, t, t_next, x_t, x_start) filled by the caller:
 // sets s.x1_hat and s.x0_hat, runs the hook (with gradients enabled) and returns the next state
-// [B,T,D] (the hook's x_next, or Eq. 12). The offline sampler and the streaming engine share it.
+// [B,T,D] (the hook's x_next, or Eq. 12), plus the bridge's posterior noise where the run has a
+// bridge. The offline sampler and the streaming engine share it.
 torch::Tensor advance(const Prediction& p, StepState& s, const SamplerOptions& o);
+
+// The bridge's share of a step (bridge_step_std x correlated standard normals) shaped like `like`
+// [B,T,D], zeros where the run has no bridge or the step ends on the generated endpoint.
+torch::Tensor bridge_noise(const torch::Tensor& like, const StepState& s, const SamplerOptions& o);
 
 // Generation from the known endpoint x_start: [B,T,D] (x_0 forward, x_1 reverse) with N Euler
 // steps in reprojection form (Eq. 12, which equals Eq. 9 for x1- and Eq. 8 for v-prediction).

@@ -75,6 +75,11 @@ struct Config {
   ModelConfig model;
   TrainConfig train;
   double sigma_min = 1e-4;
+  // The bridge path (ours, issue #49 item 2; flow.h bridge_interpolate): the flow from the actor
+  // to the reactor carries gamma sqrt(t (1 - t)) of noise in normalised feature units, correlated
+  // from frame to frame by bridge_correlation, in training and in sampling alike, so that the
+  // network learns a spread of reactions per actor. 0: the paper's straight path (Eq. 4).
+  double bridge_noise = 0, bridge_correlation = 0;
   bool normalise = true;  // per-feature mean/std from the training split, stored in the checkpoint
 };
 

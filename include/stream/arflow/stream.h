@@ -113,9 +113,10 @@ class Reactor {
   // (crossfaded where fading) and each session's state at each step [S,N,336], the token its
   // caches now hold. Each step is one pass of G over every row: each session's frame against its
   // current context, and where a next context is warm, the frame (its own trajectory in a fade;
-  // else the current context's state) and any pending held frames against that one. beta's noise:
-  // each session draws its own rows once per step, continuing its beta_noise_ (correlate_in_time);
-  // the draws [S,1,336] per step are appended to `drawn`; a fade's second trajectory sees the same.
+  // else the current context's state) and any pending held frames against that one. beta's and the
+  // bridge's noise: each session draws its own rows at every draw, continuing its noise_
+  // (correlate_in_time); the draws [S,1,336] are appended to `drawn` in the order made; a fade's
+  // second trajectory sees the same.
   static std::pair<torch::Tensor, torch::Tensor> run_steps(const std::vector<Reactor*>& sessions,
                                                            const torch::Tensor& x_start,
                                                            std::vector<torch::Tensor>& drawn);
@@ -130,9 +131,9 @@ class Reactor {
   std::vector<std::vector<KVCache>> incoming_;  // [step][layer] the next context once warm, else empty
   std::deque<torch::Tensor> tokens_;            // per held frame: its state at every step [N,336]
   at::Generator generator_;
-  std::vector<torch::Tensor> beta_noise_;  // [step] the last frame's noise of beta [1,1,336] (beta_correlation)
-  torch::Tensor smoothed_;                 // [1,336] the last output frame's features (smoothing), or undefined
-  FootLockState foot_lock_;                // the foot lock's (foot_lock.h), empty before the first frame
+  std::vector<torch::Tensor> noise_;  // the last frame's draws of beta and the bridge [1,1,336], in draw order
+  torch::Tensor smoothed_;            // [1,336] the last output frame's features (smoothing), or undefined
+  FootLockState foot_lock_;           // the foot lock's (foot_lock.h), empty before the first frame
 };
 
 // The frame formats of `arflow stream`. A JSON frame is 56x3 numbers, nested [[x,y,z],...] or flat
