@@ -85,7 +85,7 @@ function(arflow_reuse_pch target)
 endfunction()
 
 arflow_layer(common "" src/common/errors.cpp src/common/files.cpp src/common/progress.cpp src/common/allocator.cpp
-             src/common/json_file.cpp)
+             src/common/json_file.cpp src/common/log.cpp)
 target_include_directories(arflow_common PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>)
 target_link_libraries(arflow_common PUBLIC ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json)
 target_precompile_headers(arflow_common PRIVATE <torch/torch.h>)

@@ -27,6 +27,7 @@ pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
 set(SANITIZE -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 add_library(arflow_readers STATIC
   ${ROOT}/src/common/errors.cpp ${ROOT}/src/common/files.cpp ${ROOT}/src/common/json_file.cpp
+  ${ROOT}/src/common/log.cpp
   ${ROOT}/src/motion/rotation.cpp ${ROOT}/src/motion/skeleton.cpp ${ROOT}/src/motion/pair_layout.cpp
   ${ROOT}/src/data/npy.cpp ${ROOT}/src/data/npz.cpp ${ROOT}/src/data/dataset.cpp ${ROOT}/src/io/bvh.cpp ${ROOT}/src/io/retarget.cpp
   ${ROOT}/src/run/config.cpp ${ROOT}/src/run/checkpoint.cpp ${ROOT}/src/model/decoder.cpp

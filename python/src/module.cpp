@@ -21,6 +21,7 @@
 #include "arflow/errors.h"
 #include "arflow/evaluate.h"
 #include "arflow/generate.h"
+#include "arflow/log.h"
 #include "arflow/motion_file.h"
 #include "arflow/npz.h"
 #include "arflow/physics.h"
@@ -393,6 +394,25 @@ PYBIND11_MODULE(_arflow, m) {
       PyErr_SetNone(PyExc_KeyboardInterrupt);
     }
   });
+
+  // The library's warnings become Python warnings (UserWarning) and its notes records of the
+  // logger "arflow" (log.h), from whichever thread logs; after the interpreter is gone, stderr.
+  set_log_sink([](LogLevel level, const std::string& message) {
+    if (!Py_IsInitialized()) {
+      std::fprintf(stderr, "arflow: %s%s\n", level == LogLevel::Warning ? "warning: " : "", message.c_str());
+      return;
+    }
+    py::gil_scoped_acquire gil;
+    try {
+      if (level == LogLevel::Warning)
+        py::module_::import("warnings").attr("warn")(message, py::handle(PyExc_UserWarning), 2);
+      else
+        py::module_::import("logging").attr("getLogger")("arflow").attr("info")(message);
+    } catch (py::error_already_set& e) {  // a warnings filter set to "error": it cannot be raised from here
+      e.discard_as_unraisable("arflow's log sink");
+    }
+  });
+  py::module_::import("atexit").attr("register")(py::cpp_function([] { set_log_sink(nullptr); }));
 
   py::class_<SamplingRequest>(m, "SamplingRequest").def(py::init(&sampling_request), SAMPLING_ARGS);
   m.def("default_sampling", &default_sampling);

@@ -1,11 +1,14 @@
 #include "progress.h"
 
+#include <atomic>
 #include <cstdio>
 #include <unistd.h>
 
 namespace arflow {
 
 namespace {
+std::atomic<bool> open_bar_line{false};  // a terminal bar was drawn without a newline after it
+
 std::string format_seconds(double s) {
   char buf[32];
   if (s < 60)
@@ -26,8 +29,10 @@ Progress::Progress(std::string label, int64_t total, int64_t plain_every)
       start_(std::chrono::steady_clock::now()),
       last_draw_(start_) {}
 
+bool take_open_bar_line() { return open_bar_line.exchange(false); }
+
 Progress::~Progress() {
-  if (!finished_ && tty_ && done_ > 0) std::fputc('\n', stderr);
+  if (!finished_ && tty_ && done_ > 0 && take_open_bar_line()) std::fputc('\n', stderr);
 }
 
 void Progress::update(int64_t done, const std::string& status) {
@@ -68,10 +73,13 @@ void Progress::draw(const std::string& status, bool final_line) {
   }
   line += tail;
   if (!status.empty()) line += "  " + status;
-  if (tty_)
-    std::fprintf(stderr, "\r\033[K%s%s", line.c_str(), final_line && finished_ ? "\n" : "");
-  else
+  if (tty_) {
+    const bool ends_line = final_line && finished_;
+    std::fprintf(stderr, "\r\033[K%s%s", line.c_str(), ends_line ? "\n" : "");
+    open_bar_line = !ends_line;
+  } else {
     std::fprintf(stderr, "%s\n", line.c_str());
+  }
   std::fflush(stderr);
 }
 

@@ -7,6 +7,10 @@
 
 namespace arflow {
 
+// True once per terminal bar left mid-line (drawn with no newline since): the caller is about to
+// write a line of its own to stderr and should start it with one (the default log sink does).
+bool take_open_bar_line();
+
 class Progress {
  public:
   Progress(std::string label, int64_t total, int64_t plain_every = 0);

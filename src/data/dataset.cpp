@@ -1,3 +1,4 @@
+#include "arflow/log.h"
 #include "arflow/dataset.h"
 
 #include <sys/wait.h>
@@ -249,7 +250,7 @@ void warn_skipping_once(const std::string& what) {
   static std::mutex mutex;
   static std::set<std::string> warned;
   std::lock_guard<std::mutex> lock(mutex);
-  if (warned.insert(what).second) std::cerr << "arflow: warning: skipping " << what << "\n";
+  if (warned.insert(what).second) log_warning("skipping " + what);
 }
 
 // The file's sequences, or without `with_motion` only their headers and attributes (the metadata).

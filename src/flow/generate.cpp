@@ -1,3 +1,4 @@
+#include "arflow/log.h"
 #include "arflow/generate.h"
 
 #include <filesystem>
@@ -323,29 +324,31 @@ torch::Tensor generate_partner(const PartnerModel& model, const torch::Tensor& p
   static bool warned_length = false, warned_origin = false, warned_head = false, warned_forward = false;
   if (T > c.train.clip_frames && !warned_length) {
     warned_length = true;
-    std::cerr << "arflow: warning: the motion has " << T << " frames; the model was trained on clips of "
-              << c.train.clip_frames << " frames, so frames past " << c.train.clip_frames
-              << " use positions it never saw in training\n";
+    log_warning("the motion has " + std::to_string(T) + " frames; the model was trained on clips of " +
+                std::to_string(c.train.clip_frames) + " frames, so frames past " + std::to_string(c.train.clip_frames) +
+                " use positions it never saw in training");
   }
   if (options.reverse && c.train.origin == "actor" && !warned_origin) {
     warned_origin = true;
-    std::cerr << "arflow: warning: this model was trained with clips placed at the actor's start (train.origin "
-                 "\"actor\"); reverse generation places the clip at the given reactor's start, which it never saw: "
-                 "train with --origin either for reverse generation\n";
+    log_warning(
+        "this model was trained with clips placed at the actor's start (train.origin \"actor\"); reverse "
+        "generation places the clip at the given reactor's start, which it never saw: train with "
+        "train.origin \"either\" for reverse generation");
   }
   const bool joint_terms = c.train.lambda_place > 0 || c.train.lambda_vel > 0;
   if (options.reverse && !c.model.predict_v && joint_terms && !c.train.x0_joint_terms && !warned_head) {
     warned_head = true;
-    std::cerr
-        << "arflow: warning: reverse generation reads this model's x0 head, which was trained without the "
-           "placement term (train.x0_joint_terms false): its actors stand worse than its reactors; "
-           "--x0-joint-terms on trains that head with the term, at a cost to forward sampling (docs/results.md)\n";
+    log_warning(
+        "reverse generation reads this model's x0 head, which was trained without the placement term "
+        "(train.x0_joint_terms false): its actors stand worse than its reactors; train.x0_joint_terms true trains "
+        "that head with the term, at a cost to forward sampling (docs/results.md)");
   }
   if (!options.reverse && c.train.origin == "either" && c.train.x0_joint_terms && !warned_forward) {
     warned_forward = true;
-    std::cerr << "arflow: warning: this origin-either model was trained with --x0-joint-terms on, which makes its "
-                 "forward sampler drift away from the reactor's place with every Euler step (docs/results.md, "
-                 "\"The frame owner\"); for forward generation train with --x0-joint-terms off\n";
+    log_warning(
+        "this origin-either model was trained with train.x0_joint_terms true, which makes its forward sampler "
+        "drift away from the reactor's place with every Euler step (docs/results.md, \"The frame owner\"); for "
+        "forward generation train with x0_joint_terms false");
   }
   torch::Tensor labels;
   if (c.model.num_classes > 0) labels = torch::full({count}, label, torch::kLong);

@@ -38,7 +38,7 @@ torch::Tensor advance(const Prediction& p, StepState& s, const SamplerOptions& o
   }
   auto next = s.x_next.defined() ? s.x_next.detach()
                                  : reproject(s.x1_hat.detach(), s.x0_hat.detach(), s.t_next, o.sigma_min);  // Eq. 12
-  return next + bridge_noise(next, s, o);
+  return o.bridge > 0 ? next + bridge_noise(next, s, o) : next;  // the paper's path: nothing to add
 }
 
 torch::Tensor bridge_noise(const torch::Tensor& like, const StepState& s, const SamplerOptions& o) {

@@ -1,3 +1,4 @@
+#include "arflow/log.h"
 #include "arflow/motion_file.h"
 
 #include <iostream>
@@ -13,7 +14,7 @@ namespace arflow {
 CheckedMotion read_motion_file(const std::string& path, const Skeleton& skeleton) {
   if (!ends_with(path, ".bvh")) return check_motion(read_npy(path), path);
   auto motion = read_bvh(path, skeleton);
-  for (const auto& w : motion.warnings) std::cerr << "arflow: warning: " << w << "\n";
+  for (const auto& w : motion.warnings) log_warning(w);
   return {motion.person, MotionKind::Person, 1.0 / motion.frame_time_s, motion.detected};
 }
 

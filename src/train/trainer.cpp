@@ -10,6 +10,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "arflow/log.h"
 #include "arflow/checkpoint.h"
 #include "arflow/distributed.h"
 #include "arflow/errors.h"
@@ -113,8 +114,8 @@ void prepare_run_folder(const TrainOptions& o) {
   if (ec) fail(o.out, "cannot create the run folder (" + ec.message() + ")");
   const std::string model_path = o.out + "/model.pt";
   if (const int stale = remove_stale_temporaries(o.out))  // a killed run's half-written checkpoint
-    std::cerr << "arflow: removed " << stale << " temporary file" << (stale > 1 ? "s" : "") << " a killed run left in "
-              << o.out << "\n";
+    log_info("removed " + std::to_string(stale) + " temporary file" + (stale > 1 ? "s" : "") +
+             " a killed run left in " + o.out);
   if (o.resume && !o.init_from.empty())
     fail_field("init_from",
                "a resumed run goes on from its own checkpoint: resume it or start from another run, not both");
@@ -170,8 +171,7 @@ struct Run {
   [[noreturn]] void stop_interrupted() const {  // Ctrl-C: keep the work done so far, then stop
     save();
     if (root)
-      std::cerr << "\narflow: interrupted at step " << step << "; saved " << model_path()
-                << " (continue with --resume)\n";
+      log_info("interrupted at step " + std::to_string(step) + "; saved " + model_path() + " (continue with --resume)");
     throw Interrupted();
   }
 };
@@ -197,8 +197,8 @@ FeatureStats load_initial_weights(Run& r) {
   if (info.loaded.size() == 2) copy_parameters(*ema, *r.net);
   write_file_atomic(r.o.out + "/init_from.json",
                     nlohmann::json{{"run", dir}, {"step", info.step}, {"weights", info.loaded.back()}}.dump(2) + "\n");
-  std::cerr << "arflow: starting from the " << info.loaded.back() << " weights of " << dir << " (step " << info.step
-            << ")\n";
+  log_info("starting from the " + info.loaded.back() + " weights of " + dir + " (step " + std::to_string(info.step) +
+           ")");
   return info.stats;
 }
 
@@ -293,7 +293,7 @@ StepOutcome train_step(Run& r, BatchLoader& loader, const FeatureStats& device_s
                         std::to_string(s.loss) +
                         "); the last checkpoint is kept. "
                         "Lower --lr or pass --skip-nonfinite");
-    if (r.root) std::cerr << "arflow: warning: skipping step " << r.step + 1 << " (non-finite loss or gradient)\n";
+    if (r.root) log_warning("skipping step " + std::to_string(r.step + 1) + " (non-finite loss or gradient)");
     r.optimizer->zero_grad();
     ++r.step;
     return s;
@@ -371,8 +371,8 @@ bool train_with(const TrainingMethod& method, const TrainOptions& o) {
   const int64_t total = config.train.steps;
   if (r.step >= total) {
     if (r.root)
-      std::cerr << "arflow: " << r.model_path() << " is already at step " << r.step << " of " << total
-                << ": nothing to do (raise --steps to train further)\n";
+      log_info(r.model_path() + " is already at step " + std::to_string(r.step) + " of " + std::to_string(total) +
+               ": nothing to do (raise --steps to train further)");
     return false;
   }
   if (r.comm) {
@@ -388,10 +388,10 @@ bool train_with(const TrainingMethod& method, const TrainOptions& o) {
   if (r.comm) {
     gradient_sum = std::make_unique<GradientSum>(r.net->parameters());
     if (r.root)
-      std::cerr << "arflow: data parallel over " << r.comm->world_size() << " processes (" << r.comm->backend()
-                << "): global batch " << lo.batch_size << " = " << r.comm->world_size() << " x "
-                << lo.batch_size / r.comm->world_size() << ", gradients summed in " << gradient_sum->buckets()
-                << " bucket(s)\n";
+      log_info("data parallel over " + std::to_string(r.comm->world_size()) + " processes (" + r.comm->backend() +
+               "): global batch " + std::to_string(lo.batch_size) + " = " + std::to_string(r.comm->world_size()) +
+               " x " + std::to_string(lo.batch_size / r.comm->world_size()) + ", gradients summed in " +
+               std::to_string(gradient_sum->buckets()) + " bucket(s)");
   }
   const std::vector<torch::Tensor> buffers = r.net->buffers();  // BatchNorm statistics: rank 0's, as DDP's
   std::ofstream log;

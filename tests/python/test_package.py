@@ -8,6 +8,7 @@ import json
 import os
 import signal
 import subprocess
+import sys
 import threading
 import time
 
@@ -361,3 +362,21 @@ def test_ctrl_c_interrupts_a_long_call_and_python_gets_ctrl_c_back(model, data):
         os.kill(os.getpid(), signal.SIGINT)
         time.sleep(5)
     assert arflow.evaluate(model, data / "synth_test.h5", train_h5=data / "synth_train.h5", samples=2)["rows"]
+
+
+def test_the_librarys_warnings_are_python_warnings(actor, tmp_path):
+    """The library does not print (log.h): its warnings reach Python's `warnings`, its notes the
+    logger "arflow". A fresh process, since each warning is given once per process."""
+    np.save(tmp_path / "longer.npy", np.concatenate([actor, actor]))  # 80 frames; the model's clips are 60
+    script = (
+        "import logging, sys, warnings, numpy as np, arflow\n"
+        "model = arflow.load(sys.argv[1])\n"
+        "with warnings.catch_warnings(record=True) as seen:\n"
+        "    warnings.simplefilter('always')\n"
+        "    model.sample(np.load(sys.argv[2]), seed=1)\n"
+        "print('|'.join(f'{w.category.__name__}: {w.message}' for w in seen))\n")
+    r = subprocess.run([sys.executable, "-c", script, SHIPPED, str(tmp_path / "longer.npy")],
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert "UserWarning: the motion has 80 frames; the model was trained on clips of 60" in r.stdout, r.stdout
+    assert "arflow: warning" not in r.stderr, r.stderr  # not printed besides

@@ -1,5 +1,6 @@
 """The scripts that guard docs/ and make bench: scripts/bench_guard.py and scripts/tables.py."""
 import json
+import re
 import os
 import subprocess
 import sys
@@ -72,3 +73,27 @@ def test_a_stale_table_is_found(tmp_path):
     assert stale.returncode == 1 and "docs/x.md: table 'heldout-reads'" in stale.stderr
     assert subprocess.run([sys.executable, tables, "--root", str(tmp_path), "--write"]).returncode == 0
     assert subprocess.run(check, capture_output=True).returncode == 0 and "2026-12-25" in doc.read_text()
+
+
+# Where the library may write to stdout or stderr itself (issue #54, item 3): the default log sink,
+# the progress bar and the server's access log. Everything else goes through log.h.
+PRINTING_ALLOWED = {"src/common/log.cpp", "src/common/progress.cpp", "src/serve/server.cpp"}
+PRINTS = re.compile(r"std::(cerr|cout|clog)\s*<<|(?<![sn])printf\s*\(|\bfprintf\s*\(|\bf?puts\s*\(|\bputchar\s*\(")
+
+
+def test_the_library_does_not_print():
+    found = []
+    for folder, _, files in os.walk(os.path.join(SOURCE, "src")):
+        for name in files:
+            path = os.path.join(folder, name)
+            relative = os.path.relpath(path, SOURCE)
+            if not name.endswith((".cpp", ".h")) or relative in PRINTING_ALLOWED:
+                continue
+            with open(path, encoding="utf-8") as f:
+                found += [f"{relative}:{n}: {line.strip()}" for n, line in enumerate(f, 1) if PRINTS.search(line)]
+    assert not found, "the library prints (use log_info / log_warning, arflow/log.h):\n" + "\n".join(found)
+
+
+def test_the_print_check_sees_a_print():
+    assert PRINTS.search('  std::cerr << "x";') and PRINTS.search('std::printf("%d", 1);')
+    assert PRINTS.search('fprintf(stderr, "x")') and not PRINTS.search('std::snprintf(buf, 8, "%d", 1);')

@@ -1393,8 +1393,9 @@ TEST(Cli, JointTermFlagsReachTheConfigAndTheLogAndReverseWarnsWithoutThem) {
     EXPECT_EQ(r.code, 0) << r.output;
     return r.output;
   };
-  EXPECT_NE(sample("without", " --reverse").find("--x0-joint-terms on"), std::string::npos);
-  EXPECT_EQ(sample("with", " --reverse").find("--x0-joint-terms on"), std::string::npos);
-  EXPECT_NE(sample("with", "").find("for forward generation train with --x0-joint-terms off"), std::string::npos);
-  EXPECT_EQ(sample("without", "").find("--x0-joint-terms"), std::string::npos);
+  // The library names the config's fields, not the flags (docs/architecture.md).
+  EXPECT_NE(sample("without", " --reverse").find("x0_joint_terms true trains that head"), std::string::npos);
+  EXPECT_EQ(sample("with", " --reverse").find("x0_joint_terms true trains that head"), std::string::npos);
+  EXPECT_NE(sample("with", "").find("for forward generation train with x0_joint_terms false"), std::string::npos);
+  EXPECT_EQ(sample("without", "").find("x0_joint_terms"), std::string::npos);
 }
