@@ -27,7 +27,7 @@ pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
 set(SANITIZE -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 add_library(arflow_readers STATIC
   ${ROOT}/src/common/errors.cpp ${ROOT}/src/common/files.cpp ${ROOT}/src/common/json_file.cpp
-  ${ROOT}/src/common/log.cpp
+  ${ROOT}/src/common/log.cpp ${ROOT}/src/common/progress.cpp
   ${ROOT}/src/motion/rotation.cpp ${ROOT}/src/motion/skeleton.cpp ${ROOT}/src/motion/pair_layout.cpp
   ${ROOT}/src/data/npy.cpp ${ROOT}/src/data/npz.cpp ${ROOT}/src/data/dataset.cpp ${ROOT}/src/io/bvh.cpp ${ROOT}/src/io/retarget.cpp
   ${ROOT}/src/run/config.cpp ${ROOT}/src/run/checkpoint.cpp ${ROOT}/src/model/decoder.cpp
@@ -46,7 +46,7 @@ target_precompile_headers(arflow_readers PRIVATE <torch/torch.h>)
 # The server harness runs the real service: the model, the streaming engine and the server over the readers.
 find_package(Boost 1.70 REQUIRED)
 add_library(arflow_service STATIC
-  ${ROOT}/src/common/progress.cpp ${ROOT}/src/common/allocator.cpp ${ROOT}/src/model/baseline.cpp
+  ${ROOT}/src/common/allocator.cpp ${ROOT}/src/model/baseline.cpp
   ${ROOT}/src/model/row_ops.cpp ${ROOT}/src/model/token_pass.cpp ${ROOT}/src/model/stgcn.cpp
   ${ROOT}/src/flow/generate.cpp ${ROOT}/src/flow/diffusion.cpp ${ROOT}/src/io/motion_file.cpp
   ${ROOT}/src/data/loader.cpp ${ROOT}/src/data/role_annotation.cpp
