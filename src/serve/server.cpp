@@ -669,17 +669,12 @@ void Server::run(bool stop_on_signals) {
   impl.batcher.stop();
 }
 
-namespace {
-volatile std::sig_atomic_t held_signal = 0;
-extern "C" void hold_signal(int signal_number) { held_signal = signal_number; }
-}  // namespace
+// The CLI's own handler (install_interrupt_handler, from main's first line) is the one that holds
+// them: a second handler installed here left a window (main's handler caught a SIGTERM sent before
+// run_serve replaced it, and nobody read its flag: the server then served on, CI 2026-12-25).
+void hold_stop_signals() { install_interrupt_handler(); }
 
-void hold_stop_signals() {
-  std::signal(SIGINT, hold_signal);
-  std::signal(SIGTERM, hold_signal);
-}
-
-bool stop_signal_held() { return held_signal != 0; }
+bool stop_signal_held() { return interrupted(); }
 
 void Server::stop() {
   asio::post(impl_->io, [impl = impl_.get()] { impl->begin_shutdown(); });

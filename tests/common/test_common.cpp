@@ -1,6 +1,7 @@
 // src/common: errors that name their field or file, and files written atomically.
 #include <dlfcn.h>
 
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 
@@ -77,4 +78,18 @@ TEST(Errors, AnOptionsErrorCarriesItsFieldAndAFilesErrorNone) {
     EXPECT_EQ(e.field(), "");
     EXPECT_EQ(std::string(e.what()), "a.npy: truncated");
   }
+}
+
+// A SIGTERM caught by the first install is still seen after a second one (arflow serve holds its
+// stop signals by installing again what main installed: the flag must survive, or a SIGTERM sent
+// between the two is lost and the server serves on).
+TEST(Interrupts, ASignalCaughtBeforeASecondInstallIsStillSeen) {
+  install_interrupt_handler();
+  std::raise(SIGTERM);
+  install_interrupt_handler();
+  EXPECT_TRUE(interrupted());
+  { InterruptScope clears; }  // the flag back to 0 for the tests after this one
+  EXPECT_FALSE(interrupted());
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
 }

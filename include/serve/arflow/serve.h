@@ -53,7 +53,9 @@ struct ServeOptions {
 StreamOptions session_options(const std::string& query, const StreamOptions& defaults);
 
 // SIGINT and SIGTERM from now on are held for Server::run(true), which then stops at once: a signal
-// sent while the model loads is not lost. stop_signal_held(): whether one has come.
+// sent while the model loads is not lost (a second one exits at once). The flag is
+// install_interrupt_handler's (arflow/errors.h): one a CLI installed earlier counts too.
+// stop_signal_held(): whether one has come.
 void hold_stop_signals();
 bool stop_signal_held();
 
