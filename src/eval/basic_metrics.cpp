@@ -1,5 +1,7 @@
 #include "arflow/metrics.h"
 
+#include <ATen/CPUGeneratorImpl.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -65,11 +67,19 @@ torch::Tensor reaction_descriptor(const torch::Tensor& joints) {
   return joints.select(1, 1).index_select(1, frames).index_select(2, body).reshape({joints.size(0), -1});
 }
 
-double diversity(const torch::Tensor& features, int64_t times) {
+namespace {
+// `count` row indices in [0, n), drawn with replacement from `generator`.
+torch::Tensor draw_rows(int64_t n, int64_t count, at::Generator& generator) {
+  return torch::randint(n, {count}, generator, torch::TensorOptions().dtype(torch::kLong));
+}
+}  // namespace
+
+double diversity(const torch::Tensor& features, int64_t times, uint64_t seed) {
   const int64_t n = features.size(0);
   if (n < 2) fail("diversity", "needs at least 2 rows");
   auto f = features.to(torch::kFloat64);
-  auto first = torch::randint(n, {times}, torch::kLong), second = torch::randint(n, {times}, torch::kLong);
+  auto generator = at::make_generator<at::CPUGeneratorImpl>(seed);
+  auto first = draw_rows(n, times, generator), second = draw_rows(n, times, generator);
   return (f.index_select(0, first) - f.index_select(0, second)).norm(2, -1).mean().item<double>();
 }
 
@@ -82,17 +92,18 @@ double per_actor_diversity(const torch::Tensor& features) {
   return (distances.sum({1, 2}) / double(K * (K - 1))).mean().item<double>();
 }
 
-double multimodality(const torch::Tensor& features, const torch::Tensor& labels_in, int64_t num_classes,
-                     int64_t times) {
+double multimodality(const torch::Tensor& features, const torch::Tensor& labels_in, int64_t num_classes, int64_t times,
+                     uint64_t seed) {
   if (features.size(0) != labels_in.size(0) || num_classes < 1)
     fail("multimodality", "needs one label per row and at least one class");
   auto f = features.to(torch::kFloat64);
   auto labels = labels_in.to(torch::kLong).contiguous();
+  auto generator = at::make_generator<at::CPUGeneratorImpl>(seed);
   double total = 0;
   for (int64_t c = 0; c < num_classes; ++c) {
     auto rows = (labels == c).nonzero().flatten();
     if (rows.numel() == 0) continue;  // counted in the divisor all the same
-    auto pick = [&] { return rows.index_select(0, torch::randint(rows.numel(), {times}, torch::kLong)); };
+    auto pick = [&] { return rows.index_select(0, draw_rows(rows.numel(), times, generator)); };
     auto a = pick(), b = pick();
     total += (f.index_select(0, a) - f.index_select(0, b)).norm(2, -1).sum().item<double>();
   }

@@ -121,7 +121,7 @@ JointRows joint_rows(const torch::Tensor& joints, const torch::Tensor& truth) {
 
 // The row's metrics on sequences `rows` ([M] int64, repeats allowed; undefined: all) against the
 // reference descriptors `ref`; touching [N] bool marks the contact classes' sequences. With spread
-// also the diversity (random pairs from torch's global generator; the half-samples skip it).
+// also the diversity (its own seeded pairs, metrics.h; the half-samples skip it).
 EvalRow measure_rows(const std::string& name, const JointRows& d, const torch::Tensor& rows, const torch::Tensor& ref,
                      const torch::Tensor& touching, bool spread) {
   auto pick = [&](const torch::Tensor& x) { return rows_of(x, rows); };
@@ -326,7 +326,7 @@ struct RepeatTruth {
 // The metrics of rows `rows` ([M] int64, repeats allowed; undefined: all) of `d`. The FID against
 // the reference, the paired FID (paired: false for the Real row, which is the truth it would be
 // compared with), both accuracies and the physical metrics; with spread also diversity and
-// multimodality, whose random pairs come from torch's global generator (the half-samples skip them).
+// multimodality, whose random pairs come from their own seeded generator (the half-samples skip them).
 RepeatMetrics score_rows(const DrawnRows& d, const torch::Tensor& rows, const RepeatTruth& truth, bool paired,
                          bool spread) {
   auto pick = [&](const torch::Tensor& x) { return rows_of(x, rows); };
@@ -552,8 +552,6 @@ RecognitionEvalResult evaluate_recognition(const PartnerModel& model, const Reco
     auto index = draw_indices(n, N);
     auto chosen = pairs.index_select(0, index), chosen_labels = labels.index_select(0, index);
     const RepeatTruth truth{chosen_labels, fixed[0].recognised.features.index_select(0, index), reference, classes};
-    // The Real row first: its random draws (diversity's pairs) then depend on the seed alone, not
-    // on how many numbers the generation below drew.
     drawn[0].push_back(select_rows(fixed[0], index));
     repeats[0].push_back(score_rows(drawn[0].back(), {}, truth, false, true));
     const auto started = std::chrono::steady_clock::now();

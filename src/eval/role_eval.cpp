@@ -157,10 +157,8 @@ RoleEvalResult evaluate_role_switching(const std::string& model_dir, const Recog
   }
   const auto real_features = recognizer.run(torch::cat(real.pairs)).features;
   result.windows = real_features.size(0);
-  // Diversity and multimodality draw their pairs from torch's global generator: seeded here, the
-  // rows depend on the seed alone, not on how many numbers the generation above drew (the
-  // baseline's noise), so the Real row is the same in every eval --roles of a test set.
-  torch::manual_seed(options.stream.seed);
+  // Diversity and multimodality draw their pairs from their own generator (metrics.h): the Real
+  // row is the same in every eval --roles of a test set, whatever the generation above drew.
   result.rows.push_back(score("Real", real, recognizer, reference, skeleton));
   const std::string name =
       arflow ? (options.roles == "auto" ? "ARFlow, role switching" : "ARFlow, " + options.roles + " only")

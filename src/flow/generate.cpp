@@ -17,6 +17,18 @@
 
 namespace arflow {
 
+SamplerOptions sampler_options(const Config& config, const GenerateOptions& g) {
+  SamplerOptions o;
+  o.steps = g.steps;
+  o.prediction = config.model.predict_v ? PredictionType::V : PredictionType::X1;
+  o.direction = g.reverse ? Direction::Reverse : Direction::Forward;
+  o.sigma_min = config.sigma_min;
+  o.bridge = config.bridge_noise;
+  o.bridge_correlation = config.bridge_correlation;
+  o.x0_from_head = g.x0_from_head;
+  return o;
+}
+
 namespace {
 
 class ARFlowModel : public PartnerModel {
@@ -45,14 +57,7 @@ class ARFlowModel : public PartnerModel {
       return net->forward(x_t, t, l, {}, torch::full({x_t.size(0)}, owner, torch::TensorOptions().dtype(torch::kLong)));
     };
     if (g.wrap_predictor) G = g.wrap_predictor(G);
-    SamplerOptions o;
-    o.steps = g.steps;
-    o.prediction = config_.model.predict_v ? PredictionType::V : PredictionType::X1;
-    o.direction = g.reverse ? Direction::Reverse : Direction::Forward;
-    o.sigma_min = config_.sigma_min;
-    o.bridge = config_.bridge_noise;
-    o.bridge_correlation = config_.bridge_correlation;
-    o.x0_from_head = g.x0_from_head;
+    SamplerOptions o = sampler_options(config_, g);
     auto x_start = normalise(known.to(device_), stats_);
     o.hook = g.hook;
     if (g.guidance.active()) {

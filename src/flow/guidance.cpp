@@ -118,9 +118,13 @@ torch::Tensor correlate_in_time(const torch::Tensor& xi, double rho, const torch
   return e;
 }
 
-torch::Tensor random_direction(const torch::Tensor& d, const std::function<torch::Tensor(const torch::Tensor&)>& source,
-                               double rho) {
-  auto noise = (source ? source(d) : correlate_in_time(torch::randn(d.sizes(), torch::kFloat32), rho)).to(d.options());
+torch::Tensor correlated_normal(const torch::Tensor& like, const NoiseSource& source, double rho) {
+  auto xi = source ? source(like) : correlate_in_time(torch::randn(like.sizes(), torch::kFloat32), rho);
+  return xi.to(like.options());
+}
+
+torch::Tensor random_direction(const torch::Tensor& d, const NoiseSource& source, double rho) {
+  auto noise = correlated_normal(d, source, rho);
   auto norm = [](const torch::Tensor& x) { return x.norm(2, -1, true); };
   return noise / norm(noise).clamp_min(1e-12) * norm(d);
 }

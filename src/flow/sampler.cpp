@@ -29,6 +29,14 @@ std::pair<double, double> step_times(int n, const SamplerOptions& o) {
   return {grid[o.steps - n], grid[o.steps - n - 1]};
 }
 
+namespace {
+// bridge_step_std at this step, with r the flow time left to the generated endpoint.
+double step_bridge_std(const StepState& s, const SamplerOptions& o) {
+  const bool forward = o.direction == Direction::Forward;
+  return bridge_step_std(o.bridge, forward ? 1 - s.t : s.t, forward ? 1 - s.t_next : s.t_next);
+}
+}  // namespace
+
 torch::Tensor advance(const Prediction& p, StepState& s, const SamplerOptions& o) {
   auto t = torch::full({s.x_t.size(0)}, s.t, s.x_t.options());
   std::tie(s.x1_hat, s.x0_hat) = predicted_endpoints(p, s.x_t, t, o);
@@ -38,16 +46,14 @@ torch::Tensor advance(const Prediction& p, StepState& s, const SamplerOptions& o
   }
   auto next = s.x_next.defined() ? s.x_next.detach()
                                  : reproject(s.x1_hat.detach(), s.x0_hat.detach(), s.t_next, o.sigma_min);  // Eq. 12
-  return o.bridge > 0 ? next + bridge_noise(next, s, o) : next;  // the paper's path: nothing to add
+  if (step_bridge_std(s, o) == 0) return next;  // the paper's path, or the bridge's last step: nothing to add
+  return next + bridge_noise(next, s, o);
 }
 
 torch::Tensor bridge_noise(const torch::Tensor& like, const StepState& s, const SamplerOptions& o) {
-  const bool forward = o.direction == Direction::Forward;
-  const double std = bridge_step_std(o.bridge, forward ? 1 - s.t : s.t, forward ? 1 - s.t_next : s.t_next);
+  const double std = step_bridge_std(s, o);
   if (std == 0) return torch::zeros_like(like);  // no bridge, or the last step: nothing drawn
-  auto z = o.bridge_noise ? o.bridge_noise(like)
-                          : correlate_in_time(torch::randn(like.sizes(), torch::kFloat32), o.bridge_correlation);
-  return std * z.to(like.options());
+  return std * correlated_normal(like, o.bridge_noise, o.bridge_correlation);
 }
 
 torch::Tensor sample(const Predictor& G, const torch::Tensor& x_start, const SamplerOptions& o) {

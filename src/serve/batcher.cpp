@@ -16,7 +16,7 @@ void Batcher::submit(std::shared_ptr<Reactor> session, torch::Tensor frame, Done
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (stopping_) return;
-    waiting_.push_back({std::move(session), std::move(frame), std::move(done)});
+    waiting_.push_back({std::move(session), std::move(frame), std::move(done), {}, {}});
   }
   wake_.notify_one();
 }

@@ -66,13 +66,7 @@ Reactor::Reactor(std::shared_ptr<const StreamEngine> engine, const StreamOptions
   const int classes = c.model.num_classes;
   if (classes > 0 && (options_.label < 0 || options_.label >= classes))
     fail_field("label", "this model is label-conditioned: give --label 0.." + std::to_string(classes - 1));
-  sampler_.steps = g.steps;
-  sampler_.prediction = c.model.predict_v ? PredictionType::V : PredictionType::X1;
-  sampler_.direction = g.reverse ? Direction::Reverse : Direction::Forward;
-  sampler_.sigma_min = c.sigma_min;
-  sampler_.bridge = c.bridge_noise;
-  sampler_.bridge_correlation = c.bridge_correlation;
-  sampler_.x0_from_head = g.x0_from_head;
+  sampler_ = sampler_options(c, g);
   if (options_.fade < 0)
     fail_field("fade", "must be 0 (a hard slide) or more frames, got " + std::to_string(options_.fade));
   check_smoothing(g.smoothing);

@@ -148,6 +148,20 @@ TEST(Multimodality, MeasuresSpreadWithinClassesOnlyAndDividesByEveryClass) {
   EXPECT_EQ(multimodality(torch::ones({4, 3}), torch::tensor({0, 0, 1, 1}), 2, 20), 0.0);
 }
 
+// The pairs are the seed's alone: what torch's global generator drew before (a sampling's noise)
+// changes nothing, and another seed draws other pairs.
+TEST(Diversity, ThePairsDependOnTheSeedAloneNotOnWhatWasDrawnBefore) {
+  torch::manual_seed(2);
+  auto spread = torch::randn({200, 5}, torch::kFloat64);
+  auto labels = torch::randint(3, {200}, torch::kLong);
+  const double d = diversity(spread), m = multimodality(spread, labels, 3);
+  torch::randn({1000});  // the global generator moves on
+  EXPECT_EQ(diversity(spread), d);
+  EXPECT_EQ(multimodality(spread, labels, 3), m);
+  EXPECT_NE(diversity(spread, 200, 1), d);
+  EXPECT_NE(multimodality(spread, labels, 3, 20, 1), m);
+}
+
 TEST(Diversity, DrawsPairsWithReplacement) {
   // Two rows: a pair is the same row twice half the time, so the mean is about half the distance.
   auto f = torch::tensor({{0.0}, {1.0}}, torch::kFloat64);

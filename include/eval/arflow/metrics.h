@@ -36,9 +36,10 @@ torch::Tensor hand_contact(const torch::Tensor& joints, double reach = 0.06);
 std::vector<bool> contact_classes(const std::vector<std::string>& classes);
 
 // Diversity (App. H, as ACTOR's / ReGenNet's evaluator): the mean distance between the features
-// [N,F] of `times` pairs of rows drawn independently with replacement (S_d = 200; torch's global
-// generator). N >= 2.
-double diversity(const torch::Tensor& features, int64_t times = 200);
+// [N,F] of `times` pairs of rows drawn independently with replacement (S_d = 200). The pairs come
+// from a generator of their own, seeded `seed`: a row's diversity does not depend on how many
+// numbers anything drew before it (a sampling's noise moved the Real row's 3.75 to 4.25). N >= 2.
+double diversity(const torch::Tensor& features, int64_t times = 200, uint64_t seed = 0);
 
 // Per-actor diversity (the spread that the paper's stochastic sampling, Eq. 16-17 and Tab. C.1,
 // is for): features [N,K,F] of K >= 2 generated partners of each of N known persons -> the mean
@@ -49,9 +50,9 @@ double per_actor_diversity(const torch::Tensor& features);
 // Multimodality (App. H, as ReGenNet's evaluator): for every class present in labels [N] (int64,
 // 0..num_classes-1), `times` pairs (S_l = 20) of rows of that class drawn with replacement; the
 // sum of their feature distances divided by times x num_classes (ReGenNet divides by all the
-// classes, present or not). features: [N,F]. torch's global generator.
+// classes, present or not). features: [N,F]. The pairs from a generator of their own, seeded `seed`.
 double multimodality(const torch::Tensor& features, const torch::Tensor& labels, int64_t num_classes,
-                     int64_t times = 20);
+                     int64_t times = 20, uint64_t seed = 0);
 
 // Recognition accuracy: the share of rows whose largest logit is the label. logits [N,C], labels [N].
 double recognition_accuracy(const torch::Tensor& logits, const torch::Tensor& labels);

@@ -46,6 +46,10 @@ struct SamplingSettings {
   bool foot_lock = false;                // GenerateOptions::foot_lock
 };
 struct GenerateOptions;
+// How a run of `config` samples with `g`: the step count, direction and x0 source from g, the
+// prediction type, sigma_min and the bridge from the run (offline generate and the stream engine
+// both start from this; guidance's hook is theirs to add).
+SamplerOptions sampler_options(const Config& config, const GenerateOptions& g);
 // The options for generate_partner; UserError naming the field for a value out of range.
 GenerateOptions generate_options(const SamplingSettings& s, bool reverse);
 

@@ -39,7 +39,7 @@ struct GuidanceOptions {
   // like its argument, already correlated along time as beta_correlation asks. Unset: torch's
   // global generator, through correlate_in_time (the streaming engine gives each session its own
   // seeded generator and keeps each session's last frame of noise).
-  std::function<torch::Tensor(const torch::Tensor& like)> noise;
+  NoiseSource noise;
   // Ours (issue #49): each step applies its share of a 5-step sampling's correction
   // (step_correction), so that 5, 10 and 100 steps push, pull and mix by one total. false: every
   // step applies lambda_pene, w and beta whole, as Alg. 2 does, and more steps compound them.
@@ -102,9 +102,7 @@ torch::Tensor guided_endpoint(const torch::Tensor& x_hat, const GuidanceLoss& lo
 // global generator (seeded: --seed), then moved. d: [B,T,D] -> [B,T,D]
 // rho: beta_correlation, applied to the global generator's draws (a given `noise` is already
 // correlated).
-torch::Tensor random_direction(const torch::Tensor& d,
-                               const std::function<torch::Tensor(const torch::Tensor&)>& noise = nullptr,
-                               double rho = 0);
+torch::Tensor random_direction(const torch::Tensor& d, const NoiseSource& noise = nullptr, double rho = 0);
 
 // beta's noise made smooth in time (ours): standard normals xi [B,T,D] -> e [B,T,D] with
 // e_i = rho e_{i-1} + sqrt(1 - rho^2) xi_i, so every entry stays standard normal and the correlation
@@ -112,6 +110,12 @@ torch::Tensor random_direction(const torch::Tensor& d,
 // earlier call: a stream, one frame at a time), rho previous + sqrt(1 - rho^2) xi_0. rho = 0
 // returns xi.
 torch::Tensor correlate_in_time(const torch::Tensor& xi, double rho, const torch::Tensor& previous = {});
+
+// Standard normals shaped like `like` [B,T,D], correlated along time with rho (correlate_in_time),
+// on like's device and dtype: from `source` when set (a CPU float draw, already correlated: a
+// stream session's own), else from torch's global generator. Eq. 16's d_random and the bridge's
+// step noise both draw here.
+torch::Tensor correlated_normal(const torch::Tensor& like, const NoiseSource& source, double rho);
 
 // What a guided generation adds to the sampler.
 struct GuidanceParts {

@@ -34,6 +34,10 @@ struct StepState {
 // of x1_hat through FK, never through G (G's prediction is computed outside the hook).
 using StepHook = std::function<void(StepState&)>;
 
+// A Gaussian source: a CPU float tensor of standard normals shaped like its argument, already
+// correlated along time as its user asks (a stream session's own generator and last frame).
+using NoiseSource = std::function<torch::Tensor(const torch::Tensor& like)>;
+
 struct SamplerOptions {
   int steps = 5;
   PredictionType prediction = PredictionType::X1;
@@ -48,7 +52,7 @@ struct SamplerOptions {
   // (the streaming engine's per-session draw); unset, torch's global generator through
   // correlate_in_time.
   double bridge = 0, bridge_correlation = 0;
-  std::function<torch::Tensor(const torch::Tensor& like)> bridge_noise;
+  NoiseSource bridge_noise;
 };
 
 // The two endpoints implied by G's prediction at (x_t, t), [B,T,D] each:
