@@ -34,7 +34,7 @@ RoleAnnotation RoleAnnotation::read(const RawSequence& sequence, const std::stri
   auto value = [&](const std::string& name) {
     const auto it = sequence.attributes.find(name);
     if (it == sequence.attributes.end())
-      fail(where, "has no role annotation (attribute " + name + ": arflow synth --role-switching)");
+      fail(where, "has no role annotation (attribute " + name + ": a role-switching synth set writes it)");
     if (!(it->second >= 0) || it->second != std::floor(it->second) || it->second > 1e9)
       fail(where, "role annotation " + name + " is not a whole number >= 0");
     return static_cast<int64_t>(it->second);
@@ -70,7 +70,7 @@ std::vector<RawSequence> role_windows(const RawDataset& data, int64_t window, in
     const auto acting = acting_person(seq, data.path + "[" + seq.key + "]");
     const size_t kept = 2 * size_t((seq.motion.size(0) + stride - 1) / stride);  // both persons' windows
     if (out.size() + kept > 999999)
-      fail(data.path, "more than 999,999 role windows: use a larger --window or fewer sequences");
+      fail(data.path, "more than 999,999 role windows: use a larger window or fewer sequences");
     for (int p = 0; p < 2; ++p) {
       const auto windows = person_windows(seq.motion.narrow(-1, 3 * p, 3), window, stride);
       for (int64_t h = 0; h < seq.motion.size(0); h += stride) {

@@ -822,9 +822,9 @@ SynthSequence synth_sequence(int class_index, uint64_t seed, const SynthOptions&
 namespace arflow {
 
 void write_synth_dataset(const std::string& dir, int64_t train, int64_t test, const SynthOptions& options) {
-  if (train < 1 || test < 1) fail("synth", "--train and --test must be at least 1");
-  if (options.frames < 2) fail("synth", "--frames must be at least 2");
-  if (!(options.fps > 0)) fail("synth", "--fps must be positive");
+  if (train < 1 || test < 1) fail("synth", "train and test (sequence counts) must be at least 1");
+  if (options.frames < 2) fail("synth", "frames must be at least 2");
+  if (!(options.fps > 0)) fail("synth", "fps must be positive");
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) fail(dir, "cannot create the folder (" + ec.message() + ")");

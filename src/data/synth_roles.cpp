@@ -166,10 +166,10 @@ RoleSwitchingSequence synth_role_switching_sequence(uint64_t seed, int segments,
 }
 
 void write_role_switching_dataset(const std::string& dir, int64_t train, int64_t test, const SynthOptions& options) {
-  if (train < 1 || test < 1) fail("synth", "--train and --test must be at least 1");
+  if (train < 1 || test < 1) fail("synth", "train and test (sequence counts) must be at least 1");
   if (options.frames < kBlendFrames + 1)
-    fail("synth", "--frames (one segment) must be at least " + std::to_string(kBlendFrames + 1));
-  if (!(options.fps > 0)) fail("synth", "--fps must be positive");
+    fail("synth", "frames (one segment) must be at least " + std::to_string(kBlendFrames + 1));
+  if (!(options.fps > 0)) fail("synth", "fps must be positive");
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) fail(dir, "cannot create the folder (" + ec.message() + ")");

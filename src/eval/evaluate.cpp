@@ -472,7 +472,7 @@ void check_alone_recognizer(const Recognizer* alone, const Recognizer& pair, boo
   const std::string wanted = reverse ? "actor" : "reactor";
   if (alone->config().model.sees != wanted)
     fail_field("alone_recognizer", "sees '" + alone->config().model.sees + "'; the generated person is the " + wanted +
-                                       " (recognizer train --sees " + wanted + ")");
+                                       " (a recognizer that sees the " + wanted + ")");
   if (alone->num_classes() != pair.num_classes() || alone->clip_frames() != pair.clip_frames())
     fail_field("alone_recognizer", "has " + std::to_string(alone->num_classes()) + " classes and " +
                                        std::to_string(alone->clip_frames()) + "-frame clips, the recognizer " +

@@ -45,7 +45,7 @@ void write_role_classifier_marker(const std::string& dir, int64_t window, int64_
 RoleClassifier RoleClassifier::load(const std::string& dir, const std::string& device) {
   const std::string marker = dir + "/roles.json";
   if (!std::filesystem::exists(marker))
-    fail(marker, "missing: not a role classifier (train one with arflow recognizer train --roles)");
+    fail(marker, "missing: not a role classifier (a recognizer trained for roles is)");
   const auto j = read_json_file(marker);
   if (!j.contains("hold") || !j["hold"].is_number_integer() || j["hold"].get<int64_t>() < 0)
     fail(marker, "needs \"hold\": a whole number of frames >= 0");

@@ -97,7 +97,7 @@ class RegenNetModel : public PartnerModel {
       fail_field("reverse",
                  "the regennet baseline is conditioned on the actor: it cannot generate the actor from a reaction");
     if (g.guidance.active())
-      fail_field("guidance", "the regennet baseline samples without guidance or beta: pass --guidance none --beta 0");
+      fail_field("guidance", "the regennet baseline samples without guidance or beta: guidance none, beta 0");
     torch::NoGradGuard no_grad;
     auto net = net_;  // a handle: forward is not const
     const auto schedule = respace(full_, respaced_timesteps(full_.timesteps.size(), g.steps));

@@ -131,7 +131,7 @@ Config generator_config(const std::string& dir) {
   Config config = read_run_config(dir);
   if (config.method == "stgcn")
     fail(dir + "/config.json",
-         "is a recognizer run (arflow recognizer train), not a generator: give it as --recognizer");
+         "is a recognizer run (arflow recognizer train), not a generator: give it as the recognizer");
   return config;
 }
 }  // namespace
@@ -320,7 +320,7 @@ std::unique_ptr<PartnerModel> load_model(const std::string& dir, const std::stri
 
 torch::Tensor generate_partner(const PartnerModel& model, const torch::Tensor& person, int count,
                                const GenerateOptions& options, int label) {
-  if (count < 1) fail("sample", "--count must be at least 1");
+  if (count < 1) fail_field("count", "must be at least 1");
   const Config& c = model.config();
   const int64_t T = person.size(0);
   if (T > c.model.max_frames)

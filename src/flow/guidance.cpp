@@ -44,7 +44,7 @@ void check_guidance(const GuidanceOptions& o) {
   if (!in(o.lambda_foot, 0, 1e9)) fail_field("lambda_foot", "must be 0 or more, got " + std::to_string(o.lambda_foot));
   if (!in(o.zeta, 0, 1e9)) fail_field("zeta", "must be 0 or more, got " + std::to_string(o.zeta));
   if (!in(o.zeta_touch, -1, 1e9) || (o.zeta_touch < 0 && o.zeta_touch != -1))
-    fail_field("zeta_touch", "must be 0 or more (or -1 for --zeta's value), got " + std::to_string(o.zeta_touch));
+    fail_field("zeta_touch", "must be 0 or more (or -1 for zeta's value), got " + std::to_string(o.zeta_touch));
   if (!in(o.w, 0, 1)) fail_field("w", "must be in [0, 1], got " + std::to_string(o.w));
   if (!in(o.beta, 0, 1)) fail_field("beta", "must be in [0, 1], got " + std::to_string(o.beta));
   if (!in(o.beta_correlation, 0, 1))

@@ -289,8 +289,7 @@ std::vector<int> match_smplx(const std::vector<BvhJoint>& joints, const std::str
     std::string what = "is not an SMPL-X skeleton:";
     if (joints.size() != size_t(kNumJoints))
       what += " it has " + std::to_string(joints.size()) + " joints, SMPL-X has 55;";
-    if (!missing.empty())
-      what += " no joint named " + missing.substr(0, 300) + " (arflow export --format bvh writes the names)";
+    if (!missing.empty()) what += " no joint named " + missing.substr(0, 300) + " (a BVH export writes the names)";
     fail(where, what);
   }
   for (int j = 1; j < kNumJoints; ++j) {

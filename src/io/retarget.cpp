@@ -138,7 +138,7 @@ Placement choose_placement(const BvhClip& clip, const std::map<std::string, std:
     if (count > best_count) best = {&c, source}, best_count = count;
   }
   if (best.convention == nullptr)
-    fail(where, "no joint convention fits this hierarchy (CMU, Mixamo, Biovision, SMPL): give --map MAP.json");
+    fail(where, "no joint convention fits this hierarchy (CMU, Mixamo, Biovision, SMPL): give a joint map (MAP.json)");
   std::string missing;
   for (const char* name : kRequired)
     if (best.source[size_t(joint_index(name))] < 0) missing += (missing.empty() ? "" : ", ") + std::string(name);
@@ -148,7 +148,7 @@ Placement choose_placement(const BvhClip& clip, const std::map<std::string, std:
     std::string names;
     for (const auto& j : clip.joints) names += (names.empty() ? "" : " ") + j.name;
     fail(where, "cannot place the SMPL-X joints " + missing + " (closest convention: " + best.convention->name +
-                    "; the file's joints: " + names.substr(0, 400) + "): give --map MAP.json");
+                    "; the file's joints: " + names.substr(0, 400) + "): give a joint map (MAP.json)");
   }
   return best;
 }

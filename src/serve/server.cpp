@@ -181,11 +181,11 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
     const ServeOptions& o = server_.options;
     if (server_.open.load() >= o.max_sessions)
       return refuse(websocket::close_code::try_again_later, "the server has its " + std::to_string(o.max_sessions) +
-                                                                " sessions open (--max-sessions); try again later");
+                                                                " sessions open (max_sessions); try again later");
     try {
       const StreamOptions options = session_options(query_, o.session);
       if (options.generate.steps > o.max_steps)
-        fail_field("steps", "at most " + std::to_string(o.max_steps) + " on this server (--max-steps), got " +
+        fail_field("steps", "at most " + std::to_string(o.max_steps) + " on this server (max_steps), got " +
                                 std::to_string(options.generate.steps));
       reactor_ = std::make_shared<Reactor>(server_.engine, options);
     } catch (const UserError& e) {
@@ -195,12 +195,12 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
     if (bytes > o.session_memory_bytes)
       return refuse(websocket::close_code::policy_error,
                     "steps x context need " + std::to_string(bytes / mib) + " MiB of caches, over this server's " +
-                        std::to_string(o.session_memory_bytes / mib) + " MiB a session (--session-memory-mb)");
+                        std::to_string(o.session_memory_bytes / mib) + " MiB a session (session_memory)");
     if (server_.cache_bytes + bytes > o.memory_bytes)
       return refuse(websocket::close_code::try_again_later,
                     "the sessions open hold " + std::to_string(server_.cache_bytes / mib) +
                         " MiB of caches; this one's " + std::to_string(bytes / mib) + " would pass the server's " +
-                        std::to_string(o.memory_bytes / mib) + " MiB (--memory-mb); try again later");
+                        std::to_string(o.memory_bytes / mib) + " MiB (memory); try again later");
     cache_bytes_ = bytes;
     server_.cache_bytes += bytes;
     ++server_.open;
@@ -300,7 +300,7 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
 
   void on_write_timeout() {
     server_.log("a session's client took no reply for " + std::to_string(server_.options.write_timeout_s) +
-                " s (--write-timeout): closed");
+                " s (write_timeout): closed");
     drop();
   }
 
@@ -557,12 +557,12 @@ std::string ServerState::refusal(const http::request_header<>& request) const {
   const bool host_ok =
       options.allow_hosts.empty() ? (!loopback || loopback_name(name)) : listed(options.allow_hosts, name);
   if (!host_ok)
-    return "Host '" + host + "' is not a name of this server (--allow-host" +
+    return "Host '" + host + "' is not a name of this server (allow_hosts" +
            (loopback ? "; bound to loopback, it answers localhost, 127.0.0.1 and [::1]" : "") + ")";
   if (request.find(http::field::origin) == request.end()) return "";  // a program, not a page
   const std::string origin = lowercase(std::string(request[http::field::origin]));
   if (origin == "http://" + lowercase(host) || listed(options.allow_origins, origin)) return "";
-  return "Origin '" + origin + "' may not use this server (--allow-origin; its own page is http://" + host + ")";
+  return "Origin '" + origin + "' may not use this server (allow_origins; its own page is http://" + host + ")";
 }
 
 void ServerState::accept() {

@@ -23,7 +23,8 @@ std::shared_ptr<ARFlowNetImpl> copy_of(const ARFlowNetImpl& net) {
 
 StreamEngine::StreamEngine(ARFlowRun run, const EngineOptions& options) : run_(std::move(run)), options_(options) {
   if (!run_.config.model.causal)
-    fail("stream", "this model is offline (non-causal): streaming needs an online model (train --setting online)");
+    fail("stream",
+         "this model is offline (non-causal): streaming needs an online model (trained in the online setting)");
   if (options_.weights != WeightFormat::Fp32) {
     run_.net = copy_of(*run_.net);
     use_weight_format(*run_.net, options_.weights);
@@ -65,7 +66,7 @@ Reactor::Reactor(std::shared_ptr<const StreamEngine> engine, const StreamOptions
                               " frames (the model's max_frames), got " + std::to_string(options_.context));
   const int classes = c.model.num_classes;
   if (classes > 0 && (options_.label < 0 || options_.label >= classes))
-    fail_field("label", "this model is label-conditioned: give --label 0.." + std::to_string(classes - 1));
+    fail_field("label", "this model is label-conditioned: give a label 0.." + std::to_string(classes - 1));
   sampler_ = sampler_options(c, g);
   if (options_.fade < 0)
     fail_field("fade", "must be 0 (a hard slide) or more frames, got " + std::to_string(options_.fade));

@@ -12,15 +12,15 @@ void check_role_request(const std::string& roles, bool has_classifier, bool reve
                         bool baseline_forward) {
   if (roles != "auto" && roles != "forward" && roles != "reverse")
     fail_field("roles", "must be auto, forward or reverse, not '" + roles + "'");
-  if (reverse) fail_field("reverse", "does not go with --roles (the direction follows the roles)");
-  if (roles == "auto" && !has_classifier) fail_field("role_classifier", "is needed with --roles auto");
-  if (roles != "auto" && has_classifier) fail_field("role_classifier", "is used only with --roles auto");
+  if (reverse) fail_field("reverse", "does not go with roles (the direction follows the roles)");
+  if (roles == "auto" && !has_classifier) fail_field("role_classifier", "is needed with roles auto");
+  if (roles != "auto" && has_classifier) fail_field("role_classifier", "is used only with roles auto");
   if (run.method != "arflow" && !(baseline_forward && roles == "forward"))
     fail_field("roles", "the " + run.method +
                             " baseline is conditional: it generates only forward and cannot switch roles" +
-                            (baseline_forward ? " (--roles forward)" : ""));
+                            (baseline_forward ? " (roles forward)" : ""));
   if (run.method == "arflow" && run.model.num_classes > 0)
-    fail_field("roles", "needs an unconstrained model (no --condition label)");
+    fail_field("roles", "needs an unconstrained model (no label condition)");
 }
 
 RoleRun load_role_run(const std::string& dir, const std::string& device) {

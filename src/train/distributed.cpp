@@ -91,11 +91,10 @@ DistributedOptions distributed_options(int rank, int world_size, const std::stri
   if (o.world_size < 1)
     fail_value(world_size >= 0, "world_size", "WORLD_SIZE", "must be 1 or more, not " + std::to_string(o.world_size));
   if (world_given && o.world_size > 1 && !rank_given)
-    fail("WORLD_SIZE",
-         "is " + std::to_string(o.world_size) +
-             " but RANK is not set: every worker needs its rank "
-             "(torchrun sets both; with srun: RANK=$SLURM_PROCID WORLD_SIZE=$SLURM_NTASKS), or use --rank");
-  if (rank_given && !world_given) fail("RANK", "is set but WORLD_SIZE is not (or use --world-size)");
+    fail("WORLD_SIZE", "is " + std::to_string(o.world_size) +
+                           " but RANK is not set: every worker needs its rank "
+                           "(torchrun sets both; with srun: RANK=$SLURM_PROCID WORLD_SIZE=$SLURM_NTASKS), or set rank");
+  if (rank_given && !world_given) fail("RANK", "is set but WORLD_SIZE is not (or set world_size)");
   if (o.rank < 0 || o.rank >= o.world_size)
     fail_value(rank >= 0, "rank", "RANK",
                std::to_string(o.rank) + " is outside 0.." + std::to_string(o.world_size - 1) + " (WORLD_SIZE " +
@@ -140,7 +139,7 @@ struct Communicator::Impl {
                        ? ""
                        : "rank " + std::to_string(options.rank) + " of " + std::to_string(options.world_size) +
                              ": a collective failed: a peer died, is unreachable or took longer than "
-                             "--dist-timeout (" +
+                             "dist_timeout (" +
                              first_line(e.what()) + ")");
   }
   // Runs a collective on `tensor` in place.
@@ -177,7 +176,7 @@ Communicator::Communicator(const DistributedOptions& o, const torch::Device& dev
       fail("MASTER_PORT",
            "rank 0 cannot host the rendezvous at " + where + ": " + what + " (pick another MASTER_PORT)");
     fail("rendezvous at " + where, "not every worker arrived within " + std::to_string(int(o.timeout_s)) +
-                                       " s (--dist-timeout; " + std::to_string(o.world_size) + " expected: " + what +
+                                       " s (dist_timeout; " + std::to_string(o.world_size) + " expected: " + what +
                                        ")");
   }
   try {
@@ -205,8 +204,7 @@ Communicator::Communicator(const DistributedOptions& o, const torch::Device& dev
     impl_->backend = device.is_cuda() ? "gloo (CUDA tensors through host memory: this LibTorch has no NCCL)" : "gloo";
   } catch (const std::exception& e) {
     fail("rendezvous at " + where, "the " + std::to_string(o.world_size) + " workers did not connect within " +
-                                       std::to_string(int(o.timeout_s)) +
-                                       " s (--dist-timeout): " + first_line(e.what()));
+                                       std::to_string(int(o.timeout_s)) + " s (dist_timeout): " + first_line(e.what()));
   }
 }
 

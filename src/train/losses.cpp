@@ -297,7 +297,7 @@ class RegenNetMethod : public TrainingMethod {
 
 std::unique_ptr<TrainingMethod> make_regennet_method(const Config& config, const Skeleton& skeleton) {
   if (config.model.num_classes > 0)
-    fail_field("condition", "the regennet baseline is unconstrained (as ReGenNet's --unconstrained runs)");
+    fail_field("condition", "the regennet baseline is unconstrained (as ReGenNet's unconstrained runs)");
   return std::make_unique<RegenNetMethod>(config, skeleton);
 }
 

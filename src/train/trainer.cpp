@@ -120,11 +120,11 @@ void prepare_run_folder(const TrainOptions& o) {
     fail_field("init_from",
                "a resumed run goes on from its own checkpoint: resume it or start from another run, not both");
   if (o.resume) {
-    if (!fs::exists(model_path)) fail(model_path, "--resume: no checkpoint to resume from");
+    if (!fs::exists(model_path)) fail_field("resume", "no checkpoint to resume from: " + model_path);
     if (architecture_of(read_run_config(o.out)) != architecture_of(o.config))
-      fail(o.out + "/config.json", "--resume with a different model config than the run was started with");
+      fail_field("resume", o.out + "/config.json: a different model config than the run was started with");
   } else if (fs::exists(model_path)) {
-    fail(model_path, "already exists: use --resume to continue this run, or another --out");
+    fail(model_path, "already exists: resume to continue this run, or give another out folder");
   }
   write_file_atomic(o.out + "/config.json", to_json(o.config).dump(2) + "\n");
   if (!o.init_from.empty() && architecture_of(read_run_config(o.init_from)) != architecture_of(o.config))
@@ -171,7 +171,7 @@ struct Run {
   [[noreturn]] void stop_interrupted() const {  // Ctrl-C: keep the work done so far, then stop
     save();
     if (root)
-      log_info("interrupted at step " + std::to_string(step) + "; saved " + model_path() + " (continue with --resume)");
+      log_info("interrupted at step " + std::to_string(step) + "; saved " + model_path() + " (resume to continue)");
     throw Interrupted();
   }
 };
@@ -292,7 +292,7 @@ StepOutcome train_step(Run& r, BatchLoader& loader, const FeatureStats& device_s
       fail(r.o.out, "non-finite loss or gradient at step " + std::to_string(r.step + 1) + " (loss " +
                         std::to_string(s.loss) +
                         "); the last checkpoint is kept. "
-                        "Lower --lr or pass --skip-nonfinite");
+                        "Lower lr or set skip_nonfinite");
     if (r.root) log_warning("skipping step " + std::to_string(r.step + 1) + " (non-finite loss or gradient)");
     r.optimizer->zero_grad();
     ++r.step;
@@ -372,7 +372,7 @@ bool train_with(const TrainingMethod& method, const TrainOptions& o) {
   if (r.step >= total) {
     if (r.root)
       log_info(r.model_path() + " is already at step " + std::to_string(r.step) + " of " + std::to_string(total) +
-               ": nothing to do (raise --steps to train further)");
+               ": nothing to do (raise steps to train further)");
     return false;
   }
   if (r.comm) {

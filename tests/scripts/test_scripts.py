@@ -94,6 +94,39 @@ def test_the_library_does_not_print():
     assert not found, "the library prints (use log_info / log_warning, arflow/log.h):\n" + "\n".join(found)
 
 
+FLAG_LITERAL = re.compile(r'"[^"]*(?<![\w-])--[a-z][a-z0-9-]*')
+
+
+def code_of(line):
+    """A C++ line without its // comment (a // inside a string literal stays)."""
+    for match in re.finditer("//", line):
+        if line[:match.start()].count('"') % 2 == 0:
+            return line[:match.start()]
+    return line
+
+
+def test_the_library_names_no_flags():
+    """The library's messages name its fields (UserError::field, "max_sessions"); the command line
+    maps fields to flags (tools/arflow/flags.h), the Python module to keyword arguments."""
+    found = []
+    for folder, _, files in os.walk(os.path.join(SOURCE, "src")):
+        for name in files:
+            if not name.endswith((".cpp", ".h")):
+                continue
+            path = os.path.join(folder, name)
+            with open(path, encoding="utf-8") as f:
+                found += [f"{os.path.relpath(path, SOURCE)}:{n}: {line.strip()}" for n, line in enumerate(f, 1)
+                          if FLAG_LITERAL.search(code_of(line))]
+    assert not found, "the library names a command-line flag (name the field: fail_field):\n" + "\n".join(found)
+
+
+def test_the_flag_check_sees_a_flag():
+    assert FLAG_LITERAL.search(code_of('  fail("x", "use --resume");'))
+    assert not FLAG_LITERAL.search(code_of('  fail("x", "y");  // the CLI says "use --resume"'))
+    assert not FLAG_LITERAL.search(code_of('  fail_field("resume", "no checkpoint: " + path);'))
+    assert FLAG_LITERAL.search(code_of('  return "http://" + host + " (--allow-host)";'))
+
+
 def test_the_print_check_sees_a_print():
     assert PRINTS.search('  std::cerr << "x";') and PRINTS.search('std::printf("%d", 1);')
     assert PRINTS.search('fprintf(stderr, "x")') and not PRINTS.search('std::snprintf(buf, 8, "%d", 1);')

@@ -262,7 +262,7 @@ def test_the_session_cap_refuses_the_next_and_frees_on_close():
             a = await websockets.connect(s.url())
             b = await websockets.connect(s.url())
             code, reason, _ = await closed_with(s.url())
-            assert (code, "max-sessions" in reason) == (1013, True), reason
+            assert (code, "max_sessions" in reason) == (1013, True), reason
             assert s.health()["sessions"] == 2
             await closing_one_frees_its_slot(s, a, b)
         run(go())
@@ -308,7 +308,7 @@ def test_the_heaviest_session_allowed_still_lets_sigterm_exit_within_a_second():
     try:
         async def go():
             code, reason, _ = await closed_with(s.url("steps=1000&context=1000"))
-            assert code == 1008 and "max-steps" in reason, (code, reason)
+            assert code == 1008 and "max_steps" in reason, (code, reason)
             ws = await websockets.connect(s.url("steps=20&context=1000"))
             for _ in range(3):
                 await ws.send(np.zeros(168, "<f4").tobytes())
@@ -458,9 +458,9 @@ def test_origin_and_host_are_checked_on_every_request_and_upgrade(server):
     assert status_of(get(port, Origin=f"http://127.0.0.1:{port}"))[0] == 200  # its own page
     assert status_of(get(port, Host=f"localhost:{port}"))[0] == 200
     code, body = status_of(get(port, Origin="http://evil.example"))
-    assert code == 403 and "--allow-origin" in body["error"]
+    assert code == 403 and "allow_origins" in body["error"]
     code, body = status_of(get(port, Host=f"evil.example:{port}"))  # DNS rebinding: a page's name, our address
-    assert code == 403 and "--allow-host" in body["error"]
+    assert code == 403 and "allow_hosts" in body["error"]
     assert status_of(get(port, "/", Origin="null"))[0] == 403  # a file:// page
 
     async def upgrade(origin):
@@ -486,13 +486,13 @@ def test_a_sessions_steps_and_memory_are_capped():
     try:
         async def go():
             code, reason, _ = await closed_with(s.url("steps=9"))
-            assert code == 1008 and "max-steps" in reason, reason
+            assert code == 1008 and "max_steps" in reason, reason
             code, reason, _ = await closed_with(s.url("context=1000"))  # 61 MiB of caches
-            assert code == 1008 and "session-memory-mb" in reason, reason
+            assert code == 1008 and "session_memory" in reason, reason
             a = await websockets.connect(s.url())
             b = await websockets.connect(s.url("steps=5"))
             code, reason, _ = await closed_with(s.url())  # 3 x 3.6 MiB > 8
-            assert code == 1013 and "memory-mb" in reason, reason
+            assert code == 1013 and "(memory)" in reason, reason
             await closing_one_frees_its_slot(s, a, b)
         run(go())
     finally:

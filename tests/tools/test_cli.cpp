@@ -1046,7 +1046,7 @@ TEST(Cli, BaselineTrainsSamplesAndRefusesReverseAndGuidance) {
   auto guided = run("sample --model " + runp + " --actor " + (dir / "pair.npy") + " --out " + (dir / "g.npy") +
                     " --guidance re-guid");
   EXPECT_EQ(guided.code, 2);
-  EXPECT_NE(guided.output.find("--guidance none --beta 0"), std::string::npos) << guided.output;
+  EXPECT_NE(guided.output.find("guidance none, beta 0"), std::string::npos) << guided.output;
   auto ev =
       run("eval --model " + runp + " --data " + (dir / "d/synth_test.h5") + " --train-data " + data + " --samples 4");
   ASSERT_EQ(ev.code, 0) << ev.output;
