@@ -54,11 +54,12 @@ include(GNUInstallDirs)
 configure_file(include/common/arflow/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/arflow/version.h @ONLY)
 find_package(nlohmann_json 3 REQUIRED)
 
-# ---- The library: one static library per layer (docs/architecture.md), bottom to top. A layer
-# links only the layers below it, and sees only their headers and its own (include/<layer>/arflow/),
-# so an #include that reaches up a layer fails to build: "arflow/x.h: No such file or directory".
-# train and stream both sit on flow and do not see each other; eval sits on stream.
-function(arflow_layer name below)
+# ---- The library: one static library per layer (docs/architecture.md). Each layer names the
+# layers it uses, as a list (`uses`: exactly the layers whose headers its sources and headers
+# include, checked by tests/scripts/test_scripts.py), links them, and sees only their headers,
+# those of the layers they use, and its own (include/<layer>/arflow/), so an #include that reaches
+# a layer it does not use, or one above it, fails to build: "arflow/x.h: No such file or directory".
+function(arflow_layer name uses)
   add_library(arflow_${name} STATIC ${ARGN})
   # Position-independent: the layers go into shared objects too (the Python module, a user's plugin).
   set_target_properties(arflow_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
@@ -69,8 +70,9 @@ function(arflow_layer name below)
                                                    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src/${name}>
                                                    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_compile_options(arflow_${name} PRIVATE -Wall -Wextra)
-  if(below)
-    target_link_libraries(arflow_${name} PUBLIC arflow_${below})
+  if(uses)
+    list(TRANSFORM uses PREPEND arflow_)
+    target_link_libraries(arflow_${name} PUBLIC ${uses})
     # LibTorch's headers dominate compile time: parse them once, in the bottom layer.
     target_precompile_headers(arflow_${name} REUSE_FROM arflow_common)
   endif()
@@ -89,22 +91,22 @@ arflow_layer(common "" src/common/errors.cpp src/common/files.cpp src/common/pro
 target_include_directories(arflow_common PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>)
 target_link_libraries(arflow_common PUBLIC ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json)
 target_precompile_headers(arflow_common PRIVATE <torch/torch.h>)
-arflow_layer(motion common src/motion/rotation.cpp src/motion/skeleton.cpp src/motion/pair_layout.cpp)
-arflow_layer(data motion src/data/npy.cpp src/data/npz.cpp src/data/dataset.cpp src/data/loader.cpp
+arflow_layer(motion "common" src/motion/rotation.cpp src/motion/skeleton.cpp src/motion/pair_layout.cpp)
+arflow_layer(data "common;motion" src/data/npy.cpp src/data/npz.cpp src/data/dataset.cpp src/data/loader.cpp
              src/data/role_annotation.cpp)
-arflow_layer(physics data src/physics/body.cpp src/physics/physics.cpp src/physics/foot_lock.cpp)
-arflow_layer(io physics src/io/render.cpp src/io/gif.cpp src/io/viewer.cpp src/io/bvh.cpp src/io/retarget.cpp src/io/motion_file.cpp
+arflow_layer(physics "common;motion" src/physics/body.cpp src/physics/physics.cpp src/physics/foot_lock.cpp)
+arflow_layer(io "common;motion;data;physics" src/io/render.cpp src/io/gif.cpp src/io/viewer.cpp src/io/bvh.cpp src/io/retarget.cpp src/io/motion_file.cpp
              ${CMAKE_CURRENT_BINARY_DIR}/generated/viewer_bundle.cpp)
-arflow_layer(run io src/run/config.cpp src/run/checkpoint.cpp)
-arflow_layer(model run src/model/decoder.cpp src/model/baseline.cpp src/model/stgcn.cpp src/model/row_ops.cpp
+arflow_layer(run "common;motion;data" src/run/config.cpp src/run/checkpoint.cpp)
+arflow_layer(model "common;motion;run" src/model/decoder.cpp src/model/baseline.cpp src/model/stgcn.cpp src/model/row_ops.cpp
              src/model/token_pass.cpp)
 target_link_libraries(arflow_model PRIVATE mvec)  # glibc's vector erf and exp (row_ops.cpp)
-arflow_layer(flow model src/flow/path.cpp src/flow/sampler.cpp src/flow/guidance.cpp src/flow/generate.cpp
+arflow_layer(flow "common;motion;physics;run;model" src/flow/path.cpp src/flow/sampler.cpp src/flow/guidance.cpp src/flow/generate.cpp
              src/flow/diffusion.cpp)
-arflow_layer(train flow src/train/losses.cpp src/train/trainer.cpp src/train/distributed.cpp
+arflow_layer(train "common;motion;data;physics;io;run;model;flow" src/train/losses.cpp src/train/trainer.cpp src/train/distributed.cpp
              src/train/recognizer_training.cpp)
-arflow_layer(stream flow src/stream/reactor.cpp src/stream/frames.cpp src/stream/role_switching.cpp)
-arflow_layer(eval stream src/eval/basic_metrics.cpp src/eval/evaluate.cpp src/eval/recognizer.cpp
+arflow_layer(stream "common;motion;physics;run;model;flow" src/stream/reactor.cpp src/stream/frames.cpp src/stream/role_switching.cpp)
+arflow_layer(eval "common;motion;data;physics;run;model;flow;stream" src/eval/basic_metrics.cpp src/eval/evaluate.cpp src/eval/recognizer.cpp
              src/eval/role_classifier.cpp src/eval/role_eval.cpp)
 # The whole library, what the command line, the tests and a user link.
 add_library(arflow INTERFACE)
@@ -115,7 +117,7 @@ if(ARFLOW_WITH_SERVE)
   # The reaction service sits on stream. Beast and Asio are header-only and stay inside its sources
   # (serve.h does not include them), so a user of the installed library needs no Boost.
   find_package(Boost 1.70 REQUIRED)
-  arflow_layer(serve stream src/serve/session_options.cpp src/serve/batcher.cpp src/serve/server.cpp)
+  arflow_layer(serve "common;motion;io;flow;stream" src/serve/session_options.cpp src/serve/batcher.cpp src/serve/server.cpp)
   target_link_libraries(arflow_serve PRIVATE $<BUILD_INTERFACE:Boost::boost>)
   target_compile_definitions(arflow_serve PUBLIC ARFLOW_WITH_SERVE=1)
   target_link_libraries(arflow INTERFACE arflow_serve)

@@ -1,7 +1,8 @@
 """The scripts that guard docs/ and make bench: scripts/bench_guard.py and scripts/tables.py."""
+import glob
 import json
-import re
 import os
+import re
 import subprocess
 import sys
 
@@ -125,6 +126,68 @@ def test_the_flag_check_sees_a_flag():
     assert not FLAG_LITERAL.search(code_of('  fail("x", "y");  // the CLI says "use --resume"'))
     assert not FLAG_LITERAL.search(code_of('  fail_field("resume", "no checkpoint: " + path);'))
     assert FLAG_LITERAL.search(code_of('  return "http://" + host + " (--allow-host)";'))
+
+
+LAYER_CALL = re.compile(r'arflow_layer\((\w+) "([^"]*)"')
+INCLUDE = re.compile(r'#include\s+"([^"]+)"')
+
+
+def declared_layers(cmake_text):
+    """{layer: the layers its arflow_layer(...) call names} from CMakeLists.txt's text."""
+    return {m.group(1): set(filter(None, m.group(2).split(";"))) for m in LAYER_CALL.finditer(cmake_text)}
+
+
+def included_layers(source):
+    """{layer: the other layers whose headers (public arflow/x.h or internal x.h) its sources and
+    public headers include} from the tree under `source`."""
+    layers = sorted(os.listdir(os.path.join(source, "src")))
+    owner = {"arflow/version.h": "common"}  # generated into the build folder, common's include path
+    for layer in layers:
+        for header in glob.glob(os.path.join(source, "include", layer, "arflow", "*.h")):
+            owner["arflow/" + os.path.basename(header)] = layer
+        for header in glob.glob(os.path.join(source, "src", layer, "*.h")):
+            owner[os.path.basename(header)] = layer
+    uses = {}
+    for layer in layers:
+        files = glob.glob(os.path.join(source, "src", layer, "*")) + glob.glob(os.path.join(source, "include", layer,
+                                                                                           "arflow", "*.h"))
+        found = set()
+        for path in files:
+            with open(path, encoding="utf-8") as f:
+                found |= {owner.get(m.group(1)) for m in INCLUDE.finditer(f.read())}
+        uses[layer] = found - {None, layer}
+    return uses
+
+
+def documented_layers(markdown):
+    """{layer: the layers of its "uses" cell} from docs/architecture.md's table of layers."""
+    table = markdown[markdown.index("| layer (bottom to top) | uses |"):].split("\n\n")[0]
+    rows = re.findall(r"^\| `(\w+)` \| ([^|]*) \|", table, re.M)
+    return {layer: set(re.findall(r"\b[a-z]+\b", cell)) for layer, cell in rows}
+
+
+def test_each_layer_declares_the_layers_it_includes():
+    with open(os.path.join(SOURCE, "CMakeLists.txt")) as f:
+        declared = declared_layers(f.read())
+    included = included_layers(SOURCE)
+    assert set(declared) == set(included), (sorted(declared), sorted(included))
+    wrong = {layer: {"undeclared": sorted(included[layer] - uses), "unused": sorted(uses - included[layer])}
+             for layer, uses in declared.items() if uses != included[layer]}
+    assert not wrong, f"CMakeLists.txt's arflow_layer lists differ from what each layer includes: {wrong}"
+    with open(os.path.join(SOURCE, "docs", "architecture.md"), encoding="utf-8") as f:
+        documented = documented_layers(f.read())
+    differ = {layer: sorted(documented.get(layer, set()) & set(declared)) for layer in declared
+              if documented.get(layer, set()) & set(declared) != declared[layer]}
+    assert not differ, f"docs/architecture.md's uses column differs from CMakeLists.txt: {differ}"
+
+
+def test_the_layer_check_sees_an_undeclared_and_an_unused_layer():
+    declared = declared_layers('arflow_layer(flow "common;model" a.cpp)\narflow_layer(common "" b.cpp)')
+    assert declared == {"flow": {"common", "model"}, "common": set()}
+    included = included_layers(SOURCE)
+    assert included["flow"] != {"common", "model"}  # flow includes physics and run too: the test above would fail
+    table = "| layer (bottom to top) | uses | owns |\n|---|---|---|\n| `flow` | common, model | the flow |\n"
+    assert documented_layers(table) == {"flow": {"common", "model"}}
 
 
 def test_the_print_check_sees_a_print():
