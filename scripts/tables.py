@@ -169,6 +169,53 @@ def generation(files):
     return body + caption
 
 
+def long_run(files):
+    """The checkpoints of a long run (scripts/experiments/long_run_dev200.sh: lr4_<method>_step<N>_<sampling>.json),
+    step by step: the baseline's row, ARFlow's rows, then ARFlow − baseline on the same halves of the persons."""
+    runs = [load(f) for f in files]
+    for f, run in zip(files, runs):
+        method, step, sampling = re.match(r".*/lr4_(\w+?)_step(\d+)_(\w+)\.json$", f).groups()
+        run.update(method=method, step_n=int(step), sampling=sampling)
+    runs.sort(key=lambda r: (r["step_n"], r["method"] != "regennet", r["sampling"]))
+    columns = [("mpjpe_m", "MPJPE m", 4), ("frechet", "Fréchet", 3), ("per_actor_spread", "spread per actor (K 5)", 2),
+               ("jitter_mm", "jitter mm", 2), ("skate_cm", "skate cm", 3), ("if_percent", "IF %", 1),
+               ("contact_share", "contact", 3)]
+    for run in runs:
+        run["rows"][1]["per_actor_spread"] = run.get("per_actor_diversity")
+
+    def cell(row, key, decimals):
+        if row.get(key) is None:
+            return "-"
+        bounds = row.get("persons95", {}).get(key)
+        return f"{row[key]:.{decimals}f}" + (f" [{bounds[0]:.{decimals}f}, {bounds[1]:.{decimals}f}]" if bounds else "")
+
+    def name(run):
+        label = "diffusion baseline" if run["method"] == "regennet" else "ARFlow"
+        return f"{label}, {run['guidance']}"
+
+    real = runs[0]["rows"][0]
+    body = "| step | row | " + " | ".join(c[1] for c in columns) + " |\n|---|---|" + "---|" * len(columns) + "\n"
+    body += "| - | " + real["name"] + " | " + " | ".join(cell(real, k, d) for k, _, d in columns) + " |\n"
+    for run in runs:
+        body += f"| {run['step_n']} | {name(run)} | " + " | ".join(cell(run["rows"][1], k, d) for k, _, d in columns) + " |\n"
+    paired = [c for c in columns if c[0] != "per_actor_spread"]
+    body += "\n| step | ARFlow − baseline (halves) | " + " | ".join(c[1] for c in paired) + " |\n|---|---|" + \
+        "---|" * len(paired) + "\n"
+    for run in runs:
+        bases = [b for b in runs if b["step_n"] == run["step_n"] and b["method"] == "regennet"]
+        for base in bases if run["method"] != "regennet" else []:
+            a, b = base["rows"][1], run["rows"][1]
+            pair = [paired_difference({"mean": a[k], "halves": a["halves"].get(k)},
+                                      {"mean": b[k], "halves": b["halves"].get(k)}, d) for k, _, d in paired]
+            body += f"| {run['step_n']} | {name(run)} − {name(base)} | " + " | ".join(pair) + " |\n"
+    models = sorted({(r["method"], os.path.dirname(r["model_folder"].rstrip("/"))) for r in runs})
+    sets = sorted({(set_name(r["test"]), set_name(r["reference"]), r["sequences"], r["halves"]) for r in runs})
+    caption = "".join(f"\nTest set {t} (the first {n} persons), Fréchet against {ref}, halves {h}; [bounds] over halves "
+                      f"of the persons; ** a paired difference whose interval excludes 0.\n" for t, ref, n, h in sets)
+    caption += "Checkpoints: " + ", ".join(f"{m}: {'/'.join(folder.split('/')[-2:])}/step_N" for m, folder in models) + ".\n"
+    return body + caption
+
+
 def heldout_reads(files):
     """The ledger of held-out readings (docs/data/heldout_reads.tsv)."""
     with open(os.path.join(ROOT, files[0])) as f:
@@ -209,6 +256,12 @@ TABLES = {
                                       "docs/data/eval/dev200/shipped_s0.7_lock_b0.json"]),
     "dev200-bridge": (generation, [f"docs/data/eval/dev200/{n}_default.json" for n in BRIDGE_RUNS]),
     "dev200-bridge-b0": (generation, [f"docs/data/eval/dev200/{n}_b0.json" for n in BRIDGE_RUNS]),
+    "dev200-long-run": (long_run, sorted(os.path.relpath(f, ROOT) for f in
+                                         glob.glob(os.path.join(ROOT, "docs/data/eval/dev200/lr4_*_step*_*.json")))),
+    "dev200-bridge-smoothing": (generation, [f"docs/data/eval/dev200/ft_bridge03_s{s}_default.json"
+                                             for s in ("0.7", "0.8", "0.85")]),
+    "dev200-bridge-smoothing-b0": (generation, [f"docs/data/eval/dev200/ft_bridge03_s{s}_b0.json"
+                                                for s in ("0.7", "0.8", "0.85")]),
     "dev-foot-lock": (recognition, ["docs/data/eval/dev_smoothing07.json", "docs/data/eval/dev_footlock.json"]),
     "held-foot-lock": (recognition, ["docs/data/eval/held_smoothing07.json", "docs/data/eval/held_footlock.json"]),
 }

@@ -23,3 +23,7 @@ wait
 EVAL_FLAGS="--per-actor 5"
 score shipped_pa5 "$ROOT/models/synth-small"
 for name in ft_bridge_ctrl ft_bridge1 ft_bridge03 ft_bridge03r995; do score "$name" "$RUNS/$name"; done
+# The bridge shakes more than the straight path (jitter 1.57x real at the folder's smoothing 0.7):
+# the smoothing chosen again for γ 0.3 on the same rows (Div's own pairs since 2026-12-25, so the
+# 0.7 row is scored again beside the others).
+for s in 0.7 0.8 0.85; do score "ft_bridge03_s$s" "$RUNS/ft_bridge03" --smoothing "$s"; done

@@ -2,15 +2,16 @@
 # OUT and ROOT set, `score` evaluates one row on the development set's first 200 actors,
 # recognizer-free, in two samplings (NAME_default.json: the folder's sampling.json, or the flags;
 # NAME_b0.json: --guidance none --beta 0), and `tune` fine-tunes the shipped model (--init-from,
-# seed 5). EVAL_FLAGS: more flags for every evaluation (e.g. --per-actor 5). The fine-tunes:
+# seed 5). EVAL_FLAGS: more flags for every evaluation (e.g. --per-actor 5); SCORE_MODES: the
+# samplings to score (default: both; "default" for a model with no guidance, the baseline). The fine-tunes:
 # TUNE_STEPS (1000), TUNE_GLOBAL (arflow's own flags, e.g. --threads 1; none) and TUNE_PARALLEL
 # (train's, --nproc 2; empty: one process). A file or run already there is kept (resumable).
 A="$BUILD/arflow"
 mkdir -p "$RUNS" "$OUT"
-score() {  # name model [flags]: both samplings of one row
+score() {  # name model [flags]: both samplings of one row (SCORE_MODES: which; "default b0")
   name=$1 model=$2
   shift 2
-  for mode in default b0; do
+  for mode in ${SCORE_MODES:-default b0}; do
     [ -f "$OUT/${name}_$mode.json" ] && continue
     extra=""
     [ "$mode" = b0 ] && extra="--guidance none --beta 0"
