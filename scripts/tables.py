@@ -262,6 +262,10 @@ TABLES = {
                                              for s in ("0.7", "0.8", "0.85")]),
     "dev200-bridge-smoothing-b0": (generation, [f"docs/data/eval/dev200/ft_bridge03_s{s}_b0.json"
                                                 for s in ("0.7", "0.8", "0.85")]),
+    "dev200-bridge-contact": (generation, ["docs/data/eval/dev200/lr4_arflow_step4000_default.json",
+                                           "docs/data/eval/dev200/bridge4000_reguid_beta0_default.json",
+                                           "docs/data/eval/dev200/bridge4000_none_beta002_default.json",
+                                           "docs/data/eval/dev200/lr4_arflow_step4000_b0.json"]),
     "dev-foot-lock": (recognition, ["docs/data/eval/dev_smoothing07.json", "docs/data/eval/dev_footlock.json"]),
     "held-foot-lock": (recognition, ["docs/data/eval/held_smoothing07.json", "docs/data/eval/held_footlock.json"]),
 }
