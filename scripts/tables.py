@@ -265,7 +265,8 @@ TABLES = {
     "dev200-bridge-contact": (generation, ["docs/data/eval/dev200/lr4_arflow_step4000_default.json",
                                            "docs/data/eval/dev200/bridge4000_reguid_beta0_default.json",
                                            "docs/data/eval/dev200/bridge4000_none_beta002_default.json",
-                                           "docs/data/eval/dev200/lr4_arflow_step4000_b0.json"]),
+                                           "docs/data/eval/dev200/lr4_arflow_step4000_b0.json",
+                                           "docs/data/eval/dev200/bridge4000_lambda1_default.json"]),
     "dev-foot-lock": (recognition, ["docs/data/eval/dev_smoothing07.json", "docs/data/eval/dev_footlock.json"]),
     "held-foot-lock": (recognition, ["docs/data/eval/held_smoothing07.json", "docs/data/eval/held_footlock.json"]),
 }
