@@ -1,4 +1,6 @@
-# Sourced by the dev-200 experiments (smooth_and_grounded.sh, bridge.sh): with BUILD, SETS, RUNS,
+# shellcheck shell=sh
+# Sourced by the dev-200 experiments (smooth_and_grounded.sh, bridge.sh, long_run_dev200.sh,
+# bridge_contact.sh): with BUILD, SETS, RUNS,
 # OUT and ROOT set, `score` evaluates one row on the development set's first 200 actors,
 # recognizer-free, in two samplings (NAME_default.json: the folder's sampling.json, or the flags;
 # NAME_b0.json: --guidance none --beta 0), and `tune` fine-tunes the shipped model (--init-from,
