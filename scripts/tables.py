@@ -127,6 +127,28 @@ def recognition(files):
     return head + body + caption
 
 
+def cell(row, key, decimals):
+    """A recognizer-free row's value of `key` with its bounds over halves of the persons, or "-"."""
+    if row.get(key) is None:
+        return "-"
+    bounds = row.get("persons95", {}).get(key)
+    text = f"{row[key]:.{decimals}f}"
+    return text + (f" [{bounds[0]:.{decimals}f}, {bounds[1]:.{decimals}f}]" if bounds else "")
+
+
+def paired_cells(a, b, columns):
+    """b − a of two recognizer-free rows, half by half, one cell per (key, title, decimals) column."""
+    return [paired_difference({"mean": a[k], "halves": a["halves"].get(k)}, {"mean": b[k], "halves": b["halves"].get(k)}, d)
+            for k, _, d in columns]
+
+
+def halves_caption(runs):
+    """The sets and halves of recognizer-free runs, one line per distinct combination."""
+    sets = sorted({(set_name(r["test"]), set_name(r["reference"]), r["sequences"], r["halves"]) for r in runs})
+    return "".join(f"\nTest set {t} (the first {n} persons), Fréchet against {ref}, halves {h}; [bounds] over halves "
+                   f"of the persons; ** a paired difference whose interval excludes 0.\n" for t, ref, n, h in sets)
+
+
 def generation(files):
     """Rows of recognizer-free `arflow eval` JSON files (joint errors, the Frechet distance on joint
     descriptors, the physical metrics): Real from the first file, each file's model row with its
@@ -141,13 +163,6 @@ def generation(files):
         for run in runs:
             run["rows"][1]["per_actor_spread"] = run["per_actor_diversity"] if run.get("per_actor", 0) >= 2 else None
 
-    def cell(row, key, decimals):
-        if row.get(key) is None:
-            return "-"
-        bounds = row.get("persons95", {}).get(key)
-        text = f"{row[key]:.{decimals}f}"
-        return text + (f" [{bounds[0]:.{decimals}f}, {bounds[1]:.{decimals}f}]" if bounds else "")
-
     def name(run):
         folder = os.path.basename(run.get("model_folder", run["model"]).rstrip("/"))
         return f"{folder} (step {run['model_step']}), {run['steps']} steps, {run['guidance']}"
@@ -160,12 +175,9 @@ def generation(files):
     a = first["rows"][1]
     for run in runs[1:]:
         b = run["rows"][1]
-        pair = [paired_difference({"mean": a[k], "halves": a["halves"].get(k)}, {"mean": b[k], "halves": b["halves"].get(k)},
-                                  d) for k, _, d in columns]
+        pair = paired_cells(a, b, columns)
         body += f"| {name(run)} − first row's model | " + " | ".join(pair) + " |\n"
-    sets = sorted({(set_name(r["test"]), set_name(r["reference"]), r["sequences"], r["halves"]) for r in runs})
-    caption = "".join(f"\nTest set {t} (the first {n} persons), Fréchet against {ref}, halves {h}; [bounds] over halves "
-                      f"of the persons; ** a paired difference whose interval excludes 0.\n" for t, ref, n, h in sets)
+    caption = halves_caption(runs)
     return body + caption
 
 
@@ -183,12 +195,6 @@ def long_run(files):
     for run in runs:
         run["rows"][1]["per_actor_spread"] = run.get("per_actor_diversity")
 
-    def cell(row, key, decimals):
-        if row.get(key) is None:
-            return "-"
-        bounds = row.get("persons95", {}).get(key)
-        return f"{row[key]:.{decimals}f}" + (f" [{bounds[0]:.{decimals}f}, {bounds[1]:.{decimals}f}]" if bounds else "")
-
     def name(run):
         label = "diffusion baseline" if run["method"] == "regennet" else "ARFlow"
         return f"{label}, {run['guidance']}"
@@ -205,13 +211,10 @@ def long_run(files):
         bases = [b for b in runs if b["step_n"] == run["step_n"] and b["method"] == "regennet"]
         for base in bases if run["method"] != "regennet" else []:
             a, b = base["rows"][1], run["rows"][1]
-            pair = [paired_difference({"mean": a[k], "halves": a["halves"].get(k)},
-                                      {"mean": b[k], "halves": b["halves"].get(k)}, d) for k, _, d in paired]
+            pair = paired_cells(a, b, paired)
             body += f"| {run['step_n']} | {name(run)} − {name(base)} | " + " | ".join(pair) + " |\n"
     models = sorted({(r["method"], os.path.dirname(r["model_folder"].rstrip("/"))) for r in runs})
-    sets = sorted({(set_name(r["test"]), set_name(r["reference"]), r["sequences"], r["halves"]) for r in runs})
-    caption = "".join(f"\nTest set {t} (the first {n} persons), Fréchet against {ref}, halves {h}; [bounds] over halves "
-                      f"of the persons; ** a paired difference whose interval excludes 0.\n" for t, ref, n, h in sets)
+    caption = halves_caption(runs)
     caption += "Checkpoints: " + ", ".join(f"{m}: {'/'.join(folder.split('/')[-2:])}/step_N" for m, folder in models) + ".\n"
     return body + caption
 
